@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.20)
+project(vkrt LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Vulkan REQUIRED)
+find_package(Threads REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_path(TINYGLTF_INCLUDE tiny_gltf.h REQUIRED)
+find_path(STB_INCLUDE stb_image.h PATHS /usr/include/stb REQUIRED)
+find_path(GLM_INCLUDE glm/glm.hpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+include(cmake/EmbedShaders.cmake)
+add_subdirectory(shaders)
+
+# The default scene, embedded so that `vkrt render` needs no path.
+set(VKRT_DEFAULT_SCENE ${CMAKE_SOURCE_DIR}/scenes/cornell_box.gltf)
+set(VKRT_DEFAULT_SCENE_HEADER ${CMAKE_BINARY_DIR}/generated/default_scene_data.h)
+add_custom_command(
+  OUTPUT ${VKRT_DEFAULT_SCENE_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${VKRT_DEFAULT_SCENE} -DOUTPUT=${VKRT_DEFAULT_SCENE_HEADER}
+          -DNAME=default_scene_gltf -P ${CMAKE_SOURCE_DIR}/cmake/EmbedFile.cmake
+  DEPENDS ${VKRT_DEFAULT_SCENE} ${CMAKE_SOURCE_DIR}/cmake/EmbedFile.cmake
+  COMMENT "embed default scene")
+add_custom_target(vkrt_default_scene DEPENDS ${VKRT_DEFAULT_SCENE_HEADER})
+
+# ---- vkrt_core: everything but the command line ----------------------------
+file(GLOB_RECURSE VKRT_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/host/*.cpp)
+list(FILTER VKRT_CORE_SOURCES EXCLUDE REGEX "/host/cli/")
+add_library(vkrt_core STATIC ${VKRT_CORE_SOURCES})
+target_include_directories(vkrt_core PUBLIC
+  ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/shaders/shared
+  ${TINYGLTF_INCLUDE} ${STB_INCLUDE} ${GLM_INCLUDE})
+target_link_libraries(vkrt_core PUBLIC Vulkan::Vulkan Threads::Threads
+  nlohmann_json::nlohmann_json vkrt_shaders)
+target_include_directories(vkrt_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(vkrt_core vkrt_default_scene)
+target_compile_definitions(vkrt_core PUBLIC GLM_FORCE_XYZW_ONLY)
+target_compile_options(vkrt_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+
+# ---- the vkrt command ------------------------------------------------------
+file(GLOB VKRT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
+add_executable(vkrt ${VKRT_CLI_SOURCES})
+target_link_libraries(vkrt PRIVATE vkrt_core)
+target_compile_options(vkrt PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+
+# ---- tests -----------------------------------------------------------------
+option(VKRT_BUILD_TESTS "Build the ctest suite" ON)
+if(VKRT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

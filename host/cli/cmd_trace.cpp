@@ -1,0 +1,49 @@
+// vkrt trace: binary rays in, binary hits out (docs/formats.md);
+// vkrt export-triangles: the scene's triangles in primitive id order.
+#include <cstdio>
+#include <fstream>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "gpu/build_bvh.hpp"
+#include "gpu/trace_pass.hpp"
+#include "io/binary_files.hpp"
+
+namespace vkrt::cli {
+
+int run_trace(int argc, char** argv) {
+  Args args(argc, argv, 2, with_common_valued({"--rays", "--hits", "--builder"}), with_common_flags({"--any-hit"}));
+  if (args.positional().size() != 1) throw Error("trace needs exactly one SCENE");
+  auto rays_path = args.value("--rays");
+  auto hits_path = args.value("--hits");
+  if (!rays_path || !hits_path) throw Error("trace needs --rays FILE and --hits FILE");
+  BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
+
+  std::vector<Ray> rays = read_rays(*rays_path);
+  Scene scene = load_scene_logged(args.positional()[0]);
+  Context context(context_options(args));
+  BuiltBvh bvh = build_bvh(context, scene, builder);
+  TracePass pass(context);
+  TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"));
+  if (result.stats.stack_overflows)
+    throw Error(std::to_string(result.stats.stack_overflows) + " rays overflowed the traversal stack");
+  write_hits(*hits_path, result.hits);
+  size_t hit_count = 0;
+  for (const auto& h : result.hits) hit_count += h.prim != gpu::HIT_NONE;
+  std::printf("%s: %zu rays, %zu hits, build %.1f ms (%s), trace %.2f ms GPU (%.2f Mrays/s), %.1f nodes/ray\n",
+              hits_path->c_str(), rays.size(), hit_count, bvh.host_ms + bvh.gpu_ms, builder_name(builder).c_str(),
+              result.gpu_ms, result.gpu_ms > 0 ? rays.size() / (result.gpu_ms * 1e3) : 0.0,
+              result.nodes_per_ray());
+  return 0;
+}
+
+int run_export_triangles(int argc, char** argv) {
+  Args args(argc, argv, 2, {}, {});
+  if (args.positional().size() != 2) throw Error("export-triangles needs SCENE FILE");
+  Scene scene = load_scene_logged(args.positional()[0]);
+  write_triangles(args.positional()[1], scene.positions);
+  std::printf("%s: %u triangles\n", args.positional()[1].c_str(), scene.triangle_count());
+  return 0;
+}
+
+}  // namespace vkrt::cli

@@ -1,0 +1,11 @@
+// The vkrt subcommands; each returns the process exit code.
+#pragma once
+
+namespace vkrt::cli {
+
+int run_info(int argc, char** argv);
+int run_render(int argc, char** argv);
+int run_trace(int argc, char** argv);
+int run_export_triangles(int argc, char** argv);
+
+}  // namespace vkrt::cli

@@ -1,0 +1,34 @@
+// Pieces every command shares: options common to all, scene loading with
+// its log line, and timing.
+#pragma once
+#include <chrono>
+#include <set>
+#include <string>
+
+#include "check.hpp"
+#include "cli/args.hpp"
+#include "scene/scene.hpp"
+#include "vk/context.hpp"
+
+namespace vkrt::cli {
+
+// Options every GPU command accepts.
+std::set<std::string> with_common_valued(std::set<std::string> valued);
+std::set<std::string> with_common_flags(std::set<std::string> flags);
+ContextOptions context_options(const Args& args);
+
+// Loads SCENE (or the built-in default scene for an empty path) and logs
+// its triangle count, drops and load time to stderr.
+Scene load_scene_logged(const std::string& path);
+
+class Stopwatch {
+ public:
+  double ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace vkrt::cli

@@ -1,0 +1,41 @@
+// vkrt: GPU compute ray tracer on Vulkan. `vkrt help` lists the commands.
+#include <cstring>
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+namespace {
+
+constexpr const char* USAGE = R"(usage: vkrt COMMAND [options]
+commands:
+  info [--device NAME|INDEX]                      list Vulkan devices and the features vkrt uses
+  render [SCENE] [-o FILE.png] [--width W] [--height H] [--builder B] [--device D]
+                                                  render SCENE (default: the built-in Cornell box)
+  trace SCENE --rays FILE --hits FILE [--builder B] [--any-hit] [--device D]
+                                                  trace binary rays, write binary hits (docs/formats.md)
+  export-triangles SCENE FILE                     write the scene's triangles (docs/formats.md)
+common options: --device NAME|INDEX, --validation (Vulkan validation layers)
+builders: lbvh, lbvh63, sah, median-object, median-spatial
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::cout << USAGE;
+    return argc < 2 ? 2 : 0;
+  }
+  std::string command = argv[1];
+  try {
+    if (command == "info") return vkrt::cli::run_info(argc, argv);
+    if (command == "render") return vkrt::cli::run_render(argc, argv);
+    if (command == "trace") return vkrt::cli::run_trace(argc, argv);
+    if (command == "export-triangles") return vkrt::cli::run_export_triangles(argc, argv);
+    std::cerr << "vkrt: unknown command '" << command << "'\n" << USAGE;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "vkrt " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,36 @@
+// One entry point for every BVH builder: CPU builders build on the host and
+// upload; GPU builders build on the device. The result is what the traversal
+// reads, so every builder's BVH is traced by the same kernel.
+#pragma once
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bvh/bvh.hpp"
+#include "gpu/gpu_bvh.hpp"
+#include "scene/scene.hpp"
+
+namespace vkrt {
+
+enum class BuilderKind { Lbvh30, Lbvh63, SahSweep, MedianObject, MedianSpatial };
+
+inline constexpr BuilderKind DEFAULT_BUILDER = BuilderKind::SahSweep;
+
+// "lbvh", "lbvh63", "sah", "median-object", "median-spatial"; throws listing them.
+BuilderKind parse_builder(const std::string& name);
+std::string builder_name(BuilderKind kind);
+std::vector<BuilderKind> all_builders();
+bool is_gpu_builder(BuilderKind kind);
+
+struct BuiltBvh {
+  GpuBvh gpu;
+  std::optional<Bvh> host;  // kept for CPU builders
+  double host_ms = 0;       // wall time of the build (CPU build, or GPU submit to finish)
+  double gpu_ms = 0;        // timestamp time of the GPU passes (GPU builders)
+  std::vector<std::pair<std::string, double>> passes;  // per GPU pass, ms
+};
+
+BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind);
+
+}  // namespace vkrt

@@ -1,0 +1,33 @@
+// A BVH on the device, in the layout the traversal reads: nodes
+// (shaders/shared/bvh_node.h) and triangles in leaf order with their
+// primitive ids (shaders/shared/triangle.h).
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "bvh/bvh.hpp"
+#include "triangle.h"
+#include "vk/buffer.hpp"
+
+namespace vkrt {
+
+struct GpuBvh {
+  Buffer nodes;
+  Buffer triangles;
+  uint32_t node_count = 0;
+  uint32_t triangle_count = 0;
+};
+
+// Triangles in the BVH's leaf order, primitive id in v0.w.
+std::vector<gpu::GpuTriangle> leaf_ordered_triangles(std::span<const glm::vec3> positions, const Bvh& bvh);
+
+// Uploads a host-built BVH.
+GpuBvh upload_bvh(Context& context, std::span<const glm::vec3> positions, const Bvh& bvh);
+
+// Reads a device BVH back into host form (nodes and prim_ids), e.g. to validate it.
+Bvh download_bvh(Context& context, const GpuBvh& gpu_bvh);
+
+}  // namespace vkrt

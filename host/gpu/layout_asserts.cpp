@@ -1,0 +1,41 @@
+// Compile-time checks that the C++ view of every GPU struct matches its
+// std430 layout in GLSL (shaders/shared/*.h).
+#include <cstddef>
+
+#include "bvh_node.h"
+#include "ray.h"
+#include "trace_push.h"
+#include "triangle.h"
+
+namespace vkrt::gpu {
+
+static_assert(sizeof(ChildBox) == 32);
+static_assert(offsetof(ChildBox, lo) == 0 && offsetof(ChildBox, ref) == 12);
+static_assert(offsetof(ChildBox, hi) == 16 && offsetof(ChildBox, count) == 28);
+static_assert(sizeof(BvhNode) == 64);
+
+static_assert(sizeof(GpuTriangle) == 48);
+static_assert(offsetof(GpuTriangle, v1) == 16 && offsetof(GpuTriangle, v2) == 32);
+
+static_assert(sizeof(Ray) == 32 && offsetof(Ray, dir_tmax) == 16);
+static_assert(sizeof(Hit) == 16);
+static_assert(offsetof(Hit, prim) == 4 && offsetof(Hit, u) == 8 && offsetof(Hit, v) == 12);
+
+static_assert(sizeof(TracePush) == 16);
+static_assert(sizeof(TraceStats) == 32);
+
+}  // namespace vkrt::gpu
+
+#include "render_push.h"
+namespace vkrt::gpu {
+static_assert(sizeof(GpuMaterial) == 16);
+static_assert(sizeof(RenderPush) == 112);
+static_assert(offsetof(RenderPush, light_dir) == 64 && offsetof(RenderPush, width) == 96);
+}  // namespace vkrt::gpu
+
+#include "lbvh.h"
+namespace vkrt::gpu {
+static_assert(sizeof(LbvhBounds) == 96);
+static_assert(offsetof(LbvhBounds, centroid_lo) == 64 && offsetof(LbvhBounds, scale) == 80);
+static_assert(sizeof(LbvhPush) == 16);
+}  // namespace vkrt::gpu

@@ -1,0 +1,26 @@
+#include "gpu/lbvh_passes.hpp"
+#include "lbvh_bounds.spv.h"
+#include "lbvh_bounds_finalize.spv.h"
+
+namespace vkrt {
+
+LbvhBoundsPass::LbvhBoundsPass(Context& context)
+    : reduce_(context, lbvh_bounds_spv, 2, sizeof(gpu::LbvhPush)),
+      finalize_(context, lbvh_bounds_finalize_spv, 1, sizeof(gpu::LbvhPush)) {}
+
+void LbvhBoundsPass::record(VkCommandBuffer cmd, const Buffer& triangles, const Buffer& bounds, uint32_t count,
+                            uint32_t morton_bits, std::vector<DescriptorSet>& sets) {
+  // Identity elements of min (all ones) and max (zero) in the ordered encoding.
+  gpu::LbvhBounds init{};
+  init.lo_bits = init.centroid_lo_bits = glm::uvec4(0xFFFFFFFFu);
+  vkCmdUpdateBuffer(cmd, bounds.get(), 0, sizeof(init), &init);
+  compute_barrier(cmd);
+  gpu::LbvhPush push{count, morton_bits, 0, 0};
+  sets.push_back(reduce_.bind({&triangles, &bounds}));
+  reduce_.dispatch(cmd, sets.back(), &push, count, gpu::LBVH_WORKGROUP_SIZE);
+  compute_barrier(cmd);
+  sets.push_back(finalize_.bind({&bounds}));
+  finalize_.dispatch_groups(cmd, sets.back(), &push, 1);
+}
+
+}  // namespace vkrt

@@ -1,0 +1,78 @@
+// GPU LSD radix sort of (key, value) pairs for the LBVH builder: stable,
+// 32-bit keys (uint[]) or 64-bit keys (uvec2 {lo, hi}, i.e. a uint64_t
+// array's bytes), 32-bit values. 8-bit digits, only the passes that cover
+// key_bits; a pass whose digit is constant over all keys is detected on the
+// GPU and reduced to a copy. Reduce-then-scan (Merrill & Grimshaw 2011):
+//   radix_hist   per-tile histograms of every digit position at once
+//   radix_scan   exclusive scan, digit-major, so offset[digit][tile] is global
+//   radix_scatter one stable scatter per pass, ping-pong keys <-> temp
+// No decoupled look-back and no subgroup operations in ranking: correct on
+// any subgroup size and without forward progress between workgroups.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "radix_sort.h"
+#include "vk/buffer.hpp"
+#include "vk/compute_pipeline.hpp"
+#include "vk/gpu_timer.hpp"
+
+namespace vkrt {
+
+// Temporary buffers for sorting up to `capacity` pairs.
+struct RadixSortScratch {
+  Buffer temp_keys;
+  Buffer temp_values;
+  Buffer scratch;  // totals + histograms, see radix_sort.h
+  uint32_t capacity = 0;
+  bool keys64 = false;
+};
+
+class RadixSort {
+ public:
+  // Timer marks record() writes at most: hist, scan, 8 passes, copy.
+  static constexpr uint32_t MAX_TIMER_MARKS = 11;
+
+  explicit RadixSort(Context& context);
+
+  // Digit passes for key_bits (1..64): ceil(key_bits / 8).
+  static uint32_t pass_count(uint32_t key_bits);
+  static uint64_t scratch_bytes(uint32_t n, bool keys64);
+  RadixSortScratch make_scratch(uint32_t n, bool keys64) const;
+
+  // Records the sort of keys[0, n) with values[0, n) into `cmd`, one
+  // dispatch per step with barriers between (the first command is a barrier,
+  // and so is the last). Sorts by the low key_bits bits (higher bits are
+  // ignored, so pass keys < 2^key_bits); key_bits <= 32, or <= 64 with keys64.
+  // The result is in `keys` and `values` (an odd number of passes ends with a
+  // copy back from temp). n <= 1 or key_bits == 0 records nothing. With a
+  // timer (reset by the caller) marks "sort.hist", "sort.scan",
+  // "sort.pass<i>" and "sort.copy". The descriptor sets live until the next
+  // record(): submit and wait before calling it again.
+  void record(VkCommandBuffer cmd, const Buffer& keys, const Buffer& values, const Buffer& temp_keys,
+              const Buffer& temp_values, const Buffer& scratch, uint32_t n, uint32_t key_bits, bool keys64,
+              GpuTimer* timer = nullptr);
+  void record(VkCommandBuffer cmd, const Buffer& keys, const Buffer& values, const RadixSortScratch& scratch,
+              uint32_t n, uint32_t key_bits, GpuTimer* timer = nullptr);
+
+ private:
+  void check_sizes(const Buffer& keys, const Buffer& values, const Buffer& temp_keys, const Buffer& temp_values,
+                   const Buffer& scratch, uint32_t n, uint32_t key_bits, bool keys64) const;
+
+  Context& context_;
+  ComputePipeline hist32_, hist64_, scan_, scatter32_, scatter64_;
+  std::vector<DescriptorSet> sets_;  // kept alive until the next record()
+};
+
+// Uploads, sorts on the GPU (one submission) and downloads, in place.
+void sort_on_gpu(Context& context, std::vector<uint32_t>& keys, std::vector<uint32_t>& values,
+                 uint32_t key_bits = 32);
+void sort_on_gpu(Context& context, std::vector<uint64_t>& keys, std::vector<uint32_t>& values,
+                 uint32_t key_bits = 64);
+
+// Prints median GPU ms per pass and in total (timestamps) for sorting n
+// random (32-bit key, value) and (64-bit key, value) pairs, the median ms of
+// std::stable_sort of the same pairs on the host, and the ratio.
+void print_sort_benchmark(Context& context, uint32_t n, int reps);
+
+}  // namespace vkrt

@@ -1,0 +1,48 @@
+#include "gpu/trace_pass.hpp"
+
+#include "trace.spv.h"
+#include "vk/gpu_timer.hpp"
+
+namespace vkrt {
+
+double TraceResult::nodes_per_ray() const {
+  if (hits.empty()) return 0;
+  return double((uint64_t(stats.nodes_visited_hi) << 32) | stats.nodes_visited_lo) / double(hits.size());
+}
+
+double TraceResult::tris_per_ray() const {
+  if (hits.empty()) return 0;
+  return double((uint64_t(stats.tris_tested_hi) << 32) | stats.tris_tested_lo) / double(hits.size());
+}
+
+TracePass::TracePass(Context& context)
+    : context_(context), pipeline_(context, trace_spv, 5, sizeof(gpu::TracePush)) {}
+
+void TracePass::record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
+                       const Buffer& stats, uint32_t ray_count, bool any_hit) {
+  sets_.clear();
+  sets_.push_back(pipeline_.bind({&bvh.nodes, &bvh.triangles, &rays, &hits, &stats}));
+  gpu::TracePush push{ray_count, bvh.node_count, any_hit ? gpu::TRACE_FLAG_ANY_HIT : 0u, 0u};
+  pipeline_.dispatch(cmd, sets_.back(), &push, ray_count, gpu::TRACE_WORKGROUP_SIZE);
+}
+
+TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit) {
+  TraceResult result;
+  Buffer ray_buffer = make_storage_buffer(context_, rays);
+  Buffer hit_buffer(context_, rays.size() * sizeof(Hit), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  Buffer stats_buffer(context_, sizeof(TraceStats), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  GpuTimer timer(context_, 1);
+  context_.submit_and_wait([&](VkCommandBuffer cmd) {
+    vkCmdFillBuffer(cmd, stats_buffer.get(), 0, VK_WHOLE_SIZE, 0);
+    compute_barrier(cmd);
+    timer.reset(cmd);
+    record(cmd, bvh, ray_buffer, hit_buffer, stats_buffer, uint32_t(rays.size()), any_hit);
+    timer.mark(cmd, "trace");
+  });
+  result.gpu_ms = timer.total_ms();
+  result.hits = download<Hit>(context_, hit_buffer, rays.size());
+  result.stats = download<TraceStats>(context_, stats_buffer, 1)[0];
+  return result;
+}
+
+}  // namespace vkrt

@@ -1,0 +1,43 @@
+// The trace pass (shaders/trace.comp): rays in, hits out, with traversal
+// counters, for any builder's BVH.
+#pragma once
+#include <span>
+#include <vector>
+
+#include "gpu/gpu_bvh.hpp"
+#include "ray.h"
+#include "trace_push.h"
+#include "vk/compute_pipeline.hpp"
+
+namespace vkrt {
+
+using gpu::Hit;
+using gpu::Ray;
+using gpu::TraceStats;
+
+struct TraceResult {
+  std::vector<Hit> hits;
+  TraceStats stats{};
+  double gpu_ms = 0;  // timestamp time of the dispatch (0 without timestamps)
+  double nodes_per_ray() const;
+  double tris_per_ray() const;
+};
+
+class TracePass {
+ public:
+  explicit TracePass(Context& context);
+
+  // Records the dispatch; `stats` must be zeroed before (see trace()).
+  void record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
+              const Buffer& stats, uint32_t ray_count, bool any_hit);
+
+  // Uploads the rays, traces them and reads the hits back.
+  TraceResult trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit);
+
+ private:
+  Context& context_;
+  ComputePipeline pipeline_;
+  std::vector<DescriptorSet> sets_;  // kept alive until the next record()
+};
+
+}  // namespace vkrt

@@ -1,0 +1,162 @@
+// Double-precision reference: the watertight ray/triangle test of Woop,
+// Benthin & Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1), 2013,
+// evaluated in double against every triangle, and the per-ray comparison of
+// a float hit against it (HARD_CASES.md).
+#include "ref/brute_force.hpp"
+
+#include <sstream>
+#include <thread>
+
+namespace vkrt {
+
+// --- The triangle test ----------------------------------------------------------
+RefRay prepare_ref_ray(const Ray& ray) {
+  RefRay r;
+  r.org = glm::dvec3(glm::vec3(ray.origin_tmin));
+  r.dir = glm::dvec3(glm::vec3(ray.dir_tmax));
+  r.tmin = ray.origin_tmin.w;
+  r.tmax = ray.dir_tmax.w;
+  const bool finite = std::isfinite(r.org.x + r.org.y + r.org.z) &&
+                      std::isfinite(r.dir.x + r.dir.y + r.dir.z) && std::isfinite(r.tmin);
+  if (!finite || std::isnan(r.tmax) || r.dir == glm::dvec3(0.0)) return r;
+  r.valid = true;
+  // Permute so that z is the largest direction component; swap x and y to
+  // keep the winding when that component is negative; shear to +z.
+  const glm::dvec3 a = glm::abs(r.dir);
+  r.kz = a.x >= a.y ? (a.x >= a.z ? 0 : 2) : (a.y >= a.z ? 1 : 2);
+  r.kx = (r.kz + 1) % 3;
+  r.ky = (r.kx + 1) % 3;
+  if (r.dir[r.kz] < 0) std::swap(r.kx, r.ky);
+  r.sx = r.dir[r.kx] / r.dir[r.kz];
+  r.sy = r.dir[r.ky] / r.dir[r.kz];
+  r.sz = 1.0 / r.dir[r.kz];
+  return r;
+}
+
+RefSolution solve_ref_triangle(const RefRay& r, const glm::vec3* v) {
+  RefSolution s;
+  const glm::dvec3 p0(v[0]), p1(v[1]), p2(v[2]);
+  if (glm::cross(p1 - p0, p2 - p0) == glm::dvec3(0.0)) return s;  // zero area
+  const glm::dvec3 a = p0 - r.org, b = p1 - r.org, c = p2 - r.org;
+  const double ax = a[r.kx] - r.sx * a[r.kz], ay = a[r.ky] - r.sy * a[r.kz];
+  const double bx = b[r.kx] - r.sx * b[r.kz], by = b[r.ky] - r.sy * b[r.kz];
+  const double cx = c[r.kx] - r.sx * c[r.kz], cy = c[r.ky] - r.sy * c[r.kz];
+  // Edge functions from vertex pairs: a shared edge gives exactly opposite
+  // (or equal) values in its two triangles, so no ray slips between them.
+  const double u = cx * by - cy * bx;
+  const double w1 = ax * cy - ay * cx;
+  const double w2 = bx * ay - by * ax;
+  const double det = u + w1 + w2;
+  if (det == 0) return s;
+  s.degenerate = false;
+  s.inside = !((u < 0 || w1 < 0 || w2 < 0) && (u > 0 || w1 > 0 || w2 > 0));
+  const double t = u * (r.sz * a[r.kz]) + w1 * (r.sz * b[r.kz]) + w2 * (r.sz * c[r.kz]);
+  s.t = t / det;
+  s.b0 = u / det;
+  s.b1 = w1 / det;
+  s.b2 = w2 / det;
+  return s;
+}
+
+bool ref_accepts(const RefRay& r, const RefSolution& s) {
+  return r.valid && !s.degenerate && s.inside && s.t >= r.tmin && s.t <= r.tmax;
+}
+
+// --- Brute force ------------------------------------------------------------------
+RefHit trace_reference(std::span<const glm::vec3> positions, const Ray& ray) {
+  RefHit best;
+  const RefRay r = prepare_ref_ray(ray);
+  if (!r.valid) return best;
+  const size_t n = positions.size() / 3;
+  for (size_t i = 0; i < n; ++i) {
+    const RefSolution s = solve_ref_triangle(r, &positions[3 * i]);
+    if (!ref_accepts(r, s) || !(s.t < best.t)) continue;  // in id order: lower id wins ties
+    best = {s.t, static_cast<uint32_t>(i), s.b1, s.b2, s.min_bary()};
+  }
+  return best;
+}
+
+std::vector<RefHit> trace_reference_all(std::span<const glm::vec3> positions,
+                                        std::span<const Ray> rays, unsigned threads) {
+  std::vector<RefHit> hits(rays.size());
+  threads = std::max(1u, threads);
+  std::vector<std::thread> pool;
+  for (unsigned k = 0; k < threads; ++k)
+    pool.emplace_back([&, k] {
+      for (size_t i = k; i < rays.size(); i += threads) hits[i] = trace_reference(positions, rays[i]);
+    });
+  for (auto& t : pool) t.join();
+  return hits;
+}
+
+// --- Comparison ---------------------------------------------------------------------
+// Categories (per ray):
+//   both miss, or the same primitive: agree (max_t_ulp: |t - t_ref| in float
+//     ulps of t_ref).
+//   ours misses, ref hits: false_miss if the reference passes more than
+//     kEdge (barycentric) inside its triangle, else edge_ambiguous.
+//   ours hits, ref misses: edge_ambiguous if our triangle, solved in double,
+//     is within kEdge of its edges at (within tolerance) our t and range,
+//     else false_hit.
+//   different primitives: ties if |t - t_ref| <= tolerance; otherwise
+//     edge_ambiguous if the disagreement is an edge graze (we went past a
+//     reference hit on an edge, or hit our own triangle on its edge, and our
+//     hit is plausible as above), else wrong_prim.
+// Tolerance on t: 1e-5 |t_ref| (about 80 float ulps) plus 4 ulps of t_ref. It
+// is relative to t only; a ray whose origin is far from its hit may need more.
+namespace {
+
+constexpr double kEdge = 1e-6;
+
+double ulp_float(double t) {
+  const float f = std::fabs(static_cast<float>(t));
+  return double(std::nextafter(f, INFINITY)) - double(f);
+}
+
+double t_tolerance(double t_ref) { return 1e-5 * std::fabs(t_ref) + 4 * ulp_float(t_ref); }
+
+bool plausible(const RefRay& r, const RefSolution& own, double t) {
+  const double tol = t_tolerance(own.t);
+  return r.valid && !own.degenerate && own.min_bary() >= -kEdge && std::fabs(own.t - t) <= tol &&
+         own.t >= r.tmin - tol && own.t <= r.tmax + tol;
+}
+
+}  // namespace
+
+void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
+                 const RefHit& ref, HitComparison& out) {
+  out.rays++;
+  const bool ours_hit = ours.prim != gpu::HIT_NONE, ref_hit = ref.prim != gpu::HIT_NONE;
+  if (!ours_hit && !ref_hit) {
+    out.agree++;
+  } else if (!ours_hit) {
+    (ref.margin > kEdge ? out.false_miss : out.edge_ambiguous)++;
+  } else if (ours.prim >= positions.size() / 3 || !std::isfinite(ours.t)) {
+    (ref_hit ? out.wrong_prim : out.false_hit)++;
+  } else if (ours.prim == ref.prim) {
+    out.agree++;
+    out.max_t_ulp = std::max(out.max_t_ulp, std::fabs(double(ours.t) - ref.t) / ulp_float(ref.t));
+  } else {
+    const RefRay r = prepare_ref_ray(ray);
+    const RefSolution own = solve_ref_triangle(r, &positions[3 * size_t(ours.prim)]);
+    const bool ok = plausible(r, own, ours.t);
+    if (!ref_hit) {
+      (ok ? out.edge_ambiguous : out.false_hit)++;
+    } else if (std::fabs(double(ours.t) - ref.t) <= t_tolerance(ref.t)) {
+      out.ties++;
+    } else {
+      const bool graze = ours.t > ref.t ? ref.margin <= kEdge : own.min_bary() <= kEdge;
+      (ok && graze ? out.edge_ambiguous : out.wrong_prim)++;
+    }
+  }
+}
+
+std::string HitComparison::summary() const {
+  std::ostringstream s;
+  s << "rays=" << rays << " agree=" << agree << " ties=" << ties << " false_miss=" << false_miss
+    << " false_hit=" << false_hit << " wrong_prim=" << wrong_prim
+    << " edge_ambiguous=" << edge_ambiguous << " max_t_ulp=" << max_t_ulp;
+  return s.str();
+}
+
+}  // namespace vkrt

@@ -1,0 +1,97 @@
+// Double-precision brute-force reference: every ray against every triangle.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "bvh/bvh.hpp"
+#include "ray.h"
+
+namespace vkrt {
+
+using gpu::Hit;
+using gpu::Ray;
+
+struct RefHit {
+  double t = INFINITY;
+  uint32_t prim = gpu::HIT_NONE;
+  double u = 0, v = 0;
+  // Smallest barycentric of the hit, scaled to [0,1]: how far inside its
+  // triangle the ray passes (0 = on an edge).
+  double margin = 0;
+};
+
+// Closest hit with t in [tmin, tmax]; at equal t the lower primitive id wins.
+// The watertight test (Woop, Benthin & Wald, JCGT 2(1), 2013) in double:
+// zero-area triangles never hit; rays with a NaN/inf origin, direction, tmin
+// or NaN tmax (tmax = +inf is allowed) or a zero direction miss.
+RefHit trace_reference(std::span<const glm::vec3> positions, const Ray& ray);
+
+// trace_reference for many rays on `threads` std::threads (same results).
+std::vector<RefHit> trace_reference_all(std::span<const glm::vec3> positions,
+                                        std::span<const Ray> rays, unsigned threads = 2);
+
+// The same exact reference, culled by a CPU SAH BVH whose boxes are tested in
+// double with conservative padding: results identical to trace_reference
+// (tested). Keeps a copy of the positions. reference_bvh.cpp.
+class ReferenceBvh {
+ public:
+  explicit ReferenceBvh(std::span<const glm::vec3> positions);
+  RefHit trace(const Ray& ray) const;
+  std::vector<RefHit> trace_all(std::span<const Ray> rays, unsigned threads = 2) const;
+
+ private:
+  std::vector<glm::vec3> positions_;
+  Bvh bvh_;
+};
+
+// Builds a ReferenceBvh and traces every ray (2 threads).
+std::vector<RefHit> trace_reference_bvh(std::span<const glm::vec3> positions,
+                                        std::span<const Ray> rays);
+
+// --- The double-precision triangle test, shared by both references ----------
+// A ray prepared for the watertight test: permutation and shear.
+struct RefRay {
+  bool valid = false;  // finite origin/direction/tmin, non-zero direction, tmax not NaN
+  glm::dvec3 org{0.0}, dir{0.0};
+  double tmin = 0, tmax = 0;
+  int kx = 0, ky = 1, kz = 2;
+  double sx = 0, sy = 0, sz = 0;
+};
+RefRay prepare_ref_ray(const Ray& ray);
+
+// The unclipped solution for one triangle: signed barycentrics (b0 of v0, b1
+// of v1, b2 of v2, summing to 1) and t. degenerate: zero area or det == 0.
+struct RefSolution {
+  bool degenerate = true;
+  bool inside = false;  // the edge functions do not differ in sign (Woop et al.)
+  double t = 0, b0 = 0, b1 = 0, b2 = 0;
+  double min_bary() const { return std::min(b0, std::min(b1, b2)); }
+};
+RefSolution solve_ref_triangle(const RefRay& ray, const glm::vec3* v);
+// A hit: not degenerate, inside, t in [tmin, tmax].
+bool ref_accepts(const RefRay& ray, const RefSolution& s);
+
+// Per-ray comparison of a float hit against the reference (HARD_CASES.md).
+struct HitComparison {
+  uint64_t rays = 0;
+  uint64_t agree = 0;          // same primitive (or both miss)
+  uint64_t ties = 0;           // different primitive at equal t (benign)
+  uint64_t false_miss = 0;     // reference hits well inside a triangle, ours misses
+  uint64_t false_hit = 0;      // reference misses, ours hits
+  uint64_t wrong_prim = 0;     // different primitive and |dt| above tolerance
+  uint64_t edge_ambiguous = 0; // miss/hit disagreement within float rounding of an edge
+  double max_t_ulp = 0;        // on matching hits
+  std::string summary() const;
+  bool exact() const { return false_miss == 0 && false_hit == 0 && wrong_prim == 0; }
+};
+
+void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
+                 const RefHit& ref, HitComparison& out);
+
+}  // namespace vkrt

@@ -1,0 +1,260 @@
+// glTF 2.0 loading: tinygltf parses the file, then the default scene's node
+// trees are walked depth first into world-space triangles (scene.hpp
+// documents the order). glTF 2.0 §3.5 "Scenes" (nodes, hierarchy,
+// transformations), §3.10 "Cameras".
+//
+// The tinygltf and stb_image implementations are compiled here, once.
+// stb_image_write is not: host/image/png.cpp owns it.
+#define TINYGLTF_IMPLEMENTATION
+#define STB_IMAGE_IMPLEMENTATION
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#include "scene/gltf_loader.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "scene/gltf_internal.hpp"
+
+namespace vkrt {
+namespace gltf {
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw Error(path + ": " + what);
+}
+
+std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path, "cannot read the file: it is a directory");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) fail(path, std::string("cannot read the file: ") + std::strerror(errno));
+  std::string bytes((std::istreambuf_iterator<char>(f)), {});
+  if (f.bad()) fail(path, "cannot read the file: read error");
+  return bytes;
+}
+
+// tinygltf's messages end in newlines and may hold several lines.
+std::string one_line(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  for (size_t at; (at = s.find('\n')) != std::string::npos;) s.replace(at, 1, "; ");
+  return s.empty() ? "unknown error" : s;
+}
+
+// Keeps a URI image's encoded bytes: images are decoded later, and only those
+// a material's base colour uses (gltf_material.cpp). A bufferView image's
+// bytes are left alone: tinygltf passes them without checking the view
+// against its buffer, so gltf_material.cpp reads them with checks.
+bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                  const unsigned char* bytes, int size, void*) {
+  if (image->bufferView < 0 && bytes != nullptr && size > 0) image->image.assign(bytes, bytes + size);
+  return true;
+}
+
+// .glb is recognised by its magic (glTF 2.0 §4.4 "Binary glTF Layout"), so
+// binary bytes load whatever the name; `base` is the folder for external URIs.
+tinygltf::Model parse(const std::string& bytes, const std::string& name, const std::string& base) {
+  if (bytes.empty()) fail(name, "the file is empty");
+  if (bytes.size() > UINT32_MAX) fail(name, "the file is larger than 4 GiB");
+  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(keep_encoded, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  const auto size = static_cast<unsigned int>(bytes.size());
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                           reinterpret_cast<const unsigned char*>(bytes.data()), size, base)
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, base);
+  if (!ok) fail(name, std::string(binary ? "invalid binary glTF: " : "invalid glTF: ") + one_line(err));
+  return model;
+}
+
+// A .glb without the magic is an error, not JSON to try.
+void check_extension(const std::string& path, const std::string& bytes) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == ".glb" && !bytes.empty() && (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0))
+    fail(path, "not a binary glTF file: it lacks the 'glTF' magic");
+}
+
+// The scene's root nodes: the default scene's (or scene 0's) node list; in a
+// file without scenes, every node that is no node's child, in order.
+std::vector<int> root_nodes(const Source& src) {
+  const auto& m = src.model;
+  if (!m.scenes.empty() || m.defaultScene >= 0) {
+    const int s = std::max(m.defaultScene, 0);
+    if (size_t(s) >= m.scenes.size())
+      src.fail("the default scene " + std::to_string(s) + " does not exist: the file has " +
+               std::to_string(m.scenes.size()) + " scenes");
+    return m.scenes[size_t(s)].nodes;
+  }
+  std::vector<bool> is_child(m.nodes.size(), false);
+  for (const auto& n : m.nodes)
+    for (int c : n.children)
+      if (c >= 0 && size_t(c) < m.nodes.size()) is_child[size_t(c)] = true;
+  std::vector<int> roots;
+  for (size_t i = 0; i < m.nodes.size(); ++i)
+    if (!is_child[i]) roots.push_back(int(i));
+  return roots;
+}
+
+void check_size(const Source& src, int node, const char* what, size_t got, size_t expected) {
+  if (got != 0 && got != expected)
+    src.fail("node " + std::to_string(node) + " has a " + what + " of " + std::to_string(got) +
+             " numbers, expected " + std::to_string(expected));
+}
+
+// §3.5.3 "Transformations": a column-major matrix, or T * R * S.
+glm::dmat4 local_transform(const Source& src, int index) {
+  const auto& n = src.model.nodes[size_t(index)];
+  check_size(src, index, "matrix", n.matrix.size(), 16);
+  check_size(src, index, "translation", n.translation.size(), 3);
+  check_size(src, index, "rotation", n.rotation.size(), 4);
+  check_size(src, index, "scale", n.scale.size(), 3);
+  if (!n.matrix.empty()) return glm::make_mat4(n.matrix.data());
+  glm::dmat4 m(1.0);
+  if (!n.translation.empty()) m = glm::translate(m, glm::make_vec3(n.translation.data()));
+  if (!n.rotation.empty()) {
+    const auto& q = n.rotation;  // glTF stores (x, y, z, w); glm::dquat takes w first
+    m *= glm::mat4_cast(glm::dquat(q[3], q[0], q[1], q[2]));
+  }
+  if (!n.scale.empty()) m = glm::scale(m, glm::make_vec3(n.scale.data()));
+  return m;
+}
+
+bool usable(const glm::dvec3& v) {
+  const double len = glm::length(v);
+  return len > 0.0 && std::isfinite(len);
+}
+
+// §3.10: a camera looks down its node's -Z with +Y up.
+void take_camera(const Source& src, int node, const glm::dmat4& world, Scene& scene) {
+  const auto& m = src.model;
+  const int c = m.nodes[size_t(node)].camera;
+  if (size_t(c) >= m.cameras.size())
+    src.fail("node " + std::to_string(node) + " refers to missing camera " + std::to_string(c) +
+             ": the file has " + std::to_string(m.cameras.size()) + " cameras");
+  if (scene.camera || m.cameras[size_t(c)].type != "perspective") return;  // orthographic: ignored
+  const double yfov = m.cameras[size_t(c)].perspective.yfov;
+  if (!(yfov > 0.0 && yfov < glm::pi<double>()))
+    src.fail("camera " + std::to_string(c) + " has yfov " + std::to_string(yfov) +
+             ", outside (0, pi)");
+  const glm::dmat3 linear(world);
+  const glm::dvec3 position(world[3]), forward = linear * glm::dvec3(0.0, 0.0, -1.0);
+  const glm::dvec3 up = linear * glm::dvec3(0.0, 1.0, 0.0);
+  const glm::dvec3 f = glm::normalize(forward), u = up - glm::dot(up, f) * f;
+  if (!usable(forward) || !usable(u) || !std::isfinite(glm::length(position)))
+    src.fail("node " + std::to_string(node) + " (camera " + std::to_string(c) +
+             ") has a degenerate or non-finite transform");
+  scene.camera = Camera{glm::vec3(position), glm::vec3(f), glm::vec3(glm::normalize(u)), float(yfov)};
+}
+
+// Depth first over the node trees, a node before its children, with an
+// explicit stack (deep hierarchies must not overflow the call stack). The
+// hierarchy must be disjoint trees (§3.5.2), so a node reached twice (a
+// cycle, or a shared child) is an error rather than an endless walk.
+void walk(const Source& src, Builder& out) {
+  const auto& m = src.model;
+  struct Visit {
+    int node;
+    glm::dmat4 parent;
+  };
+  std::vector<Visit> stack;
+  std::vector<bool> seen(m.nodes.size(), false);
+  auto push = [&](int n, const glm::dmat4& parent, const std::string& from) {
+    if (n < 0 || size_t(n) >= m.nodes.size())
+      src.fail(from + " refers to missing node " + std::to_string(n) + ": the file has " +
+               std::to_string(m.nodes.size()) + " nodes");
+    if (seen[size_t(n)])
+      src.fail("node " + std::to_string(n) + " is reached twice (again from " + from +
+               "): the node hierarchy must be disjoint trees");
+    seen[size_t(n)] = true;
+    stack.push_back({n, parent});
+  };
+  const std::vector<int> roots = root_nodes(src);
+  for (auto it = roots.rbegin(); it != roots.rend(); ++it) push(*it, glm::dmat4(1.0), "the scene");
+  while (!stack.empty()) {
+    const Visit v = stack.back();
+    stack.pop_back();
+    const auto& node = m.nodes[size_t(v.node)];
+    const glm::dmat4 world = v.parent * local_transform(src, v.node);
+    if (node.mesh >= 0) {
+      if (size_t(node.mesh) >= m.meshes.size())
+        src.fail("node " + std::to_string(v.node) + " refers to missing mesh " +
+                 std::to_string(node.mesh) + ": the file has " + std::to_string(m.meshes.size()) +
+                 " meshes");
+      ++out.scene.mesh_instances;
+      append_mesh(src, node.mesh, world, out);
+    }
+    if (node.camera >= 0) take_camera(src, v.node, world, out.scene);
+    const std::string from = "node " + std::to_string(v.node);
+    for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) push(*it, world, from);
+  }
+}
+
+// Drops attributes that not every triangle has, or that nothing uses.
+void finish(const Builder& out) {
+  Scene& s = out.scene;
+  if (!out.all_have_normals) s.normals.clear();
+  bool textured = false;
+  for (size_t i = 0; i < s.materials.size(); ++i)
+    textured = textured || (out.material_used[i] && s.materials[i].base_color_texture >= 0);
+  if (!out.all_have_texcoords || !textured) s.texcoords.clear();
+  if (s.materials.empty()) s.materials.push_back(Material{});
+  CHECK(s.positions.size() == 3 * s.material_ids.size());
+  CHECK(s.normals.empty() || s.normals.size() == s.positions.size());
+  CHECK(s.texcoords.empty() || s.texcoords.size() == s.positions.size());
+}
+
+}  // namespace
+}  // namespace gltf
+
+namespace gltf {
+namespace {
+
+Scene load(const std::string& name, const std::function<std::string()>& read,
+           const std::string& base) {
+  try {
+    Scene scene;
+    scene.source = name;
+    const tinygltf::Model model = parse(read(), name, base);
+    const Source src{model, name};
+    load_materials(src, scene);
+    Builder out{scene, -1, std::vector<bool>(scene.materials.size(), false), true, true};
+    walk(src, out);
+    finish(out);
+    return scene;
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {  // e.g. std::bad_alloc, or a throw inside tinygltf
+    throw Error(name + ": " + e.what());
+  }
+}
+
+}  // namespace
+}  // namespace gltf
+
+Scene load_gltf(const std::string& path) {
+  const auto read = [&] {
+    std::string bytes = gltf::read_file(path);
+    gltf::check_extension(path, bytes);
+    return bytes;
+  };
+  return gltf::load(path, read, std::filesystem::path(path).parent_path().string());
+}
+
+// External URIs, if any, resolve against the working directory.
+Scene load_gltf_text(const std::string& text, const std::string& name) {
+  return gltf::load(name, [&] { return text; }, "");
+}
+
+}  // namespace vkrt

@@ -1,0 +1,143 @@
+#include "vk/compute_pipeline.hpp"
+
+#include <utility>
+
+#include "vk/vk_check.hpp"
+
+namespace vkrt {
+
+constexpr uint32_t DESCRIPTOR_SETS_PER_PIPELINE = 64;
+
+DescriptorSet::~DescriptorSet() {
+  if (set_ != VK_NULL_HANDLE) vkFreeDescriptorSets(device_, pool_, 1, &set_);
+}
+
+DescriptorSet::DescriptorSet(DescriptorSet&& other) noexcept { *this = std::move(other); }
+
+DescriptorSet& DescriptorSet::operator=(DescriptorSet&& other) noexcept {
+  if (this != &other) {
+    if (set_ != VK_NULL_HANDLE) vkFreeDescriptorSets(device_, pool_, 1, &set_);
+    device_ = other.device_;
+    pool_ = other.pool_;
+    set_ = std::exchange(other.set_, VK_NULL_HANDLE);
+  }
+  return *this;
+}
+
+ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spirv, uint32_t storage_buffers,
+                                 uint32_t push_constant_bytes, std::span<const SpecializationConstant> constants)
+    : context_(context), storage_buffers_(storage_buffers), push_bytes_(push_constant_bytes) {
+  VkDevice device = context.device();
+  std::vector<VkDescriptorSetLayoutBinding> bindings(storage_buffers);
+  for (uint32_t i = 0; i < storage_buffers; ++i)
+    bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  set_info.bindingCount = storage_buffers;
+  set_info.pBindings = bindings.data();
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout_));
+
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_constant_bytes};
+  VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layout_info.setLayoutCount = 1;
+  layout_info.pSetLayouts = &set_layout_;
+  layout_info.pushConstantRangeCount = push_constant_bytes ? 1 : 0;
+  layout_info.pPushConstantRanges = &range;
+  VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout_));
+
+  VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  module_info.codeSize = spirv.size_bytes();
+  module_info.pCode = spirv.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateShaderModule(device, &module_info, nullptr, &module));
+
+  std::vector<VkSpecializationMapEntry> entries;
+  std::vector<uint32_t> values;
+  for (const auto& c : constants) {
+    entries.push_back({c.id, uint32_t(values.size() * sizeof(uint32_t)), sizeof(uint32_t)});
+    values.push_back(c.value);
+  }
+  VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), values.size() * sizeof(uint32_t),
+                            values.data()};
+  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  info.stage.module = module;
+  info.stage.pName = "main";
+  info.stage.pSpecializationInfo = entries.empty() ? nullptr : &spec;
+  info.layout = layout_;
+  VkResult result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
+  vkDestroyShaderModule(device, module, nullptr);
+  VK_CHECK(result);
+
+  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                 std::max(1u, storage_buffers) * DESCRIPTOR_SETS_PER_PIPELINE};
+  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+  pool_info.maxSets = DESCRIPTOR_SETS_PER_PIPELINE;
+  pool_info.poolSizeCount = 1;
+  pool_info.pPoolSizes = &pool_size;
+  VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &pool_));
+}
+
+ComputePipeline::~ComputePipeline() {
+  VkDevice device = context_.device();
+  vkDestroyDescriptorPool(device, pool_, nullptr);
+  vkDestroyPipeline(device, pipeline_, nullptr);
+  vkDestroyPipelineLayout(device, layout_, nullptr);
+  vkDestroyDescriptorSetLayout(device, set_layout_, nullptr);
+}
+
+DescriptorSet ComputePipeline::bind(std::initializer_list<const Buffer*> buffers) {
+  CHECK_MSG(buffers.size() == storage_buffers_, "descriptor set needs one buffer per binding");
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = pool_;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &set_layout_;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateDescriptorSets(context_.device(), &alloc, &set));
+  DescriptorSet owned(context_.device(), pool_, set);
+
+  std::vector<VkDescriptorBufferInfo> infos;
+  infos.reserve(buffers.size());
+  for (const Buffer* b : buffers) infos.push_back({b->get(), 0, VK_WHOLE_SIZE});
+  std::vector<VkWriteDescriptorSet> writes;
+  for (uint32_t i = 0; i < infos.size(); ++i) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set;
+    w.dstBinding = i;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    w.pBufferInfo = &infos[i];
+    writes.push_back(w);
+  }
+  vkUpdateDescriptorSets(context_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
+  return owned;
+}
+
+void split_groups(uint64_t groups, uint32_t max_x, uint32_t& x, uint32_t& y) {
+  if (groups <= max_x) {
+    x = uint32_t(groups);
+    y = 1;
+    return;
+  }
+  y = uint32_t((groups + max_x - 1) / max_x);
+  x = uint32_t((groups + y - 1) / y);
+}
+
+void ComputePipeline::dispatch_groups(VkCommandBuffer cmd, const DescriptorSet& set, const void* push,
+                                      uint32_t groups_x, uint32_t groups_y) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+  VkDescriptorSet s = set.get();
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &s, 0, nullptr);
+  if (push_bytes_) vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes_, push);
+  if (groups_x && groups_y) vkCmdDispatch(cmd, groups_x, groups_y, 1);
+}
+
+void ComputePipeline::dispatch(VkCommandBuffer cmd, const DescriptorSet& set, const void* push,
+                               uint64_t invocations, uint32_t workgroup_size) const {
+  uint32_t x = 0, y = 0;
+  split_groups((invocations + workgroup_size - 1) / workgroup_size, context_.info().max_workgroup_count_x, x, y);
+  dispatch_groups(cmd, set, push, x, y);
+}
+
+}  // namespace vkrt

@@ -1,0 +1,71 @@
+// A compute pipeline built from embedded SPIR-V, whose descriptor set is a
+// list of storage buffers (binding i = buffer i) plus one push-constant block.
+#pragma once
+#include <cstdint>
+#include <initializer_list>
+#include <span>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "vk/buffer.hpp"
+#include "vk/context.hpp"
+
+namespace vkrt {
+
+struct SpecializationConstant {
+  uint32_t id;
+  uint32_t value;
+};
+
+class DescriptorSet {
+ public:
+  DescriptorSet() = default;
+  DescriptorSet(VkDevice device, VkDescriptorPool pool, VkDescriptorSet set) : device_(device), pool_(pool), set_(set) {}
+  ~DescriptorSet();
+  DescriptorSet(DescriptorSet&& other) noexcept;
+  DescriptorSet& operator=(DescriptorSet&& other) noexcept;
+  DescriptorSet(const DescriptorSet&) = delete;
+  DescriptorSet& operator=(const DescriptorSet&) = delete;
+  VkDescriptorSet get() const { return set_; }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+class ComputePipeline {
+ public:
+  ComputePipeline(Context& context, std::span<const uint32_t> spirv, uint32_t storage_buffers,
+                  uint32_t push_constant_bytes, std::span<const SpecializationConstant> constants = {});
+  ~ComputePipeline();
+  ComputePipeline(const ComputePipeline&) = delete;
+  ComputePipeline& operator=(const ComputePipeline&) = delete;
+
+  // A descriptor set with buffers[i] at binding i (whole buffer).
+  DescriptorSet bind(std::initializer_list<const Buffer*> buffers);
+
+  // Binds the pipeline and set, pushes constants, and dispatches enough
+  // workgroups of `workgroup_size` for `invocations` (split over x and y when
+  // x would exceed the device limit; shaders use linear_invocation_id()).
+  void dispatch(VkCommandBuffer cmd, const DescriptorSet& set, const void* push, uint64_t invocations,
+                uint32_t workgroup_size) const;
+  // The same with an explicit workgroup count in x and y.
+  void dispatch_groups(VkCommandBuffer cmd, const DescriptorSet& set, const void* push, uint32_t groups_x,
+                       uint32_t groups_y = 1) const;
+
+ private:
+  Context& context_;
+  uint32_t storage_buffers_ = 0;
+  uint32_t push_bytes_ = 0;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+};
+
+// Splits a workgroup count over x and y within maxComputeWorkGroupCount[0].
+void split_groups(uint64_t groups, uint32_t max_x, uint32_t& x, uint32_t& y);
+
+}  // namespace vkrt

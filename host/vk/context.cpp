@@ -1,0 +1,116 @@
+#include "vk/context.hpp"
+
+#include <cstdlib>
+#include <string>
+
+#include "vk/vk_check.hpp"
+
+namespace vkrt {
+namespace {
+
+uint64_t fence_timeout_ns() {
+  const char* value = std::getenv("VKRT_FENCE_TIMEOUT_S");
+  double seconds = value ? std::atof(value) : 600.0;
+  if (!(seconds > 0)) seconds = 600.0;
+  return uint64_t(seconds * 1e9);
+}
+
+struct UniqueCommandBuffer {
+  VkDevice device;
+  VkCommandPool pool;
+  VkCommandBuffer cmd;
+  ~UniqueCommandBuffer() { vkFreeCommandBuffers(device, pool, 1, &cmd); }
+};
+
+struct UniqueFence {
+  VkDevice device;
+  VkFence fence;
+  ~UniqueFence() { vkDestroyFence(device, fence, nullptr); }
+};
+
+}  // namespace
+
+Context::Context(const ContextOptions& options) {
+  instance_ = std::make_unique<Instance>(options.validation || validation_requested_by_environment());
+  std::vector<DeviceInfo> devices;
+  auto handles = instance_->physical_devices();
+  for (uint32_t i = 0; i < handles.size(); ++i) devices.push_back(describe_device(handles[i], i));
+  info_ = select_device(devices, options.device);
+
+  float priority = 1.0f;
+  VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queue_info.queueFamilyIndex = info_.compute_queue_family;
+  queue_info.queueCount = 1;
+  queue_info.pQueuePriorities = &priority;
+
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  features.features.shaderInt64 = info_.shader_int64;
+  int64_enabled_ = info_.shader_int64;
+
+  VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  device_info.pNext = &features;
+  device_info.queueCreateInfoCount = 1;
+  device_info.pQueueCreateInfos = &queue_info;
+  VK_CHECK(vkCreateDevice(info_.handle, &device_info, nullptr, &device_));
+  vkGetDeviceQueue(device_, info_.compute_queue_family, 0, &queue_);
+
+  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+  pool_info.queueFamilyIndex = info_.compute_queue_family;
+  VkResult result = vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_);
+  if (result != VK_SUCCESS) {
+    vkDestroyDevice(device_, nullptr);
+    VK_CHECK(result);
+  }
+  vkGetPhysicalDeviceMemoryProperties(info_.handle, &memory_);
+}
+
+Context::~Context() {
+  if (device_ != VK_NULL_HANDLE) {
+    vkDeviceWaitIdle(device_);
+    vkDestroyCommandPool(device_, command_pool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+  }
+}
+
+void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) {
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = command_pool_;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+  UniqueCommandBuffer guard{device_, command_pool_, cmd};
+
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+  record(cmd);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(device_, &fence_info, nullptr, &fence));
+  UniqueFence fence_guard{device_, fence};
+
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd;
+  VK_CHECK(vkQueueSubmit(queue_, 1, &submit, fence));
+  VkResult waited = vkWaitForFences(device_, 1, &fence, VK_TRUE, fence_timeout_ns());
+  if (waited == VK_TIMEOUT)
+    throw Error("GPU work did not finish within VKRT_FENCE_TIMEOUT_S (default 600 s)");
+  VK_CHECK(waited);
+}
+
+uint32_t Context::memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
+                              VkMemoryPropertyFlags preferred) const {
+  for (int pass = 0; pass < 2; ++pass) {
+    VkMemoryPropertyFlags wanted = pass == 0 ? (required | preferred) : required;
+    for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
+      if ((type_bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
+  }
+  throw Error("no Vulkan memory type with the required properties");
+}
+
+}  // namespace vkrt

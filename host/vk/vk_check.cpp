@@ -1,0 +1,40 @@
+#include "vk/vk_check.hpp"
+
+#include <sstream>
+
+namespace vkrt {
+
+const char* vk_result_name(VkResult result) {
+  switch (result) {
+#define VKRT_CASE(x) case x: return #x;
+    VKRT_CASE(VK_SUCCESS)
+    VKRT_CASE(VK_NOT_READY)
+    VKRT_CASE(VK_TIMEOUT)
+    VKRT_CASE(VK_INCOMPLETE)
+    VKRT_CASE(VK_ERROR_OUT_OF_HOST_MEMORY)
+    VKRT_CASE(VK_ERROR_OUT_OF_DEVICE_MEMORY)
+    VKRT_CASE(VK_ERROR_INITIALIZATION_FAILED)
+    VKRT_CASE(VK_ERROR_DEVICE_LOST)
+    VKRT_CASE(VK_ERROR_MEMORY_MAP_FAILED)
+    VKRT_CASE(VK_ERROR_LAYER_NOT_PRESENT)
+    VKRT_CASE(VK_ERROR_EXTENSION_NOT_PRESENT)
+    VKRT_CASE(VK_ERROR_FEATURE_NOT_PRESENT)
+    VKRT_CASE(VK_ERROR_INCOMPATIBLE_DRIVER)
+    VKRT_CASE(VK_ERROR_TOO_MANY_OBJECTS)
+    VKRT_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED)
+    VKRT_CASE(VK_ERROR_FRAGMENTED_POOL)
+    VKRT_CASE(VK_ERROR_OUT_OF_POOL_MEMORY)
+    VKRT_CASE(VK_ERROR_INVALID_SHADER_NV)
+#undef VKRT_CASE
+    default: return "VK_ERROR_(unknown)";
+  }
+}
+
+void fail_vk(VkResult result, const char* expr, const char* file, int line) {
+  std::ostringstream s;
+  s << "Vulkan call failed with " << vk_result_name(result) << " (" << int(result) << "): " << expr
+    << " at " << file << ":" << line;
+  throw Error(s.str());
+}
+
+}  // namespace vkrt

@@ -1,0 +1,60 @@
+#version 460
+// LBVH pass 5: bottom-up boxes. One invocation per leaf (sorted position k)
+// gathers its triangle into leaf order, writes the triangle's box into its
+// parent's child slot, and walks up: an atomic counter per internal node
+// lets only the second child to arrive compute the node's box and go on.
+// Publication: each box write is followed by memoryBarrierBuffer() before
+// the counter atomic (release), and the second arrival issues
+// memoryBarrierBuffer() after it (acquire) before reading its sibling's box,
+// on a coherent buffer (HARD_CASES.md: the classic race of this pass).
+#extension GL_GOOGLE_include_directive : require
+#include "lbvh.h"
+#include "bvh_node.h"
+#include "triangle.h"
+
+layout(local_size_x = LBVH_WORKGROUP_SIZE) in;
+layout(std430, binding = 0) readonly buffer Input { GpuTriangle input_triangles[]; };
+layout(std430, binding = 1) readonly buffer Values { uint sorted_prims[]; };
+layout(std430, binding = 2) readonly buffer Parents { uint parents[]; };
+layout(std430, binding = 3) coherent buffer Nodes { BvhNode nodes[]; };
+layout(std430, binding = 4) coherent buffer Counters { uint counters[]; };
+layout(std430, binding = 5) writeonly buffer Output { GpuTriangle leaf_triangles[]; };
+layout(push_constant, std430) uniform Push { LbvhPush push; };
+
+#include "common.glsl"
+
+// Which child slot of `parent` refers to `ref` (a leaf when is_leaf).
+uint slot_of(uint parent, uint ref, bool is_leaf) {
+  ChildBox c = nodes[parent].child[0];
+  return (c.ref == ref && (c.count != 0u) == is_leaf) ? 0u : 1u;
+}
+
+void main() {
+  uint n = push.count;
+  uint k = linear_invocation_id();
+  if (k >= n) return;
+
+  GpuTriangle t = input_triangles[sorted_prims[k]];
+  leaf_triangles[k] = t;
+  vec3 lo = min(t.v0.xyz, min(t.v1.xyz, t.v2.xyz));
+  vec3 hi = max(t.v0.xyz, max(t.v1.xyz, t.v2.xyz));
+
+  uint child = k;
+  bool child_is_leaf = true;
+  uint parent = parents[n - 1u + k];
+  while (true) {
+    uint slot = slot_of(parent, child, child_is_leaf);
+    nodes[parent].child[slot].lo = lo;
+    nodes[parent].child[slot].hi = hi;
+    memoryBarrierBuffer();                                  // release the box
+    if (atomicAdd(counters[parent], 1u) == 0u) return;      // first arrival: the sibling goes on
+    memoryBarrierBuffer();                                  // acquire the sibling's box
+    ChildBox sibling = nodes[parent].child[1u - slot];
+    lo = min(lo, sibling.lo);
+    hi = max(hi, sibling.hi);
+    if (parent == 0u) return;  // the root's box is the union of node 0's children
+    child = parent;
+    child_is_leaf = false;
+    parent = parents[parent];
+  }
+}

@@ -1,0 +1,72 @@
+#version 460
+// LBVH pass 4: Karras 2012 ("Maximizing Parallelism in the Construction of
+// BVHs, Octrees, and k-d Trees", fig. 4): internal node i of n - 1 finds the
+// range of sorted codes it covers and its split, in parallel, and records the
+// parent of each child. Equal codes are told apart by their index:
+// delta(i, j) = key_bits + clz(i ^ j) (HARD_CASES.md).
+#extension GL_GOOGLE_include_directive : require
+#include "lbvh.h"
+#include "bvh_node.h"
+
+layout(local_size_x = LBVH_WORKGROUP_SIZE) in;
+layout(std430, binding = 0) readonly buffer Keys { uint keys[]; };
+layout(std430, binding = 1) writeonly buffer Nodes { BvhNode nodes[]; };
+layout(std430, binding = 2) writeonly buffer Parents { uint parents[]; };  // n - 1 internal, then n leaves
+layout(push_constant, std430) uniform Push { LbvhPush push; };
+
+#include "common.glsl"
+
+int clz32(uint x) { return 31 - findMSB(x); }  // findMSB(0) = -1 -> 32
+
+// Common prefix length of sorted codes i and j; -1 when j is outside [0, n-1].
+int delta(int i, int j) {
+  int n = int(push.count);
+  if (j < 0 || j >= n) return -1;
+  if (push.morton_bits == 30u) {
+    uint x = keys[i] ^ keys[j];
+    return x != 0u ? clz32(x) : 32 + clz32(uint(i ^ j));
+  }
+  uint hi = keys[2 * i + 1] ^ keys[2 * j + 1];
+  uint lo = keys[2 * i] ^ keys[2 * j];
+  if (hi != 0u) return clz32(hi);
+  if (lo != 0u) return 32 + clz32(lo);
+  return 64 + clz32(uint(i ^ j));
+}
+
+ChildBox child_ref(uint ref, bool leaf) { return ChildBox(vec3(0.0), ref, vec3(0.0), leaf ? 1u : 0u); }
+
+void main() {
+  int n = int(push.count);
+  int i = int(linear_invocation_id());
+  if (n == 1 && i == 0) {  // a single triangle: the root's pair holds one leaf
+    nodes[0] = BvhNode(ChildBox[2](child_ref(0u, true), child_ref(BVH_EMPTY, false)));
+    parents[0] = 0u;
+    return;
+  }
+  if (i >= n - 1) return;
+
+  // Direction and other end of the range.
+  int dir = delta(i, i + 1) - delta(i, i - 1) >= 0 ? 1 : -1;
+  int delta_min = delta(i, i - dir);
+  int lmax = 2;
+  while (delta(i, i + lmax * dir) > delta_min) lmax *= 2;
+  int l = 0;
+  for (int step = lmax / 2; step >= 1; step /= 2)
+    if (delta(i, i + (l + step) * dir) > delta_min) l += step;
+  int j = i + l * dir;
+
+  // Split: binary search for the highest differing prefix bit.
+  int delta_node = delta(i, j);
+  int s = 0, step = l;
+  do {
+    step = (step + 1) / 2;
+    if (delta(i, i + (s + step) * dir) > delta_node) s += step;
+  } while (step > 1);
+  int gamma = i + s * dir + min(dir, 0);
+
+  bool left_leaf = min(i, j) == gamma, right_leaf = max(i, j) == gamma + 1;
+  nodes[i] = BvhNode(ChildBox[2](child_ref(uint(gamma), left_leaf), child_ref(uint(gamma + 1), right_leaf)));
+  parents[left_leaf ? n - 1 + gamma : gamma] = uint(i);
+  parents[right_leaf ? n + gamma : gamma + 1] = uint(i);
+  if (i == 0) parents[0] = BVH_EMPTY;  // the root
+}

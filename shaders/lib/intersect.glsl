@@ -1,0 +1,79 @@
+// Ray/triangle and ray/box tests used by every traversal.
+#ifndef VKRT_INTERSECT_GLSL
+#define VKRT_INTERSECT_GLSL
+
+// Per-ray setup of the watertight ray/triangle test
+// (Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1), 2013).
+struct WatertightRay {
+  vec3 origin;
+  ivec3 k;   // permutation: k.z = dominant axis of the direction
+  vec3 s;    // shear constants Sx, Sy, Sz
+};
+
+WatertightRay make_watertight_ray(vec3 origin, vec3 dir) {
+  WatertightRay r;
+  vec3 a = abs(dir);
+  int kz = (a.x >= a.y && a.x >= a.z) ? 0 : (a.y >= a.z ? 1 : 2);
+  int kx = (kz + 1) % 3;
+  int ky = (kx + 1) % 3;
+  if (dir[kz] < 0.0) { int t = kx; kx = ky; ky = t; }  // keep the winding
+  r.origin = origin;
+  r.k = ivec3(kx, ky, kz);
+  r.s = vec3(dir[kx] / dir[kz], dir[ky] / dir[kz], 1.0 / dir[kz]);
+  return r;
+}
+
+// Returns true on a hit with t in [tmin, tmax]; t, u (weight of v1), v (weight of v2).
+// `precise` keeps the edge functions unfused, so that a shared edge is evaluated
+// bit-identically (negated) in both of its triangles: no leaks.
+bool intersect_triangle_watertight(WatertightRay r, vec3 v0, vec3 v1, vec3 v2, float tmin, float tmax,
+                                   out float t, out float u, out float v) {
+  precise vec3 A = v0 - r.origin;
+  precise vec3 B = v1 - r.origin;
+  precise vec3 C = v2 - r.origin;
+  precise float Ax = A[r.k.x] - r.s.x * A[r.k.z];
+  precise float Ay = A[r.k.y] - r.s.y * A[r.k.z];
+  precise float Bx = B[r.k.x] - r.s.x * B[r.k.z];
+  precise float By = B[r.k.y] - r.s.y * B[r.k.z];
+  precise float Cx = C[r.k.x] - r.s.x * C[r.k.z];
+  precise float Cy = C[r.k.y] - r.s.y * C[r.k.z];
+  precise float U = Cx * By - Cy * Bx;
+  precise float V = Ax * Cy - Ay * Cx;
+  precise float W = Bx * Ay - By * Ax;
+  if ((U < 0.0 || V < 0.0 || W < 0.0) && (U > 0.0 || V > 0.0 || W > 0.0)) return false;
+  precise float det = U + V + W;
+  if (det == 0.0) return false;
+  precise float T = U * (r.s.z * A[r.k.z]) + V * (r.s.z * B[r.k.z]) + W * (r.s.z * C[r.k.z]);
+  float inv_det = 1.0 / det;
+  t = T * inv_det;
+  if (!(t >= tmin && t <= tmax)) return false;
+  u = V * inv_det;
+  v = W * inv_det;
+  return true;
+}
+
+// Per-ray setup of the slab test. A zero direction component is replaced by
+// +-1e-30 (sign kept, -0 included) so that no 0 * inf = NaN can arise.
+vec3 safe_inverse(vec3 dir) {
+  vec3 d = dir;
+  for (int i = 0; i < 3; ++i)
+    if (abs(dir[i]) < 1e-30) d[i] = (floatBitsToUint(dir[i]) >> 31) != 0u ? -1e-30 : 1e-30;
+  return 1.0 / d;
+}
+
+// Robust slab test (Ize, "Robust BVH Ray Traversal", JCGT 2(2), 2013): far
+// distances are scaled by 1 + 2 gamma(3) so rounding cannot cull a box the
+// ray touches; (b - o) * inv_d avoids the cancellation of fma(b, inv_d, -o * inv_d).
+const float ROBUST_FAR_SCALE = 1.0000003576278687;  // 1 + 2 * gamma(3), gamma(n) = n eps / (1 - n eps)
+
+bool intersect_box(vec3 origin, vec3 inv_dir, vec3 lo, vec3 hi, float tmin, float tmax, out float tnear) {
+  vec3 t0 = (lo - origin) * inv_dir;
+  vec3 t1 = (hi - origin) * inv_dir;
+  vec3 tn = min(t0, t1);
+  vec3 tf = max(t0, t1);
+  tnear = max(max(tn.x, tn.y), max(tn.z, tmin));
+  float tfar = min(min(tf.x, tf.y), min(tf.z, tmax)) * ROBUST_FAR_SCALE;
+  return tnear <= tfar;  // flat boxes give tnear == tfar
+}
+
+#endif

@@ -1,0 +1,21 @@
+// Accumulates per-ray traversal counters into `stats` (TraceStats): summed
+// over the subgroup first, then one atomic per subgroup; 64-bit sums are kept
+// as lo/hi uint pairs (carry on wrap-around). Call from uniform control flow.
+#ifndef VKRT_STATS_GLSL
+#define VKRT_STATS_GLSL
+#extension GL_KHR_shader_subgroup_arithmetic : require
+
+void record_traversal_stats(TraversalResult r, bool in_range) {
+  uint overflows = subgroupAdd(in_range && r.stack_overflow ? 1u : 0u);
+  uint nodes = subgroupAdd(in_range ? r.nodes_visited : 0u);
+  uint tris = subgroupAdd(in_range ? r.tris_tested : 0u);
+  if (subgroupElect()) {
+    if (overflows != 0u) atomicAdd(stats.stack_overflows, overflows);
+    uint old_nodes = atomicAdd(stats.nodes_visited_lo, nodes);
+    if (old_nodes + nodes < old_nodes) atomicAdd(stats.nodes_visited_hi, 1u);
+    uint old_tris = atomicAdd(stats.tris_tested_lo, tris);
+    if (old_tris + tris < old_tris) atomicAdd(stats.tris_tested_hi, 1u);
+  }
+}
+
+#endif

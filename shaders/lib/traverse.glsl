@@ -1,0 +1,104 @@
+// Stack traversal of the binary BVH (shaders/shared/bvh_node.h), nearest
+// child first, closest hit or any hit. Requires, before inclusion:
+//   buffer arrays `nodes` (BvhNode[]) and `triangles` (GpuTriangle[]).
+#ifndef VKRT_TRAVERSE_GLSL
+#define VKRT_TRAVERSE_GLSL
+#include "bvh_node.h"
+#include "intersect.glsl"
+#include "ray.h"
+
+struct TraversalResult {
+  Hit hit;
+  uint leaf_slot;  // index of the hit triangle in `triangles` (leaf order)
+  uint nodes_visited;
+  uint tris_tested;
+  bool stack_overflow;
+};
+
+void test_leaf(WatertightRay wr, uint first, uint count, float tmin, bool any_hit, inout Hit best,
+               inout uint best_slot, inout uint tris_tested) {
+  for (uint i = first; i < first + count; ++i) {
+    GpuTriangle tri = triangles[i];
+    float t, u, v;
+    tris_tested++;
+    if (!intersect_triangle_watertight(wr, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, tmin, best.t, t, u, v)) continue;
+    uint prim = floatBitsToUint(tri.v0.w);
+    // t <= best.t here; ties at equal t go to the lower primitive id (HARD_CASES.md).
+    if (t < best.t || prim < best.prim) {
+      best_slot = i;
+      best.t = t;
+      best.prim = prim;
+      best.u = u;
+      best.v = v;
+      if (any_hit) return;
+    }
+  }
+}
+
+TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
+  TraversalResult result;
+  result.hit = Hit(1.0 / 0.0, HIT_NONE, 0.0, 0.0);
+  result.nodes_visited = 0u;
+  result.tris_tested = 0u;
+  result.leaf_slot = 0u;
+  result.stack_overflow = false;
+
+  vec3 origin = ray.origin_tmin.xyz;
+  vec3 dir = ray.dir_tmax.xyz;
+  float tmin = ray.origin_tmin.w;
+  // NaN/inf rays and empty scenes terminate at once as misses.
+  if (node_count == 0u || !all_finite(origin) || !all_finite(dir) || isnan(tmin) || isnan(ray.dir_tmax.w) ||
+      dir == vec3(0.0))
+    return result;
+  result.hit.t = ray.dir_tmax.w;  // the current upper bound; reset to inf on a miss
+  vec3 inv_dir = safe_inverse(dir);
+  WatertightRay wr = make_watertight_ray(origin, dir);
+
+  uint stack[TRAVERSAL_STACK_SIZE];
+  uint sp = 0u;
+  uint node = 0u;
+  while (true) {
+    result.nodes_visited++;
+    BvhNode n = nodes[node];
+    float tnear0, tnear1;
+    bool hit0 = n.child[0].count != 0u || n.child[0].ref != BVH_EMPTY;
+    bool hit1 = n.child[1].count != 0u || n.child[1].ref != BVH_EMPTY;
+    hit0 = hit0 && intersect_box(origin, inv_dir, n.child[0].lo, n.child[0].hi, tmin, result.hit.t, tnear0);
+    hit1 = hit1 && intersect_box(origin, inv_dir, n.child[1].lo, n.child[1].hi, tmin, result.hit.t, tnear1);
+
+    // Leaves are intersected at once; internal children are visited nearest first.
+    if (hit0 && n.child[0].count != 0u) {
+      test_leaf(wr, n.child[0].ref, n.child[0].count, tmin, any_hit, result.hit, result.leaf_slot,
+                result.tris_tested);
+      hit0 = false;
+      if (any_hit && result.hit.prim != HIT_NONE) break;
+    }
+    if (hit1 && n.child[1].count != 0u) {
+      test_leaf(wr, n.child[1].ref, n.child[1].count, tmin, any_hit, result.hit, result.leaf_slot,
+                result.tris_tested);
+      hit1 = false;
+      if (any_hit && result.hit.prim != HIT_NONE) break;
+    }
+    if (hit0 && hit1) {
+      uint near_child = tnear0 <= tnear1 ? n.child[0].ref : n.child[1].ref;
+      uint far_child = tnear0 <= tnear1 ? n.child[1].ref : n.child[0].ref;
+      if (sp == TRAVERSAL_STACK_SIZE) {  // impossible by construction (depth <= BVH_MAX_DEPTH)
+        result.stack_overflow = true;
+        break;
+      }
+      stack[sp++] = far_child;
+      node = near_child;
+    } else if (hit0) {
+      node = n.child[0].ref;
+    } else if (hit1) {
+      node = n.child[1].ref;
+    } else {
+      if (sp == 0u) break;
+      node = stack[--sp];
+    }
+  }
+  if (result.hit.prim == HIT_NONE) result.hit.t = 1.0 / 0.0;
+  return result;
+}
+
+#endif

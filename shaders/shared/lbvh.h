@@ -1,0 +1,34 @@
+// Layouts and constants of the GPU LBVH builder passes (host/gpu/lbvh_*.cpp,
+// shaders/lbvh_*.comp). std430 throughout.
+//
+// Pass order, recorded into one command buffer:
+//   bounds (reduce + finalize) -> morton -> radix sort -> karras -> fit boxes
+#ifndef VKRT_LBVH_H
+#define VKRT_LBVH_H
+#include "glsl_cpp.h"
+VKRT_NAMESPACE_BEGIN
+
+VKRT_CONST(uint, LBVH_WORKGROUP_SIZE, 256u);
+
+// Scene and centroid bounds as order-preserving uint encodings of floats
+// (see float_to_ordered in lbvh_common.glsl), so that a reduction is a set
+// of atomicMin/atomicMax; finalize decodes them and computes the exact
+// quantisation scale per axis.
+struct LbvhBounds {
+  uvec4 lo_bits;           // xyz: triangle box min (encoded)
+  uvec4 hi_bits;           // xyz: triangle box max (encoded)
+  uvec4 centroid_lo_bits;  // xyz: centroid box min (encoded)
+  uvec4 centroid_hi_bits;  // xyz: centroid box max (encoded)
+  vec4 centroid_lo;        // xyz: decoded centroid min (finalize)
+  vec4 scale;              // xyz: 2^bits / extent, correctly rounded; 0 on a flat axis
+};
+
+struct LbvhPush {
+  uint count;       // triangles
+  uint morton_bits; // 30 or 63
+  uint pad0;
+  uint pad1;
+};
+
+VKRT_NAMESPACE_END
+#endif

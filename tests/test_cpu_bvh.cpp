@@ -1,0 +1,562 @@
+// CPU BVH builders, metrics and validator (CpuBvh*), and the double-precision
+// reference (Reference*). The reference is tested on hand-made cases first,
+// then the BVH-accelerated reference against brute force, ray by ray.
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numeric>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "bvh/bvh.hpp"
+#include "bvh/metrics.hpp"
+#include "ref/brute_force.hpp"
+#include "scene/gltf_loader.hpp"
+
+namespace vkrt {
+namespace {
+
+using glm::vec3;
+constexpr CpuBuilder kBuilders[] = {CpuBuilder::SahSweep, CpuBuilder::MedianObject,
+                                    CpuBuilder::MedianSpatial};
+
+const char* builder_name(CpuBuilder b) {
+  switch (b) {
+    case CpuBuilder::SahSweep: return "SahSweep";
+    case CpuBuilder::MedianObject: return "MedianObject";
+    case CpuBuilder::MedianSpatial: return "MedianSpatial";
+  }
+  return "?";
+}
+
+// --- Geometry and rays ---------------------------------------------------------
+std::vector<vec3> random_tris(uint32_t n, uint32_t seed, float size = 0.1f) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<vec3> p;
+  for (uint32_t i = 0; i < n; ++i) {
+    const vec3 c(u(rng), u(rng), u(rng));
+    for (int k = 0; k < 3; ++k) p.push_back(c + size * vec3(u(rng), u(rng), u(rng)));
+  }
+  return p;
+}
+
+// The unit square at z = 0 split by inserting random interior points, each
+// splitting the triangle it falls in into 3 (as in the Vulkan CTS
+// watertightness tests): many shared edges and vertices.
+std::vector<vec3> split_square(uint32_t points, uint32_t seed, vec3 offset = vec3(0)) {
+  std::vector<vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.05f, 0.95f);
+  for (uint32_t i = 0; i < points; ++i) {
+    const size_t t = rng() % (p.size() / 3);
+    const vec3 a = p[3 * t], b = p[3 * t + 1], c = p[3 * t + 2];
+    float s = u(rng), r = u(rng);
+    if (s + r > 1) s = 1 - s, r = 1 - r;
+    const vec3 m = a + s * (b - a) + r * (c - a);
+    p[3 * t + 2] = m;  // (a, b, m), then (b, c, m) and (c, a, m)
+    p.insert(p.end(), {b, c, m, c, a, m});
+  }
+  for (auto& v : p) v += offset;
+  return p;
+}
+
+Bounds bounds_of(const std::vector<vec3>& p) {
+  Bounds b;
+  for (const auto& v : p) b.grow(v);
+  return b;
+}
+
+Ray make_ray(vec3 o, vec3 d, float tmin = 0.0f, float tmax = INFINITY) {
+  return {glm::vec4(o, tmin), glm::vec4(d, tmax)};
+}
+
+// Between random points of the bounds enlarged by half their extent.
+std::vector<Ray> random_rays(const Bounds& b, uint32_t n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-0.5f, 1.5f);
+  auto point = [&] { return b.lo + vec3(u(rng), u(rng), u(rng)) * b.extent(); };
+  std::vector<Ray> rays;
+  for (uint32_t i = 0; i < n; ++i) {
+    const vec3 o = point();
+    rays.push_back(make_ray(o, point() - o));
+  }
+  return rays;
+}
+
+// --- BVH checks ------------------------------------------------------------------
+void expect_valid(const Bvh& bvh, const BuildInput& in, const std::string& what) {
+  const auto problems = validate_bvh(bvh, in);
+  EXPECT_TRUE(problems.empty()) << what << ": " << problems.size() << " problems, first: "
+                                << (problems.empty() ? "" : problems[0]);
+}
+
+bool identical(const Bvh& a, const Bvh& b) {
+  return a.nodes.size() == b.nodes.size() && a.prim_ids == b.prim_ids &&
+         std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(BvhNode)) == 0;
+}
+
+// The union of a child's primitive boxes (explicit stack).
+Bounds subtree_union(const Bvh& bvh, const BuildInput& in, const ChildBox& root) {
+  Bounds b;
+  std::vector<ChildBox> stack{root};
+  while (!stack.empty()) {
+    const ChildBox c = stack.back();
+    stack.pop_back();
+    if (c.count > 0)
+      for (uint32_t k = c.ref; k < c.ref + c.count; ++k) b.grow(in.boxes[bvh.prim_ids[k]]);
+    else
+      for (const ChildBox& g : bvh.nodes[c.ref].child) stack.push_back(g);
+  }
+  return b;
+}
+
+TEST(CpuBvhBuild, RandomSizesAllBuilders) {
+  for (uint32_t n : {0u, 1u, 2u, 3u, 19u, 2001u}) {
+    const BuildInput in = make_build_input(random_tris(n, n + 7));
+    for (CpuBuilder b : kBuilders) {
+      const std::string what = std::string(builder_name(b)) + " n=" + std::to_string(n);
+      const Bvh bvh = build_cpu_bvh(in, b);
+      expect_valid(bvh, in, what);
+      EXPECT_EQ(bvh.prim_ids.size(), n) << what;
+      EXPECT_TRUE(identical(bvh, build_cpu_bvh(in, b))) << what << ": not deterministic";
+      if (n == 0) {
+        EXPECT_TRUE(bvh.nodes.empty()) << what;
+      }
+      if (n == 1) {
+        ASSERT_EQ(bvh.nodes.size(), 1u) << what;
+        EXPECT_EQ(bvh.nodes[0].child[0].count, 1u);
+        EXPECT_EQ(bvh.nodes[0].child[1].ref, gpu::BVH_EMPTY);
+        EXPECT_EQ(bvh.nodes[0].child[1].count, 0u);
+        EXPECT_DOUBLE_EQ(compute_metrics(bvh).sah_cost, SAH_INTERSECTION_COST);
+      }
+      if (n >= 2) {
+        EXPECT_EQ(compute_metrics(bvh).leaves, compute_metrics(bvh).nodes + 1) << what;
+      }
+    }
+  }
+}
+
+TEST(CpuBvhBuild, ChildBoxesAreExactUnionsInPreorder) {
+  const BuildInput in = make_build_input(random_tris(2001, 3));
+  for (CpuBuilder b : kBuilders) {
+    const Bvh bvh = build_cpu_bvh(in, b);
+    for (uint32_t i = 0; i < bvh.nodes.size(); ++i) {
+      for (int s = 0; s < 2; ++s) {
+        const ChildBox& c = bvh.nodes[i].child[s];
+        const Bounds u = subtree_union(bvh, in, c);
+        EXPECT_TRUE(u.lo == c.lo && u.hi == c.hi) << builder_name(b) << " node " << i;
+        if (c.count == 0) {
+          EXPECT_GT(c.ref, i) << "preorder: children after their parent";
+        }
+      }
+      // Preorder, left child first: an internal left child is the next node.
+      if (bvh.nodes[i].child[0].count == 0) {
+        EXPECT_EQ(bvh.nodes[i].child[0].ref, i + 1);
+      }
+    }
+  }
+}
+
+TEST(CpuBvhBuild, HundredThousandCopiesOfOneTriangle) {
+  std::vector<vec3> p;
+  for (int i = 0; i < 100000; ++i) p.insert(p.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  const BuildInput in = make_build_input(p);
+  for (CpuBuilder b : kBuilders) {
+    const auto start = std::chrono::steady_clock::now();
+    const Bvh bvh = build_cpu_bvh(in, b);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    expect_valid(bvh, in, builder_name(b));
+    const BvhMetrics m = compute_metrics(bvh);
+    EXPECT_LE(m.max_depth, 20u) << builder_name(b) << ": coincident centroids split by count";
+    EXPECT_LT(ms, 5000.0) << builder_name(b);
+  }
+}
+
+TEST(CpuBvhBuild, FlatSceneAndCaterpillar) {
+  std::vector<vec3> flat;  // a 64 x 64 grid of quads in the plane z = 0
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const vec3 a(x, y, 0), b(x + 1, y, 0), c(x + 1, y + 1, 0), d(x, y + 1, 0);
+      flat.insert(flat.end(), {a, b, c, a, c, d});
+    }
+  std::vector<vec3> chain;  // centroids at 1.5^i: a spatial median peels one per level
+  for (int i = 0; i < 200; ++i) {
+    const float x = std::pow(1.5f, float(i));
+    chain.insert(chain.end(), {{x, 0, 0}, {x * 1.01f, 0, 0}, {x, x * 0.01f, 0}});
+  }
+  for (const auto* p : {&flat, &chain}) {
+    const BuildInput in = make_build_input(*p);
+    for (CpuBuilder b : kBuilders) {
+      const Bvh bvh = build_cpu_bvh(in, b);
+      expect_valid(bvh, in, builder_name(b));
+      const BvhMetrics m = compute_metrics(bvh);
+      EXPECT_TRUE(std::isfinite(m.sah_cost)) << builder_name(b);
+      EXPECT_LE(m.max_depth, gpu::BVH_MAX_DEPTH) << builder_name(b);
+    }
+  }
+  const BvhMetrics spatial = compute_metrics(build_cpu_bvh(make_build_input(chain), CpuBuilder::MedianSpatial));
+  EXPECT_GT(spatial.max_depth, detail::MEDIAN_GUARD_DEPTH) << "the caterpillar should reach the depth guard";
+}
+
+// The textbook sweep: re-sort every node's primitives on every axis. The
+// builder sorts once and partitions; both must give the same tree.
+struct NaiveSweep {
+  const BuildInput& in;
+  detail::BuildTree tree;
+
+  static float half_area(const Bounds& b) {
+    const vec3 e = b.extent();
+    return e.x * e.y + e.y * e.z + e.z * e.x;
+  }
+  std::vector<uint32_t> sorted(std::vector<uint32_t> ids, int a) const {
+    std::sort(ids.begin(), ids.end(), [&](uint32_t x, uint32_t y) {
+      return std::pair(in.centroids[x][a], x) < std::pair(in.centroids[y][a], y);
+    });
+    return ids;
+  }
+  uint32_t build(const std::vector<uint32_t>& ids, uint32_t depth) {  // returns the node
+    const uint32_t node = static_cast<uint32_t>(tree.nodes.size()), n = static_cast<uint32_t>(ids.size());
+    tree.nodes.emplace_back();
+    for (uint32_t id : ids) tree.nodes[node].box.grow(in.boxes[id]);
+    double best = INFINITY;
+    int axis = -1;
+    uint32_t left = 0;
+    for (int a = 0; a < 3 && n > 1; ++a) {
+      const std::vector<uint32_t> o = sorted(ids, a);
+      for (uint32_t i = 1; i < n; ++i) {
+        Bounds l, r;
+        for (uint32_t k = 0; k < n; ++k) (k < i ? l : r).grow(in.boxes[o[k]]);
+        const double cost = double(half_area(l)) * i + double(half_area(r)) * (n - i);
+        const auto off = [n](uint32_t k) { return std::abs(2 * int(k) - int(n)); };
+        if (cost < best || (cost == best && off(i) < off(left))) best = cost, axis = a, left = i;
+      }
+    }
+    const double area = half_area(tree.nodes[node].box);
+    if (n == 1 || (depth > 1 && n <= 8 && area + best >= n * area)) {
+      tree.nodes[node].first = static_cast<uint32_t>(tree.prim_ids.size());
+      tree.nodes[node].count = n;
+      for (uint32_t id : sorted(ids, 0)) tree.prim_ids.push_back(id);
+      return node;
+    }
+    const std::vector<uint32_t> o = sorted(ids, axis);
+    const uint32_t l = build({o.begin(), o.begin() + left}, depth + 1);
+    const uint32_t r = build({o.begin() + left, o.end()}, depth + 1);
+    tree.nodes[node].left = l;
+    tree.nodes[node].right = r;
+    return node;
+  }
+};
+
+TEST(CpuBvhBuild, SweepMatchesNaiveResortingSah) {
+  for (uint32_t n : {2u, 3u, 19u, 300u}) {
+    const BuildInput in = make_build_input(random_tris(n, 100 + n, 0.3f));
+    NaiveSweep naive{in, {}};
+    std::vector<uint32_t> all(n);
+    std::iota(all.begin(), all.end(), 0u);
+    naive.build(all, 1);
+    EXPECT_TRUE(identical(build_cpu_bvh(in, CpuBuilder::SahSweep), detail::flatten_build_tree(naive.tree))) << n;
+  }
+}
+
+TEST(CpuBvhMetrics, TwoTrianglesByHand) {
+  // Two triangles with boxes [0,1]x[0,1]x0 and [2,3]x[0,1]x0: flat boxes.
+  const std::vector<vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {3, 0, 0}, {2, 1, 0}};
+  const Bvh bvh = build_cpu_bvh(make_build_input(p), CpuBuilder::SahSweep);
+  const BvhMetrics m = compute_metrics(bvh);
+  // Root box [0,3]x[0,1]x0: area 2*3 = 6; each leaf 2*1 = 2.
+  EXPECT_DOUBLE_EQ(m.sah_cost, SAH_TRAVERSAL_COST + SAH_INTERSECTION_COST * (2.0 / 6 + 2.0 / 6));
+  EXPECT_EQ(m.nodes, 1u);
+  EXPECT_EQ(m.leaves, 2u);
+  EXPECT_EQ(m.max_depth, 2u);
+  EXPECT_EQ(m.bytes, sizeof(BvhNode) + 2 * 4);
+  EXPECT_EQ(m.leaf_size_histogram, (std::vector<uint32_t>{0, 2}));
+}
+
+// --- The validator catches corruption ----------------------------------------------
+class CpuBvhValidator : public testing::Test {
+ protected:
+  BuildInput in = make_build_input(random_tris(200, 11));
+  Bvh bvh = build_cpu_bvh(in, CpuBuilder::SahSweep);
+  void SetUp() override { ASSERT_TRUE(validate_bvh(bvh, in).empty()); }
+  ChildBox* first_leaf() {
+    for (auto& n : bvh.nodes)
+      for (auto& c : n.child)
+        if (c.count > 0) return &c;
+    return nullptr;
+  }
+};
+
+// The validator reports a problem that mentions `word`.
+void expect_problem(const Bvh& bvh, const BuildInput& in, const std::string& word) {
+  const auto problems = validate_bvh(bvh, in);
+  bool found = false;
+  for (const auto& p : problems) found |= p.find(word) != std::string::npos;
+  EXPECT_TRUE(found) << "no problem mentions '" << word << "'; " << problems.size() << " problems"
+                     << (problems.empty() ? "" : ", first: " + problems[0]);
+}
+
+TEST_F(CpuBvhValidator, CatchesDuplicatePrimId) {
+  bvh.prim_ids[1] = bvh.prim_ids[0];
+  expect_problem(bvh, in, "referenced 2 times");
+}
+TEST_F(CpuBvhValidator, CatchesShrunkChildBox) {
+  bvh.nodes[0].child[0].hi = bvh.nodes[0].child[0].lo;
+  expect_problem(bvh, in, "not inside its parent's box");
+}
+TEST_F(CpuBvhValidator, CatchesShrunkLeafBox) {
+  ChildBox* leaf = first_leaf();
+  leaf->hi = 0.5f * (leaf->lo + leaf->hi);
+  expect_problem(bvh, in, "not inside its leaf box");
+}
+TEST_F(CpuBvhValidator, CatchesCycleAndBadRefs) {
+  ASSERT_GT(bvh.nodes.size(), 2u);
+  bvh.nodes.back().child[0].count = 0;  // points back to the root: a cycle
+  bvh.nodes.back().child[0].ref = 0;
+  expect_problem(bvh, in, "reached twice");
+  EXPECT_EQ(compute_metrics(bvh).nodes, bvh.nodes.size());  // metrics survive it
+  bvh.nodes.back().child[0].ref = 1000000;
+  expect_problem(bvh, in, "refers to node 1000000");
+  first_leaf()->count = 1000000;
+  expect_problem(bvh, in, "exceeds prim_ids");
+}
+TEST_F(CpuBvhValidator, CatchesEmptyChildAndMissingPrims) {
+  bvh.nodes[0].child[1] = {vec3(INFINITY), gpu::BVH_EMPTY, vec3(-INFINITY), 0};
+  expect_problem(bvh, in, "is empty");
+  expect_problem(Bvh(), in, "no nodes");
+  bvh.prim_ids.pop_back();
+  expect_problem(bvh, in, "prim_ids has 199 entries");
+}
+TEST_F(CpuBvhValidator, DepthLimitIsExact) {
+  // A chain: node i = {leaf i, node i+1}, all boxes equal; the last node has
+  // two leaves at depth n + 1. Valid up to BVH_MAX_DEPTH, not one more.
+  for (uint32_t n : {gpu::BVH_MAX_DEPTH - 1, gpu::BVH_MAX_DEPTH}) {
+    std::vector<vec3> p;
+    for (uint32_t i = 0; i < n + 1; ++i) p.insert(p.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    const BuildInput chain_in = make_build_input(p);
+    Bvh chain;
+    for (uint32_t i = 0; i <= n; ++i) chain.prim_ids.push_back(i);
+    const vec3 lo(0), hi(1, 1, 0);
+    for (uint32_t i = 0; i < n; ++i)
+      chain.nodes.push_back({{{lo, i, hi, 1}, {lo, i + 1, hi, i + 1 == n ? 1u : 0u}}});
+    EXPECT_EQ(compute_metrics(chain).max_depth, n + 1);
+    if (n + 1 <= gpu::BVH_MAX_DEPTH) {
+      EXPECT_TRUE(validate_bvh(chain, chain_in).empty()) << n;
+    } else {
+      expect_problem(chain, chain_in, "depth");
+    }
+  }
+}
+
+// --- Shared scenes (value-parameterized: scene x builder) ---------------------------
+std::vector<std::string> manifest_scenes() {
+  std::ifstream f(std::string(VKRT_SHARED_SCENES) + "/manifest.json");
+  if (!f) return {"missing"};
+  std::vector<std::string> out;
+  for (const auto& e : nlohmann::json::parse(f)) out.push_back(e["folder"].get<std::string>() + "/" + e["file"].get<std::string>());
+  return out;
+}
+
+std::string param_name(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+// The last scene loaded, kept for the next test case (cases run scene by scene).
+const BuildInput& scene_input(const std::string& rel, std::vector<vec3>* positions = nullptr) {
+  static std::string path;
+  static std::unique_ptr<Scene> scene;
+  static BuildInput input;
+  if (path != rel) {
+    scene = std::make_unique<Scene>(load_gltf(std::string(VKRT_SHARED_SCENES) + "/" + rel));
+    input = make_build_input(scene->positions);
+    path = rel;
+  }
+  if (positions) *positions = scene->positions;
+  return input;
+}
+
+#define SKIP_IF_NO_SCENES(rel)                                                              \
+  if (rel == "missing") GTEST_SKIP() << "no shared scenes at " << VKRT_SHARED_SCENES; \
+  if (!std::filesystem::exists(std::string(VKRT_SHARED_SCENES) + "/" + rel))            \
+    GTEST_SKIP() << rel << " is absent"
+
+class CpuBvhScene : public testing::TestWithParam<std::tuple<std::string, CpuBuilder>> {};
+
+TEST_P(CpuBvhScene, ValidAndReported) {
+  const auto& [rel, builder] = GetParam();
+  SKIP_IF_NO_SCENES(rel);
+  const BuildInput& in = scene_input(rel);
+  const auto start = std::chrono::steady_clock::now();
+  const Bvh bvh = build_cpu_bvh(in, builder);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  expect_valid(bvh, in, rel);
+  const BvhMetrics m = compute_metrics(bvh);
+  std::printf("[ scene    ] %s %s: tris=%zu sah=%.3f nodes=%u depth=%u build_ms=%.1f\n", rel.c_str(),
+              builder_name(builder), in.boxes.size(), m.sah_cost, m.nodes, m.max_depth, ms);
+}
+
+INSTANTIATE_TEST_SUITE_P(CpuBvhShared, CpuBvhScene,
+                         testing::Combine(testing::ValuesIn(manifest_scenes()), testing::ValuesIn(kBuilders)),
+                         [](const auto& info) {
+                           return param_name(std::get<0>(info.param)) + "_" + builder_name(std::get<1>(info.param));
+                         });
+
+class CpuBvhSceneSah : public testing::TestWithParam<std::string> {};
+
+TEST_P(CpuBvhSceneSah, SweepNotWorseThanMedians) {
+  const std::string rel = GetParam();
+  SKIP_IF_NO_SCENES(rel);
+  const BuildInput& in = scene_input(rel);
+  const double sweep = compute_metrics(build_cpu_bvh(in, CpuBuilder::SahSweep)).sah_cost;
+  EXPECT_LE(sweep, compute_metrics(build_cpu_bvh(in, CpuBuilder::MedianObject)).sah_cost);
+  EXPECT_LE(sweep, compute_metrics(build_cpu_bvh(in, CpuBuilder::MedianSpatial)).sah_cost);
+}
+
+INSTANTIATE_TEST_SUITE_P(CpuBvhShared, CpuBvhSceneSah, testing::ValuesIn(manifest_scenes()),
+                         [](const auto& info) { return param_name(info.param); });
+
+// --- The reference on hand-made cases -----------------------------------------------
+const vec3 kDown(0, 0, -1);
+
+TEST(ReferenceBruteForce, SharedEdgeAndVertexHitOneTriangle) {
+  const std::vector<vec3> quad = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  for (int k = 0; k <= 16; ++k) {  // down through the shared diagonal, vertices included
+    const RefHit h = trace_reference(quad, make_ray(vec3(k / 16.0f, k / 16.0f, 1), kDown));
+    ASSERT_EQ(h.prim, 0u) << k << ": on the edge both hit at t = 1 and the lower id wins";
+    EXPECT_EQ(h.t, 1.0);
+    EXPECT_EQ(h.margin, 0.0);
+  }
+  // Watertight: a square split into 4001 triangles, 64 x 64 rays, no leaks.
+  const std::vector<vec3> split = split_square(2000, 5);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      ASSERT_NE(trace_reference(split, make_ray(vec3((x + 0.5f) / 64, (y + 0.5f) / 64, 1), kDown)).prim,
+                gpu::HIT_NONE);
+  for (size_t i = 0; i < split.size(); i += 19)  // through vertices
+    ASSERT_NE(trace_reference(split, make_ray(split[i] + vec3(0, 0, 1), kDown)).prim, gpu::HIT_NONE);
+}
+
+TEST(ReferenceBruteForce, TieBrokenByLowerIdAndBarycentrics) {
+  const std::vector<vec3> tri = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  std::vector<vec3> p = random_tris(5, 1, 0.01f);  // far from the ray
+  for (auto& v : p) v += vec3(10);
+  p.insert(p.begin() + 6, tri.begin(), tri.end());  // id 2
+  p.insert(p.end(), tri.begin(), tri.end());        // id 6
+  const RefHit h = trace_reference(p, make_ray(vec3(0.25f, 0.5f, 2), kDown));
+  EXPECT_EQ(h.prim, 2u);
+  EXPECT_DOUBLE_EQ(h.t, 2.0);
+  EXPECT_DOUBLE_EQ(h.u, 0.25);  // barycentric of v1
+  EXPECT_DOUBLE_EQ(h.v, 0.5);   // barycentric of v2
+  EXPECT_DOUBLE_EQ(h.margin, 0.25);
+}
+
+TEST(ReferenceBruteForce, DegenerateTrianglesNeverHit) {
+  const std::vector<vec3> p = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0},      // a point
+                               {-1, 0, 0}, {1, 0, 0}, {0, 0, 0},     // collinear
+                               {0, 0, 0}, {0, 0, 0}, {1, 1, 0},      // two equal vertices
+                               {-1, -1, -1}, {1, -1, -1}, {0, 1, -1}};  // behind them
+  for (const vec3 o : {vec3(0, 0, 1), vec3(0.25f, 0.25f, 1)}) EXPECT_EQ(trace_reference(p, make_ray(o, kDown)).prim, 3u);
+  EXPECT_EQ(trace_reference(p, make_ray(vec3(-2, 0, 0), vec3(1, 0, 0))).prim, gpu::HIT_NONE);  // along the line
+}
+
+TEST(ReferenceBruteForce, NonFiniteRaysMissAndTRangeIsInclusive) {
+  const std::vector<vec3> p = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
+  const vec3 o(0, 0, 2);
+  EXPECT_EQ(trace_reference(p, make_ray(o, kDown)).prim, 0u);
+  for (const Ray& r : {make_ray(vec3(NAN, 0, 2), kDown), make_ray(o, vec3(0, NAN, -1)),
+                       make_ray(vec3(INFINITY, 0, 2), kDown), make_ray(o, vec3(0, 0, -INFINITY)),
+                       make_ray(o, vec3(0)), make_ray(o, kDown, NAN), make_ray(o, kDown, 0, NAN)})
+    EXPECT_EQ(trace_reference(p, r).prim, gpu::HIT_NONE);
+  EXPECT_EQ(trace_reference(p, make_ray(o, kDown, 0, 2.0f)).prim, 0u);                       // t == tmax
+  EXPECT_EQ(trace_reference(p, make_ray(o, kDown, 2.0f)).prim, 0u);                          // t == tmin
+  EXPECT_EQ(trace_reference(p, make_ray(o, kDown, 0, std::nextafter(2.0f, 0.0f))).prim, gpu::HIT_NONE);
+  EXPECT_EQ(trace_reference(p, make_ray(o, kDown, std::nextafter(2.0f, 3.0f))).prim, gpu::HIT_NONE);
+  EXPECT_EQ(trace_reference(p, make_ray(o, 0.5f * kDown)).t, 4.0);  // t in units of the direction
+}
+
+TEST(ReferenceCompare, Categories) {
+  const std::vector<vec3> p = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0},     // 0 at z = 0
+                               {-1, -1, 0}, {1, -1, 0}, {0, 1, 0},     // 1, the same
+                               {-1, -1, -1}, {1, -1, -1}, {0, 1, -1},  // 2 behind
+                               {5, 5, 0}, {6, 5, 0}, {5, 6, 0}};       // 3 off to the side
+  const Ray r = make_ray(vec3(0, 0, 1), kDown);
+  const RefHit ref = trace_reference(p, r), none;
+  ASSERT_EQ(ref.prim, 0u);
+  RefHit edge = ref;
+  edge.margin = 0;
+  HitComparison c;
+  compare_hit(p, r, {1.0f, 0, 0.25f, 0.25f}, ref, c);            // agree
+  compare_hit(p, r, {INFINITY, gpu::HIT_NONE, 0, 0}, none, c);    // agree (both miss)
+  compare_hit(p, r, {1.0f, 1, 0.25f, 0.25f}, ref, c);            // tie
+  compare_hit(p, r, {INFINITY, gpu::HIT_NONE, 0, 0}, ref, c);     // false miss
+  compare_hit(p, r, {INFINITY, gpu::HIT_NONE, 0, 0}, edge, c);    // edge ambiguous
+  compare_hit(p, r, {1.0f, 3, 0.1f, 0.1f}, none, c);             // false hit
+  compare_hit(p, r, {2.0f, 2, 0.25f, 0.25f}, ref, c);            // wrong prim
+  EXPECT_EQ(c.rays, 7u);
+  EXPECT_EQ(c.agree, 2u);
+  EXPECT_EQ(c.ties, 1u);
+  EXPECT_EQ(c.false_miss, 1u);
+  EXPECT_EQ(c.edge_ambiguous, 1u);
+  EXPECT_EQ(c.false_hit, 1u);
+  EXPECT_EQ(c.wrong_prim, 1u);
+  EXPECT_FALSE(c.exact());
+  EXPECT_NE(c.summary().find("wrong_prim=1"), std::string::npos) << c.summary();
+}
+
+// --- The BVH-accelerated reference equals brute force, ray by ray ----------------------
+void expect_same_hits(const std::vector<vec3>& p, const std::vector<Ray>& rays, const std::string& what) {
+  const std::vector<RefHit> brute = trace_reference_all(p, rays);
+  const std::vector<RefHit> fast = trace_reference_bvh(p, rays);
+  ASSERT_EQ(brute.size(), fast.size());
+  size_t hits = 0;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    ASSERT_EQ(fast[i].prim, brute[i].prim) << what << " ray " << i;
+    if (brute[i].prim == gpu::HIT_NONE) continue;
+    ++hits;
+    ASSERT_EQ(fast[i].t, brute[i].t) << what << " ray " << i;
+    ASSERT_EQ(fast[i].u, brute[i].u);
+    ASSERT_EQ(fast[i].v, brute[i].v);
+  }
+  EXPECT_GT(hits, rays.size() / 20) << what << ": the rays should hit something";
+}
+
+TEST(ReferenceBvh, MatchesBruteForceOnRandomRays) {
+  const std::vector<vec3> p = random_tris(2001, 17);
+  const std::vector<Ray> rays = random_rays(bounds_of(p), 10000, 2);
+  expect_same_hits(p, rays, "random");
+  const std::vector<RefHit> all = trace_reference_all(p, std::span(rays).first(200), 3);
+  for (size_t i = 0; i < all.size(); ++i) {
+    const RefHit one = trace_reference(p, rays[i]);
+    ASSERT_TRUE(all[i].prim == one.prim && (one.prim == gpu::HIT_NONE || all[i].t == one.t)) << i;
+  }
+}
+
+TEST(ReferenceBvh, MatchesBruteForceOnSharedEdgesNearAndFar) {
+  for (const vec3 offset : {vec3(0), vec3(1e5f, -1e4f, 3e5f)}) {
+    const std::vector<vec3> p = split_square(1000, 9, offset);
+    std::vector<Ray> rays = random_rays(bounds_of(p), 5000, 4);
+    for (size_t i = 0; i < p.size(); i += 3) {  // through vertices, and grazing along the plane
+      rays.push_back(make_ray(p[i] + vec3(0, 0, 1), kDown));
+      rays.push_back(make_ray(p[i] - vec3(1, 0, 0), vec3(1, 0, 0)));
+    }
+    expect_same_hits(p, rays, "split square at " + std::to_string(offset.x));
+  }
+}
+
+TEST(ReferenceBvh, MatchesBruteForceOnBunny) {
+  const std::string rel = "stanford-bunny/stanford-bunny.glb";
+  SKIP_IF_NO_SCENES(rel);
+  std::vector<vec3> p;
+  scene_input(rel, &p);
+  expect_same_hits(p, random_rays(bounds_of(p), 1000, 8), rel);
+}
+
+}  // namespace
+}  // namespace vkrt

@@ -1,0 +1,92 @@
+#include "test_support.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <random>
+
+#include "render/camera_setup.hpp"
+
+namespace vkrt::test {
+namespace {
+std::unique_ptr<Context> g_context;
+}
+
+Context& context() {
+  if (!g_context) {
+    ContextOptions options;
+    options.validation = true;
+    g_context = std::make_unique<Context>(options);
+  }
+  return *g_context;
+}
+
+bool context_created() { return g_context != nullptr; }
+
+std::string shared_scenes_dir() { return std::filesystem::weakly_canonical(VKRT_SHARED_SCENES).string(); }
+bool shared_scenes_present() { return std::filesystem::exists(shared_scenes_dir() + "/manifest.json"); }
+std::string source_dir() { return VKRT_SOURCE_DIR; }
+
+std::vector<glm::vec3> random_triangles(uint32_t count, uint32_t seed, float size) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> pos(-1.0f, 1.0f), off(-size, size);
+  std::vector<glm::vec3> out;
+  out.reserve(3 * size_t(count));
+  for (uint32_t i = 0; i < count; ++i) {
+    glm::vec3 c(pos(rng), pos(rng), pos(rng));
+    for (int k = 0; k < 3; ++k) out.push_back(c + glm::vec3(off(rng), off(rng), off(rng)));
+  }
+  return out;
+}
+
+std::vector<gpu::Ray> camera_rays(const Bounds& bounds, uint32_t width, uint32_t height) {
+  Camera cam = frame_camera(bounds);
+  gpu::RenderPush p = make_render_push(cam, width, height, {}, 0);
+  std::vector<gpu::Ray> rays;
+  for (uint32_t y = 0; y < height; ++y)
+    for (uint32_t x = 0; x < width; ++x) {
+      float sx = 2.0f * (x + 0.5f) / width - 1.0f, sy = 1.0f - 2.0f * (y + 0.5f) / height;
+      glm::vec3 d = glm::vec3(p.forward) + sx * glm::vec3(p.right) + sy * glm::vec3(p.up);
+      rays.push_back({glm::vec4(cam.position, 0.0f), glm::vec4(d, INFINITY)});
+    }
+  return rays;
+}
+
+std::vector<gpu::Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-0.1f, 1.1f);
+  glm::vec3 e = bounds.extent();
+  auto point = [&] { return bounds.lo + glm::vec3(u(rng), u(rng), u(rng)) * e; };
+  std::vector<gpu::Ray> rays;
+  for (uint32_t i = 0; i < count; ++i) {
+    glm::vec3 a = point(), b = point();
+    rays.push_back({glm::vec4(a, 0.0f), glm::vec4(b - a, INFINITY)});
+  }
+  return rays;
+}
+
+}  // namespace vkrt::test
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace vkrt::test {
+
+std::vector<SharedScene> shared_scenes(uint32_t max_triangles) {
+  std::vector<SharedScene> out;
+  if (!shared_scenes_present()) return out;
+  std::ifstream in(shared_scenes_dir() + "/manifest.json");
+  nlohmann::json manifest = nlohmann::json::parse(in);
+  for (const auto& entry : manifest) {
+    SharedScene s;
+    std::string folder = entry.at("folder"), file = entry.at("file");
+    s.path = shared_scenes_dir() + "/" + folder + "/" + file;
+    s.triangles = entry.at("scene_triangles");
+    std::string raw = folder + "_" + file.substr(0, file.rfind('.'));
+    for (char c : raw) s.name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    if (s.triangles <= max_triangles) out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace vkrt::test

@@ -1,0 +1,44 @@
+// Shared test fixtures: one Vulkan context per test process with the
+// validation layers on (any validation message fails the process, see
+// test_main.cpp), paths to the scenes, and small geometry generators.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ray.h"
+#include "scene/scene.hpp"
+#include "vk/context.hpp"
+
+namespace vkrt::test {
+
+Context& context();
+bool context_created();
+
+std::string shared_scenes_dir();       // ../shared/scenes (absolute)
+bool shared_scenes_present();
+std::string source_dir();
+
+// Random triangles inside [-1, 1]^3 (deterministic for a seed).
+std::vector<glm::vec3> random_triangles(uint32_t count, uint32_t seed, float size = 0.1f);
+
+// Rays: a pinhole camera looking at the bounds from the front, w x h.
+std::vector<gpu::Ray> camera_rays(const Bounds& bounds, uint32_t width, uint32_t height);
+// Random rays between random points of the (slightly enlarged) bounds.
+std::vector<gpu::Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed);
+
+}  // namespace vkrt::test
+
+namespace vkrt::test {
+
+struct SharedScene {
+  std::string name;  // folder/file without extension, sanitised for test names
+  std::string path;  // absolute
+  uint32_t triangles = 0;
+};
+// Scenes of ../shared/scenes/manifest.json with at most max_triangles (empty if absent).
+std::vector<SharedScene> shared_scenes(uint32_t max_triangles = UINT32_MAX);
+
+}  // namespace vkrt::test

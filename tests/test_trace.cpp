@@ -1,0 +1,59 @@
+// GPU traversal of every builder's BVH against the double-precision
+// reference, per ray (HARD_CASES.md categories), on real and hard scenes.
+#include <gtest/gtest.h>
+
+#include "bvh/metrics.hpp"
+#include "gpu/build_bvh.hpp"
+#include "gpu/trace_pass.hpp"
+#include "ref/brute_force.hpp"
+#include "scene/gltf_loader.hpp"
+#include "test_support.hpp"
+#include "trace_helpers.hpp"
+
+namespace vkrt {
+namespace {
+
+struct TraceCase {
+  test::SharedScene scene;
+  BuilderKind builder;
+};
+
+std::vector<TraceCase> trace_cases() {
+  std::vector<TraceCase> out;
+  for (const auto& s : test::shared_scenes())
+    for (BuilderKind b : test::available_builders())
+      // The 1M-triangle scene only with the default builder: keeps the suite short.
+      if (s.triangles <= 300000 || b == DEFAULT_BUILDER) out.push_back({s, b});
+  if (out.empty()) out.push_back({{"absent", "", 0}, DEFAULT_BUILDER});
+  return out;
+}
+
+void PrintTo(const TraceCase& c, std::ostream* os) { *os << c.scene.name << "/" << builder_name(c.builder); }
+
+class TraceSharedScene : public testing::TestWithParam<TraceCase> {};
+
+TEST_P(TraceSharedScene, AgreesWithReferencePerRay) {
+  const TraceCase& c = GetParam();
+  if (c.scene.path.empty()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
+  Scene scene = load_gltf(c.scene.path);
+  BuiltBvh built = build_bvh(test::context(), scene, c.builder);
+
+  Bvh downloaded = download_bvh(test::context(), built.gpu);
+  auto problems = validate_bvh(downloaded, make_build_input(scene.positions));
+  ASSERT_TRUE(problems.empty()) << problems.front();
+
+  std::vector<Ray> rays = test::camera_rays(scene.bounds(), 64, 64);
+  auto random = test::random_rays(scene.bounds(), 4096, 7);
+  rays.insert(rays.end(), random.begin(), random.end());
+  test::expect_exact_trace(scene.positions, built.gpu, rays);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, TraceSharedScene, testing::ValuesIn(trace_cases()),
+                         [](const testing::TestParamInfo<TraceCase>& info) {
+                           std::string b = builder_name(info.param.builder);
+                           for (char& ch : b) if (ch == '-') ch = '_';
+                           return info.param.scene.name + "_" + b;
+                         });
+
+}  // namespace
+}  // namespace vkrt

@@ -1,0 +1,41 @@
+#include "trace_helpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace vkrt::test {
+
+std::vector<BuilderKind> available_builders() { return all_builders(); }
+
+HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuBvh& bvh,
+                                 std::span<const Ray> rays) {
+  TracePass pass(context());
+  TraceResult closest = pass.trace(bvh, rays, false);
+  TraceResult any = pass.trace(bvh, rays, true);
+  EXPECT_EQ(closest.stats.stack_overflows, 0u);
+  EXPECT_EQ(any.stats.stack_overflows, 0u);
+  std::vector<RefHit> ref = trace_reference_bvh(positions, rays);
+
+  HitComparison cmp;
+  uint64_t any_disagree = 0;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    compare_hit(positions, rays[i], closest.hits[i], ref[i], cmp);
+    // Any-hit runs the same float tests, so it finds a hit exactly when closest-hit does.
+    bool any_hit = any.hits[i].prim != gpu::HIT_NONE, closest_hit = closest.hits[i].prim != gpu::HIT_NONE;
+    if (any_hit != closest_hit) ++any_disagree;
+  }
+  EXPECT_TRUE(cmp.exact()) << cmp.summary();
+  EXPECT_EQ(any_disagree, 0u) << "any-hit and closest-hit disagree on whether a ray hits";
+  return cmp;
+}
+
+HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span<const Ray> rays,
+                                 BuilderKind builder) {
+  Scene scene;
+  scene.positions.assign(positions.begin(), positions.end());
+  BuiltBvh built = build_bvh(context(), scene, builder);
+  return expect_exact_trace(positions, built.gpu, rays);
+}
+
+}  // namespace vkrt::test

@@ -41,6 +41,11 @@ const char* kPng2x1 =
     "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAIAAAB7QOjdAAAAD0lEQVR4nGP4z8DA8J8BAAf/"
     "Af8Bf4mnAAAAAElFTkSuQmCC";
 
+// A 1x1 grey-alpha PNG with 16-bit channels: grey 0x80ff, alpha 0xffff.
+const char* kPngGrey16 =
+    "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABEAQAAADljNBBAAAADUlEQVR4nGNo+P//PwAH/"
+    "wN+E3MBswAAAABJRU5ErkJggg==";
+
 // A glTF document under construction, with one buffer.
 struct Doc {
   json j = {{"asset", {{"version", "2.0"}}}};
@@ -458,6 +463,19 @@ TEST_F(LoaderGeometry, MaterialsTexturesAndTexcoords) {
   // Without a textured material the texture coordinates are dropped.
   d.j["meshes"][0]["primitives"][0]["material"] = 0;
   EXPECT_TRUE(load(d, "untextured.gltf").texcoords.empty());
+}
+
+TEST_F(LoaderGeometry, TextureToRgba8) {
+  Doc d;
+  d.triangle_mesh(d.positions(kTri))["material"] = 0;
+  d.j["images"] = {{{"uri", kPngGrey16}}};
+  d.j["textures"] = {{{"source", 0}}};
+  d.j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  const vkrt::Scene s = load(d);
+  ASSERT_EQ(s.textures.size(), 1u);  // grey to RGB, 16 bits to 8 (the high byte)
+  EXPECT_EQ(s.textures[0].rgba8, (std::vector<uint8_t>{128, 128, 128, 255}));
+  EXPECT_EQ(s.textures[0].wrap_s, 10497);  // no sampler: REPEAT
+  EXPECT_TRUE(s.texcoords.empty());  // the primitive has no TEXCOORD_0
 }
 
 TEST_F(LoaderGeometry, BinaryGlb) {

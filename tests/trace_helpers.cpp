@@ -19,8 +19,17 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const Gpu
 
   HitComparison cmp;
   uint64_t any_disagree = 0;
+  int reported = 0;
   for (size_t i = 0; i < rays.size(); ++i) {
+    uint64_t bad_before = cmp.false_miss + cmp.false_hit + cmp.wrong_prim;
     compare_hit(positions, rays[i], closest.hits[i], ref[i], cmp);
+    if (cmp.false_miss + cmp.false_hit + cmp.wrong_prim > bad_before && reported++ < 5) {
+      const Ray& r = rays[i];
+      ADD_FAILURE() << "ray " << i << " o=(" << r.origin_tmin.x << ", " << r.origin_tmin.y << ", " << r.origin_tmin.z
+                    << ") d=(" << r.dir_tmax.x << ", " << r.dir_tmax.y << ", " << r.dir_tmax.z << ") tmin "
+                    << r.origin_tmin.w << ": ours prim " << closest.hits[i].prim << " t " << closest.hits[i].t
+                    << ", reference prim " << ref[i].prim << " t " << ref[i].t << " margin " << ref[i].margin;
+    }
     // Any-hit runs the same float tests, so it finds a hit exactly when closest-hit does.
     bool any_hit = any.hits[i].prim != gpu::HIT_NONE, closest_hit = closest.hits[i].prim != gpu::HIT_NONE;
     if (any_hit != closest_hit) ++any_disagree;

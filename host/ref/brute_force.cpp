@@ -123,26 +123,40 @@ bool plausible(const RefRay& r, const RefSolution& own, double t) {
 
 }  // namespace
 
+// How close to tmin a hit must be for float rounding of the ray origin to
+// decide it (a ray starting on a surface): 8 float ulps of the origin's
+// largest coordinate, in units of t.
+double origin_t_tolerance(const Ray& ray) {
+  glm::dvec3 o(ray.origin_tmin), d(ray.dir_tmax);
+  double extent = std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(o.z), 1e-30});
+  return 8.0 * ulp_float(extent) / std::max(glm::length(d), 1e-300);
+}
+
 void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
                  const RefHit& ref, HitComparison& out) {
   out.rays++;
   const bool ours_hit = ours.prim != gpu::HIT_NONE, ref_hit = ref.prim != gpu::HIT_NONE;
+  const double near_origin = double(ray.origin_tmin.w) + origin_t_tolerance(ray);
+  const bool origin_on_surface = (ref_hit && ref.t <= near_origin) || (ours_hit && double(ours.t) <= near_origin);
   if (!ours_hit && !ref_hit) {
     out.agree++;
+  } else if (origin_on_surface && ours.prim != ref.prim) {
+    out.edge_ambiguous++;  // decided by the rounding of the origin, not by the traversal
   } else if (!ours_hit) {
     (ref.margin > kEdge ? out.false_miss : out.edge_ambiguous)++;
   } else if (ours.prim >= positions.size() / 3 || !std::isfinite(ours.t)) {
     (ref_hit ? out.wrong_prim : out.false_hit)++;
   } else if (ours.prim == ref.prim) {
     out.agree++;
-    out.max_t_ulp = std::max(out.max_t_ulp, std::fabs(double(ours.t) - ref.t) / ulp_float(ref.t));
+    if (!origin_on_surface)
+      out.max_t_ulp = std::max(out.max_t_ulp, std::fabs(double(ours.t) - ref.t) / ulp_float(ref.t));
   } else {
     const RefRay r = prepare_ref_ray(ray);
     const RefSolution own = solve_ref_triangle(r, &positions[3 * size_t(ours.prim)]);
     const bool ok = plausible(r, own, ours.t);
     if (!ref_hit) {
       (ok ? out.edge_ambiguous : out.false_hit)++;
-    } else if (std::fabs(double(ours.t) - ref.t) <= t_tolerance(ref.t)) {
+    } else if (std::fabs(double(ours.t) - ref.t) <= t_tolerance(ref.t) + origin_t_tolerance(ray)) {
       out.ties++;
     } else {
       const bool graze = ours.t > ref.t ? ref.margin <= kEdge : own.min_bary() <= kEdge;

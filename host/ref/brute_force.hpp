@@ -85,7 +85,8 @@ struct HitComparison {
   uint64_t false_miss = 0;     // reference hits well inside a triangle, ours misses
   uint64_t false_hit = 0;      // reference misses, ours hits
   uint64_t wrong_prim = 0;     // different primitive and |dt| above tolerance
-  uint64_t edge_ambiguous = 0; // miss/hit disagreement within float rounding of an edge
+  uint64_t edge_ambiguous = 0; // disagreement decided by float rounding: at an edge, or at
+                               // t ~ tmin with the origin on a surface
   double max_t_ulp = 0;        // on matching hits
   std::string summary() const;
   bool exact() const { return false_miss == 0 && false_hit == 0 && wrong_prim == 0; }

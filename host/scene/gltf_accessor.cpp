@@ -129,10 +129,11 @@ ByteRange buffer_view_bytes(const Source& src, int view, const std::string& what
     src.fail(name + " refers to missing buffer " + std::to_string(bv.buffer) + ": the file has " +
              std::to_string(m.buffers.size()) + " buffers");
   const auto& buffer = m.buffers[size_t(bv.buffer)];
+  const bool data_uri = buffer.uri.rfind("data:", 0) == 0;
   const u128 end = u128(bv.byteOffset) + bv.byteLength;
   if (end > buffer.data.size())
     src.fail(name + " spans bytes [" + std::to_string(bv.byteOffset) + ", " + to_string(end) +
-             ") beyond buffer " + std::to_string(bv.buffer) + quoted(buffer.uri.substr(0, 64)) +
+             ") beyond buffer " + std::to_string(bv.buffer) + (data_uri ? "" : quoted(buffer.uri)) +
              " of " + std::to_string(buffer.data.size()) + " bytes");
   return {buffer.data.data() + bv.byteOffset, bv.byteLength};
 }

@@ -11,6 +11,7 @@
 #include "scene/gltf_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -42,10 +43,20 @@ std::string read_file(const std::string& path) {
   return bytes;
 }
 
-// tinygltf's messages end in newlines and may hold several lines.
+// tinygltf's messages end in newlines, may hold several lines, and quote
+// whole data: URIs; this makes them one line of sensible length.
 std::string one_line(std::string s) {
+  for (size_t at = 0; (at = s.find(";base64,", at)) != std::string::npos;) {
+    at += 8;
+    size_t end = at;
+    while (end < s.size() && (std::isalnum(static_cast<unsigned char>(s[end])) || s[end] == '+' ||
+                              s[end] == '/' || s[end] == '='))
+      ++end;
+    if (end - at > 16) s.replace(at + 16, end - at - 16, "...");
+  }
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   for (size_t at; (at = s.find('\n')) != std::string::npos;) s.replace(at, 1, "; ");
+  if (s.size() > 2000) s = s.substr(0, 2000) + "...";
   return s.empty() ? "unknown error" : s;
 }
 

@@ -1,0 +1,239 @@
+// Numerical hard cases of ../shared/HARD_CASES.md for the GPU traversal,
+// every builder: leaks through shared edges, far-from-origin geometry,
+// scale invariance, degenerate triangles, NaN/inf rays, grazing rays on
+// node planes, ties, empty and tiny scenes, deep trees.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "gpu/build_bvh.hpp"
+#include "gpu/trace_pass.hpp"
+#include "test_support.hpp"
+#include "trace_helpers.hpp"
+
+namespace vkrt {
+namespace {
+
+using glm::vec3;
+
+Scene scene_of(std::vector<vec3> positions) {
+  Scene s;
+  s.positions = std::move(positions);
+  s.material_ids.assign(s.positions.size() / 3, 0);
+  return s;
+}
+
+// The unit square [0,1]^2 at z = 0 as two triangles, then every triangle
+// split into three at a random interior point, `levels` times.
+std::vector<vec3> split_square(int levels, uint32_t seed) {
+  std::vector<vec3> tris = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.05f, 0.95f);
+  for (int level = 0; level < levels; ++level) {
+    std::vector<vec3> next;
+    for (size_t t = 0; t < tris.size(); t += 3) {
+      float a = u(rng), b = u(rng) * (1.0f - a);
+      vec3 p = tris[t] + a * (tris[t + 1] - tris[t]) + b * (tris[t + 2] - tris[t]);
+      for (int e = 0; e < 3; ++e) next.insert(next.end(), {tris[t + e], tris[t + (e + 1) % 3], p});
+    }
+    tris.swap(next);
+  }
+  return tris;
+}
+
+std::vector<Ray> rays_down_through_pixels(uint32_t res, vec3 offset = vec3(0)) {
+  std::vector<Ray> rays;
+  for (uint32_t y = 0; y < res; ++y)
+    for (uint32_t x = 0; x < res; ++x)
+      rays.push_back({glm::vec4(offset + vec3((x + 0.5f) / res, (y + 0.5f) / res, 1.0f), 0.0f),
+                      glm::vec4(0, 0, -1, INFINITY)});
+  return rays;
+}
+
+size_t count_misses(const std::vector<Hit>& hits) {
+  size_t misses = 0;
+  for (const Hit& h : hits) misses += h.prim == gpu::HIT_NONE;
+  return misses;
+}
+
+TEST(HardCases, WatertightSplitSquareHasNoLeaks) {
+  TracePass pass(test::context());
+  for (int levels : {1, 3, 6, 9}) {  // 6 to 39366 triangles
+    Scene scene = scene_of(split_square(levels, 42 + levels));
+    std::vector<Ray> rays = rays_down_through_pixels(256);
+    for (BuilderKind b : test::available_builders()) {
+      SCOPED_TRACE(builder_name(b) + " with " + std::to_string(scene.triangle_count()) + " triangles");
+      BuiltBvh built = build_bvh(test::context(), scene, b);
+      EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), 0u);
+      EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, true).hits), 0u);
+    }
+  }
+}
+
+// A closed tessellated sphere (shared vertices) centred at `centre`.
+std::vector<vec3> sphere(vec3 centre, float radius, int rings, int segments) {
+  auto point = [&](int r, int s) {
+    float theta = float(M_PI) * r / rings, phi = 2.0f * float(M_PI) * (s % segments) / segments;
+    if (r == 0 || r == rings) phi = 0;  // the poles are one vertex
+    return centre + radius * vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+  };
+  std::vector<vec3> out;
+  for (int r = 0; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      vec3 a = point(r, s), b = point(r + 1, s), c = point(r + 1, s + 1), d = point(r, s + 1);
+      if (r != rings - 1) out.insert(out.end(), {a, b, c});
+      if (r != 0) out.insert(out.end(), {a, c, d});
+    }
+  return out;
+}
+
+TEST(HardCases, FarSphereFromInsideHasNoLeaks) {
+  vec3 centre(148376.0f, 1234.0f, -223423.0f);
+  Scene scene = scene_of(sphere(centre, 100.0f, 64, 128));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 65536; ++i) {
+    vec3 o = centre + 50.0f * vec3(u(rng), u(rng), u(rng));
+    rays.push_back({glm::vec4(o, 0.0f), glm::vec4(u(rng), u(rng), u(rng), INFINITY)});
+  }
+  TracePass pass(test::context());
+  for (BuilderKind b : test::available_builders()) {
+    SCOPED_TRACE(builder_name(b));
+    BuiltBvh built = build_bvh(test::context(), scene, b);
+    EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), 0u);
+  }
+}
+
+TEST(HardCases, ScaledAndTranslatedScenesAgreeWithReference) {
+  std::vector<vec3> base = test::random_triangles(3000, 9, 0.05f);
+  for (auto [scale, offset] : {std::pair{1e-4f, 0.0f}, {1e4f, 0.0f}, {1.0f, 1e5f}, {1e-4f, 1e5f}}) {
+    std::vector<vec3> p;
+    for (vec3 v : base) p.push_back(v * scale + vec3(offset));
+    Bounds b;
+    for (vec3 v : p) b.grow(v);
+    std::vector<Ray> rays = test::camera_rays(b, 64, 64);
+    auto random = test::random_rays(b, 4096, 3);
+    rays.insert(rays.end(), random.begin(), random.end());
+    for (BuilderKind k : test::available_builders()) {
+      SCOPED_TRACE(builder_name(k) + " scale " + std::to_string(scale) + " offset " + std::to_string(offset));
+      test::expect_exact_trace(p, rays, k);
+    }
+  }
+}
+
+TEST(HardCases, DegenerateTrianglesNeverHit) {
+  std::vector<vec3> p = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0},    // collinear
+                         {0, 1, 0}, {0, 1, 0}, {0, 1, 0},    // one point
+                         {0, 2, 0}, {1, 2, 0}, {1, 2, 0}};   // two coincident vertices
+  std::vector<Ray> rays;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 40; ++j)
+      rays.push_back({glm::vec4(i * 0.05f, j * 0.05f, 1.0f, 0.0f), glm::vec4(0, 0, -1, INFINITY)});
+  TracePass pass(test::context());
+  for (BuilderKind k : test::available_builders()) {
+    SCOPED_TRACE(builder_name(k));
+    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
+    EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), rays.size());
+  }
+}
+
+TEST(HardCases, NanInfAndZeroRaysMissInBoundedTime) {
+  Scene scene = scene_of(test::random_triangles(2000, 4));
+  float nan = std::numeric_limits<float>::quiet_NaN(), inf = INFINITY;
+  std::vector<Ray> rays = {
+      {{nan, 0, 0, 0}, {0, 0, 1, inf}}, {{0, 0, -5, 0}, {nan, 0, 1, inf}}, {{0, 0, -5, nan}, {0, 0, 1, inf}},
+      {{0, 0, -5, 0}, {0, 0, 1, nan}},  {{inf, 0, 0, 0}, {0, 0, 1, inf}},  {{0, 0, -5, 0}, {inf, 0, 1, inf}},
+      {{0, 0, -5, 0}, {0, 0, 0, inf}},  {{0, 0, -5, 0}, {-0.0f, -0.0f, 0, inf}}};
+  TracePass pass(test::context());
+  for (BuilderKind k : test::available_builders()) {
+    SCOPED_TRACE(builder_name(k));
+    BuiltBvh built = build_bvh(test::context(), scene, k);
+    EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), rays.size());
+    EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, true).hits), rays.size());
+  }
+}
+
+// Axis-aligned boxes whose faces lie exactly on BVH node planes, hit by
+// rays grazing the faces and by random rays (Ize 2013's failure case).
+std::vector<vec3> box_grid(vec3 offset) {
+  std::vector<vec3> out;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      vec3 lo = offset + vec3(i * 1.0f, j * 1.0f, 0.0f), hi = lo + vec3(1.0f);
+      vec3 c[8];
+      for (int k = 0; k < 8; ++k) c[k] = vec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+      int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+      for (auto& f : faces) out.insert(out.end(), {c[f[0]], c[f[1]], c[f[2]], c[f[0]], c[f[2]], c[f[3]]});
+    }
+  return out;
+}
+
+TEST(HardCases, GrazingRaysOnNodePlanesDoNotSkipSubtrees) {
+  for (float offset : {0.0f, 1e4f, 1e5f}) {
+    std::vector<vec3> p = box_grid(vec3(offset));
+    Bounds b;
+    for (vec3 v : p) b.grow(v);
+    std::vector<Ray> rays = test::random_rays(b, 8192, 11);
+    // Rays in the planes of the box faces, along x and y.
+    for (int i = 0; i <= 4; ++i)
+      for (int k = 0; k <= 16; ++k) {
+        float z = offset + k / 16.0f, s = offset + float(i);
+        rays.push_back({glm::vec4(offset - 1.0f, s, z, 0.0f), glm::vec4(1, 0, 0, INFINITY)});
+        rays.push_back({glm::vec4(s, offset - 1.0f, z, 0.0f), glm::vec4(0, 1, 0, INFINITY)});
+        rays.push_back({glm::vec4(s, offset + k / 4.0f, offset - 1.0f, 0.0f), glm::vec4(0, 0, 1, INFINITY)});
+      }
+    for (BuilderKind k : test::available_builders()) {
+      SCOPED_TRACE(builder_name(k) + " offset " + std::to_string(offset));
+      test::expect_exact_trace(p, rays, k);
+    }
+  }
+}
+
+TEST(HardCases, TiesGoToTheLowerPrimitiveId) {
+  // Four copies of the same quad: every hit is a tie between copies.
+  std::vector<vec3> quad = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  std::vector<vec3> p;
+  for (int c = 0; c < 4; ++c) p.insert(p.end(), quad.begin(), quad.end());
+  std::vector<Ray> rays = rays_down_through_pixels(32);
+  TracePass pass(test::context());
+  for (BuilderKind k : test::available_builders()) {
+    SCOPED_TRACE(builder_name(k));
+    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
+    auto hits = pass.trace(built.gpu, rays, false).hits;
+    for (size_t i = 0; i < rays.size(); ++i) ASSERT_LE(hits[i].prim, 1u) << "ray " << i;
+  }
+}
+
+TEST(HardCases, EmptyAndSingleTriangleScenes) {
+  std::vector<Ray> rays = rays_down_through_pixels(16);
+  TracePass pass(test::context());
+  for (BuilderKind k : test::available_builders()) {
+    SCOPED_TRACE(builder_name(k));
+    BuiltBvh empty = build_bvh(test::context(), scene_of({}), k);
+    EXPECT_EQ(empty.gpu.node_count, 0u);
+    EXPECT_EQ(count_misses(pass.trace(empty.gpu, rays, false).hits), rays.size());
+    std::vector<vec3> one = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    test::expect_exact_trace(one, rays, k);
+  }
+}
+
+TEST(HardCases, HundredThousandCopiesOfOneTriangle) {
+  std::vector<vec3> p;
+  for (int i = 0; i < 100000; ++i) p.insert(p.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  std::vector<Ray> rays = rays_down_through_pixels(16);
+  TracePass pass(test::context());
+  for (BuilderKind k : test::available_builders()) {
+    SCOPED_TRACE(builder_name(k));
+    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
+    TraceResult r = pass.trace(built.gpu, rays, false);
+    EXPECT_EQ(r.stats.stack_overflows, 0u);
+    for (size_t i = 0; i < rays.size(); ++i) {
+      bool inside = rays[i].origin_tmin.x + rays[i].origin_tmin.y <= 1.0f;  // edges are inside
+      ASSERT_EQ(r.hits[i].prim, inside ? 0u : gpu::HIT_NONE) << "ray " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vkrt

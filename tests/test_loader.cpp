@@ -266,7 +266,7 @@ TEST_F(LoaderErrors, BufferViewIndexOutOfRange) {
   expect_error(d, "missing buffer view 9");
 }
 
-TEST_F(LoaderErrors, MissingIndicesAndNodes) {
+TEST_F(LoaderErrors, MissingReferencesAndCycles) {
   Doc d;
   json& prim = d.triangle_mesh(d.positions(kTri));
   prim["attributes"]["POSITION"] = 42;
@@ -420,7 +420,8 @@ TEST_F(LoaderGeometry, FirstPerspectiveCamera) {
   Doc d;
   d.triangle_mesh(d.positions(kTri));
   const float h = std::sqrt(0.5f);  // 90 degrees about y: -z turns to -x
-  d.j["cameras"] = {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}},
+  const json ortho = {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}};
+  d.j["cameras"] = {{{"type", "orthographic"}, {"orthographic", ortho}},
                     {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}};
   d.j["nodes"][0]["children"] = {1};
   d.push("nodes", {{"camera", 0}});

@@ -2,8 +2,10 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
+#include "vk/instance.hpp"
 
 namespace {
 
@@ -19,14 +21,7 @@ common options: --device NAME|INDEX, --validation (Vulkan validation layers)
 builders: lbvh, lbvh63, sah, median-object, median-spatial
 )";
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::cout << USAGE;
-    return argc < 2 ? 2 : 0;
-  }
-  std::string command = argv[1];
+int run(const std::string& command, int argc, char** argv) {
   try {
     if (command == "info") return vkrt::cli::run_info(argc, argv);
     if (command == "render") return vkrt::cli::run_render(argc, argv);
@@ -38,4 +33,22 @@ int main(int argc, char** argv) {
     std::cerr << "vkrt " << command << ": error: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::cout << USAGE;
+    return argc < 2 ? 2 : 0;
+  }
+  std::string command = argv[1];
+  int code = run(command, argc, argv);
+  // With the validation layers on, any message they printed fails the command.
+  if (code == 0 && vkrt::validation_messages_in_process() > 0) {
+    std::cerr << "vkrt " << command << ": error: " << vkrt::validation_messages_in_process()
+              << " Vulkan validation message(s)\n";
+    return 3;
+  }
+  return code;
 }

@@ -226,12 +226,7 @@ void finish(const Builder& out) {
   CHECK(s.texcoords.empty() || s.texcoords.size() == s.positions.size());
 }
 
-}  // namespace
-}  // namespace gltf
-
-namespace gltf {
-namespace {
-
+// Parses and converts, with every failure one vkrt::Error naming `name`.
 Scene load(const std::string& name, const std::function<std::string()>& read,
            const std::string& base) {
   try {

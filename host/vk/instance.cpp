@@ -1,5 +1,6 @@
 #include "vk/instance.hpp"
 
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -9,6 +10,8 @@
 
 namespace vkrt {
 namespace {
+
+std::atomic<size_t> g_messages_in_process{0};
 
 constexpr const char* VALIDATION_LAYER = "VK_LAYER_KHRONOS_validation";
 
@@ -105,7 +108,10 @@ std::vector<VkPhysicalDevice> Instance::physical_devices() const {
   return devices;
 }
 
+size_t validation_messages_in_process() { return g_messages_in_process.load(); }
+
 void Instance::record_message(std::string message) {
+  g_messages_in_process++;
   std::lock_guard lock(mutex_);
   messages_.push_back(std::move(message));
 }

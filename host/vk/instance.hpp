@@ -33,6 +33,9 @@ class Instance {
   std::vector<std::string> messages_;
 };
 
+// Validation messages recorded by every Instance of this process so far.
+size_t validation_messages_in_process();
+
 // True when VKRT_VALIDATION=1 is set in the environment (tools/test sets it).
 bool validation_requested_by_environment();
 

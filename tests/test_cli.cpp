@@ -1,0 +1,138 @@
+// The vkrt command line, run as a separate process: trace and
+// export-triangles formats, render output, error messages and exit codes.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "io/binary_files.hpp"
+#include "ref/brute_force.hpp"
+#include "scene/gltf_loader.hpp"
+#include "test_support.hpp"
+#include "vk/compute_pipeline.hpp"
+
+namespace vkrt {
+namespace {
+
+struct RunResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+RunResult run_vkrt(const std::string& args) {
+  std::string command = std::string(VKRT_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, "popen failed"};
+  std::string output;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
+  int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::string temp_path(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("vkrt-cli-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+TEST(Cli, TraceAgreesWithReferencePerRay) {
+  if (!test::shared_scenes_present()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
+  std::string scene = test::shared_scenes_dir() + "/stanford-bunny/bunny_npm_res.glb";
+  std::string tris = temp_path("tris.bin"), rays_file = temp_path("rays.bin"), hits_file = temp_path("hits.bin");
+  RunResult exported = run_vkrt("export-triangles " + scene + " " + tris);
+  ASSERT_EQ(exported.exit_code, 0) << exported.output;
+  std::vector<glm::vec3> positions = read_triangles(tris);
+  ASSERT_EQ(positions, load_gltf(scene).positions);
+
+  Bounds bounds;
+  for (const auto& p : positions) bounds.grow(p);
+  std::vector<Ray> rays = test::random_rays(bounds, 5000, 21);
+  write_rays(rays_file, rays);
+  for (std::string flags : {"", " --any-hit", " --builder median-object"}) {
+    RunResult traced = run_vkrt("trace " + scene + " --rays " + rays_file + " --hits " + hits_file + flags);
+    ASSERT_EQ(traced.exit_code, 0) << traced.output;
+    std::vector<Hit> hits = read_hits(hits_file);
+    ASSERT_EQ(hits.size(), rays.size());
+    std::vector<RefHit> ref = trace_reference_bvh(positions, rays);
+    HitComparison cmp;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      if (flags == " --any-hit") {  // any hit: hit exactly when the reference does (edges aside)
+        bool ref_hit = ref[i].prim != gpu::HIT_NONE && ref[i].margin > 1e-6;
+        if (ref_hit) EXPECT_NE(hits[i].prim, gpu::HIT_NONE) << "ray " << i;
+      } else {
+        compare_hit(positions, rays[i], hits[i], ref[i], cmp);
+      }
+    }
+    if (flags != " --any-hit") EXPECT_TRUE(cmp.exact()) << flags << ": " << cmp.summary();
+  }
+}
+
+TEST(Cli, RenderWritesPngAndReportsSizeAndTime) {
+  std::string out = temp_path("default.png");
+  RunResult r = run_vkrt("render -o " + out + " --width 64 --height 40");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(out + ": 64x40"), std::string::npos) << r.output;
+  std::ifstream png(out, std::ios::binary);
+  char magic[8] = {};
+  png.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(Cli, ErrorsNameTheFileAndExitNonZero) {
+  std::string bad = temp_path("bad.gltf");
+  std::ofstream(bad) << "{ this is not json";
+  RunResult r = run_vkrt("render " + bad + " -o " + temp_path("x.png"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find(bad), std::string::npos) << r.output;
+
+  RunResult missing = run_vkrt("render /nonexistent/scene.glb");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("/nonexistent/scene.glb"), std::string::npos) << missing.output;
+
+  std::string odd = temp_path("odd.bin");
+  std::ofstream(odd) << "12345";  // not a multiple of 32 bytes
+  RunResult rays = run_vkrt("trace " + bad + " --rays " + odd + " --hits " + temp_path("h.bin"));
+  EXPECT_EQ(rays.exit_code, 1);
+  EXPECT_NE(rays.output.find(odd), std::string::npos) << rays.output;
+
+  EXPECT_EQ(run_vkrt("render --width 0").exit_code, 1);
+  EXPECT_EQ(run_vkrt("render --builder nonsense").exit_code, 1);
+  EXPECT_EQ(run_vkrt("frobnicate").exit_code, 2);
+}
+
+TEST(Cli, InfoListsDevicesAndDeviceSelectionReportsMisses) {
+  RunResult info = run_vkrt("info");
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_NE(info.output.find("subgroup size"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("* [0]"), std::string::npos) << info.output;
+  RunResult by_index = run_vkrt("render -o " + temp_path("d.png") + " --width 8 --height 8 --device 0");
+  EXPECT_EQ(by_index.exit_code, 0) << by_index.output;
+  RunResult none = run_vkrt("render --device no-such-gpu");
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.output.find("no Vulkan device matches --device 'no-such-gpu'"), std::string::npos) << none.output;
+}
+
+// The validation layers are on in tests and their messages are captured
+// (test_main.cpp fails the process on any): provoke one on a private context.
+TEST(Validation, MessagesAreCaptured) {
+  ContextOptions options;
+  options.validation = true;
+  Context ctx(options);
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = 64;
+  info.usage = 0;  // invalid: VUID-VkBufferCreateInfo-usage-requiredbitmask
+  VkBuffer buffer = VK_NULL_HANDLE;
+  vkCreateBuffer(ctx.device(), &info, nullptr, &buffer);
+  if (buffer) vkDestroyBuffer(ctx.device(), buffer, nullptr);
+  auto messages = ctx.instance().take_validation_messages();
+  ASSERT_FALSE(messages.empty());
+  EXPECT_NE(messages[0].find("usage"), std::string::npos) << messages[0];
+}
+
+}  // namespace
+}  // namespace vkrt

@@ -1,31 +1,31 @@
 #version 460
-// Scan step of the radix sort (reduce-then-scan, Merrill & Grimshaw 2011):
-// one workgroup per row (pass, digit) of the digit-major histogram table
-// hist[pass][digit][tile] replaces the row by its exclusive scan over tiles
-// and writes the row's total to totals[pass][digit]. The scatter pass adds
-// the exclusive scan of totals over digits, so offset[digit][tile] is global.
+// Scan step of one radix sort pass (reduce-then-scan, Merrill & Grimshaw
+// 2011): one workgroup per digit replaces row hist[digit][*] by its
+// exclusive scan over tiles and writes the row's total to totals[digit].
+// radix_scatter adds the exclusive scan of totals over digits, so that
+// offset[digit][tile] is global.
 #extension GL_GOOGLE_include_directive : require
-#include "radix_sort.h"
 #include "radix_common.glsl"
 
 layout(local_size_x = RADIX_SCAN_WG) in;
 
 layout(std430, binding = 0) buffer Scratch { uint scratch[]; };
-layout(push_constant, std430) uniform Push { RadixPush push; };
 
 shared uint s_sum[RADIX_SCAN_WG];
 
 void main() {
-  uint row = gl_WorkGroupID.x;  // pass * RADIX_BUCKETS + digit
+  uvec2 diff_bits = uvec2(scratch[RADIX_DIFF_BITS_OFFSET], scratch[RADIX_DIFF_BITS_OFFSET + 1u]);
+  if (radix_pass_is_constant(diff_bits, push.pass)) return;  // radix_scatter copies
+  uint digit = gl_WorkGroupID.x;
   uint t = gl_LocalInvocationIndex;
-  uint base = RADIX_HIST_OFFSET + row * push.tiles;
+  uint row = RADIX_HIST_OFFSET + digit * push.tiles;
   uint per = (push.tiles + RADIX_SCAN_WG - 1u) / RADIX_SCAN_WG;
   uint begin = min(t * per, push.tiles);
   uint end = min(begin + per, push.tiles);
 
   // ---- Reduce: each invocation sums a run of consecutive tiles
   uint sum = 0u;
-  for (uint i = begin; i < end; ++i) sum += scratch[base + i];
+  for (uint i = begin; i < end; ++i) sum += scratch[row + i];
   s_sum[t] = sum;
   radix_sync();
 
@@ -37,15 +37,15 @@ void main() {
       s_sum[i] = running;
       running += v;
     }
-    scratch[row] = running;  // totals[pass][digit]
+    scratch[RADIX_TOTALS_OFFSET + digit] = running;
   }
   radix_sync();
 
   // ---- Downsweep: exclusive scan of the run, in place
   uint running = s_sum[t];
   for (uint i = begin; i < end; ++i) {
-    uint v = scratch[base + i];
-    scratch[base + i] = running;
+    uint v = scratch[row + i];
+    scratch[row + i] = running;
     running += v;
   }
 }

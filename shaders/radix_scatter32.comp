@@ -1,4 +1,4 @@
 #version 460
-// Radix sort scatter pass, 32-bit keys (see lib/radix_scatter.glsl).
+// Radix sort downsweep, 32-bit keys (see lib/radix_scatter.glsl).
 #extension GL_GOOGLE_include_directive : require
 #include "radix_scatter.glsl"

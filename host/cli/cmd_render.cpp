@@ -34,8 +34,11 @@ int run_render(int argc, char** argv) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   write_png(output, out.image);
   double mrays = out.gpu_ms > 0 ? double(width) * height / (out.gpu_ms * 1e3) : 0.0;
-  std::printf("%s: %ux%u, render %.1f ms GPU (%.2f Mrays/s), total %.1f ms\n", output.c_str(), width, height,
-              out.gpu_ms, mrays, total.ms());
+  double rays = double(width) * height;
+  double nodes = double((uint64_t(out.stats.nodes_visited_hi) << 32) | out.stats.nodes_visited_lo) / rays;
+  double tris = double((uint64_t(out.stats.tris_tested_hi) << 32) | out.stats.tris_tested_lo) / rays;
+  std::printf("%s: %ux%u, render %.1f ms GPU (%.2f Mrays/s, %.1f nodes and %.1f triangles per ray), total %.1f ms\n",
+              output.c_str(), width, height, out.gpu_ms, mrays, nodes, tris, total.ms());
   return 0;
 }
 

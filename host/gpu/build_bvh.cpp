@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "check.hpp"
+#include "gpu/lbvh_builder.hpp"
 
 namespace vkrt {
 namespace {
@@ -13,6 +14,8 @@ struct BuilderName {
 };
 
 constexpr BuilderName BUILDER_NAMES[] = {
+    {BuilderKind::Lbvh30, "lbvh"},
+    {BuilderKind::Lbvh63, "lbvh63"},
     {BuilderKind::SahSweep, "sah"},
     {BuilderKind::MedianObject, "median-object"},
     {BuilderKind::MedianSpatial, "median-spatial"},
@@ -54,7 +57,17 @@ bool is_gpu_builder(BuilderKind kind) { return kind == BuilderKind::Lbvh30 || ki
 
 BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind) {
   BuiltBvh out;
-  if (is_gpu_builder(kind)) throw Error("builder '" + builder_name(kind) + "' is not available yet");
+  if (is_gpu_builder(kind)) {
+    Buffer input = upload_lbvh_input(context, scene.positions);
+    LbvhTiming timing;
+    LbvhBuffers buffers = LbvhBuilder(context).build(input, scene.triangle_count(),
+                                                     kind == BuilderKind::Lbvh30 ? 30 : 63, &timing);
+    out.gpu = std::move(buffers.bvh);
+    out.host_ms = timing.host_ms;
+    out.gpu_ms = timing.gpu_ms;
+    out.passes = std::move(timing.passes);
+    return out;
+  }
   auto start = std::chrono::steady_clock::now();
   BuildInput input = make_build_input(scene.positions);
   Bvh bvh = build_cpu_bvh(input, cpu_builder(kind));

@@ -15,7 +15,7 @@ namespace vkrt {
 
 enum class BuilderKind { Lbvh30, Lbvh63, SahSweep, MedianObject, MedianSpatial };
 
-inline constexpr BuilderKind DEFAULT_BUILDER = BuilderKind::SahSweep;
+inline constexpr BuilderKind DEFAULT_BUILDER = BuilderKind::Lbvh30;
 
 // "lbvh", "lbvh63", "sah", "median-object", "median-spatial"; throws listing them.
 BuilderKind parse_builder(const std::string& name);

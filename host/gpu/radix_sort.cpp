@@ -15,18 +15,23 @@ namespace vkrt {
 static_assert(sizeof(gpu::RadixPush) == 16);
 static_assert(gpu::RADIX_BUCKETS == 1u << gpu::RADIX_DIGIT_BITS);
 static_assert(gpu::RADIX_MAX_PASSES * gpu::RADIX_DIGIT_BITS == 64);
-static_assert(gpu::RADIX_HIST_OFFSET == gpu::RADIX_MAX_PASSES * gpu::RADIX_BUCKETS);
-static_assert(gpu::RADIX_TILE == gpu::RADIX_SCATTER_WG * gpu::RADIX_ITEMS);
-static_assert(gpu::RADIX_TILE < 65536, "per-tile digit counters are 16-bit");
-static_assert(gpu::RADIX_BUCKETS % gpu::RADIX_SCATTER_WG == 0);
-static_assert((gpu::RADIX_BUCKETS / 2 * gpu::RADIX_SCATTER_WG + gpu::RADIX_BUCKETS + gpu::RADIX_SCATTER_WG) * 4 <=
-                  32768,
-              "radix_scatter's shared memory must fit the 32 KiB minimum limit");
-static_assert(RadixSort::MAX_TIMER_MARKS == 3 + gpu::RADIX_MAX_PASSES);
+static_assert(gpu::RADIX_TOTALS_OFFSET >= gpu::RADIX_DIFF_BITS_OFFSET + 2);
+static_assert(gpu::RADIX_HIST_OFFSET >= gpu::RADIX_TOTALS_OFFSET + gpu::RADIX_BUCKETS);
+static_assert(gpu::RADIX_TILE < 65536, "column offsets are 16-bit");
+static_assert(gpu::RADIX_TILE % gpu::RADIX_MAX_WG == 0 && gpu::RADIX_BUCKETS % gpu::RADIX_MAX_WG == 0);
+static_assert(gpu::RADIX_BUCKETS * gpu::RADIX_MAX_WG * 4 + 256 <= 32768,
+              "per-invocation digit counters must fit the 32 KiB minimum of shared memory");
+static_assert(RadixSort::MAX_TIMER_MARKS == 3 * gpu::RADIX_MAX_PASSES + 1);
 
 namespace {
 
 uint32_t tile_count(uint32_t n) { return (n + gpu::RADIX_TILE - 1) / gpu::RADIX_TILE; }
+
+uint32_t pick_workgroup_size(const Context& context, uint32_t requested) {
+  uint32_t wg = requested ? requested : context.info().type == "cpu" ? 8u : 16u;
+  CHECK_MSG(wg == 8 || wg == 16, "RadixSort: workgroup size must be 8 or 16, not " + std::to_string(wg));
+  return wg;
+}
 
 void copy_buffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize bytes) {
   VkBufferCopy region{0, 0, bytes};
@@ -35,28 +40,29 @@ void copy_buffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDe
 
 }  // namespace
 
-RadixSort::RadixSort(Context& context)
+RadixSort::RadixSort(Context& context, uint32_t workgroup_size)
     : context_(context),
-      hist32_(context, radix_hist32_spv, 2, sizeof(gpu::RadixPush)),
-      hist64_(context, radix_hist64_spv, 2, sizeof(gpu::RadixPush)),
+      workgroup_size_(pick_workgroup_size(context, workgroup_size)),
+      hist32_(context, radix_hist32_spv, 2, sizeof(gpu::RadixPush), {{{gpu::RADIX_SPEC_WG, workgroup_size_}}}),
+      hist64_(context, radix_hist64_spv, 2, sizeof(gpu::RadixPush), {{{gpu::RADIX_SPEC_WG, workgroup_size_}}}),
       scan_(context, radix_scan_spv, 1, sizeof(gpu::RadixPush)),
-      scatter32_(context, radix_scatter32_spv, 5, sizeof(gpu::RadixPush)),
-      scatter64_(context, radix_scatter64_spv, 5, sizeof(gpu::RadixPush)) {}
+      scatter32_(context, radix_scatter32_spv, 5, sizeof(gpu::RadixPush), {{{gpu::RADIX_SPEC_WG, workgroup_size_}}}),
+      scatter64_(context, radix_scatter64_spv, 5, sizeof(gpu::RadixPush), {{{gpu::RADIX_SPEC_WG, workgroup_size_}}}) {}
 
 uint32_t RadixSort::pass_count(uint32_t key_bits) {
   return (key_bits + gpu::RADIX_DIGIT_BITS - 1) / gpu::RADIX_DIGIT_BITS;
 }
 
-uint64_t RadixSort::scratch_bytes(uint32_t n, bool keys64) {
-  uint64_t passes = keys64 ? 8 : 4;
-  return 4 * (uint64_t(gpu::RADIX_HIST_OFFSET) + passes * gpu::RADIX_BUCKETS * tile_count(n));
+uint64_t RadixSort::scratch_bytes(uint32_t n) const {
+  uint64_t per_tile = gpu::RADIX_BUCKETS + gpu::RADIX_BUCKETS * workgroup_size_ / 2;  // hist + columns
+  return 4 * (gpu::RADIX_HIST_OFFSET + per_tile * tile_count(n));
 }
 
 RadixSortScratch RadixSort::make_scratch(uint32_t n, bool keys64) const {
   RadixSortScratch s;
   s.temp_keys = Buffer(context_, uint64_t(n) * (keys64 ? 8 : 4), STORAGE_USAGE, MemoryKind::DeviceLocal);
   s.temp_values = Buffer(context_, uint64_t(n) * 4, STORAGE_USAGE, MemoryKind::DeviceLocal);
-  s.scratch = Buffer(context_, scratch_bytes(n, keys64), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  s.scratch = Buffer(context_, scratch_bytes(n), STORAGE_USAGE, MemoryKind::DeviceLocal);
   s.capacity = n;
   s.keys64 = keys64;
   return s;
@@ -65,16 +71,14 @@ RadixSortScratch RadixSort::make_scratch(uint32_t n, bool keys64) const {
 void RadixSort::check_sizes(const Buffer& keys, const Buffer& values, const Buffer& temp_keys,
                             const Buffer& temp_values, const Buffer& scratch, uint32_t n, uint32_t key_bits,
                             bool keys64) const {
-  CHECK_MSG(key_bits <= (keys64 ? 64u : 32u), "RadixSort: key_bits " + std::to_string(key_bits) +
-                                                   " exceeds the key width");
+  CHECK_MSG(key_bits <= (keys64 ? 64u : 32u),
+            "RadixSort: key_bits " + std::to_string(key_bits) + " exceeds the key width");
   CHECK_MSG(n <= 0x80000000u, "RadixSort: at most 2^31 pairs");
   uint64_t key_bytes = uint64_t(n) * (keys64 ? 8 : 4);
   CHECK_MSG(keys.size() >= key_bytes && temp_keys.size() >= key_bytes, "RadixSort: key buffer too small");
   CHECK_MSG(values.size() >= uint64_t(n) * 4 && temp_values.size() >= uint64_t(n) * 4,
             "RadixSort: value buffer too small");
-  uint64_t hist = 4 * (uint64_t(gpu::RADIX_HIST_OFFSET) +
-                       uint64_t(pass_count(key_bits)) * gpu::RADIX_BUCKETS * tile_count(n));
-  CHECK_MSG(scratch.size() >= hist, "RadixSort: scratch buffer too small (see make_scratch)");
+  CHECK_MSG(scratch.size() >= scratch_bytes(n), "RadixSort: scratch buffer too small (see make_scratch)");
 }
 
 void RadixSort::record(VkCommandBuffer cmd, const Buffer& keys, const Buffer& values, const Buffer& temp_keys,
@@ -93,26 +97,28 @@ void RadixSort::record(VkCommandBuffer cmd, const Buffer& keys, const Buffer& va
   split_groups(tiles, context_.info().max_workgroup_count_x, groups_x, groups_y);
   gpu::RadixPush push{n, tiles, key_bits, 0};
   compute_barrier(cmd);  // the caller's writes of keys and values
+  vkCmdFillBuffer(cmd, scratch.get(), 4 * gpu::RADIX_DIFF_BITS_OFFSET, 8, 0);  // diff bits
+  compute_barrier(cmd);
 
-  // ---- Reduce: histograms of all passes, one read of the keys
+  // ---- Descriptor sets: even passes read keys/values, odd passes temp
   ComputePipeline& hist = keys64 ? hist64_ : hist32_;
-  sets_.push_back(hist.bind({&keys, &scratch}));
-  hist.dispatch_groups(cmd, sets_.back(), &push, groups_x, groups_y);
-  mark("sort.hist");
-
-  // ---- Scan: one workgroup per (pass, digit) row
-  sets_.push_back(scan_.bind({&scratch}));
-  scan_.dispatch_groups(cmd, sets_.back(), &push, passes * gpu::RADIX_BUCKETS);
-  mark("sort.scan");
-
-  // ---- Scatter: even passes keys -> temp, odd passes temp -> keys
   ComputePipeline& scatter = keys64 ? scatter64_ : scatter32_;
+  sets_.push_back(hist.bind({&keys, &scratch}));
+  sets_.push_back(hist.bind({&temp_keys, &scratch}));
+  sets_.push_back(scan_.bind({&scratch}));
   sets_.push_back(scatter.bind({&keys, &values, &temp_keys, &temp_values, &scratch}));
   sets_.push_back(scatter.bind({&temp_keys, &temp_values, &keys, &values, &scratch}));
+
+  // ---- One pass per digit: upsweep, scan, downsweep (Merrill & Grimshaw 2011)
   for (uint32_t p = 0; p < passes; ++p) {
     push.pass = p;
-    scatter.dispatch_groups(cmd, sets_[2 + (p & 1)], &push, groups_x, groups_y);
-    mark("sort.pass" + std::to_string(p));
+    std::string suffix = std::to_string(p);
+    hist.dispatch_groups(cmd, sets_[p & 1], &push, groups_x, groups_y);
+    mark("sort.hist" + suffix);
+    scan_.dispatch_groups(cmd, sets_[2], &push, gpu::RADIX_BUCKETS);
+    mark("sort.scan" + suffix);
+    scatter.dispatch_groups(cmd, sets_[3 + (p & 1)], &push, groups_x, groups_y);
+    mark("sort.scatter" + suffix);
   }
 
   // ---- An odd number of passes left the result in temp: copy it back
@@ -144,7 +150,8 @@ void sort_pairs(Context& context, std::vector<Key>& keys, std::vector<uint32_t>&
   RadixSortScratch scratch = sort.make_scratch(n, keys64);
   Buffer key_buffer = make_storage_buffer(context, std::span<const Key>(keys));
   Buffer value_buffer = make_storage_buffer(context, std::span<const uint32_t>(values));
-  context.submit_and_wait([&](VkCommandBuffer cmd) { sort.record(cmd, key_buffer, value_buffer, scratch, n, key_bits); });
+  context.submit_and_wait(
+      [&](VkCommandBuffer cmd) { sort.record(cmd, key_buffer, value_buffer, scratch, n, key_bits); });
   keys = download<Key>(context, key_buffer, n);
   values = download<uint32_t>(context, value_buffer, n);
 }

@@ -1,0 +1,78 @@
+#include "gpu/lbvh_builder.hpp"
+
+#include <chrono>
+#include <numeric>
+
+#include "bvh/lbvh_reference.hpp"
+#include "check.hpp"
+
+namespace vkrt {
+
+Buffer upload_lbvh_input(Context& context, std::span<const glm::vec3> positions) {
+  std::vector<glm::vec3> canonical = lbvh::canonical_positions(positions);
+  Bvh identity;
+  identity.prim_ids.resize(canonical.size() / 3);
+  std::iota(identity.prim_ids.begin(), identity.prim_ids.end(), 0u);
+  auto triangles = leaf_ordered_triangles(canonical, identity);
+  return make_storage_buffer(context, std::span<const gpu::GpuTriangle>(triangles));
+}
+
+LbvhBuilder::LbvhBuilder(Context& context)
+    : context_(context), bounds_(context), morton_(context), sort_(context), karras_(context), fit_(context) {}
+
+LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhTiming* timing,
+                               LbvhStage stop_after) {
+  CHECK(morton_bits == 30 || morton_bits == 63);
+  if (morton_bits == 63 && !context_.int64_enabled())
+    throw Error("builder lbvh63 needs the shaderInt64 device feature, which " + context_.info().name + " lacks");
+  bool keys64 = morton_bits == 63;
+  uint32_t internal = n > 1 ? n - 1 : n;  // node 0 exists for n = 1 (one leaf, one empty child)
+  auto storage = [&](uint64_t bytes) { return Buffer(context_, bytes, STORAGE_USAGE, MemoryKind::DeviceLocal); };
+
+  LbvhBuffers b;
+  b.bounds = storage(sizeof(gpu::LbvhBounds));
+  b.keys = storage(uint64_t(n) * (keys64 ? 8 : 4));
+  b.values = storage(uint64_t(n) * 4);
+  b.sort = sort_.make_scratch(n, keys64);
+  b.parents = storage(uint64_t(n > 0 ? 2 * n - 1 : 0) * 4);
+  b.counters = storage(uint64_t(internal) * 4);
+  b.bvh.nodes = storage(uint64_t(internal) * sizeof(BvhNode));
+  b.bvh.triangles = storage(uint64_t(n) * sizeof(gpu::GpuTriangle));
+  b.bvh.node_count = internal;
+  b.bvh.triangle_count = n;
+  if (n == 0) return b;
+
+  GpuTimer timer(context_, 8 + RadixSort::MAX_TIMER_MARKS);
+  std::vector<DescriptorSet> sets;
+  auto start = std::chrono::steady_clock::now();
+  context_.submit_and_wait([&](VkCommandBuffer cmd) {
+    timer.reset(cmd);
+    // ---- bounds and Morton codes ----
+    bounds_.record(cmd, input, b.bounds, n, morton_bits, sets);
+    timer.mark(cmd, "bounds");
+    compute_barrier(cmd);
+    morton_.record(cmd, input, b.bounds, b.keys, b.values, n, morton_bits, sets);
+    timer.mark(cmd, "morton");
+    if (stop_after == LbvhStage::Morton) return;
+    // ---- sort (marks sort.*), then hierarchy and boxes ----
+    compute_barrier(cmd);
+    sort_.record(cmd, b.keys, b.values, b.sort, n, morton_bits, &timer);
+    if (stop_after == LbvhStage::Sort) return;
+    compute_barrier(cmd);
+    karras_.record(cmd, b.keys, b.bvh.nodes, b.parents, n, morton_bits, sets);
+    timer.mark(cmd, "karras");
+    if (stop_after == LbvhStage::Karras) return;
+    compute_barrier(cmd);
+    fit_.record(cmd, input, b.values, b.parents, b.bvh.nodes, b.counters, b.bvh.triangles, n, sets);
+    timer.mark(cmd, "fit_boxes");
+    compute_barrier(cmd);
+  });
+  if (timing) {
+    timing->host_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    timing->passes = timer.pass_ms();
+    timing->gpu_ms = timer.total_ms();
+  }
+  return b;
+}
+
+}  // namespace vkrt

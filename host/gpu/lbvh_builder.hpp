@@ -1,0 +1,58 @@
+// The GPU LBVH builder: bounds -> Morton codes -> radix sort -> Karras
+// hierarchy -> bottom-up boxes, recorded into one command buffer with no
+// host round trip. Output in the traversal's node layout (bvh_node.h):
+// n - 1 nodes (one for n = 1), leaves of one triangle each, triangles in
+// Morton order with their primitive ids.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gpu/gpu_bvh.hpp"
+#include "gpu/lbvh_passes.hpp"
+#include "gpu/radix_sort.hpp"
+#include "vk/gpu_timer.hpp"
+
+namespace vkrt {
+
+// Where to stop (tests compare each stage with its CPU reference).
+enum class LbvhStage { Morton, Sort, Karras, Complete };
+
+// Every buffer of a build, so that tests can read each stage's output.
+struct LbvhBuffers {
+  Buffer bounds;          // LbvhBounds
+  Buffer keys;            // Morton codes (sorted after the sort stage)
+  Buffer values;          // primitive ids (sorted with the keys)
+  RadixSortScratch sort;
+  Buffer parents;         // 2n - 1: internal nodes, then leaves
+  Buffer counters;        // n - 1 arrival counters of the box pass
+  GpuBvh bvh;             // nodes and leaf-ordered triangles
+};
+
+struct LbvhTiming {
+  double host_ms = 0;  // submit to finish, wall time
+  double gpu_ms = 0;   // sum of the passes (timestamps)
+  std::vector<std::pair<std::string, double>> passes;
+};
+
+class LbvhBuilder {
+ public:
+  explicit LbvhBuilder(Context& context);
+
+  // `input` holds n GpuTriangles in scene order (primitive id in v0.w, no -0).
+  LbvhBuffers build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhTiming* timing = nullptr,
+                    LbvhStage stop_after = LbvhStage::Complete);
+
+ private:
+  Context& context_;
+  LbvhBoundsPass bounds_;
+  MortonPass morton_;
+  RadixSort sort_;
+  KarrasPass karras_;
+  FitBoxesPass fit_;
+};
+
+// Scene-order input triangles for the builder: canonical (-0 -> +0) positions, id in v0.w.
+Buffer upload_lbvh_input(Context& context, std::span<const glm::vec3> positions);
+
+}  // namespace vkrt

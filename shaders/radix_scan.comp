@@ -17,7 +17,7 @@ void main() {
   uvec2 diff_bits = uvec2(scratch[RADIX_DIFF_BITS_OFFSET], scratch[RADIX_DIFF_BITS_OFFSET + 1u]);
   if (radix_pass_is_constant(diff_bits, push.pass)) return;  // radix_scatter copies
   uint digit = gl_WorkGroupID.x;
-  uint t = gl_LocalInvocationIndex;
+  uint t = gl_LocalInvocationID.x;
   uint row = RADIX_HIST_OFFSET + digit * push.tiles;
   uint per = (push.tiles + RADIX_SCAN_WG - 1u) / RADIX_SCAN_WG;
   uint begin = min(t * per, push.tiles);

@@ -19,7 +19,7 @@ void print_device(const DeviceInfo& d, bool selected) {
   std::printf("      subgroup size: %u (basic %s, arithmetic %s, ballot %s, shuffle %s)\n", d.subgroup_size,
               yes_no(d.subgroup_basic), yes_no(d.subgroup_arithmetic), yes_no(d.subgroup_ballot),
               yes_no(d.subgroup_shuffle));
-  std::printf("      shaderInt64: %s (63-bit Morton codes)\n", yes_no(d.shader_int64));
+  std::printf("      shaderInt64: %s (not required: 64-bit keys use 32-bit words)\n", yes_no(d.shader_int64));
   std::printf("      timestamps: %s (%u valid bits, %.3f ns/tick)\n", yes_no(d.timestamp_valid_bits > 0),
               d.timestamp_valid_bits, d.timestamp_period_ns);
   std::printf("      ray query + acceleration structures: %s (driver comparison)\n", yes_no(d.ray_query));

@@ -15,8 +15,8 @@ int run_render(int argc, char** argv) {
   if (args.positional().size() > 1) throw Error("render takes at most one scene");
   std::string scene_path = args.positional().empty() ? "" : args.positional()[0];
   std::string output = args.value_or("-o", "out/render.png");
-  uint32_t width = args.uint_or("--width", 640, 1, 16384);
-  uint32_t height = args.uint_or("--height", 480, 1, 16384);
+  uint32_t width = args.uint_or("--width", 512, 1, 16384);
+  uint32_t height = args.uint_or("--height", 512, 1, 16384);
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
 
   Stopwatch total;

@@ -17,8 +17,10 @@ commands:
   trace SCENE --rays FILE --hits FILE [--builder B] [--any-hit] [--device D]
                                                   trace binary rays, write binary hits (docs/formats.md)
   export-triangles SCENE FILE                     write the scene's triangles (docs/formats.md)
+  build-stats SCENE... [--builder LIST] [--reps N] [--json FILE]
+                                                  build times per pass, nodes, depth, memory, SAH cost
 common options: --device NAME|INDEX, --validation (Vulkan validation layers)
-builders: lbvh, lbvh63, sah, median-object, median-spatial
+builders: lbvh (default), lbvh63, sah, median-object, median-spatial
 )";
 
 int run(const std::string& command, int argc, char** argv) {
@@ -27,6 +29,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "render") return vkrt::cli::run_render(argc, argv);
     if (command == "trace") return vkrt::cli::run_trace(argc, argv);
     if (command == "export-triangles") return vkrt::cli::run_export_triangles(argc, argv);
+    if (command == "build-stats") return vkrt::cli::run_build_stats(argc, argv);
     std::cerr << "vkrt: unknown command '" << command << "'\n" << USAGE;
     return 2;
   } catch (const std::exception& e) {

@@ -23,8 +23,6 @@ LbvhBuilder::LbvhBuilder(Context& context)
 LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhTiming* timing,
                                LbvhStage stop_after) {
   CHECK(morton_bits == 30 || morton_bits == 63);
-  if (morton_bits == 63 && !context_.int64_enabled())
-    throw Error("builder lbvh63 needs the shaderInt64 device feature, which " + context_.info().name + " lacks");
   bool keys64 = morton_bits == 63;
   uint32_t internal = n > 1 ? n - 1 : n;  // node 0 exists for n = 1 (one leaf, one empty child)
   auto storage = [&](uint64_t bytes) { return Buffer(context_, bytes, STORAGE_USAGE, MemoryKind::DeviceLocal); };

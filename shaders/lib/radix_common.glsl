@@ -37,6 +37,10 @@ bool radix_pass_is_constant(uvec2 diff_bits, uint pass) {
 // Start of columns[tile][digit][invocation] in the scratch buffer.
 uint radix_column_offset(uint tiles) { return RADIX_HIST_OFFSET + RADIX_BUCKETS * tiles; }
 
+// Workgroups are 1D: gl_LocalInvocationID.x is the invocation's index. (On
+// lavapipe, gl_LocalInvocationIndex read after a barrier made the
+// scatter loop 3-4x slower.)
+
 // Index of this workgroup when the host split the groups over x and y.
 uint radix_tile_id() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x; }
 

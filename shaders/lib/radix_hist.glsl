@@ -22,9 +22,9 @@ shared uvec2 s_diff_bits[WG];
 
 // ---- Pass 0: OR the tile's key ^ key[0] into the global diff bits
 void publish_diff_bits(uvec2 diff_bits) {
-  s_diff_bits[gl_LocalInvocationIndex] = diff_bits;
+  s_diff_bits[gl_LocalInvocationID.x] = diff_bits;
   radix_sync();
-  if (gl_LocalInvocationIndex == 0u) {
+  if (gl_LocalInvocationID.x == 0u) {
     for (uint i = 1u; i < WG; ++i) diff_bits |= s_diff_bits[i];
     if (diff_bits.x != 0u) atomicOr(scratch[RADIX_DIFF_BITS_OFFSET], diff_bits.x);
     if (diff_bits.y != 0u) atomicOr(scratch[RADIX_DIFF_BITS_OFFSET + 1u], diff_bits.y);
@@ -38,7 +38,7 @@ void main() {
     uvec2 diff_bits = uvec2(scratch[RADIX_DIFF_BITS_OFFSET], scratch[RADIX_DIFF_BITS_OFFSET + 1u]);
     if (radix_pass_is_constant(diff_bits, push.pass)) return;  // uniform: radix_scatter copies
   }
-  uint t = gl_LocalInvocationIndex;
+  uint t = gl_LocalInvocationID.x;
 
   // ---- Count the digits of this invocation's keys in its own column
   for (uint d = 0u; d < RADIX_BUCKETS; ++d) s_count[d * WG + t] = 0u;

@@ -27,7 +27,7 @@ shared uint s_sum[WG];
 // ---- A pass whose digit is the same for every key permutes nothing: copy,
 // so that where the result lies never depends on the data.
 void copy_tile(uint begin, uint end) {
-  for (uint i = begin + gl_LocalInvocationIndex; i < end; i += WG) {
+  for (uint i = begin + gl_LocalInvocationID.x; i < end; i += WG) {
     dst_keys[i] = src_keys[i];
     dst_values[i] = src_values[i];
   }
@@ -36,7 +36,7 @@ void copy_tile(uint begin, uint end) {
 // ---- Positions: exclusive scan of totals over digits (base), plus the
 // tile's scanned histogram, plus the invocation's column offset
 void load_positions(uint tile) {
-  uint t = gl_LocalInvocationIndex;
+  uint t = gl_LocalInvocationID.x;
   uint first = t * DIGITS_PER_INVOCATION;
   uint sum = 0u;
   for (uint k = 0u; k < DIGITS_PER_INVOCATION; ++k) sum += scratch[RADIX_TOTALS_OFFSET + first + k];
@@ -61,7 +61,7 @@ void load_positions(uint tile) {
 void main() {
   uint tile = radix_tile_id();
   if (tile >= push.tiles) return;  // whole workgroup: padding of a 2D split
-  uint t = gl_LocalInvocationIndex;
+  uint t = gl_LocalInvocationID.x;
   uint tile_begin = tile * RADIX_TILE;
   uint tile_end = min(tile_begin + RADIX_TILE, push.n);
   uvec2 diff_bits = uvec2(scratch[RADIX_DIFF_BITS_OFFSET], scratch[RADIX_DIFF_BITS_OFFSET + 1u]);

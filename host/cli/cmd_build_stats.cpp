@@ -1,0 +1,122 @@
+// vkrt build-stats: per scene and builder, build times (GPU passes by
+// timestamps, host wall time; median and min-max over --reps after one
+// warm-up), nodes, depth, memory, SAH cost and its ratio to the CPU sweep SAH.
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bvh/metrics.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/summary_stats.hpp"
+#include "gpu/build_bvh.hpp"
+
+namespace vkrt::cli {
+namespace {
+
+std::vector<BuilderKind> parse_builder_list(const std::string& list) {
+  std::vector<BuilderKind> out;
+  std::stringstream s(list);
+  for (std::string name; std::getline(s, name, ',');)
+    if (!name.empty()) out.push_back(parse_builder(name));
+  if (out.empty()) throw Error("--builder needs at least one builder");
+  return out;
+}
+
+struct Record {
+  std::string scene, builder;
+  uint32_t triangles = 0;
+  Summary gpu_ms, host_ms;
+  std::map<std::string, double> passes;  // median per pass
+  BvhMetrics metrics;
+  double sah_ratio = 0;
+};
+
+Record measure(Context& context, const Scene& scene, BuilderKind kind, uint32_t reps) {
+  Record r;
+  r.scene = scene.source;
+  r.builder = builder_name(kind);
+  r.triangles = scene.triangle_count();
+  std::vector<double> gpu, host;
+  std::map<std::string, std::vector<double>> passes;
+  for (uint32_t rep = 0; rep <= reps; ++rep) {  // rep 0 is the warm-up
+    BuiltBvh built = build_bvh(context, scene, kind);
+    if (rep == 0) {
+      r.metrics = built.host ? compute_metrics(*built.host) : compute_metrics(download_bvh(context, built.gpu));
+      continue;
+    }
+    gpu.push_back(built.gpu_ms);
+    host.push_back(built.host_ms);
+    for (const auto& [name, ms] : built.passes) passes[name].push_back(ms);
+  }
+  r.gpu_ms = summarize(gpu);
+  r.host_ms = summarize(host);
+  for (auto& [name, values] : passes) r.passes[name] = summarize(values).median;
+  return r;
+}
+
+nlohmann::json to_json(const Record& r) {
+  return {{"scene", r.scene},
+          {"builder", r.builder},
+          {"triangles", r.triangles},
+          {"gpu_ms", r.gpu_ms.median},
+          {"gpu_ms_min", r.gpu_ms.min},
+          {"gpu_ms_max", r.gpu_ms.max},
+          {"host_ms", r.host_ms.median},
+          {"host_ms_min", r.host_ms.min},
+          {"host_ms_max", r.host_ms.max},
+          {"passes", r.passes},
+          {"nodes", r.metrics.nodes},
+          {"leaves", r.metrics.leaves},
+          {"depth", r.metrics.max_depth},
+          {"bytes", r.metrics.bytes},
+          {"sah_cost", r.metrics.sah_cost},
+          {"sah_ratio", r.sah_ratio}};
+}
+
+void print(const Record& r) {
+  std::printf("%-28s %-15s %9u  gpu %8.2f ms [%7.2f-%7.2f]  host %8.2f ms [%7.2f-%7.2f]  nodes %8u  depth %3u  "
+              "%7.2f MiB  SAH %8.3f (x%.3f)\n",
+              r.scene.substr(r.scene.find_last_of('/') + 1).c_str(), r.builder.c_str(), r.triangles, r.gpu_ms.median,
+              r.gpu_ms.min, r.gpu_ms.max, r.host_ms.median, r.host_ms.min, r.host_ms.max, r.metrics.nodes,
+              r.metrics.max_depth, double(r.metrics.bytes) / (1 << 20), r.metrics.sah_cost, r.sah_ratio);
+  if (!r.passes.empty()) {
+    std::printf("%44s", "passes:");
+    for (const auto& [name, ms] : r.passes) std::printf(" %s %.2f", name.c_str(), ms);
+    std::printf(" ms\n");
+  }
+}
+
+}  // namespace
+
+int run_build_stats(int argc, char** argv) {
+  Args args(argc, argv, 2, with_common_valued({"--builder", "--reps", "--json"}), with_common_flags({}));
+  if (args.positional().empty()) throw Error("build-stats needs at least one SCENE");
+  std::vector<BuilderKind> builders = parse_builder_list(args.value_or("--builder", "lbvh,lbvh63,sah,median-object,median-spatial"));
+  uint32_t reps = args.uint_or("--reps", 5, 1, 1000);
+  Context context(context_options(args));
+  std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
+              context.info().driver_info.c_str());
+  nlohmann::json records = nlohmann::json::array();
+  for (const std::string& path : args.positional()) {
+    Scene scene = load_scene_logged(path);
+    double sweep_cost = compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
+    for (BuilderKind kind : builders) {
+      Record r = measure(context, scene, kind, reps);
+      r.sah_ratio = sweep_cost > 0 ? r.metrics.sah_cost / sweep_cost : 0.0;
+      print(r);
+      records.push_back(to_json(r));
+    }
+  }
+  if (auto json = args.value("--json")) {
+    std::ofstream out(*json);
+    if (!out) throw Error(*json + ": cannot create file");
+    out << records.dump(1) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace vkrt::cli

@@ -205,6 +205,49 @@ TEST(HardCases, TiesGoToTheLowerPrimitiveId) {
   }
 }
 
+TEST(HardCases, TiesOnASharedEdgeGoToTheLowerIdWhateverTheVisitOrder) {
+  // Two triangles in z = 0 sharing the edge x = 0.5; rays straight down
+  // through the edge hit both at exactly t = 1. Every builder puts the one
+  // with the lower centroid x, id 1, in the first child slot, so it is
+  // found first: the tie rule must still pick id 0.
+  std::vector<vec3> p = {{0.5f, 0, 0}, {1, 0, 0}, {0.5f, 1, 0},   // id 0, x >= 0.5
+                         {0, 0, 0}, {0.5f, 0, 0}, {0.5f, 1, 0}};  // id 1, x <= 0.5
+  std::vector<Ray> rays;
+  for (int i = 1; i < 64; ++i)
+    rays.push_back({glm::vec4(0.5f, i / 64.0f, 1.0f, 0.0f), glm::vec4(0, 0, -1, INFINITY)});
+  TracePass pass(test::context());
+  for (BuilderKind k : test::available_builders()) {
+    SCOPED_TRACE(builder_name(k));
+    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
+    auto hits = pass.trace(built.gpu, rays, false).hits;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      ASSERT_EQ(hits[i].prim, 0u) << "ray " << i;
+      ASSERT_EQ(hits[i].t, 1.0f) << "ray " << i;
+    }
+  }
+}
+
+TEST(HardCases, AxisParallelRaysInABoxFacePlaneEnterTheBox) {
+  // Rays straight down at x = 0.5 (the box's max x) and x = 0 (its min x),
+  // direction x exactly 0 (and -0): they touch the triangle only on its
+  // edges, which the watertight test accepts, so the box must not be culled.
+  std::vector<vec3> p = {{0, 0, 0}, {0.5f, 0, 0}, {0.5f, 1, 0}, {2, 2, 2}, {3, 2, 2}, {2, 3, 2}};
+  std::vector<Ray> rays;
+  for (int i = 1; i < 32; ++i)
+    for (float dx : {0.0f, -0.0f}) {
+      float y = i / 32.0f;
+      rays.push_back({glm::vec4(0.5f, y, 1.0f, 0.0f), glm::vec4(dx, 0, -1, INFINITY)});
+      rays.push_back({glm::vec4(0.0f, 0.0f, 1.0f, 0.0f), glm::vec4(dx, -0.0f, -1, INFINITY)});  // the vertex at lo
+    }
+  TracePass pass(test::context());
+  for (BuilderKind k : test::available_builders()) {
+    SCOPED_TRACE(builder_name(k));
+    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
+    auto hits = pass.trace(built.gpu, rays, false).hits;
+    for (size_t i = 0; i < rays.size(); ++i) ASSERT_EQ(hits[i].prim, 0u) << "ray " << i;
+  }
+}
+
 TEST(HardCases, EmptyAndSingleTriangleScenes) {
   std::vector<Ray> rays = rays_down_through_pixels(16);
   TracePass pass(test::context());

@@ -17,7 +17,8 @@ void LbvhBoundsPass::record(VkCommandBuffer cmd, const Buffer& triangles, const 
   compute_barrier(cmd);
   gpu::LbvhPush push{count, morton_bits, 0, 0};
   sets.push_back(reduce_.bind({&triangles, &bounds}));
-  reduce_.dispatch(cmd, sets.back(), &push, count, gpu::LBVH_WORKGROUP_SIZE);
+  reduce_.dispatch(cmd, sets.back(), &push, (uint64_t(count) + gpu::LBVH_BOUNDS_ITEMS - 1) / gpu::LBVH_BOUNDS_ITEMS,
+                   gpu::LBVH_WORKGROUP_SIZE);
   compute_barrier(cmd);
   sets.push_back(finalize_.bind({&bounds}));
   finalize_.dispatch_groups(cmd, sets.back(), &push, 1);

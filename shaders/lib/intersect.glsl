@@ -52,25 +52,39 @@ bool intersect_triangle_watertight(WatertightRay r, vec3 v0, vec3 v1, vec3 v2, f
   return true;
 }
 
-// Per-ray setup of the slab test. A zero direction component is replaced by
-// +-1e-30 (sign kept, -0 included) so that no 0 * inf = NaN can arise.
-vec3 safe_inverse(vec3 dir) {
-  vec3 d = dir;
-  for (int i = 0; i < 3; ++i)
-    if (abs(dir[i]) < 1e-30) d[i] = (floatBitsToUint(dir[i]) >> 31) != 0u ? -1e-30 : 1e-30;
-  return 1.0 / d;
+// Per-ray setup of the slab test. Direction components below FLT_MIN
+// (zero, -0, denormals) count as zero: the ray is parallel to that slab.
+struct SlabRay {
+  vec3 origin;
+  vec3 inv_dir;     // 1 / dir where not parallel (finite), else 0
+  bvec3 parallel;   // dir component counted as zero
+};
+
+const float FLT_MIN_NORMAL = 1.17549435e-38;
+
+SlabRay make_slab_ray(vec3 origin, vec3 dir) {
+  SlabRay r;
+  r.origin = origin;
+  r.parallel = lessThan(abs(dir), vec3(FLT_MIN_NORMAL));
+  r.inv_dir = mix(1.0 / dir, vec3(0.0), r.parallel);
+  return r;
 }
 
 // Robust slab test (Ize, "Robust BVH Ray Traversal", JCGT 2(2), 2013): far
 // distances are scaled by 1 + 2 gamma(3) so rounding cannot cull a box the
 // ray touches; (b - o) * inv_d avoids the cancellation of fma(b, inv_d, -o * inv_d).
+// A slab parallel to the ray contains it for all t when lo <= o <= hi
+// (inclusive: a ray in a face plane is inside), and for no t otherwise;
+// selects, not min/max, keep NaN and 0 * inf out of the comparison.
 const float ROBUST_FAR_SCALE = 1.0000003576278687;  // 1 + 2 * gamma(3), gamma(n) = n eps / (1 - n eps)
+const float INF = 1.0 / 0.0;
 
-bool intersect_box(vec3 origin, vec3 inv_dir, vec3 lo, vec3 hi, float tmin, float tmax, out float tnear) {
-  vec3 t0 = (lo - origin) * inv_dir;
-  vec3 t1 = (hi - origin) * inv_dir;
-  vec3 tn = min(t0, t1);
-  vec3 tf = max(t0, t1);
+bool intersect_box(SlabRay r, vec3 lo, vec3 hi, float tmin, float tmax, out float tnear) {
+  vec3 t0 = (lo - r.origin) * r.inv_dir;
+  vec3 t1 = (hi - r.origin) * r.inv_dir;
+  bvec3 inside = bvec3(uvec3(greaterThanEqual(r.origin, lo)) & uvec3(lessThanEqual(r.origin, hi)));
+  vec3 tn = mix(min(t0, t1), mix(vec3(INF), vec3(-INF), inside), r.parallel);
+  vec3 tf = mix(max(t0, t1), mix(vec3(-INF), vec3(INF), inside), r.parallel);
   tnear = max(max(tn.x, tn.y), max(tn.z, tmin));
   float tfar = min(min(tf.x, tf.y), min(tf.z, tmax)) * ROBUST_FAR_SCALE;
   return tnear <= tfar;  // flat boxes give tnear == tfar

@@ -51,7 +51,7 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
       dir == vec3(0.0))
     return result;
   result.hit.t = ray.dir_tmax.w;  // the current upper bound; reset to inf on a miss
-  vec3 inv_dir = safe_inverse(dir);
+  SlabRay sr = make_slab_ray(origin, dir);
   WatertightRay wr = make_watertight_ray(origin, dir);
 
   uint stack[TRAVERSAL_STACK_SIZE];
@@ -63,8 +63,8 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
     float tnear0, tnear1;
     bool hit0 = n.child[0].count != 0u || n.child[0].ref != BVH_EMPTY;
     bool hit1 = n.child[1].count != 0u || n.child[1].ref != BVH_EMPTY;
-    hit0 = hit0 && intersect_box(origin, inv_dir, n.child[0].lo, n.child[0].hi, tmin, result.hit.t, tnear0);
-    hit1 = hit1 && intersect_box(origin, inv_dir, n.child[1].lo, n.child[1].hi, tmin, result.hit.t, tnear1);
+    hit0 = hit0 && intersect_box(sr, n.child[0].lo, n.child[0].hi, tmin, result.hit.t, tnear0);
+    hit1 = hit1 && intersect_box(sr, n.child[1].lo, n.child[1].hi, tmin, result.hit.t, tnear1);
 
     // Leaves are intersected at once; internal children are visited nearest first.
     if (hit0 && n.child[0].count != 0u) {

@@ -9,6 +9,7 @@
 VKRT_NAMESPACE_BEGIN
 
 VKRT_CONST(uint, LBVH_WORKGROUP_SIZE, 256u);
+VKRT_CONST(uint, LBVH_BOUNDS_ITEMS, 16u);  // triangles per invocation of the bounds pass
 
 // Scene and centroid bounds as order-preserving uint encodings of floats
 // (see float_to_ordered in lbvh_common.glsl), so that a reduction is a set

@@ -18,19 +18,20 @@ layout(push_constant, std430) uniform Push { LbvhPush push; };
 
 int clz32(uint x) { return 31 - findMSB(x); }  // findMSB(0) = -1 -> 32
 
-// Common prefix length of sorted codes i and j; -1 when j is outside [0, n-1].
-int delta(int i, int j) {
-  int n = int(push.count);
-  if (j < 0 || j >= n) return -1;
-  if (push.morton_bits == 30u) {
-    uint x = keys[i] ^ keys[j];
-    return x != 0u ? clz32(x) : 32 + clz32(uint(i ^ j));
-  }
-  uint hi = keys[2 * i + 1] ^ keys[2 * j + 1];
-  uint lo = keys[2 * i] ^ keys[2 * j];
-  if (hi != 0u) return clz32(hi);
-  if (lo != 0u) return 32 + clz32(lo);
-  return 64 + clz32(uint(i ^ j));
+// The key of sorted position i as (lo, hi); hi = 0 for 30-bit codes.
+uvec2 key_at(int i) {
+  return push.morton_bits == 30u ? uvec2(keys[i], 0u) : uvec2(keys[2 * i], keys[2 * i + 1]);
+}
+
+// Common prefix length of the codes at i (key_i, already loaded) and j;
+// -1 when j is outside [0, n-1]. key_bits: 32 for 30-bit codes, 64 for 63-bit.
+int delta(int i, uvec2 key_i, int j) {
+  if (j < 0 || j >= int(push.count)) return -1;
+  uvec2 x = key_i ^ key_at(j);
+  int key_bits = push.morton_bits == 30u ? 32 : 64;
+  if (x.y != 0u) return clz32(x.y);                          // only with 64-bit keys
+  if (x.x != 0u) return key_bits - 32 + clz32(x.x);
+  return key_bits + clz32(uint(i ^ j));
 }
 
 ChildBox child_ref(uint ref, bool leaf) { return ChildBox(vec3(0.0), ref, vec3(0.0), leaf ? 1u : 0u); }
@@ -45,22 +46,24 @@ void main() {
   }
   if (i >= n - 1) return;
 
+  uvec2 ki = key_at(i);
+
   // Direction and other end of the range.
-  int dir = delta(i, i + 1) - delta(i, i - 1) >= 0 ? 1 : -1;
-  int delta_min = delta(i, i - dir);
+  int dir = delta(i, ki, i + 1) - delta(i, ki, i - 1) >= 0 ? 1 : -1;
+  int delta_min = delta(i, ki, i - dir);
   int lmax = 2;
-  while (delta(i, i + lmax * dir) > delta_min) lmax *= 2;
+  while (delta(i, ki, i + lmax * dir) > delta_min) lmax *= 2;
   int l = 0;
   for (int step = lmax / 2; step >= 1; step /= 2)
-    if (delta(i, i + (l + step) * dir) > delta_min) l += step;
+    if (delta(i, ki, i + (l + step) * dir) > delta_min) l += step;
   int j = i + l * dir;
 
   // Split: binary search for the highest differing prefix bit.
-  int delta_node = delta(i, j);
+  int delta_node = delta(i, ki, j);
   int s = 0, step = l;
   do {
     step = (step + 1) / 2;
-    if (delta(i, i + (s + step) * dir) > delta_node) s += step;
+    if (delta(i, ki, i + (s + step) * dir) > delta_node) s += step;
   } while (step > 1);
   int gamma = i + s * dir + min(dir, 0);
 

@@ -17,7 +17,8 @@ std::set<std::string> with_common_valued(std::set<std::string> valued);
 std::set<std::string> with_common_flags(std::set<std::string> flags);
 ContextOptions context_options(const Args& args);
 
-// Loads SCENE (or the built-in default scene for an empty path) and logs
+// Loads SCENE: a glTF file, a procedural: spec (scene/procedural.hpp), or
+// the built-in default scene for an empty path; logs
 // its triangle count, drops and load time to stderr.
 Scene load_scene_logged(const std::string& path);
 

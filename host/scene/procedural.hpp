@@ -1,0 +1,18 @@
+// Procedural scenes for scale series, named by a scene spec instead of a file:
+//   procedural:spheres:N[:SEED]  about N triangles: randomly placed, randomly
+//                                sized closed tessellated spheres (1248 triangles each)
+//                                in a cube of side 100
+// Deterministic for a seed (default 1).
+#pragma once
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace vkrt {
+
+bool is_procedural_spec(const std::string& spec);
+// Throws vkrt::Error naming the spec when it is malformed or asks for more
+// than 2^28 triangles.
+Scene make_procedural_scene(const std::string& spec);
+
+}  // namespace vkrt

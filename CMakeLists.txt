@@ -51,6 +51,11 @@ add_executable(vkrt ${VKRT_CLI_SOURCES})
 target_link_libraries(vkrt PRIVATE vkrt_core)
 target_compile_options(vkrt PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 
+# ---- vkrt-reference-builds (only with Embree 3) ------------------------------
+if(EXISTS ${CMAKE_SOURCE_DIR}/tools/reference-builds/CMakeLists.txt)
+  add_subdirectory(tools/reference-builds)
+endif()
+
 # ---- tests -----------------------------------------------------------------
 option(VKRT_BUILD_TESTS "Build the ctest suite" ON)
 if(VKRT_BUILD_TESTS)

@@ -17,6 +17,7 @@
 #include "bvh/metrics.hpp"
 #include "ref/brute_force.hpp"
 #include "scene/gltf_loader.hpp"
+#include "test_support.hpp"
 
 namespace vkrt {
 namespace {
@@ -32,61 +33,6 @@ const char* builder_name(CpuBuilder b) {
     case CpuBuilder::MedianSpatial: return "MedianSpatial";
   }
   return "?";
-}
-
-// --- Geometry and rays ---------------------------------------------------------
-std::vector<vec3> random_tris(uint32_t n, uint32_t seed, float size = 0.1f) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  std::vector<vec3> p;
-  for (uint32_t i = 0; i < n; ++i) {
-    const vec3 c(u(rng), u(rng), u(rng));
-    for (int k = 0; k < 3; ++k) p.push_back(c + size * vec3(u(rng), u(rng), u(rng)));
-  }
-  return p;
-}
-
-// The unit square at z = 0 split by inserting random interior points, each
-// splitting the triangle it falls in into 3 (as in the Vulkan CTS
-// watertightness tests): many shared edges and vertices.
-std::vector<vec3> split_square(uint32_t points, uint32_t seed, vec3 offset = vec3(0)) {
-  std::vector<vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.05f, 0.95f);
-  for (uint32_t i = 0; i < points; ++i) {
-    const size_t t = rng() % (p.size() / 3);
-    const vec3 a = p[3 * t], b = p[3 * t + 1], c = p[3 * t + 2];
-    float s = u(rng), r = u(rng);
-    if (s + r > 1) s = 1 - s, r = 1 - r;
-    const vec3 m = a + s * (b - a) + r * (c - a);
-    p[3 * t + 2] = m;  // (a, b, m), then (b, c, m) and (c, a, m)
-    p.insert(p.end(), {b, c, m, c, a, m});
-  }
-  for (auto& v : p) v += offset;
-  return p;
-}
-
-Bounds bounds_of(const std::vector<vec3>& p) {
-  Bounds b;
-  for (const auto& v : p) b.grow(v);
-  return b;
-}
-
-Ray make_ray(vec3 o, vec3 d, float tmin = 0.0f, float tmax = INFINITY) {
-  return {glm::vec4(o, tmin), glm::vec4(d, tmax)};
-}
-
-// Between random points of the bounds enlarged by half their extent.
-std::vector<Ray> random_rays(const Bounds& b, uint32_t n, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-0.5f, 1.5f);
-  auto point = [&] { return b.lo + vec3(u(rng), u(rng), u(rng)) * b.extent(); };
-  std::vector<Ray> rays;
-  for (uint32_t i = 0; i < n; ++i) {
-    const vec3 o = point();
-    rays.push_back(make_ray(o, point() - o));
-  }
-  return rays;
 }
 
 // --- BVH checks ------------------------------------------------------------------
@@ -118,7 +64,7 @@ Bounds subtree_union(const Bvh& bvh, const BuildInput& in, const ChildBox& root)
 
 TEST(CpuBvhBuild, RandomSizesAllBuilders) {
   for (uint32_t n : {0u, 1u, 2u, 3u, 19u, 2001u}) {
-    const BuildInput in = make_build_input(random_tris(n, n + 7));
+    const BuildInput in = make_build_input(test::random_triangles(n, n + 7));
     for (CpuBuilder b : kBuilders) {
       const std::string what = std::string(builder_name(b)) + " n=" + std::to_string(n);
       const Bvh bvh = build_cpu_bvh(in, b);
@@ -143,7 +89,7 @@ TEST(CpuBvhBuild, RandomSizesAllBuilders) {
 }
 
 TEST(CpuBvhBuild, ChildBoxesAreExactUnionsInPreorder) {
-  const BuildInput in = make_build_input(random_tris(2001, 3));
+  const BuildInput in = make_build_input(test::random_triangles(2001, 3));
   for (CpuBuilder b : kBuilders) {
     const Bvh bvh = build_cpu_bvh(in, b);
     for (uint32_t i = 0; i < bvh.nodes.size(); ++i) {
@@ -255,7 +201,7 @@ struct NaiveSweep {
 
 TEST(CpuBvhBuild, SweepMatchesNaiveResortingSah) {
   for (uint32_t n : {2u, 3u, 19u, 300u}) {
-    const BuildInput in = make_build_input(random_tris(n, 100 + n, 0.3f));
+    const BuildInput in = make_build_input(test::random_triangles(n, 100 + n, 0.3f));
     NaiveSweep naive{in, {}};
     std::vector<uint32_t> all(n);
     std::iota(all.begin(), all.end(), 0u);
@@ -281,7 +227,7 @@ TEST(CpuBvhMetrics, TwoTrianglesByHand) {
 // --- The validator catches corruption ----------------------------------------------
 class CpuBvhValidator : public testing::Test {
  protected:
-  BuildInput in = make_build_input(random_tris(200, 11));
+  BuildInput in = make_build_input(test::random_triangles(200, 11));
   Bvh bvh = build_cpu_bvh(in, CpuBuilder::SahSweep);
   void SetUp() override { ASSERT_TRUE(validate_bvh(bvh, in).empty()); }
   ChildBox* first_leaf() {
@@ -354,209 +300,52 @@ TEST_F(CpuBvhValidator, DepthLimitIsExact) {
 }
 
 // --- Shared scenes (value-parameterized: scene x builder) ---------------------------
-std::vector<std::string> manifest_scenes() {
-  std::ifstream f(std::string(VKRT_SHARED_SCENES) + "/manifest.json");
-  if (!f) return {"missing"};
-  std::vector<std::string> out;
-  for (const auto& e : nlohmann::json::parse(f)) out.push_back(e["folder"].get<std::string>() + "/" + e["file"].get<std::string>());
-  return out;
-}
-
-std::string param_name(std::string s) {
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return s;
-}
-
 // The last scene loaded, kept for the next test case (cases run scene by scene).
-const BuildInput& scene_input(const std::string& rel, std::vector<vec3>* positions = nullptr) {
-  static std::string path;
-  static std::unique_ptr<Scene> scene;
+const BuildInput& scene_input(const std::string& path) {
+  static std::string loaded;
   static BuildInput input;
-  if (path != rel) {
-    scene = std::make_unique<Scene>(load_gltf(std::string(VKRT_SHARED_SCENES) + "/" + rel));
-    input = make_build_input(scene->positions);
-    path = rel;
+  if (loaded != path) {
+    input = make_build_input(load_gltf(path).positions);
+    loaded = path;
   }
-  if (positions) *positions = scene->positions;
   return input;
 }
 
-#define SKIP_IF_NO_SCENES(rel)                                                              \
-  if (rel == "missing") GTEST_SKIP() << "no shared scenes at " << VKRT_SHARED_SCENES; \
-  if (!std::filesystem::exists(std::string(VKRT_SHARED_SCENES) + "/" + rel))            \
-    GTEST_SKIP() << rel << " is absent"
-
-class CpuBvhScene : public testing::TestWithParam<std::tuple<std::string, CpuBuilder>> {};
+class CpuBvhScene : public testing::TestWithParam<std::tuple<test::SharedScene, CpuBuilder>> {};
 
 TEST_P(CpuBvhScene, ValidAndReported) {
-  const auto& [rel, builder] = GetParam();
-  SKIP_IF_NO_SCENES(rel);
-  const BuildInput& in = scene_input(rel);
+  const auto& [scene, builder] = GetParam();
+  if (scene.path.empty()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
+  const BuildInput& in = scene_input(scene.path);
   const auto start = std::chrono::steady_clock::now();
   const Bvh bvh = build_cpu_bvh(in, builder);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  expect_valid(bvh, in, rel);
+  expect_valid(bvh, in, scene.name);
   const BvhMetrics m = compute_metrics(bvh);
-  std::printf("[ scene    ] %s %s: tris=%zu sah=%.3f nodes=%u depth=%u build_ms=%.1f\n", rel.c_str(),
+  std::printf("[ scene    ] %s %s: tris=%zu sah=%.3f nodes=%u depth=%u build_ms=%.1f\n", scene.name.c_str(),
               builder_name(builder), in.boxes.size(), m.sah_cost, m.nodes, m.max_depth, ms);
 }
 
 INSTANTIATE_TEST_SUITE_P(CpuBvhShared, CpuBvhScene,
-                         testing::Combine(testing::ValuesIn(manifest_scenes()), testing::ValuesIn(kBuilders)),
+                         testing::Combine(testing::ValuesIn(test::shared_scenes_or_placeholder()),
+                                          testing::ValuesIn(kBuilders)),
                          [](const auto& info) {
-                           return param_name(std::get<0>(info.param)) + "_" + builder_name(std::get<1>(info.param));
+                           return std::get<0>(info.param).name + "_" + builder_name(std::get<1>(info.param));
                          });
 
-class CpuBvhSceneSah : public testing::TestWithParam<std::string> {};
+class CpuBvhSceneSah : public testing::TestWithParam<test::SharedScene> {};
 
 TEST_P(CpuBvhSceneSah, SweepNotWorseThanMedians) {
-  const std::string rel = GetParam();
-  SKIP_IF_NO_SCENES(rel);
-  const BuildInput& in = scene_input(rel);
+  const test::SharedScene& scene = GetParam();
+  if (scene.path.empty()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
+  const BuildInput& in = scene_input(scene.path);
   const double sweep = compute_metrics(build_cpu_bvh(in, CpuBuilder::SahSweep)).sah_cost;
   EXPECT_LE(sweep, compute_metrics(build_cpu_bvh(in, CpuBuilder::MedianObject)).sah_cost);
   EXPECT_LE(sweep, compute_metrics(build_cpu_bvh(in, CpuBuilder::MedianSpatial)).sah_cost);
 }
 
-INSTANTIATE_TEST_SUITE_P(CpuBvhShared, CpuBvhSceneSah, testing::ValuesIn(manifest_scenes()),
-                         [](const auto& info) { return param_name(info.param); });
-
-// --- The reference on hand-made cases -----------------------------------------------
-const vec3 kDown(0, 0, -1);
-
-TEST(ReferenceBruteForce, SharedEdgeAndVertexHitOneTriangle) {
-  const std::vector<vec3> quad = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  for (int k = 0; k <= 16; ++k) {  // down through the shared diagonal, vertices included
-    const RefHit h = trace_reference(quad, make_ray(vec3(k / 16.0f, k / 16.0f, 1), kDown));
-    ASSERT_EQ(h.prim, 0u) << k << ": on the edge both hit at t = 1 and the lower id wins";
-    EXPECT_EQ(h.t, 1.0);
-    EXPECT_EQ(h.margin, 0.0);
-  }
-  // Watertight: a square split into 4001 triangles, 64 x 64 rays, no leaks.
-  const std::vector<vec3> split = split_square(2000, 5);
-  for (int y = 0; y < 64; ++y)
-    for (int x = 0; x < 64; ++x)
-      ASSERT_NE(trace_reference(split, make_ray(vec3((x + 0.5f) / 64, (y + 0.5f) / 64, 1), kDown)).prim,
-                gpu::HIT_NONE);
-  for (size_t i = 0; i < split.size(); i += 19)  // through vertices
-    ASSERT_NE(trace_reference(split, make_ray(split[i] + vec3(0, 0, 1), kDown)).prim, gpu::HIT_NONE);
-}
-
-TEST(ReferenceBruteForce, TieBrokenByLowerIdAndBarycentrics) {
-  const std::vector<vec3> tri = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  std::vector<vec3> p = random_tris(5, 1, 0.01f);  // far from the ray
-  for (auto& v : p) v += vec3(10);
-  p.insert(p.begin() + 6, tri.begin(), tri.end());  // id 2
-  p.insert(p.end(), tri.begin(), tri.end());        // id 6
-  const RefHit h = trace_reference(p, make_ray(vec3(0.25f, 0.5f, 2), kDown));
-  EXPECT_EQ(h.prim, 2u);
-  EXPECT_DOUBLE_EQ(h.t, 2.0);
-  EXPECT_DOUBLE_EQ(h.u, 0.25);  // barycentric of v1
-  EXPECT_DOUBLE_EQ(h.v, 0.5);   // barycentric of v2
-  EXPECT_DOUBLE_EQ(h.margin, 0.25);
-}
-
-TEST(ReferenceBruteForce, DegenerateTrianglesNeverHit) {
-  const std::vector<vec3> p = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0},      // a point
-                               {-1, 0, 0}, {1, 0, 0}, {0, 0, 0},     // collinear
-                               {0, 0, 0}, {0, 0, 0}, {1, 1, 0},      // two equal vertices
-                               {-1, -1, -1}, {1, -1, -1}, {0, 1, -1}};  // behind them
-  for (const vec3 o : {vec3(0, 0, 1), vec3(0.25f, 0.25f, 1)}) EXPECT_EQ(trace_reference(p, make_ray(o, kDown)).prim, 3u);
-  EXPECT_EQ(trace_reference(p, make_ray(vec3(-2, 0, 0), vec3(1, 0, 0))).prim, gpu::HIT_NONE);  // along the line
-}
-
-TEST(ReferenceBruteForce, NonFiniteRaysMissAndTRangeIsInclusive) {
-  const std::vector<vec3> p = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
-  const vec3 o(0, 0, 2);
-  EXPECT_EQ(trace_reference(p, make_ray(o, kDown)).prim, 0u);
-  for (const Ray& r : {make_ray(vec3(NAN, 0, 2), kDown), make_ray(o, vec3(0, NAN, -1)),
-                       make_ray(vec3(INFINITY, 0, 2), kDown), make_ray(o, vec3(0, 0, -INFINITY)),
-                       make_ray(o, vec3(0)), make_ray(o, kDown, NAN), make_ray(o, kDown, 0, NAN)})
-    EXPECT_EQ(trace_reference(p, r).prim, gpu::HIT_NONE);
-  EXPECT_EQ(trace_reference(p, make_ray(o, kDown, 0, 2.0f)).prim, 0u);                       // t == tmax
-  EXPECT_EQ(trace_reference(p, make_ray(o, kDown, 2.0f)).prim, 0u);                          // t == tmin
-  EXPECT_EQ(trace_reference(p, make_ray(o, kDown, 0, std::nextafter(2.0f, 0.0f))).prim, gpu::HIT_NONE);
-  EXPECT_EQ(trace_reference(p, make_ray(o, kDown, std::nextafter(2.0f, 3.0f))).prim, gpu::HIT_NONE);
-  EXPECT_EQ(trace_reference(p, make_ray(o, 0.5f * kDown)).t, 4.0);  // t in units of the direction
-}
-
-TEST(ReferenceCompare, Categories) {
-  const std::vector<vec3> p = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0},     // 0 at z = 0
-                               {-1, -1, 0}, {1, -1, 0}, {0, 1, 0},     // 1, the same
-                               {-1, -1, -1}, {1, -1, -1}, {0, 1, -1},  // 2 behind
-                               {5, 5, 0}, {6, 5, 0}, {5, 6, 0}};       // 3 off to the side
-  const Ray r = make_ray(vec3(0, 0, 1), kDown);
-  const RefHit ref = trace_reference(p, r), none;
-  ASSERT_EQ(ref.prim, 0u);
-  RefHit edge = ref;
-  edge.margin = 0;
-  HitComparison c;
-  compare_hit(p, r, {1.0f, 0, 0.25f, 0.25f}, ref, c);            // agree
-  compare_hit(p, r, {INFINITY, gpu::HIT_NONE, 0, 0}, none, c);    // agree (both miss)
-  compare_hit(p, r, {1.0f, 1, 0.25f, 0.25f}, ref, c);            // tie
-  compare_hit(p, r, {INFINITY, gpu::HIT_NONE, 0, 0}, ref, c);     // false miss
-  compare_hit(p, r, {INFINITY, gpu::HIT_NONE, 0, 0}, edge, c);    // edge ambiguous
-  compare_hit(p, r, {1.0f, 3, 0.1f, 0.1f}, none, c);             // false hit
-  compare_hit(p, r, {2.0f, 2, 0.25f, 0.25f}, ref, c);            // wrong prim
-  EXPECT_EQ(c.rays, 7u);
-  EXPECT_EQ(c.agree, 2u);
-  EXPECT_EQ(c.ties, 1u);
-  EXPECT_EQ(c.false_miss, 1u);
-  EXPECT_EQ(c.edge_ambiguous, 1u);
-  EXPECT_EQ(c.false_hit, 1u);
-  EXPECT_EQ(c.wrong_prim, 1u);
-  EXPECT_FALSE(c.exact());
-  EXPECT_NE(c.summary().find("wrong_prim=1"), std::string::npos) << c.summary();
-}
-
-// --- The BVH-accelerated reference equals brute force, ray by ray ----------------------
-void expect_same_hits(const std::vector<vec3>& p, const std::vector<Ray>& rays, const std::string& what) {
-  const std::vector<RefHit> brute = trace_reference_all(p, rays);
-  const std::vector<RefHit> fast = trace_reference_bvh(p, rays);
-  ASSERT_EQ(brute.size(), fast.size());
-  size_t hits = 0;
-  for (size_t i = 0; i < rays.size(); ++i) {
-    ASSERT_EQ(fast[i].prim, brute[i].prim) << what << " ray " << i;
-    if (brute[i].prim == gpu::HIT_NONE) continue;
-    ++hits;
-    ASSERT_EQ(fast[i].t, brute[i].t) << what << " ray " << i;
-    ASSERT_EQ(fast[i].u, brute[i].u);
-    ASSERT_EQ(fast[i].v, brute[i].v);
-  }
-  EXPECT_GT(hits, rays.size() / 20) << what << ": the rays should hit something";
-}
-
-TEST(ReferenceBvh, MatchesBruteForceOnRandomRays) {
-  const std::vector<vec3> p = random_tris(2001, 17);
-  const std::vector<Ray> rays = random_rays(bounds_of(p), 10000, 2);
-  expect_same_hits(p, rays, "random");
-  const std::vector<RefHit> all = trace_reference_all(p, std::span(rays).first(200), 3);
-  for (size_t i = 0; i < all.size(); ++i) {
-    const RefHit one = trace_reference(p, rays[i]);
-    ASSERT_TRUE(all[i].prim == one.prim && (one.prim == gpu::HIT_NONE || all[i].t == one.t)) << i;
-  }
-}
-
-TEST(ReferenceBvh, MatchesBruteForceOnSharedEdgesNearAndFar) {
-  for (const vec3 offset : {vec3(0), vec3(1e5f, -1e4f, 3e5f)}) {
-    const std::vector<vec3> p = split_square(1000, 9, offset);
-    std::vector<Ray> rays = random_rays(bounds_of(p), 5000, 4);
-    for (size_t i = 0; i < p.size(); i += 3) {  // through vertices, and grazing along the plane
-      rays.push_back(make_ray(p[i] + vec3(0, 0, 1), kDown));
-      rays.push_back(make_ray(p[i] - vec3(1, 0, 0), vec3(1, 0, 0)));
-    }
-    expect_same_hits(p, rays, "split square at " + std::to_string(offset.x));
-  }
-}
-
-TEST(ReferenceBvh, MatchesBruteForceOnBunny) {
-  const std::string rel = "stanford-bunny/stanford-bunny.glb";
-  SKIP_IF_NO_SCENES(rel);
-  std::vector<vec3> p;
-  scene_input(rel, &p);
-  expect_same_hits(p, random_rays(bounds_of(p), 1000, 8), rel);
-}
+INSTANTIATE_TEST_SUITE_P(CpuBvhShared, CpuBvhSceneSah, testing::ValuesIn(test::shared_scenes_or_placeholder()),
+                         [](const auto& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace vkrt

@@ -23,24 +23,6 @@ Scene scene_of(std::vector<vec3> positions) {
   return s;
 }
 
-// The unit square [0,1]^2 at z = 0 as two triangles, then every triangle
-// split into three at a random interior point, `levels` times.
-std::vector<vec3> split_square(int levels, uint32_t seed) {
-  std::vector<vec3> tris = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.05f, 0.95f);
-  for (int level = 0; level < levels; ++level) {
-    std::vector<vec3> next;
-    for (size_t t = 0; t < tris.size(); t += 3) {
-      float a = u(rng), b = u(rng) * (1.0f - a);
-      vec3 p = tris[t] + a * (tris[t + 1] - tris[t]) + b * (tris[t + 2] - tris[t]);
-      for (int e = 0; e < 3; ++e) next.insert(next.end(), {tris[t + e], tris[t + (e + 1) % 3], p});
-    }
-    tris.swap(next);
-  }
-  return tris;
-}
-
 std::vector<Ray> rays_down_through_pixels(uint32_t res, vec3 offset = vec3(0)) {
   std::vector<Ray> rays;
   for (uint32_t y = 0; y < res; ++y)
@@ -58,8 +40,8 @@ size_t count_misses(const std::vector<Hit>& hits) {
 
 TEST(HardCases, WatertightSplitSquareHasNoLeaks) {
   TracePass pass(test::context());
-  for (int levels : {1, 3, 6, 9}) {  // 6 to 39366 triangles
-    Scene scene = scene_of(split_square(levels, 42 + levels));
+  for (uint32_t points : {1u, 100u, 2000u, 32767u}) {  // 4 to 65536 triangles
+    Scene scene = scene_of(test::split_square(points, 42 + points));
     std::vector<Ray> rays = rays_down_through_pixels(256);
     for (BuilderKind b : test::available_builders()) {
       SCOPED_TRACE(builder_name(b) + " with " + std::to_string(scene.triangle_count()) + " triangles");

@@ -40,5 +40,16 @@ struct SharedScene {
 };
 // Scenes of ../shared/scenes/manifest.json with at most max_triangles (empty if absent).
 std::vector<SharedScene> shared_scenes(uint32_t max_triangles = UINT32_MAX);
+// The same, or one placeholder {"absent", "", 0} for cases that then skip.
+std::vector<SharedScene> shared_scenes_or_placeholder();
+void PrintTo(const SharedScene& scene, std::ostream* os);
+
+Bounds bounds_of(const std::vector<glm::vec3>& positions);
+
+// The unit square at z = 0 (plus offset) as two triangles, then `points`
+// random interior points, each splitting the triangle it falls in into 3 (as
+// in the Vulkan CTS watertightness tests): 2 + 2 * points triangles with many
+// shared edges and vertices.
+std::vector<glm::vec3> split_square(uint32_t points, uint32_t seed, glm::vec3 offset = glm::vec3(0));
 
 }  // namespace vkrt::test

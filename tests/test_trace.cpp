@@ -20,11 +20,10 @@ struct TraceCase {
 
 std::vector<TraceCase> trace_cases() {
   std::vector<TraceCase> out;
-  for (const auto& s : test::shared_scenes())
+  for (const auto& s : test::shared_scenes_or_placeholder())
     for (BuilderKind b : test::available_builders())
       // The 1M-triangle scene only with the default builder: keeps the suite short.
       if (s.triangles <= 300000 || b == DEFAULT_BUILDER) out.push_back({s, b});
-  if (out.empty()) out.push_back({{"absent", "", 0}, DEFAULT_BUILDER});
   return out;
 }
 

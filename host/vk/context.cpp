@@ -1,7 +1,9 @@
 #include "vk/context.hpp"
 
 #include <cstdlib>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include "vk/vk_check.hpp"
 
@@ -28,6 +30,16 @@ struct UniqueFence {
   ~UniqueFence() { vkDestroyFence(device, fence, nullptr); }
 };
 
+bool device_has_extension(VkPhysicalDevice device, const char* name) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr));
+  std::vector<VkExtensionProperties> exts(count);
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, exts.data()));
+  for (const auto& e : exts)
+    if (std::strcmp(e.extensionName, name) == 0) return true;
+  return false;
+}
+
 }  // namespace
 
 Context::Context(const ContextOptions& options) {
@@ -47,10 +59,42 @@ Context::Context(const ContextOptions& options) {
   features.features.shaderInt64 = info_.shader_int64;
   int64_enabled_ = info_.shader_int64;
 
+  // Ray query (options.ray_query): acceleration structures, ray query and
+  // bufferDeviceAddress, chained only when the device supports all of them.
+  std::vector<const char*> extensions;
+  VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceAccelerationStructureFeaturesKHR as_features{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR};
+  VkPhysicalDeviceRayQueryFeaturesKHR ray_query_features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
+  if (options.ray_query && info_.ray_query && info_.api_version_raw >= VK_API_VERSION_1_2 &&
+      device_has_extension(info_.handle, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME)) {
+    features12.pNext = &as_features;
+    as_features.pNext = &ray_query_features;
+    VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    supported.pNext = &features12;
+    vkGetPhysicalDeviceFeatures2(info_.handle, &supported);
+    if (features12.bufferDeviceAddress && as_features.accelerationStructure && ray_query_features.rayQuery) {
+      features12 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+      as_features = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR};
+      ray_query_features = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
+      features12.bufferDeviceAddress = VK_TRUE;
+      as_features.accelerationStructure = VK_TRUE;
+      ray_query_features.rayQuery = VK_TRUE;
+      features.pNext = &features12;
+      features12.pNext = &as_features;
+      as_features.pNext = &ray_query_features;
+      extensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_RAY_QUERY_EXTENSION_NAME,
+                    VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME};
+      ray_query_enabled_ = true;
+    }
+  }
+
   VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   device_info.pNext = &features;
   device_info.queueCreateInfoCount = 1;
   device_info.pQueueCreateInfos = &queue_info;
+  device_info.enabledExtensionCount = uint32_t(extensions.size());
+  device_info.ppEnabledExtensionNames = extensions.data();
   VK_CHECK(vkCreateDevice(info_.handle, &device_info, nullptr, &device_));
   vkGetDeviceQueue(device_, info_.compute_queue_family, 0, &queue_);
 

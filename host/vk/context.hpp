@@ -15,6 +15,10 @@ namespace vkrt {
 struct ContextOptions {
   bool validation = false;  // also on when VKRT_VALIDATION=1
   std::string device;       // --device NAME|INDEX; empty = prefer a discrete GPU
+  // Enable VK_KHR_acceleration_structure + VK_KHR_ray_query (+ deferred host
+  // operations, bufferDeviceAddress) when the device supports them; see
+  // Context::ray_query_enabled().
+  bool ray_query = false;
 };
 
 class Context {
@@ -30,6 +34,8 @@ class Context {
   const DeviceInfo& info() const { return info_; }
   Instance& instance() { return *instance_; }
   bool int64_enabled() const { return int64_enabled_; }
+  // True when options.ray_query was set and the device has everything it needs.
+  bool ray_query_enabled() const { return ray_query_enabled_; }
 
   // Records commands with `record`, submits them and waits (with a timeout,
   // VKRT_FENCE_TIMEOUT_S, default 600 s: a hung dispatch is an error, not a hang).
@@ -46,6 +52,7 @@ class Context {
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
   VkPhysicalDeviceMemoryProperties memory_{};
   bool int64_enabled_ = false;
+  bool ray_query_enabled_ = false;
 };
 
 }  // namespace vkrt

@@ -23,12 +23,6 @@ layout(push_constant, std430) uniform Push { LbvhPush push; };
 
 #include "common.glsl"
 
-// Which child slot of `parent` refers to `ref` (a leaf when is_leaf).
-uint slot_of(uint parent, uint ref, bool is_leaf) {
-  ChildBox c = nodes[parent].child[0];
-  return (c.ref == ref && (c.count != 0u) == is_leaf) ? 0u : 1u;
-}
-
 void main() {
   uint n = push.count;
   uint k = linear_invocation_id();
@@ -39,22 +33,17 @@ void main() {
   vec3 lo = min(t.v0.xyz, min(t.v1.xyz, t.v2.xyz));
   vec3 hi = max(t.v0.xyz, max(t.v1.xyz, t.v2.xyz));
 
-  uint child = k;
-  bool child_is_leaf = true;
-  uint parent = parents[n - 1u + k];
+  uint link = parents[n - 1u + k];  // (parent << 1) | slot
   while (true) {
-    uint slot = slot_of(parent, child, child_is_leaf);
+    uint parent = link >> 1, slot = link & 1u;
     nodes[parent].child[slot].lo = lo;
     nodes[parent].child[slot].hi = hi;
     memoryBarrierBuffer();                                  // release the box
     if (atomicAdd(counters[parent], 1u) == 0u) return;      // first arrival: the sibling goes on
     memoryBarrierBuffer();                                  // acquire the sibling's box
-    ChildBox sibling = nodes[parent].child[1u - slot];
-    lo = min(lo, sibling.lo);
-    hi = max(hi, sibling.hi);
+    lo = min(lo, nodes[parent].child[1u - slot].lo);
+    hi = max(hi, nodes[parent].child[1u - slot].hi);
     if (parent == 0u) return;  // the root's box is the union of node 0's children
-    child = parent;
-    child_is_leaf = false;
-    parent = parents[parent];
+    link = parents[parent];
   }
 }

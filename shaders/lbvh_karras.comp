@@ -11,7 +11,8 @@
 layout(local_size_x = LBVH_WORKGROUP_SIZE) in;
 layout(std430, binding = 0) readonly buffer Keys { uint keys[]; };
 layout(std430, binding = 1) writeonly buffer Nodes { BvhNode nodes[]; };
-layout(std430, binding = 2) writeonly buffer Parents { uint parents[]; };  // n - 1 internal, then n leaves
+// Parent links: n - 1 internal nodes, then n leaves; (parent << 1) | child slot.
+layout(std430, binding = 2) writeonly buffer Parents { uint parents[]; };
 layout(push_constant, std430) uniform Push { LbvhPush push; };
 
 #include "common.glsl"
@@ -41,7 +42,7 @@ void main() {
   int i = int(linear_invocation_id());
   if (n == 1 && i == 0) {  // a single triangle: the root's pair holds one leaf
     nodes[0] = BvhNode(ChildBox[2](child_ref(0u, true), child_ref(BVH_EMPTY, false)));
-    parents[0] = 0u;
+    parents[0] = 0u;  // leaf 0: node 0, slot 0
     return;
   }
   if (i >= n - 1) return;
@@ -69,7 +70,7 @@ void main() {
 
   bool left_leaf = min(i, j) == gamma, right_leaf = max(i, j) == gamma + 1;
   nodes[i] = BvhNode(ChildBox[2](child_ref(uint(gamma), left_leaf), child_ref(uint(gamma + 1), right_leaf)));
-  parents[left_leaf ? n - 1 + gamma : gamma] = uint(i);
-  parents[right_leaf ? n + gamma : gamma + 1] = uint(i);
+  parents[left_leaf ? n - 1 + gamma : gamma] = uint(i) << 1;
+  parents[right_leaf ? n + gamma : gamma + 1] = (uint(i) << 1) | 1u;
   if (i == 0) parents[0] = BVH_EMPTY;  // the root
 }

@@ -113,7 +113,7 @@ Topology karras_topology(std::span<const uint64_t> codes, uint32_t key_bits) {
   ChildBox empty{glm::vec3(0.0f), BVH_EMPTY, glm::vec3(0.0f), 0u};
   if (n == 1) {
     t.nodes.push_back({{ChildBox{glm::vec3(0.0f), 0u, glm::vec3(0.0f), 1u}, empty}});
-    t.parents = {0u};  // leaf 0's parent: node 0 (leaves start at index n - 1 = 0)
+    t.parents = {0u};  // leaf 0's link: node 0, slot 0 (leaves start at index n - 1 = 0)
     return t;
   }
   t.nodes.resize(size_t(n - 1));
@@ -142,8 +142,8 @@ Topology karras_topology(std::span<const uint64_t> codes, uint32_t key_bits) {
     BvhNode& node = t.nodes[size_t(i)];
     node.child[0] = {glm::vec3(0.0f), uint32_t(gamma), glm::vec3(0.0f), left_leaf ? 1u : 0u};
     node.child[1] = {glm::vec3(0.0f), uint32_t(gamma + 1), glm::vec3(0.0f), right_leaf ? 1u : 0u};
-    t.parents[left_leaf ? size_t(n - 1 + gamma) : size_t(gamma)] = uint32_t(i);
-    t.parents[right_leaf ? size_t(n + gamma) : size_t(gamma + 1)] = uint32_t(i);
+    t.parents[left_leaf ? size_t(n - 1 + gamma) : size_t(gamma)] = uint32_t(i) << 1;
+    t.parents[right_leaf ? size_t(n + gamma) : size_t(gamma + 1)] = (uint32_t(i) << 1) | 1u;
   }
   return t;
 }

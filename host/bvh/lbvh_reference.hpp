@@ -45,7 +45,8 @@ int delta(std::span<const uint64_t> sorted_codes, int64_t i, int64_t j, uint32_t
 
 // Karras hierarchy: internal node i (of n-1) with its two children, in the
 // node layout (child boxes left empty for fit_boxes), and parent pointers:
-// parents[i] for internal node i, parents[n - 1 + k] for leaf k (root: BVH_EMPTY).
+// parents[i] for internal node i, parents[n - 1 + k] for leaf k, each
+// (parent << 1) | child slot (root: BVH_EMPTY).
 struct Topology {
   std::vector<BvhNode> nodes;
   std::vector<uint32_t> parents;

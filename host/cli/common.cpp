@@ -2,9 +2,7 @@
 
 #include <cstdio>
 
-#include "scene/default_scene.hpp"
-#include "scene/gltf_loader.hpp"
-#include "scene/procedural.hpp"
+#include "scene/load_scene.hpp"
 
 namespace vkrt::cli {
 
@@ -27,9 +25,7 @@ ContextOptions context_options(const Args& args) {
 
 Scene load_scene_logged(const std::string& path) {
   Stopwatch watch;
-  Scene scene = path.empty()                  ? load_default_scene()
-                : is_procedural_spec(path) ? make_procedural_scene(path)
-                                           : load_gltf(path);
+  Scene scene = load_scene(path);
   std::fprintf(stderr, "vkrt: loaded %s: %u triangles, %u mesh instances, %zu materials in %.1f ms",
                scene.source.c_str(), scene.triangle_count(), scene.mesh_instances, scene.materials.size(),
                watch.ms());

@@ -27,7 +27,7 @@
 #include "embree_build.hpp"
 #include "gpu/build_bvh.hpp"
 #include "gpu/driver_as_build.hpp"
-#include "scene/gltf_loader.hpp"
+#include "scene/load_scene.hpp"
 #include "vk/context.hpp"
 
 namespace vkrt::reference {
@@ -168,7 +168,7 @@ int run(int argc, char** argv) {
 
   nlohmann::json json = nlohmann::json::array();
   for (const auto& path : options.scenes) {
-    Scene scene = load_gltf(path);
+    Scene scene = load_scene(path);
     const uint32_t triangles = scene.triangle_count();
     std::printf("\n%s: %u triangles\n", path.c_str(), triangles);
     std::fflush(stdout);

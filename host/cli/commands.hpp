@@ -8,5 +8,6 @@ int run_render(int argc, char** argv);
 int run_trace(int argc, char** argv);
 int run_export_triangles(int argc, char** argv);
 int run_build_stats(int argc, char** argv);
+int run_bench_sort(int argc, char** argv);
 
 }  // namespace vkrt::cli

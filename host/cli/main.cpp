@@ -19,6 +19,7 @@ commands:
   export-triangles SCENE FILE                     write the scene's triangles (docs/formats.md)
   build-stats SCENE... [--builder LIST] [--reps N] [--json FILE]
                                                   build times per pass, nodes, depth, memory, SAH cost
+  bench-sort [--n N,N...] [--reps R]              GPU radix sort against std::stable_sort, same pairs
 common options: --device NAME|INDEX, --validation (Vulkan validation layers)
 builders: lbvh (default), lbvh63, sah, median-object, median-spatial
 )";
@@ -30,6 +31,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "trace") return vkrt::cli::run_trace(argc, argv);
     if (command == "export-triangles") return vkrt::cli::run_export_triangles(argc, argv);
     if (command == "build-stats") return vkrt::cli::run_build_stats(argc, argv);
+    if (command == "bench-sort") return vkrt::cli::run_bench_sort(argc, argv);
     std::cerr << "vkrt: unknown command '" << command << "'\n" << USAGE;
     return 2;
   } catch (const std::exception& e) {

@@ -8,7 +8,9 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "gpu/build_bvh.hpp"
 #include "io/binary_files.hpp"
 #include "ref/brute_force.hpp"
 #include "scene/gltf_loader.hpp"
@@ -115,6 +117,30 @@ TEST(Cli, InfoListsDevicesAndDeviceSelectionReportsMisses) {
   RunResult none = run_vkrt("render --device no-such-gpu");
   EXPECT_EQ(none.exit_code, 1);
   EXPECT_NE(none.output.find("no Vulkan device matches --device 'no-such-gpu'"), std::string::npos) << none.output;
+}
+
+TEST(Cli, BuildStatsJsonHasEveryField) {
+  if (!test::shared_scenes_present()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
+  std::string scene = test::shared_scenes_dir() + "/khronos-Duck/Duck.glb", json = temp_path("stats.json");
+  RunResult r = run_vkrt("build-stats " + scene + " procedural:spheres:3000 --reps 1 --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(json);
+  nlohmann::json records = nlohmann::json::parse(in);
+  ASSERT_EQ(records.size(), 2u * all_builders().size());
+  for (const auto& rec : records) {
+    for (const char* field : {"scene", "builder", "triangles", "gpu_ms", "host_ms", "passes", "nodes", "depth", "bytes",
+                              "sah_cost", "sah_ratio", "gpu_ms_min", "gpu_ms_max", "host_ms_min", "host_ms_max"})
+      EXPECT_TRUE(rec.contains(field)) << field << " missing in " << rec.dump();
+    std::string builder = rec["builder"];
+    uint32_t triangles = rec["triangles"];
+    if (builder == "sah") EXPECT_DOUBLE_EQ(rec["sah_ratio"].get<double>(), 1.0);
+    if (builder == "lbvh" || builder == "lbvh63") {
+      EXPECT_EQ(rec["nodes"].get<uint32_t>(), triangles - 1);
+      EXPECT_GT(rec["gpu_ms"].get<double>(), 0.0);
+      for (const char* pass : {"bounds", "morton", "karras", "fit_boxes"}) EXPECT_TRUE(rec["passes"].contains(pass)) << pass;
+    }
+    EXPECT_GE(rec["sah_ratio"].get<double>(), builder == "sah" ? 1.0 : 0.5);
+  }
 }
 
 // The validation layers are on in tests and their messages are captured

@@ -1,4 +1,5 @@
 #version 460
-// Radix sort downsweep, 32-bit keys (see lib/radix_scatter.glsl).
+// Radix sort downsweep (see lib/radix_scatter.glsl): 32
 #extension GL_GOOGLE_include_directive : require
+
 #include "radix_scatter.glsl"

@@ -1,5 +1,5 @@
 #version 460
-// Radix sort downsweep, 64-bit keys {lo, hi} (see lib/radix_scatter.glsl).
+// Radix sort downsweep (see lib/radix_scatter.glsl): 64
 #extension GL_GOOGLE_include_directive : require
 #define RADIX_KEY64
 #include "radix_scatter.glsl"

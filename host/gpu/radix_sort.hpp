@@ -2,16 +2,23 @@
 // 32-bit keys (uint[]) or 64-bit keys (uvec2 {lo, hi}, i.e. a uint64_t
 // array's bytes), 32-bit values. 8-bit digits, only the passes that cover
 // key_bits. Reduce-then-scan (Merrill & Grimshaw 2011), per pass:
-//   radix_hist    per-tile digit histogram (digit-major) + per-invocation
+//   radix_hist    per-tile digit histogram (digit-major) and per-invocation
 //                 column offsets; pass 0 also ORs key ^ key[0] together
 //   radix_scan    exclusive scan over tiles, per digit
-//   radix_scatter stable scatter, ping-pong keys <-> temp
-// A pass whose digit is constant over all keys (its diff bits are 0) is
-// seen on the GPU: its hist and scan do nothing and its scatter is a copy.
+//   radix_scatter stable scatter to the scanned offsets
+// then one sequential unpack. Pass 0 reads the caller's keys and values,
+// later passes ping-pong interleaved pairs between temp0 and temp1, and the
+// unpack writes the result back into the caller's keys and values.
+// Per-tile histograms are per pass: each pass's tiles are the previous
+// pass's output, so one upfront pass could only give global digit totals.
+// A pass whose digit is constant over all keys (its diff bits are 0) is seen
+// on the GPU, without readback: its hist and scan return at once and its
+// scatter is a plain copy, so the result's location is static.
 // No decoupled look-back and no subgroup operations: correct on any
 // subgroup size and without forward progress between workgroups.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "radix_sort.h"
@@ -21,10 +28,15 @@
 
 namespace vkrt {
 
-// Temporary buffers for sorting up to `capacity` pairs.
+struct RadixSortOptions {
+  uint32_t workgroup_size = 0;  // invocations per tile, 8 or 16; 0: 8 on CPU devices, else 16
+  bool use_int64 = true;        // 64-bit elements as uint64_t where the device has shaderInt64
+};
+
+// Temporary buffers for sorting up to `capacity` pairs (see record()).
 struct RadixSortScratch {
-  Buffer temp_keys;
-  Buffer temp_values;
+  Buffer temp0;    // pairs {key, value}: n * 8 bytes (32-bit keys) or n * 16 (64-bit keys)
+  Buffer temp1;    // the same again (ping-pong)
   Buffer scratch;  // diff bits, totals, histograms, columns: see radix_sort.h
   uint32_t capacity = 0;
   bool keys64 = false;
@@ -32,16 +44,19 @@ struct RadixSortScratch {
 
 class RadixSort {
  public:
-  // Timer marks record() writes at most: hist, scan, scatter per pass, copy.
+  // Timer marks record() writes at most: hist, scan, scatter per pass, unpack.
   static constexpr uint32_t MAX_TIMER_MARKS = 3 * 8 + 1;
 
-  // workgroup_size: invocations per tile (8 or 16); 0 picks 8 on CPU
-  // devices (lavapipe: fewer columns to scan), 16 elsewhere.
-  explicit RadixSort(Context& context, uint32_t workgroup_size = 0);
+  explicit RadixSort(Context& context, const RadixSortOptions& options = {});
+  ~RadixSort();
 
   // Digit passes for key_bits (1..64): ceil(key_bits / 8).
   static uint32_t pass_count(uint32_t key_bits);
+  // Bytes of one pair {key, value} in temp0/temp1.
+  static uint32_t pair_bytes(bool keys64) { return keys64 ? 16 : 8; }
+  Context& context() const { return context_; }
   uint32_t workgroup_size() const { return workgroup_size_; }
+  bool uses_int64() const { return int64_; }
   uint64_t scratch_bytes(uint32_t n) const;
   RadixSortScratch make_scratch(uint32_t n, bool keys64) const;
 
@@ -49,28 +64,40 @@ class RadixSort {
   // dispatch per step with barriers between (the first command is a barrier,
   // and so is the last). Sorts by the low key_bits bits (higher bits are
   // ignored, so pass keys < 2^key_bits); key_bits <= 32, or <= 64 with keys64.
-  // The result is in `keys` and `values` (an odd number of passes ends with a
-  // copy back from temp). n <= 1 or key_bits == 0 records nothing. With a
-  // timer (reset by the caller) marks "sort.hist<i>", "sort.scan<i>",
-  // "sort.scatter<i>" per pass i and "sort.copy". The descriptor sets live
-  // until the next record(): submit and wait before calling it again.
-  void record(VkCommandBuffer cmd, const Buffer& keys, const Buffer& values, const Buffer& temp_keys,
-              const Buffer& temp_values, const Buffer& scratch, uint32_t n, uint32_t key_bits, bool keys64,
+  // The result is always in `keys` and `values`. temp0/temp1/scratch as
+  // make_scratch() sizes them. n <= 1 or key_bits == 0 records nothing.
+  // With a timer (reset by the caller) marks "sort.hist<i>", "sort.scan<i>",
+  // "sort.scatter<i>" per pass i and "sort.unpack". The descriptor sets
+  // live until the next record(): submit and wait before calling it again.
+  void record(VkCommandBuffer cmd, const Buffer& keys, const Buffer& values, const Buffer& temp0,
+              const Buffer& temp1, const Buffer& scratch, uint32_t n, uint32_t key_bits, bool keys64,
               GpuTimer* timer = nullptr);
   void record(VkCommandBuffer cmd, const Buffer& keys, const Buffer& values, const RadixSortScratch& scratch,
               uint32_t n, uint32_t key_bits, GpuTimer* timer = nullptr);
 
  private:
-  void check_sizes(const Buffer& keys, const Buffer& values, const Buffer& temp_keys, const Buffer& temp_values,
+  struct Layout;  // where one pass reads and writes
+  void check_sizes(const Buffer& keys, const Buffer& values, const Buffer& temp0, const Buffer& temp1,
                    const Buffer& scratch, uint32_t n, uint32_t key_bits, bool keys64) const;
+  void record_pass(VkCommandBuffer cmd, const Layout& layout, const Buffer& scratch, gpu::RadixPush push,
+                   GpuTimer* timer);
 
   Context& context_;
   uint32_t workgroup_size_;
-  ComputePipeline hist32_, hist64_, scan_, scatter32_, scatter64_;
+  bool int64_;
+  std::unique_ptr<ComputePipeline> hist_, scan_;
+  // radix_scatter variants, [0]: 32-bit keys, [1]: 64-bit keys
+  std::unique_ptr<ComputePipeline> to_pairs_[2], pairs_[2], from_pairs_[2];
   std::vector<DescriptorSet> sets_;  // kept alive until the next record()
 };
 
-// Uploads, sorts on the GPU (one submission) and downloads, in place.
+// Uploads, sorts on the GPU (one submission) and downloads, in place. The
+// Context overloads build a RadixSort per call (its pipelines compile on
+// first use: ~1 s each on lavapipe with a cold shader cache).
+void sort_on_gpu(RadixSort& sort, std::vector<uint32_t>& keys, std::vector<uint32_t>& values,
+                 uint32_t key_bits = 32);
+void sort_on_gpu(RadixSort& sort, std::vector<uint64_t>& keys, std::vector<uint32_t>& values,
+                 uint32_t key_bits = 64);
 void sort_on_gpu(Context& context, std::vector<uint32_t>& keys, std::vector<uint32_t>& values,
                  uint32_t key_bits = 32);
 void sort_on_gpu(Context& context, std::vector<uint64_t>& keys, std::vector<uint32_t>& values,

@@ -46,9 +46,15 @@ double host_sort_ms(const std::vector<Key>& keys, int reps, std::vector<std::pai
 // ---- GPU: fresh input copied in before each timed sort, one submission each
 using Medians = std::vector<std::pair<std::string, double>>;  // in pass order, then "total"
 
+Medians medians_in_order(const std::vector<std::string>& names, std::map<std::string, std::vector<double>>& samples) {
+  Medians out;
+  for (const auto& name : names) out.emplace_back(name, median(samples[name]));
+  return out;
+}
+
 template <typename Key>
-Medians gpu_sort_ms(Context& context, const std::vector<Key>& keys, int reps,
-                                          std::vector<Key>& out_keys, std::vector<uint32_t>& out_values) {
+Medians gpu_sort_ms(Context& context, const std::vector<Key>& keys, int reps, std::vector<Key>& out_keys,
+                    std::vector<uint32_t>& out_values) {
   constexpr bool keys64 = sizeof(Key) == 8;
   uint32_t n = uint32_t(keys.size());
   std::vector<uint32_t> values(n);
@@ -62,7 +68,7 @@ Medians gpu_sort_ms(Context& context, const std::vector<Key>& keys, int reps,
   GpuTimer timer(context, RadixSort::MAX_TIMER_MARKS);
   std::vector<std::string> names;
   std::map<std::string, std::vector<double>> samples;
-  for (int r = 0; r < reps; ++r) {
+  for (int r = -1; r < reps; ++r) {  // r = -1: warm-up (a driver may compile on first use)
     context.submit_and_wait([&](VkCommandBuffer cmd) {
       VkBufferCopy k{0, 0, pristine_keys.size()}, v{0, 0, pristine_values.size()};
       vkCmdCopyBuffer(cmd, pristine_keys.get(), key_buffer.get(), 1, &k);
@@ -71,20 +77,17 @@ Medians gpu_sort_ms(Context& context, const std::vector<Key>& keys, int reps,
       timer.reset(cmd);
       sort.record(cmd, key_buffer, value_buffer, scratch, n, keys64 ? 64 : 32, &timer);
     });
-    double total = 0;
+    if (r < 0) continue;
     for (const auto& [name, ms] : timer.pass_ms()) {
       if (r == 0) names.push_back(name);
       samples[name].push_back(ms);
-      total += ms;
     }
-    samples["total"].push_back(total);
+    samples["total"].push_back(timer.total_ms());
   }
   out_keys = download<Key>(context, key_buffer, n);
   out_values = download<uint32_t>(context, value_buffer, n);
   names.push_back("total");
-  Medians medians;
-  for (const auto& name : names) medians.emplace_back(name, median(samples[name]));
-  return medians;
+  return medians_in_order(names, samples);
 }
 
 template <typename Key>
@@ -99,7 +102,13 @@ void benchmark(Context& context, uint32_t n, int reps) {
   for (uint32_t i = 0; i < n && same; ++i) same = gpu_keys[i] == sorted[i].first && gpu_values[i] == sorted[i].second;
 
   std::printf("sort %u pairs, %zu-bit keys (random), %d reps, medians:\n", n, sizeof(Key) * 8, reps);
-  for (const auto& [name, ms] : gpu) std::printf("  gpu %-16s %9.3f ms\n", name.c_str(), ms);
+  std::map<std::string, double> steps;  // sums of the medians per step, over passes
+  for (const auto& [name, ms] : gpu) {
+    std::printf("  gpu %-16s %9.3f ms\n", name.c_str(), ms);
+    steps[name.substr(0, name.find_first_of("0123456789"))] += ms;
+  }
+  for (const char* step : {"sort.hist", "sort.scan", "sort.scatter", "sort.unpack"})
+    std::printf("  gpu all %-12s %9.3f ms\n", step, steps[step]);
   double total = gpu.back().second;
   std::printf("  std::stable_sort     %9.3f ms\n", host);
   std::printf("  ratio stable_sort/gpu %8.2fx   (GPU result %s std::stable_sort)\n",

@@ -8,9 +8,16 @@
 // tile's earlier invocations); it then walks its pairs in input order, so
 // within a digit the order is (tile, invocation, position) = input order:
 // the pass is stable.
+//
+// Defines: RADIX_KEY64 (64-bit keys), RADIX_INT64 (64-bit quantities as
+// uint64_t). Specialization: SRC_PAIRS / DST_PAIRS choose between the
+// caller's separate key and value arrays and interleaved pairs.
 #include "radix_common.glsl"
+#include "radix_types.glsl"
 
 layout(local_size_x_id = RADIX_SPEC_WG) in;
+layout(constant_id = RADIX_SPEC_SRC_PAIRS) const bool SRC_PAIRS = false;
+layout(constant_id = RADIX_SPEC_DST_PAIRS) const bool DST_PAIRS = false;
 const uint WG = gl_WorkGroupSize.x;
 const uint ITEMS = RADIX_TILE / WG;
 const uint DIGITS_PER_INVOCATION = RADIX_BUCKETS / WG;
@@ -19,17 +26,42 @@ layout(std430, binding = RADIX_BINDING_SRC_KEYS) readonly buffer SrcKeys { RADIX
 layout(std430, binding = RADIX_BINDING_SRC_VALUES) readonly buffer SrcValues { uint src_values[]; };
 layout(std430, binding = RADIX_BINDING_DST_KEYS) writeonly buffer DstKeys { RADIX_KEY dst_keys[]; };
 layout(std430, binding = RADIX_BINDING_DST_VALUES) writeonly buffer DstValues { uint dst_values[]; };
+layout(std430, binding = RADIX_BINDING_SRC_PAIRS) readonly buffer SrcPairs { RADIX_PAIR src_pairs[]; };
+layout(std430, binding = RADIX_BINDING_DST_PAIRS) writeonly buffer DstPairs { RADIX_PAIR dst_pairs[]; };
 layout(std430, binding = RADIX_BINDING_SCRATCH) readonly buffer Scratch { uint scratch[]; };
 
-shared uint s_next[RADIX_BUCKETS * WG];  // [digit][invocation]: where its next key goes
+shared uint s_next[RADIX_BUCKETS * WG];  // [digit][invocation]: where its next pair goes
 shared uint s_sum[WG];
 
-// ---- A pass whose digit is the same for every key permutes nothing: copy,
-// so that where the result lies never depends on the data.
+// ---- Element access in either layout (SRC_PAIRS / DST_PAIRS fold away)
+void load_pair(uint i, out RADIX_KEY key, out uint value) {
+  if (SRC_PAIRS) {
+    RADIX_PAIR p = src_pairs[i];
+    key = RADIX_PAIR_KEY(p);
+    value = RADIX_PAIR_VALUE(p);
+  } else {
+    key = src_keys[i];
+    value = src_values[i];
+  }
+}
+
+void store_pair(uint i, RADIX_KEY key, uint value) {
+  if (DST_PAIRS) {
+    dst_pairs[i] = RADIX_MAKE_PAIR(key, value);
+  } else {
+    dst_keys[i] = key;
+    dst_values[i] = value;
+  }
+}
+
+// ---- Constant digit (or RADIX_FLAG_COPY): nothing moves. Copy anyway so
+// that where the result lies never depends on the data.
 void copy_tile(uint begin, uint end) {
   for (uint i = begin + gl_LocalInvocationID.x; i < end; i += WG) {
-    dst_keys[i] = src_keys[i];
-    dst_values[i] = src_values[i];
+    RADIX_KEY key;
+    uint value;
+    load_pair(i, key, value);
+    store_pair(i, key, value);
   }
 }
 
@@ -58,6 +90,14 @@ void load_positions(uint tile) {
   radix_sync();
 }
 
+// Sends one pair to the next position of its digit in column t.
+void scatter(RADIX_KEY key, uint value, uint t) {
+  uint slot = radix_key_digit(key, push.pass) * WG + t;
+  uint pos = s_next[slot];
+  s_next[slot] = pos + 1u;
+  store_pair(pos, key, value);
+}
+
 void main() {
   uint tile = radix_tile_id();
   if (tile >= push.tiles) return;  // whole workgroup: padding of a 2D split
@@ -65,21 +105,31 @@ void main() {
   uint tile_begin = tile * RADIX_TILE;
   uint tile_end = min(tile_begin + RADIX_TILE, push.n);
   uvec2 diff_bits = uvec2(scratch[RADIX_DIFF_BITS_OFFSET], scratch[RADIX_DIFF_BITS_OFFSET + 1u]);
-  if (radix_pass_is_constant(diff_bits, push.pass)) {  // uniform over the dispatch
+  if ((push.flags & RADIX_FLAG_COPY) != 0u || radix_pass_is_constant(diff_bits, push.pass)) {  // uniform
     copy_tile(tile_begin, tile_end);
     return;
   }
   load_positions(tile);
 
-  // ---- Scatter this invocation's pairs in input order
+  // ---- Scatter this invocation's pairs in input order, loading four at a
+  // time (about 5% faster on lavapipe)
   uint begin = tile_begin + t * ITEMS;
   uint end = min(begin + ITEMS, tile_end);
-  for (uint i = begin; i < end; ++i) {
-    RADIX_KEY key = src_keys[i];
-    uint slot = radix_digit(key, push.pass) * WG + t;
-    uint pos = s_next[slot];
-    s_next[slot] = pos + 1u;
-    dst_keys[pos] = key;
-    dst_values[pos] = src_values[i];
+  uint i = begin;
+  RADIX_KEY k0, k1, k2, k3;
+  uint v0, v1, v2, v3;
+  for (; i + 4u <= end; i += 4u) {
+    load_pair(i, k0, v0);
+    load_pair(i + 1u, k1, v1);
+    load_pair(i + 2u, k2, v2);
+    load_pair(i + 3u, k3, v3);
+    scatter(k0, v0, t);  // in order: equal digits take consecutive positions
+    scatter(k1, v1, t);
+    scatter(k2, v2, t);
+    scatter(k3, v3, t);
+  }
+  for (; i < end; ++i) {
+    load_pair(i, k0, v0);
+    scatter(k0, v0, t);
   }
 }

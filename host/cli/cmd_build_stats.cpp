@@ -71,6 +71,7 @@ nlohmann::json to_json(const Record& r) {
           {"passes", r.passes},
           {"nodes", r.metrics.nodes},
           {"leaves", r.metrics.leaves},
+          {"leaf_size_histogram", r.metrics.leaf_size_histogram},
           {"depth", r.metrics.max_depth},
           {"bytes", r.metrics.bytes},
           {"sah_cost", r.metrics.sah_cost},

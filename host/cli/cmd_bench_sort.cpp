@@ -21,8 +21,6 @@ int run_bench_sort(int argc, char** argv) {
     sizes.push_back(uint32_t(n));
   }
   Context context(context_options(args));
-  std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
-              context.info().driver_info.c_str());
   for (uint32_t n : sizes) print_sort_benchmark(context, n, int(reps));
   return 0;
 }

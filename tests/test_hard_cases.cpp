@@ -121,12 +121,16 @@ TEST(HardCases, DegenerateTrianglesNeverHit) {
 }
 
 TEST(HardCases, NanInfAndZeroRaysMissInBoundedTime) {
-  Scene scene = scene_of(test::random_triangles(2000, 4));
+  std::vector<vec3> p = test::random_triangles(2000, 4);
+  p.insert(p.end(), {{-3, -3, 0}, {3, -3, 0}, {0, 3, 0}});  // covers the rays' line at z = 0
+  Scene scene = scene_of(p);
   float nan = std::numeric_limits<float>::quiet_NaN(), inf = INFINITY;
   std::vector<Ray> rays = {
       {{nan, 0, 0, 0}, {0, 0, 1, inf}}, {{0, 0, -5, 0}, {nan, 0, 1, inf}}, {{0, 0, -5, nan}, {0, 0, 1, inf}},
       {{0, 0, -5, 0}, {0, 0, 1, nan}},  {{inf, 0, 0, 0}, {0, 0, 1, inf}},  {{0, 0, -5, 0}, {inf, 0, 1, inf}},
-      {{0, 0, -5, 0}, {0, 0, 0, inf}},  {{0, 0, -5, 0}, {-0.0f, -0.0f, 0, inf}}};
+      {{0, 0, -5, 0}, {0, 0, 0, inf}},  {{0, 0, -5, 0}, {-0.0f, -0.0f, 0, inf}},
+      {{0, 0, 5, -inf}, {0, 0, 1, inf}},  // tmin = -inf: a miss even with triangles behind the origin
+      {{0, 0, 5, inf}, {0, 0, -1, inf}}};
   TracePass pass(test::context());
   for (BuilderKind k : test::available_builders()) {
     SCOPED_TRACE(builder_name(k));

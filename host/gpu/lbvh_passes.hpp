@@ -14,7 +14,7 @@ namespace vkrt {
 class LbvhBoundsPass {
  public:
   explicit LbvhBoundsPass(Context& context);
-  // `bounds` (one LbvhBounds) is initialised here with vkCmdFillBuffer/update.
+  // `bounds` (one LbvhBounds) is initialised here with vkCmdUpdateBuffer.
   void record(VkCommandBuffer cmd, const Buffer& triangles, const Buffer& bounds, uint32_t count,
               uint32_t morton_bits, std::vector<DescriptorSet>& sets);
 

@@ -34,8 +34,13 @@ Buffer::Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, M
       throw Error("out of memory allocating a buffer of " + std::to_string(bytes) + " bytes");
     VK_CHECK(result);
   }
-  VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
-  if (kind == MemoryKind::HostVisible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+  VkResult bound = vkBindBufferMemory(device_, buffer_, memory_, 0);
+  if (bound == VK_SUCCESS && kind == MemoryKind::HostVisible)
+    bound = vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_);
+  if (bound != VK_SUCCESS) {
+    release();  // the destructor does not run for a throwing constructor
+    VK_CHECK(bound);
+  }
 }
 
 Buffer::~Buffer() { release(); }
@@ -77,8 +82,14 @@ void download_bytes(Context& context, const Buffer& src, void* data, VkDeviceSiz
   CHECK(bytes <= src.size());
   Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::HostVisible);
   context.submit_and_wait([&](VkCommandBuffer cmd) {
+    compute_barrier(cmd);  // earlier submissions' shader writes -> this copy
     VkBufferCopy region{0, 0, bytes};
     vkCmdCopyBuffer(cmd, src.get(), staging.get(), 1, &region);
+    VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    to_host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0, nullptr,
+                         0, nullptr);
   });
   std::memcpy(data, staging.mapped(), bytes);
 }

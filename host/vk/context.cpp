@@ -1,5 +1,6 @@
 #include "vk/context.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -142,8 +143,12 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
   submit.pCommandBuffers = &cmd;
   VK_CHECK(vkQueueSubmit(queue_, 1, &submit, fence));
   VkResult waited = vkWaitForFences(device_, 1, &fence, VK_TRUE, fence_timeout_ns());
-  if (waited == VK_TIMEOUT)
-    throw Error("GPU work did not finish within VKRT_FENCE_TIMEOUT_S (default 600 s)");
+  if (waited == VK_TIMEOUT) {
+    // The work is still pending: unwinding would free buffers, descriptor sets
+    // and this command buffer while the device may still use them. Fatal.
+    std::fprintf(stderr, "vkrt: fatal: GPU work did not finish within VKRT_FENCE_TIMEOUT_S (default 600 s)\n");
+    std::_Exit(4);
+  }
   VK_CHECK(waited);
 }
 

@@ -77,6 +77,7 @@ SlabRay make_slab_ray(vec3 origin, vec3 dir) {
 // (inclusive: a ray in a face plane is inside), and for no t otherwise;
 // selects, not min/max, keep NaN and 0 * inf out of the comparison.
 const float ROBUST_FAR_SCALE = 1.0000003576278687;  // 1 + 2 * gamma(3), gamma(n) = n eps / (1 - n eps)
+const float ROBUST_FAR_SCALE_NEGATIVE = 0.9999996423721313;  // 1 - 2 * gamma(3): widens a negative tfar
 const float INF = 1.0 / 0.0;
 
 bool intersect_box(SlabRay r, vec3 lo, vec3 hi, float tmin, float tmax, out float tnear) {
@@ -86,7 +87,8 @@ bool intersect_box(SlabRay r, vec3 lo, vec3 hi, float tmin, float tmax, out floa
   vec3 tn = mix(min(t0, t1), mix(vec3(INF), vec3(-INF), inside), r.parallel);
   vec3 tf = mix(max(t0, t1), mix(vec3(-INF), vec3(INF), inside), r.parallel);
   tnear = max(max(tn.x, tn.y), max(tn.z, tmin));
-  float tfar = min(min(tf.x, tf.y), min(tf.z, tmax)) * ROBUST_FAR_SCALE;
+  float tfar = min(min(tf.x, tf.y), min(tf.z, tmax));
+  tfar *= tfar >= 0.0 ? ROBUST_FAR_SCALE : ROBUST_FAR_SCALE_NEGATIVE;  // outwards (tmin may be negative)
   return tnear <= tfar;  // flat boxes give tnear == tfar
 }
 

@@ -47,7 +47,7 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
   vec3 dir = ray.dir_tmax.xyz;
   float tmin = ray.origin_tmin.w;
   // NaN/inf rays and empty scenes terminate at once as misses.
-  if (node_count == 0u || !all_finite(origin) || !all_finite(dir) || isnan(tmin) || isnan(ray.dir_tmax.w) ||
+  if (node_count == 0u || !all_finite(origin) || !all_finite(dir) || isnan(tmin) || isinf(tmin) || isnan(ray.dir_tmax.w) ||
       dir == vec3(0.0))
     return result;
   result.hit.t = ray.dir_tmax.w;  // the current upper bound; reset to inf on a miss

@@ -50,8 +50,9 @@ void main() {
   uvec2 ki = key_at(i);
 
   // Direction and other end of the range.
-  int dir = delta(i, ki, i + 1) - delta(i, ki, i - 1) >= 0 ? 1 : -1;
-  int delta_min = delta(i, ki, i - dir);
+  int delta_next = delta(i, ki, i + 1), delta_prev = delta(i, ki, i - 1);
+  int dir = delta_next - delta_prev >= 0 ? 1 : -1;
+  int delta_min = dir > 0 ? delta_prev : delta_next;  // delta(i, i - dir)
   int lmax = 2;
   while (delta(i, ki, i + lmax * dir) > delta_min) lmax *= 2;
   int l = 0;

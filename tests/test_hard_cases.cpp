@@ -23,6 +23,13 @@ Scene scene_of(std::vector<vec3> positions) {
   return s;
 }
 
+// Builds `positions` with `builder` and traces `rays` (closest hit, or any hit).
+TraceResult trace_scene(const std::vector<vec3>& positions, BuilderKind builder, const std::vector<Ray>& rays,
+                        bool any_hit = false) {
+  BuiltBvh built = build_bvh(test::context(), scene_of(positions), builder);
+  return TracePass(test::context()).trace(built.gpu, rays, any_hit);
+}
+
 std::vector<Ray> rays_down_through_pixels(uint32_t res, vec3 offset = vec3(0)) {
   std::vector<Ray> rays;
   for (uint32_t y = 0; y < res; ++y)
@@ -43,7 +50,7 @@ TEST(HardCases, WatertightSplitSquareHasNoLeaks) {
   for (uint32_t points : {1u, 100u, 2000u, 32767u}) {  // 4 to 65536 triangles
     Scene scene = scene_of(test::split_square(points, 42 + points));
     std::vector<Ray> rays = rays_down_through_pixels(256);
-    for (BuilderKind b : test::available_builders()) {
+    for (BuilderKind b : all_builders()) {
       SCOPED_TRACE(builder_name(b) + " with " + std::to_string(scene.triangle_count()) + " triangles");
       BuiltBvh built = build_bvh(test::context(), scene, b);
       EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), 0u);
@@ -80,7 +87,7 @@ TEST(HardCases, FarSphereFromInsideHasNoLeaks) {
     rays.push_back({glm::vec4(o, 0.0f), glm::vec4(u(rng), u(rng), u(rng), INFINITY)});
   }
   TracePass pass(test::context());
-  for (BuilderKind b : test::available_builders()) {
+  for (BuilderKind b : all_builders()) {
     SCOPED_TRACE(builder_name(b));
     BuiltBvh built = build_bvh(test::context(), scene, b);
     EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), 0u);
@@ -97,7 +104,7 @@ TEST(HardCases, ScaledAndTranslatedScenesAgreeWithReference) {
     std::vector<Ray> rays = test::camera_rays(b, 64, 64);
     auto random = test::random_rays(b, 4096, 3);
     rays.insert(rays.end(), random.begin(), random.end());
-    for (BuilderKind k : test::available_builders()) {
+    for (BuilderKind k : all_builders()) {
       SCOPED_TRACE(builder_name(k) + " scale " + std::to_string(scale) + " offset " + std::to_string(offset));
       test::expect_exact_trace(p, rays, k);
     }
@@ -112,11 +119,9 @@ TEST(HardCases, DegenerateTrianglesNeverHit) {
   for (int i = 0; i <= 40; ++i)
     for (int j = 0; j <= 40; ++j)
       rays.push_back({glm::vec4(i * 0.05f, j * 0.05f, 1.0f, 0.0f), glm::vec4(0, 0, -1, INFINITY)});
-  TracePass pass(test::context());
-  for (BuilderKind k : test::available_builders()) {
+  for (BuilderKind k : all_builders()) {
     SCOPED_TRACE(builder_name(k));
-    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
-    EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), rays.size());
+    EXPECT_EQ(count_misses(trace_scene(p, k, rays).hits), rays.size());
   }
 }
 
@@ -132,7 +137,7 @@ TEST(HardCases, NanInfAndZeroRaysMissInBoundedTime) {
       {{0, 0, 5, -inf}, {0, 0, 1, inf}},  // tmin = -inf: a miss even with triangles behind the origin
       {{0, 0, 5, inf}, {0, 0, -1, inf}}};
   TracePass pass(test::context());
-  for (BuilderKind k : test::available_builders()) {
+  for (BuilderKind k : all_builders()) {
     SCOPED_TRACE(builder_name(k));
     BuiltBvh built = build_bvh(test::context(), scene, k);
     EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), rays.size());
@@ -169,7 +174,7 @@ TEST(HardCases, GrazingRaysOnNodePlanesDoNotSkipSubtrees) {
         rays.push_back({glm::vec4(s, offset - 1.0f, z, 0.0f), glm::vec4(0, 1, 0, INFINITY)});
         rays.push_back({glm::vec4(s, offset + k / 4.0f, offset - 1.0f, 0.0f), glm::vec4(0, 0, 1, INFINITY)});
       }
-    for (BuilderKind k : test::available_builders()) {
+    for (BuilderKind k : all_builders()) {
       SCOPED_TRACE(builder_name(k) + " offset " + std::to_string(offset));
       test::expect_exact_trace(p, rays, k);
     }
@@ -182,11 +187,9 @@ TEST(HardCases, TiesGoToTheLowerPrimitiveId) {
   std::vector<vec3> p;
   for (int c = 0; c < 4; ++c) p.insert(p.end(), quad.begin(), quad.end());
   std::vector<Ray> rays = rays_down_through_pixels(32);
-  TracePass pass(test::context());
-  for (BuilderKind k : test::available_builders()) {
+  for (BuilderKind k : all_builders()) {
     SCOPED_TRACE(builder_name(k));
-    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
-    auto hits = pass.trace(built.gpu, rays, false).hits;
+    auto hits = trace_scene(p, k, rays).hits;
     for (size_t i = 0; i < rays.size(); ++i) ASSERT_LE(hits[i].prim, 1u) << "ray " << i;
   }
 }
@@ -201,11 +204,9 @@ TEST(HardCases, TiesOnASharedEdgeGoToTheLowerIdWhateverTheVisitOrder) {
   std::vector<Ray> rays;
   for (int i = 1; i < 64; ++i)
     rays.push_back({glm::vec4(0.5f, i / 64.0f, 1.0f, 0.0f), glm::vec4(0, 0, -1, INFINITY)});
-  TracePass pass(test::context());
-  for (BuilderKind k : test::available_builders()) {
+  for (BuilderKind k : all_builders()) {
     SCOPED_TRACE(builder_name(k));
-    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
-    auto hits = pass.trace(built.gpu, rays, false).hits;
+    auto hits = trace_scene(p, k, rays).hits;
     for (size_t i = 0; i < rays.size(); ++i) {
       ASSERT_EQ(hits[i].prim, 0u) << "ray " << i;
       ASSERT_EQ(hits[i].t, 1.0f) << "ray " << i;
@@ -225,11 +226,9 @@ TEST(HardCases, AxisParallelRaysInABoxFacePlaneEnterTheBox) {
       rays.push_back({glm::vec4(0.5f, y, 1.0f, 0.0f), glm::vec4(dx, 0, -1, INFINITY)});
       rays.push_back({glm::vec4(0.0f, 0.0f, 1.0f, 0.0f), glm::vec4(dx, -0.0f, -1, INFINITY)});  // the vertex at lo
     }
-  TracePass pass(test::context());
-  for (BuilderKind k : test::available_builders()) {
+  for (BuilderKind k : all_builders()) {
     SCOPED_TRACE(builder_name(k));
-    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
-    auto hits = pass.trace(built.gpu, rays, false).hits;
+    auto hits = trace_scene(p, k, rays).hits;
     for (size_t i = 0; i < rays.size(); ++i) ASSERT_EQ(hits[i].prim, 0u) << "ray " << i;
   }
 }
@@ -237,7 +236,7 @@ TEST(HardCases, AxisParallelRaysInABoxFacePlaneEnterTheBox) {
 TEST(HardCases, EmptyAndSingleTriangleScenes) {
   std::vector<Ray> rays = rays_down_through_pixels(16);
   TracePass pass(test::context());
-  for (BuilderKind k : test::available_builders()) {
+  for (BuilderKind k : all_builders()) {
     SCOPED_TRACE(builder_name(k));
     BuiltBvh empty = build_bvh(test::context(), scene_of({}), k);
     EXPECT_EQ(empty.gpu.node_count, 0u);
@@ -251,11 +250,9 @@ TEST(HardCases, HundredThousandCopiesOfOneTriangle) {
   std::vector<vec3> p;
   for (int i = 0; i < 100000; ++i) p.insert(p.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
   std::vector<Ray> rays = rays_down_through_pixels(16);
-  TracePass pass(test::context());
-  for (BuilderKind k : test::available_builders()) {
+  for (BuilderKind k : all_builders()) {
     SCOPED_TRACE(builder_name(k));
-    BuiltBvh built = build_bvh(test::context(), scene_of(p), k);
-    TraceResult r = pass.trace(built.gpu, rays, false);
+    TraceResult r = trace_scene(p, k, rays);
     EXPECT_EQ(r.stats.stack_overflows, 0u);
     for (size_t i = 0; i < rays.size(); ++i) {
       bool inside = rays[i].origin_tmin.x + rays[i].origin_tmin.y <= 1.0f;  // edges are inside

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "render/camera_setup.hpp"
+#include "render/cpu_render.hpp"
 
 namespace vkrt::test {
 namespace {
@@ -39,16 +40,7 @@ std::vector<glm::vec3> random_triangles(uint32_t count, uint32_t seed, float siz
 }
 
 std::vector<gpu::Ray> camera_rays(const Bounds& bounds, uint32_t width, uint32_t height) {
-  Camera cam = frame_camera(bounds);
-  gpu::RenderPush p = make_render_push(cam, width, height, {}, 0);
-  std::vector<gpu::Ray> rays;
-  for (uint32_t y = 0; y < height; ++y)
-    for (uint32_t x = 0; x < width; ++x) {
-      float sx = 2.0f * (x + 0.5f) / width - 1.0f, sy = 1.0f - 2.0f * (y + 0.5f) / height;
-      glm::vec3 d = glm::vec3(p.forward) + sx * glm::vec3(p.right) + sy * glm::vec3(p.up);
-      rays.push_back({glm::vec4(cam.position, 0.0f), glm::vec4(d, INFINITY)});
-    }
-  return rays;
+  return vkrt::camera_rays(make_render_push(frame_camera(bounds), width, height, {}, 0));
 }
 
 std::vector<gpu::Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed) {

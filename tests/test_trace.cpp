@@ -21,7 +21,7 @@ struct TraceCase {
 std::vector<TraceCase> trace_cases() {
   std::vector<TraceCase> out;
   for (const auto& s : test::shared_scenes_or_placeholder())
-    for (BuilderKind b : test::available_builders())
+    for (BuilderKind b : all_builders())
       // The 1M-triangle scene only with the default builder: keeps the suite short.
       if (s.triangles <= 300000 || b == DEFAULT_BUILDER) out.push_back({s, b});
   return out;

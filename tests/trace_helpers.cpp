@@ -6,8 +6,6 @@
 
 namespace vkrt::test {
 
-std::vector<BuilderKind> available_builders() { return all_builders(); }
-
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuBvh& bvh,
                                  std::span<const Ray> rays) {
   TracePass pass(context());

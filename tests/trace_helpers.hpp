@@ -12,8 +12,6 @@
 
 namespace vkrt::test {
 
-std::vector<BuilderKind> available_builders();
-
 // Traces `rays` on the GPU (closest hit, and any hit) and expects zero false
 // misses, false hits and wrong primitives against the reference, no stack
 // overflow, and any-hit hitting exactly where the reference hits.

@@ -11,8 +11,8 @@
 #include "bvh/metrics.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "cli/summary_stats.hpp"
 #include "gpu/build_bvh.hpp"
+#include "util/summary.hpp"
 
 namespace vkrt::cli {
 namespace {

@@ -6,6 +6,7 @@
 #include "cli/common.hpp"
 #include "gpu/build_bvh.hpp"
 #include "gpu/render_pass.hpp"
+#include "gpu/trace_pass.hpp"
 #include "render/camera_setup.hpp"
 
 namespace vkrt::cli {
@@ -33,10 +34,9 @@ int run_render(int argc, char** argv) {
   std::filesystem::path path(output);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   write_png(output, out.image);
-  double mrays = out.gpu_ms > 0 ? double(width) * height / (out.gpu_ms * 1e3) : 0.0;
   double rays = double(width) * height;
-  double nodes = double((uint64_t(out.stats.nodes_visited_hi) << 32) | out.stats.nodes_visited_lo) / rays;
-  double tris = double((uint64_t(out.stats.tris_tested_hi) << 32) | out.stats.tris_tested_lo) / rays;
+  double mrays = out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : 0.0;
+  double nodes = double(nodes_visited(out.stats)) / rays, tris = double(tris_tested(out.stats)) / rays;
   std::printf("%s: %ux%u, render %.1f ms GPU (%.2f Mrays/s, %.1f nodes and %.1f triangles per ray), total %.1f ms\n",
               output.c_str(), width, height, out.gpu_ms, mrays, nodes, tris, total.ms());
   return 0;

@@ -9,6 +9,7 @@
 #include "check.hpp"
 #include "vk/buffer.hpp"
 #include "vk/gpu_timer.hpp"
+#include "util/summary.hpp"
 #include "vk/unique_handle.hpp"
 #include "vk/vk_check.hpp"
 
@@ -93,12 +94,6 @@ class AddressedBuffer {
 
 uint64_t align_up(uint64_t value, uint64_t alignment) {
   return alignment <= 1 ? value : (value + alignment - 1) / alignment * alignment;
-}
-
-double median_of(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 // Orders a previous build's writes (and the vertex upload) before the next build.
@@ -225,12 +220,11 @@ std::optional<DriverAsTiming> time_driver_as_build(Context& context, std::span<c
   }
 
   DriverAsTiming out;
-  if (!gpu.empty()) {
-    out.gpu_ms = median_of(gpu);
-    out.gpu_ms_min = *std::min_element(gpu.begin(), gpu.end());
-    out.gpu_ms_max = *std::max_element(gpu.begin(), gpu.end());
-  }
-  out.host_ms = median_of(host);
+  Summary g = summarize(gpu);  // zero without timestamps
+  out.gpu_ms = g.median;
+  out.gpu_ms_min = g.min;
+  out.gpu_ms_max = g.max;
+  out.host_ms = summarize(host).median;
   out.as_bytes = sizes.accelerationStructureSize;
   out.scratch_bytes = sizes.buildScratchSize;
   return out;

@@ -10,10 +10,10 @@ namespace vkrt {
 
 Buffer upload_lbvh_input(Context& context, std::span<const glm::vec3> positions) {
   std::vector<glm::vec3> canonical = lbvh::canonical_positions(positions);
-  Bvh identity;
-  identity.prim_ids.resize(canonical.size() / 3);
-  std::iota(identity.prim_ids.begin(), identity.prim_ids.end(), 0u);
-  auto triangles = leaf_ordered_triangles(canonical, identity);
+  Bvh scene_order;  // the identity order: triangle i is primitive i
+  scene_order.prim_ids.resize(canonical.size() / 3);
+  std::iota(scene_order.prim_ids.begin(), scene_order.prim_ids.end(), 0u);
+  auto triangles = leaf_ordered_triangles(canonical, scene_order);
   return make_storage_buffer(context, std::span<const gpu::GpuTriangle>(triangles));
 }
 

@@ -9,16 +9,12 @@
 #include <utility>
 
 #include "gpu/radix_sort.hpp"
+#include "util/summary.hpp"
 
 namespace vkrt {
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
+double median(std::vector<double> v) { return summarize(std::move(v)).median; }
 
 template <typename Key>
 std::vector<Key> random_keys(uint32_t n, uint32_t seed) {

@@ -5,15 +5,15 @@
 
 namespace vkrt {
 
-double TraceResult::nodes_per_ray() const {
-  if (hits.empty()) return 0;
-  return double((uint64_t(stats.nodes_visited_hi) << 32) | stats.nodes_visited_lo) / double(hits.size());
+uint64_t nodes_visited(const TraceStats& stats) {
+  return (uint64_t(stats.nodes_visited_hi) << 32) | stats.nodes_visited_lo;
 }
 
-double TraceResult::tris_per_ray() const {
-  if (hits.empty()) return 0;
-  return double((uint64_t(stats.tris_tested_hi) << 32) | stats.tris_tested_lo) / double(hits.size());
-}
+uint64_t tris_tested(const TraceStats& stats) { return (uint64_t(stats.tris_tested_hi) << 32) | stats.tris_tested_lo; }
+
+double TraceResult::nodes_per_ray() const { return hits.empty() ? 0 : double(nodes_visited(stats)) / hits.size(); }
+
+double TraceResult::tris_per_ray() const { return hits.empty() ? 0 : double(tris_tested(stats)) / hits.size(); }
 
 TracePass::TracePass(Context& context)
     : context_(context), pipeline_(context, trace_spv, 5, sizeof(gpu::TracePush)) {}

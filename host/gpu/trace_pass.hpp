@@ -15,6 +15,10 @@ using gpu::Hit;
 using gpu::Ray;
 using gpu::TraceStats;
 
+// 64-bit totals of the counters the pass accumulates as lo/hi pairs.
+uint64_t nodes_visited(const TraceStats& stats);
+uint64_t tris_tested(const TraceStats& stats);
+
 struct TraceResult {
   std::vector<Hit> hits;
   TraceStats stats{};

@@ -20,11 +20,16 @@ glm::vec3 shade_hit(const Scene& scene, const gpu::RenderPush& p, uint32_t prim,
   return base * (ambient + (1.0f - ambient) * std::max(glm::dot(n, glm::vec3(p.light_dir)), 0.0f));
 }
 
-CpuRender render_reference(const Scene& scene, const gpu::RenderPush& p) {
+std::vector<Ray> camera_rays(const gpu::RenderPush& p) {
   std::vector<Ray> rays;
   rays.reserve(size_t(p.width) * p.height);
   for (uint32_t y = 0; y < p.height; ++y)
     for (uint32_t x = 0; x < p.width; ++x) rays.push_back(camera_ray(p, x, y));
+  return rays;
+}
+
+CpuRender render_reference(const Scene& scene, const gpu::RenderPush& p) {
+  std::vector<Ray> rays = camera_rays(p);
   CpuRender out;
   out.hits = trace_reference_bvh(scene.positions, rays);
   out.image.width = p.width;

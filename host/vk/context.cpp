@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -31,16 +30,6 @@ struct UniqueFence {
   ~UniqueFence() { vkDestroyFence(device, fence, nullptr); }
 };
 
-bool device_has_extension(VkPhysicalDevice device, const char* name) {
-  uint32_t count = 0;
-  VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr));
-  std::vector<VkExtensionProperties> exts(count);
-  VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, exts.data()));
-  for (const auto& e : exts)
-    if (std::strcmp(e.extensionName, name) == 0) return true;
-  return false;
-}
-
 }  // namespace
 
 Context::Context(const ContextOptions& options) {
@@ -67,8 +56,7 @@ Context::Context(const ContextOptions& options) {
   VkPhysicalDeviceAccelerationStructureFeaturesKHR as_features{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR};
   VkPhysicalDeviceRayQueryFeaturesKHR ray_query_features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
-  if (options.ray_query && info_.ray_query && info_.api_version_raw >= VK_API_VERSION_1_2 &&
-      device_has_extension(info_.handle, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME)) {
+  if (options.ray_query && info_.ray_query && info_.api_version_raw >= VK_API_VERSION_1_2) {
     features12.pNext = &as_features;
     as_features.pNext = &ray_query_features;
     VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};

@@ -95,8 +95,9 @@ DeviceInfo describe_device(VkPhysicalDevice device, uint32_t index) {
   VkPhysicalDeviceFeatures features{};
   vkGetPhysicalDeviceFeatures(device, &features);
   info.shader_int64 = features.shaderInt64;
-  info.ray_query = has_extension(device, "VK_KHR_ray_query") &&
-                   has_extension(device, "VK_KHR_acceleration_structure");
+  info.ray_query = has_extension(device, VK_KHR_RAY_QUERY_EXTENSION_NAME) &&
+                   has_extension(device, VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME) &&
+                   has_extension(device, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME);
 
   uint32_t family_count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(device, &family_count, nullptr);

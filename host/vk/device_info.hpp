@@ -26,7 +26,7 @@ struct DeviceInfo {
   bool subgroup_basic = false, subgroup_arithmetic = false, subgroup_ballot = false,
        subgroup_shuffle = false;
   bool shader_int64 = false;
-  bool ray_query = false;                 // VK_KHR_ray_query + acceleration structures
+  bool ray_query = false;                 // VK_KHR_ray_query, acceleration structures, deferred host ops
   bool denorm_flush_to_zero_f32 = false;
   bool signed_zero_inf_nan_preserve_f32 = false;
   uint32_t max_workgroup_count_x = 0;

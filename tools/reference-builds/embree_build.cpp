@@ -1,4 +1,5 @@
 #include "embree_build.hpp"
+#include "util/summary.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -118,12 +119,11 @@ EmbreeTiming time_embree_build(std::span<const glm::vec3> positions, EmbreeQuali
     if (rep > 0) times.push_back(ms);
   }
 
-  std::sort(times.begin(), times.end());
-  size_t n = times.size();
+  Summary t = summarize(times);
   EmbreeTiming out;
-  out.ms = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
-  out.ms_min = times.front();
-  out.ms_max = times.back();
+  out.ms = t.median;
+  out.ms_min = t.min;
+  out.ms_max = t.max;
   return out;
 }
 

@@ -28,6 +28,7 @@
 #include "gpu/build_bvh.hpp"
 #include "gpu/driver_as_build.hpp"
 #include "scene/load_scene.hpp"
+#include "util/summary.hpp"
 #include "vk/context.hpp"
 
 namespace vkrt::reference {
@@ -93,12 +94,6 @@ struct Record {
   uint64_t as_bytes = 0, scratch_bytes = 0;  // driver AS only
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 Record measure_lbvh(Context& context, const Scene& scene, BuilderKind kind, int reps) {
   std::vector<double> gpu, host;
   for (int rep = 0; rep <= reps; ++rep) {  // rep 0 is the warm-up
@@ -110,10 +105,11 @@ Record measure_lbvh(Context& context, const Scene& scene, BuilderKind kind, int 
   Record r;
   r.builder = builder_name(kind);
   r.gpu = true;
-  r.build_ms = median(gpu);
-  r.build_ms_min = *std::min_element(gpu.begin(), gpu.end());
-  r.build_ms_max = *std::max_element(gpu.begin(), gpu.end());
-  r.host_ms = median(host);
+  Summary g = summarize(gpu);
+  r.build_ms = g.median;
+  r.build_ms_min = g.min;
+  r.build_ms_max = g.max;
+  r.host_ms = summarize(host).median;
   return r;
 }
 

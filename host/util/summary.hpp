@@ -1,9 +1,9 @@
-// Median, min and max of repeated measurements.
+// Median, min and max of repeated measurements (all zero for none).
 #pragma once
 #include <algorithm>
 #include <vector>
 
-namespace vkrt::cli {
+namespace vkrt {
 
 struct Summary {
   double median = 0, min = 0, max = 0;
@@ -17,4 +17,4 @@ inline Summary summarize(std::vector<double> values) {
   return {median, values.front(), values.back()};
 }
 
-}  // namespace vkrt::cli
+}  // namespace vkrt

@@ -40,7 +40,7 @@ std::vector<glm::vec3> random_triangles(uint32_t count, uint32_t seed, float siz
 }
 
 std::vector<gpu::Ray> camera_rays(const Bounds& bounds, uint32_t width, uint32_t height) {
-  return vkrt::camera_rays(make_render_push(frame_camera(bounds), width, height, {}, 0));
+  return vkrt::camera_rays(make_render_params(frame_camera(bounds), width, height, {}, 0));
 }
 
 std::vector<gpu::Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed) {

@@ -1,23 +1,56 @@
-// vkrt render: one ray per pixel centre, Lambert shading, PNG output.
+// vkrt render: supersampled shading with shadows (and AO), PNG or float
+// output, optional AOVs, progress on stderr.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/progress_bar.hpp"
 #include "gpu/build_bvh.hpp"
 #include "gpu/render_pass.hpp"
-#include "gpu/trace_pass.hpp"
+#include "render/aov_images.hpp"
 #include "render/camera_setup.hpp"
+#include "render/tone_map.hpp"
 
 namespace vkrt::cli {
 
+namespace {
+
+RenderSettings parse_settings(const Args& args) {
+  RenderSettings s;
+  s.width = args.uint_or("--width", 512, 1, 16384);
+  s.height = args.uint_or("--height", 512, 1, 16384);
+  s.spp = args.uint_or("--spp", 16, 1, 1u << 20);
+  s.sampler = parse_sampler(args.value_or("--sampler", "sobol"));
+  s.filter = parse_filter(args.value_or("--filter", "gaussian"));
+  s.seed = args.uint_or("--seed", 1, 0, UINT32_MAX);
+  s.ao_samples = args.uint_or("--ao", 0, 0, 1024);
+  if (auto d = args.value("--ao-distance")) {
+    char* end = nullptr;
+    s.ao_distance = std::strtof(d->c_str(), &end);
+    if (end == d->c_str() || *end || !(s.ao_distance > 0.0f) || !std::isfinite(s.ao_distance))
+      throw Error("--ao-distance must be a positive number, not '" + *d + "'");
+  }
+  s.shadows = !args.flag("--no-shadows");
+  return s;
+}
+
+}  // namespace
+
 int run_render(int argc, char** argv) {
-  Args args(argc, argv, 2, with_common_valued({"-o", "--width", "--height", "--builder"}), with_common_flags({}));
+  Args args(argc, argv, 2,
+            with_common_valued({"-o", "--width", "--height", "--builder", "--spp", "--sampler", "--filter", "--seed",
+                                "--ao", "--ao-distance", "--aov", "--exposure", "--tonemap"}),
+            with_common_flags({"--no-shadows", "--quiet"}));
   if (args.positional().size() > 1) throw Error("render takes at most one scene");
   std::string scene_path = args.positional().empty() ? "" : args.positional()[0];
   std::string output = args.value_or("-o", "out/render.png");
-  uint32_t width = args.uint_or("--width", 512, 1, 16384);
-  uint32_t height = args.uint_or("--height", 512, 1, 16384);
+  RenderSettings settings = parse_settings(args);
+  std::vector<Aov> aovs = parse_aovs(args.value_or("--aov", ""));
+  settings.aovs = !aovs.empty();
+  ToneMap tone = parse_tone_map(args.value_or("--tonemap", "clamp"), args.value_or("--exposure", "0"));
+  check_image_path(output);
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
 
   Stopwatch total;
@@ -27,18 +60,34 @@ int run_render(int argc, char** argv) {
   std::fprintf(stderr, "vkrt: built %s BVH on %s: %u nodes in %.1f ms\n", builder_name(builder).c_str(),
                context.info().name.c_str(), bvh.gpu.node_count, bvh.host_ms);
   GpuShading shading = upload_shading(context, scene);
+  gpu::RenderParams params = make_render_params(scene_camera(scene), settings, scene.bounds(), bvh.gpu.node_count);
   RenderPass pass(context);
-  RenderOutput out = pass.render(bvh.gpu, shading, make_render_push(scene_camera(scene), width, height, {},
-                                                                     bvh.gpu.node_count));
-  if (out.stats.stack_overflows) throw Error(std::to_string(out.stats.stack_overflows) + " rays overflowed the traversal stack");
+  ProgressBar bar(settings.spp, !args.flag("--quiet"));
+  Stopwatch render_time;
+  RenderOutput out = pass.render(bvh.gpu, shading, params, settings.dispatch_ray_budget,
+                                 [&](const RenderProgress& p) { bar.update(p); });
+  bar.finish();
+  double render_ms = render_time.ms();
+  if (out.stats.stack_overflows)
+    throw Error(std::to_string(out.stats.stack_overflows) + " rays overflowed the traversal stack");
+
   std::filesystem::path path(output);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  write_png(output, out.image);
-  double rays = double(width) * height;
-  double mrays = out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : 0.0;
-  double nodes = double(nodes_visited(out.stats)) / rays, tris = double(tris_tested(out.stats)) / rays;
-  std::printf("%s: %ux%u, render %.1f ms GPU (%.2f Mrays/s, %.1f nodes and %.1f triangles per ray), total %.1f ms\n",
-              output.c_str(), width, height, out.gpu_ms, mrays, nodes, tris, total.ms());
+  write_render_image(output, out.image, tone);
+  for (Aov aov : aovs) {
+    std::string aov_path = aov_output_path(output, aov);
+    write_aov_image(aov_path, aov_image(out, aov));
+    std::fprintf(stderr, "vkrt: wrote %s\n", aov_path.c_str());
+  }
+  double rays = double(out.rays());
+  std::printf("%s: %ux%u, %u spp (%s, %s filter), %.0f ms render (%.1f ms GPU, %llu dispatches), "
+              "%.2f Mrays/s (%.2f M primary, %.2f M shadow, %.2f M AO rays), %.1f nodes and %.1f triangles per ray, "
+              "total %.1f ms\n",
+              output.c_str(), settings.width, settings.height, settings.spp, sampler_name(settings.sampler).c_str(),
+              filter_name(settings.filter).c_str(), render_ms, out.gpu_ms, (unsigned long long)out.dispatches,
+              out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : rays / (render_ms * 1e3), out.primary_rays() / 1e6,
+              out.shadow_rays() / 1e6, out.ao_rays() / 1e6, rays > 0 ? double(out.nodes_visited()) / rays : 0.0,
+              rays > 0 ? double(out.tris_tested()) / rays : 0.0, total.ms());
   return 0;
 }
 

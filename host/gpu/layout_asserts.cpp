@@ -28,9 +28,19 @@ static_assert(sizeof(TraceStats) == 32);
 
 #include "render_push.h"
 namespace vkrt::gpu {
-static_assert(sizeof(GpuMaterial) == 16);
-static_assert(sizeof(RenderPush) == 112);
-static_assert(offsetof(RenderPush, light_dir) == 64 && offsetof(RenderPush, width) == 96);
+static_assert(sizeof(GpuMaterial) == 32 && offsetof(GpuMaterial, texture_index) == 16);
+static_assert(sizeof(AccumPixel) == 16);
+static_assert(sizeof(AovPixel) == 32 && offsetof(AovPixel, depth) == 16 && offsetof(AovPixel, v) == 28);
+static_assert(sizeof(RenderStats) == 48 && offsetof(RenderStats, stack_overflows) == 40);
+static_assert(sizeof(RenderParams) == 144);
+static_assert(offsetof(RenderParams, light_dir) == 64 && offsetof(RenderParams, width) == 96);
+static_assert(offsetof(RenderParams, ao_distance) == 128 && offsetof(RenderParams, shadows) == 132);
+static_assert(sizeof(RenderPush) == 16);
+}  // namespace vkrt::gpu
+
+#include "shading.h"
+namespace vkrt::gpu {
+static_assert(sizeof(GpuTexture) == 16);
 }  // namespace vkrt::gpu
 
 #include "lbvh.h"

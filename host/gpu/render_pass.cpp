@@ -1,49 +1,198 @@
 #include "gpu/render_pass.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
 #include "check.hpp"
 #include "render.spv.h"
+#include "render_normals.spv.h"
+#include "render_textured.spv.h"
+#include "render_textured_normals.spv.h"
+#include "filter.h"
+#include "sampling.h"
+#include "shading.h"
 #include "vk/gpu_timer.hpp"
 
 namespace vkrt {
 
-GpuShading upload_shading(Context& context, const Scene& scene) {
-  std::vector<gpu::GpuMaterial> materials;
-  for (const Material& m : scene.materials) materials.push_back({m.base_color});
-  if (materials.empty()) materials.push_back({glm::vec4(1.0f)});
-  GpuShading out;
-  out.material_ids = make_storage_buffer(context, std::span<const uint32_t>(scene.material_ids));
-  out.materials = make_storage_buffer(context, std::span<const gpu::GpuMaterial>(materials));
+// --- Shading data ------------------------------------------------------------
+
+namespace {
+
+std::vector<glm::vec4> per_primitive_normals(const Scene& scene) {
+  std::vector<glm::vec4> out;
+  out.reserve(scene.normals.size());
+  for (const glm::vec3& n : scene.normals) out.push_back(glm::vec4(n, 0.0f));
   return out;
 }
 
-RenderPass::RenderPass(Context& context)
-    : context_(context), pipeline_(context, render_spv, 7, sizeof(gpu::RenderPush)) {}
+std::vector<glm::vec4> per_primitive_texcoords(const Scene& scene) {
+  std::vector<glm::vec4> out;
+  out.reserve(scene.texcoords.size() / 3 * 2);
+  for (size_t i = 0; i + 2 < scene.texcoords.size(); i += 3) {
+    const glm::vec2* t = &scene.texcoords[i];
+    out.push_back(glm::vec4(t[0], t[1]));
+    out.push_back(glm::vec4(t[2], 0.0f, 0.0f));
+  }
+  return out;
+}
 
-RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, const gpu::RenderPush& push) {
-  size_t pixels = size_t(push.width) * push.height;
-  if (push.width == 0 || push.height == 0 || pixels > (size_t(1) << 28))
-    throw Error("image size " + std::to_string(push.width) + "x" + std::to_string(push.height) +
-                " is out of range (1 to 2^28 pixels)");
-  Buffer color(context_, pixels * sizeof(glm::vec4), STORAGE_USAGE, MemoryKind::DeviceLocal);
-  Buffer hits(context_, pixels * sizeof(gpu::Hit), STORAGE_USAGE, MemoryKind::DeviceLocal);
-  Buffer stats(context_, sizeof(gpu::TraceStats), STORAGE_USAGE, MemoryKind::DeviceLocal);
-  DescriptorSet set = pipeline_.bind(
-      {&bvh.nodes, &bvh.triangles, &shading.material_ids, &shading.materials, &color, &hits, &stats});
-  GpuTimer timer(context_, 1);
-  context_.submit_and_wait([&](VkCommandBuffer cmd) {
-    vkCmdFillBuffer(cmd, stats.get(), 0, VK_WHOLE_SIZE, 0);
-    compute_barrier(cmd);
-    timer.reset(cmd);
-    pipeline_.dispatch(cmd, set, &push, pixels, gpu::RENDER_WORKGROUP_SIZE);
-    timer.mark(cmd, "render");
-  });
+uint32_t pack_rgba8(const uint8_t* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+
+}  // namespace
+
+GpuShading upload_shading(Context& context, const Scene& scene) {
+  // Textures are used only where the mesh has texture coordinates.
+  bool textured = !scene.texcoords.empty() && !scene.textures.empty();
+  std::vector<gpu::GpuMaterial> materials;
+  for (const Material& m : scene.materials)
+    materials.push_back({m.base_color, textured ? m.base_color_texture : -1, 0, 0, 0});
+  if (materials.empty()) materials.push_back({glm::vec4(1.0f), -1, 0, 0, 0});
+  GpuShading out;
+  out.material_ids = make_storage_buffer(context, std::span<const uint32_t>(scene.material_ids));
+  out.materials = make_storage_buffer(context, std::span<const gpu::GpuMaterial>(materials));
+  if (!scene.normals.empty()) {
+    std::vector<glm::vec4> normals = per_primitive_normals(scene);
+    out.normals = make_storage_buffer(context, std::span<const glm::vec4>(normals));
+  }
+  if (textured) {
+    std::vector<gpu::GpuTexture> textures;
+    std::vector<uint32_t> texels;
+    for (const Texture& t : scene.textures) {
+      CHECK(t.rgba8.size() == size_t(t.width) * t.height * 4 && t.width > 0 && t.height > 0);
+      if (texels.size() + size_t(t.width) * t.height > UINT32_MAX) throw Error(scene.source + ": textures too large");
+      textures.push_back({uint32_t(texels.size()), t.width, t.height,
+                          uint32_t(t.wrap_s) | uint32_t(t.wrap_t) << 16});
+      for (size_t i = 0; i < t.rgba8.size(); i += 4) texels.push_back(pack_rgba8(&t.rgba8[i]));
+    }
+    std::vector<glm::vec4> texcoords = per_primitive_texcoords(scene);
+    out.texcoords = make_storage_buffer(context, std::span<const glm::vec4>(texcoords));
+    out.textures = make_storage_buffer(context, std::span<const gpu::GpuTexture>(textures));
+    out.texels = make_storage_buffer(context, std::span<const uint32_t>(texels));
+  }
+  return out;
+}
+
+// --- Work split ----------------------------------------------------------------
+
+RenderPlan plan_render(const gpu::RenderParams& p, uint64_t budget) {
+  // Rays per camera sample: the primary ray, a shadow ray, the AO rays.
+  uint64_t rays_per_sample = 1 + (p.shadows ? 1 : 0) + p.ao_samples;
+  uint64_t samples_budget = std::max<uint64_t>(budget / rays_per_sample, 1);
+  // At most 2^20 pixels per tile: bounds the tile buffers at any image size.
+  uint64_t rows = std::clamp<uint64_t>(std::min<uint64_t>(samples_budget, uint64_t(1) << 20) / p.width, 1, p.height);
+  uint64_t per_pass = std::clamp<uint64_t>(samples_budget / (rows * p.width), 1, p.spp);
+  RenderPlan plan;
+  plan.tile_rows = uint32_t(rows);
+  plan.samples_per_pass = uint32_t(per_pass);
+  uint64_t tiles = (p.height + rows - 1) / rows, passes = (p.spp + per_pass - 1) / per_pass;
+  plan.dispatches = tiles * passes;
+  return plan;
+}
+
+// --- The pass ------------------------------------------------------------------
+
+uint64_t RenderOutput::primary_rays() const { return uint64_t(stats.primary_hi) << 32 | stats.primary_lo; }
+uint64_t RenderOutput::shadow_rays() const { return uint64_t(stats.shadow_hi) << 32 | stats.shadow_lo; }
+uint64_t RenderOutput::ao_rays() const { return uint64_t(stats.ao_hi) << 32 | stats.ao_lo; }
+uint64_t RenderOutput::nodes_visited() const { return uint64_t(stats.nodes_hi) << 32 | stats.nodes_lo; }
+uint64_t RenderOutput::tris_tested() const { return uint64_t(stats.tris_hi) << 32 | stats.tris_lo; }
+
+RenderPass::RenderPass(Context& context) : context_(context), variants_(4) {}
+RenderPass::~RenderPass() = default;
+
+ComputePipeline& RenderPass::pipeline_for(const GpuShading& shading) {
+  size_t variant = (shading.has_normals() ? 1 : 0) + (shading.has_textures() ? 2 : 0);
+  if (!variants_[variant]) {
+    uint32_t buffers = gpu::RENDER_BASE_BINDINGS + (shading.has_normals() ? 1 : 0) + (shading.has_textures() ? 3 : 0);
+    static const std::span<const uint32_t> spirv[4] = {render_spv, render_normals_spv, render_textured_spv,
+                                                       render_textured_normals_spv};
+    variants_[variant] = std::make_unique<ComputePipeline>(context_, spirv[variant], buffers, sizeof(gpu::RenderPush));
+  }
+  return *variants_[variant];
+}
+
+namespace {
+
+void check_params(const gpu::RenderParams& p) {
+  uint64_t pixels = uint64_t(p.width) * p.height;
+  if (p.width == 0 || p.height == 0 || p.width > 16384 || p.height > 16384)
+    throw Error("image size " + std::to_string(p.width) + "x" + std::to_string(p.height) +
+                " is out of range (1 to 16384 on each side)");
+  if (p.spp == 0 || p.spp > (1u << 20)) throw Error("samples per pixel must be 1 to 1048576, not " + std::to_string(p.spp));
+  if (p.ao_samples > 1024) throw Error("ambient-occlusion rays per sample must be 0 to 1024");
+  if (!(p.ao_distance > 0.0f) || !std::isfinite(p.ao_distance)) throw Error("ambient-occlusion distance must be positive");
+  if (p.sampler_kind > gpu::SAMPLER_SOBOL || p.filter_kind > gpu::FILTER_GAUSSIAN) throw Error("unknown sampler or filter");
+  CHECK(pixels > 0);
+}
+
+}  // namespace
+
+RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, const gpu::RenderParams& params,
+                                uint64_t budget, const std::function<void(const RenderProgress&)>& progress) {
+  check_params(params);
+  RenderPlan plan = plan_render(params, budget);
+  ComputePipeline& pipeline = pipeline_for(shading);
+  size_t tile_pixels = size_t(plan.tile_rows) * params.width;
+  size_t pixels = size_t(params.width) * params.height;
+
+  Buffer accum(context_, tile_pixels * sizeof(gpu::AccumPixel), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  Buffer aov(context_, (params.write_aov ? tile_pixels : 1) * sizeof(gpu::AovPixel), STORAGE_USAGE,
+             MemoryKind::DeviceLocal);
+  Buffer stats(context_, sizeof(gpu::RenderStats), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  Buffer params_buffer = make_storage_buffer(context_, std::span<const gpu::RenderParams>(&params, 1));
+  std::vector<const Buffer*> buffers = {&bvh.nodes, &bvh.triangles, &shading.material_ids, &shading.materials,
+                                        &accum, &aov, &stats, &params_buffer};
+  if (shading.normals) buffers.push_back(&*shading.normals);
+  if (shading.textures) buffers.insert(buffers.end(), {&*shading.texcoords, &*shading.textures, &*shading.texels});
+  DescriptorSet set = pipeline.bind(std::span<const Buffer* const>(buffers));
+
   RenderOutput out;
-  out.gpu_ms = timer.total_ms();
-  out.image.width = push.width;
-  out.image.height = push.height;
-  out.image.pixels = download<glm::vec4>(context_, color, pixels);
-  out.hits = download<gpu::Hit>(context_, hits, pixels);
-  out.stats = download<gpu::TraceStats>(context_, stats, 1)[0];
+  out.image.width = params.width;
+  out.image.height = params.height;
+  out.image.pixels.resize(pixels);
+  if (params.write_aov) out.aov.resize(pixels);
+  context_.submit_and_wait([&](VkCommandBuffer cmd) { vkCmdFillBuffer(cmd, stats.get(), 0, VK_WHOLE_SIZE, 0); });
+
+  RenderProgress state;
+  state.samples_total = uint64_t(pixels) * params.spp;
+  uint64_t rays_per_sample = 1 + (params.shadows ? 1 : 0) + params.ao_samples;
+  auto start = std::chrono::steady_clock::now();
+  GpuTimer timer(context_, 1);
+  for (uint32_t y0 = 0; y0 < params.height; y0 += plan.tile_rows) {
+    uint32_t rows = std::min(plan.tile_rows, params.height - y0);
+    uint64_t invocations = uint64_t(rows) * params.width;
+    for (uint32_t s0 = 0; s0 < params.spp; s0 += plan.samples_per_pass) {
+      gpu::RenderPush push{y0, rows, s0, std::min(plan.samples_per_pass, params.spp - s0)};
+      context_.submit_and_wait([&](VkCommandBuffer cmd) {
+        compute_barrier(cmd);  // the previous dispatch's sums
+        timer.reset(cmd);
+        pipeline.dispatch(cmd, set, &push, invocations, gpu::RENDER_WORKGROUP_SIZE);
+        timer.mark(cmd, "render");
+      });
+      out.gpu_ms += timer.total_ms();
+      out.dispatches++;
+      state.samples_done += invocations * push.sample_count;
+      state.rays_done = state.samples_done * rays_per_sample;
+      state.gpu_ms = out.gpu_ms;
+      state.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      if (progress) progress(state);
+    }
+    // The tile's weighted sums become pixels.
+    std::vector<gpu::AccumPixel> sums = download<gpu::AccumPixel>(context_, accum, invocations);
+    for (size_t i = 0; i < invocations; ++i) {
+      glm::vec4 s = sums[i].weighted;
+      out.image.pixels[size_t(y0) * params.width + i] = glm::vec4(glm::vec3(s) / s.w, 1.0f);
+    }
+    if (params.write_aov) {
+      std::vector<gpu::AovPixel> a = download<gpu::AovPixel>(context_, aov, invocations);
+      std::copy(a.begin(), a.end(), out.aov.begin() + ptrdiff_t(size_t(y0) * params.width));
+    }
+  }
+  out.stats = download<gpu::RenderStats>(context_, stats, 1)[0];
   return out;
 }
 

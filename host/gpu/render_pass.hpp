@@ -1,6 +1,9 @@
-// The render pass (shaders/render.comp): one primary ray per pixel centre,
-// Lambert shading with one directional light, linear colour and per-pixel hits.
+// The render pass (shaders/render*.comp): supersampled shading with hard
+// shadows and optional ambient occlusion, in bounded dispatches (row tiles x
+// sample passes), accumulated per pixel with the reconstruction filter.
 #pragma once
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "gpu/gpu_bvh.hpp"
@@ -8,34 +11,72 @@
 #include "ray.h"
 #include "render_push.h"
 #include "scene/scene.hpp"
-#include "trace_push.h"
 #include "vk/compute_pipeline.hpp"
 
 namespace vkrt {
 
-// What shading reads besides the BVH: a material id per primitive (scene
-// order) and the materials.
+// What shading reads besides the BVH. Normals and textures exist only where
+// the scene has them; the pipeline variant then binds them (and only then).
 struct GpuShading {
-  Buffer material_ids;
-  Buffer materials;
+  Buffer material_ids;               // per primitive (scene order)
+  Buffer materials;                  // GpuMaterial[]
+  std::optional<Buffer> normals;     // vec4 x 3 per primitive
+  std::optional<Buffer> texcoords;   // vec4 x 2 per primitive
+  std::optional<Buffer> textures;    // GpuTexture[]
+  std::optional<Buffer> texels;      // packed RGBA8, all textures
+  bool has_normals() const { return normals.has_value(); }
+  bool has_textures() const { return textures.has_value(); }
 };
 GpuShading upload_shading(Context& context, const Scene& scene);
 
+// How a render is split into dispatches so that each traces at most the
+// budget's rays: tiles of `tile_rows` image rows, `samples_per_pass` samples
+// of every pixel of the tile per dispatch.
+struct RenderPlan {
+  uint32_t tile_rows = 0;
+  uint32_t samples_per_pass = 0;
+  uint64_t dispatches = 0;
+};
+RenderPlan plan_render(const gpu::RenderParams& params, uint64_t dispatch_ray_budget);
+
+struct RenderProgress {
+  uint64_t samples_done = 0;   // camera samples (pixels x spp) so far
+  uint64_t samples_total = 0;
+  double elapsed_ms = 0;       // wall time since the render started
+  double gpu_ms = 0;           // GPU time of the dispatches so far
+  uint64_t rays_done = 0;      // estimate: camera samples x rays per sample traced so far
+};
+
 struct RenderOutput {
-  Image image;
-  std::vector<gpu::Hit> hits;  // per pixel
-  gpu::TraceStats stats{};
-  double gpu_ms = 0;
+  Image image;                       // linear colour, alpha 1
+  std::vector<gpu::AovPixel> aov;    // per pixel when params.write_aov
+  gpu::RenderStats stats{};
+  double gpu_ms = 0;                 // sum of the dispatches' timestamps
+  uint64_t dispatches = 0;
+  uint64_t primary_rays() const;
+  uint64_t shadow_rays() const;
+  uint64_t ao_rays() const;
+  uint64_t rays() const { return primary_rays() + shadow_rays() + ao_rays(); }
+  uint64_t nodes_visited() const;
+  uint64_t tris_tested() const;
 };
 
 class RenderPass {
  public:
+  // Pipelines are created for the variant the shading needs, on first use.
   explicit RenderPass(Context& context);
-  RenderOutput render(const GpuBvh& bvh, const GpuShading& shading, const gpu::RenderPush& push);
+  ~RenderPass();
+
+  // Renders params.spp samples of every pixel; `progress` (optional) is
+  // called after every dispatch. Throws vkrt::Error on invalid parameters.
+  RenderOutput render(const GpuBvh& bvh, const GpuShading& shading, const gpu::RenderParams& params,
+                      uint64_t dispatch_ray_budget = uint64_t(1) << 21,
+                      const std::function<void(const RenderProgress&)>& progress = {});
 
  private:
+  ComputePipeline& pipeline_for(const GpuShading& shading);
   Context& context_;
-  ComputePipeline pipeline_;
+  std::vector<std::unique_ptr<ComputePipeline>> variants_;  // index: normals + 2 * textures
 };
 
 }  // namespace vkrt

@@ -24,25 +24,43 @@ Camera frame_camera(const Bounds& bounds, float yfov) {
 
 Camera scene_camera(const Scene& scene) { return scene.camera ? *scene.camera : frame_camera(scene.bounds()); }
 
-gpu::RenderPush make_render_push(const Camera& camera, uint32_t width, uint32_t height, const LightSetup& light,
-                                 uint32_t node_count) {
-  gpu::RenderPush push{};
+gpu::RenderParams make_render_params(const Camera& camera, uint32_t width, uint32_t height, const LightSetup& light,
+                                     uint32_t node_count) {
+  RenderSettings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.light = light;
+  return make_render_params(camera, settings, Bounds{}, node_count);
+}
+
+gpu::RenderParams make_render_params(const Camera& camera, const RenderSettings& s, const Bounds& scene_bounds,
+                                     uint32_t node_count) {
+  gpu::RenderParams p{};
   float tan_half = std::tan(0.5f * camera.yfov);
-  float aspect = float(width) / float(height);
+  float aspect = float(s.width) / float(s.height);
   glm::vec3 right = glm::normalize(glm::cross(camera.forward, camera.up));
-  push.origin = glm::vec4(camera.position, 0.0f);
-  push.forward = glm::vec4(camera.forward, 0.0f);
-  push.right = glm::vec4(right * tan_half * aspect, 0.0f);
-  push.up = glm::vec4(camera.up * tan_half, 0.0f);
-  glm::vec3 towards = light.towards_light;
+  p.origin = glm::vec4(camera.position, 0.0f);
+  p.forward = glm::vec4(camera.forward, 0.0f);
+  p.right = glm::vec4(right * tan_half * aspect, 0.0f);
+  p.up = glm::vec4(camera.up * tan_half, 0.0f);
+  glm::vec3 towards = s.light.towards_light;
   if (glm::length(towards) == 0.0f)  // default: from behind the camera, upper left
     towards = -camera.forward + 0.6f * camera.up - 0.4f * right;
-  push.light_dir = glm::vec4(glm::normalize(towards), light.ambient);
-  push.background = glm::vec4(light.background, 1.0f);
-  push.width = width;
-  push.height = height;
-  push.node_count = node_count;
-  return push;
+  p.light_dir = glm::vec4(glm::normalize(towards), s.light.ambient);
+  p.background = glm::vec4(s.light.background, 1.0f);
+  p.width = s.width;
+  p.height = s.height;
+  p.node_count = node_count;
+  p.seed = s.seed;
+  p.spp = s.spp;
+  p.sampler_kind = s.sampler;
+  p.filter_kind = s.filter;
+  p.ao_samples = s.ao_samples;
+  float diagonal = scene_bounds.empty() ? 1.0f : glm::length(scene_bounds.extent());
+  p.ao_distance = s.ao_distance > 0.0f ? s.ao_distance : 0.2f * (diagonal > 0.0f ? diagonal : 1.0f);
+  p.shadows = s.shadows ? 1u : 0u;
+  p.write_aov = s.aovs ? 1u : 0u;
+  return p;
 }
 
 }  // namespace vkrt

@@ -1,8 +1,9 @@
-// Camera choice (from the scene, or framed automatically) and its pinhole
-// parameters for the render pass.
+// Camera choice (from the scene, or framed automatically) and the render
+// pass's parameters.
 #pragma once
 #include <cstdint>
 
+#include "render/render_settings.hpp"
 #include "render_push.h"
 #include "scene/scene.hpp"
 
@@ -15,13 +16,13 @@ Camera frame_camera(const Bounds& bounds, float yfov = 0.7854f);
 // The scene's camera if it has one, else frame_camera(scene bounds).
 Camera scene_camera(const Scene& scene);
 
-struct LightSetup {
-  glm::vec3 towards_light{0.0f};  // zero: a default relative to the camera
-  float ambient = 0.2f;
-  glm::vec3 background{0.05f, 0.05f, 0.08f};
-};
+// Pinhole camera and light of a width x height image, one sample per pixel,
+// box filter, shadows on (the defaults of RenderSettings).
+gpu::RenderParams make_render_params(const Camera& camera, uint32_t width, uint32_t height, const LightSetup& light,
+                                     uint32_t node_count);
 
-gpu::RenderPush make_render_push(const Camera& camera, uint32_t width, uint32_t height, const LightSetup& light,
-                                 uint32_t node_count);
+// The same with every setting; `scene_bounds` gives the default AO distance.
+gpu::RenderParams make_render_params(const Camera& camera, const RenderSettings& settings, const Bounds& scene_bounds,
+                                     uint32_t node_count);
 
 }  // namespace vkrt

@@ -1,26 +1,24 @@
 #include "render/cpu_render.hpp"
 
+#include <thread>
+
+#include "camera.h"
+#include "filter.h"
+#include "sampling.h"
+#include "shading.h"
+
 namespace vkrt {
 
-Ray camera_ray(const gpu::RenderPush& p, uint32_t x, uint32_t y) {
-  float sx = (2.0f * (float(x) + 0.5f) / float(p.width)) - 1.0f;
-  float sy = 1.0f - (2.0f * (float(y) + 0.5f) / float(p.height));
-  glm::vec3 dir = glm::vec3(p.forward) + sx * glm::vec3(p.right) + sy * glm::vec3(p.up);
+Ray camera_ray(const gpu::RenderParams& p, glm::vec2 pos) {
+  glm::vec3 dir = gpu::camera_direction(glm::vec3(p.forward), glm::vec3(p.right), glm::vec3(p.up), p.width, p.height, pos);
   return Ray{glm::vec4(glm::vec3(p.origin), 0.0f), glm::vec4(dir, INFINITY)};
 }
 
-glm::vec3 shade_hit(const Scene& scene, const gpu::RenderPush& p, uint32_t prim, const glm::vec3& dir) {
-  const glm::vec3* v = &scene.positions[3 * size_t(prim)];
-  glm::vec3 n = glm::cross(v[1] - v[0], v[2] - v[0]);
-  float len = glm::length(n);
-  n = len > 0.0f ? n / len : -dir / glm::length(dir);
-  if (glm::dot(n, dir) > 0.0f) n = -n;
-  glm::vec3 base = glm::vec3(scene.materials[scene.material_ids[prim]].base_color);
-  float ambient = p.light_dir.w;
-  return base * (ambient + (1.0f - ambient) * std::max(glm::dot(n, glm::vec3(p.light_dir)), 0.0f));
+Ray camera_ray(const gpu::RenderParams& p, uint32_t x, uint32_t y) {
+  return camera_ray(p, glm::vec2(float(x), float(y)) + 0.5f);
 }
 
-std::vector<Ray> camera_rays(const gpu::RenderPush& p) {
+std::vector<Ray> camera_rays(const gpu::RenderParams& p) {
   std::vector<Ray> rays;
   rays.reserve(size_t(p.width) * p.height);
   for (uint32_t y = 0; y < p.height; ++y)
@@ -28,19 +26,130 @@ std::vector<Ray> camera_rays(const gpu::RenderPush& p) {
   return rays;
 }
 
-CpuRender render_reference(const Scene& scene, const gpu::RenderPush& p) {
-  std::vector<Ray> rays = camera_rays(p);
+namespace {
+
+// Shades one camera sample as render_main.glsl's sample_colour does.
+class SampleShader {
+ public:
+  SampleShader(const Scene& scene, const gpu::RenderParams& p, const ReferenceBvh& bvh, const CpuRenderOptions& o)
+      : scene_(scene), p_(p), bvh_(bvh), options_(o) {}
+
+  bool ambiguous = false;  // set when a traced ray passes near an edge (find_ambiguous)
+  float lit_sum = 0;
+
+  RefHit trace(const Ray& ray) {
+    if (options_.find_ambiguous && !ambiguous) ambiguous = near_edge(ray);
+    return bvh_.trace(ray);
+  }
+
+  glm::vec3 colour(const Ray& ray, glm::uvec2 pixel, uint32_t k) {
+    RefHit h = trace(ray);
+    if (h.prim == gpu::HIT_NONE) return glm::vec3(p_.background);
+    const glm::vec3* v = &scene_.positions[3 * size_t(h.prim)];
+    float u = float(h.u), w = float(h.v);
+    glm::vec3 ng = gpu::facing_geometric_normal(v[0], v[1], v[2], glm::vec3(ray.dir_tmax));
+    glm::vec3 ns = ng;
+    if (!scene_.normals.empty()) {
+      const glm::vec3* n = &scene_.normals[3 * size_t(h.prim)];
+      ns = gpu::facing_shading_normal(n[0], n[1], n[2], u, w, ng);
+    }
+    glm::vec3 base = base_colour(h.prim, u, w);
+    glm::vec3 origin = gpu::offset_ray(gpu::hit_point(v[0], v[1], v[2], u, w), ng);
+    glm::vec3 l(p_.light_dir);
+    float n_dot_l = glm::dot(ns, l);
+    float lit = 0.0f;
+    if (glm::dot(ng, l) > 0.0f && n_dot_l > 0.0f) {
+      lit = 1.0f;
+      if (p_.shadows && trace(Ray{glm::vec4(origin, 0.0f), glm::vec4(l, INFINITY)}).prim != gpu::HIT_NONE) lit = 0.0f;
+    }
+    lit_sum += lit;
+    float ao = 1.0f;
+    if (p_.ao_samples > 0) {
+      uint32_t open = 0;
+      for (uint32_t j = 0; j < p_.ao_samples; ++j) {
+        glm::vec3 d = gpu::cosine_direction(ng, gpu::sample_point(p_.sampler_kind, p_.seed, pixel, k, p_.spp, 1 + j));
+        if (trace(Ray{glm::vec4(origin, 0.0f), glm::vec4(d, p_.ao_distance)}).prim == gpu::HIT_NONE) open++;
+      }
+      ao = float(open) / float(p_.ao_samples);
+    }
+    return gpu::shade_colour(base, p_.light_dir.w, ao, n_dot_l, lit);
+  }
+
+ private:
+  glm::vec3 base_colour(uint32_t prim, float u, float v) const {
+    const Material& m = scene_.materials[scene_.material_ids[prim]];
+    glm::vec3 base(m.base_color);
+    if (m.base_color_texture < 0 || scene_.texcoords.empty()) return base;
+    const Texture& t = scene_.textures[size_t(m.base_color_texture)];
+    const glm::vec2* c = &scene_.texcoords[3 * size_t(prim)];
+    glm::vec2 uv = (1.0f - u - v) * c[0] + u * c[1] + v * c[2];
+    gpu::GpuTexture info{0, t.width, t.height, uint32_t(t.wrap_s) | uint32_t(t.wrap_t) << 16};
+    gpu::TextureTaps taps = gpu::texture_taps(info, uv);
+    auto texel = [&](uint32_t i) {
+      const uint8_t* b = &t.rgba8[4 * size_t(i)];
+      return gpu::unpack_srgb8(uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24);
+    };
+    glm::vec4 tex = gpu::blend_taps(texel(taps.texels.x), texel(taps.texels.y), texel(taps.texels.z),
+                                    texel(taps.texels.w), taps.frac);
+    return base * glm::vec3(tex);
+  }
+
+  // Some triangle's plane is crossed within [tmin, tmax] within
+  // edge_epsilon of the triangle's boundary.
+  bool near_edge(const Ray& ray) const {
+    RefRay r = prepare_ref_ray(ray);
+    if (!r.valid) return false;
+    for (size_t i = 0; i < scene_.positions.size(); i += 3) {
+      RefSolution s = solve_ref_triangle(r, &scene_.positions[i]);
+      if (s.degenerate || s.t < r.tmin || s.t > r.tmax) continue;
+      if (std::abs(s.min_bary()) < options_.edge_epsilon) return true;
+    }
+    return false;
+  }
+
+  const Scene& scene_;
+  const gpu::RenderParams& p_;
+  const ReferenceBvh& bvh_;
+  const CpuRenderOptions& options_;
+};
+
+}  // namespace
+
+CpuRender render_reference(const Scene& scene, const gpu::RenderParams& p, const CpuRenderOptions& options) {
+  ReferenceBvh bvh(scene.positions);
+  size_t pixels = size_t(p.width) * p.height;
   CpuRender out;
-  out.hits = trace_reference_bvh(scene.positions, rays);
   out.image.width = p.width;
   out.image.height = p.height;
-  out.image.pixels.resize(rays.size());
-  for (size_t i = 0; i < rays.size(); ++i) {
-    glm::vec3 c = out.hits[i].prim == gpu::HIT_NONE
-                      ? glm::vec3(p.background)
-                      : shade_hit(scene, p, out.hits[i].prim, glm::vec3(rays[i].dir_tmax));
-    out.image.pixels[i] = glm::vec4(c, 1.0f);
-  }
+  out.image.pixels.resize(pixels);
+  out.centre_hits.resize(pixels);
+  out.ambiguous.assign(pixels, 0);
+  out.lit.assign(pixels, 0.0f);
+  auto render_rows = [&](unsigned first_row, unsigned step) {
+    for (uint32_t y = first_row; y < p.height; y += step)
+      for (uint32_t x = 0; x < p.width; ++x) {
+        size_t i = size_t(y) * p.width + x;
+        glm::uvec2 pixel(x, y);
+        SampleShader shader(scene, p, bvh, options);
+        glm::vec4 sums(0.0f);
+        for (uint32_t k = 0; k < p.spp; ++k) {
+          glm::vec2 offset =
+              gpu::filter_offset(p.filter_kind, gpu::sample_point(p.sampler_kind, p.seed, pixel, k, p.spp, 0));
+          float w = gpu::filter_weight(p.filter_kind, offset);
+          glm::vec3 c = shader.colour(camera_ray(p, glm::vec2(pixel) + 0.5f + offset), pixel, k);
+          sums += glm::vec4(w * c, w);
+        }
+        out.image.pixels[i] = glm::vec4(glm::vec3(sums) / sums.w, 1.0f);
+        out.centre_hits[i] = bvh.trace(camera_ray(p, x, y));
+        out.ambiguous[i] = shader.ambiguous;
+        out.lit[i] = shader.lit_sum / float(p.spp);
+      }
+  };
+  unsigned threads = std::max(1u, options.threads);
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(render_rows, t, threads);
+  render_rows(0, threads);
+  for (std::thread& t : pool) t.join();
   return out;
 }
 

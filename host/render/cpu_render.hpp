@@ -1,27 +1,41 @@
-// CPU reference of the render pass: the same camera rays and shading as
-// shaders/render.comp, with visibility from the double-precision brute-force
-// reference. Used by the image tests.
+// CPU reference of the render pass: the same camera samples, filter and
+// shading as shaders/lib/render_main.glsl (the shared headers camera.h,
+// sampling.h, filter.h, shading.h), with every ray's visibility from the
+// double-precision reference (ref/brute_force.hpp). Used by the image tests.
 #pragma once
 #include <vector>
 
-#include "gpu/render_pass.hpp"
+#include "image/image.hpp"
 #include "ref/brute_force.hpp"
+#include "render_push.h"
+#include "scene/scene.hpp"
 
 namespace vkrt {
 
-// The primary ray through pixel (x, y), as render.comp computes it.
-Ray camera_ray(const gpu::RenderPush& push, uint32_t x, uint32_t y);
+// The primary ray through image position `pos` (pixels from the top left),
+// as render_main.glsl computes it.
+Ray camera_ray(const gpu::RenderParams& params, glm::vec2 pos);
+// The ray through the centre of pixel (x, y).
+Ray camera_ray(const gpu::RenderParams& params, uint32_t x, uint32_t y);
+// Every pixel's centre ray, row by row from the top.
+std::vector<Ray> camera_rays(const gpu::RenderParams& params);
 
-// Every pixel's primary ray, row by row from the top.
-std::vector<Ray> camera_rays(const gpu::RenderPush& push);
-
-// Lambert shading of a hit on triangle `prim` (render.comp / shade.glsl).
-glm::vec3 shade_hit(const Scene& scene, const gpu::RenderPush& push, uint32_t prim, const glm::vec3& dir);
+struct CpuRenderOptions {
+  // Flag pixels where some ray of a sample passes within edge_epsilon
+  // (barycentric) of a triangle's edge, so that float rounding may decide
+  // its outcome: brute force over every triangle, for small scenes only.
+  bool find_ambiguous = false;
+  double edge_epsilon = 1e-4;
+  unsigned threads = 2;
+};
 
 struct CpuRender {
   Image image;
-  std::vector<RefHit> hits;
+  std::vector<RefHit> centre_hits;  // the pixel-centre ray's hit, per pixel
+  std::vector<uint8_t> ambiguous;   // per pixel, with find_ambiguous
+  std::vector<float> lit;           // per pixel: the share of samples whose hit is lit (shadow ray escapes)
 };
-CpuRender render_reference(const Scene& scene, const gpu::RenderPush& push);
+
+CpuRender render_reference(const Scene& scene, const gpu::RenderParams& params, const CpuRenderOptions& options = {});
 
 }  // namespace vkrt

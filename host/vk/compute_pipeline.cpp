@@ -88,6 +88,10 @@ ComputePipeline::~ComputePipeline() {
 }
 
 DescriptorSet ComputePipeline::bind(std::initializer_list<const Buffer*> buffers) {
+  return bind(std::span<const Buffer* const>(buffers.begin(), buffers.size()));
+}
+
+DescriptorSet ComputePipeline::bind(std::span<const Buffer* const> buffers) {
   CHECK_MSG(buffers.size() == storage_buffers_, "descriptor set needs one buffer per binding");
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   alloc.descriptorPool = pool_;

@@ -45,6 +45,7 @@ class ComputePipeline {
 
   // A descriptor set with buffers[i] at binding i (whole buffer).
   DescriptorSet bind(std::initializer_list<const Buffer*> buffers);
+  DescriptorSet bind(std::span<const Buffer* const> buffers);
 
   // Binds the pipeline and set, pushes constants, and dispatches enough
   // workgroups of `workgroup_size` for `invocations` (split over x and y when

@@ -1,0 +1,41 @@
+#include "render/render_settings.hpp"
+
+#include "check.hpp"
+
+namespace vkrt {
+
+uint32_t parse_sampler(const std::string& name) {
+  if (name == "random") return gpu::SAMPLER_RANDOM;
+  if (name == "stratified") return gpu::SAMPLER_STRATIFIED;
+  if (name == "r2") return gpu::SAMPLER_R2;
+  if (name == "sobol") return gpu::SAMPLER_SOBOL;
+  throw Error("unknown sampler '" + name + "' (random, stratified, r2, sobol)");
+}
+
+std::string sampler_name(uint32_t sampler) {
+  switch (sampler) {
+    case gpu::SAMPLER_RANDOM: return "random";
+    case gpu::SAMPLER_STRATIFIED: return "stratified";
+    case gpu::SAMPLER_R2: return "r2";
+    case gpu::SAMPLER_SOBOL: return "sobol";
+  }
+  throw Error("sampler id " + std::to_string(sampler) + " is not a sampler");
+}
+
+uint32_t parse_filter(const std::string& name) {
+  if (name == "box") return gpu::FILTER_BOX;
+  if (name == "tent") return gpu::FILTER_TENT;
+  if (name == "gaussian") return gpu::FILTER_GAUSSIAN;
+  throw Error("unknown filter '" + name + "' (box, tent, gaussian)");
+}
+
+std::string filter_name(uint32_t filter) {
+  switch (filter) {
+    case gpu::FILTER_BOX: return "box";
+    case gpu::FILTER_TENT: return "tent";
+    case gpu::FILTER_GAUSSIAN: return "gaussian";
+  }
+  throw Error("filter id " + std::to_string(filter) + " is not a filter");
+}
+
+}  // namespace vkrt

@@ -1,0 +1,44 @@
+// What a render is asked to do: image size, samples, sampler, filter,
+// lighting and outputs. Turned into the GPU's RenderParams by
+// make_render_params (camera_setup.hpp).
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "filter.h"
+#include "sampling.h"
+#include "scene/scene.hpp"
+
+namespace vkrt {
+
+// Parses "random", "stratified", "r2", "sobol"; throws vkrt::Error otherwise.
+uint32_t parse_sampler(const std::string& name);
+std::string sampler_name(uint32_t sampler);
+// Parses "box", "tent", "gaussian".
+uint32_t parse_filter(const std::string& name);
+std::string filter_name(uint32_t filter);
+
+struct LightSetup {
+  glm::vec3 towards_light{0.0f};  // zero: a default relative to the camera
+  float ambient = 0.2f;
+  glm::vec3 background{0.05f, 0.05f, 0.08f};
+};
+
+struct RenderSettings {
+  uint32_t width = 512;
+  uint32_t height = 512;
+  uint32_t spp = 1;
+  uint32_t sampler = gpu::SAMPLER_SOBOL;
+  uint32_t filter = gpu::FILTER_BOX;
+  uint32_t seed = 1;
+  uint32_t ao_samples = 0;   // ambient-occlusion rays per camera sample
+  float ao_distance = 0;     // <= 0: 0.2 x the scene's bounding-box diagonal
+  bool shadows = true;
+  bool aovs = false;         // also write the pixel-centre AOVs
+  LightSetup light;
+  // Work per dispatch: at most this many rays (camera samples x rays per
+  // sample); the render is split into row tiles and sample passes to fit.
+  uint64_t dispatch_ray_budget = uint64_t(1) << 21;
+};
+
+}  // namespace vkrt

@@ -1,0 +1,172 @@
+// The render pass: supersampled, shaded primary rays with hard shadows and
+// optional ambient occlusion, accumulated per pixel (weighted by the
+// reconstruction filter) over dispatches. One invocation per pixel of the
+// tile; it renders samples [sample_begin, sample_begin + sample_count) in
+// order and adds each to the pixel's sums, so the result does not depend on
+// how the samples are split into dispatches. Shading: shaders/shared/shading.h.
+// Define HAS_NORMALS and HAS_TEXTURES (0 or 1) before including this file.
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#include "render_push.h"
+#include "bvh_node.h"
+#include "triangle.h"
+#include "ray.h"
+#include "camera.h"
+#include "sampling.h"
+#include "filter.h"
+#include "shading.h"
+
+layout(local_size_x = RENDER_WORKGROUP_SIZE) in;
+
+layout(std430, binding = RENDER_BINDING_NODES) readonly buffer Nodes { BvhNode nodes[]; };
+layout(std430, binding = RENDER_BINDING_TRIANGLES) readonly buffer Triangles { GpuTriangle triangles[]; };
+layout(std430, binding = RENDER_BINDING_MATERIAL_IDS) readonly buffer MaterialIds { uint material_ids[]; };
+layout(std430, binding = RENDER_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
+layout(std430, binding = RENDER_BINDING_ACCUM) buffer Accum { AccumPixel accum[]; };
+layout(std430, binding = RENDER_BINDING_AOV) writeonly buffer Aov { AovPixel aov[]; };
+layout(std430, binding = RENDER_BINDING_STATS) buffer Stats { RenderStats stats; };
+layout(std430, binding = RENDER_BINDING_PARAMS) readonly buffer Params { RenderParams params; };
+#if HAS_NORMALS
+layout(std430, binding = RENDER_BASE_BINDINGS) readonly buffer Normals { vec4 normals[]; };  // 3 per primitive
+const uint RENDER_BINDING_TEXCOORDS = RENDER_BASE_BINDINGS + 1u;
+#else
+const uint RENDER_BINDING_TEXCOORDS = RENDER_BASE_BINDINGS;
+#endif
+#if HAS_TEXTURES
+layout(std430, binding = RENDER_BINDING_TEXCOORDS) readonly buffer Texcoords { vec4 texcoords[]; };  // 2 per primitive
+layout(std430, binding = RENDER_BINDING_TEXCOORDS + 1u) readonly buffer Textures { GpuTexture textures[]; };
+layout(std430, binding = RENDER_BINDING_TEXCOORDS + 2u) readonly buffer Texels { uint texels[]; };
+#endif
+layout(push_constant, std430) uniform Push { RenderPush push; };
+
+#include "common.glsl"
+#include "traverse.glsl"
+
+// Per-invocation counters, added to `stats` once at the end.
+uint g_nodes = 0u, g_tris = 0u, g_shadow = 0u, g_ao = 0u, g_overflows = 0u;
+
+TraversalResult trace_counted(Ray ray, bool any_hit) {
+  TraversalResult r = traverse(ray, params.node_count, any_hit);
+  g_nodes += r.nodes_visited;
+  g_tris += r.tris_tested;
+  g_overflows += r.stack_overflow ? 1u : 0u;
+  return r;
+}
+
+Ray camera_ray(vec2 pos) {
+  vec3 dir = camera_direction(params.forward.xyz, params.right.xyz, params.up.xyz, params.width, params.height, pos);
+  return Ray(vec4(params.origin.xyz, 0.0), vec4(dir, 1.0 / 0.0));
+}
+
+vec3 base_colour(uint prim, float u, float v) {
+  GpuMaterial m = materials[material_ids[prim]];
+  vec3 base = m.base_color.rgb;
+#if HAS_TEXTURES
+  if (m.texture_index >= 0) {
+    vec4 a = texcoords[2u * prim], b = texcoords[2u * prim + 1u];
+    vec2 uv = (1.0 - u - v) * a.xy + u * a.zw + v * b.xy;
+    TextureTaps taps = texture_taps(textures[uint(m.texture_index)], uv);
+    vec4 t = blend_taps(unpack_srgb8(texels[taps.texels.x]), unpack_srgb8(texels[taps.texels.y]),
+                        unpack_srgb8(texels[taps.texels.z]), unpack_srgb8(texels[taps.texels.w]), taps.frac);
+    base *= t.rgb;
+  }
+#endif
+  return base;
+}
+
+vec3 shading_normal(uint prim, float u, float v, vec3 ng) {
+#if HAS_NORMALS
+  return facing_shading_normal(normals[3u * prim].xyz, normals[3u * prim + 1u].xyz, normals[3u * prim + 2u].xyz,
+                               u, v, ng);
+#else
+  return ng;
+#endif
+}
+
+// The colour of one camera sample: ray `ray`, sample k of `pixel`.
+vec3 sample_colour(Ray ray, uvec2 pixel, uint k) {
+  TraversalResult r = trace_counted(ray, false);
+  if (r.hit.prim == HIT_NONE) return params.background.rgb;
+  GpuTriangle tri = triangles[r.leaf_slot];
+  vec3 ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, ray.dir_tmax.xyz);
+  vec3 ns = shading_normal(r.hit.prim, r.hit.u, r.hit.v, ng);
+  vec3 base = base_colour(r.hit.prim, r.hit.u, r.hit.v);
+  vec3 p = offset_ray(hit_point(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, r.hit.u, r.hit.v), ng);
+  vec3 l = params.light_dir.xyz;
+  float n_dot_l = dot(ns, l);
+  float lit = 0.0;
+  if (dot(ng, l) > 0.0 && n_dot_l > 0.0) {
+    lit = 1.0;
+    if (params.shadows != 0u) {
+      g_shadow++;
+      if (trace_counted(Ray(vec4(p, 0.0), vec4(l, 1.0 / 0.0)), true).hit.prim != HIT_NONE) lit = 0.0;
+    }
+  }
+  float ao = 1.0;
+  if (params.ao_samples > 0u) {
+    uint open = 0u;
+    for (uint j = 0u; j < params.ao_samples; ++j) {
+      vec3 d = cosine_direction(ng, sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, 1u + j));
+      g_ao++;
+      if (trace_counted(Ray(vec4(p, 0.0), vec4(d, params.ao_distance)), true).hit.prim == HIT_NONE) open++;
+    }
+    ao = float(open) / float(params.ao_samples);
+  }
+  return shade_colour(base, params.light_dir.w, ao, n_dot_l, lit);
+}
+
+// The pixel-centre ray's depth, normal, primitive and nodes visited.
+AovPixel centre_aov(uvec2 pixel) {
+  Ray ray = camera_ray(vec2(pixel) + 0.5);
+  TraversalResult r = traverse(ray, params.node_count, false);
+  AovPixel a;
+  a.normal = vec4(0.0, 0.0, 0.0, uintBitsToFloat(r.nodes_visited));
+  a.depth = r.hit.t;
+  a.prim = r.hit.prim;
+  a.u = r.hit.u;
+  a.v = r.hit.v;
+  if (r.hit.prim != HIT_NONE) {
+    GpuTriangle tri = triangles[r.leaf_slot];
+    vec3 ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, ray.dir_tmax.xyz);
+    a.normal.xyz = shading_normal(r.hit.prim, r.hit.u, r.hit.v, ng);
+  }
+  return a;
+}
+
+// 64-bit sum kept as a lo/hi pair: carry into hi when lo wraps.
+#define ADD64(lo, hi, value)                    \
+  {                                             \
+    uint old_ = atomicAdd(lo, value);           \
+    if (old_ + (value) < old_) atomicAdd(hi, 1u); \
+  }
+
+void record_stats(uint primary) {
+  uint p = subgroupAdd(primary), s = subgroupAdd(g_shadow), a = subgroupAdd(g_ao);
+  uint n = subgroupAdd(g_nodes), t = subgroupAdd(g_tris), o = subgroupAdd(g_overflows);
+  if (subgroupElect()) {
+    ADD64(stats.primary_lo, stats.primary_hi, p);
+    ADD64(stats.shadow_lo, stats.shadow_hi, s);
+    ADD64(stats.ao_lo, stats.ao_hi, a);
+    ADD64(stats.nodes_lo, stats.nodes_hi, n);
+    ADD64(stats.tris_lo, stats.tris_hi, t);
+    if (o != 0u) atomicAdd(stats.stack_overflows, o);
+  }
+}
+
+void main() {
+  uint local = linear_invocation_id();
+  bool in_range = local < params.width * push.tile_height;
+  if (in_range) {
+    uvec2 pixel = uvec2(local % params.width, push.tile_y0 + local / params.width);
+    precise vec4 sums = push.sample_begin == 0u ? vec4(0.0) : accum[local].weighted;
+    for (uint s = 0u; s < push.sample_count; ++s) {
+      uint k = push.sample_begin + s;
+      vec2 offset = filter_offset(params.filter_kind, sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, 0u));
+      float w = filter_weight(params.filter_kind, offset);
+      vec3 c = sample_colour(camera_ray(vec2(pixel) + 0.5 + offset), pixel, k);
+      sums += vec4(w * c, w);
+    }
+    accum[local].weighted = sums;
+    if (push.sample_begin == 0u && params.write_aov != 0u) aov[local] = centre_aov(pixel);
+  }
+  record_stats(in_range ? push.sample_count : 0u);
+}

@@ -1,0 +1,42 @@
+// write_image / read_image: the file format chosen by the extension.
+#include <algorithm>
+#include <filesystem>
+
+#include "check.hpp"
+#include "image/image.hpp"
+
+namespace vkrt {
+namespace {
+
+enum class Format { png, pfm, exr };
+
+Format format_of(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == ".png") return Format::png;
+  if (ext == ".pfm") return Format::pfm;
+  if (ext == ".exr") return Format::exr;
+  throw Error(path + ": unsupported image extension '" + ext + "' (supported: .png, .exr, .pfm)");
+}
+
+}  // namespace
+
+void write_image(const std::string& path, const Image& image) {
+  switch (format_of(path)) {
+    case Format::png: return write_png(path, image);
+    case Format::pfm: return write_pfm(path, image);
+    case Format::exr: return write_exr(path, image);
+  }
+}
+
+Image read_image(const std::string& path) {
+  switch (format_of(path)) {
+    case Format::png: return read_png(path);
+    case Format::pfm: return read_pfm(path);
+    case Format::exr: return read_exr(path);
+  }
+  CHECK(false);
+  return {};
+}
+
+}  // namespace vkrt

@@ -32,6 +32,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "export-triangles") return vkrt::cli::run_export_triangles(argc, argv);
     if (command == "build-stats") return vkrt::cli::run_build_stats(argc, argv);
     if (command == "bench-sort") return vkrt::cli::run_bench_sort(argc, argv);
+    if (command == "compare") return vkrt::cli::run_compare(argc, argv);
     std::cerr << "vkrt: unknown command '" << command << "'\n" << USAGE;
     return 2;
   } catch (const std::exception& e) {

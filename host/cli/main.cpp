@@ -20,6 +20,8 @@ commands:
   build-stats SCENE... [--builder LIST] [--reps N] [--json FILE]
                                                   build times per pass, nodes, depth, memory, SAH cost
   bench-sort [--n N,N...] [--reps R]              GPU radix sort against std::stable_sort, same pairs
+  compare A B [--json FILE]                       RMSE, PSNR and mean FLIP of image B against reference A
+                                                  (.png, .exr, .pfm; no GPU)
 common options: --device NAME|INDEX, --validation (Vulkan validation layers)
 builders: lbvh (default), lbvh63, sah, median-object, median-spatial
 )";

@@ -20,6 +20,8 @@ commands:
   build-stats SCENE... [--builder LIST] [--reps N] [--json FILE]
                                                   build times per pass, nodes, depth, memory, SAH cost
   bench-sort [--n N,N...] [--reps R]              GPU radix sort against std::stable_sort, same pairs
+  compare A B [--json FILE]                       RMSE, PSNR and mean FLIP of image B against reference A
+                                                  (.png, .exr, .pfm; no GPU)
 common options: --device NAME|INDEX, --validation (Vulkan validation layers)
 builders: lbvh (default), lbvh63, sah, median-object, median-spatial
 )";
@@ -32,6 +34,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "export-triangles") return vkrt::cli::run_export_triangles(argc, argv);
     if (command == "build-stats") return vkrt::cli::run_build_stats(argc, argv);
     if (command == "bench-sort") return vkrt::cli::run_bench_sort(argc, argv);
+    if (command == "compare") return vkrt::cli::run_compare(argc, argv);
     std::cerr << "vkrt: unknown command '" << command << "'\n" << USAGE;
     return 2;
   } catch (const std::exception& e) {

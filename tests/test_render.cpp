@@ -96,6 +96,7 @@ TEST(Render, TexturedSceneMatchesCpuReferencePerPixel) {
 TEST(Render, NormalMappedTexturedDuckMatchesCpuReferencePerPixel) {
   if (!test::shared_scenes_present()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
   Scene scene = load_gltf(test::shared_scenes_dir() + "/khronos-Duck/Duck.glb");
+  scene.camera.reset();  // its own camera sees the duck small in a 4:3 image
   ASSERT_FALSE(scene.normals.empty());
   ASSERT_FALSE(scene.textures.empty());
   expect_matches_cpu(scene, small_settings(40, 30, 2, gpu::SAMPLER_RANDOM, gpu::FILTER_TENT));
@@ -113,15 +114,17 @@ TEST(Render, ShadowsMatchCpuVisibilityPerPixel) {
   CpuRenderOptions options;
   options.find_ambiguous = true;
   CpuRender cpu = render_reference(scene, on.params, options);
+  CpuRender cpu_off = render_reference(scene, off.params, options);
   size_t shadowed = 0, lit = 0, disagree = 0;
   for (size_t i = 0; i < cpu.image.pixels.size(); ++i) {
     bool gpu_shadow = on.out.image.pixels[i] != off.out.image.pixels[i];
-    bool cpu_lit = cpu.lit[i] > 0.5f;
-    bool cpu_shadow = !cpu_lit && cpu.centre_hits[i].prim != gpu::HIT_NONE &&
-                      max_abs_diff(cpu.image.pixels[i], off.out.image.pixels[i]) > 1e-4f;
+    bool cpu_shadow = cpu.image.pixels[i] != cpu_off.image.pixels[i];
     shadowed += gpu_shadow;
-    lit += cpu_lit;
-    if (gpu_shadow != cpu_shadow && !cpu.ambiguous[i]) ++disagree;
+    lit += cpu.lit[i] > 0.5f;
+    if (gpu_shadow != cpu_shadow && !cpu.ambiguous[i]) {
+      ++disagree;
+      ADD_FAILURE() << "pixel " << i % s.width << "," << i / s.width << ": shadowed on the GPU " << gpu_shadow;
+    }
   }
   EXPECT_EQ(disagree, 0u);
   EXPECT_GT(shadowed, cpu.image.pixels.size() / 50) << "the default scene should cast shadows";

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -41,7 +44,7 @@ RenderSettings parse_settings(const Args& args) {
 int run_render(int argc, char** argv) {
   Args args(argc, argv, 2,
             with_common_valued({"-o", "--width", "--height", "--builder", "--spp", "--sampler", "--filter", "--seed",
-                                "--ao", "--ao-distance", "--aov", "--exposure", "--tonemap"}),
+                                "--ao", "--ao-distance", "--aov", "--exposure", "--tonemap", "--json"}),
             with_common_flags({"--no-shadows", "--quiet"}));
   if (args.positional().size() > 1) throw Error("render takes at most one scene");
   std::string scene_path = args.positional().empty() ? "" : args.positional()[0];
@@ -80,6 +83,34 @@ int run_render(int argc, char** argv) {
     std::fprintf(stderr, "vkrt: wrote %s\n", aov_path.c_str());
   }
   double rays = double(out.rays());
+  if (auto json_path = args.value("--json")) {
+    nlohmann::json j = {{"scene", scene.source},
+                        {"output", output},
+                        {"device", context.info().name},
+                        {"triangles", scene.triangle_count()},
+                        {"builder", builder_name(builder)},
+                        {"width", settings.width},
+                        {"height", settings.height},
+                        {"spp", settings.spp},
+                        {"sampler", sampler_name(settings.sampler)},
+                        {"filter", filter_name(settings.filter)},
+                        {"seed", settings.seed},
+                        {"ao", settings.ao_samples},
+                        {"shadows", settings.shadows},
+                        {"render_ms", render_ms},
+                        {"gpu_ms", out.gpu_ms},
+                        {"dispatches", out.dispatches},
+                        {"primary_rays", out.primary_rays()},
+                        {"shadow_rays", out.shadow_rays()},
+                        {"ao_rays", out.ao_rays()},
+                        {"mrays", out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : rays / (render_ms * 1e3)},
+                        {"nodes_per_ray", rays > 0 ? double(out.nodes_visited()) / rays : 0.0},
+                        {"tris_per_ray", rays > 0 ? double(out.tris_tested()) / rays : 0.0},
+                        {"build_ms", bvh.host_ms}};
+    std::ofstream f(*json_path);
+    f << j.dump(2) << "\n";
+    if (!f) throw Error(*json_path + ": cannot write");
+  }
   std::printf("%s: %ux%u, %u spp (%s, %s filter), %.0f ms render (%.1f ms GPU, %llu dispatches), "
               "%.2f Mrays/s (%.2f M primary, %.2f M shadow, %.2f M AO rays), %.1f nodes and %.1f triangles per ray, "
               "total %.1f ms\n",

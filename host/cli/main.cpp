@@ -12,8 +12,13 @@ namespace {
 constexpr const char* USAGE = R"(usage: vkrt COMMAND [options]
 commands:
   info [--device NAME|INDEX]                      list Vulkan devices and the features vkrt uses
-  render [SCENE] [-o FILE.png] [--width W] [--height H] [--builder B] [--device D]
-                                                  render SCENE (default: the built-in Cornell box)
+  render [SCENE] [-o FILE.png|.exr|.pfm] [--width W] [--height H] [--spp N] [--sampler S]
+         [--filter F] [--seed N] [--ao N] [--ao-distance D] [--no-shadows] [--aov LIST]
+         [--tonemap clamp|reinhard] [--exposure STOPS] [--builder B] [--json FILE] [--quiet]
+                                                  render SCENE (default: the built-in Cornell box);
+                                                  samplers random, stratified, r2, sobol (default);
+                                                  filters box, tent, gaussian (default);
+                                                  AOVs depth, normal, primid, heat (float files)
   trace SCENE --rays FILE --hits FILE [--builder B] [--any-hit] [--device D]
                                                   trace binary rays, write binary hits (docs/formats.md)
   export-triangles SCENE FILE                     write the scene's triangles (docs/formats.md)

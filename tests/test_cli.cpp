@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "gpu/build_bvh.hpp"
 #include "io/binary_files.hpp"
 #include "ref/brute_force.hpp"
+#include "image/image.hpp"
 #include "scene/gltf_loader.hpp"
 #include "test_support.hpp"
 #include "vk/compute_pipeline.hpp"
@@ -83,6 +85,47 @@ TEST(Cli, RenderWritesPngAndReportsSizeAndTime) {
   char magic[8] = {};
   png.read(magic, 8);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+// Float output with every AOV: the colour file matches the PNG of the same
+// render within one sRGB step, and the AOVs say what the centre rays saw.
+TEST(Cli, RenderWritesFloatImageAndAovs) {
+  std::string exr = temp_path("aov.exr"), png = temp_path("aov.png"), json = temp_path("aov.json");
+  std::string opts = " --width 48 --height 32 --spp 4 --sampler r2 --filter tent --ao 2 --quiet";
+  RunResult r = run_vkrt("render -o " + exr + opts + " --aov depth,normal,primid,heat --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(run_vkrt("render -o " + png + opts).exit_code, 0);
+  Image colour = read_image(exr), encoded = read_image(png);
+  ASSERT_EQ(colour.pixels.size(), size_t(48 * 32));
+  for (size_t i = 0; i < colour.pixels.size(); ++i)
+    EXPECT_NEAR(linear_to_srgb8(colour.pixels[i].x), linear_to_srgb8(encoded.pixels[i].x), 1) << i;
+  Image prim = read_image(temp_path("aov.primid.exr")), depth = read_image(temp_path("aov.depth.exr"));
+  Image heat = read_image(temp_path("aov.heat.exr")), normal = read_image(temp_path("aov.normal.exr"));
+  size_t hits = 0;
+  for (size_t i = 0; i < prim.pixels.size(); ++i) {
+    float id = prim.pixels[i].x;
+    bool hit = id >= 0.0f;
+    hits += hit;
+    EXPECT_EQ(id, std::floor(id));
+    EXPECT_EQ(hit, std::isfinite(depth.pixels[i].x)) << i;
+    EXPECT_GE(heat.pixels[i].x, 1.0f);
+    if (hit) EXPECT_NEAR(glm::length(glm::vec3(normal.pixels[i])), 1.0f, 1e-4f);
+  }
+  EXPECT_GT(hits, prim.pixels.size() / 2);
+  std::ifstream in(json);
+  nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["spp"], 4);
+  EXPECT_EQ(j["sampler"], "r2");
+  EXPECT_EQ(j["primary_rays"], 48 * 32 * 4);
+  EXPECT_GT(j["shadow_rays"].get<uint64_t>(), 0u);
+  EXPECT_GT(j["ao_rays"].get<uint64_t>(), 0u);
+
+  RunResult bad = run_vkrt("render --sampler halton");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("unknown sampler 'halton'"), std::string::npos) << bad.output;
+  EXPECT_EQ(run_vkrt("render --aov albedo").exit_code, 1);
+  EXPECT_EQ(run_vkrt("render -o x.jpg").exit_code, 1);
+  EXPECT_EQ(run_vkrt("render --spp 0").exit_code, 1);
 }
 
 TEST(Cli, ErrorsNameTheFileAndExitNonZero) {

@@ -8,6 +8,7 @@
 
 #include "gpu/build_bvh.hpp"
 #include "gpu/trace_pass.hpp"
+#include "shading.h"
 #include "test_support.hpp"
 #include "trace_helpers.hpp"
 
@@ -259,6 +260,51 @@ TEST(HardCases, HundredThousandCopiesOfOneTriangle) {
       ASSERT_EQ(r.hits[i].prim, inside ? 0u : gpu::HIT_NONE) << "ray " << i;
     }
   }
+}
+
+}  // namespace
+}  // namespace vkrt
+
+namespace vkrt {
+namespace {
+
+// HARD_CASES.md, self-intersection: rays leaving a plane from points offset
+// with Wächter & Binder's method (shading.h, as the render pass does) never
+// re-hit it, and still hit a parallel plane 1e-2 ... 1e-4 above, at the
+// origin and at (1e5, 1e5, 0); tilted planes too.
+TEST(HardCases, OffsetRaysLeaveTheirSurfaceAndHitACloseParallelOne) {
+  for (vec3 origin : {vec3(0.0f), vec3(1e5f, 1e5f, 0.0f)})
+    for (float gap : {1e-2f, 1e-3f, 1e-4f})
+      for (float tilt : {0.0f, 0.3f}) {
+        SCOPED_TRACE(testing::Message() << "origin " << origin.x << " gap " << gap << " tilt " << tilt);
+        // Lower plane through `origin` with normal n; upper plane `gap` above along n.
+        vec3 n = glm::normalize(vec3(tilt, 0.0f, 1.0f));
+        vec3 t = glm::normalize(glm::cross(n, vec3(0, 1, 0))), b = glm::cross(n, t);
+        auto quad = [&](vec3 c) {
+          vec3 p0 = c - 4.0f * t - 4.0f * b, p1 = c + 4.0f * t - 4.0f * b, p2 = c + 4.0f * t + 4.0f * b,
+               p3 = c - 4.0f * t + 4.0f * b;
+          return std::vector<vec3>{p0, p1, p2, p0, p2, p3};
+        };
+        std::vector<vec3> lower = quad(origin), both = lower, upper = quad(origin + gap * n);
+        both.insert(both.end(), upper.begin(), upper.end());
+        // Hit points on the lower plane from rays straight down onto it, then
+        // offset rays up along n and at a slant.
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<float> uni(0.05f, 0.95f);
+        std::vector<Ray> rays;
+        const vec3* v = lower.data();
+        for (int i = 0; i < 512; ++i) {
+          float u = uni(rng) * 0.5f, w = uni(rng) * 0.5f;
+          vec3 p = gpu::offset_ray(gpu::hit_point(v[0], v[1], v[2], u, w), n);
+          vec3 dir = i % 2 ? n : glm::normalize(n + 0.7f * t);
+          rays.push_back({glm::vec4(p, 0.0f), glm::vec4(dir, INFINITY)});
+        }
+        EXPECT_EQ(count_misses(trace_scene(lower, DEFAULT_BUILDER, rays).hits), rays.size())
+            << "offset rays re-hit their own plane";
+        std::vector<Hit> hits = trace_scene(both, DEFAULT_BUILDER, rays).hits;
+        for (size_t i = 0; i < hits.size(); ++i)
+          ASSERT_GE(hits[i].prim, 2u) << "ray " << i << " missed the plane " << gap << " above";
+      }
 }
 
 }  // namespace

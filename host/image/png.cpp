@@ -5,6 +5,7 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "shading.h"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
@@ -13,9 +14,8 @@
 
 namespace vkrt {
 
-float srgb_to_linear(float s) {
-  return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
-}
+// The same function the render pass decodes textures with.
+float srgb_to_linear(float s) { return gpu::srgb_to_linear(s); }
 
 float linear_to_srgb(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;

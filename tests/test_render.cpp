@@ -2,6 +2,7 @@
 // by pixel: supersampling, filters, textures, normals, shadows; exactness
 // of constant scenes; shadow acne; passes, tiles and determinism.
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -131,20 +132,45 @@ TEST(Render, ShadowsMatchCpuVisibilityPerPixel) {
   EXPECT_GT(lit, cpu.image.pixels.size() / 10);
 }
 
-// A scene whose every sample has the same colour (the background: no
-// triangles) gives that colour exactly, for every sampler and filter.
+// A scene whose every sample has the same colour gives that colour, for
+// every sampler and filter: exactly when the colour is a power of two (then
+// sum(w c) = c sum(w) in float), within 2 ulps otherwise (sum(w c) / sum(w)
+// rounds). Two scenes: no triangles (every sample sees the background), and
+// the Cornell box with every material and the background at c, ambient 1
+// (every hit shades to c * 1 exactly, shadows or not).
+uint32_t ulps_apart(float a, float b) {
+  return uint32_t(std::abs(int64_t(glm::floatBitsToInt(a)) - int64_t(glm::floatBitsToInt(b))));
+}
+
 TEST(Render, ConstantSceneMeanIsExact) {
   Scene empty;
   empty.source = "empty";
   empty.materials.push_back({});
-  for (uint32_t sampler : {gpu::SAMPLER_RANDOM, gpu::SAMPLER_STRATIFIED, gpu::SAMPLER_R2, gpu::SAMPLER_SOBOL})
-    for (uint32_t filter : {gpu::FILTER_BOX, gpu::FILTER_TENT, gpu::FILTER_GAUSSIAN}) {
-      RenderSettings s = small_settings(13, 7, 5, sampler, filter);
-      s.light.background = glm::vec3(0.5f, 0.25f, 1.0f);
-      GpuRender r = render_gpu(empty, s);
-      for (const glm::vec4& p : r.out.image.pixels)
-        ASSERT_EQ(p, glm::vec4(0.5f, 0.25f, 1.0f, 1.0f)) << "sampler " << sampler << " filter " << filter;
+  Scene box = load_default_scene();
+  Context& ctx = test::context();
+  RenderPass pass(ctx);
+  for (const glm::vec3 colour : {glm::vec3(0.5f, 0.25f, 1.0f), glm::vec3(0.3f, 0.7f, 0.1f)}) {
+    bool powers_of_two = colour.x == 0.5f;
+    for (Material& m : box.materials) m.base_color = glm::vec4(colour, 1.0f);
+    for (const Scene* scene : {&empty, &box}) {
+      BuiltBvh bvh = build_bvh(ctx, *scene, DEFAULT_BUILDER);
+      GpuShading shading = upload_shading(ctx, *scene);
+      for (uint32_t sampler : {gpu::SAMPLER_RANDOM, gpu::SAMPLER_STRATIFIED, gpu::SAMPLER_R2, gpu::SAMPLER_SOBOL})
+        for (uint32_t filter : {gpu::FILTER_BOX, gpu::FILTER_TENT, gpu::FILTER_GAUSSIAN}) {
+          SCOPED_TRACE(testing::Message() << "sampler " << sampler << " filter " << filter << " colour " << colour.x
+                                          << " scene " << scene->source);
+          RenderSettings s = small_settings(13, 7, 5, sampler, filter);
+          s.light.background = colour;
+          s.light.ambient = 1.0f;
+          RenderOutput out = pass.render(
+              bvh.gpu, shading, make_render_params(scene_camera(*scene), s, scene->bounds(), bvh.gpu.node_count));
+          for (const glm::vec4& p : out.image.pixels) {
+            if (powers_of_two) ASSERT_EQ(p, glm::vec4(colour, 1.0f));
+            for (int c = 0; c < 3; ++c) ASSERT_LE(ulps_apart(p[c], colour[c]), 2u) << p[c] << " vs " << colour[c];
+          }
+        }
     }
+  }
 }
 
 double rmse(const Image& a, const Image& b) {
@@ -176,27 +202,37 @@ TEST(Render, HighSppConvergesToCpuReference) {
   EXPECT_LT(high, 0.25 * low);
 }
 
-// A plane lit at a grazing angle (2 degrees), at the origin and far from it:
-// every pixel that sees the plane is lit (its shadow rays never re-hit it).
-class ShadowAcne : public testing::TestWithParam<glm::vec3> {};
+// A plane lit at a grazing angle (2 degrees), at the origin and far from it,
+// flat (z = 0: the offset works on z alone) and tilted (every coordinate far
+// from 0: the integer-ulp offset): every pixel that sees the plane is lit, at
+// sin(2 degrees) (ambient 0); one shadowed sample of a pixel's two would give
+// half of it. The background (0.05) is brighter, so edge pixels only get
+// brighter.
+struct AcneCase {
+  glm::vec3 origin;
+  float tilt;
+};
+class ShadowAcne : public testing::TestWithParam<AcneCase> {};
 
 TEST_P(ShadowAcne, GrazingLightLeavesEveryPixelLit) {
-  glm::vec3 o = GetParam();
+  glm::vec3 o = GetParam().origin;
+  glm::vec3 n = glm::normalize(glm::vec3(GetParam().tilt, 0.2f * GetParam().tilt, 1.0f));
+  glm::vec3 t = glm::normalize(glm::cross(glm::vec3(0, 1, 0), n)), bt = glm::cross(n, t);
   Scene plane;
   plane.source = "plane";
   plane.materials.push_back({});
-  glm::vec3 a = o + glm::vec3(-10, -10, 0), b = o + glm::vec3(10, -10, 0), c = o + glm::vec3(10, 10, 0),
-            d = o + glm::vec3(-10, 10, 0);
+  glm::vec3 a = o - 10.0f * t - 10.0f * bt, b = o + 10.0f * t - 10.0f * bt, c = o + 10.0f * t + 10.0f * bt,
+            d = o - 10.0f * t + 10.0f * bt;
   plane.positions = {a, b, c, a, c, d};
   plane.material_ids = {0, 0};
   Camera cam;
-  cam.position = o + glm::vec3(0.0f, -1.0f, 3.0f);
-  cam.forward = glm::normalize(glm::vec3(0.0f, 0.3f, -1.0f));
-  cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, glm::vec3(0, 1, 0)), cam.forward));
+  cam.position = o - 1.0f * bt + 3.0f * n;
+  cam.forward = glm::normalize(0.3f * bt - n);
+  cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, bt), cam.forward));
   plane.camera = cam;
   RenderSettings s = small_settings(64, 48, 2, gpu::SAMPLER_RANDOM, gpu::FILTER_BOX);
   float elevation = glm::radians(2.0f);
-  s.light.towards_light = glm::vec3(std::cos(elevation), 0.0f, std::sin(elevation));
+  s.light.towards_light = std::cos(elevation) * t + std::sin(elevation) * n;
   s.light.ambient = 0.0f;
   s.aovs = true;
   GpuRender r = render_gpu(plane, s);
@@ -204,26 +240,32 @@ TEST_P(ShadowAcne, GrazingLightLeavesEveryPixelLit) {
   for (size_t i = 0; i < r.out.image.pixels.size(); ++i) {
     if (r.out.aov[i].prim == gpu::HIT_NONE) continue;
     ++seen;
-    dark += r.out.image.pixels[i].x < 0.5f * std::sin(elevation);
+    dark += r.out.image.pixels[i].x < 0.999f * std::sin(elevation);
   }
   EXPECT_GT(seen, r.out.image.pixels.size() / 2);
   EXPECT_EQ(dark, 0u) << "pixels with shadow acne";
 }
 
-INSTANTIATE_TEST_SUITE_P(Offsets, ShadowAcne, testing::Values(glm::vec3(0.0f), glm::vec3(1e5f, 1e5f, 0.0f)));
+INSTANTIATE_TEST_SUITE_P(Offsets, ShadowAcne,
+                         testing::Values(AcneCase{glm::vec3(0.0f), 0.0f}, AcneCase{glm::vec3(1e5f, 1e5f, 0.0f), 0.0f},
+                                         AcneCase{glm::vec3(0.0f), 0.4f}, AcneCase{glm::vec3(1e5f, 1e5f, 0.0f), 0.4f}),
+                         [](const testing::TestParamInfo<AcneCase>& info) {
+                           return std::string(info.param.origin.x == 0.0f ? "Origin" : "Far") +
+                                  (info.param.tilt == 0.0f ? "Flat" : "Tilted");
+                         });
 
 // 1024 samples per pixel in many small dispatches finish, and the image does
 // not depend on the split: bit-identical across runs and budgets.
 TEST(Render, ThousandSppInPassesIsBitIdentical) {
   Scene scene = load_default_scene();
   RenderSettings s = small_settings(24, 16, 1024, gpu::SAMPLER_SOBOL, gpu::FILTER_TENT);
-  GpuRender a = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 16);
-  GpuRender b = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 16);
-  EXPECT_GT(a.out.dispatches, 10u);
+  GpuRender a = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 12);
+  GpuRender b = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 12);
+  EXPECT_EQ(a.out.dispatches, 205u);  // 2048 samples per dispatch: 5 of each of the 384 pixels
   EXPECT_EQ(a.out.primary_rays(), uint64_t(24) * 16 * 1024);
   EXPECT_EQ(a.out.image.pixels, b.out.image.pixels);
   GpuRender c = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 21);
-  EXPECT_LT(c.out.dispatches, a.out.dispatches);
+  EXPECT_EQ(c.out.dispatches, 1024u / MAX_SAMPLES_PER_PASS);
   EXPECT_EQ(a.out.image.pixels, c.out.image.pixels) << "the split into passes changed the image";
 }
 
@@ -231,22 +273,35 @@ TEST(Render, TilesGiveTheSameImageAsOneDispatch) {
   Scene scene = load_default_scene();
   RenderSettings s = small_settings(40, 30, 6, gpu::SAMPLER_STRATIFIED, gpu::FILTER_GAUSSIAN);
   s.aovs = true;
-  GpuRender tiled = render_gpu(scene, s, DEFAULT_BUILDER, 100);  // 50 samples per dispatch: 1-row tiles
+  // 37 samples per dispatch: tiles of 37 pixels across row ends, the last one shorter.
+  GpuRender tiled = render_gpu(scene, s, DEFAULT_BUILDER, 74);
   GpuRender whole = render_gpu(scene, s);
   EXPECT_EQ(whole.out.dispatches, 1u);
-  EXPECT_EQ(tiled.out.dispatches, 30u * 6u);
+  EXPECT_EQ(tiled.out.dispatches, 33u * 6u);  // ceil(1200 / 37) tiles x 6 passes
   EXPECT_EQ(tiled.out.image.pixels, whole.out.image.pixels);
   for (size_t i = 0; i < whole.out.aov.size(); ++i) ASSERT_EQ(tiled.out.aov[i].prim, whole.out.aov[i].prim);
 }
 
+// Every dispatch traces at most the budget's rays, its tile buffers hold at
+// most 2^20 pixels, and no invocation renders more than 64 samples, from a
+// 1x1 image at 2^20 spp to 16384^2 with 1024 AO rays per sample.
 TEST(Render, PlanBoundsEveryDispatch) {
-  RenderSettings s = small_settings(16384, 16384, 4096, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
-  s.ao_samples = 8;
-  gpu::RenderParams p = make_render_params(Camera{}, s, Bounds{}, 1);
-  RenderPlan plan = plan_render(p, uint64_t(1) << 21);
-  EXPECT_LE(uint64_t(plan.tile_rows) * p.width * plan.samples_per_pass * 10, uint64_t(1) << 21);
-  EXPECT_GE(plan.tile_rows, 1u);
-  EXPECT_LE(uint64_t(plan.tile_rows) * p.width, uint64_t(1) << 20);
+  const uint64_t budget = uint64_t(1) << 21;
+  for (auto [w, h, spp, ao] : {std::tuple{16384u, 16384u, 4096u, 8u}, std::tuple{16384u, 16384u, 16u, 1024u},
+                               std::tuple{1u, 1u, 1u << 20, 0u}, std::tuple{7u, 3u, 1000u, 3u}}) {
+    RenderSettings s = small_settings(w, h, spp, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
+    s.ao_samples = ao;
+    gpu::RenderParams p = make_render_params(Camera{}, s, Bounds{}, 1);
+    RenderPlan plan = plan_render(p, budget);
+    SCOPED_TRACE(testing::Message() << w << "x" << h << " spp " << spp << " ao " << ao);
+    EXPECT_LE(uint64_t(plan.tile_pixels) * plan.samples_per_pass * (2 + ao), budget);
+    EXPECT_GE(plan.tile_pixels, 1u);
+    EXPECT_LE(plan.tile_pixels, MAX_TILE_PIXELS);
+    EXPECT_LE(plan.samples_per_pass, MAX_SAMPLES_PER_PASS);
+    uint64_t pixels = uint64_t(w) * h;
+    EXPECT_EQ(plan.dispatches, (pixels + plan.tile_pixels - 1) / plan.tile_pixels *
+                                   ((spp + plan.samples_per_pass - 1) / plan.samples_per_pass));
+  }
 }
 
 TEST(Render, SceneWithoutTexturesOrNormalsBindsNone) {

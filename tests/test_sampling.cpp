@@ -46,6 +46,20 @@ TEST(Sampling, PointsLieInTheUnitSquareAndAreDeterministic) {
       }
 }
 
+// A stratum's largest jitter, (nx - 1 + (1 - 2^-24)) / nx, rounds to 1 in
+// float for nx >= 2: the sampler keeps it below 1.
+TEST(Sampling, StratifiedPointsStayBelowOne) {
+  float largest_jitter = gpu::unit_float(0xffffffffu);
+  for (uint32_t spp : {4u, 9u, 12u, 1024u}) {
+    uint32_t nx = gpu::strata_columns(spp), ny = spp / nx;
+    ASSERT_EQ((float(nx) - 1.0f + largest_jitter) / float(nx), 1.0f) << "the rounding this guards against";
+    glm::vec2 p = gpu::stratum_point(spp - 1, nx, ny, glm::vec2(largest_jitter));
+    EXPECT_LT(p.x, 1.0f);
+    EXPECT_LT(p.y, 1.0f);
+    EXPECT_GT(p.x, 1.0f - 1e-6f);
+  }
+}
+
 TEST(Sampling, StratifiedHasOnePointPerStratumForAnyCount) {
   for (uint32_t spp : {1u, 2u, 3u, 5u, 7u, 12u, 16u, 17u, 30u, 64u, 100u}) {
     uint32_t nx = gpu::strata_columns(spp), ny = spp / nx;
@@ -62,12 +76,13 @@ TEST(Sampling, StratifiedHasOnePointPerStratumForAnyCount) {
 }
 
 TEST(Sampling, PermutationIsABijection) {
-  for (uint32_t n : {1u, 2u, 3u, 10u, 64u, 1000u}) {
-    std::set<uint32_t> seen;
-    for (uint32_t i = 0; i < n; ++i) seen.insert(gpu::permute_index(i, n, 0x1234567u));
-    EXPECT_EQ(seen.size(), n);
-    EXPECT_LT(*seen.rbegin(), n);
-  }
+  for (uint32_t n : {1u, 2u, 3u, 10u, 64u, 1000u})
+    for (uint32_t p : {0u, 0x1234567u, 0xfffffffeu, 0xffffffffu}) {  // i + p would wrap for the last two
+      std::set<uint32_t> seen;
+      for (uint32_t i = 0; i < n; ++i) seen.insert(gpu::permute_index(i, n, p));
+      EXPECT_EQ(seen.size(), n) << "n " << n << " p " << p;
+      EXPECT_LT(*seen.rbegin(), n);
+    }
 }
 
 // At 64 points, averaged over pixels, R2 and Sobol (and stratified) have a
@@ -118,8 +133,7 @@ TEST(Filter, EachFilterIntegratesToOne) {
   }
 }
 
-// A 2x2 texture: texel values 0, 1, 2, 3 (red channel) read back through
-// the wrap modes.
+// Texel coordinates outside [0, 4) through each glTF wrap mode.
 TEST(Texture, WrapModesFollowGltf) {
   EXPECT_EQ(gpu::wrap_texel(-1, 4, gpu::WRAP_REPEAT), 3u);
   EXPECT_EQ(gpu::wrap_texel(5, 4, gpu::WRAP_REPEAT), 1u);

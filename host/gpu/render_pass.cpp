@@ -82,13 +82,14 @@ RenderPlan plan_render(const gpu::RenderParams& p, uint64_t budget) {
   // Rays per camera sample: the primary ray, a shadow ray, the AO rays.
   uint64_t rays_per_sample = 1 + (p.shadows ? 1 : 0) + p.ao_samples;
   uint64_t samples_budget = std::max<uint64_t>(budget / rays_per_sample, 1);
+  uint64_t pixels = uint64_t(p.width) * p.height;
   // At most 2^20 pixels per tile: bounds the tile buffers at any image size.
-  uint64_t rows = std::clamp<uint64_t>(std::min<uint64_t>(samples_budget, uint64_t(1) << 20) / p.width, 1, p.height);
-  uint64_t per_pass = std::clamp<uint64_t>(samples_budget / (rows * p.width), 1, p.spp);
+  uint64_t tile = std::min({samples_budget, pixels, uint64_t(MAX_TILE_PIXELS)});
+  uint64_t per_pass = std::clamp<uint64_t>(samples_budget / tile, 1, std::min(p.spp, MAX_SAMPLES_PER_PASS));
   RenderPlan plan;
-  plan.tile_rows = uint32_t(rows);
+  plan.tile_pixels = uint32_t(tile);
   plan.samples_per_pass = uint32_t(per_pass);
-  uint64_t tiles = (p.height + rows - 1) / rows, passes = (p.spp + per_pass - 1) / per_pass;
+  uint64_t tiles = (pixels + tile - 1) / tile, passes = (p.spp + per_pass - 1) / per_pass;
   plan.dispatches = tiles * passes;
   return plan;
 }
@@ -136,7 +137,7 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
   check_params(params);
   RenderPlan plan = plan_render(params, budget);
   ComputePipeline& pipeline = pipeline_for(shading);
-  size_t tile_pixels = size_t(plan.tile_rows) * params.width;
+  size_t tile_pixels = plan.tile_pixels;
   size_t pixels = size_t(params.width) * params.height;
 
   Buffer accum(context_, tile_pixels * sizeof(gpu::AccumPixel), STORAGE_USAGE, MemoryKind::DeviceLocal);
@@ -162,11 +163,10 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
   uint64_t rays_per_sample = 1 + (params.shadows ? 1 : 0) + params.ao_samples;
   auto start = std::chrono::steady_clock::now();
   GpuTimer timer(context_, 1);
-  for (uint32_t y0 = 0; y0 < params.height; y0 += plan.tile_rows) {
-    uint32_t rows = std::min(plan.tile_rows, params.height - y0);
-    uint64_t invocations = uint64_t(rows) * params.width;
+  for (size_t first = 0; first < pixels; first += tile_pixels) {
+    uint32_t invocations = uint32_t(std::min(tile_pixels, pixels - first));
     for (uint32_t s0 = 0; s0 < params.spp; s0 += plan.samples_per_pass) {
-      gpu::RenderPush push{y0, rows, s0, std::min(plan.samples_per_pass, params.spp - s0)};
+      gpu::RenderPush push{uint32_t(first), invocations, s0, std::min(plan.samples_per_pass, params.spp - s0)};
       context_.submit_and_wait([&](VkCommandBuffer cmd) {
         compute_barrier(cmd);  // the previous dispatch's sums
         timer.reset(cmd);
@@ -175,7 +175,7 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
       });
       out.gpu_ms += timer.total_ms();
       out.dispatches++;
-      state.samples_done += invocations * push.sample_count;
+      state.samples_done += uint64_t(invocations) * push.sample_count;
       state.rays_done = state.samples_done * rays_per_sample;
       state.gpu_ms = out.gpu_ms;
       state.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -185,11 +185,11 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
     std::vector<gpu::AccumPixel> sums = download<gpu::AccumPixel>(context_, accum, invocations);
     for (size_t i = 0; i < invocations; ++i) {
       glm::vec4 s = sums[i].weighted;
-      out.image.pixels[size_t(y0) * params.width + i] = glm::vec4(glm::vec3(s) / s.w, 1.0f);
+      out.image.pixels[first + i] = glm::vec4(glm::vec3(s) / s.w, 1.0f);
     }
     if (params.write_aov) {
       std::vector<gpu::AovPixel> a = download<gpu::AovPixel>(context_, aov, invocations);
-      std::copy(a.begin(), a.end(), out.aov.begin() + ptrdiff_t(size_t(y0) * params.width));
+      std::copy(a.begin(), a.end(), out.aov.begin() + ptrdiff_t(first));
     }
   }
   out.stats = download<gpu::RenderStats>(context_, stats, 1)[0];

@@ -30,13 +30,17 @@ struct GpuShading {
 GpuShading upload_shading(Context& context, const Scene& scene);
 
 // How a render is split into dispatches so that each traces at most the
-// budget's rays: tiles of `tile_rows` image rows, `samples_per_pass` samples
-// of every pixel of the tile per dispatch.
+// budget's rays: tiles of `tile_pixels` consecutive pixels (row-major; the
+// last tile may be shorter), `samples_per_pass` samples of every pixel of the
+// tile per dispatch (at most MAX_SAMPLES_PER_PASS, so that no invocation runs
+// long even for a tiny image).
 struct RenderPlan {
-  uint32_t tile_rows = 0;
+  uint32_t tile_pixels = 0;
   uint32_t samples_per_pass = 0;
   uint64_t dispatches = 0;
 };
+inline constexpr uint32_t MAX_SAMPLES_PER_PASS = 64;
+inline constexpr uint32_t MAX_TILE_PIXELS = 1u << 20;
 RenderPlan plan_render(const gpu::RenderParams& params, uint64_t dispatch_ray_budget);
 
 struct RenderProgress {

@@ -154,9 +154,10 @@ void record_stats(uint primary) {
 
 void main() {
   uint local = linear_invocation_id();
-  bool in_range = local < params.width * push.tile_height;
+  bool in_range = local < push.tile_pixels;
   if (in_range) {
-    uvec2 pixel = uvec2(local % params.width, push.tile_y0 + local / params.width);
+    uint index = push.tile_first + local;
+    uvec2 pixel = uvec2(index % params.width, index / params.width);
     precise vec4 sums = push.sample_begin == 0u ? vec4(0.0) : accum[local].weighted;
     for (uint s = 0u; s < push.sample_count; ++s) {
       uint k = push.sample_begin + s;

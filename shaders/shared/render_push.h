@@ -4,8 +4,9 @@
 //   origin + t * (forward + sx * right + sy * up),
 //   sx = 2 px / width - 1, sy = 1 - 2 py / height.
 // One dispatch renders samples [sample_begin, sample_begin + sample_count) of
-// every pixel of the tile (rows tile_y0 .. tile_y0 + tile_height - 1) and adds
-// them to the tile's accumulation buffer; see docs/rendering.md.
+// every pixel of the tile (image pixels tile_first .. tile_first +
+// tile_pixels - 1, row-major) and adds them to the tile's accumulation
+// buffer; see docs/rendering.md.
 #ifndef VKRT_RENDER_PUSH_H
 #define VKRT_RENDER_PUSH_H
 #include "glsl_cpp.h"
@@ -84,8 +85,8 @@ struct RenderParams {
 
 // What changes per dispatch (push constants).
 struct RenderPush {
-  uint tile_y0;       // first image row of the tile
-  uint tile_height;   // rows in the tile
+  uint tile_first;    // first pixel (row-major image index) of the tile
+  uint tile_pixels;   // pixels in the tile
   uint sample_begin;  // first sample index of this dispatch
   uint sample_count;  // samples per pixel of this dispatch
 };

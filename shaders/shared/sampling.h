@@ -40,6 +40,9 @@ VKRT_FN uint hash_u32(uint x) {
 
 VKRT_FN uint hash_combine(uint seed, uint value) { return hash_u32(seed ^ (value * 0x9e3779b9u + 0x632be5abu)); }
 
+// The largest float below 1.
+VKRT_CONST(float, ONE_MINUS_EPSILON, 0.99999994f);
+
 // The top 24 bits as a float in [0, 1).
 VKRT_FN float unit_float(uint x) { return float(x >> 8u) * (1.0f / 16777216.0f); }
 
@@ -78,7 +81,7 @@ VKRT_FN uint permute_index(uint i, uint n, uint p) {
     i &= w;
     i ^= i >> 5u;
   } while (i >= n);
-  return (i + p) % n;
+  return (i + p % n) % n;  // p % n first: i + p must not wrap around 2^32
 }
 
 // Columns of the stratified grid: the largest divisor of spp <= sqrt(spp).
@@ -94,11 +97,17 @@ VKRT_FN vec2 random_point(uint ps, uint k) {
   return vec2(unit_float(hash_combine(ps, 2u * k)), unit_float(hash_combine(ps, 2u * k + 1u)));
 }
 
+// The point at `jitter` in [0,1)^2 inside stratum s of an nx x ny grid.
+VKRT_FN vec2 stratum_point(uint s, uint nx, uint ny, vec2 jitter) {
+  vec2 p = vec2((float(s % nx) + jitter.x) / float(nx), (float(s / nx) + jitter.y) / float(ny));
+  // (nx - 1 + jitter) / nx can round up to 1: keep the point below 1.
+  return min(p, vec2(ONE_MINUS_EPSILON));
+}
+
 VKRT_FN vec2 stratified_point(uint ps, uint k, uint spp, uint dim) {
   uint nx = strata_columns(spp);
   uint s = dim == 0u ? k : permute_index(k, spp, hash_u32(ps));
-  vec2 jitter = random_point(ps, s);
-  return vec2((float(s % nx) + jitter.x) / float(nx), (float(s / nx) + jitter.y) / float(spp / nx));
+  return stratum_point(s, nx, spp / nx, random_point(ps, s));
 }
 
 VKRT_FN vec2 r2_point(uint ps, uint k, uint spp, uint dim) {

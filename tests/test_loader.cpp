@@ -382,6 +382,21 @@ TEST_F(LoaderGeometry, NormalsUseInverseTranspose) {
   EXPECT_NEAR(glm::distance(s.normals[0], glm::normalize(vec3(1, 0.5f, 0))), 0.0f, 1e-6f);
 }
 
+// One primitive with normals, one without: the scene keeps the normals,
+// zero for the second primitive's triangle (shaded with its geometric normal).
+TEST_F(LoaderGeometry, NormalsOfSomeMeshesOnlyAreKept) {
+  Doc d;
+  json prim = {{"attributes", {{"POSITION", d.positions(kTri)}, {"NORMAL", d.positions(std::vector<vec3>(3, vec3(0, 0, 1)))}}}};
+  json bare = {{"attributes", {{"POSITION", d.positions(kTri)}}}};
+  const int mesh = d.push("meshes", {{"primitives", {prim, bare}}});
+  d.j["scenes"] = {{{"nodes", {d.push("nodes", {{"mesh", mesh}})}}}};
+  const vkrt::Scene s = load(d);
+  ASSERT_EQ(s.triangle_count(), 2u);
+  ASSERT_EQ(s.normals.size(), 6u);
+  EXPECT_EQ(s.normals[0], vec3(0, 0, 1));
+  EXPECT_EQ(s.normals[5], vec3(0));
+}
+
 TEST_F(LoaderGeometry, NegativeScaleFlipsWinding) {
   Doc d;
   d.triangle_mesh(d.positions(kTri));

@@ -19,8 +19,8 @@ std::string ProgressBar::line(const RenderProgress& p) const {
   double remaining = done > 0 ? elapsed * (1.0 - done) / done : 0.0;
   double mrays = p.elapsed_ms > 0 ? double(p.rays_done) / (p.elapsed_ms * 1e3) : 0.0;
   char text[200];
-  std::snprintf(text, sizeof text, "[%s] %5.1f%% %.0f/%u spp  %.1f s elapsed, %.1f s left, %.2f Mrays/s", bar.c_str(),
-                100.0 * done, done * spp_, spp_, elapsed, remaining, mrays);
+  std::snprintf(text, sizeof text, "[%s] %5.1f%% of %.2fM samples (%u spp)  %.1f s elapsed, %.1f s left, %.2f Mrays/s",
+                bar.c_str(), 100.0 * done, double(p.samples_total) / 1e6, spp_, elapsed, remaining, mrays);
   return text;
 }
 

@@ -1,5 +1,6 @@
-// A progress line on stderr for long renders: samples done, elapsed and
-// remaining time, Mrays/s. Redrawn in place on a terminal; elsewhere (logs,
+// A progress line on stderr for long renders: the share of the camera
+// samples done (over all tiles), elapsed and remaining time, Mrays/s (rays
+// estimated as samples x rays per sample). Redrawn in place on a terminal; elsewhere (logs,
 // tests) one line per 10% so that output stays short.
 #pragma once
 #include <cstdint>

@@ -40,7 +40,7 @@ struct Builder {
   Scene& scene;
   int32_t default_material = -1;     // index in scene.materials once added
   std::vector<bool> material_used;   // per scene material, by emitted triangles
-  bool all_have_normals = true;      // over emitted triangles
+  bool any_normals = false;          // some emitted triangle has vertex normals
   bool all_have_texcoords = true;
 };
 

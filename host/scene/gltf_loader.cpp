@@ -215,7 +215,7 @@ void walk(const Source& src, Builder& out) {
 // Drops attributes that not every triangle has, or that nothing uses.
 void finish(const Builder& out) {
   Scene& s = out.scene;
-  if (!out.all_have_normals) s.normals.clear();
+  if (!out.any_normals) s.normals.clear();
   bool textured = false;
   for (size_t i = 0; i < s.materials.size(); ++i)
     textured = textured || (out.material_used[i] && s.materials[i].base_color_texture >= 0);
@@ -235,7 +235,7 @@ Scene load(const std::string& name, const std::function<std::string()>& read,
     const tinygltf::Model model = parse(read(), name, base);
     const Source src{model, name};
     load_materials(src, scene);
-    Builder out{scene, -1, std::vector<bool>(scene.materials.size(), false), true, true};
+    Builder out{scene, -1, std::vector<bool>(scene.materials.size(), false), false, true};
     walk(src, out);
     finish(out);
     return scene;

@@ -148,12 +148,13 @@ void emit(const Vertices& v, const std::vector<uint32_t>& tri, const Transform& 
     for (const auto& q : p) s.positions.push_back(glm::vec3(q));
     s.material_ids.push_back(material);
     out.material_used[material] = true;
-    // Attributes are kept only while every emitted triangle has them.
-    if (!has_normals && out.all_have_normals) out.all_have_normals = false, s.normals = {};
+    // Normals: zero for triangles without them (shading then uses the
+    // geometric normal), dropped when no triangle has any. Texture
+    // coordinates are kept only while every emitted triangle has them.
     if (!has_texcoords && out.all_have_texcoords) out.all_have_texcoords = false, s.texcoords = {};
     const glm::dvec3 face = glm::cross(p[1] - p[0], p[2] - p[0]);
-    for (int k = 0; k < 3 && out.all_have_normals; ++k)
-      s.normals.push_back(world_normal(xf, v.normals[id[k]], face));
+    out.any_normals = out.any_normals || has_normals;
+    for (int k = 0; k < 3; ++k) s.normals.push_back(has_normals ? world_normal(xf, v.normals[id[k]], face) : glm::vec3(0.0f));
     for (int k = 0; k < 3 && out.all_have_texcoords; ++k) s.texcoords.push_back(v.texcoords[id[k]]);
   }
 }

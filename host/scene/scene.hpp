@@ -51,9 +51,11 @@ struct Scene {
   std::vector<glm::vec3> positions;  // size 3 * triangle_count()
   std::vector<uint32_t> material_ids;  // per triangle, index into materials
 
-  // Shading attributes, present only where every triangle has them and a
-  // material uses them (empty otherwise).
-  std::vector<glm::vec3> normals;     // 3 per triangle, world space, unit
+  // Shading attributes. Normals: present when some mesh has them, zero for
+  // triangles of meshes without (shading uses the geometric normal there).
+  // Texture coordinates: present when every triangle has them and a
+  // material uses a texture (empty otherwise).
+  std::vector<glm::vec3> normals;     // 3 per triangle, world space, unit (or zero)
   std::vector<glm::vec2> texcoords;   // 3 per triangle (TEXCOORD_0)
 
   std::vector<Material> materials;    // never empty once loaded (default added)

@@ -68,6 +68,10 @@ GpuShading upload_shading(Context& context, const Scene& scene) {
                           uint32_t(t.wrap_s) | uint32_t(t.wrap_t) << 16});
       for (size_t i = 0; i < t.rgba8.size(); i += 4) texels.push_back(pack_rgba8(&t.rgba8[i]));
     }
+    uint64_t texel_bytes = uint64_t(texels.size()) * 4, limit = context.info().max_storage_buffer_range;
+    if (texel_bytes > limit)
+      throw Error(scene.source + ": its textures need " + std::to_string(texel_bytes) +
+                  " bytes, more than the device's maxStorageBufferRange of " + std::to_string(limit));
     std::vector<glm::vec4> texcoords = per_primitive_texcoords(scene);
     out.texcoords = make_storage_buffer(context, std::span<const glm::vec4>(texcoords));
     out.textures = make_storage_buffer(context, std::span<const gpu::GpuTexture>(textures));

@@ -133,13 +133,13 @@ TEST(Cli, BuildStatsJsonHasEveryField) {
       EXPECT_TRUE(rec.contains(field)) << field << " missing in " << rec.dump();
     std::string builder = rec["builder"];
     uint32_t triangles = rec["triangles"];
-    if (builder == "sah") EXPECT_DOUBLE_EQ(rec["sah_ratio"].get<double>(), 1.0);
+    if (builder == "sah-sweep") EXPECT_DOUBLE_EQ(rec["sah_ratio"].get<double>(), 1.0);
     if (builder == "lbvh" || builder == "lbvh63") {
       EXPECT_EQ(rec["nodes"].get<uint32_t>(), triangles - 1);
       EXPECT_GT(rec["gpu_ms"].get<double>(), 0.0);
       for (const char* pass : {"bounds", "morton", "karras", "fit_boxes"}) EXPECT_TRUE(rec["passes"].contains(pass)) << pass;
     }
-    EXPECT_GE(rec["sah_ratio"].get<double>(), builder == "sah" ? 1.0 : 0.5);
+    EXPECT_GE(rec["sah_ratio"].get<double>(), builder == "sah-sweep" ? 1.0 : 0.5);
   }
 }
 

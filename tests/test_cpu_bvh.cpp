@@ -23,12 +23,13 @@ namespace vkrt {
 namespace {
 
 using glm::vec3;
-constexpr CpuBuilder kBuilders[] = {CpuBuilder::SahSweep, CpuBuilder::MedianObject,
+constexpr CpuBuilder kBuilders[] = {CpuBuilder::SahSweep, CpuBuilder::SahBinned, CpuBuilder::MedianObject,
                                     CpuBuilder::MedianSpatial};
 
 const char* builder_name(CpuBuilder b) {
   switch (b) {
     case CpuBuilder::SahSweep: return "SahSweep";
+    case CpuBuilder::SahBinned: return "SahBinned";
     case CpuBuilder::MedianObject: return "MedianObject";
     case CpuBuilder::MedianSpatial: return "MedianSpatial";
   }
@@ -342,6 +343,29 @@ TEST_P(CpuBvhSceneSah, SweepNotWorseThanMedians) {
   const double sweep = compute_metrics(build_cpu_bvh(in, CpuBuilder::SahSweep)).sah_cost;
   EXPECT_LE(sweep, compute_metrics(build_cpu_bvh(in, CpuBuilder::MedianObject)).sah_cost);
   EXPECT_LE(sweep, compute_metrics(build_cpu_bvh(in, CpuBuilder::MedianSpatial)).sah_cost);
+}
+
+// Binned SAH (32 bins, 2 threads): close to the sweep, and the same BVH on
+// 1, 2 and 3 threads and on every run (no dependence on thread timing).
+TEST_P(CpuBvhSceneSah, BinnedCloseToSweepAndDeterministic) {
+  const test::SharedScene& scene = GetParam();
+  if (scene.path.empty()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
+  const BuildInput& in = scene_input(scene.path);
+  const double sweep = compute_metrics(build_cpu_bvh(in, CpuBuilder::SahSweep)).sah_cost;
+  const Bvh binned = build_cpu_bvh(in, CpuBuilder::SahBinned);
+  const double ratio = compute_metrics(binned).sah_cost / sweep;
+  std::printf("[ binned   ] %s: SAH binned / sweep = %.4f\n", scene.name.c_str(), ratio);
+  EXPECT_LE(ratio, in.boxes.size() >= 10000 ? 1.03 : 1.10) << scene.name;
+  if (in.boxes.size() > 200000) return;  // the big ones: SAH only, keep the suite fast
+  for (uint32_t threads : {1u, 2u, 3u}) {
+    CpuBuildOptions options;
+    options.threads = threads;
+    const Bvh again = build_cpu_bvh(in, CpuBuilder::SahBinned, options);
+    ASSERT_EQ(again.prim_ids, binned.prim_ids) << threads << " threads";
+    ASSERT_EQ(again.nodes.size(), binned.nodes.size()) << threads << " threads";
+    EXPECT_EQ(std::memcmp(again.nodes.data(), binned.nodes.data(), binned.nodes.size() * sizeof(BvhNode)), 0)
+        << threads << " threads";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(CpuBvhShared, CpuBvhSceneSah, testing::ValuesIn(test::shared_scenes_or_placeholder()),

@@ -85,6 +85,8 @@ Bvh build_cpu_bvh(const BuildInput& input, CpuBuilder builder, const CpuBuildOpt
   switch (builder) {
     case CpuBuilder::SahSweep:
       return detail::flatten_build_tree(detail::build_sah_sweep(input, options));
+    case CpuBuilder::SahBinned:
+      return detail::flatten_build_tree(detail::build_sah_binned(input, options));
     case CpuBuilder::MedianObject:
       return detail::flatten_build_tree(detail::build_object_median(input, options));
     case CpuBuilder::MedianSpatial:

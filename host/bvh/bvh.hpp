@@ -33,12 +33,13 @@ struct BuildInput {
 };
 BuildInput make_build_input(std::span<const glm::vec3> positions);
 
-enum class CpuBuilder { SahSweep, MedianObject, MedianSpatial };
+enum class CpuBuilder { SahSweep, SahBinned, MedianObject, MedianSpatial };
 
 struct CpuBuildOptions {
   uint32_t max_leaf_size = 8;  // a node this small or smaller may become a leaf
   float traversal_cost = 1.0f; // SAH constants, see docs/bvh.md
   float intersection_cost = 1.0f;
+  uint32_t threads = 2;         // sah-binned: std::threads; the BVH is the same for any count
 };
 
 Bvh build_cpu_bvh(const BuildInput& input, CpuBuilder builder, const CpuBuildOptions& options = {});
@@ -65,6 +66,7 @@ struct BuildTree {
 inline constexpr uint32_t MEDIAN_GUARD_DEPTH = gpu::BVH_MAX_DEPTH - 32;
 
 BuildTree build_sah_sweep(const BuildInput& input, const CpuBuildOptions& options);
+BuildTree build_sah_binned(const BuildInput& input, const CpuBuildOptions& options);
 BuildTree build_object_median(const BuildInput& input, const CpuBuildOptions& options);
 BuildTree build_spatial_median(const BuildInput& input, const CpuBuildOptions& options);
 Bvh flatten_build_tree(const BuildTree& tree);

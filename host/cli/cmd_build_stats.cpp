@@ -96,7 +96,7 @@ void print(const Record& r) {
 int run_build_stats(int argc, char** argv) {
   Args args(argc, argv, 2, with_common_valued({"--builder", "--reps", "--json"}), with_common_flags({}));
   if (args.positional().empty()) throw Error("build-stats needs at least one SCENE");
-  std::vector<BuilderKind> builders = parse_builder_list(args.value_or("--builder", "lbvh,lbvh63,sah,median-object,median-spatial"));
+  std::vector<BuilderKind> builders = parse_builder_list(args.value_or("--builder", all_builder_names()));
   uint32_t reps = args.uint_or("--reps", 5, 1, 1000);
   Context context(context_options(args));
   std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),

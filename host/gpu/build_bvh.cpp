@@ -16,7 +16,8 @@ struct BuilderName {
 constexpr BuilderName BUILDER_NAMES[] = {
     {BuilderKind::Lbvh30, "lbvh"},
     {BuilderKind::Lbvh63, "lbvh63"},
-    {BuilderKind::SahSweep, "sah"},
+    {BuilderKind::SahSweep, "sah-sweep"},
+    {BuilderKind::SahBinned, "sah-binned"},
     {BuilderKind::MedianObject, "median-object"},
     {BuilderKind::MedianSpatial, "median-spatial"},
 };
@@ -24,6 +25,7 @@ constexpr BuilderName BUILDER_NAMES[] = {
 CpuBuilder cpu_builder(BuilderKind kind) {
   switch (kind) {
     case BuilderKind::SahSweep: return CpuBuilder::SahSweep;
+    case BuilderKind::SahBinned: return CpuBuilder::SahBinned;
     case BuilderKind::MedianObject: return CpuBuilder::MedianObject;
     case BuilderKind::MedianSpatial: return CpuBuilder::MedianSpatial;
     default: CHECK_MSG(false, "not a CPU builder");
@@ -33,6 +35,7 @@ CpuBuilder cpu_builder(BuilderKind kind) {
 }  // namespace
 
 BuilderKind parse_builder(const std::string& name) {
+  if (name == "sah") return BuilderKind::SahSweep;  // the name before sah-binned existed
   std::string known;
   for (const auto& b : BUILDER_NAMES) {
     if (name == b.name) return b.kind;
@@ -50,6 +53,12 @@ std::string builder_name(BuilderKind kind) {
 std::vector<BuilderKind> all_builders() {
   std::vector<BuilderKind> out;
   for (const auto& b : BUILDER_NAMES) out.push_back(b.kind);
+  return out;
+}
+
+std::string all_builder_names() {
+  std::string out;
+  for (const auto& b : BUILDER_NAMES) out += std::string(out.empty() ? "" : ",") + b.name;
   return out;
 }
 

@@ -13,14 +13,16 @@
 
 namespace vkrt {
 
-enum class BuilderKind { Lbvh30, Lbvh63, SahSweep, MedianObject, MedianSpatial };
+enum class BuilderKind { Lbvh30, Lbvh63, SahSweep, SahBinned, MedianObject, MedianSpatial };
 
 inline constexpr BuilderKind DEFAULT_BUILDER = BuilderKind::Lbvh30;
 
-// "lbvh", "lbvh63", "sah", "median-object", "median-spatial"; throws listing them.
+// "lbvh", "lbvh63", "sah-sweep" (alias "sah"), "sah-binned", "median-object",
+// "median-spatial"; throws listing them.
 BuilderKind parse_builder(const std::string& name);
 std::string builder_name(BuilderKind kind);
 std::vector<BuilderKind> all_builders();
+std::string all_builder_names();  // comma-separated, in all_builders() order
 bool is_gpu_builder(BuilderKind kind);
 
 struct BuiltBvh {

@@ -1,0 +1,316 @@
+// Binned SAH builder (Wald, "On fast Construction of SAH-based Bounding
+// Volume Hierarchies", IEEE Symposium on Interactive Ray Tracing 2007), on
+// options.threads std::threads.
+//
+// Each node bins its primitives' centroids into B equal bins per axis over
+// the node's centroid bounds (B = SAH_BINS, or N for a node of N < SAH_BINS
+// primitives), and evaluates the SAH at the B - 1 bin boundaries of every
+// axis: cost = C_t + (A_L N_L + A_R N_R) C_i / A. Each bin keeps the union of
+// its primitives' boxes, so the children's boxes come out of the parent's
+// bins. The builder partitions primitive references (box, centroid, id) in
+// place rather than ids, so that each level reads memory in order.
+//
+// Leaf rule and depth guard as in the sweep (sah_sweep.cpp): one primitive is
+// a leaf; at most max_leaf_size primitives become a leaf where no split costs
+// less than N C_i; the root is always split; from MEDIAN_GUARD_DEPTH on, and
+// where all centroids coincide, the node is split at the object median.
+//
+// Threads (deterministic: the tree never depends on thread timing):
+//  1. top phase, on the calling thread: nodes with more than N / TOP_SPLIT
+//     primitives are split one by one, their binning split across the
+//     threads in fixed slices (bin unions and counts are exact, so the merged
+//     bins do not depend on the order);
+//  2. the remaining subtrees are jobs, largest first, taken by the threads
+//     from an atomic counter; each builds into its own node list over its own
+//     disjoint range of prim_ids; the lists are grafted in job order.
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <thread>
+
+#include "bvh/bvh.hpp"
+
+namespace vkrt::detail {
+namespace {
+
+constexpr uint32_t SAH_BINS = 32;
+constexpr uint32_t TOP_SPLIT = 32;            // nodes above N / TOP_SPLIT are split by the top phase
+constexpr uint32_t PARALLEL_BINNING = 16384;  // smallest node whose binning is split across threads
+
+float half_area(const Bounds& b) {
+  const glm::vec3 e = b.hi - b.lo;
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
+struct PrimRef {
+  Bounds box;
+  glm::vec3 centroid;
+  uint32_t id;
+};
+
+struct Bin {
+  Bounds box;
+  uint32_t count = 0;
+};
+using Bins = std::array<std::array<Bin, SAH_BINS>, 3>;
+
+// A node's range of references with its box and centroid bounds.
+struct Range {
+  uint32_t first = 0, count = 0, depth = 1;
+  Bounds box, centroids;
+};
+
+// The bin of centroid c on one axis: floor((c - lo) * scale), clamped.
+struct Binner {
+  uint32_t bins;
+  glm::vec3 lo{0.0f}, scale{0.0f};
+  Binner(const Bounds& centroids, uint32_t count) : bins(std::clamp(count, 2u, SAH_BINS)) {
+    lo = centroids.lo;
+    const glm::vec3 e = centroids.extent();
+    for (int a = 0; a < 3; ++a) scale[a] = e[a] > 0 ? float(bins) * (1.0f - 1e-6f) / e[a] : 0.0f;
+  }
+  uint32_t bin(const glm::vec3& c, int axis) const {
+    const float f = (c[axis] - lo[axis]) * scale[axis];
+    return std::min(uint32_t(std::max(f, 0.0f)), bins - 1);
+  }
+  glm::uvec3 bins_of(const glm::vec3& c) const {
+    const glm::vec3 f = glm::max((c - lo) * scale, glm::vec3(0.0f));
+    return glm::min(glm::uvec3(f), glm::uvec3(bins - 1));
+  }
+};
+
+struct Split {
+  int axis = -1;      // -1: leaf; -2: object median
+  uint32_t bin = 0;   // left = bins [0, bin]
+  double cost = std::numeric_limits<double>::infinity();  // sum A_i N_i
+};
+
+void bin_range(const PrimRef* refs, uint32_t count, const Binner& binner, Bins& out) {
+  for (int a = 0; a < 3; ++a)
+    for (uint32_t k = 0; k < binner.bins; ++k) out[a][k] = {};
+  for (uint32_t i = 0; i < count; ++i) {
+    const PrimRef& r = refs[i];
+    const glm::uvec3 k = binner.bins_of(r.centroid);
+    for (int a = 0; a < 3; ++a) {
+      Bin& b = out[a][k[a]];
+      b.box.grow(r.box);
+      ++b.count;
+    }
+  }
+}
+
+Range bounds_of(const std::vector<PrimRef>& refs, uint32_t first, uint32_t count, uint32_t depth) {
+  Range r{first, count, depth, {}, {}};
+  for (uint32_t i = first; i < first + count; ++i) {
+    r.box.grow(refs[i].box);
+    r.centroids.grow(refs[i].centroid);
+  }
+  return r;
+}
+
+class BinnedBuilder {
+ public:
+  BinnedBuilder(const BuildInput& input, const CpuBuildOptions& options)
+      : opt_(options), max_leaf_(std::max(options.max_leaf_size, 1u)), threads_(std::max(options.threads, 1u)) {
+    refs_.resize(input.boxes.size());
+    for (uint32_t i = 0; i < refs_.size(); ++i) refs_[i] = {input.boxes[i], input.centroids[i], i};
+  }
+
+  BuildTree build() {
+    const uint32_t n = static_cast<uint32_t>(refs_.size());
+    BuildTree tree;
+    if (n == 0) return tree;
+
+    // --- Top phase: split the big nodes here, binning on all threads -------
+    struct Job {
+      uint32_t node;
+      Range range;
+    };
+    std::vector<Job> jobs, stack{{0, bounds_of(refs_, 0, n, 1)}};
+    tree.nodes.emplace_back();
+    const uint32_t top = std::max(n / TOP_SPLIT, 4096u);
+    auto scratch = std::make_unique<Bins>();
+    while (!stack.empty()) {
+      const Job j = stack.back();
+      stack.pop_back();
+      if (j.range.count <= top || threads_ == 1) {
+        jobs.push_back(j);
+        continue;
+      }
+      Range left, right;
+      if (!split(j.range, threads_, *scratch, left, right)) {  // cannot happen above max_leaf_size
+        jobs.push_back(j);
+        continue;
+      }
+      tree.nodes[j.node].box = j.range.box;
+      const uint32_t child = static_cast<uint32_t>(tree.nodes.size());
+      tree.nodes.resize(child + 2);
+      tree.nodes[j.node].left = child;
+      tree.nodes[j.node].right = child + 1;
+      stack.push_back({child + 1, right});
+      stack.push_back({child, left});
+    }
+
+    // --- Subtrees: jobs largest first over the threads, grafted in job order -
+    std::stable_sort(jobs.begin(), jobs.end(),
+                     [](const Job& a, const Job& b) { return a.range.count > b.range.count; });
+    std::vector<std::vector<BuildNode>> parts(jobs.size());
+    std::atomic<size_t> next{0};
+    auto worker = [&]() {
+      for (size_t k; (k = next.fetch_add(1)) < jobs.size();) build_subtree(jobs[k].range, parts[k]);
+    };
+    {
+      std::vector<std::thread> pool;
+      for (unsigned t = 1; t < threads_ && jobs.size() > 1; ++t) pool.emplace_back(worker);
+      worker();
+      for (auto& t : pool) t.join();
+    }
+    for (size_t k = 0; k < jobs.size(); ++k) graft(tree.nodes, jobs[k].node, parts[k]);
+    tree.prim_ids.resize(n);
+    for (uint32_t i = 0; i < n; ++i) tree.prim_ids[i] = refs_[i].id;
+    return tree;
+  }
+
+ private:
+  // Bins r on every axis, in `slices` fixed slices on as many threads.
+  void bin(const Range& r, const Binner& binner, unsigned slices, Bins& out) const {
+    const PrimRef* refs = refs_.data() + r.first;
+    if (slices <= 1) return bin_range(refs, r.count, binner, out);
+    std::vector<Bins> parts(slices);
+    auto begin = [&](unsigned s) { return uint32_t(uint64_t(r.count) * s / slices); };
+    std::vector<std::thread> pool;
+    for (unsigned s = 1; s < slices; ++s)
+      pool.emplace_back([&, s] { bin_range(refs + begin(s), begin(s + 1) - begin(s), binner, parts[s]); });
+    bin_range(refs, begin(1), binner, out);
+    for (auto& t : pool) t.join();
+    for (unsigned s = 1; s < slices; ++s)
+      for (int a = 0; a < 3; ++a)
+        for (uint32_t k = 0; k < binner.bins; ++k) {
+          out[a][k].box.grow(parts[s][a][k].box);
+          out[a][k].count += parts[s][a][k].count;
+        }
+  }
+
+  // The best binned split of r, or a leaf (-1) / object median (-2) decision.
+  Split choose(const Range& r, const Binner& binner, unsigned slices, Bins& bins) const {
+    const uint32_t n = r.count;
+    const bool may_leaf = n == 1 || (r.depth > 1 && n <= max_leaf_);
+    const glm::vec3 ce = r.centroids.extent();
+    if (n == 1 || r.depth >= MEDIAN_GUARD_DEPTH || std::max(ce.x, std::max(ce.y, ce.z)) <= 0)
+      return {may_leaf ? -1 : -2};
+    bin(r, binner, slices, bins);
+    Split best;
+    const uint32_t nb = binner.bins;
+    for (int a = 0; a < 3; ++a) {
+      if (ce[a] <= 0) continue;
+      std::array<float, SAH_BINS> right_area;  // of bins [k, nb), written before read
+      std::array<uint32_t, SAH_BINS> right_count;
+      Bounds acc;
+      uint32_t cnt = 0;
+      for (uint32_t k = nb - 1; k > 0; --k) {
+        acc.grow(bins[a][k].box);
+        cnt += bins[a][k].count;
+        right_area[k] = half_area(acc);
+        right_count[k] = cnt;
+      }
+      Bounds left;
+      uint32_t lcnt = 0;
+      for (uint32_t k = 0; k + 1 < nb; ++k) {  // left = bins [0, k]
+        left.grow(bins[a][k].box);
+        lcnt += bins[a][k].count;
+        if (lcnt == 0 || lcnt == n) continue;
+        const double cost = double(half_area(left)) * lcnt + double(right_area[k + 1]) * right_count[k + 1];
+        if (cost < best.cost) best = {a, k, cost};
+      }
+    }
+    if (best.axis < 0) return {may_leaf ? -1 : -2};  // all centroids in one bin on every axis
+    const double area = half_area(r.box);
+    const double split_cost = opt_.traversal_cost * area + opt_.intersection_cost * best.cost;
+    if (may_leaf && split_cost >= opt_.intersection_cost * double(n) * area) return {-1};
+    return best;
+  }
+
+  // Splits r (binned SAH or object median) and partitions its references;
+  // false for a leaf.
+  bool split(const Range& r, unsigned slices, Bins& scratch, Range& left, Range& right) {
+    const Binner binner(r.centroids, r.count);
+    const Split s = choose(r, binner, slices, scratch);
+    if (s.axis == -1) return false;
+    PrimRef* begin = refs_.data() + r.first;
+    PrimRef* end = begin + r.count;
+    uint32_t count_left = 0;
+    if (s.axis >= 0) {
+      const int a = s.axis;
+      count_left = uint32_t(std::partition(begin, end, [&](const PrimRef& p) { return binner.bin(p.centroid, a) <= s.bin; }) - begin);
+    } else {  // object median of the longest centroid axis, ties by primitive id
+      const glm::vec3 ce = r.centroids.extent();
+      const int a = ce.x >= ce.y && ce.x >= ce.z ? 0 : (ce.y >= ce.z ? 1 : 2);
+      count_left = r.count / 2;
+      std::nth_element(begin, begin + count_left, end, [a](const PrimRef& x, const PrimRef& y) {
+        return x.centroid[a] < y.centroid[a] || (x.centroid[a] == y.centroid[a] && x.id < y.id);
+      });
+    }
+    left = bounds_of(refs_, r.first, count_left, r.depth + 1);
+    right = bounds_of(refs_, r.first + count_left, r.count - count_left, r.depth + 1);
+    return true;
+  }
+
+  // Builds the subtree of `root` into `nodes`, its root at nodes[0].
+  void build_subtree(const Range& root, std::vector<BuildNode>& nodes) {
+    struct Task {
+      uint32_t node;
+      Range range;
+    };
+    nodes.emplace_back();
+    auto scratch = std::make_unique<Bins>();
+    std::vector<Task> stack{{0, root}};
+    while (!stack.empty()) {
+      const Task t = stack.back();
+      stack.pop_back();
+      nodes[t.node].box = t.range.box;
+      Range left, right;
+      if (!split(t.range, 1, *scratch, left, right)) {
+        nodes[t.node].first = t.range.first;
+        nodes[t.node].count = t.range.count;
+        continue;
+      }
+      const uint32_t child = static_cast<uint32_t>(nodes.size());
+      nodes.resize(child + 2);
+      nodes[t.node].left = child;
+      nodes[t.node].right = child + 1;
+      stack.push_back({child + 1, right});
+      stack.push_back({child, left});
+    }
+  }
+
+  // Copies a subtree built with its root at part[0] into `nodes` at `at`.
+  static void graft(std::vector<BuildNode>& nodes, uint32_t at, const std::vector<BuildNode>& part) {
+    const uint32_t base = static_cast<uint32_t>(nodes.size()) - 1;  // part index i >= 1 -> base + i
+    auto remap = [&](BuildNode n) {
+      if (n.count == 0) {
+        n.left += base;
+        n.right += base;
+      }
+      return n;
+    };
+    nodes[at] = remap(part[0]);
+    for (size_t i = 1; i < part.size(); ++i) nodes.push_back(remap(part[i]));
+  }
+
+  CpuBuildOptions opt_;
+  uint32_t max_leaf_;
+  unsigned threads_;
+  std::vector<PrimRef> refs_;
+};
+
+}  // namespace
+
+BuildTree build_sah_binned(const BuildInput& input, const CpuBuildOptions& options) {
+  return BinnedBuilder(input, options).build();
+}
+
+}  // namespace vkrt::detail

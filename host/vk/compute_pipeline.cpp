@@ -1,5 +1,6 @@
 #include "vk/compute_pipeline.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "vk/vk_check.hpp"
@@ -24,15 +25,28 @@ DescriptorSet& DescriptorSet::operator=(DescriptorSet&& other) noexcept {
   return *this;
 }
 
+namespace {
+
+std::vector<VkDescriptorType> storage_bindings(uint32_t count) {
+  return std::vector<VkDescriptorType>(count, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+}
+
+}  // namespace
+
 ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spirv, uint32_t storage_buffers,
                                  uint32_t push_constant_bytes, std::span<const SpecializationConstant> constants)
-    : context_(context), storage_buffers_(storage_buffers), push_bytes_(push_constant_bytes) {
+    : ComputePipeline(context, spirv, storage_bindings(storage_buffers), push_constant_bytes, constants) {}
+
+ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spirv,
+                                 std::vector<VkDescriptorType> types, uint32_t push_constant_bytes,
+                                 std::span<const SpecializationConstant> constants)
+    : context_(context), types_(std::move(types)), push_bytes_(push_constant_bytes) {
   VkDevice device = context.device();
-  std::vector<VkDescriptorSetLayoutBinding> bindings(storage_buffers);
-  for (uint32_t i = 0; i < storage_buffers; ++i)
-    bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  const uint32_t count = uint32_t(types_.size());
+  std::vector<VkDescriptorSetLayoutBinding> bindings(count);
+  for (uint32_t i = 0; i < count; ++i) bindings[i] = {i, types_[i], 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = storage_buffers;
+  set_info.bindingCount = count;
   set_info.pBindings = bindings.data();
   VK_CHECK(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout_));
 
@@ -69,13 +83,16 @@ ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spi
   vkDestroyShaderModule(device, module, nullptr);
   VK_CHECK(result);
 
-  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                 std::max(1u, storage_buffers) * DESCRIPTOR_SETS_PER_PIPELINE};
+  std::vector<VkDescriptorPoolSize> pool_sizes;
+  for (VkDescriptorType type : {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR}) {
+    const uint32_t n = uint32_t(std::count(types_.begin(), types_.end(), type));
+    if (n || type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) pool_sizes.push_back({type, std::max(1u, n) * DESCRIPTOR_SETS_PER_PIPELINE});
+  }
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
   pool_info.maxSets = DESCRIPTOR_SETS_PER_PIPELINE;
-  pool_info.poolSizeCount = 1;
-  pool_info.pPoolSizes = &pool_size;
+  pool_info.poolSizeCount = uint32_t(pool_sizes.size());
+  pool_info.pPoolSizes = pool_sizes.data();
   VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &pool_));
 }
 
@@ -88,7 +105,13 @@ ComputePipeline::~ComputePipeline() {
 }
 
 DescriptorSet ComputePipeline::bind(std::initializer_list<const Buffer*> buffers) {
-  CHECK_MSG(buffers.size() == storage_buffers_, "descriptor set needs one buffer per binding");
+  return bind(buffers, VK_NULL_HANDLE);
+}
+
+DescriptorSet ComputePipeline::bind(std::initializer_list<const Buffer*> buffers, VkAccelerationStructureKHR as) {
+  const size_t buffer_bindings = size_t(std::count(types_.begin(), types_.end(), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER));
+  CHECK_MSG(buffers.size() == buffer_bindings, "descriptor set needs one buffer per binding");
+  CHECK_MSG(as != VK_NULL_HANDLE || buffer_bindings == types_.size(), "descriptor set needs an acceleration structure");
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   alloc.descriptorPool = pool_;
   alloc.descriptorSetCount = 1;
@@ -100,14 +123,20 @@ DescriptorSet ComputePipeline::bind(std::initializer_list<const Buffer*> buffers
   std::vector<VkDescriptorBufferInfo> infos;
   infos.reserve(buffers.size());
   for (const Buffer* b : buffers) infos.push_back({b->get(), 0, VK_WHOLE_SIZE});
+  VkWriteDescriptorSetAccelerationStructureKHR as_write{
+      VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_ACCELERATION_STRUCTURE_KHR};
+  as_write.accelerationStructureCount = 1;
+  as_write.pAccelerationStructures = &as;
   std::vector<VkWriteDescriptorSet> writes;
-  for (uint32_t i = 0; i < infos.size(); ++i) {
+  size_t next_buffer = 0;
+  for (uint32_t i = 0; i < types_.size(); ++i) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set;
     w.dstBinding = i;
     w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    w.pBufferInfo = &infos[i];
+    w.descriptorType = types_[i];
+    if (types_[i] == VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR) w.pNext = &as_write;
+    else w.pBufferInfo = &infos[next_buffer++];
     writes.push_back(w);
   }
   vkUpdateDescriptorSets(context_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);

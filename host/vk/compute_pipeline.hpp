@@ -1,5 +1,6 @@
 // A compute pipeline built from embedded SPIR-V, whose descriptor set is a
-// list of storage buffers (binding i = buffer i) plus one push-constant block.
+// list of storage buffers (binding i = buffer i) plus one push-constant block;
+// optionally some bindings are acceleration structures (ray query).
 #pragma once
 #include <cstdint>
 #include <initializer_list>
@@ -39,12 +40,19 @@ class ComputePipeline {
  public:
   ComputePipeline(Context& context, std::span<const uint32_t> spirv, uint32_t storage_buffers,
                   uint32_t push_constant_bytes, std::span<const SpecializationConstant> constants = {});
+  // Binding i has type bindings[i]: VK_DESCRIPTOR_TYPE_STORAGE_BUFFER or
+  // VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR.
+  ComputePipeline(Context& context, std::span<const uint32_t> spirv, std::vector<VkDescriptorType> bindings,
+                  uint32_t push_constant_bytes, std::span<const SpecializationConstant> constants = {});
   ~ComputePipeline();
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
 
   // A descriptor set with buffers[i] at binding i (whole buffer).
   DescriptorSet bind(std::initializer_list<const Buffer*> buffers);
+  // The same for typed bindings: the buffers fill the storage-buffer bindings
+  // in order, `as` every acceleration-structure binding.
+  DescriptorSet bind(std::initializer_list<const Buffer*> buffers, VkAccelerationStructureKHR as);
 
   // Binds the pipeline and set, pushes constants, and dispatches enough
   // workgroups of `workgroup_size` for `invocations` (split over x and y when
@@ -57,7 +65,7 @@ class ComputePipeline {
 
  private:
   Context& context_;
-  uint32_t storage_buffers_ = 0;
+  std::vector<VkDescriptorType> types_;  // per binding
   uint32_t push_bytes_ = 0;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;

@@ -13,6 +13,12 @@ VKRT_CONST(uint, TRACE_WORKGROUP_SIZE, 64u);
 
 VKRT_CONST(uint, TRACE_FLAG_ANY_HIT, 1u);
 
+// The ray-query trace (trace_ray_query.comp) on the driver's acceleration
+// structure: same push constants (node_count unused), rays and hits.
+VKRT_CONST(uint, RAY_QUERY_BINDING_TLAS, 0u);
+VKRT_CONST(uint, RAY_QUERY_BINDING_RAYS, 1u);
+VKRT_CONST(uint, RAY_QUERY_BINDING_HITS, 2u);
+
 struct TracePush {
   uint ray_count;
   uint node_count;  // 0 for an empty scene: every ray misses

@@ -34,7 +34,24 @@ add_custom_target(vkrt_default_scene DEPENDS ${VKRT_DEFAULT_SCENE_HEADER})
 file(GLOB_RECURSE VKRT_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/host/*.cpp)
 list(FILTER VKRT_CORE_SOURCES EXCLUDE REGEX "/host/cli/")
+# Embree 3 (Debian: libembree-dev), the CPU reference of `vkrt bench`: only
+# when found (VKRT_HAVE_EMBREE). find_path/find_library rather than
+# find_package(embree): the package's config file requires TBB's CMake files,
+# which may be absent.
+find_path(EMBREE3_INCLUDE_DIR embree3/rtcore.h)
+find_library(EMBREE3_LIBRARY embree3)
+if(EMBREE3_INCLUDE_DIR AND EMBREE3_LIBRARY)
+  message(STATUS "Embree 3: ${EMBREE3_LIBRARY}; vkrt bench compares with it")
+else()
+  message(STATUS "Embree 3 not found (Debian package libembree-dev): vkrt bench skips it")
+  list(FILTER VKRT_CORE_SOURCES EXCLUDE REGEX "/host/ref/embree_reference.cpp")
+endif()
 add_library(vkrt_core STATIC ${VKRT_CORE_SOURCES})
+if(EMBREE3_INCLUDE_DIR AND EMBREE3_LIBRARY)
+  target_compile_definitions(vkrt_core PUBLIC VKRT_HAVE_EMBREE)
+  target_include_directories(vkrt_core PRIVATE ${EMBREE3_INCLUDE_DIR})
+  target_link_libraries(vkrt_core PUBLIC ${EMBREE3_LIBRARY})
+endif()
 target_include_directories(vkrt_core PUBLIC
   ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/shaders/shared
   ${TINYGLTF_INCLUDE} ${STB_INCLUDE} ${GLM_INCLUDE})
@@ -50,11 +67,6 @@ file(GLOB VKRT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
 add_executable(vkrt ${VKRT_CLI_SOURCES})
 target_link_libraries(vkrt PRIVATE vkrt_core)
 target_compile_options(vkrt PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
-
-# ---- vkrt-reference-builds (only with Embree 3) ------------------------------
-if(EXISTS ${CMAKE_SOURCE_DIR}/tools/reference-builds/CMakeLists.txt)
-  add_subdirectory(tools/reference-builds)
-endif()
 
 # ---- tests -----------------------------------------------------------------
 option(VKRT_BUILD_TESTS "Build the ctest suite" ON)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -117,6 +118,97 @@ TEST(Cli, InfoListsDevicesAndDeviceSelectionReportsMisses) {
   RunResult none = run_vkrt("render --device no-such-gpu");
   EXPECT_EQ(none.exit_code, 1);
   EXPECT_NE(none.output.find("no Vulkan device matches --device 'no-such-gpu'"), std::string::npos) << none.output;
+}
+
+// Problems of one `vkrt bench` record: a field missing or of the wrong type.
+// vkrt builders must have every figure; references (Embree, the driver) have
+// every key, null where it does not apply.
+std::vector<std::string> bench_record_problems(const nlohmann::json& rec) {
+  std::vector<std::string> problems;
+  auto check = [&](const nlohmann::json& obj, const std::string& key, const char* type, bool ok) {
+    if (!obj.contains(key)) problems.push_back(key + " missing");
+    else if (!ok) problems.push_back(key + " is not " + type + ": " + obj[key].dump());
+  };
+  auto number = [&](const nlohmann::json& obj, const std::string& key, bool nullable) {
+    check(obj, key, "a number", obj.contains(key) && (obj[key].is_number() || (nullable && obj[key].is_null())));
+  };
+  auto count = [&](const std::string& key) {
+    check(rec, key, "a count", rec.contains(key) && rec[key].is_number_unsigned());
+  };
+  for (const char* key : {"scene", "builder", "kind"})
+    check(rec, key, "a string", rec.contains(key) && rec[key].is_string());
+  if (!problems.empty()) return problems;
+  count("triangles");
+  if (rec.contains("skipped")) return problems;
+  const bool ours = rec["kind"] != "reference";
+  for (const char* key : {"build_ms", "build_ms_min", "build_ms_max"}) number(rec, key, false);
+  for (const char* key : {"bytes", "sah_ratio", "nodes_per_ray", "tris_per_ray"}) number(rec, key, !ours);
+  for (const char* key : {"false_miss", "false_hit", "wrong_prim"}) count(key);
+  check(rec, "mrays", "an object", rec.contains("mrays") && rec["mrays"].is_object());
+  const bool traced = ours || rec["builder"] == "driver-as" || rec["builder"].get<std::string>().starts_with("embree");
+  if (traced && rec.contains("mrays") && rec["mrays"].is_object())
+    for (const char* set : {"primary", "shadow", "diffuse"}) number(rec["mrays"], set, false);
+  if (rec["builder"].get<std::string>().starts_with("embree")) number(rec, "threads", false);
+  return problems;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& i : items) out += "\n  " + i;
+  return out;
+}
+
+TEST(Cli, BenchJsonHasEveryFieldAndNoFalseMisses) {
+  if (!test::shared_scenes_present()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
+  std::string dir = test::shared_scenes_dir(), json = temp_path("bench.json");
+  RunResult r = run_vkrt("bench " + dir + "/khronos-Duck/Duck.glb " + dir + "/khronos-Avocado/Avocado.glb --reps 1 --size 48x32 --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(json);
+  nlohmann::json records = nlohmann::json::parse(in);
+  ASSERT_TRUE(records.is_array());
+  std::set<std::string> builders;
+  for (const auto& rec : records) {
+    EXPECT_EQ(joined(bench_record_problems(rec)), "") << rec.dump();
+    if (!rec.contains("builder") || !rec.contains("kind")) continue;
+    const std::string builder = rec["builder"];
+    builders.insert(builder);
+    if (rec["kind"] == "reference") continue;
+    EXPECT_FALSE(rec.contains("skipped")) << rec.dump();
+    EXPECT_EQ(rec.value("false_miss", 1u), 0u) << builder << ": " << rec["per_rays"].dump();
+    EXPECT_EQ(rec.value("false_hit", 1u), 0u) << builder << ": " << rec["per_rays"].dump();
+    EXPECT_EQ(rec.value("wrong_prim", 1u), 0u) << builder << ": " << rec["per_rays"].dump();
+    EXPECT_GT(rec["mrays"].value("primary", 0.0), 0.0) << builder;
+    if (builder == "sah-sweep") EXPECT_DOUBLE_EQ(rec["sah_ratio"].get<double>(), 1.0);
+  }
+  for (BuilderKind kind : all_builders()) EXPECT_TRUE(builders.count(builder_name(kind))) << builder_name(kind);
+  EXPECT_TRUE(builders.count("driver-as")) << "the driver's structures: recorded, or skipped with the reason";
+#ifdef VKRT_HAVE_EMBREE
+  EXPECT_TRUE(builders.count("embree-medium"));
+#else
+  EXPECT_NE(r.output.find("embree: skipped"), std::string::npos) << r.output;
+#endif
+}
+
+// The checker above catches a missing field, a wrong type and a missing ray set.
+TEST(Cli, BenchRecordCheckerFindsProblems) {
+  nlohmann::json good = {{"scene", "s"}, {"builder", "lbvh"}, {"kind", "gpu"}, {"triangles", 12u},
+                         {"build_ms", 1.0}, {"build_ms_min", 1.0}, {"build_ms_max", 1.0}, {"bytes", 64u},
+                         {"sah_ratio", 1.2}, {"nodes_per_ray", 3.0}, {"tris_per_ray", 1.0}, {"false_miss", 0u},
+                         {"false_hit", 0u}, {"wrong_prim", 0u},
+                         {"mrays", {{"primary", 1.0}, {"shadow", 1.0}, {"diffuse", 1.0}}}};
+  EXPECT_EQ(joined(bench_record_problems(good)), "");
+  nlohmann::json missing = good;
+  missing.erase("sah_ratio");
+  EXPECT_NE(joined(bench_record_problems(missing)), "");
+  nlohmann::json wrong = good;
+  wrong["false_miss"] = "0";
+  EXPECT_NE(joined(bench_record_problems(wrong)), "");
+  nlohmann::json no_set = good;
+  no_set["mrays"].erase("diffuse");
+  EXPECT_NE(joined(bench_record_problems(no_set)), "");
+  nlohmann::json null_ours = good;
+  null_ours["bytes"] = nullptr;
+  EXPECT_NE(joined(bench_record_problems(null_ours)), "");
 }
 
 TEST(Cli, BuildStatsJsonHasEveryField) {

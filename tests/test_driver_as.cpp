@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu/driver_as_build.hpp"
+#include "ref/brute_force.hpp"
 #include "test_support.hpp"
 
 namespace vkrt {
@@ -51,6 +52,35 @@ TEST(DriverAs, BuildsRandomTrianglesWithPositiveTimesAndSizes) {
     EXPECT_GT(timing->host_ms, 0.0);
     EXPECT_GT(timing->as_bytes, 0u);
     EXPECT_GT(timing->scratch_bytes, 0u);
+  }
+  EXPECT_EQ(validation_report(*context), "");
+}
+
+// The ray-query trace on the driver's structure: closest hits agree with the
+// double-precision reference ray by ray, any-hit says occluded exactly when
+// the reference does (edges aside), and the run is validation-clean.
+TEST(DriverAs, RayQueryTraceAgreesWithReference) {
+  auto context = ray_query_context();
+  SKIP_WITHOUT_RAY_QUERY(*context);
+  auto positions = test::random_triangles(3000, 11);
+  const Bounds bounds = test::bounds_of(positions);
+  std::vector<Ray> rays = test::camera_rays(bounds, 48, 40);
+  for (const Ray& r : test::random_rays(bounds, 2000, 5)) rays.push_back(r);
+  const std::vector<RefHit> ref = trace_reference_bvh(positions, rays);
+  for (bool fast_trace : {false, true}) {
+    DriverAccelerationStructure as(*context, positions, fast_trace);
+    for (bool any_hit : {false, true}) {
+      SCOPED_TRACE(std::string(fast_trace ? "fast trace" : "fast build") + (any_hit ? ", any hit" : ", closest"));
+      TraceResult result = as.trace(rays, any_hit);
+      ASSERT_EQ(result.hits.size(), rays.size());
+      HitComparison cmp;
+      for (size_t i = 0; i < rays.size(); ++i) {
+        if (any_hit) compare_occlusion(positions, rays[i], result.hits[i], ref[i], cmp);
+        else compare_hit(positions, rays[i], result.hits[i], ref[i], cmp);
+      }
+      EXPECT_TRUE(cmp.exact()) << cmp.summary();
+      EXPECT_GT(cmp.agree, rays.size() / 2) << cmp.summary();
+    }
   }
   EXPECT_EQ(validation_report(*context), "");
 }

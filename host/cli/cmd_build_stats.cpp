@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bvh/metrics.hpp"
+#include "cli/build_measure.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "gpu/build_bvh.hpp"
@@ -17,46 +18,7 @@
 namespace vkrt::cli {
 namespace {
 
-std::vector<BuilderKind> parse_builder_list(const std::string& list) {
-  std::vector<BuilderKind> out;
-  std::stringstream s(list);
-  for (std::string name; std::getline(s, name, ',');)
-    if (!name.empty()) out.push_back(parse_builder(name));
-  if (out.empty()) throw Error("--builder needs at least one builder");
-  return out;
-}
-
-struct Record {
-  std::string scene, builder;
-  uint32_t triangles = 0;
-  Summary gpu_ms, host_ms;
-  std::map<std::string, double> passes;  // median per pass
-  BvhMetrics metrics;
-  double sah_ratio = 0;
-};
-
-Record measure(Context& context, const Scene& scene, BuilderKind kind, uint32_t reps) {
-  Record r;
-  r.scene = scene.source;
-  r.builder = builder_name(kind);
-  r.triangles = scene.triangle_count();
-  std::vector<double> gpu, host;
-  std::map<std::string, std::vector<double>> passes;
-  for (uint32_t rep = 0; rep <= reps; ++rep) {  // rep 0 is the warm-up
-    BuiltBvh built = build_bvh(context, scene, kind);
-    if (rep == 0) {
-      r.metrics = built.host ? compute_metrics(*built.host) : compute_metrics(download_bvh(context, built.gpu));
-      continue;
-    }
-    gpu.push_back(built.gpu_ms);
-    host.push_back(built.host_ms);
-    for (const auto& [name, ms] : built.passes) passes[name].push_back(ms);
-  }
-  r.gpu_ms = summarize(gpu);
-  r.host_ms = summarize(host);
-  for (auto& [name, values] : passes) r.passes[name] = summarize(values).median;
-  return r;
-}
+using Record = BuildMeasurement;
 
 nlohmann::json to_json(const Record& r) {
   return {{"scene", r.scene},
@@ -106,7 +68,7 @@ int run_build_stats(int argc, char** argv) {
     Scene scene = load_scene_logged(path);
     double sweep_cost = compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
     for (BuilderKind kind : builders) {
-      Record r = measure(context, scene, kind, reps);
+      Record r = measure_build(context, scene, kind, reps);
       r.sah_ratio = sweep_cost > 0 ? r.metrics.sah_cost / sweep_cost : 0.0;
       print(r);
       records.push_back(to_json(r));

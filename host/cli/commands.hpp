@@ -9,5 +9,6 @@ int run_trace(int argc, char** argv);
 int run_export_triangles(int argc, char** argv);
 int run_build_stats(int argc, char** argv);
 int run_bench_sort(int argc, char** argv);
+int run_bench(int argc, char** argv);
 
 }  // namespace vkrt::cli

@@ -20,8 +20,11 @@ commands:
   build-stats SCENE... [--builder LIST] [--reps N] [--json FILE]
                                                   build times per pass, nodes, depth, memory, SAH cost
   bench-sort [--n N,N...] [--reps R]              GPU radix sort against std::stable_sort, same pairs
+  bench SCENE... [--builders LIST] [--rays primary,shadow,diffuse] [--reps N] [--size W[xH]] [--json FILE]
+                                                  every builder, Embree and the driver's acceleration
+                                                  structures on the same rays: build, trace, agreement
 common options: --device NAME|INDEX, --validation (Vulkan validation layers)
-builders: lbvh (default), lbvh63, sah, median-object, median-spatial
+builders: lbvh (default), lbvh63, sah-sweep (or sah), sah-binned, median-object, median-spatial
 )";
 
 int run(const std::string& command, int argc, char** argv) {
@@ -32,6 +35,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "export-triangles") return vkrt::cli::run_export_triangles(argc, argv);
     if (command == "build-stats") return vkrt::cli::run_build_stats(argc, argv);
     if (command == "bench-sort") return vkrt::cli::run_bench_sort(argc, argv);
+    if (command == "bench") return vkrt::cli::run_bench(argc, argv);
     std::cerr << "vkrt: unknown command '" << command << "'\n" << USAGE;
     return 2;
   } catch (const std::exception& e) {

@@ -165,6 +165,25 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
   }
 }
 
+void compare_occlusion(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
+                       const RefHit& ref, HitComparison& out) {
+  out.rays++;
+  const bool ours_hit = ours.prim != gpu::HIT_NONE, ref_hit = ref.prim != gpu::HIT_NONE;
+  if (ours_hit == ref_hit) {
+    out.agree++;
+  } else if (ref_hit && ref.t <= double(ray.origin_tmin.w) + origin_t_tolerance(ray)) {
+    out.edge_ambiguous++;  // the occluder is the surface the origin lies on
+  } else if (!ours_hit) {
+    (ref.margin > kEdge ? out.false_miss : out.edge_ambiguous)++;
+  } else if (ours.prim >= positions.size() / 3) {  // unknown primitive (or out of range)
+    out.false_hit++;
+  } else {
+    const RefRay r = prepare_ref_ray(ray);
+    const RefSolution own = solve_ref_triangle(r, &positions[3 * size_t(ours.prim)]);
+    (plausible(r, own, ours.t) ? out.edge_ambiguous : out.false_hit)++;
+  }
+}
+
 std::string HitComparison::summary() const {
   std::ostringstream s;
   s << "rays=" << rays << " agree=" << agree << " ties=" << ties << " false_miss=" << false_miss

@@ -95,4 +95,16 @@ struct HitComparison {
 void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
                  const RefHit& ref, HitComparison& out);
 
+// Primitive id of an any-hit result that says "occluded" without naming the
+// primitive (Embree's rtcOccluded1).
+inline constexpr uint32_t HIT_UNKNOWN_PRIM = gpu::HIT_NONE - 1;
+
+// Per-ray comparison of an any-hit (shadow) result against the closest-hit
+// reference: only occluded or not. A miss where the reference hits well
+// inside a triangle is a false miss; a hit where the reference misses is a
+// false hit unless the reported primitive is hit within float rounding
+// (edge-ambiguous); an origin on a surface is edge-ambiguous.
+void compare_occlusion(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
+                       const RefHit& ref, HitComparison& out);
+
 }  // namespace vkrt

@@ -1,0 +1,43 @@
+#include "cli/build_measure.hpp"
+
+#include <sstream>
+
+#include "check.hpp"
+
+namespace vkrt::cli {
+
+std::vector<BuilderKind> parse_builder_list(const std::string& list) {
+  std::vector<BuilderKind> out;
+  std::stringstream s(list);
+  for (std::string name; std::getline(s, name, ',');)
+    if (!name.empty()) out.push_back(parse_builder(name));
+  if (out.empty()) throw Error("--builder needs at least one builder");
+  return out;
+}
+
+BuildMeasurement measure_build(Context& context, const Scene& scene, BuilderKind kind, uint32_t reps,
+                               bool keep_last) {
+  BuildMeasurement r;
+  r.scene = scene.source;
+  r.builder = builder_name(kind);
+  r.triangles = scene.triangle_count();
+  std::vector<double> gpu, host;
+  std::map<std::string, std::vector<double>> passes;
+  for (uint32_t rep = 0; rep <= reps; ++rep) {  // rep 0 is the warm-up
+    BuiltBvh built = build_bvh(context, scene, kind);
+    if (rep == 0) {
+      r.metrics = built.host ? compute_metrics(*built.host) : compute_metrics(download_bvh(context, built.gpu));
+      continue;
+    }
+    gpu.push_back(built.gpu_ms);
+    host.push_back(built.host_ms);
+    for (const auto& [name, ms] : built.passes) passes[name].push_back(ms);
+    if (keep_last && rep == reps) r.last = std::move(built);
+  }
+  r.gpu_ms = summarize(gpu);
+  r.host_ms = summarize(host);
+  for (auto& [name, values] : passes) r.passes[name] = summarize(values).median;
+  return r;
+}
+
+}  // namespace vkrt::cli

@@ -1,0 +1,66 @@
+#include "render/bench_rays.hpp"
+
+#include <cmath>
+
+#include "render/camera_setup.hpp"
+#include "render/cpu_render.hpp"
+
+namespace vkrt {
+namespace {
+
+// A 32-bit integer hash (Wang/Jenkins-style mix), for per-ray random numbers.
+uint32_t hash32(uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+double unit_random(uint32_t seed, uint32_t index, uint32_t k) {
+  return double(hash32(hash32(seed * 0x9e3779b9u + index) + k)) / 4294967296.0;
+}
+
+// Cosine-weighted direction about unit n (Malley's method).
+glm::dvec3 cosine_direction(const glm::dvec3& n, double u1, double u2) {
+  const double r = std::sqrt(u1), phi = 2.0 * M_PI * u2;
+  const glm::dvec3 a = std::fabs(n.x) > 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+  const glm::dvec3 t = glm::normalize(glm::cross(a, n)), b = glm::cross(n, t);
+  return r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0, 1.0 - u1)) * n;
+}
+
+}  // namespace
+
+BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t seed) {
+  BenchRays out;
+  const Bounds bounds = scene.bounds();
+  const gpu::RenderPush push = make_render_push(frame_camera(bounds), width, height, LightSetup{}, 0);
+  out.primary = camera_rays(push);
+  const ReferenceBvh reference(scene.positions);
+  out.primary_ref = reference.trace_all(out.primary);
+
+  // Offset of a secondary origin: relative to the scene size, far above the
+  // float rounding of the hit point, far below any feature of the scenes.
+  const double offset = 1e-5 * std::max(1e-30, double(glm::length(bounds.extent())));
+  const glm::dvec3 light = glm::normalize(glm::dvec3(glm::vec3(push.light_dir)));
+  for (size_t i = 0; i < out.primary.size(); ++i) {
+    const RefHit& h = out.primary_ref[i];
+    if (h.prim == gpu::HIT_NONE) continue;
+    const Ray& r = out.primary[i];
+    const glm::dvec3 o(glm::vec3(r.origin_tmin)), d(glm::vec3(r.dir_tmax));
+    const glm::vec3* v = &scene.positions[3 * size_t(h.prim)];
+    glm::dvec3 n = glm::cross(glm::dvec3(v[1]) - glm::dvec3(v[0]), glm::dvec3(v[2]) - glm::dvec3(v[0]));
+    n = glm::normalize(n);
+    if (glm::dot(n, d) > 0) n = -n;
+    const glm::dvec3 p = o + h.t * d + offset * n;
+    out.shadow.push_back({glm::vec4(glm::vec3(p), 0.0f), glm::vec4(glm::vec3(light), INFINITY)});
+    const glm::dvec3 bounce = cosine_direction(n, unit_random(seed, uint32_t(i), 0), unit_random(seed, uint32_t(i), 1));
+    out.diffuse.push_back({glm::vec4(glm::vec3(p), 0.0f), glm::vec4(glm::vec3(bounce), INFINITY)});
+  }
+  out.shadow_ref = reference.trace_all(out.shadow);
+  out.diffuse_ref = reference.trace_all(out.diffuse);
+  return out;
+}
+
+}  // namespace vkrt

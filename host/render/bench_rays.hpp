@@ -1,0 +1,30 @@
+// The rays of `vkrt bench`, generated once per scene on the CPU so that every
+// builder and every reference traces exactly the same rays, with the
+// double-precision reference hits of each set.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ref/brute_force.hpp"
+#include "scene/scene.hpp"
+
+namespace vkrt {
+
+struct BenchRays {
+  // primary: one ray per pixel centre of a width x height frontal camera
+  // (frame_camera of the scene bounds), row by row from the top.
+  std::vector<Ray> primary;
+  // shadow (any-hit): from each primary hit point, offset along the geometric
+  // normal to the side the ray came from, towards the default light of
+  // make_render_push; tmax = inf.
+  std::vector<Ray> shadow;
+  // diffuse: one cosine-weighted bounce from each primary hit point (same
+  // origin as its shadow ray) about the normal facing the incoming ray;
+  // deterministic for the seed and the ray index.
+  std::vector<Ray> diffuse;
+  std::vector<RefHit> primary_ref, shadow_ref, diffuse_ref;  // ReferenceBvh hits
+};
+
+BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t seed = 1);
+
+}  // namespace vkrt

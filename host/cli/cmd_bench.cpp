@@ -317,6 +317,10 @@ int run_bench(int argc, char** argv) {
     if (o.embree) bench_embree(records, context, scene, sets, o.reps);
     if (o.driver) bench_driver(records, context, scene, sets, o.reps);
   }
+  for (json& r : records) {
+    r["reps"] = o.reps;
+    r["ray_size"] = std::to_string(o.width) + "x" + std::to_string(o.height);
+  }
   if (auto path = args.value("--json")) {
     std::ofstream out(*path);
     if (!out) throw Error(*path + ": cannot create file");

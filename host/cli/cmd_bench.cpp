@@ -175,15 +175,56 @@ void print_record(const json& r) {
               fmt(r["sah_ratio"], "%.3f").c_str());
   for (const char* set : {"primary", "shadow", "diffuse"})
     if (r["mrays"].contains(set)) std::printf(" %s %s", set, fmt(r["mrays"][set]).c_str());
-  std::printf("  nodes/ray %s tris/ray %s  miss/hit/prim %llu/%llu/%llu\n", fmt(r["nodes_per_ray"], "%.1f").c_str(),
+  std::printf("  nodes/ray %s tris/ray %s  miss/hit/prim %llu/%llu/%llu", fmt(r["nodes_per_ray"], "%.1f").c_str(),
               fmt(r["tris_per_ray"], "%.1f").c_str(), (unsigned long long)r["false_miss"].get<uint64_t>(),
               (unsigned long long)r["false_hit"].get<uint64_t>(), (unsigned long long)r["wrong_prim"].get<uint64_t>());
+  uint64_t differ = 0, ours_right = 0;
+  for (const auto& [set, p] : r["per_rays"].items()) {
+    differ += p.value("embree_differs", uint64_t(0));
+    ours_right += p.value("embree_differs_ours_right", uint64_t(0));
+  }
+  if (differ) std::printf("  vs Embree: %llu differ, reference sides with us on %llu", (unsigned long long)differ,
+                          (unsigned long long)ours_right);
+  std::printf("\n");
   std::fflush(stdout);
+}
+
+// Embree MEDIUM's hits on 2 threads, per ray set: a second, independent
+// reference (empty without Embree).
+std::vector<std::vector<Hit>> second_reference(const Scene& scene, const std::vector<RaySet>& sets) {
+  std::vector<std::vector<Hit>> out;
+#ifdef VKRT_HAVE_EMBREE
+  EmbreeReference embree(scene.positions, 2);
+  embree.build(EmbreeQuality::Medium);
+  for (const RaySet& set : sets) out.push_back(embree.trace(*set.rays, set.any_hit, 2, nullptr));
+#else
+  (void)scene;
+  (void)sets;
+#endif
+  return out;
+}
+
+// Rays where our hit differs from Embree's (another primitive, or for shadow
+// rays occluded or not), and how many of them the double-precision
+// reference decides for us.
+void add_second_reference(json& r, const RaySet& set, const std::vector<Hit>& ours, const std::vector<Hit>& embree) {
+  uint64_t differ = 0, ours_right = 0;
+  for (size_t i = 0; i < ours.size(); ++i) {
+    const bool o = ours[i].prim != gpu::HIT_NONE, e = embree[i].prim != gpu::HIT_NONE;
+    const bool same = set.any_hit ? o == e : ours[i].prim == embree[i].prim;
+    if (same) continue;
+    ++differ;
+    const uint32_t ref = (*set.ref)[i].prim;
+    if (set.any_hit ? o == (ref != gpu::HIT_NONE) : ours[i].prim == ref) ++ours_right;
+  }
+  r["per_rays"][set.name]["embree_differs"] = differ;
+  r["per_rays"][set.name]["embree_differs_ours_right"] = ours_right;
 }
 
 // --- vkrt builders: build timing, then the same traversal kernel ------------
 json bench_builder(Context& context, TracePass& tracer, const Scene& scene, BuilderKind kind,
-                   const std::vector<RaySet>& sets, uint32_t reps, double sweep_cost) {
+                   const std::vector<RaySet>& sets, uint32_t reps, double sweep_cost,
+                   const std::vector<std::vector<Hit>>& second) {
   json r = base_record(scene, builder_name(kind), is_gpu_builder(kind) ? "gpu" : "cpu", context);
   try {
     BuildMeasurement m = measure_build(context, scene, kind, reps, true);
@@ -199,9 +240,10 @@ json bench_builder(Context& context, TracePass& tracer, const Scene& scene, Buil
     r["depth"] = m.metrics.max_depth;
     r["sah_cost"] = m.metrics.sah_cost;
     r["sah_ratio"] = sweep_cost > 0 ? m.metrics.sah_cost / sweep_cost : 0.0;
-    for (const RaySet& set : sets) {
-      TraceResult t = tracer.trace(m.last->gpu, *set.rays, set.any_hit);
-      add_trace(r, scene, set, t.hits, t.gpu_ms, t.nodes_per_ray(), t.tris_per_ray());
+    for (size_t k = 0; k < sets.size(); ++k) {
+      TraceResult t = tracer.trace(m.last->gpu, *sets[k].rays, sets[k].any_hit);
+      add_trace(r, scene, sets[k], t.hits, t.gpu_ms, t.nodes_per_ray(), t.tris_per_ray());
+      if (k < second.size()) add_second_reference(r, sets[k], t.hits, second[k]);
     }
   } catch (const Error& e) {  // e.g. a GPU buffer limit: record it and go on
     r["skipped"] = e.what();
@@ -305,13 +347,14 @@ int run_bench(int argc, char** argv) {
     Stopwatch watch;
     const BenchRays rays = make_bench_rays(scene, o.width, o.height);
     const std::vector<RaySet> sets = ray_sets(rays, o);
+    const std::vector<std::vector<Hit>> second = o.embree ? second_reference(scene, sets) : decltype(second){};
     const double sweep_cost =
         compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
     std::printf("%s: %u triangles; rays primary %zu, shadow %zu, diffuse %zu (%ux%u; rays and reference %.0f ms)\n",
                 scene.source.c_str(), scene.triangle_count(), rays.primary.size(), rays.shadow.size(),
                 rays.diffuse.size(), o.width, o.height, watch.ms());
     for (BuilderKind kind : o.builders) {
-      records.push_back(bench_builder(context, tracer, scene, kind, sets, o.reps, sweep_cost));
+      records.push_back(bench_builder(context, tracer, scene, kind, sets, o.reps, sweep_cost, second));
       print_record(records.back());
     }
     if (o.embree) bench_embree(records, context, scene, sets, o.reps);

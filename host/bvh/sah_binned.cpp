@@ -16,10 +16,11 @@
 // where all centroids coincide, the node is split at the object median.
 //
 // Threads (deterministic: the tree never depends on thread timing):
-//  1. top phase, on the calling thread: nodes with more than N / TOP_SPLIT
-//     primitives are split one by one, their binning split across the
-//     threads in fixed slices (bin unions and counts are exact, so the merged
-//     bins do not depend on the order);
+//  1. top phase: nodes with more than N / TOP_SPLIT primitives are split one
+//     by one, their binning and partition split across the threads in
+//     TOP_SLICES fixed slices, whatever the thread count (bin unions and
+//     counts are exact, and the slices' left parts are joined in slice
+//     order, so nothing depends on the thread count or timing);
 //  2. the remaining subtrees are jobs, largest first, taken by the threads
 //     from an atomic counter; each builds into its own node list over its own
 //     disjoint range of prim_ids; the lists are grafted in job order.
@@ -39,7 +40,7 @@ namespace {
 
 constexpr uint32_t SAH_BINS = 32;
 constexpr uint32_t TOP_SPLIT = 32;            // nodes above N / TOP_SPLIT are split by the top phase
-constexpr uint32_t PARALLEL_BINNING = 16384;  // smallest node whose binning is split across threads
+constexpr unsigned TOP_SLICES = 4;            // top-phase nodes are binned and partitioned in 4 slices
 
 float half_area(const Bounds& b) {
   const glm::vec3 e = b.hi - b.lo;
@@ -137,12 +138,12 @@ class BinnedBuilder {
     while (!stack.empty()) {
       const Job j = stack.back();
       stack.pop_back();
-      if (j.range.count <= top || threads_ == 1) {
+      if (j.range.count <= top) {
         jobs.push_back(j);
         continue;
       }
       Range left, right;
-      if (!split(j.range, threads_, *scratch, left, right)) {  // cannot happen above max_leaf_size
+      if (!split(j.range, TOP_SLICES, *scratch, left, right)) {  // cannot happen above max_leaf_size
         jobs.push_back(j);
         continue;
       }
@@ -169,6 +170,9 @@ class BinnedBuilder {
       worker();
       for (auto& t : pool) t.join();
     }
+    size_t total = tree.nodes.size();
+    for (const auto& part : parts) total += part.size();
+    tree.nodes.reserve(total);
     for (size_t k = 0; k < jobs.size(); ++k) graft(tree.nodes, jobs[k].node, parts[k]);
     tree.prim_ids.resize(n);
     for (uint32_t i = 0; i < n; ++i) tree.prim_ids[i] = refs_[i].id;
@@ -176,17 +180,31 @@ class BinnedBuilder {
   }
 
  private:
-  // Bins r on every axis, in `slices` fixed slices on as many threads.
-  void bin(const Range& r, const Binner& binner, unsigned slices, Bins& out) const {
-    const PrimRef* refs = refs_.data() + r.first;
-    if (slices <= 1) return bin_range(refs, r.count, binner, out);
-    std::vector<Bins> parts(slices);
-    auto begin = [&](unsigned s) { return uint32_t(uint64_t(r.count) * s / slices); };
+  // Runs f(s) for every slice s in [0, slices) on up to threads_ threads.
+  template <typename F>
+  void for_slices(unsigned slices, F f) const {
+    const unsigned threads = std::min(threads_, slices);
+    auto run = [&](unsigned t) {
+      for (unsigned s = t; s < slices; s += threads) f(s);
+    };
     std::vector<std::thread> pool;
-    for (unsigned s = 1; s < slices; ++s)
-      pool.emplace_back([&, s] { bin_range(refs + begin(s), begin(s + 1) - begin(s), binner, parts[s]); });
-    bin_range(refs, begin(1), binner, out);
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(run, t);
+    run(0);
     for (auto& t : pool) t.join();
+  }
+
+  static uint32_t slice_begin(const Range& r, unsigned slices, unsigned s) {
+    return r.first + uint32_t(uint64_t(r.count) * s / slices);
+  }
+
+  // Bins r on every axis, in `slices` fixed slices.
+  void bin(const Range& r, const Binner& binner, unsigned slices, Bins& out) const {
+    if (slices <= 1) return bin_range(refs_.data() + r.first, r.count, binner, out);
+    std::vector<Bins> parts(slices);
+    for_slices(slices, [&](unsigned s) {
+      const uint32_t b = slice_begin(r, slices, s);
+      bin_range(refs_.data() + b, slice_begin(r, slices, s + 1) - b, binner, s == 0 ? out : parts[s]);
+    });
     for (unsigned s = 1; s < slices; ++s)
       for (int a = 0; a < 3; ++a)
         for (uint32_t k = 0; k < binner.bins; ++k) {
@@ -243,9 +261,13 @@ class BinnedBuilder {
     PrimRef* begin = refs_.data() + r.first;
     PrimRef* end = begin + r.count;
     uint32_t count_left = 0;
+    auto goes_left = [&binner, a = s.axis, bin = s.bin](const PrimRef& p) { return binner.bin(p.centroid, a) <= bin; };
+    if (s.axis >= 0 && slices > 1) {
+      partition_sliced(r, slices, goes_left, left, right);
+      return true;
+    }
     if (s.axis >= 0) {
-      const int a = s.axis;
-      count_left = uint32_t(std::partition(begin, end, [&](const PrimRef& p) { return binner.bin(p.centroid, a) <= s.bin; }) - begin);
+      count_left = uint32_t(std::partition(begin, end, goes_left) - begin);
     } else {  // object median of the longest centroid axis, ties by primitive id
       const glm::vec3 ce = r.centroids.extent();
       const int a = ce.x >= ce.y && ce.x >= ce.z ? 0 : (ce.y >= ce.z ? 1 : 2);
@@ -259,12 +281,42 @@ class BinnedBuilder {
     return true;
   }
 
+  // Partitions r in fixed slices (each in place, on the threads), then joins
+  // the slices' left parts by rotations; the children's bounds are the
+  // unions of the slices' (exact, so independent of the order).
+  template <typename Pred>
+  void partition_sliced(const Range& r, unsigned slices, Pred goes_left, Range& left, Range& right) {
+    std::vector<uint32_t> mid(slices);
+    std::vector<Range> lefts(slices), rights(slices);
+    for_slices(slices, [&](unsigned s) {
+      const uint32_t b = slice_begin(r, slices, s), e = slice_begin(r, slices, s + 1);
+      mid[s] = uint32_t(std::partition(refs_.data() + b, refs_.data() + e, goes_left) - refs_.data());
+      lefts[s] = bounds_of(refs_, b, mid[s] - b, r.depth + 1);
+      rights[s] = bounds_of(refs_, mid[s], e - mid[s], r.depth + 1);
+    });
+    uint32_t left_end = mid[0];  // [first, left_end) is left, [left_end, slice s) is right
+    for (unsigned s = 1; s < slices; ++s) {
+      const uint32_t b = slice_begin(r, slices, s);
+      std::rotate(refs_.data() + left_end, refs_.data() + b, refs_.data() + mid[s]);
+      left_end += mid[s] - b;
+    }
+    left = {r.first, left_end - r.first, r.depth + 1, {}, {}};
+    right = {left_end, r.first + r.count - left_end, r.depth + 1, {}, {}};
+    for (unsigned s = 0; s < slices; ++s) {
+      left.box.grow(lefts[s].box);
+      left.centroids.grow(lefts[s].centroids);
+      right.box.grow(rights[s].box);
+      right.centroids.grow(rights[s].centroids);
+    }
+  }
+
   // Builds the subtree of `root` into `nodes`, its root at nodes[0].
   void build_subtree(const Range& root, std::vector<BuildNode>& nodes) {
     struct Task {
       uint32_t node;
       Range range;
     };
+    nodes.reserve(2 * size_t(root.count) / std::max(max_leaf_ / 2, 1u) + 1);
     nodes.emplace_back();
     auto scratch = std::make_unique<Bins>();
     std::vector<Task> stack{{0, root}};

@@ -145,7 +145,8 @@ std::vector<std::string> bench_record_problems(const nlohmann::json& rec) {
   for (const char* key : {"bytes", "sah_ratio", "nodes_per_ray", "tris_per_ray"}) number(rec, key, !ours);
   for (const char* key : {"false_miss", "false_hit", "wrong_prim"}) count(key);
   check(rec, "mrays", "an object", rec.contains("mrays") && rec["mrays"].is_object());
-  const bool traced = ours || rec["builder"] == "driver-as" || rec["builder"].get<std::string>().starts_with("embree");
+  const bool traced = ours || rec["builder"] == "driver-as" || rec["builder"] == "driver-as-sorted" ||
+                      rec["builder"].get<std::string>().starts_with("embree");
   if (traced && rec.contains("mrays") && rec["mrays"].is_object())
     for (const char* set : {"primary", "shadow", "diffuse"}) number(rec["mrays"], set, false);
   if (rec["builder"].get<std::string>().starts_with("embree")) number(rec, "threads", false);

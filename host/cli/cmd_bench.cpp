@@ -11,11 +11,13 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "bvh/lbvh_reference.hpp"
 #include "bvh/metrics.hpp"
 #include "cli/build_measure.hpp"
 #include "cli/commands.hpp"
@@ -294,31 +296,63 @@ void bench_embree(std::vector<json>& out, const Context& context, const Scene& s
 }
 
 // --- The driver's acceleration structure: fast build, fast trace ------------
+// Triangle indices in 30-bit Morton order of their centroids (as our LBVH).
+std::vector<uint32_t> morton_order(std::span<const glm::vec3> positions) {
+  const lbvh::SceneBounds bounds = lbvh::compute_bounds(positions, 30);
+  std::vector<uint64_t> codes = lbvh::morton_codes(positions, bounds, 30);
+  std::vector<uint32_t> order(codes.size());
+  std::iota(order.begin(), order.end(), 0u);
+  lbvh::sort_pairs(codes, order);
+  return order;
+}
+
+// driver-as (PREFER_FAST_TRACE), driver-as-fast-build and driver-as-sorted
+// (fast trace over the triangles pre-sorted in Morton order, the sort not
+// timed: lavapipe's builder does not sort them itself). The fast-build one
+// is not traced (lavapipe's ray query is slow).
 void bench_driver(std::vector<json>& out, Context& context, const Scene& scene, const std::vector<RaySet>& sets,
                   uint32_t reps) {
-  for (bool fast_trace : {true, false}) {
-    json r = base_record(scene, fast_trace ? "driver-as" : "driver-as-fast-build", "reference", context);
-    r["build_flags"] = fast_trace ? "PREFER_FAST_TRACE" : "PREFER_FAST_BUILD";
+  struct Variant {
+    const char* name;
+    bool fast_trace, sorted, traced;
+  };
+  for (const Variant v : {Variant{"driver-as", true, false, true}, Variant{"driver-as-fast-build", false, false, false},
+                          Variant{"driver-as-sorted", true, true, true}}) {
+    json r = base_record(scene, v.name, "reference", context);
+    r["build_flags"] = v.fast_trace ? "PREFER_FAST_TRACE" : "PREFER_FAST_BUILD";
     if (auto why = driver_as_unavailable(context, scene.triangle_count())) {
       r["skipped"] = *why;
-    } else {
-      try {
-        DriverAccelerationStructure as(context, scene.positions, fast_trace);
-        DriverAsTiming t = as.time_builds(int(reps));
-        set_build(r, {t.gpu_ms, t.gpu_ms_min, t.gpu_ms_max});
-        r["gpu_timestamps"] = true;
-        r["host_ms"] = t.host_ms;
-        r["bytes"] = t.as_bytes;
-        r["scratch_bytes"] = t.scratch_bytes;
-        // The driver's trace is slow on lavapipe: only the fast-trace build is traced.
-        if (fast_trace)
-          for (const RaySet& set : sets) {
-            TraceResult tr = as.trace(*set.rays, set.any_hit);
-            add_trace(r, scene, set, tr.hits, tr.gpu_ms, std::nullopt, std::nullopt);
-          }
-      } catch (const Error& e) {
-        r["skipped"] = e.what();
+      out.push_back(r);
+      print_record(r);
+      continue;
+    }
+    try {
+      std::vector<uint32_t> order;
+      std::vector<glm::vec3> sorted;
+      if (v.sorted) {
+        order = morton_order(scene.positions);
+        sorted.reserve(scene.positions.size());
+        for (uint32_t p : order)
+          for (int k = 0; k < 3; ++k) sorted.push_back(scene.positions[3 * size_t(p) + k]);
       }
+      DriverAccelerationStructure as(context, v.sorted ? std::span<const glm::vec3>(sorted) : scene.positions,
+                                     v.fast_trace);
+      DriverAsTiming t = as.time_builds(int(reps));
+      set_build(r, {t.gpu_ms, t.gpu_ms_min, t.gpu_ms_max});
+      r["gpu_timestamps"] = true;
+      r["host_ms"] = t.host_ms;
+      r["bytes"] = t.as_bytes;
+      r["scratch_bytes"] = t.scratch_bytes;
+      if (v.traced)
+        for (const RaySet& set : sets) {
+          TraceResult tr = as.trace(*set.rays, set.any_hit);
+          if (v.sorted)
+            for (Hit& h : tr.hits)
+              if (h.prim != gpu::HIT_NONE) h.prim = order[h.prim];
+          add_trace(r, scene, set, tr.hits, tr.gpu_ms, std::nullopt, std::nullopt);
+        }
+    } catch (const Error& e) {
+      r["skipped"] = e.what();
     }
     out.push_back(r);
     print_record(r);

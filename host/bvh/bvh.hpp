@@ -65,6 +65,12 @@ struct BuildTree {
 // than 2^32 primitives ends by depth MEDIAN_GUARD_DEPTH + 32 = BVH_MAX_DEPTH.
 inline constexpr uint32_t MEDIAN_GUARD_DEPTH = gpu::BVH_MAX_DEPTH - 32;
 
+// Half the surface area of a box, the SAH builders' area measure.
+inline float half_area(const Bounds& b) {
+  const glm::vec3 e = b.hi - b.lo;
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
 BuildTree build_sah_sweep(const BuildInput& input, const CpuBuildOptions& options);
 BuildTree build_sah_binned(const BuildInput& input, const CpuBuildOptions& options);
 BuildTree build_object_median(const BuildInput& input, const CpuBuildOptions& options);

@@ -42,11 +42,6 @@ constexpr uint32_t SAH_BINS = 32;
 constexpr uint32_t TOP_SPLIT = 32;            // nodes above N / TOP_SPLIT are split by the top phase
 constexpr unsigned TOP_SLICES = 4;            // top-phase nodes are binned and partitioned in 4 slices
 
-float half_area(const Bounds& b) {
-  const glm::vec3 e = b.hi - b.lo;
-  return e.x * e.y + e.y * e.z + e.z * e.x;
-}
-
 struct PrimRef {
   Bounds box;
   glm::vec3 centroid;

@@ -32,11 +32,6 @@
 namespace vkrt::detail {
 namespace {
 
-float half_area(const Bounds& b) {
-  const glm::vec3 e = b.hi - b.lo;
-  return e.x * e.y + e.y * e.z + e.z * e.x;
-}
-
 struct Split {
   int axis = -1;       // -1: make a leaf
   uint32_t left = 0;   // primitives on the left, in the axis' sorted order

@@ -22,6 +22,8 @@ constexpr BuilderName BUILDER_NAMES[] = {
     {BuilderKind::MedianSpatial, "median-spatial"},
 };
 
+}  // namespace
+
 CpuBuilder cpu_builder(BuilderKind kind) {
   switch (kind) {
     case BuilderKind::SahSweep: return CpuBuilder::SahSweep;
@@ -31,8 +33,6 @@ CpuBuilder cpu_builder(BuilderKind kind) {
     default: CHECK_MSG(false, "not a CPU builder");
   }
 }
-
-}  // namespace
 
 BuilderKind parse_builder(const std::string& name) {
   if (name == "sah") return BuilderKind::SahSweep;  // the name before sah-binned existed

@@ -24,6 +24,7 @@ std::string builder_name(BuilderKind kind);
 std::vector<BuilderKind> all_builders();
 std::string all_builder_names();  // comma-separated, in all_builders() order
 bool is_gpu_builder(BuilderKind kind);
+CpuBuilder cpu_builder(BuilderKind kind);  // for a CPU builder (CHECK fails for a GPU one)
 
 struct BuiltBvh {
   GpuBvh gpu;

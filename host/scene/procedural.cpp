@@ -43,36 +43,79 @@ uint64_t parse_count(const std::string& spec, const std::string& text) {
   return v;
 }
 
+// N random spheres (1248 triangles each) in a cube of side 100.
+std::vector<glm::vec3> spheres(uint64_t wanted, uint64_t seed, uint32_t& instances) {
+  std::vector<glm::vec3> sphere = unit_sphere(20, 32);  // 1248 triangles
+  uint64_t per_sphere = sphere.size() / 3;
+  uint64_t count = (wanted + per_sphere - 1) / per_sphere;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> pos(0.0f, 100.0f), radius(0.2f, 2.0f);
+  std::vector<glm::vec3> out;
+  out.reserve(count * sphere.size());
+  for (uint64_t i = 0; i < count; ++i) {
+    glm::vec3 centre(pos(rng), pos(rng), pos(rng));
+    float r = radius(rng);
+    for (const glm::vec3& p : sphere) out.push_back(centre + r * p);
+  }
+  instances = uint32_t(count);
+  return out;
+}
+
+// A displaced terrain facing +z (the frontal camera): a g x g grid of quads
+// over [0, 100]^2 in x-y, z = a sum of 8 random sine waves (wavelengths 6 to
+// 60, amplitudes proportional to the wavelength, about +-10 in all), two
+// triangles per quad, row by row.
+std::vector<glm::vec3> terrain(uint64_t wanted, uint64_t seed) {
+  const uint64_t g = std::max<uint64_t>(1, uint64_t(std::ceil(std::sqrt(double(wanted) / 2.0))));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  struct Wave {
+    glm::vec2 k;
+    float amplitude, phase;
+  };
+  std::vector<Wave> waves;
+  for (int i = 0; i < 8; ++i) {
+    const float wavelength = 6.0f * std::pow(10.0f, unit(rng)), angle = 2.0f * float(M_PI) * unit(rng);
+    waves.push_back({glm::vec2(std::cos(angle), std::sin(angle)) * (2.0f * float(M_PI) / wavelength),
+                     0.06f * wavelength, 2.0f * float(M_PI) * unit(rng)});
+  }
+  auto point = [&](uint64_t i, uint64_t j) {
+    const glm::vec2 xy(100.0f * float(i) / float(g), 100.0f * float(j) / float(g));
+    float z = 0;
+    for (const Wave& w : waves) z += w.amplitude * std::sin(glm::dot(w.k, xy) + w.phase);
+    return glm::vec3(xy, z);
+  };
+  std::vector<glm::vec3> row0(g + 1), row1(g + 1), out;
+  out.reserve(6 * g * g);
+  for (uint64_t i = 0; i <= g; ++i) row0[i] = point(i, 0);
+  for (uint64_t j = 0; j < g && out.size() < 3 * wanted; ++j) {
+    for (uint64_t i = 0; i <= g; ++i) row1[i] = point(i, j + 1);
+    for (uint64_t i = 0; i < g; ++i) out.insert(out.end(), {row0[i], row0[i + 1], row1[i + 1], row0[i], row1[i + 1], row1[i]});
+    std::swap(row0, row1);
+  }
+  return out;
+}
+
 }  // namespace
 
 bool is_procedural_spec(const std::string& spec) { return spec.rfind("procedural:", 0) == 0; }
 
 Scene make_procedural_scene(const std::string& spec) {
   auto parts = split(spec, ':');
-  if (parts.size() < 3 || parts.size() > 4 || parts[1] != "spheres")
-    throw Error(spec + ": unknown procedural scene (expected procedural:spheres:N[:SEED])");
+  if (parts.size() < 3 || parts.size() > 4 || (parts[1] != "spheres" && parts[1] != "terrain"))
+    throw Error(spec + ": unknown procedural scene (expected procedural:spheres:N[:SEED] or procedural:terrain:N[:SEED])");
   uint64_t wanted = parse_count(spec, parts[2]);
   uint64_t seed = parts.size() == 4 ? parse_count(spec, parts[3]) : 1;
   if (wanted == 0 || wanted > MAX_TRIANGLES)
     throw Error(spec + ": triangle count must be in [1, " + std::to_string(MAX_TRIANGLES) + "]");
 
-  std::vector<glm::vec3> sphere = unit_sphere(20, 32);  // 1248 triangles
-  uint64_t per_sphere = sphere.size() / 3;
-  uint64_t spheres = (wanted + per_sphere - 1) / per_sphere;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<float> pos(0.0f, 100.0f), radius(0.2f, 2.0f);
   Scene scene;
   scene.source = spec;
-  scene.positions.reserve(spheres * sphere.size());
-  for (uint64_t i = 0; i < spheres; ++i) {
-    glm::vec3 centre(pos(rng), pos(rng), pos(rng));
-    float r = radius(rng);
-    for (const glm::vec3& p : sphere) scene.positions.push_back(centre + r * p);
-  }
+  scene.mesh_instances = 1;
+  scene.positions = parts[1] == "spheres" ? spheres(wanted, seed, scene.mesh_instances) : terrain(wanted, seed);
   scene.positions.resize(std::min<uint64_t>(scene.positions.size(), 3 * wanted));  // exactly N triangles
   scene.material_ids.assign(scene.positions.size() / 3, 0);
   scene.materials.push_back(Material{});
-  scene.mesh_instances = uint32_t(spheres);
   return scene;
 }
 

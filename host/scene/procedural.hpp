@@ -2,6 +2,9 @@
 //   procedural:spheres:N[:SEED]  about N triangles: randomly placed, randomly
 //                                sized closed tessellated spheres (1248 triangles each)
 //                                in a cube of side 100
+//   procedural:terrain:N[:SEED]  exactly N triangles of a displaced height field
+//                                over [0, 100]^2 in x-y facing +z (sum of random
+//                                sine waves, about +-10), row by row
 // Deterministic for a seed (default 1).
 #pragma once
 #include <string>

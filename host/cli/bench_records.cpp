@@ -1,0 +1,109 @@
+#include "cli/bench_records.hpp"
+
+#include <cstdio>
+#include <ctime>
+
+namespace vkrt::cli {
+namespace {
+
+using nlohmann::json;
+
+HitComparison agreement(const Scene& scene, const RaySet& set, const std::vector<Hit>& hits) {
+  HitComparison cmp;
+  for (size_t i = 0; i < hits.size(); ++i) {
+    if (set.any_hit) compare_occlusion(scene.positions, (*set.rays)[i], hits[i], (*set.ref)[i], cmp);
+    else compare_hit(scene.positions, (*set.rays)[i], hits[i], (*set.ref)[i], cmp);
+  }
+  return cmp;
+}
+
+}  // namespace
+
+// The trace figures of one ray set, added to record r: mrays, per_rays, and
+// the agreement totals (false_miss, false_hit, wrong_prim, edge_ambiguous).
+void add_trace(json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits, double ms,
+               std::optional<double> nodes_per_ray, std::optional<double> tris_per_ray) {
+  const HitComparison cmp = agreement(scene, set, hits);
+  const double mrays = ms > 0 ? double(set.rays->size()) / (ms * 1e3) : 0.0;
+  r["mrays"][set.name] = mrays;
+  json& p = r["per_rays"][set.name];
+  p = {{"rays", set.rays->size()}, {"ms", ms}, {"mrays", mrays}, {"false_miss", cmp.false_miss},
+       {"false_hit", cmp.false_hit}, {"wrong_prim", cmp.wrong_prim}, {"edge_ambiguous", cmp.edge_ambiguous},
+       {"ties", cmp.ties}};
+  if (nodes_per_ray) p["nodes_per_ray"] = *nodes_per_ray;
+  if (tris_per_ray) p["tris_per_ray"] = *tris_per_ray;
+  if (std::string(set.name) == "primary") {
+    r["nodes_per_ray"] = nodes_per_ray ? json(*nodes_per_ray) : json(nullptr);
+    r["tris_per_ray"] = tris_per_ray ? json(*tris_per_ray) : json(nullptr);
+  }
+  for (const char* k : {"false_miss", "false_hit", "wrong_prim", "edge_ambiguous"})
+    r[k] = r.value(k, uint64_t(0)) + p[k].get<uint64_t>();
+}
+
+// The fields every record has, with null where they do not apply.
+json base_record(const Scene& scene, const std::string& builder, const std::string& kind, const Context& context) {
+  char date[32];
+  std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M", std::gmtime(&now));
+  double load = 0;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = 0;
+    std::fclose(f);
+  }
+  const DeviceInfo& d = context.info();
+  json r = {{"scene", scene.source}, {"triangles", scene.triangle_count()}, {"builder", builder}, {"kind", kind},
+            {"device", d.name + " (" + d.driver_name + " " + d.driver_info + ")"}, {"date", date},
+            {"load", load}};
+  for (const char* k : {"build_ms", "build_ms_min", "build_ms_max", "host_ms", "bytes", "nodes", "depth", "sah_cost",
+                        "sah_ratio", "nodes_per_ray", "tris_per_ray"})
+    r[k] = nullptr;
+  r["mrays"] = json::object();
+  r["per_rays"] = json::object();
+  for (const char* k : {"false_miss", "false_hit", "wrong_prim", "edge_ambiguous"}) r[k] = uint64_t(0);
+  return r;
+}
+
+void set_build(json& r, const Summary& ms) {
+  r["build_ms"] = ms.median;
+  r["build_ms_min"] = ms.min;
+  r["build_ms_max"] = ms.max;
+}
+
+static std::string fmt(const json& v, const char* f = "%.2f") {
+  if (v.is_null()) return "-";
+  char b[32];
+  std::snprintf(b, sizeof(b), f, v.get<double>());
+  return b;
+}
+
+void print_record(const json& r) {
+  if (r.contains("skipped")) {
+    std::printf("  %-22s skipped: %s\n", r["builder"].get<std::string>().c_str(),
+                r["skipped"].get<std::string>().c_str());
+    return;
+  }
+  char name[64];
+  std::snprintf(name, sizeof(name), "%s%s", r["builder"].get<std::string>().c_str(),
+                r.contains("threads") ? (r["threads"].get<int>() == 1 ? " 1t" : " 2t") : "");
+  std::printf("  %-22s build %9s ms [%s-%s]  %7s MiB  SAH x%s  Mrays/s", name, fmt(r["build_ms"]).c_str(),
+              fmt(r["build_ms_min"]).c_str(), fmt(r["build_ms_max"]).c_str(),
+              r["bytes"].is_null() ? "-" : fmt(json(r["bytes"].get<double>() / (1 << 20))).c_str(),
+              fmt(r["sah_ratio"], "%.3f").c_str());
+  for (const char* set : {"primary", "shadow", "diffuse"})
+    if (r["mrays"].contains(set)) std::printf(" %s %s", set, fmt(r["mrays"][set]).c_str());
+  std::printf("  nodes/ray %s tris/ray %s  miss/hit/prim %llu/%llu/%llu", fmt(r["nodes_per_ray"], "%.1f").c_str(),
+              fmt(r["tris_per_ray"], "%.1f").c_str(), (unsigned long long)r["false_miss"].get<uint64_t>(),
+              (unsigned long long)r["false_hit"].get<uint64_t>(), (unsigned long long)r["wrong_prim"].get<uint64_t>());
+  uint64_t differ = 0, ours_right = 0;
+  for (const auto& [set, p] : r["per_rays"].items()) {
+    differ += p.value("embree_differs", uint64_t(0));
+    ours_right += p.value("embree_differs_ours_right", uint64_t(0));
+  }
+  if (differ) std::printf("  vs Embree: %llu differ, reference sides with us on %llu", (unsigned long long)differ,
+                          (unsigned long long)ours_right);
+  std::printf("\n");
+  if (r.contains("trace_skipped")) std::printf("%26s trace skipped: %s\n", "", r["trace_skipped"].get<std::string>().c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace vkrt::cli

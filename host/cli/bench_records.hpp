@@ -1,0 +1,37 @@
+// The records of `vkrt bench` (docs/formats.md): the ray sets of a scene,
+// the fields every record has, trace figures with per-ray agreement, and the
+// line printed per record.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ref/brute_force.hpp"
+#include "scene/scene.hpp"
+#include "util/summary.hpp"
+#include "vk/context.hpp"
+
+namespace vkrt::cli {
+
+// One ray set of a scene: its rays, reference hits and query kind.
+struct RaySet {
+  const char* name;
+  const std::vector<Ray>* rays;
+  const std::vector<RefHit>* ref;
+  bool any_hit;
+};
+
+// scene, triangles, builder, kind, device, date, load, and every figure null.
+nlohmann::json base_record(const Scene& scene, const std::string& builder, const std::string& kind,
+                           const Context& context);
+// build_ms, build_ms_min, build_ms_max.
+void set_build(nlohmann::json& r, const Summary& ms);
+// The trace figures of one ray set: mrays, per_rays and the agreement totals
+// (false_miss, false_hit, wrong_prim, edge_ambiguous) against the reference.
+void add_trace(nlohmann::json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits, double ms,
+               std::optional<double> nodes_per_ray, std::optional<double> tris_per_ray);
+void print_record(const nlohmann::json& r);
+
+}  // namespace vkrt::cli

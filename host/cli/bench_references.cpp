@@ -1,0 +1,139 @@
+#include "cli/bench_references.hpp"
+
+#include <numeric>
+
+#include "bvh/lbvh_reference.hpp"
+#include "check.hpp"
+#include "gpu/driver_as_build.hpp"
+#ifdef VKRT_HAVE_EMBREE
+#include "ref/embree_reference.hpp"
+#endif
+
+namespace vkrt::cli {
+
+using nlohmann::json;
+
+std::vector<std::vector<Hit>> second_reference(const Scene& scene, const std::vector<RaySet>& sets) {
+  std::vector<std::vector<Hit>> out;
+#ifdef VKRT_HAVE_EMBREE
+  EmbreeReference embree(scene.positions, 2);
+  embree.build(EmbreeQuality::Medium);
+  for (const RaySet& set : sets) out.push_back(embree.trace(*set.rays, set.any_hit, 2, nullptr));
+#else
+  (void)scene;
+  (void)sets;
+#endif
+  return out;
+}
+
+// --- Embree: LOW / MEDIUM / HIGH on 1 and 2 threads --------------------------
+void bench_embree(std::vector<json>& out, const Context& context, const Scene& scene,
+                  const std::vector<RaySet>& sets, uint32_t reps) {
+#ifdef VKRT_HAVE_EMBREE
+  const std::string version = embree_version();
+  for (EmbreeQuality q : {EmbreeQuality::Low, EmbreeQuality::Medium, EmbreeQuality::High}) {
+    for (int threads : {1, 2}) {
+      json r = base_record(scene, std::string("embree-") + embree_quality_name(q), "reference", context);
+      r["threads"] = threads;
+      r["version"] = version;
+      r["gpu_timestamps"] = false;
+      try {
+        EmbreeReference embree(scene.positions, threads);
+        std::vector<double> ms;
+        for (uint32_t rep = 0; rep <= reps; ++rep) {
+          double t = embree.build(q);
+          if (rep > 0) ms.push_back(t);
+        }
+        set_build(r, summarize(ms));
+        r["host_ms"] = r["build_ms"];
+        for (const RaySet& set : sets) {
+          double trace_ms = 0;
+          std::vector<Hit> hits = embree.trace(*set.rays, set.any_hit, threads, &trace_ms);
+          add_trace(r, scene, set, hits, trace_ms, std::nullopt, std::nullopt);
+        }
+      } catch (const Error& e) {
+        r["skipped"] = e.what();
+      }
+      out.push_back(r);
+      print_record(r);
+    }
+  }
+#else
+  (void)sets;
+  (void)reps;
+  json r = base_record(scene, "embree", "reference", context);
+  r["skipped"] = "not built with Embree (Debian package libembree-dev)";
+  out.push_back(r);
+  print_record(r);
+#endif
+}
+
+// --- The driver's acceleration structure: fast build, fast trace ------------
+namespace {
+
+// Triangle indices in 30-bit Morton order of their centroids (as our LBVH).
+std::vector<uint32_t> morton_order(std::span<const glm::vec3> positions) {
+  const lbvh::SceneBounds bounds = lbvh::compute_bounds(positions, 30);
+  std::vector<uint64_t> codes = lbvh::morton_codes(positions, bounds, 30);
+  std::vector<uint32_t> order(codes.size());
+  std::iota(order.begin(), order.end(), 0u);
+  lbvh::sort_pairs(codes, order);
+  return order;
+}
+
+}  // namespace
+
+// driver-as (PREFER_FAST_TRACE), driver-as-fast-build and driver-as-sorted
+// (fast trace over the triangles pre-sorted in Morton order, the sort not
+// timed: lavapipe's builder does not sort them itself). The fast-build one
+// is not traced (lavapipe's ray query is slow).
+void bench_driver(std::vector<json>& out, Context& context, const Scene& scene, const std::vector<RaySet>& sets,
+                  uint32_t reps) {
+  struct Variant {
+    const char* name;
+    bool fast_trace, sorted, traced;
+  };
+  for (const Variant v : {Variant{"driver-as", true, false, true}, Variant{"driver-as-fast-build", false, false, false},
+                          Variant{"driver-as-sorted", true, true, true}}) {
+    json r = base_record(scene, v.name, "reference", context);
+    r["build_flags"] = v.fast_trace ? "PREFER_FAST_TRACE" : "PREFER_FAST_BUILD";
+    if (auto why = driver_as_unavailable(context, scene.triangle_count())) {
+      r["skipped"] = *why;
+      out.push_back(r);
+      print_record(r);
+      continue;
+    }
+    try {
+      std::vector<uint32_t> order;
+      std::vector<glm::vec3> sorted;
+      if (v.sorted) {
+        order = morton_order(scene.positions);
+        sorted.reserve(scene.positions.size());
+        for (uint32_t p : order)
+          for (int k = 0; k < 3; ++k) sorted.push_back(scene.positions[3 * size_t(p) + k]);
+      }
+      DriverAccelerationStructure as(context, v.sorted ? std::span<const glm::vec3>(sorted) : scene.positions,
+                                     v.fast_trace);
+      DriverAsTiming t = as.time_builds(int(reps));
+      set_build(r, {t.gpu_ms, t.gpu_ms_min, t.gpu_ms_max});
+      r["gpu_timestamps"] = true;
+      r["host_ms"] = t.host_ms;
+      r["bytes"] = t.as_bytes;
+      r["scratch_bytes"] = t.scratch_bytes;
+      if (v.traced)
+        for (const RaySet& set : sets) {
+          TraceResult tr = as.trace(*set.rays, set.any_hit);
+          if (v.sorted)
+            for (Hit& h : tr.hits)
+              if (h.prim != gpu::HIT_NONE) h.prim = order[h.prim];
+          add_trace(r, scene, set, tr.hits, tr.gpu_ms, std::nullopt, std::nullopt);
+        }
+    } catch (const Error& e) {
+      r["skipped"] = e.what();
+    }
+    out.push_back(r);
+    print_record(r);
+  }
+}
+
+}  // namespace vkrt::cli

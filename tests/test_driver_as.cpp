@@ -1,7 +1,8 @@
 // The driver's own acceleration structure build (host/gpu/driver_as_build.hpp),
-// the reference vkrt-reference-builds compares our LBVH with: it runs where
+// the reference `vkrt bench` compares our builders with: it runs where
 // the device has VK_KHR_acceleration_structure + VK_KHR_ray_query (lavapipe
-// of Mesa 25), gives positive times and sizes, and is validation-clean.
+// of Mesa 25), gives positive times and sizes, traces by ray query in agreement
+// with the double-precision reference, and is validation-clean.
 #include <memory>
 #include <string>
 

@@ -98,6 +98,14 @@ void add_second_reference(json& r, const RaySet& set, const std::vector<Hit>& ou
   r["per_rays"][set.name]["embree_differs_ours_right"] = ours_right;
 }
 
+void set_metrics(json& r, const BvhMetrics& metrics, double sweep_cost) {
+  r["bytes"] = metrics.bytes;
+  r["nodes"] = metrics.nodes;
+  r["depth"] = metrics.max_depth;
+  r["sah_cost"] = metrics.sah_cost;
+  r["sah_ratio"] = sweep_cost > 0 ? metrics.sah_cost / sweep_cost : 0.0;
+}
+
 // A CPU build whose upload failed (a device limit): its build figures still,
 // without a trace.
 void add_cpu_build_only(json& r, const Scene& scene, BuilderKind kind, uint32_t reps, double sweep_cost) {
@@ -112,11 +120,7 @@ void add_cpu_build_only(json& r, const Scene& scene, BuilderKind kind, uint32_t 
   }
   set_build(r, summarize(ms));
   r["host_ms"] = r["build_ms"];
-  r["bytes"] = metrics.bytes;
-  r["nodes"] = metrics.nodes;
-  r["depth"] = metrics.max_depth;
-  r["sah_cost"] = metrics.sah_cost;
-  r["sah_ratio"] = sweep_cost > 0 ? metrics.sah_cost / sweep_cost : 0.0;
+  set_metrics(r, metrics, sweep_cost);
 }
 
 // --- vkrt builders: build timing, then the same traversal kernel ------------
@@ -133,11 +137,7 @@ json bench_builder(Context& context, TracePass& tracer, const Scene& scene, Buil
     r["host_ms_min"] = m.host_ms.min;
     r["host_ms_max"] = m.host_ms.max;
     r["passes"] = m.passes;
-    r["bytes"] = m.metrics.bytes;
-    r["nodes"] = m.metrics.nodes;
-    r["depth"] = m.metrics.max_depth;
-    r["sah_cost"] = m.metrics.sah_cost;
-    r["sah_ratio"] = sweep_cost > 0 ? m.metrics.sah_cost / sweep_cost : 0.0;
+    set_metrics(r, m.metrics, sweep_cost);
     for (size_t k = 0; k < sets.size(); ++k) {
       TraceResult t = tracer.trace(m.last->gpu, *sets[k].rays, sets[k].any_hit);
       add_trace(r, scene, sets[k], t.hits, t.gpu_ms, t.nodes_per_ray(), t.tris_per_ray());

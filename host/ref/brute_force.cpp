@@ -98,7 +98,9 @@ std::vector<RefHit> trace_reference_all(std::span<const glm::vec3> positions,
 //   ours hits, ref misses: edge_ambiguous if our triangle, solved in double,
 //     is within kEdge of its edges at (within tolerance) our t and range,
 //     else false_hit.
-//   different primitives: ties if |t - t_ref| <= tolerance; otherwise
+//   different primitives: ties if |t - t_ref| <= tolerance and our triangle,
+//     solved in double, contains the hit up to kNear (barycentric) at our t;
+//     a wrong_prim if not (our t with another triangle's id); otherwise
 //     edge_ambiguous if the disagreement is an edge graze (we went past a
 //     reference hit on an edge, or hit our own triangle on its edge, and our
 //     hit is plausible as above), else wrong_prim.
@@ -107,6 +109,7 @@ std::vector<RefHit> trace_reference_all(std::span<const glm::vec3> positions,
 namespace {
 
 constexpr double kEdge = 1e-6;
+constexpr double kNear = 1e-3;  // barycentric slack of a tie's own triangle
 
 double ulp_float(double t) {
   const float f = std::fabs(static_cast<float>(t));
@@ -157,7 +160,11 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
     if (!ref_hit) {
       (ok ? out.edge_ambiguous : out.false_hit)++;
     } else if (std::fabs(double(ours.t) - ref.t) <= t_tolerance(ref.t) + origin_t_tolerance(ray)) {
-      out.ties++;
+      // Same t: a tie where our triangle's plane passes through the hit and
+      // the hit lies on it up to rounding (kNear); a wrong primitive else.
+      const bool on_own = !own.degenerate && own.min_bary() >= -kNear &&
+                          std::fabs(own.t - double(ours.t)) <= t_tolerance(own.t) + origin_t_tolerance(ray);
+      (on_own ? out.ties : out.wrong_prim)++;
     } else {
       const bool graze = ours.t > ref.t ? ref.margin <= kEdge : own.min_bary() <= kEdge;
       (ok && graze ? out.edge_ambiguous : out.wrong_prim)++;

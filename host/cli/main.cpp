@@ -27,8 +27,11 @@ commands:
   bench-sort [--n N,N...] [--reps R]              GPU radix sort against std::stable_sort, same pairs
   compare A B [--json FILE]                       RMSE, PSNR and mean FLIP of image B against reference A
                                                   (.png, .exr, .pfm; no GPU)
+  bench SCENE... [--builders LIST] [--rays primary,shadow,diffuse] [--reps N] [--size W[xH]] [--json FILE]
+                                                  every builder, Embree and the driver's acceleration
+                                                  structures on the same rays: build, trace, agreement
 common options: --device NAME|INDEX, --validation (Vulkan validation layers)
-builders: lbvh (default), lbvh63, sah, median-object, median-spatial
+builders: lbvh (default), lbvh63, sah-sweep (or sah), sah-binned, median-object, median-spatial
 )";
 
 int run(const std::string& command, int argc, char** argv) {
@@ -40,6 +43,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "build-stats") return vkrt::cli::run_build_stats(argc, argv);
     if (command == "bench-sort") return vkrt::cli::run_bench_sort(argc, argv);
     if (command == "compare") return vkrt::cli::run_compare(argc, argv);
+    if (command == "bench") return vkrt::cli::run_bench(argc, argv);
     std::cerr << "vkrt: unknown command '" << command << "'\n" << USAGE;
     return 2;
   } catch (const std::exception& e) {

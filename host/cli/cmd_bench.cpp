@@ -1,0 +1,204 @@
+// vkrt bench: every builder through the same scenes, the same rays and the
+// same traversal kernel, beside the references a user would pick instead
+// (Embree 3, the Vulkan driver's acceleration structures), in one run.
+//
+// Per scene: the rays are made once (bench_rays.hpp) with their
+// double-precision reference hits; per builder: build times (median and
+// min-max of --reps after a warm-up), memory, nodes, depth, SAH cost and its
+// ratio to the sweep SAH; then the trace of each ray set by the GPU
+// traversal kernel (Mrays/s from timestamps, nodes and triangles per ray)
+// and its agreement with the reference, ray by ray.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bvh/metrics.hpp"
+#include "cli/bench_records.hpp"
+#include "cli/bench_references.hpp"
+#include "cli/build_measure.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "gpu/trace_pass.hpp"
+#include "render/bench_rays.hpp"
+
+namespace vkrt::cli {
+namespace {
+
+using nlohmann::json;
+
+struct Options {
+  std::vector<BuilderKind> builders;
+  bool embree = true, driver = true;
+  std::vector<std::string> ray_sets;
+  uint32_t reps = 5, width = 1024, height = 1024;
+};
+
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream s(list);
+  for (std::string item; std::getline(s, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+Options parse_options(const Args& args) {
+  Options o;
+  std::string builders;
+  o.embree = o.driver = false;
+  for (const std::string& name : split_list(args.value_or("--builders", all_builder_names() + ",embree,driver-as"))) {
+    if (name == "embree") o.embree = true;
+    else if (name == "driver-as") o.driver = true;
+    else builders += name + ",";
+  }
+  if (!builders.empty()) o.builders = parse_builder_list(builders);
+  for (const std::string& name : split_list(args.value_or("--rays", "primary,shadow,diffuse"))) {
+    if (name != "primary" && name != "shadow" && name != "diffuse")
+      throw Error("--rays: unknown ray set '" + name + "' (known: primary, shadow, diffuse)");
+    o.ray_sets.push_back(name);
+  }
+  o.reps = args.uint_or("--reps", 5, 1, 1000);
+  const std::string size = args.value_or("--size", "1024");
+  unsigned w = 0, h = 0;
+  char x = 0, rest = 0;
+  int n = std::sscanf(size.c_str(), "%u%c%u%c", &w, &x, &h, &rest);
+  if (n == 1) h = w;
+  else if (n != 3 || x != 'x') throw Error("--size must be W or WxH, got '" + size + "'");
+  if (w < 1 || h < 1 || w > 8192 || h > 8192) throw Error("--size: W and H must be in [1, 8192]");
+  o.width = w;
+  o.height = h;
+  return o;
+}
+
+std::vector<RaySet> ray_sets(const BenchRays& rays, const Options& o) {
+  std::vector<RaySet> out;
+  for (const std::string& name : o.ray_sets) {
+    if (name == "primary") out.push_back({"primary", &rays.primary, &rays.primary_ref, false});
+    if (name == "shadow") out.push_back({"shadow", &rays.shadow, &rays.shadow_ref, true});
+    if (name == "diffuse") out.push_back({"diffuse", &rays.diffuse, &rays.diffuse_ref, false});
+  }
+  return out;
+}
+
+// Rays where our hit differs from Embree's (another primitive, or for shadow
+// rays occluded or not), and how many of them the double-precision
+// reference decides for us.
+void add_second_reference(json& r, const RaySet& set, const std::vector<Hit>& ours, const std::vector<Hit>& embree) {
+  uint64_t differ = 0, ours_right = 0;
+  for (size_t i = 0; i < ours.size(); ++i) {
+    const bool o = ours[i].prim != gpu::HIT_NONE, e = embree[i].prim != gpu::HIT_NONE;
+    const bool same = set.any_hit ? o == e : ours[i].prim == embree[i].prim;
+    if (same) continue;
+    ++differ;
+    const uint32_t ref = (*set.ref)[i].prim;
+    if (set.any_hit ? o == (ref != gpu::HIT_NONE) : ours[i].prim == ref) ++ours_right;
+  }
+  r["per_rays"][set.name]["embree_differs"] = differ;
+  r["per_rays"][set.name]["embree_differs_ours_right"] = ours_right;
+}
+
+void set_metrics(json& r, const BvhMetrics& metrics, double sweep_cost) {
+  r["bytes"] = metrics.bytes;
+  r["nodes"] = metrics.nodes;
+  r["depth"] = metrics.max_depth;
+  r["sah_cost"] = metrics.sah_cost;
+  r["sah_ratio"] = sweep_cost > 0 ? metrics.sah_cost / sweep_cost : 0.0;
+}
+
+// A CPU build whose upload failed (a device limit): its build figures still,
+// without a trace.
+void add_cpu_build_only(json& r, const Scene& scene, BuilderKind kind, uint32_t reps, double sweep_cost) {
+  const BuildInput input = make_build_input(scene.positions);
+  std::vector<double> ms;
+  BvhMetrics metrics;
+  for (uint32_t rep = 0; rep <= reps; ++rep) {  // rep 0 is the warm-up
+    Stopwatch watch;
+    Bvh bvh = build_cpu_bvh(input, cpu_builder(kind));
+    if (rep == 0) metrics = compute_metrics(bvh);
+    else ms.push_back(watch.ms());
+  }
+  set_build(r, summarize(ms));
+  r["host_ms"] = r["build_ms"];
+  set_metrics(r, metrics, sweep_cost);
+}
+
+// --- vkrt builders: build timing, then the same traversal kernel ------------
+json bench_builder(Context& context, TracePass& tracer, const Scene& scene, BuilderKind kind,
+                   const std::vector<RaySet>& sets, uint32_t reps, double sweep_cost,
+                   const std::vector<std::vector<Hit>>& second) {
+  json r = base_record(scene, builder_name(kind), is_gpu_builder(kind) ? "gpu" : "cpu", context);
+  try {
+    BuildMeasurement m = measure_build(context, scene, kind, reps, true);
+    const bool gpu = is_gpu_builder(kind);
+    set_build(r, gpu ? m.gpu_ms : m.host_ms);
+    r["gpu_timestamps"] = gpu;
+    r["host_ms"] = m.host_ms.median;
+    r["host_ms_min"] = m.host_ms.min;
+    r["host_ms_max"] = m.host_ms.max;
+    r["passes"] = m.passes;
+    set_metrics(r, m.metrics, sweep_cost);
+    for (size_t k = 0; k < sets.size(); ++k) {
+      TraceResult t = tracer.trace(m.last->gpu, *sets[k].rays, sets[k].any_hit);
+      add_trace(r, scene, sets[k], t.hits, t.gpu_ms, t.nodes_per_ray(), t.tris_per_ray());
+      if (k < second.size()) add_second_reference(r, sets[k], t.hits, second[k]);
+    }
+  } catch (const Error& e) {  // e.g. a GPU buffer limit: record it and go on
+    if (is_gpu_builder(kind)) {
+      r["skipped"] = e.what();
+    } else {
+      r["trace_skipped"] = e.what();
+      add_cpu_build_only(r, scene, kind, reps, sweep_cost);
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+int run_bench(int argc, char** argv) {
+  Args args(argc, argv, 2, with_common_valued({"--builders", "--rays", "--reps", "--size", "--json"}),
+            with_common_flags({}));
+  if (args.positional().empty()) throw Error("bench needs at least one SCENE");
+  const Options o = parse_options(args);
+  ContextOptions copts = context_options(args);
+  copts.ray_query = o.driver;
+  Context context(copts);
+  TracePass tracer(context);
+  std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
+              context.info().driver_info.c_str());
+#ifndef VKRT_HAVE_EMBREE
+  if (o.embree) std::printf("embree: skipped (not built with Embree)\n");
+#endif
+  std::vector<json> records;
+  for (const std::string& path : args.positional()) {
+    Scene scene = load_scene_logged(path);
+    Stopwatch watch;
+    const BenchRays rays = make_bench_rays(scene, o.width, o.height);
+    const std::vector<RaySet> sets = ray_sets(rays, o);
+    const std::vector<std::vector<Hit>> second = o.embree ? second_reference(scene, sets) : decltype(second){};
+    const double sweep_cost =
+        compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
+    std::printf("%s: %u triangles; rays primary %zu, shadow %zu, diffuse %zu (%ux%u; rays and reference %.0f ms)\n",
+                scene.source.c_str(), scene.triangle_count(), rays.primary.size(), rays.shadow.size(),
+                rays.diffuse.size(), o.width, o.height, watch.ms());
+    for (BuilderKind kind : o.builders) {
+      records.push_back(bench_builder(context, tracer, scene, kind, sets, o.reps, sweep_cost, second));
+      print_record(records.back());
+    }
+    if (o.embree) bench_embree(records, context, scene, sets, o.reps);
+    if (o.driver) bench_driver(records, context, scene, sets, o.reps);
+  }
+  for (json& r : records) {
+    r["reps"] = o.reps;
+    r["ray_size"] = std::to_string(o.width) + "x" + std::to_string(o.height);
+  }
+  if (auto path = args.value("--json")) {
+    std::ofstream out(*path);
+    if (!out) throw Error(*path + ": cannot create file");
+    out << json(records).dump(1) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace vkrt::cli

@@ -1,8 +1,5 @@
 // `vkrt compare` run as a separate process: the printed line, every JSON
 // field, the stored flip-evaluator values, and errors naming the files.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,33 +9,17 @@
 #include <nlohmann/json.hpp>
 
 #include "image/image_error.hpp"
+#include "test_support.hpp"
 
 namespace vkrt {
 namespace {
 
+using test::RunResult;
+using test::temp_path;
+
+RunResult run_compare(const std::string& args) { return test::run_vkrt("compare " + args); }
+
 const std::string kData = std::string(VKRT_SOURCE_DIR) + "/tests/data/flip";
-
-struct RunResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-RunResult run_compare(const std::string& args) {
-  std::string command = std::string(VKRT_BINARY) + " compare " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string output;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string temp_path(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("vkrt-compare-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
 
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);

@@ -1,8 +1,6 @@
 // Image files: PFM and EXR round trips are exact for float, PNG within one
 // 8-bit sRGB step; the byte layout of our PFM; the extension dispatch; and
 // every reader's errors name the file and the problem.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -13,15 +11,12 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "test_support.hpp"
 
 namespace vkrt {
 namespace {
 
-std::string temp_path(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("vkrt-image-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+using test::temp_path;
 
 Image random_image(uint32_t w, uint32_t h, float lo, float hi, uint32_t seed) {
   std::mt19937 rng(seed);

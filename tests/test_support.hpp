@@ -52,4 +52,14 @@ Bounds bounds_of(const std::vector<glm::vec3>& positions);
 // shared edges and vertices.
 std::vector<glm::vec3> split_square(uint32_t points, uint32_t seed, glm::vec3 offset = glm::vec3(0));
 
+// The vkrt binary of this build run as a separate process.
+struct RunResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+RunResult run_vkrt(const std::string& args);
+
+// A path in this test process's own temporary folder (created on first use).
+std::string temp_path(const std::string& name);
+
 }  // namespace vkrt::test

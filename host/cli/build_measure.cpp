@@ -1,16 +1,13 @@
 #include "cli/build_measure.hpp"
 
-#include <sstream>
-
 #include "check.hpp"
+#include "util/split_list.hpp"
 
 namespace vkrt::cli {
 
 std::vector<BuilderKind> parse_builder_list(const std::string& list) {
   std::vector<BuilderKind> out;
-  std::stringstream s(list);
-  for (std::string name; std::getline(s, name, ',');)
-    if (!name.empty()) out.push_back(parse_builder(name));
+  for (const std::string& name : split_list(list)) out.push_back(parse_builder(name));
   if (out.empty()) throw Error("--builder needs at least one builder");
   return out;
 }

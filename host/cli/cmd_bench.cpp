@@ -10,7 +10,6 @@
 // and its agreement with the reference, ray by ray.
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +21,7 @@
 #include "cli/common.hpp"
 #include "gpu/trace_pass.hpp"
 #include "render/bench_rays.hpp"
+#include "util/split_list.hpp"
 
 namespace vkrt::cli {
 namespace {
@@ -34,14 +34,6 @@ struct Options {
   std::vector<std::string> ray_sets;
   uint32_t reps = 5, width = 1024, height = 1024;
 };
-
-std::vector<std::string> split_list(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream s(list);
-  for (std::string item; std::getline(s, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 Options parse_options(const Args& args) {
   Options o;

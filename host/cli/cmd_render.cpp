@@ -83,6 +83,9 @@ int run_render(int argc, char** argv) {
     std::fprintf(stderr, "vkrt: wrote %s\n", aov_path.c_str());
   }
   double rays = double(out.rays());
+  double mrays = out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : rays / (render_ms * 1e3);
+  double nodes_per_ray = rays > 0 ? double(out.nodes_visited()) / rays : 0.0;
+  double tris_per_ray = rays > 0 ? double(out.tris_tested()) / rays : 0.0;
   if (auto json_path = args.value("--json")) {
     nlohmann::json j = {{"scene", scene.source},
                         {"output", output},
@@ -103,9 +106,9 @@ int run_render(int argc, char** argv) {
                         {"primary_rays", out.primary_rays()},
                         {"shadow_rays", out.shadow_rays()},
                         {"ao_rays", out.ao_rays()},
-                        {"mrays", out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : rays / (render_ms * 1e3)},
-                        {"nodes_per_ray", rays > 0 ? double(out.nodes_visited()) / rays : 0.0},
-                        {"tris_per_ray", rays > 0 ? double(out.tris_tested()) / rays : 0.0},
+                        {"mrays", mrays},
+                        {"nodes_per_ray", nodes_per_ray},
+                        {"tris_per_ray", tris_per_ray},
                         {"build_ms", bvh.host_ms}};
     std::ofstream f(*json_path);
     f << j.dump(2) << "\n";
@@ -116,9 +119,8 @@ int run_render(int argc, char** argv) {
               "total %.1f ms\n",
               output.c_str(), settings.width, settings.height, settings.spp, sampler_name(settings.sampler).c_str(),
               filter_name(settings.filter).c_str(), render_ms, out.gpu_ms, (unsigned long long)out.dispatches,
-              out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : rays / (render_ms * 1e3), out.primary_rays() / 1e6,
-              out.shadow_rays() / 1e6, out.ao_rays() / 1e6, rays > 0 ? double(out.nodes_visited()) / rays : 0.0,
-              rays > 0 ? double(out.tris_tested()) / rays : 0.0, total.ms());
+              mrays, out.primary_rays() / 1e6, out.shadow_rays() / 1e6, out.ao_rays() / 1e6, nodes_per_ray,
+              tris_per_ray, total.ms());
   return 0;
 }
 

@@ -38,11 +38,16 @@ std::vector<glm::vec4> per_primitive_texcoords(const Scene& scene) {
   return out;
 }
 
-uint32_t pack_rgba8(const uint8_t* p) {
-  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}  // namespace
+
+gpu::GpuTexture texture_record(const Texture& t, uint32_t first_texel) {
+  return {first_texel, t.width, t.height, uint32_t(t.wrap_s) | uint32_t(t.wrap_t) << 16};
 }
 
-}  // namespace
+uint32_t packed_texel(const Texture& t, size_t i) {
+  const uint8_t* p = &t.rgba8[4 * i];
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
 
 GpuShading upload_shading(Context& context, const Scene& scene) {
   // Textures are used only where the mesh has texture coordinates.
@@ -64,9 +69,8 @@ GpuShading upload_shading(Context& context, const Scene& scene) {
     for (const Texture& t : scene.textures) {
       CHECK(t.rgba8.size() == size_t(t.width) * t.height * 4 && t.width > 0 && t.height > 0);
       if (texels.size() + size_t(t.width) * t.height > UINT32_MAX) throw Error(scene.source + ": textures too large");
-      textures.push_back({uint32_t(texels.size()), t.width, t.height,
-                          uint32_t(t.wrap_s) | uint32_t(t.wrap_t) << 16});
-      for (size_t i = 0; i < t.rgba8.size(); i += 4) texels.push_back(pack_rgba8(&t.rgba8[i]));
+      textures.push_back(texture_record(t, uint32_t(texels.size())));
+      for (size_t i = 0; i < size_t(t.width) * t.height; ++i) texels.push_back(packed_texel(t, i));
     }
     uint64_t texel_bytes = uint64_t(texels.size()) * 4, limit = context.info().max_storage_buffer_range;
     if (texel_bytes > limit)
@@ -82,10 +86,10 @@ GpuShading upload_shading(Context& context, const Scene& scene) {
 
 // --- Work split ----------------------------------------------------------------
 
+uint64_t rays_per_sample(const gpu::RenderParams& p) { return 1 + (p.shadows ? 1 : 0) + p.ao_samples; }
+
 RenderPlan plan_render(const gpu::RenderParams& p, uint64_t budget) {
-  // Rays per camera sample: the primary ray, a shadow ray, the AO rays.
-  uint64_t rays_per_sample = 1 + (p.shadows ? 1 : 0) + p.ao_samples;
-  uint64_t samples_budget = std::max<uint64_t>(budget / rays_per_sample, 1);
+  uint64_t samples_budget = std::max<uint64_t>(budget / rays_per_sample(p), 1);
   uint64_t pixels = uint64_t(p.width) * p.height;
   // At most 2^20 pixels per tile: bounds the tile buffers at any image size.
   uint64_t tile = std::min({samples_budget, pixels, uint64_t(MAX_TILE_PIXELS)});
@@ -164,7 +168,6 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
 
   RenderProgress state;
   state.samples_total = uint64_t(pixels) * params.spp;
-  uint64_t rays_per_sample = 1 + (params.shadows ? 1 : 0) + params.ao_samples;
   auto start = std::chrono::steady_clock::now();
   GpuTimer timer(context_, 1);
   for (size_t first = 0; first < pixels; first += tile_pixels) {
@@ -180,7 +183,7 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
       out.gpu_ms += timer.total_ms();
       out.dispatches++;
       state.samples_done += uint64_t(invocations) * push.sample_count;
-      state.rays_done = state.samples_done * rays_per_sample;
+      state.rays_done = state.samples_done * rays_per_sample(params);
       state.gpu_ms = out.gpu_ms;
       state.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       if (progress) progress(state);

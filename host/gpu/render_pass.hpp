@@ -10,6 +10,7 @@
 #include "image/image.hpp"
 #include "ray.h"
 #include "render_push.h"
+#include "shading.h"
 #include "scene/scene.hpp"
 #include "vk/compute_pipeline.hpp"
 
@@ -29,6 +30,11 @@ struct GpuShading {
 };
 GpuShading upload_shading(Context& context, const Scene& scene);
 
+// A texture as the shaders see it: its record (first texel in the texel
+// buffer, size, wrap modes) and texel i packed as RGBA8 (shading.h).
+gpu::GpuTexture texture_record(const Texture& texture, uint32_t first_texel);
+uint32_t packed_texel(const Texture& texture, size_t i);
+
 // How a render is split into dispatches so that each traces at most the
 // budget's rays: tiles of `tile_pixels` consecutive pixels (row-major; the
 // last tile may be shorter), `samples_per_pass` samples of every pixel of the
@@ -42,6 +48,8 @@ struct RenderPlan {
 inline constexpr uint32_t MAX_SAMPLES_PER_PASS = 64;
 inline constexpr uint32_t MAX_TILE_PIXELS = 1u << 20;
 RenderPlan plan_render(const gpu::RenderParams& params, uint64_t dispatch_ray_budget);
+// At most: the camera ray, a shadow ray and the AO rays.
+uint64_t rays_per_sample(const gpu::RenderParams& params);
 
 struct RenderProgress {
   uint64_t samples_done = 0;   // camera samples (pixels x spp) so far

@@ -1,18 +1,14 @@
 #include "render/aov_images.hpp"
 
-#include <sstream>
-
 #include "check.hpp"
 #include "image/image.hpp"
+#include "util/split_list.hpp"
 
 namespace vkrt {
 
 std::vector<Aov> parse_aovs(const std::string& list) {
   std::vector<Aov> out;
-  std::stringstream in(list);
-  std::string name;
-  while (std::getline(in, name, ',')) {
-    if (name.empty()) continue;
+  for (const std::string& name : split_list(list)) {
     if (name == "depth") out.push_back(Aov::Depth);
     else if (name == "normal") out.push_back(Aov::Normal);
     else if (name == "primid") out.push_back(Aov::PrimId);

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "camera.h"
+#include "gpu/render_pass.hpp"
 #include "filter.h"
 #include "sampling.h"
 #include "shading.h"
@@ -82,13 +83,9 @@ class SampleShader {
     if (m.base_color_texture < 0 || scene_.texcoords.empty()) return base;
     const Texture& t = scene_.textures[size_t(m.base_color_texture)];
     const glm::vec2* c = &scene_.texcoords[3 * size_t(prim)];
-    glm::vec2 uv = (1.0f - u - v) * c[0] + u * c[1] + v * c[2];
-    gpu::GpuTexture info{0, t.width, t.height, uint32_t(t.wrap_s) | uint32_t(t.wrap_t) << 16};
-    gpu::TextureTaps taps = gpu::texture_taps(info, uv);
-    auto texel = [&](uint32_t i) {
-      const uint8_t* b = &t.rgba8[4 * size_t(i)];
-      return gpu::unpack_srgb8(uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24);
-    };
+    glm::vec2 uv = gpu::interpolate_uv(c[0], c[1], c[2], u, v);
+    gpu::TextureTaps taps = gpu::texture_taps(texture_record(t, 0), uv);
+    auto texel = [&](uint32_t i) { return gpu::unpack_srgb8(packed_texel(t, i)); };
     glm::vec4 tex = gpu::blend_taps(texel(taps.texels.x), texel(taps.texels.y), texel(taps.texels.z),
                                     texel(taps.texels.w), taps.frac);
     return base * glm::vec3(tex);

@@ -63,7 +63,7 @@ vec3 base_colour(uint prim, float u, float v) {
 #if HAS_TEXTURES
   if (m.texture_index >= 0) {
     vec4 a = texcoords[2u * prim], b = texcoords[2u * prim + 1u];
-    vec2 uv = (1.0 - u - v) * a.xy + u * a.zw + v * b.xy;
+    vec2 uv = interpolate_uv(a.xy, a.zw, b.xy, u, v);
     TextureTaps taps = texture_taps(textures[uint(m.texture_index)], uv);
     vec4 t = blend_taps(unpack_srgb8(texels[taps.texels.x]), unpack_srgb8(texels[taps.texels.y]),
                         unpack_srgb8(texels[taps.texels.z]), unpack_srgb8(texels[taps.texels.w]), taps.frac);

@@ -49,6 +49,11 @@ VKRT_FN vec3 facing_geometric_normal(vec3 v0, vec3 v1, vec3 v2, vec3 dir) {
   return dot(n, dir) > 0.0f ? -n : n;
 }
 
+// Texture coordinates at barycentrics (u of vertex 1, v of vertex 2).
+VKRT_FN vec2 interpolate_uv(vec2 uv0, vec2 uv1, vec2 uv2, float u, float v) {
+  return (1.0f - u - v) * uv0 + u * uv1 + v * uv2;
+}
+
 // The interpolated vertex normal on the side of the facing geometric normal ng.
 VKRT_FN vec3 facing_shading_normal(vec3 n0, vec3 n1, vec3 n2, float u, float v, vec3 ng) {
   vec3 n = (1.0f - u - v) * n0 + u * n1 + v * n2;

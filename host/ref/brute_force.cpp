@@ -5,7 +5,8 @@
 #include "ref/brute_force.hpp"
 
 #include <sstream>
-#include <thread>
+
+#include "util/parallel_for.hpp"
 
 namespace vkrt {
 
@@ -79,13 +80,7 @@ RefHit trace_reference(std::span<const glm::vec3> positions, const Ray& ray) {
 std::vector<RefHit> trace_reference_all(std::span<const glm::vec3> positions,
                                         std::span<const Ray> rays, unsigned threads) {
   std::vector<RefHit> hits(rays.size());
-  threads = std::max(1u, threads);
-  std::vector<std::thread> pool;
-  for (unsigned k = 0; k < threads; ++k)
-    pool.emplace_back([&, k] {
-      for (size_t i = k; i < rays.size(); i += threads) hits[i] = trace_reference(positions, rays[i]);
-    });
-  for (auto& t : pool) t.join();
+  parallel_for_interleaved(rays.size(), threads, [&](size_t i) { hits[i] = trace_reference(positions, rays[i]); });
   return hits;
 }
 

@@ -10,10 +10,10 @@
 //  * a subtree is pruned only when its padded entry t is strictly beyond the
 //    best hit, so an equal-t hit with a lower id is still found.
 #include <array>
-#include <thread>
 
 #include "check.hpp"
 #include "ref/brute_force.hpp"
+#include "util/parallel_for.hpp"
 
 namespace vkrt {
 namespace {
@@ -91,13 +91,7 @@ RefHit ReferenceBvh::trace(const Ray& ray) const {
 
 std::vector<RefHit> ReferenceBvh::trace_all(std::span<const Ray> rays, unsigned threads) const {
   std::vector<RefHit> hits(rays.size());
-  threads = std::max(1u, threads);
-  std::vector<std::thread> pool;
-  for (unsigned k = 0; k < threads; ++k)
-    pool.emplace_back([&, k] {
-      for (size_t i = k; i < rays.size(); i += threads) hits[i] = trace(rays[i]);
-    });
-  for (auto& t : pool) t.join();
+  parallel_for_interleaved(rays.size(), threads, [&](size_t i) { hits[i] = trace(rays[i]); });
   return hits;
 }
 

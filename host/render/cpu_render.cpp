@@ -1,12 +1,11 @@
 #include "render/cpu_render.hpp"
 
-#include <thread>
-
 #include "camera.h"
 #include "gpu/render_pass.hpp"
 #include "filter.h"
 #include "sampling.h"
 #include "shading.h"
+#include "util/parallel_for.hpp"
 
 namespace vkrt {
 
@@ -122,31 +121,22 @@ CpuRender render_reference(const Scene& scene, const gpu::RenderParams& p, const
   out.centre_hits.resize(pixels);
   out.ambiguous.assign(pixels, 0);
   out.lit.assign(pixels, 0.0f);
-  auto render_rows = [&](unsigned first_row, unsigned step) {
-    for (uint32_t y = first_row; y < p.height; y += step)
-      for (uint32_t x = 0; x < p.width; ++x) {
-        size_t i = size_t(y) * p.width + x;
-        glm::uvec2 pixel(x, y);
-        SampleShader shader(scene, p, bvh, options);
-        glm::vec4 sums(0.0f);
-        for (uint32_t k = 0; k < p.spp; ++k) {
-          glm::vec2 offset =
-              gpu::filter_offset(p.filter_kind, gpu::sample_point(p.sampler_kind, p.seed, pixel, k, p.spp, 0));
-          float w = gpu::filter_weight(p.filter_kind, offset);
-          glm::vec3 c = shader.colour(camera_ray(p, glm::vec2(pixel) + 0.5f + offset), pixel, k);
-          sums += glm::vec4(w * c, w);
-        }
-        out.image.pixels[i] = glm::vec4(glm::vec3(sums) / sums.w, 1.0f);
-        out.centre_hits[i] = bvh.trace(camera_ray(p, x, y));
-        out.ambiguous[i] = shader.ambiguous;
-        out.lit[i] = shader.lit_sum / float(p.spp);
-      }
-  };
-  unsigned threads = std::max(1u, options.threads);
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(render_rows, t, threads);
-  render_rows(0, threads);
-  for (std::thread& t : pool) t.join();
+  parallel_for_interleaved(pixels, options.threads, [&](size_t i) {
+    glm::uvec2 pixel(uint32_t(i % p.width), uint32_t(i / p.width));
+    SampleShader shader(scene, p, bvh, options);
+    glm::vec4 sums(0.0f);
+    for (uint32_t k = 0; k < p.spp; ++k) {
+      glm::vec2 offset =
+          gpu::filter_offset(p.filter_kind, gpu::sample_point(p.sampler_kind, p.seed, pixel, k, p.spp, 0));
+      float w = gpu::filter_weight(p.filter_kind, offset);
+      glm::vec3 c = shader.colour(camera_ray(p, glm::vec2(pixel) + 0.5f + offset), pixel, k);
+      sums += glm::vec4(w * c, w);
+    }
+    out.image.pixels[i] = glm::vec4(glm::vec3(sums) / sums.w, 1.0f);
+    out.centre_hits[i] = bvh.trace(camera_ray(p, pixel.x, pixel.y));
+    out.ambiguous[i] = shader.ambiguous;
+    out.lit[i] = shader.lit_sum / float(p.spp);
+  });
   return out;
 }
 

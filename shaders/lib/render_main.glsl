@@ -40,6 +40,7 @@ layout(push_constant, std430) uniform Push { RenderPush push; };
 
 #include "common.glsl"
 #include "traverse.glsl"
+#include "atomic_add64.glsl"
 
 // Per-invocation counters, added to `stats` once at the end.
 uint g_nodes = 0u, g_tris = 0u, g_shadow = 0u, g_ao = 0u, g_overflows = 0u;
@@ -131,13 +132,6 @@ AovPixel centre_aov(uvec2 pixel) {
   }
   return a;
 }
-
-// 64-bit sum kept as a lo/hi pair: carry into hi when lo wraps.
-#define ADD64(lo, hi, value)                    \
-  {                                             \
-    uint old_ = atomicAdd(lo, value);           \
-    if (old_ + (value) < old_) atomicAdd(hi, 1u); \
-  }
 
 void record_stats(uint primary) {
   uint p = subgroupAdd(primary), s = subgroupAdd(g_shadow), a = subgroupAdd(g_ao);

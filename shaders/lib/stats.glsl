@@ -4,6 +4,7 @@
 #ifndef VKRT_STATS_GLSL
 #define VKRT_STATS_GLSL
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#include "atomic_add64.glsl"
 
 void record_traversal_stats(TraversalResult r, bool in_range) {
   uint overflows = subgroupAdd(in_range && r.stack_overflow ? 1u : 0u);
@@ -11,10 +12,8 @@ void record_traversal_stats(TraversalResult r, bool in_range) {
   uint tris = subgroupAdd(in_range ? r.tris_tested : 0u);
   if (subgroupElect()) {
     if (overflows != 0u) atomicAdd(stats.stack_overflows, overflows);
-    uint old_nodes = atomicAdd(stats.nodes_visited_lo, nodes);
-    if (old_nodes + nodes < old_nodes) atomicAdd(stats.nodes_visited_hi, 1u);
-    uint old_tris = atomicAdd(stats.tris_tested_lo, tris);
-    if (old_tris + tris < old_tris) atomicAdd(stats.tris_tested_hi, 1u);
+    ADD64(stats.nodes_visited_lo, stats.nodes_visited_hi, nodes);
+    ADD64(stats.tris_tested_lo, stats.tris_tested_hi, tris);
   }
 }
 

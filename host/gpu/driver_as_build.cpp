@@ -26,7 +26,6 @@ struct AsFunctions {
   PFN_vkCreateAccelerationStructureKHR create = nullptr;
   PFN_vkDestroyAccelerationStructureKHR destroy = nullptr;
   PFN_vkCmdBuildAccelerationStructuresKHR cmd_build = nullptr;
-  PFN_vkGetBufferDeviceAddress buffer_address = nullptr;
   PFN_vkGetAccelerationStructureDeviceAddressKHR as_address = nullptr;
 
   explicit AsFunctions(VkDevice device) {
@@ -34,7 +33,6 @@ struct AsFunctions {
     create = load<PFN_vkCreateAccelerationStructureKHR>(device, "vkCreateAccelerationStructureKHR");
     destroy = load<PFN_vkDestroyAccelerationStructureKHR>(device, "vkDestroyAccelerationStructureKHR");
     cmd_build = load<PFN_vkCmdBuildAccelerationStructuresKHR>(device, "vkCmdBuildAccelerationStructuresKHR");
-    buffer_address = load<PFN_vkGetBufferDeviceAddress>(device, "vkGetBufferDeviceAddress");
     as_address = load<PFN_vkGetAccelerationStructureDeviceAddressKHR>(device, "vkGetAccelerationStructureDeviceAddressKHR");
   }
 
@@ -44,58 +42,6 @@ struct AsFunctions {
     if (!fn) throw Error(std::string("vkGetDeviceProcAddr returned no ") + name);
     return fn;
   }
-};
-
-// A buffer whose memory is allocated with VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT.
-class AddressedBuffer {
- public:
-  AddressedBuffer(Context& context, const AsFunctions& fn, VkDeviceSize bytes, VkBufferUsageFlags usage)
-      : device_(context.device()) {
-    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    info.size = std::max<VkDeviceSize>(bytes, 16);
-    info.usage = usage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
-    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
-
-    VkMemoryRequirements req{};
-    vkGetBufferMemoryRequirements(device_, buffer_, &req);
-    VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
-    flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.pNext = &flags;
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = context.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VkResult result = vkAllocateMemory(device_, &alloc, nullptr, &memory_);
-    if (result != VK_SUCCESS) {
-      release();
-      if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-        throw Error("out of memory allocating an acceleration-structure buffer of " + std::to_string(bytes) +
-                    " bytes");
-      VK_CHECK(result);
-    }
-    VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
-    VkBufferDeviceAddressInfo address{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
-    address.buffer = buffer_;
-    address_ = fn.buffer_address(device_, &address);
-  }
-  ~AddressedBuffer() { release(); }
-  AddressedBuffer(const AddressedBuffer&) = delete;
-  AddressedBuffer& operator=(const AddressedBuffer&) = delete;
-
-  VkBuffer get() const { return buffer_; }
-  VkDeviceAddress address() const { return address_; }
-
- private:
-  void release() {
-    if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
-    if (memory_) vkFreeMemory(device_, memory_, nullptr);
-    buffer_ = VK_NULL_HANDLE;
-    memory_ = VK_NULL_HANDLE;
-  }
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
-  VkDeviceAddress address_ = 0;
 };
 
 uint64_t align_up(uint64_t value, uint64_t alignment) {
@@ -113,24 +59,26 @@ void build_barrier(VkCommandBuffer cmd, VkPipelineStageFlags src_stage, VkAccess
 }
 
 
-// A device-local addressed buffer holding a copy of `bytes` from the host.
-std::unique_ptr<AddressedBuffer> upload_addressed(Context& context, const AsFunctions& fn, const void* data,
-                                                  VkDeviceSize bytes, VkBufferUsageFlags usage) {
-  auto buffer = std::make_unique<AddressedBuffer>(context, fn, bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-  Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::HostVisible);
-  std::memcpy(staging.mapped(), data, bytes);
-  context.submit_and_wait([&](VkCommandBuffer cmd) {
-    VkBufferCopy region{0, 0, bytes};
-    vkCmdCopyBuffer(cmd, staging.get(), buffer->get(), 1, &region);
-    build_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
-  });
+// A device-local buffer reached by device address, holding a copy of
+// `bytes` from the host, visible to acceleration-structure builds.
+Buffer upload_addressed(Context& context, const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage) {
+  Buffer buffer(context, bytes, usage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                MemoryKind::DeviceLocal);
+  upload_bytes(context, buffer, data, bytes);
+  context.submit_and_wait(
+      [&](VkCommandBuffer cmd) { build_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT); });
   return buffer;
+}
+
+// A device-local buffer reached by device address (structure storage, scratch).
+Buffer addressed_buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage) {
+  return Buffer(context, bytes, usage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, MemoryKind::DeviceLocal);
 }
 
 // One acceleration structure (BLAS or TLAS): storage, handle, scratch and
 // the build info that refers to them.
 struct Structure {
-  std::unique_ptr<AddressedBuffer> storage, scratch;
+  Buffer storage, scratch;
   UniqueHandle<VkAccelerationStructureKHR> handle;
   VkAccelerationStructureGeometryKHR geometry{VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_KHR};
   VkAccelerationStructureBuildGeometryInfoKHR build{VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_BUILD_GEOMETRY_INFO_KHR};
@@ -147,20 +95,19 @@ struct Structure {
     build.geometryCount = 1;
     build.pGeometries = &geometry;
     fn.get_build_sizes(device, VK_ACCELERATION_STRUCTURE_BUILD_TYPE_DEVICE_KHR, &build, &count, &sizes);
-    storage = std::make_unique<AddressedBuffer>(context, fn, sizes.accelerationStructureSize,
-                                                VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_STORAGE_BIT_KHR);
+    storage = addressed_buffer(context, sizes.accelerationStructureSize,
+                               VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_STORAGE_BIT_KHR);
     VkAccelerationStructureCreateInfoKHR create{VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_CREATE_INFO_KHR};
-    create.buffer = storage->get();
+    create.buffer = storage.get();
     create.size = sizes.accelerationStructureSize;
     create.type = type;
     VkAccelerationStructureKHR h = VK_NULL_HANDLE;
     VK_CHECK(fn.create(device, &create, nullptr, &h));
     handle = UniqueHandle<VkAccelerationStructureKHR>(
         h, [device, destroy = fn.destroy](VkAccelerationStructureKHR x) { destroy(device, x, nullptr); });
-    scratch = std::make_unique<AddressedBuffer>(context, fn, sizes.buildScratchSize + scratch_alignment,
-                                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    scratch = addressed_buffer(context, sizes.buildScratchSize + scratch_alignment, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     build.dstAccelerationStructure = handle.get();
-    build.scratchData.deviceAddress = align_up(scratch->address(), scratch_alignment);
+    build.scratchData.deviceAddress = align_up(scratch.device_address(), scratch_alignment);
     range.primitiveCount = count;
   }
 
@@ -170,6 +117,15 @@ struct Structure {
     fn.cmd_build(cmd, 1, &build, &ranges);
   }
 };
+
+VkPhysicalDeviceAccelerationStructurePropertiesKHR as_properties(Context& context) {
+  VkPhysicalDeviceAccelerationStructurePropertiesKHR as_props{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_PROPERTIES_KHR};
+  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  props.pNext = &as_props;
+  vkGetPhysicalDeviceProperties2(context.physical_device(), &props);
+  return as_props;
+}
 
 }  // namespace
 
@@ -183,11 +139,7 @@ std::optional<std::string> driver_as_unavailable(Context& context, size_t triang
     return why;
   }
   if (triangles == 0) return "no triangles to build";
-  VkPhysicalDeviceAccelerationStructurePropertiesKHR as_props{
-      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_PROPERTIES_KHR};
-  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
-  props.pNext = &as_props;
-  vkGetPhysicalDeviceProperties2(context.physical_device(), &props);
+  const VkPhysicalDeviceAccelerationStructurePropertiesKHR as_props = as_properties(context);
   if (triangles > as_props.maxPrimitiveCount)
     return "the scene has " + std::to_string(triangles) + " triangles, more than the device's " +
            "maxPrimitiveCount of " + std::to_string(as_props.maxPrimitiveCount);
@@ -198,7 +150,7 @@ struct DriverAccelerationStructure::State {
   Context& context;
   AsFunctions fn;
   uint64_t scratch_alignment = 1;
-  std::unique_ptr<AddressedBuffer> vertices, instances;
+  Buffer vertices, instances;
   Structure blas, tlas;
   bool blas_built = false, tlas_built = false;
   std::unique_ptr<ComputePipeline> pipeline;
@@ -211,22 +163,18 @@ DriverAccelerationStructure::DriverAccelerationStructure(Context& context, std::
   if (auto why = driver_as_unavailable(context, positions.size() / 3)) throw Error(*why);
   s_ = std::make_unique<State>(context);
   State& s = *s_;
-  VkPhysicalDeviceAccelerationStructurePropertiesKHR as_props{
-      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_PROPERTIES_KHR};
-  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
-  props.pNext = &as_props;
-  vkGetPhysicalDeviceProperties2(context.physical_device(), &props);
+  const VkPhysicalDeviceAccelerationStructurePropertiesKHR as_props = as_properties(context);
   s.scratch_alignment = std::max<uint64_t>(as_props.minAccelerationStructureScratchOffsetAlignment, 1);
 
   // ---- the vertices, device local, uploaded through a staging buffer ----
-  s.vertices = upload_addressed(context, s.fn, positions.data(), positions.size_bytes(),
+  s.vertices = upload_addressed(context, positions.data(), positions.size_bytes(),
                                 VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR);
   s.blas.geometry.geometryType = VK_GEOMETRY_TYPE_TRIANGLES_KHR;
   s.blas.geometry.flags = VK_GEOMETRY_OPAQUE_BIT_KHR;
   auto& tri = s.blas.geometry.geometry.triangles;
   tri.sType = VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_TRIANGLES_DATA_KHR;
   tri.vertexFormat = VK_FORMAT_R32G32B32_SFLOAT;
-  tri.vertexData.deviceAddress = s.vertices->address();
+  tri.vertexData.deviceAddress = s.vertices.device_address();
   tri.vertexStride = sizeof(glm::vec3);
   tri.maxVertex = uint32_t(positions.size() - 1);
   tri.indexType = VK_INDEX_TYPE_NONE_KHR;
@@ -284,13 +232,13 @@ TraceResult DriverAccelerationStructure::trace(std::span<const Ray> rays, bool a
     instance.mask = 0xFF;
     instance.flags = VK_GEOMETRY_INSTANCE_TRIANGLE_FACING_CULL_DISABLE_BIT_KHR;
     instance.accelerationStructureReference = s.fn.as_address(context.device(), &address);
-    s.instances = upload_addressed(context, s.fn, &instance, sizeof(instance),
+    s.instances = upload_addressed(context, &instance, sizeof(instance),
                                    VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR);
     s.tlas.geometry.geometryType = VK_GEOMETRY_TYPE_INSTANCES_KHR;
     s.tlas.geometry.flags = VK_GEOMETRY_OPAQUE_BIT_KHR;
     s.tlas.geometry.geometry.instances.sType = VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_INSTANCES_DATA_KHR;
     s.tlas.geometry.geometry.instances.arrayOfPointers = VK_FALSE;
-    s.tlas.geometry.geometry.instances.data.deviceAddress = s.instances->address();
+    s.tlas.geometry.geometry.instances.data.deviceAddress = s.instances.device_address();
     s.tlas.create(context, s.fn, VK_ACCELERATION_STRUCTURE_TYPE_TOP_LEVEL_KHR,
                   VK_BUILD_ACCELERATION_STRUCTURE_PREFER_FAST_TRACE_BIT_KHR, 1, s.scratch_alignment);
     context.submit_and_wait([&](VkCommandBuffer cmd) {

@@ -8,7 +8,8 @@ namespace vkrt {
 
 Buffer::Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryKind kind)
     : device_(context.device()), size_(bytes) {
-  if (bytes > context.info().max_storage_buffer_range && (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT))
+  const bool addressed = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
+  if (bytes > context.info().max_storage_buffer_range && (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && !addressed)
     throw Error("buffer of " + std::to_string(bytes) + " bytes exceeds the device's maxStorageBufferRange of " +
                 std::to_string(context.info().max_storage_buffer_range));
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
@@ -19,7 +20,10 @@ Buffer::Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, M
 
   VkMemoryRequirements req{};
   vkGetBufferMemoryRequirements(device_, buffer_, &req);
+  VkMemoryAllocateFlagsInfo address_flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+  address_flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.pNext = addressed ? &address_flags : nullptr;
   alloc.allocationSize = req.size;
   alloc.memoryTypeIndex =
       kind == MemoryKind::DeviceLocal
@@ -41,6 +45,11 @@ Buffer::Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, M
     release();  // the destructor does not run for a throwing constructor
     VK_CHECK(bound);
   }
+  if (addressed) {
+    VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+    info.buffer = buffer_;
+    address_ = vkGetBufferDeviceAddress(device_, &info);
+  }
 }
 
 Buffer::~Buffer() { release(); }
@@ -55,6 +64,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
     memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
     size_ = std::exchange(other.size_, 0);
     mapped_ = std::exchange(other.mapped_, nullptr);
+    address_ = std::exchange(other.address_, 0);
   }
   return *this;
 }
@@ -66,6 +76,7 @@ void Buffer::release() {
   buffer_ = VK_NULL_HANDLE;
   memory_ = VK_NULL_HANDLE;
   mapped_ = nullptr;
+  address_ = 0;
 }
 
 void upload_bytes(Context& context, const Buffer& dst, const void* data, VkDeviceSize bytes) {

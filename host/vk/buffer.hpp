@@ -18,6 +18,9 @@ class Buffer {
  public:
   Buffer() = default;
   // A zero-byte request allocates a 16-byte buffer so that it can be bound.
+  // With VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT in `usage` the memory is
+  // allocated for device addresses (device_address()); such buffers are
+  // reached by address, not bound, so maxStorageBufferRange does not limit them.
   Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryKind kind);
   ~Buffer();
   Buffer(Buffer&& other) noexcept;
@@ -28,6 +31,7 @@ class Buffer {
   VkBuffer get() const { return buffer_; }
   VkDeviceSize size() const { return size_; }
   void* mapped() const { return mapped_; }  // HostVisible only
+  VkDeviceAddress device_address() const { return address_; }  // SHADER_DEVICE_ADDRESS usage only
 
  private:
   void release();
@@ -36,6 +40,7 @@ class Buffer {
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   VkDeviceSize size_ = 0;
   void* mapped_ = nullptr;
+  VkDeviceAddress address_ = 0;
 };
 
 inline constexpr VkBufferUsageFlags STORAGE_USAGE = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |

@@ -1,5 +1,8 @@
 #include "cli/args.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 #include <cstdlib>
 
 #include "check.hpp"
@@ -43,6 +46,19 @@ uint32_t Args::uint_or(const std::string& name, uint32_t fallback, uint32_t min,
     throw Error("option " + name + " must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
                 "], got '" + *v + "'");
   return uint32_t(n);
+}
+
+float Args::float_or(const std::string& name, float fallback, float min, float max) const {
+  auto v = value(name);
+  if (!v) return fallback;
+  char* end = nullptr;
+  float x = std::strtof(v->c_str(), &end);
+  if (v->empty() || *end != '\0' || !std::isfinite(x) || x < min || x > max) {
+    char range[64];
+    std::snprintf(range, sizeof range, "[%g, %g]", double(min), double(max));
+    throw Error("option " + name + " must be a number in " + range + ", got '" + *v + "'");
+  }
+  return x;
 }
 
 }  // namespace vkrt::cli

@@ -19,6 +19,8 @@ class Args {
   std::optional<std::string> value(const std::string& name) const;
   std::string value_or(const std::string& name, const std::string& fallback) const;
   uint32_t uint_or(const std::string& name, uint32_t fallback, uint32_t min, uint32_t max) const;
+  // A finite number in [min, max].
+  float float_or(const std::string& name, float fallback, float min, float max) const;
 
  private:
   std::vector<std::string> positional_;

@@ -29,12 +29,7 @@ RenderSettings parse_settings(const Args& args) {
   s.filter = parse_filter(args.value_or("--filter", "gaussian"));
   s.seed = args.uint_or("--seed", 1, 0, UINT32_MAX);
   s.ao_samples = args.uint_or("--ao", 0, 0, 1024);
-  if (auto d = args.value("--ao-distance")) {
-    char* end = nullptr;
-    s.ao_distance = std::strtof(d->c_str(), &end);
-    if (end == d->c_str() || *end || !(s.ao_distance > 0.0f) || !std::isfinite(s.ao_distance))
-      throw Error("--ao-distance must be a positive number, not '" + *d + "'");
-  }
+  s.ao_distance = args.float_or("--ao-distance", 0.0f, 1e-30f, 1e30f);  // absent: 0, the default distance
   s.shadows = !args.flag("--no-shadows");
   return s;
 }
@@ -52,7 +47,7 @@ int run_render(int argc, char** argv) {
   RenderSettings settings = parse_settings(args);
   std::vector<Aov> aovs = parse_aovs(args.value_or("--aov", ""));
   settings.aovs = !aovs.empty();
-  ToneMap tone = parse_tone_map(args.value_or("--tonemap", "clamp"), args.value_or("--exposure", "0"));
+  ToneMap tone{parse_tone_curve(args.value_or("--tonemap", "clamp")), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
   check_image_path(output);
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
 

@@ -184,7 +184,6 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
       out.dispatches++;
       state.samples_done += uint64_t(invocations) * push.sample_count;
       state.rays_done = state.samples_done * rays_per_sample(params);
-      state.gpu_ms = out.gpu_ms;
       state.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       if (progress) progress(state);
     }

@@ -55,7 +55,6 @@ struct RenderProgress {
   uint64_t samples_done = 0;   // camera samples (pixels x spp) so far
   uint64_t samples_total = 0;
   double elapsed_ms = 0;       // wall time since the render started
-  double gpu_ms = 0;           // GPU time of the dispatches so far
   uint64_t rays_done = 0;      // estimate: camera samples x rays per sample traced so far
 };
 

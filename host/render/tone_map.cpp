@@ -1,7 +1,6 @@
 #include "render/tone_map.hpp"
 
 #include <cmath>
-#include <cstdlib>
 
 #include "check.hpp"
 #include "image/image.hpp"
@@ -15,16 +14,10 @@ std::string extension(const std::string& path) {
 }
 }  // namespace
 
-ToneMap parse_tone_map(const std::string& curve, const std::string& exposure) {
-  ToneMap t;
-  if (curve == "clamp") t.curve = ToneMap::Clamp;
-  else if (curve == "reinhard") t.curve = ToneMap::Reinhard;
-  else throw Error("unknown tone curve '" + curve + "' (clamp, reinhard)");
-  char* end = nullptr;
-  t.exposure = std::strtof(exposure.c_str(), &end);
-  if (end == exposure.c_str() || *end || !std::isfinite(t.exposure) || std::abs(t.exposure) > 64.0f)
-    throw Error("--exposure must be a number of stops in [-64, 64], not '" + exposure + "'");
-  return t;
+ToneMap::Curve parse_tone_curve(const std::string& curve) {
+  if (curve == "clamp") return ToneMap::Clamp;
+  if (curve == "reinhard") return ToneMap::Reinhard;
+  throw Error("unknown tone curve '" + curve + "' (clamp, reinhard)");
 }
 
 Image apply_tone_map(const Image& linear, const ToneMap& tone) {

@@ -12,8 +12,8 @@ struct ToneMap {
   float exposure = 0.0f;                         // stops: colours are scaled by 2^exposure
 };
 
-// Parses "clamp" / "reinhard" and an exposure in stops; throws vkrt::Error.
-ToneMap parse_tone_map(const std::string& curve, const std::string& exposure);
+// Parses "clamp" / "reinhard"; throws vkrt::Error.
+ToneMap::Curve parse_tone_curve(const std::string& curve);
 
 Image apply_tone_map(const Image& linear, const ToneMap& tone);
 

@@ -79,7 +79,8 @@ struct KeyReader {
     if (k.contains("up")) key.up = vec3(k["up"], where + ".up");
     if (k.contains("yfov_deg")) {
       float degrees = number(k["yfov_deg"], where + ".yfov_deg");
-      if (!(degrees > 0.0f && degrees < 180.0f)) fail(where + ".yfov_deg", "must be in (0, 180), got " + shown(k["yfov_deg"]));
+      if (!(degrees > 0.0f && degrees < 180.0f))
+        fail(where + ".yfov_deg", "must be in (0, 180), got " + shown(k["yfov_deg"]));
       key.yfov = glm::radians(degrees);
     }
     check_directions(key, where);

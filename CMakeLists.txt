@@ -34,7 +34,7 @@ add_custom_target(vkrt_default_scene DEPENDS ${VKRT_DEFAULT_SCENE_HEADER})
 # ---- vkrt_core: everything but the command line ----------------------------
 file(GLOB_RECURSE VKRT_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/host/*.cpp)
-list(FILTER VKRT_CORE_SOURCES EXCLUDE REGEX "/host/cli/")
+list(FILTER VKRT_CORE_SOURCES EXCLUDE REGEX "/host/(cli|view)/")
 # Embree 3 (Debian: libembree-dev), the CPU reference of `vkrt bench`: only
 # when found (VKRT_HAVE_EMBREE). find_path/find_library rather than
 # find_package(embree): the package's config file requires TBB's CMake files,
@@ -64,10 +64,24 @@ add_dependencies(vkrt_core vkrt_default_scene)
 target_compile_definitions(vkrt_core PUBLIC GLM_FORCE_XYZW_ONLY)
 target_compile_options(vkrt_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 
+# ---- vkrt_view: the windowed front end (GLFW + Dear ImGui) -----------------
+# Kept out of vkrt_core and the test binary: only the vkrt command links it.
+# Dear ImGui from Debian's libimgui-dev (1.86): headers in /usr/include/imgui,
+# the core and the GLFW and Vulkan backends in libimgui.a.
+find_package(glfw3 REQUIRED)
+find_path(IMGUI_INCLUDE imgui.h PATHS /usr/include/imgui REQUIRED)
+find_library(IMGUI_LIBRARY NAMES libimgui.a imgui REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED)  # libimgui.a uses Debian's libstb (stb_truetype, stb_rect_pack)
+file(GLOB VKRT_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/view/*.cpp)
+add_library(vkrt_view STATIC ${VKRT_VIEW_SOURCES})
+target_include_directories(vkrt_view PRIVATE ${IMGUI_INCLUDE})
+target_link_libraries(vkrt_view PUBLIC vkrt_core glfw ${IMGUI_LIBRARY} ${STB_LIBRARY})
+target_compile_options(vkrt_view PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+
 # ---- the vkrt command ------------------------------------------------------
 file(GLOB VKRT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
 add_executable(vkrt ${VKRT_CLI_SOURCES})
-target_link_libraries(vkrt PRIVATE vkrt_core)
+target_link_libraries(vkrt PRIVATE vkrt_core vkrt_view)
 target_compile_options(vkrt PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 
 # ---- tests -----------------------------------------------------------------

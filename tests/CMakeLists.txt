@@ -10,6 +10,8 @@ target_compile_definitions(vkrt_tests PRIVATE
   VKRT_BINARY="$<TARGET_FILE:vkrt>")
 add_dependencies(vkrt_tests vkrt)
 # Tests run with the validation layers on; any validation message fails them.
+# A test that calls GTEST_SKIP (no shared scenes, no display, no ray query)
+# is reported by ctest as skipped, with its reason in the output.
 gtest_discover_tests(vkrt_tests
-  PROPERTIES ENVIRONMENT "VKRT_VALIDATION=1"
+  PROPERTIES ENVIRONMENT "VKRT_VALIDATION=1" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
   DISCOVERY_TIMEOUT 60)

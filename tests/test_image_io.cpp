@@ -1,6 +1,7 @@
 // Image files: PFM and EXR round trips are exact for float, PNG within one
 // 8-bit sRGB step; the byte layout of our PFM; the extension dispatch; and
 // every reader's errors name the file and the problem.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -166,6 +167,31 @@ TEST(ImageFile, WriteErrorsNameTheFile) {
     std::string path = "/nonexistent-dir/x" + ext;
     expect_error([&] { write_image(path, image); }, {path});
   }
+}
+
+// The 8-bit sRGB encoding rounds the exact transfer function: threshold k
+// is the first float that encodes to k + 1, the float below it to k (the
+// exact function in double, as a second implementation of IEC 61966-2-1).
+TEST(ImageFile, Srgb8ThresholdsRoundTheExactTransferFunction) {
+  auto exact_code = [](float x) {
+    double c = std::clamp(double(x), 0.0, 1.0);
+    double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+    return int(std::floor(s * 255.0 + 0.5));
+  };
+  const auto& t = srgb8_thresholds();
+  for (int k = 0; k < 255; ++k) {
+    EXPECT_EQ(linear_to_srgb8(t[size_t(k)]), k + 1) << k;
+    EXPECT_EQ(linear_to_srgb8(std::nextafter(t[size_t(k)], 0.0f)), k) << k;
+    EXPECT_EQ(exact_code(t[size_t(k)]), k + 1) << k;
+    EXPECT_EQ(exact_code(std::nextafter(t[size_t(k)], 0.0f)), k) << k;
+    if (k > 0) EXPECT_LT(t[size_t(k) - 1], t[size_t(k)]);
+  }
+  EXPECT_EQ(linear_to_srgb8(0.0f), 0);
+  EXPECT_EQ(linear_to_srgb8(-1.0f), 0);
+  EXPECT_EQ(linear_to_srgb8(std::nanf("")), 0);
+  EXPECT_EQ(linear_to_srgb8(1.0f), 255);
+  EXPECT_EQ(linear_to_srgb8(1e30f), 255);
+  for (int i = 0; i <= 1000; ++i) EXPECT_EQ(linear_to_srgb8(i / 1000.0f), exact_code(i / 1000.0f)) << i;
 }
 
 }  // namespace

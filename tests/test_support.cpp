@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <random>
@@ -120,15 +121,46 @@ std::vector<glm::vec3> split_square(uint32_t points, uint32_t seed, glm::vec3 of
   return p;
 }
 
-RunResult run_vkrt(const std::string& args) {
-  std::string command = std::string(VKRT_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+namespace {
+RunResult run_command(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return {-1, "popen failed"};
   std::string output;
   char buffer[4096];
   while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
   int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+}  // namespace
+
+RunResult run_vkrt(const std::string& args) { return run_command(std::string(VKRT_BINARY) + " " + args); }
+
+RunResult run_vkrt_with_env(const std::string& env, const std::string& args) {
+  return run_command("env " + env + " " + std::string(VKRT_BINARY) + " " + args);
+}
+
+const DisplayRunner& display_runner() {
+  static const DisplayRunner runner = [] {
+    DisplayRunner r;
+    const char* x = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((x && *x) || (wayland && *wayland)) {
+      r.available = true;
+      return r;
+    }
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
+      r.why = "no DISPLAY or WAYLAND_DISPLAY and no xvfb-run (tools/setup installs xvfb and xauth)";
+      return r;
+    }
+    r.available = true;
+    r.prefix = "xvfb-run -a -n " + std::to_string(100 + getpid() % 800) + " -s '-screen 0 1280x1024x24 -nolisten tcp' ";
+    return r;
+  }();
+  return runner;
+}
+
+RunResult run_vkrt_windowed(const std::string& args) {
+  return run_command(display_runner().prefix + std::string(VKRT_BINARY) + " " + args);
 }
 
 std::string temp_path(const std::string& name) {

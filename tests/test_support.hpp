@@ -58,6 +58,20 @@ struct RunResult {
   std::string output;  // stdout and stderr
 };
 RunResult run_vkrt(const std::string& args);
+// The same with env(1) arguments before it (e.g. "-u DISPLAY").
+RunResult run_vkrt_with_env(const std::string& env, const std::string& args);
+
+// Windowed commands (vkrt view): run directly when DISPLAY or
+// WAYLAND_DISPLAY is set, else under xvfb-run (a private X server, its
+// number chosen from this process's id so that parallel tests do not
+// collide). `available` is false, with the reason, when neither works.
+struct DisplayRunner {
+  bool available = false;
+  std::string prefix;  // put before the vkrt binary
+  std::string why;
+};
+const DisplayRunner& display_runner();
+RunResult run_vkrt_windowed(const std::string& args);
 
 // A path in this test process's own temporary folder (created on first use).
 std::string temp_path(const std::string& name);

@@ -20,17 +20,19 @@ namespace vkrt::cli {
 
 namespace {
 
+// Every default is RenderSettings' (render_settings.hpp), shared with vkrt view.
 RenderSettings parse_settings(const Args& args) {
   RenderSettings s;
-  s.width = args.uint_or("--width", 512, 1, 16384);
-  s.height = args.uint_or("--height", 512, 1, 16384);
-  s.spp = args.uint_or("--spp", 16, 1, 1u << 20);
-  s.sampler = parse_sampler(args.value_or("--sampler", "sobol"));
-  s.filter = parse_filter(args.value_or("--filter", "gaussian"));
-  s.seed = args.uint_or("--seed", 1, 0, UINT32_MAX);
-  s.ao_samples = args.uint_or("--ao", 0, 0, 1024);
-  s.ao_distance = args.float_or("--ao-distance", 0.0f, 1e-30f, 1e30f);  // absent: 0, the default distance
+  s.width = args.uint_or("--width", s.width, 1, 16384);
+  s.height = args.uint_or("--height", s.height, 1, 16384);
+  s.spp = args.uint_or("--spp", s.spp, 1, 1u << 20);
+  s.sampler = parse_sampler(args.value_or("--sampler", sampler_name(s.sampler)));
+  s.filter = parse_filter(args.value_or("--filter", filter_name(s.filter)));
+  s.seed = args.uint_or("--seed", s.seed, 0, UINT32_MAX);
+  s.ao_samples = args.uint_or("--ao", s.ao_samples, 0, 1024);
+  s.ao_distance = args.float_or("--ao-distance", s.ao_distance, 1e-30f, 1e30f);  // absent: 0, the default distance
   s.shadows = !args.flag("--no-shadows");
+  s.view_mode = parse_view_mode(args.value_or("--view", view_mode_name(s.view_mode)));
   return s;
 }
 
@@ -39,7 +41,7 @@ RenderSettings parse_settings(const Args& args) {
 int run_render(int argc, char** argv) {
   Args args(argc, argv, 2,
             with_common_valued({"-o", "--width", "--height", "--builder", "--spp", "--sampler", "--filter", "--seed",
-                                "--ao", "--ao-distance", "--aov", "--exposure", "--tonemap", "--json"}),
+                                "--ao", "--ao-distance", "--aov", "--exposure", "--tonemap", "--json", "--view"}),
             with_common_flags({"--no-shadows", "--quiet"}));
   if (args.positional().size() > 1) throw Error("render takes at most one scene");
   std::string scene_path = args.positional().empty() ? "" : args.positional()[0];
@@ -62,8 +64,13 @@ int run_render(int argc, char** argv) {
   RenderPass pass(context);
   ProgressBar bar(settings.spp, !args.flag("--quiet"));
   Stopwatch render_time;
+  // A PNG is the display pass's 8-bit output, as the viewer shows it.
+  bool png = is_png_path(output);
+  if (png && settings.view_mode != gpu::VIEW_SHADED)
+    throw Error("--view " + view_mode_name(settings.view_mode) + " is for vkrt view and float outputs (.exr, .pfm)");
+  gpu::DisplayPush display = tone_map_push(tone);
   RenderOutput out = pass.render(bvh.gpu, shading, params, settings.dispatch_ray_budget,
-                                 [&](const RenderProgress& p) { bar.update(p); });
+                                 [&](const RenderProgress& p) { bar.update(p); }, png ? &display : nullptr);
   bar.finish();
   double render_ms = render_time.ms();
   if (out.stats.stack_overflows)
@@ -71,7 +78,8 @@ int run_render(int argc, char** argv) {
 
   std::filesystem::path path(output);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  write_render_image(output, out.image, tone);
+  if (png) write_png_rgba8(output, out.image.width, out.image.height, out.display);
+  else write_image(output, out.image);
   for (Aov aov : aovs) {
     std::string aov_path = aov_output_path(output, aov);
     write_aov_image(aov_path, aov_image(out, aov));

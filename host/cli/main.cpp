@@ -30,9 +30,17 @@ commands:
   bench SCENE... [--builders LIST] [--rays primary,shadow,diffuse] [--reps N] [--size W[xH]] [--json FILE]
                                                   every builder, Embree and the driver's acceleration
                                                   structures on the same rays: build, trace, agreement
+  view [SCENE] [--size WxH] [--builder B] [--sampler S] [--filter F] [--spp TARGET] [--spp-per-frame N|auto]
+       [--frame-ms MS] [--present fifo|mailbox|immediate] [--view MODE] [--no-overlay] [--frames N]
+       [--warmup N] [--screenshot FILE.png] [--json FILE] [--camera-path FILE|orbit] [--script FILE]
+                                                  interactive window (GLFW, X11/Wayland): progressive
+                                                  refinement, overlay, live builder switch (docs/viewer.md);
+                                                  exit 5 when there is no display
 common options: --device NAME|INDEX, --validation (Vulkan validation layers)
 builders: lbvh (default), lbvh63, sah-sweep (or sah), sah-binned, median-object, median-spatial
 )";
+
+const auto g_process_start = std::chrono::steady_clock::now();
 
 int run(const std::string& command, int argc, char** argv) {
   try {
@@ -44,6 +52,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "bench-sort") return vkrt::cli::run_bench_sort(argc, argv);
     if (command == "compare") return vkrt::cli::run_compare(argc, argv);
     if (command == "bench") return vkrt::cli::run_bench(argc, argv);
+    if (command == "view") return vkrt::cli::run_view(argc, argv, g_process_start);
     std::cerr << "vkrt: unknown command '" << command << "'\n" << USAGE;
     return 2;
   } catch (const std::exception& e) {

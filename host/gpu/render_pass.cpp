@@ -86,7 +86,10 @@ GpuShading upload_shading(Context& context, const Scene& scene) {
 
 // --- Work split ----------------------------------------------------------------
 
-uint64_t rays_per_sample(const gpu::RenderParams& p) { return 1 + (p.shadows ? 1 : 0) + p.ao_samples; }
+uint64_t rays_per_sample(const gpu::RenderParams& p) {
+  if (p.view_mode != gpu::VIEW_SHADED) return 1;
+  return 1 + (p.shadows ? 1 : 0) + p.ao_samples;
+}
 
 RenderPlan plan_render(const gpu::RenderParams& p, uint64_t budget) {
   uint64_t samples_budget = std::max<uint64_t>(budget / rays_per_sample(p), 1);
@@ -110,24 +113,28 @@ uint64_t RenderOutput::ao_rays() const { return uint64_t(stats.ao_hi) << 32 | st
 uint64_t RenderOutput::nodes_visited() const { return uint64_t(stats.nodes_hi) << 32 | stats.nodes_lo; }
 uint64_t RenderOutput::tris_tested() const { return uint64_t(stats.tris_hi) << 32 | stats.tris_lo; }
 
-RenderPass::RenderPass(Context& context) : context_(context), variants_(4) {}
+RenderPass::RenderPass(Context& context) : context_(context), variants_(8) {}
 RenderPass::~RenderPass() = default;
 
-ComputePipeline& RenderPass::pipeline_for(const GpuShading& shading) {
-  size_t variant = (shading.has_normals() ? 1 : 0) + (shading.has_textures() ? 2 : 0);
+ComputePipeline& RenderPass::pipeline(size_t shading_variant, bool track_depth) {
+  size_t variant = shading_variant + (track_depth ? 4 : 0);
   if (!variants_[variant]) {
-    uint32_t buffers = gpu::RENDER_BASE_BINDINGS + (shading.has_normals() ? 1 : 0) + (shading.has_textures() ? 3 : 0);
+    bool normals = shading_variant & 1, textures = shading_variant & 2;
+    std::vector<VkDescriptorType> types(gpu::RENDER_BASE_BINDINGS + (normals ? 1 : 0) + (textures ? 3 : 0),
+                                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+    for (uint32_t b : {gpu::RENDER_BINDING_ACCUM, gpu::RENDER_BINDING_AOV_HIT, gpu::RENDER_BINDING_AOV_NORMAL})
+      types[b] = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     static const std::span<const uint32_t> spirv[4] = {render_spv, render_normals_spv, render_textured_spv,
                                                        render_textured_normals_spv};
-    variants_[variant] = std::make_unique<ComputePipeline>(context_, spirv[variant], buffers, sizeof(gpu::RenderPush));
+    SpecializationConstant track{gpu::RENDER_SPEC_TRACK_DEPTH, track_depth ? 1u : 0u};
+    variants_[variant] = std::make_unique<ComputePipeline>(context_, spirv[shading_variant], std::move(types),
+                                                           sizeof(gpu::RenderPush),
+                                                           std::span<const SpecializationConstant>(&track, 1));
   }
   return *variants_[variant];
 }
 
-namespace {
-
-void check_params(const gpu::RenderParams& p) {
-  uint64_t pixels = uint64_t(p.width) * p.height;
+void check_render_params(const gpu::RenderParams& p) {
   if (p.width == 0 || p.height == 0 || p.width > 16384 || p.height > 16384)
     throw Error("image size " + std::to_string(p.width) + "x" + std::to_string(p.height) +
                 " is out of range (1 to 16384 on each side)");
@@ -135,37 +142,57 @@ void check_params(const gpu::RenderParams& p) {
   if (p.ao_samples > 1024) throw Error("ambient-occlusion rays per sample must be 0 to 1024");
   if (!(p.ao_distance > 0.0f) || !std::isfinite(p.ao_distance)) throw Error("ambient-occlusion distance must be positive");
   if (p.sampler_kind > gpu::SAMPLER_SOBOL || p.filter_kind > gpu::FILTER_GAUSSIAN) throw Error("unknown sampler or filter");
-  CHECK(pixels > 0);
+  if (p.view_mode >= gpu::VIEW_MODE_COUNT) throw Error("unknown view mode " + std::to_string(p.view_mode));
 }
 
-}  // namespace
+RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, const RenderTarget& target) {
+  RenderBinding b;
+  b.shading_variant_ = (shading.has_normals() ? 1 : 0) + (shading.has_textures() ? 2 : 0);
+  b.target_ = &target;
+  b.params_ = Buffer(context_, sizeof(gpu::RenderParams), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  context_.name_object(uint64_t(b.params_.get()), VK_OBJECT_TYPE_BUFFER, "render params");
+  std::vector<Binding> bindings = {&bvh.nodes,        &bvh.triangles,       &shading.material_ids,
+                                   &shading.materials, &target.accum(),      &target.aov_hit(),
+                                   &target.aov_normal(), &target.stats(),    &b.params_};
+  if (shading.normals) bindings.emplace_back(&*shading.normals);
+  if (shading.textures)
+    bindings.insert(bindings.end(), {Binding(&*shading.texcoords), Binding(&*shading.textures),
+                                     Binding(&*shading.texels)});
+  b.set_ = pipeline(b.shading_variant_, false).bind(std::span<const Binding>(bindings));
+  return b;
+}
+
+void RenderPass::record_params(VkCommandBuffer cmd, RenderBinding& binding, const gpu::RenderParams& params) {
+  check_render_params(params);
+  CHECK_MSG(params.width <= binding.target().width() && params.height <= binding.target().height(),
+            "render parameters for a larger image than the target");
+  CHECK_MSG(!params.write_aov || binding.target().has_aovs(), "AOVs asked of a target without AOV images");
+  compute_barrier(cmd);  // dispatches reading the old parameters -> the update
+  vkCmdUpdateBuffer(cmd, binding.params_.get(), 0, sizeof params, &params);
+  compute_barrier(cmd);  // the update -> the dispatches
+  binding.view_mode_ = params.view_mode;
+}
+
+void RenderPass::record(VkCommandBuffer cmd, const RenderBinding& binding, const gpu::RenderPush& push) {
+  // The set was allocated with the layout of the non-tracking variant; the
+  // tracking variant's layout is defined identically, hence compatible.
+  const ComputePipeline& p = pipeline(binding.shading_variant_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH);
+  compute_barrier(cmd);  // the previous dispatch's sums
+  p.dispatch(cmd, binding.set_, &push, push.tile_pixels, gpu::RENDER_WORKGROUP_SIZE);
+}
 
 RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, const gpu::RenderParams& params,
-                                uint64_t budget, const std::function<void(const RenderProgress&)>& progress) {
-  check_params(params);
+                                uint64_t budget, const std::function<void(const RenderProgress&)>& progress,
+                                const gpu::DisplayPush* display) {
+  check_render_params(params);
   RenderPlan plan = plan_render(params, budget);
-  ComputePipeline& pipeline = pipeline_for(shading);
   size_t tile_pixels = plan.tile_pixels;
   size_t pixels = size_t(params.width) * params.height;
-
-  Buffer accum(context_, tile_pixels * sizeof(gpu::AccumPixel), STORAGE_USAGE, MemoryKind::DeviceLocal);
-  Buffer aov(context_, (params.write_aov ? tile_pixels : 1) * sizeof(gpu::AovPixel), STORAGE_USAGE,
-             MemoryKind::DeviceLocal);
-  Buffer stats(context_, sizeof(gpu::RenderStats), STORAGE_USAGE, MemoryKind::DeviceLocal);
-  Buffer params_buffer = make_storage_buffer(context_, std::span<const gpu::RenderParams>(&params, 1));
-  std::vector<const Buffer*> buffers = {&bvh.nodes, &bvh.triangles, &shading.material_ids, &shading.materials,
-                                        &accum, &aov, &stats, &params_buffer};
-  if (shading.normals) buffers.push_back(&*shading.normals);
-  if (shading.textures) buffers.insert(buffers.end(), {&*shading.texcoords, &*shading.textures, &*shading.texels});
-  DescriptorSet set = pipeline.bind(std::span<const Buffer* const>(buffers));
+  RenderTarget target(context_, params.width, params.height, params.write_aov != 0);
+  RenderBinding binding = bind(bvh, shading, target);
+  context_.submit_and_wait([&](VkCommandBuffer cmd) { record_params(cmd, binding, params); });
 
   RenderOutput out;
-  out.image.width = params.width;
-  out.image.height = params.height;
-  out.image.pixels.resize(pixels);
-  if (params.write_aov) out.aov.resize(pixels);
-  context_.submit_and_wait([&](VkCommandBuffer cmd) { vkCmdFillBuffer(cmd, stats.get(), 0, VK_WHOLE_SIZE, 0); });
-
   RenderProgress state;
   state.samples_total = uint64_t(pixels) * params.spp;
   auto start = std::chrono::steady_clock::now();
@@ -175,9 +202,8 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
     for (uint32_t s0 = 0; s0 < params.spp; s0 += plan.samples_per_pass) {
       gpu::RenderPush push{uint32_t(first), invocations, s0, std::min(plan.samples_per_pass, params.spp - s0)};
       context_.submit_and_wait([&](VkCommandBuffer cmd) {
-        compute_barrier(cmd);  // the previous dispatch's sums
         timer.reset(cmd);
-        pipeline.dispatch(cmd, set, &push, invocations, gpu::RENDER_WORKGROUP_SIZE);
+        record(cmd, binding, push);
         timer.mark(cmd, "render");
       });
       out.gpu_ms += timer.total_ms();
@@ -187,18 +213,16 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
       state.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       if (progress) progress(state);
     }
-    // The tile's weighted sums become pixels.
-    std::vector<gpu::AccumPixel> sums = download<gpu::AccumPixel>(context_, accum, invocations);
-    for (size_t i = 0; i < invocations; ++i) {
-      glm::vec4 s = sums[i].weighted;
-      out.image.pixels[first + i] = glm::vec4(glm::vec3(s) / s.w, 1.0f);
-    }
-    if (params.write_aov) {
-      std::vector<gpu::AovPixel> a = download<gpu::AovPixel>(context_, aov, invocations);
-      std::copy(a.begin(), a.end(), out.aov.begin() + ptrdiff_t(first));
-    }
   }
-  out.stats = download<gpu::RenderStats>(context_, stats, 1)[0];
+  if (display) {
+    if (!display_) display_ = std::make_unique<DisplayPass>(context_);
+    DescriptorSet set = display_->bind(target);
+    context_.submit_and_wait([&](VkCommandBuffer cmd) { display_->record(cmd, target, set, *display); });
+    out.display = target.download_display(context_);
+  }
+  out.image = target.download_linear(context_);
+  if (params.write_aov) out.aov = target.download_aov(context_);
+  out.stats = target.download_stats(context_);
   return out;
 }
 

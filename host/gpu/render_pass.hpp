@@ -1,12 +1,19 @@
 // The render pass (shaders/render*.comp): supersampled shading with hard
-// shadows and optional ambient occlusion, in bounded dispatches (row tiles x
-// sample passes), accumulated per pixel with the reconstruction filter.
+// shadows and optional ambient occlusion, in bounded dispatches (pixel
+// tiles x sample ranges), accumulated per pixel with the reconstruction
+// filter into a RenderTarget that stays on the device. The pass is
+// recordable: bind() once per scene and target, then record_params() and
+// record() into any command buffer (the viewer's frames); render() is the
+// headless loop over the same calls (vkrt render, the tests).
 #pragma once
 #include <functional>
 #include <optional>
 #include <vector>
 
+#include "display_push.h"
+#include "gpu/display_pass.hpp"
 #include "gpu/gpu_bvh.hpp"
+#include "gpu/render_target.hpp"
 #include "image/image.hpp"
 #include "ray.h"
 #include "render_push.h"
@@ -48,8 +55,11 @@ struct RenderPlan {
 inline constexpr uint32_t MAX_SAMPLES_PER_PASS = 64;
 inline constexpr uint32_t MAX_TILE_PIXELS = 1u << 20;
 RenderPlan plan_render(const gpu::RenderParams& params, uint64_t dispatch_ray_budget);
-// At most: the camera ray, a shadow ray and the AO rays.
+// At most: the camera ray, a shadow ray and the AO rays (the camera ray
+// only in the inspection view modes).
 uint64_t rays_per_sample(const gpu::RenderParams& params);
+// Throws vkrt::Error naming the parameter that is out of range.
+void check_render_params(const gpu::RenderParams& params);
 
 struct RenderProgress {
   uint64_t samples_done = 0;   // camera samples (pixels x spp) so far
@@ -61,6 +71,7 @@ struct RenderProgress {
 struct RenderOutput {
   Image image;                       // linear colour, alpha 1
   std::vector<gpu::AovPixel> aov;    // per pixel when params.write_aov
+  std::vector<uint32_t> display;     // RGBA8 of the display pass, when render() was given one
   gpu::RenderStats stats{};
   double gpu_ms = 0;                 // sum of the dispatches' timestamps
   uint64_t dispatches = 0;
@@ -72,22 +83,55 @@ struct RenderOutput {
   uint64_t tris_tested() const;
 };
 
+// What one render reads and writes, bound for the render pass: the
+// descriptor set over the BVH, the shading data and the target, and the
+// parameter buffer. Valid while they live.
+class RenderBinding {
+ public:
+  const RenderTarget& target() const { return *target_; }
+
+ private:
+  friend class RenderPass;
+  size_t shading_variant_ = 0;
+  uint32_t view_mode_ = gpu::VIEW_SHADED;  // of the last record_params
+  DescriptorSet set_;
+  Buffer params_;
+  const RenderTarget* target_ = nullptr;
+};
+
 class RenderPass {
  public:
   // Pipelines are created for the variant the shading needs, on first use.
   explicit RenderPass(Context& context);
   ~RenderPass();
 
-  // Renders params.spp samples of every pixel; `progress` (optional) is
-  // called after every dispatch. Throws vkrt::Error on invalid parameters.
+  RenderBinding bind(const GpuBvh& bvh, const GpuShading& shading, const RenderTarget& target);
+  // Records writing `params` into the binding's parameter buffer, between
+  // barriers (earlier dispatches finish reading the old parameters first).
+  // Checks them first (check_render_params) and that the image fits the
+  // target (a smaller one renders into its top-left corner: the viewer's preview).
+  void record_params(VkCommandBuffer cmd, RenderBinding& binding, const gpu::RenderParams& params);
+  // Records one dispatch: samples [push.sample_begin, + sample_count) of the
+  // pixels [push.tile_first, + tile_pixels), after a barrier on the
+  // previous dispatch's sums. The pixels' sums restart at sample_begin 0.
+  void record(VkCommandBuffer cmd, const RenderBinding& binding, const gpu::RenderPush& push);
+
+  // The headless render: params.spp samples of every pixel into a new
+  // target, one submission per dispatch of the plan; `progress` (optional)
+  // is called after every dispatch. With `display`, the display pass runs
+  // at the end and its RGBA8 image is read back too (RenderOutput::display).
+  // Throws vkrt::Error on invalid parameters.
   RenderOutput render(const GpuBvh& bvh, const GpuShading& shading, const gpu::RenderParams& params,
                       uint64_t dispatch_ray_budget = uint64_t(1) << 21,
-                      const std::function<void(const RenderProgress&)>& progress = {});
+                      const std::function<void(const RenderProgress&)>& progress = {},
+                      const gpu::DisplayPush* display = nullptr);
 
  private:
-  ComputePipeline& pipeline_for(const GpuShading& shading);
+  ComputePipeline& pipeline(size_t shading_variant, bool track_depth);
   Context& context_;
-  std::vector<std::unique_ptr<ComputePipeline>> variants_;  // index: normals + 2 * textures
+  // index: normals + 2 * textures + 4 * track_depth
+  std::vector<std::unique_ptr<ComputePipeline>> variants_;
+  std::unique_ptr<DisplayPass> display_;  // for render(), on first use
 };
 
 }  // namespace vkrt

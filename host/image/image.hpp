@@ -2,6 +2,7 @@
 // and OpenEXR (32-bit float, linear). docs/formats.md gives the layouts.
 // Every reader and writer throws vkrt::Error naming the file and the problem.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,10 +22,18 @@ struct Image {
 // The sRGB transfer function (IEC 61966-2-1), in float.
 float srgb_to_linear(float encoded);
 float linear_to_srgb(float linear);
-uint8_t linear_to_srgb8(float linear);  // clamped to [0, 1], NaN -> 0
+// The 8-bit sRGB code of a linear value, rounded from the exact transfer
+// function (clamped to [0, 1], NaN -> 0): the number of thresholds <= the
+// value. thresholds[k] is the smallest float whose exact encoding * 255 is
+// at least k + 0.5. The display pass (GPU) uses the same table, so both
+// encode every float alike.
+uint8_t linear_to_srgb8(float linear);
+const std::array<float, 255>& srgb8_thresholds();
 
 // PNG: RGBA 8-bit, colour clamped and sRGB-encoded, alpha clamped and linear.
 void write_png(const std::string& path, const Image& image);
+// PNG of already encoded pixels (RGBA8 packed as r | g << 8 | b << 16 | a << 24).
+void write_png_rgba8(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint32_t>& rgba8);
 // Any PNG stb_image reads (grey, grey+alpha, RGB, RGBA; 16-bit is reduced to
 // 8 bits); colour decoded from sRGB to linear, alpha 1 where absent.
 Image read_png(const std::string& path);

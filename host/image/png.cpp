@@ -21,9 +21,37 @@ float linear_to_srgb(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
+namespace {
+
+// The transfer function in double: the reference the thresholds round from.
+double linear_to_srgb_exact(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; }
+double srgb_to_linear_exact(double s) { return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4); }
+
+std::array<float, 255> make_srgb8_thresholds() {
+  std::array<float, 255> t{};
+  for (int k = 0; k < 255; ++k) {
+    double target = (k + 0.5) / 255.0;  // the encoded value where code k rounds up to k + 1
+    auto rounds_up = [&](float x) { return linear_to_srgb_exact(double(x)) >= target; };
+    float x = float(srgb_to_linear_exact(target));
+    // The inverse is close; step to the smallest float that rounds up.
+    while (!rounds_up(x)) x = std::nextafter(x, 2.0f);
+    while (x > 0.0f && rounds_up(std::nextafter(x, -1.0f))) x = std::nextafter(x, -1.0f);
+    t[size_t(k)] = x;
+  }
+  return t;
+}
+
+}  // namespace
+
+const std::array<float, 255>& srgb8_thresholds() {
+  static const std::array<float, 255> thresholds = make_srgb8_thresholds();
+  return thresholds;
+}
+
 uint8_t linear_to_srgb8(float linear) {
-  float c = std::isnan(linear) ? 0.0f : std::clamp(linear, 0.0f, 1.0f);
-  return uint8_t(std::lround(linear_to_srgb(c) * 255.0f));
+  if (std::isnan(linear)) return 0;
+  const auto& t = srgb8_thresholds();
+  return uint8_t(std::upper_bound(t.begin(), t.end(), linear) - t.begin());
 }
 
 void write_png(const std::string& path, const Image& image) {
@@ -38,6 +66,15 @@ void write_png(const std::string& path, const Image& image) {
     bytes[4 * i + 3] = uint8_t(std::lround(a * 255.0f));
   }
   if (!stbi_write_png(path.c_str(), int(image.width), int(image.height), 4, bytes.data(), int(image.width * 4)))
+    throw Error(path + ": cannot write PNG");
+}
+
+void write_png_rgba8(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint32_t>& rgba8) {
+  CHECK(rgba8.size() == size_t(width) * height);
+  std::vector<uint8_t> bytes(rgba8.size() * 4);
+  for (size_t i = 0; i < rgba8.size(); ++i)
+    for (int c = 0; c < 4; ++c) bytes[4 * i + size_t(c)] = uint8_t(rgba8[i] >> (8 * c));
+  if (!stbi_write_png(path.c_str(), int(width), int(height), 4, bytes.data(), int(width * 4)))
     throw Error(path + ": cannot write PNG");
 }
 

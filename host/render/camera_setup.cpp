@@ -60,6 +60,7 @@ gpu::RenderParams make_render_params(const Camera& camera, const RenderSettings&
   p.ao_distance = s.ao_distance > 0.0f ? s.ao_distance : 0.2f * (diagonal > 0.0f ? diagonal : 1.0f);
   p.shadows = s.shadows ? 1u : 0u;
   p.write_aov = s.aovs ? 1u : 0u;
+  p.view_mode = s.view_mode;
   return p;
 }
 

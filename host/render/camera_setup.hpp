@@ -16,8 +16,8 @@ Camera frame_camera(const Bounds& bounds, float yfov = 0.7854f);
 // The scene's camera if it has one, else frame_camera(scene bounds).
 Camera scene_camera(const Scene& scene);
 
-// Pinhole camera and light of a width x height image, one sample per pixel,
-// box filter, shadows on (the defaults of RenderSettings).
+// Pinhole camera and light of a width x height image, the other settings
+// RenderSettings' defaults.
 gpu::RenderParams make_render_params(const Camera& camera, uint32_t width, uint32_t height, const LightSetup& light,
                                      uint32_t node_count);
 

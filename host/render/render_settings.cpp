@@ -38,4 +38,26 @@ std::string filter_name(uint32_t filter) {
   throw Error("filter id " + std::to_string(filter) + " is not a filter");
 }
 
+namespace {
+constexpr const char* VIEW_MODE_NAMES[gpu::VIEW_MODE_COUNT] = {
+    "shaded", "base-colour", "normals", "primitive", "depth", "heat-nodes", "heat-triangles", "bvh-depth"};
+}  // namespace
+
+uint32_t parse_view_mode(const std::string& name) {
+  for (uint32_t i = 0; i < gpu::VIEW_MODE_COUNT; ++i)
+    if (name == VIEW_MODE_NAMES[i]) return i;
+  throw Error("unknown view mode '" + name + "' (" + all_view_mode_names() + ")");
+}
+
+std::string view_mode_name(uint32_t mode) {
+  if (mode >= gpu::VIEW_MODE_COUNT) throw Error("view mode id " + std::to_string(mode) + " is not a view mode");
+  return VIEW_MODE_NAMES[mode];
+}
+
+std::string all_view_mode_names() {
+  std::string out;
+  for (const char* name : VIEW_MODE_NAMES) out += std::string(out.empty() ? "" : ", ") + name;
+  return out;
+}
+
 }  // namespace vkrt

@@ -1,11 +1,13 @@
 // What a render is asked to do: image size, samples, sampler, filter,
 // lighting and outputs. Turned into the GPU's RenderParams by
-// make_render_params (camera_setup.hpp).
+// make_render_params (camera_setup.hpp). The defaults here are the one
+// definition `vkrt render`, `vkrt view` and the library use.
 #pragma once
 #include <cstdint>
 #include <string>
 
 #include "filter.h"
+#include "render_push.h"
 #include "sampling.h"
 #include "scene/scene.hpp"
 
@@ -17,6 +19,11 @@ std::string sampler_name(uint32_t sampler);
 // Parses "box", "tent", "gaussian".
 uint32_t parse_filter(const std::string& name);
 std::string filter_name(uint32_t filter);
+// Parses "shaded", "base-colour", "normals", "primitive", "depth",
+// "heat-nodes", "heat-triangles", "bvh-depth" (VIEW_*).
+uint32_t parse_view_mode(const std::string& name);
+std::string view_mode_name(uint32_t mode);
+std::string all_view_mode_names();  // comma-separated, in VIEW_* order
 
 struct LightSetup {
   glm::vec3 towards_light{0.0f};  // zero: a default relative to the camera
@@ -27,14 +34,15 @@ struct LightSetup {
 struct RenderSettings {
   uint32_t width = 512;
   uint32_t height = 512;
-  uint32_t spp = 1;
+  uint32_t spp = 16;
   uint32_t sampler = gpu::SAMPLER_SOBOL;
-  uint32_t filter = gpu::FILTER_BOX;
+  uint32_t filter = gpu::FILTER_GAUSSIAN;
   uint32_t seed = 1;
   uint32_t ao_samples = 0;   // ambient-occlusion rays per camera sample
   float ao_distance = 0;     // <= 0: 0.2 x the scene's bounding-box diagonal
   bool shadows = true;
   bool aovs = false;         // also write the pixel-centre AOVs
+  uint32_t view_mode = gpu::VIEW_SHADED;
   LightSetup light;
   // Work per dispatch: at most this many rays (camera samples x rays per
   // sample); the render is split into row tiles and sample passes to fit.

@@ -37,10 +37,29 @@ void check_image_path(const std::string& path) {
     throw Error(path + ": unsupported image type '" + ext + "' (.png, .exr, .pfm)");
 }
 
-void write_render_image(const std::string& path, const Image& linear, const ToneMap& tone) {
+bool is_png_path(const std::string& path) {
   check_image_path(path);
-  if (extension(path) == ".png") write_image(path, apply_tone_map(linear, tone));
-  else write_image(path, linear);
+  return extension(path) == ".png";
+}
+
+gpu::DisplayPush tone_map_push(const ToneMap& tone) {
+  gpu::DisplayPush push{};
+  push.mode = gpu::DISPLAY_TONE_MAPPED;
+  push.curve = tone.curve == ToneMap::Reinhard ? gpu::TONE_REINHARD : gpu::TONE_CLAMP;
+  push.exposure_scale = std::exp2(tone.exposure);
+  push.range_max = 1.0f;
+  return push;
+}
+
+std::vector<uint32_t> tone_map_rgba8(const Image& linear, const ToneMap& tone) {
+  Image mapped = apply_tone_map(linear, tone);
+  std::vector<uint32_t> out(mapped.pixels.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    const glm::vec4& p = mapped.pixels[i];
+    out[i] = uint32_t(linear_to_srgb8(p.x)) | uint32_t(linear_to_srgb8(p.y)) << 8 |
+             uint32_t(linear_to_srgb8(p.z)) << 16 | 255u << 24;
+  }
+  return out;
 }
 
 }  // namespace vkrt

@@ -1,8 +1,11 @@
 // Display transform for 8-bit output: exposure (in stops) and a tone curve,
 // then sRGB encoding (write_png). Float outputs (EXR, PFM) stay linear.
 #pragma once
+#include <cstdint>
 #include <string>
+#include <vector>
 
+#include "display_push.h"
 #include "image/image.hpp"
 
 namespace vkrt {
@@ -17,10 +20,17 @@ ToneMap::Curve parse_tone_curve(const std::string& curve);
 
 Image apply_tone_map(const Image& linear, const ToneMap& tone);
 
+// The display pass's push constants for the shaded view with this tone map.
+gpu::DisplayPush tone_map_push(const ToneMap& tone);
+// The CPU mirror of that display pass: RGBA8 codes of a linear image
+// (tone map, then the exact 8-bit sRGB encoding; alpha 255).
+std::vector<uint32_t> tone_map_rgba8(const Image& linear, const ToneMap& tone);
+
 // Throws unless `path` ends in .png, .exr or .pfm.
 void check_image_path(const std::string& path);
 
-// PNG: tone mapped, 8-bit sRGB; EXR / PFM: the linear colours as rendered.
-void write_render_image(const std::string& path, const Image& linear, const ToneMap& tone);
+// True for a .png path (the display pass's 8-bit output), false for the
+// float files (.exr, .pfm: the linear colours as rendered).
+bool is_png_path(const std::string& path);
 
 }  // namespace vkrt

@@ -1,6 +1,7 @@
 #include "vk/compute_pipeline.hpp"
 
 #include <algorithm>
+#include <string>
 #include <utility>
 
 #include "vk/vk_check.hpp"
@@ -84,7 +85,8 @@ ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spi
   VK_CHECK(result);
 
   std::vector<VkDescriptorPoolSize> pool_sizes;
-  for (VkDescriptorType type : {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR}) {
+  for (VkDescriptorType type : {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR}) {
     const uint32_t n = uint32_t(std::count(types_.begin(), types_.end(), type));
     if (n || type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) pool_sizes.push_back({type, std::max(1u, n) * DESCRIPTOR_SETS_PER_PIPELINE});
   }
@@ -118,6 +120,17 @@ DescriptorSet ComputePipeline::bind(std::span<const Buffer* const> buffers, VkAc
   const size_t buffer_bindings = size_t(std::count(types_.begin(), types_.end(), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER));
   CHECK_MSG(buffers.size() == buffer_bindings, "descriptor set needs one buffer per binding");
   CHECK_MSG(as != VK_NULL_HANDLE || buffer_bindings == types_.size(), "descriptor set needs an acceleration structure");
+  std::vector<Binding> bindings;
+  size_t next_buffer = 0;
+  for (VkDescriptorType type : types_) {
+    if (type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) bindings.emplace_back(buffers[next_buffer++]);
+    else bindings.emplace_back(as);
+  }
+  return bind(std::span<const Binding>(bindings));
+}
+
+DescriptorSet ComputePipeline::bind(std::span<const Binding> bindings) {
+  CHECK_MSG(bindings.size() == types_.size(), "descriptor set needs one resource per binding");
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   alloc.descriptorPool = pool_;
   alloc.descriptorSetCount = 1;
@@ -126,23 +139,39 @@ DescriptorSet ComputePipeline::bind(std::span<const Buffer* const> buffers, VkAc
   VK_CHECK(vkAllocateDescriptorSets(context_.device(), &alloc, &set));
   DescriptorSet owned(context_.device(), pool_, set);
 
-  std::vector<VkDescriptorBufferInfo> infos;
-  infos.reserve(buffers.size());
-  for (const Buffer* b : buffers) infos.push_back({b->get(), 0, VK_WHOLE_SIZE});
-  VkWriteDescriptorSetAccelerationStructureKHR as_write{
-      VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_ACCELERATION_STRUCTURE_KHR};
-  as_write.accelerationStructureCount = 1;
-  as_write.pAccelerationStructures = &as;
+  // Reserved up front: the writes point into these vectors.
+  std::vector<VkDescriptorBufferInfo> buffer_infos;
+  std::vector<VkDescriptorImageInfo> image_infos;
+  std::vector<VkWriteDescriptorSetAccelerationStructureKHR> as_writes;
+  buffer_infos.reserve(types_.size());
+  image_infos.reserve(types_.size());
+  as_writes.reserve(types_.size());
   std::vector<VkWriteDescriptorSet> writes;
-  size_t next_buffer = 0;
   for (uint32_t i = 0; i < types_.size(); ++i) {
+    const Binding& b = bindings[i];
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set;
     w.dstBinding = i;
     w.descriptorCount = 1;
     w.descriptorType = types_[i];
-    if (types_[i] == VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR) w.pNext = &as_write;
-    else w.pBufferInfo = &infos[next_buffer++];
+    switch (types_[i]) {
+      case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER:
+        CHECK_MSG(b.buffer != nullptr, "binding " + std::to_string(i) + " needs a buffer");
+        buffer_infos.push_back({b.buffer->get(), 0, VK_WHOLE_SIZE});
+        w.pBufferInfo = &buffer_infos.back();
+        break;
+      case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE:
+        CHECK_MSG(b.image != nullptr, "binding " + std::to_string(i) + " needs an image");
+        image_infos.push_back({VK_NULL_HANDLE, b.image->view(), VK_IMAGE_LAYOUT_GENERAL});
+        w.pImageInfo = &image_infos.back();
+        break;
+      default:
+        CHECK_MSG(b.as != VK_NULL_HANDLE, "binding " + std::to_string(i) + " needs an acceleration structure");
+        as_writes.push_back({VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_ACCELERATION_STRUCTURE_KHR});
+        as_writes.back().accelerationStructureCount = 1;
+        as_writes.back().pAccelerationStructures = &b.as;
+        w.pNext = &as_writes.back();
+    }
     writes.push_back(w);
   }
   vkUpdateDescriptorSets(context_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);

@@ -1,6 +1,7 @@
 // A compute pipeline built from embedded SPIR-V, whose descriptor set is a
 // list of storage buffers (binding i = buffer i) plus one push-constant block;
-// optionally some bindings are acceleration structures (ray query).
+// optionally some bindings are storage images (in GENERAL layout) or
+// acceleration structures (ray query).
 #pragma once
 #include <cstdint>
 #include <initializer_list>
@@ -11,12 +12,23 @@
 
 #include "vk/buffer.hpp"
 #include "vk/context.hpp"
+#include "vk/image.hpp"
 
 namespace vkrt {
 
 struct SpecializationConstant {
   uint32_t id;
   uint32_t value;
+};
+
+// One binding's resource, in binding order (ComputePipeline::bind).
+struct Binding {
+  const Buffer* buffer = nullptr;                     // STORAGE_BUFFER
+  const Image2D* image = nullptr;                     // STORAGE_IMAGE
+  VkAccelerationStructureKHR as = VK_NULL_HANDLE;     // ACCELERATION_STRUCTURE_KHR
+  Binding(const Buffer* b) : buffer(b) {}
+  Binding(const Image2D* i) : image(i) {}
+  Binding(VkAccelerationStructureKHR a) : as(a) {}
 };
 
 class DescriptorSet {
@@ -40,8 +52,8 @@ class ComputePipeline {
  public:
   ComputePipeline(Context& context, std::span<const uint32_t> spirv, uint32_t storage_buffers,
                   uint32_t push_constant_bytes, std::span<const SpecializationConstant> constants = {});
-  // Binding i has type bindings[i]: VK_DESCRIPTOR_TYPE_STORAGE_BUFFER or
-  // VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR.
+  // Binding i has type bindings[i]: VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+  // STORAGE_IMAGE or ACCELERATION_STRUCTURE_KHR.
   ComputePipeline(Context& context, std::span<const uint32_t> spirv, std::vector<VkDescriptorType> bindings,
                   uint32_t push_constant_bytes, std::span<const SpecializationConstant> constants = {});
   ~ComputePipeline();
@@ -55,6 +67,8 @@ class ComputePipeline {
   // in order, `as` every acceleration-structure binding.
   DescriptorSet bind(std::initializer_list<const Buffer*> buffers, VkAccelerationStructureKHR as);
   DescriptorSet bind(std::span<const Buffer* const> buffers, VkAccelerationStructureKHR as);
+  // Any binding types: bindings[i] at binding i, its kind matching the layout.
+  DescriptorSet bind(std::span<const Binding> bindings);
 
   // Binds the pipeline and set, pushes constants, and dispatches enough
   // workgroups of `workgroup_size` for `invocations` (split over x and y when

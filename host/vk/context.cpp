@@ -30,18 +30,65 @@ struct UniqueFence {
   ~UniqueFence() { vkDestroyFence(device, fence, nullptr); }
 };
 
+// Windowed contexts: the first queue family of `device` that computes,
+// draws (the overlay) and presents to `surface`, or why there is none.
+void find_present_family(DeviceInfo& d, VkSurfaceKHR surface) {
+  if (!has_extension(d.handle, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) {
+    d.window_lacks = "VK_KHR_swapchain (presentation to a window)";
+    return;
+  }
+  uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(d.handle, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(d.handle, &count, families.data());
+  const VkQueueFlags needed = VK_QUEUE_COMPUTE_BIT | VK_QUEUE_GRAPHICS_BIT;
+  for (uint32_t i = 0; i < count; ++i) {
+    VkBool32 present = VK_FALSE;
+    VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(d.handle, i, surface, &present));
+    if ((families[i].queueFlags & needed) == needed && present) {
+      d.present_queue_family = i;
+      d.timestamp_valid_bits = families[i].timestampValidBits;
+      return;
+    }
+  }
+  d.window_lacks = "a queue family that computes, draws and presents to the window";
+}
+
 }  // namespace
 
 Context::Context(const ContextOptions& options) {
-  instance_ = std::make_unique<Instance>(options.validation || validation_requested_by_environment());
+  instance_ = std::make_unique<Instance>(options.validation || validation_requested_by_environment(),
+                                         options.instance_extensions);
+  if (instance_->validation())
+    set_object_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+        vkGetInstanceProcAddr(instance_->get(), "vkSetDebugUtilsObjectNameEXT"));
+  if (options.create_surface) {
+    surface_ = options.create_surface(instance_->get());
+    CHECK_MSG(surface_ != VK_NULL_HANDLE, "create_surface returned no surface");
+  }
+  // From here on the destructor does not run if a step throws: release the
+  // surface and instance by hand (instance_ is a unique_ptr and goes itself).
+  try {
+    create_device(options);
+  } catch (...) {
+    if (surface_) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
+    throw;
+  }
+}
+
+void Context::create_device(const ContextOptions& options) {
   std::vector<DeviceInfo> devices;
   auto handles = instance_->physical_devices();
-  for (uint32_t i = 0; i < handles.size(); ++i) devices.push_back(describe_device(handles[i], i));
+  for (uint32_t i = 0; i < handles.size(); ++i) {
+    devices.push_back(describe_device(handles[i], i));
+    if (surface_) find_present_family(devices.back(), surface_);
+  }
   info_ = select_device(devices, options.device);
+  queue_family_ = surface_ ? info_.present_queue_family : info_.compute_queue_family;
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-  queue_info.queueFamilyIndex = info_.compute_queue_family;
+  queue_info.queueFamilyIndex = queue_family_;
   queue_info.queueCount = 1;
   queue_info.pQueuePriorities = &priority;
 
@@ -52,6 +99,7 @@ Context::Context(const ContextOptions& options) {
   // Ray query (options.ray_query): acceleration structures, ray query and
   // bufferDeviceAddress, chained only when the device supports all of them.
   std::vector<const char*> extensions;
+  if (surface_) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   VkPhysicalDeviceAccelerationStructureFeaturesKHR as_features{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR};
@@ -72,8 +120,9 @@ Context::Context(const ContextOptions& options) {
       features.pNext = &features12;
       features12.pNext = &as_features;
       as_features.pNext = &ray_query_features;
-      extensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_RAY_QUERY_EXTENSION_NAME,
-                    VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME};
+      extensions.insert(extensions.end(), {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
+                                           VK_KHR_RAY_QUERY_EXTENSION_NAME,
+                                           VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME});
       ray_query_enabled_ = true;
     }
   }
@@ -85,11 +134,11 @@ Context::Context(const ContextOptions& options) {
   device_info.enabledExtensionCount = uint32_t(extensions.size());
   device_info.ppEnabledExtensionNames = extensions.data();
   VK_CHECK(vkCreateDevice(info_.handle, &device_info, nullptr, &device_));
-  vkGetDeviceQueue(device_, info_.compute_queue_family, 0, &queue_);
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
-  pool_info.queueFamilyIndex = info_.compute_queue_family;
+  pool_info.queueFamilyIndex = queue_family_;
   VkResult result = vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_);
   if (result != VK_SUCCESS) {
     vkDestroyDevice(device_, nullptr);
@@ -104,6 +153,16 @@ Context::~Context() {
     vkDestroyCommandPool(device_, command_pool_, nullptr);
     vkDestroyDevice(device_, nullptr);
   }
+  if (surface_) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
+}
+
+void Context::name_object(uint64_t handle, VkObjectType type, const std::string& name) const {
+  if (!set_object_name_ || handle == 0) return;
+  VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+  info.objectType = type;
+  info.objectHandle = handle;
+  info.pObjectName = name.c_str();
+  VK_CHECK(set_object_name_(device_, &info));
 }
 
 void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) {

@@ -1,9 +1,11 @@
-// A headless Vulkan compute context: instance, chosen device, one compute
-// queue and a command pool. Owns everything it creates (RAII).
+// A Vulkan compute context: instance, chosen device, one queue and a command
+// pool; headless by default, or with a window surface it can present to.
+// Owns everything it creates (RAII).
 #pragma once
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -19,6 +21,13 @@ struct ContextOptions {
   // operations, bufferDeviceAddress) when the device supports them; see
   // Context::ray_query_enabled().
   bool ray_query = false;
+  // Windowed use (vkrt view): the instance extensions the window system needs
+  // (glfwGetRequiredInstanceExtensions) and a function that makes the
+  // window's surface once the instance exists. The context then picks a
+  // device with a queue family that can compute, draw (the overlay) and
+  // present to that surface, enables VK_KHR_swapchain, and owns the surface.
+  std::vector<std::string> instance_extensions;
+  std::function<VkSurfaceKHR(VkInstance)> create_surface;
 };
 
 class Context {
@@ -31,6 +40,8 @@ class Context {
   VkDevice device() const { return device_; }
   VkPhysicalDevice physical_device() const { return info_.handle; }
   VkQueue queue() const { return queue_; }
+  uint32_t queue_family() const { return queue_family_; }
+  VkSurfaceKHR surface() const { return surface_; }  // VK_NULL_HANDLE when headless
   const DeviceInfo& info() const { return info_; }
   Instance& instance() { return *instance_; }
   bool int64_enabled() const { return int64_enabled_; }
@@ -41,14 +52,22 @@ class Context {
   // VKRT_FENCE_TIMEOUT_S, default 600 s: a hung dispatch is an error, not a hang).
   void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);
 
+  // Names a Vulkan object for validation messages (VK_EXT_debug_utils, on
+  // when the validation layers are); does nothing otherwise.
+  void name_object(uint64_t handle, VkObjectType type, const std::string& name) const;
+
   uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
                        VkMemoryPropertyFlags preferred = 0) const;
 
  private:
+  void create_device(const ContextOptions& options);
   std::unique_ptr<Instance> instance_;
   DeviceInfo info_;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queue_family_ = 0;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+  PFN_vkSetDebugUtilsObjectNameEXT set_object_name_ = nullptr;
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
   VkPhysicalDeviceMemoryProperties memory_{};
   bool int64_enabled_ = false;

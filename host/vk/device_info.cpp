@@ -25,6 +25,8 @@ const char* type_name(VkPhysicalDeviceType type) {
   }
 }
 
+}  // namespace
+
 bool has_extension(VkPhysicalDevice device, const char* name) {
   uint32_t count = 0;
   VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr));
@@ -33,6 +35,8 @@ bool has_extension(VkPhysicalDevice device, const char* name) {
   return std::any_of(exts.begin(), exts.end(),
                      [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
+
+namespace {
 
 std::string lower(std::string s) {
   for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -55,6 +59,7 @@ std::vector<std::string> DeviceInfo::missing_required() const {
   if (!subgroup_basic) missing.push_back("subgroupSupportedOperations BASIC in compute");
   if (!subgroup_arithmetic) missing.push_back("subgroupSupportedOperations ARITHMETIC in compute");
   if (!subgroup_ballot) missing.push_back("subgroupSupportedOperations BALLOT in compute");
+  if (!window_lacks.empty()) missing.push_back(window_lacks);
   return missing;
 }
 

@@ -32,12 +32,17 @@ struct DeviceInfo {
   uint32_t max_workgroup_count_x = 0;
   uint64_t max_storage_buffer_range = 0;
   uint64_t device_local_bytes = 0;
+  // Windowed contexts only: a queue family that computes, draws and presents
+  // to the window's surface, or why the device cannot (then it is unusable).
+  uint32_t present_queue_family = UINT32_MAX;
+  std::string window_lacks;
 
   // Names of required features this device lacks (empty = usable).
   std::vector<std::string> missing_required() const;
 };
 
 DeviceInfo describe_device(VkPhysicalDevice device, uint32_t index);
+bool has_extension(VkPhysicalDevice device, const char* name);
 
 // Picks a device: `selector` is an index or a case-insensitive substring of
 // the name; empty prefers a discrete GPU, then integrated, then any usable.

@@ -43,7 +43,17 @@ bool validation_requested_by_environment() {
   return value && std::strcmp(value, "1") == 0;
 }
 
-Instance::Instance(bool validation) {
+bool instance_extension_available(const char* name) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr));
+  std::vector<VkExtensionProperties> extensions(count);
+  VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data()));
+  for (const auto& e : extensions)
+    if (std::strcmp(e.extensionName, name) == 0) return true;
+  return false;
+}
+
+Instance::Instance(bool validation, const std::vector<std::string>& window_extensions) {
   if (validation && !layer_available(VALIDATION_LAYER))
     throw Error(std::string("validation requested but ") + VALIDATION_LAYER +
                 " is not installed (Debian package vulkan-validationlayers)");
@@ -55,6 +65,11 @@ Instance::Instance(bool validation) {
 
   std::vector<const char*> layers;
   std::vector<const char*> extensions;
+  for (const std::string& e : window_extensions) {
+    if (!instance_extension_available(e.c_str()))
+      throw Error("the Vulkan instance lacks the extension " + e + " that the window system needs");
+    extensions.push_back(e.c_str());
+  }
   VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
   messenger_info.messageSeverity =
       VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;

@@ -11,7 +11,9 @@ namespace vkrt {
 
 class Instance {
  public:
-  explicit Instance(bool validation);
+  // `extensions`: instance extensions beyond debug utils (a window
+  // system's surface extensions); each must be available.
+  explicit Instance(bool validation, const std::vector<std::string>& extensions = {});
   ~Instance();
   Instance(const Instance&) = delete;
   Instance& operator=(const Instance&) = delete;

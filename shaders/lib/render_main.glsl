@@ -1,9 +1,12 @@
 // The render pass: supersampled, shaded primary rays with hard shadows and
 // optional ambient occlusion, accumulated per pixel (weighted by the
-// reconstruction filter) over dispatches. One invocation per pixel of the
-// tile; it renders samples [sample_begin, sample_begin + sample_count) in
-// order and adds each to the pixel's sums, so the result does not depend on
-// how the samples are split into dispatches. Shading: shaders/shared/shading.h.
+// reconstruction filter) over dispatches in the accumulation image. One
+// invocation per pixel of the tile; it renders samples [sample_begin,
+// sample_begin + sample_count) in order and adds each to the pixel's sums,
+// so the result does not depend on how the samples are split into
+// dispatches or in which order the tiles come (the headless render goes
+// tile by tile, the viewer sample by sample). Shading:
+// shaders/shared/shading.h; view modes other than shaded: render_push.h.
 // Define HAS_NORMALS and HAS_TEXTURES (0 or 1) before including this file.
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #include "render_push.h"
@@ -21,8 +24,9 @@ layout(std430, binding = RENDER_BINDING_NODES) readonly buffer Nodes { BvhNode n
 layout(std430, binding = RENDER_BINDING_TRIANGLES) readonly buffer Triangles { GpuTriangle triangles[]; };
 layout(std430, binding = RENDER_BINDING_MATERIAL_IDS) readonly buffer MaterialIds { uint material_ids[]; };
 layout(std430, binding = RENDER_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
-layout(std430, binding = RENDER_BINDING_ACCUM) buffer Accum { AccumPixel accum[]; };
-layout(std430, binding = RENDER_BINDING_AOV) writeonly buffer Aov { AovPixel aov[]; };
+layout(binding = RENDER_BINDING_ACCUM, rgba32f) uniform image2D accum;
+layout(binding = RENDER_BINDING_AOV_HIT, rgba32ui) uniform writeonly uimage2D aov_hit;
+layout(binding = RENDER_BINDING_AOV_NORMAL, rgba32ui) uniform writeonly uimage2D aov_normal;
 layout(std430, binding = RENDER_BINDING_STATS) buffer Stats { RenderStats stats; };
 layout(std430, binding = RENDER_BINDING_PARAMS) readonly buffer Params { RenderParams params; };
 #if HAS_NORMALS
@@ -37,13 +41,15 @@ layout(std430, binding = RENDER_BINDING_TEXCOORDS + 1u) readonly buffer Textures
 layout(std430, binding = RENDER_BINDING_TEXCOORDS + 2u) readonly buffer Texels { uint texels[]; };
 #endif
 layout(push_constant, std430) uniform Push { RenderPush push; };
+layout(constant_id = RENDER_SPEC_TRACK_DEPTH) const bool TRACK_HIT_DEPTH = false;
+#define TRAVERSE_TRACK_DEPTH TRACK_HIT_DEPTH
 
 #include "common.glsl"
 #include "traverse.glsl"
 #include "atomic_add64.glsl"
 
 // Per-invocation counters, added to `stats` once at the end.
-uint g_nodes = 0u, g_tris = 0u, g_shadow = 0u, g_ao = 0u, g_overflows = 0u;
+uint g_nodes = 0u, g_tris = 0u, g_shadow = 0u, g_ao = 0u, g_overflows = 0u, g_max_count = 0u;
 
 TraversalResult trace_counted(Ray ray, bool any_hit) {
   TraversalResult r = traverse(ray, params.node_count, any_hit);
@@ -84,7 +90,7 @@ vec3 shading_normal(uint prim, float u, float v, vec3 ng) {
 }
 
 // The colour of one camera sample: ray `ray`, sample k of `pixel`.
-vec3 sample_colour(Ray ray, uvec2 pixel, uint k) {
+vec3 shaded_colour(Ray ray, uvec2 pixel, uint k) {
   TraversalResult r = trace_counted(ray, false);
   if (r.hit.prim == HIT_NONE) return params.background.rgb;
   GpuTriangle tri = triangles[r.leaf_slot];
@@ -115,27 +121,56 @@ vec3 sample_colour(Ray ray, uvec2 pixel, uint k) {
   return shade_colour(base, params.light_dir.w, ao, n_dot_l, lit);
 }
 
-// The pixel-centre ray's depth, normal, primitive and nodes visited.
-AovPixel centre_aov(uvec2 pixel) {
+// The value one camera sample adds in the inspection modes: a linear
+// colour, or (scalar, 1 if hit, 0) for the modes the colour scale shows.
+vec3 inspection_value(Ray ray) {
+  TraversalResult r = trace_counted(ray, false);
+  bool hit = r.hit.prim != HIT_NONE;
+  uint mode = params.view_mode;
+  if (mode == VIEW_HEAT_NODES || mode == VIEW_HEAT_TRIANGLES) {
+    uint count = mode == VIEW_HEAT_NODES ? r.nodes_visited : r.tris_tested;
+    g_max_count = max(g_max_count, count);
+    return vec3(float(count), 1.0, 0.0);
+  }
+  if (!hit) return (mode == VIEW_DEPTH || mode == VIEW_BVH_DEPTH) ? vec3(0.0) : params.background.rgb;
+  if (mode == VIEW_DEPTH) return vec3(r.hit.t, 1.0, 0.0);
+  if (mode == VIEW_BVH_DEPTH) return vec3(float(r.hit_depth), 1.0, 0.0);
+  if (mode == VIEW_PRIMITIVE) return primitive_colour(r.hit.prim);
+  GpuTriangle tri = triangles[r.leaf_slot];
+  vec3 ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, ray.dir_tmax.xyz);
+  if (mode == VIEW_NORMALS) {
+    // Displayed as n * 0.5 + 0.5: decoded here so that the display's sRGB
+    // encoding gives those values back.
+    vec3 n = shading_normal(r.hit.prim, r.hit.u, r.hit.v, ng) * 0.5 + 0.5;
+    return vec3(srgb_to_linear(n.x), srgb_to_linear(n.y), srgb_to_linear(n.z));
+  }
+  return base_colour(r.hit.prim, r.hit.u, r.hit.v);  // VIEW_BASE_COLOUR
+}
+
+vec3 sample_value(Ray ray, uvec2 pixel, uint k) {
+  return params.view_mode == VIEW_SHADED ? shaded_colour(ray, pixel, k) : inspection_value(ray);
+}
+
+// The pixel-centre ray's depth, normal, primitive and nodes visited, into
+// the two AOV images.
+void write_centre_aov(uvec2 pixel) {
   Ray ray = camera_ray(vec2(pixel) + 0.5);
   TraversalResult r = traverse(ray, params.node_count, false);
-  AovPixel a;
-  a.normal = vec4(0.0, 0.0, 0.0, uintBitsToFloat(r.nodes_visited));
-  a.depth = r.hit.t;
-  a.prim = r.hit.prim;
-  a.u = r.hit.u;
-  a.v = r.hit.v;
+  vec3 normal = vec3(0.0);
   if (r.hit.prim != HIT_NONE) {
     GpuTriangle tri = triangles[r.leaf_slot];
     vec3 ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, ray.dir_tmax.xyz);
-    a.normal.xyz = shading_normal(r.hit.prim, r.hit.u, r.hit.v, ng);
+    normal = shading_normal(r.hit.prim, r.hit.u, r.hit.v, ng);
   }
-  return a;
+  imageStore(aov_hit, ivec2(pixel),
+             uvec4(floatBitsToUint(r.hit.t), r.hit.prim, floatBitsToUint(r.hit.u), floatBitsToUint(r.hit.v)));
+  imageStore(aov_normal, ivec2(pixel), uvec4(floatBitsToUint(normal), r.nodes_visited));
 }
 
 void record_stats(uint primary) {
   uint p = subgroupAdd(primary), s = subgroupAdd(g_shadow), a = subgroupAdd(g_ao);
   uint n = subgroupAdd(g_nodes), t = subgroupAdd(g_tris), o = subgroupAdd(g_overflows);
+  uint m = subgroupMax(g_max_count);
   if (subgroupElect()) {
     ADD64(stats.primary_lo, stats.primary_hi, p);
     ADD64(stats.shadow_lo, stats.shadow_hi, s);
@@ -143,6 +178,7 @@ void record_stats(uint primary) {
     ADD64(stats.nodes_lo, stats.nodes_hi, n);
     ADD64(stats.tris_lo, stats.tris_hi, t);
     if (o != 0u) atomicAdd(stats.stack_overflows, o);
+    if (m != 0u) atomicMax(stats.max_count, m);
   }
 }
 
@@ -152,16 +188,16 @@ void main() {
   if (in_range) {
     uint index = push.tile_first + local;
     uvec2 pixel = uvec2(index % params.width, index / params.width);
-    precise vec4 sums = push.sample_begin == 0u ? vec4(0.0) : accum[local].weighted;
+    precise vec4 sums = push.sample_begin == 0u ? vec4(0.0) : imageLoad(accum, ivec2(pixel));
     for (uint s = 0u; s < push.sample_count; ++s) {
       uint k = push.sample_begin + s;
       vec2 offset = filter_offset(params.filter_kind, sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, 0u));
       float w = filter_weight(params.filter_kind, offset);
-      vec3 c = sample_colour(camera_ray(vec2(pixel) + 0.5 + offset), pixel, k);
+      vec3 c = sample_value(camera_ray(vec2(pixel) + 0.5 + offset), pixel, k);
       sums += vec4(w * c, w);
     }
-    accum[local].weighted = sums;
-    if (push.sample_begin == 0u && params.write_aov != 0u) aov[local] = centre_aov(pixel);
+    imageStore(accum, ivec2(pixel), sums);
+    if (push.sample_begin == 0u && params.write_aov != 0u) write_centre_aov(pixel);
   }
   record_stats(in_range ? push.sample_count : 0u);
 }

@@ -1,8 +1,15 @@
 // Stack traversal of the binary BVH (shaders/shared/bvh_node.h), nearest
 // child first, closest hit or any hit. Requires, before inclusion:
 //   buffer arrays `nodes` (BvhNode[]) and `triangles` (GpuTriangle[]).
+// Optionally TRAVERSE_TRACK_DEPTH, a bool constant (a specialization
+// constant in render.comp): when true, hit_depth is the depth of the node
+// whose leaf child gave the hit (root = 1, as BvhMetrics::max_depth counts);
+// when false (the default) that bookkeeping compiles away.
 #ifndef VKRT_TRAVERSE_GLSL
 #define VKRT_TRAVERSE_GLSL
+#ifndef TRAVERSE_TRACK_DEPTH
+#define TRAVERSE_TRACK_DEPTH false
+#endif
 #include "bvh_node.h"
 #include "intersect.glsl"
 #include "ray.h"
@@ -12,6 +19,7 @@ struct TraversalResult {
   uint leaf_slot;  // index of the hit triangle in `triangles` (leaf order)
   uint nodes_visited;
   uint tris_tested;
+  uint hit_depth;  // TRAVERSE_TRACK_DEPTH only; 0 otherwise
   bool stack_overflow;
 };
 
@@ -41,6 +49,7 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
   result.nodes_visited = 0u;
   result.tris_tested = 0u;
   result.leaf_slot = 0u;
+  result.hit_depth = 0u;
   result.stack_overflow = false;
 
   vec3 origin = ray.origin_tmin.xyz;
@@ -55,9 +64,13 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
   WatertightRay wr = make_watertight_ray(origin, dir);
 
   uint stack[TRAVERSAL_STACK_SIZE];
+  uint depth_stack[TRAVERSAL_STACK_SIZE];  // TRAVERSE_TRACK_DEPTH only
   uint sp = 0u;
   uint node = 0u;
+  uint depth = 1u;
   while (true) {
+    uint slot_before = result.leaf_slot;
+    float t_before = result.hit.t;
     result.nodes_visited++;
     BvhNode n = nodes[node];
     float tnear0, tnear1;
@@ -79,6 +92,7 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
       hit1 = false;
       if (any_hit && result.hit.prim != HIT_NONE) break;
     }
+    if (TRAVERSE_TRACK_DEPTH && (result.leaf_slot != slot_before || result.hit.t != t_before)) result.hit_depth = depth;
     if (hit0 && hit1) {
       uint near_child = tnear0 <= tnear1 ? n.child[0].ref : n.child[1].ref;
       uint far_child = tnear0 <= tnear1 ? n.child[1].ref : n.child[0].ref;
@@ -86,15 +100,20 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
         result.stack_overflow = true;
         break;
       }
+      if (TRAVERSE_TRACK_DEPTH) depth_stack[sp] = depth + 1u;
       stack[sp++] = far_child;
       node = near_child;
+      depth++;
     } else if (hit0) {
       node = n.child[0].ref;
+      depth++;
     } else if (hit1) {
       node = n.child[1].ref;
+      depth++;
     } else {
       if (sp == 0u) break;
       node = stack[--sp];
+      if (TRAVERSE_TRACK_DEPTH) depth = depth_stack[sp];
     }
   }
   if (result.hit.prim == HIT_NONE) result.hit.t = 1.0 / 0.0;

@@ -1,12 +1,14 @@
 // Parameters, push constants, bindings and records of the render pass
-// (render.comp and its variants). std430. The camera is a pinhole: the ray through image
+// (render.comp and its variants). std430 buffers; the accumulation and AOV
+// targets are storage images (RenderTarget, host/gpu/render_target.hpp). The
+// camera is a pinhole: the ray through image
 // position (px, py) (pixels, from the top left corner) is
 //   origin + t * (forward + sx * right + sy * up),
 //   sx = 2 px / width - 1, sy = 1 - 2 py / height.
 // One dispatch renders samples [sample_begin, sample_begin + sample_count) of
 // every pixel of the tile (image pixels tile_first .. tile_first +
-// tile_pixels - 1, row-major) and adds them to the tile's accumulation
-// buffer; see docs/rendering.md.
+// tile_pixels - 1, row-major) and adds them to the pixels' sums in the
+// accumulation image; see docs/rendering.md.
 #ifndef VKRT_RENDER_PUSH_H
 #define VKRT_RENDER_PUSH_H
 #include "glsl_cpp.h"
@@ -18,14 +20,32 @@ VKRT_CONST(uint, RENDER_BINDING_NODES, 0u);
 VKRT_CONST(uint, RENDER_BINDING_TRIANGLES, 1u);
 VKRT_CONST(uint, RENDER_BINDING_MATERIAL_IDS, 2u);
 VKRT_CONST(uint, RENDER_BINDING_MATERIALS, 3u);
-VKRT_CONST(uint, RENDER_BINDING_ACCUM, 4u);
-VKRT_CONST(uint, RENDER_BINDING_AOV, 5u);
-VKRT_CONST(uint, RENDER_BINDING_STATS, 6u);
-VKRT_CONST(uint, RENDER_BINDING_PARAMS, 7u);
-VKRT_CONST(uint, RENDER_BASE_BINDINGS, 8u);
+VKRT_CONST(uint, RENDER_BINDING_ACCUM, 4u);       // image rgba32f: rgb = sum of w * value, a = sum of w
+VKRT_CONST(uint, RENDER_BINDING_AOV_HIT, 5u);     // image rgba32ui: depth bits, prim, u bits, v bits
+VKRT_CONST(uint, RENDER_BINDING_AOV_NORMAL, 6u);  // image rgba32ui: normal xyz bits, nodes visited
+VKRT_CONST(uint, RENDER_BINDING_STATS, 7u);
+VKRT_CONST(uint, RENDER_BINDING_PARAMS, 8u);
+VKRT_CONST(uint, RENDER_BASE_BINDINGS, 9u);
 // + normals (vec4 x3 per primitive) when the scene has vertex normals, then
 // texcoords (vec4 x2 per primitive), textures (GpuTexture[]) and texels (uint[]).
 VKRT_CONST(uint, RENDER_WORKGROUP_SIZE, 64u);
+// Specialization constant: 1 makes the traversal track the BVH depth of the
+// hit (VIEW_BVH_DEPTH); 0 (the default) compiles that work away.
+VKRT_CONST(uint, RENDER_SPEC_TRACK_DEPTH, 0u);
+
+// What a sample's value is (RenderParams::view_mode). The colour modes
+// accumulate a linear colour; the scalar modes accumulate (value, 1 if the
+// camera ray hit, 0), which the display pass maps through a colour scale.
+// Every mode but VIEW_SHADED traces the camera ray only.
+VKRT_CONST(uint, VIEW_SHADED, 0u);          // the shaded image (lights, shadows, AO)
+VKRT_CONST(uint, VIEW_BASE_COLOUR, 1u);     // material base colour x texture, unlit
+VKRT_CONST(uint, VIEW_NORMALS, 2u);         // facing shading normal, displayed as n * 0.5 + 0.5
+VKRT_CONST(uint, VIEW_PRIMITIVE, 3u);       // a colour hashed from the primitive id
+VKRT_CONST(uint, VIEW_DEPTH, 4u);           // scalar: hit distance t
+VKRT_CONST(uint, VIEW_HEAT_NODES, 5u);      // scalar: BVH nodes visited by the camera ray
+VKRT_CONST(uint, VIEW_HEAT_TRIANGLES, 6u);  // scalar: triangles tested by the camera ray
+VKRT_CONST(uint, VIEW_BVH_DEPTH, 7u);       // scalar: depth of the BVH node whose leaf gave the hit (root = 1)
+VKRT_CONST(uint, VIEW_MODE_COUNT, 8u);
 
 struct GpuMaterial {
   vec4 base_color;   // linear RGBA factor
@@ -35,13 +55,15 @@ struct GpuMaterial {
   uint pad2;
 };
 
-// Per pixel of the tile: the colour sums of the samples rendered so far.
+// Per pixel: the sums of the samples rendered so far (the accumulation
+// image's texel, as the host reads it back).
 struct AccumPixel {
-  vec4 weighted;  // rgb = sum of w * colour, w = sum of w
+  vec4 weighted;  // rgb = sum of w * value, w = sum of w
 };
 
 // Per pixel: what the ray through the pixel centre saw (written by the
-// dispatch with sample_begin == 0).
+// dispatch with sample_begin == 0 into the two AOV images; this is the
+// host's view of the pair).
 struct AovPixel {
   vec4 normal;  // xyz = facing shading normal (0 on a miss), w = uintBitsToFloat(nodes visited)
   float depth;  // t of the hit: distance along `forward` (+inf on a miss)
@@ -58,7 +80,7 @@ struct RenderStats {
   uint nodes_lo, nodes_hi;
   uint tris_lo, tris_hi;
   uint stack_overflows;
-  uint pad;
+  uint max_count;  // heat views: the most nodes (or triangles) a camera ray needed
 };
 
 // What stays fixed during a render (a one-element storage buffer).
@@ -79,8 +101,8 @@ struct RenderParams {
   uint ao_samples;    // ambient occlusion rays per sample (0: ao = 1)
   float ao_distance;  // their length
   uint shadows;       // 0: no shadow rays (lit = 1)
-  uint write_aov;     // 1: the dispatch with sample_begin == 0 writes `aov`
-  uint pad1;
+  uint write_aov;     // 1: the dispatch with sample_begin == 0 writes the AOV images
+  uint view_mode;     // VIEW_*
 };
 
 // What changes per dispatch (push constants).

@@ -15,6 +15,7 @@
 #ifndef VKRT_SHADING_H
 #define VKRT_SHADING_H
 #include "glsl_cpp.h"
+#include "sampling.h"
 VKRT_NAMESPACE_BEGIN
 
 // Wächter & Binder, "A Fast and Robust Method for Avoiding Self-
@@ -78,6 +79,14 @@ VKRT_FN vec3 cosine_direction(vec3 n, vec2 u) {
 
 VKRT_FN vec3 shade_colour(vec3 base, float ambient, float ao, float n_dot_l, float lit) {
   return base * (ambient * ao + (1.0f - ambient) * max(n_dot_l, 0.0f) * lit);
+}
+
+// The colour of a primitive in the primitive view: its id hashed (the
+// integer hash of sampling.h) into
+// [0.1, 0.9] per channel, so that neighbours differ and none is black.
+VKRT_FN vec3 primitive_colour(uint prim) {
+  uint h = hash_u32(prim * 0x9E3779B9u + 0x632BE5ABu);
+  return vec3(float(h & 255u), float((h >> 8u) & 255u), float((h >> 16u) & 255u)) / 255.0f * 0.8f + 0.1f;
 }
 
 // --- Base colour textures -------------------------------------------------

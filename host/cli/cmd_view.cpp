@@ -1,0 +1,78 @@
+// vkrt view: the interactive viewer (host/view/viewer.hpp); this file only
+// turns the command line into ViewerOptions. Defaults are RenderSettings'
+// (shared with vkrt render) unless named here.
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "render/render_settings.hpp"
+#include "view/swapchain.hpp"
+#include "view/viewer.hpp"
+#include "view/window.hpp"
+
+namespace vkrt::cli {
+
+namespace {
+
+void parse_size(const std::string& size, uint32_t& w, uint32_t& h) {
+  char x = 0, rest = 0;
+  unsigned a = 0, b = 0;
+  if (std::sscanf(size.c_str(), "%u%c%u%c", &a, &x, &b, &rest) != 3 || x != 'x' || a < 1 || b < 1 || a > 16384 ||
+      b > 16384)
+    throw Error("--size must be WxH with W and H in [1, 16384], got '" + size + "'");
+  w = a;
+  h = b;
+}
+
+}  // namespace
+
+int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start) {
+  Args args(argc, argv, 2,
+            with_common_valued({"--size", "--builder", "--sampler", "--filter", "--spp", "--spp-per-frame",
+                                "--frame-ms", "--present", "--frames", "--warmup", "--screenshot", "--json",
+                                "--camera-path", "--script", "--view", "--ao", "--ao-distance", "--exposure",
+                                "--tonemap", "--seed"}),
+            with_common_flags({"--no-overlay", "--no-shadows", "--quiet"}));
+  if (args.positional().size() > 1) throw Error("view takes at most one scene");
+  view::ViewerOptions o;
+  o.start = start;
+  o.scene = args.positional().empty() ? "" : args.positional()[0];
+  RenderSettings& s = o.settings;
+  o.width = s.width;
+  o.height = s.height;
+  if (auto size = args.value("--size")) parse_size(*size, o.width, o.height);
+  o.builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
+  s.sampler = parse_sampler(args.value_or("--sampler", sampler_name(s.sampler)));
+  s.filter = parse_filter(args.value_or("--filter", filter_name(s.filter)));
+  s.spp = args.uint_or("--spp", s.spp, 1, 1u << 20);
+  s.seed = args.uint_or("--seed", s.seed, 0, UINT32_MAX);
+  s.ao_samples = args.uint_or("--ao", s.ao_samples, 0, 1024);
+  s.ao_distance = args.float_or("--ao-distance", s.ao_distance, 1e-30f, 1e30f);
+  s.shadows = !args.flag("--no-shadows");
+  s.view_mode = parse_view_mode(args.value_or("--view", view_mode_name(s.view_mode)));
+  std::string spf = args.value_or("--spp-per-frame", "auto");
+  o.spp_per_frame = spf == "auto" ? 0 : args.uint_or("--spp-per-frame", 0, 1, 1024);
+  o.target_frame_ms = args.float_or("--frame-ms", 33.0f, 1.0f, 10000.0f);
+  o.present_mode = view::parse_present_mode(args.value_or("--present", "fifo"));
+  o.frames = args.uint_or("--frames", 0, 1, UINT32_MAX);
+  o.warmup_frames = args.uint_or("--warmup", 10, 0, UINT32_MAX);
+  o.screenshot = args.value_or("--screenshot", "");
+  o.json = args.value_or("--json", "");
+  o.camera_path = args.value_or("--camera-path", "");
+  o.script = args.value_or("--script", "");
+  o.tone = ToneMap{parse_tone_curve(args.value_or("--tonemap", "clamp")), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
+  o.overlay = !args.flag("--no-overlay");
+  o.quiet = args.flag("--quiet");
+  o.context = context_options(args);
+  if (!o.screenshot.empty()) check_image_path(o.screenshot);
+  if (!o.screenshot.empty() && !is_png_path(o.screenshot)) throw Error("--screenshot writes PNG files");
+  try {
+    view::run_viewer(o);
+  } catch (const view::NoDisplayError& e) {
+    std::fprintf(stderr, "vkrt view: %s\n", e.what());
+    return 5;
+  }
+  return 0;
+}
+
+}  // namespace vkrt::cli

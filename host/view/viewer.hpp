@@ -1,0 +1,45 @@
+// vkrt view: the interactive viewer. A GLFW window whose swapchain shows
+// the render pass's progressive accumulation (the same RenderPass and
+// display pass as `vkrt render`), with an ImGui overlay, camera control,
+// live builder switching, inspection views, and scripted runs for tests
+// and benchmarks. docs/viewer.md describes it for users.
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/build_bvh.hpp"
+#include "render/render_settings.hpp"
+#include "render/tone_map.hpp"
+#include "vk/context.hpp"
+
+namespace vkrt::view {
+
+struct ViewerOptions {
+  std::string scene;                  // "" = the built-in scene
+  uint32_t width = 1280, height = 720;  // the window's initial size; the render follows the window
+  BuilderKind builder = DEFAULT_BUILDER;
+  RenderSettings settings;            // spp = the accumulation target; width/height unused
+  ToneMap tone;
+  uint32_t spp_per_frame = 0;         // 0: as many as the frame-time budget allows
+  double target_frame_ms = 33.0;
+  VkPresentModeKHR present_mode = VK_PRESENT_MODE_FIFO_KHR;
+  uint32_t frames = 0;                // 0: until the window is closed
+  uint32_t warmup_frames = 10;        // not counted in the --json summary
+  std::string screenshot;             // written after the last frame
+  std::string json;                   // per-frame measurements and their summary
+  std::string camera_path;            // "orbit" or a JSON key file (camera_path.hpp)
+  std::string script;                 // view_script.hpp
+  bool overlay = true;
+  bool quiet = false;
+  ContextOptions context;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();  // for time to first image
+};
+
+// Opens the window and runs until it closes, Esc, or options.frames.
+// Throws NoDisplayError (window.hpp) without a display, vkrt::Error otherwise.
+void run_viewer(const ViewerOptions& options);
+
+}  // namespace vkrt::view

@@ -1,0 +1,91 @@
+// The viewer's scene: the loaded scene, its BVH on the device, the shading
+// data and what the overlay reports about them; and the background jobs
+// that load scenes, run CPU builders and measure BVHs while the window
+// keeps rendering the old ones (results are taken on the main thread,
+// which alone uses the Vulkan queue).
+#pragma once
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "bvh/bvh.hpp"
+#include "bvh/metrics.hpp"
+#include "gpu/build_bvh.hpp"
+#include "gpu/render_pass.hpp"
+#include "scene/scene.hpp"
+#include "view/overlay_panel.hpp"
+
+namespace vkrt::view {
+
+struct ViewerScene {
+  std::shared_ptr<const Scene> scene;
+  Bounds bounds;
+  BuilderKind builder = DEFAULT_BUILDER;
+  BuiltBvh bvh;
+  std::shared_ptr<const Bvh> host_bvh;  // CPU builders: the host copy, shared with the metrics job
+  GpuShading shading;
+  BvhReadout readout;
+  uint64_t generation = 0;  // tells the measurements of one BVH from another's
+};
+
+// What a worker hands back: the scene (new or the current one) and, for a
+// CPU builder, its BVH.
+struct PreparedScene {
+  std::shared_ptr<const Scene> scene;
+  BuilderKind builder = DEFAULT_BUILDER;
+  std::optional<Bvh> cpu_bvh;
+  double cpu_build_ms = 0;
+};
+
+// Loads `path` ("" = the built-in scene) and runs a CPU builder: any thread.
+PreparedScene prepare_scene(const std::string& path, BuilderKind builder);
+PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind builder);
+// Uploads or builds on the device: the main thread.
+ViewerScene finish_scene(Context& context, PreparedScene prepared, uint64_t generation);
+
+// One background job at a time: a load or a build.
+class SceneJob {
+ public:
+  bool busy() const { return future_.valid(); }
+  const std::string& what() const { return what_; }
+  void start(std::string what, std::function<PreparedScene()> work);
+  // The result once the job is done (then it is no longer busy); a failed
+  // job gives its error message instead.
+  std::optional<PreparedScene> take(std::string& error);
+  double elapsed_ms() const;
+
+ private:
+  std::future<PreparedScene> future_;
+  std::string what_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// The BVH's metrics and the ratio of its SAH cost to the sweep SAH
+// builder's, measured on a worker from the host copy of the BVH; the sweep
+// reference is built once per scene.
+struct BvhMeasurement {
+  uint64_t generation = 0;
+  BvhMetrics metrics;
+  double sweep_sah = 0;
+};
+
+class MetricsJob {
+ public:
+  // Measures `scene`'s BVH. A measurement still running is not waited for:
+  // this one starts when it is done (a replaced std::async future would block).
+  void start(Context& context, const ViewerScene& scene);
+  // Fills `scene.readout` when the measurement of this scene's BVH is done.
+  void poll(ViewerScene& scene);
+  double sweep_sah() const { return sweep_sah_; }
+  const Scene* sweep_scene() const { return sweep_scene_; }
+
+ private:
+  void launch();
+  std::future<BvhMeasurement> future_;
+  std::function<BvhMeasurement(double known_sweep_sah)> next_;
+  double sweep_sah_ = 0;
+  const Scene* sweep_scene_ = nullptr;
+};
+
+}  // namespace vkrt::view

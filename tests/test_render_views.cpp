@@ -1,0 +1,222 @@
+// The render pass's inspection views (render_push.h VIEW_*) and the display
+// pass (display.comp) against references, pixel by pixel: each view's value
+// is what the trace pass (the same traversal, single rays) or the host
+// computes for the same camera sample; the display pass's 8-bit output is
+// the CPU tone map's, code for code.
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "colour_scale.h"
+#include "gpu/build_bvh.hpp"
+#include "gpu/render_pass.hpp"
+#include "gpu/trace_pass.hpp"
+#include "render/camera_setup.hpp"
+#include "render/cpu_render.hpp"
+#include "render/tone_map.hpp"
+#include "scene/default_scene.hpp"
+#include "shading.h"
+#include "test_support.hpp"
+
+namespace vkrt {
+namespace {
+
+// One sample per pixel with the box filter: every weight is 1, so a pixel's
+// value (sums / w) is exactly the sample's value.
+RenderSettings one_sample(uint32_t w, uint32_t h, uint32_t view_mode) {
+  RenderSettings s;
+  s.width = w;
+  s.height = h;
+  s.spp = 1;
+  s.sampler = gpu::SAMPLER_SOBOL;
+  s.filter = gpu::FILTER_BOX;
+  s.seed = 5;
+  s.view_mode = view_mode;
+  return s;
+}
+
+// The camera ray of sample 0 of `pixel`, as render_main.glsl makes it.
+Ray sample_ray(const gpu::RenderParams& p, glm::uvec2 pixel) {
+  glm::vec2 offset = gpu::filter_offset(p.filter_kind, gpu::sample_point(p.sampler_kind, p.seed, pixel, 0, p.spp, 0));
+  return camera_ray(p, glm::vec2(pixel) + 0.5f + offset);
+}
+
+struct RayTruth {
+  Hit hit;
+  uint64_t nodes = 0, tris = 0;
+};
+
+// Each ray traced alone by the trace pass, for its own counters.
+std::vector<RayTruth> trace_one_by_one(const GpuBvh& bvh, const std::vector<Ray>& rays) {
+  TracePass pass(test::context());
+  std::vector<RayTruth> out;
+  for (const Ray& r : rays) {
+    TraceResult t = pass.trace(bvh, std::span<const Ray>(&r, 1), false);
+    out.push_back({t.hits[0], nodes_visited(t.stats), tris_tested(t.stats)});
+  }
+  return out;
+}
+
+// For each leaf-ordered triangle, the depth (root = 1) of the node whose leaf
+// child holds it.
+std::vector<uint32_t> leaf_parent_depths(const Bvh& bvh) {
+  std::vector<uint32_t> depth_of_slot(bvh.prim_ids.size(), 0);
+  std::vector<std::pair<uint32_t, uint32_t>> stack = {{0u, 1u}};
+  while (!stack.empty()) {
+    auto [node, depth] = stack.back();
+    stack.pop_back();
+    for (const ChildBox& c : bvh.nodes[node].child) {
+      if (c.count > 0)
+        for (uint32_t i = c.ref; i < c.ref + c.count; ++i) depth_of_slot[i] = depth;
+      else if (c.ref != gpu::BVH_EMPTY) stack.push_back({c.ref, depth + 1});
+    }
+  }
+  return depth_of_slot;
+}
+
+class InspectionViews : public ::testing::TestWithParam<BuilderKind> {};
+
+TEST_P(InspectionViews, MatchTheTracePassPerPixel) {
+  Context& ctx = test::context();
+  Scene scene = load_default_scene();
+  BuiltBvh bvh = build_bvh(ctx, scene, GetParam());
+  GpuShading shading = upload_shading(ctx, scene);
+  RenderPass pass(ctx);
+  const uint32_t w = 24, h = 18;
+  gpu::RenderParams base = make_render_params(scene_camera(scene), one_sample(w, h, gpu::VIEW_SHADED), scene.bounds(),
+                                              bvh.gpu.node_count);
+  std::vector<Ray> rays;
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) rays.push_back(sample_ray(base, {x, y}));
+  std::vector<RayTruth> truth = trace_one_by_one(bvh.gpu, rays);
+  Bvh host = download_bvh(ctx, bvh.gpu);
+  std::vector<uint32_t> depth_of_slot = leaf_parent_depths(host);
+  std::map<uint32_t, uint32_t> slot_of_prim;
+  for (uint32_t i = 0; i < host.prim_ids.size(); ++i) slot_of_prim[host.prim_ids[i]] = i;
+
+  size_t hits = 0;
+  for (uint32_t mode = gpu::VIEW_BASE_COLOUR; mode < gpu::VIEW_MODE_COUNT; ++mode) {
+    gpu::RenderParams p = base;
+    p.view_mode = mode;
+    RenderOutput out = pass.render(bvh.gpu, shading, p);
+    EXPECT_EQ(out.primary_rays(), uint64_t(w) * h);
+    EXPECT_EQ(out.shadow_rays(), 0u) << "inspection views trace camera rays only";
+    size_t wrong = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      glm::vec3 got(out.image.pixels[i]);
+      const RayTruth& t = truth[i];
+      bool hit = t.hit.prim != gpu::HIT_NONE;
+      if (mode == gpu::VIEW_BASE_COLOUR) hits += hit;
+      glm::vec3 want(0.0f);
+      float tolerance = 0.0f;
+      if (mode == gpu::VIEW_HEAT_NODES) want = {float(t.nodes), 1.0f, 0.0f};
+      else if (mode == gpu::VIEW_HEAT_TRIANGLES) want = {float(t.tris), 1.0f, 0.0f};
+      else if (mode == gpu::VIEW_DEPTH) want = hit ? glm::vec3(t.hit.t, 1.0f, 0.0f) : glm::vec3(0.0f);
+      else if (mode == gpu::VIEW_BVH_DEPTH)
+        want = hit ? glm::vec3(float(depth_of_slot[slot_of_prim.at(t.hit.prim)]), 1.0f, 0.0f) : glm::vec3(0.0f);
+      else if (!hit) want = glm::vec3(p.background);
+      else if (mode == gpu::VIEW_PRIMITIVE) want = gpu::primitive_colour(t.hit.prim);
+      else if (mode == gpu::VIEW_BASE_COLOUR) want = glm::vec3(scene.materials[scene.material_ids[t.hit.prim]].base_color);
+      else if (mode == gpu::VIEW_NORMALS) {
+        const glm::vec3* v = &scene.positions[3 * size_t(t.hit.prim)];
+        glm::vec3 n = gpu::facing_geometric_normal(v[0], v[1], v[2], glm::vec3(rays[i].dir_tmax));
+        if (!scene.normals.empty()) {
+          const glm::vec3* vn = &scene.normals[3 * size_t(t.hit.prim)];
+          n = gpu::facing_shading_normal(vn[0], vn[1], vn[2], t.hit.u, t.hit.v, n);
+        }
+        n = n * 0.5f + 0.5f;
+        want = {gpu::srgb_to_linear(n.x), gpu::srgb_to_linear(n.y), gpu::srgb_to_linear(n.z)};
+        tolerance = 2e-5f;  // pow() on the GPU is not correctly rounded
+      }
+      glm::vec3 d = glm::abs(got - want);
+      if (std::max({d.x, d.y, d.z}) > tolerance) {
+        if (wrong++ < 5)
+          ADD_FAILURE() << view_mode_name(mode) << " pixel " << i << ": got (" << got.x << ", " << got.y << ", "
+                        << got.z << "), want (" << want.x << ", " << want.y << ", " << want.z << ")";
+      }
+    }
+    EXPECT_EQ(wrong, 0u) << view_mode_name(mode);
+    if (mode == gpu::VIEW_HEAT_NODES || mode == gpu::VIEW_HEAT_TRIANGLES) {
+      uint64_t most = 0;
+      for (const RayTruth& t : truth) most = std::max(most, mode == gpu::VIEW_HEAT_NODES ? t.nodes : t.tris);
+      EXPECT_EQ(out.stats.max_count, most) << "the heat view's maximum, for its colour scale";
+    } else {
+      EXPECT_EQ(out.stats.max_count, 0u);
+    }
+  }
+  EXPECT_GT(hits, rays.size() / 4) << "the camera should see the scene";
+}
+
+INSTANTIATE_TEST_SUITE_P(Builders, InspectionViews, ::testing::Values(BuilderKind::Lbvh30, BuilderKind::SahBinned),
+                         [](const auto& info) {
+                           std::string n = builder_name(info.param);
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+// The display pass's 8-bit codes equal the CPU tone map of the same sums
+// (tone_map_rgba8 of the linear image the host divides), for both curves
+// and several exposures.
+TEST(DisplayPass, ToneMapEqualsTheCpuToneMapCodeForCode) {
+  Context& ctx = test::context();
+  Scene scene = load_default_scene();
+  BuiltBvh bvh = build_bvh(ctx, scene, DEFAULT_BUILDER);
+  GpuShading shading = upload_shading(ctx, scene);
+  RenderPass pass(ctx);
+  RenderSettings s = one_sample(40, 30, gpu::VIEW_SHADED);
+  s.spp = 6;
+  s.filter = gpu::FILTER_GAUSSIAN;
+  s.light.ambient = 0.35f;
+  gpu::RenderParams p = make_render_params(scene_camera(scene), s, scene.bounds(), bvh.gpu.node_count);
+  for (ToneMap tone : {ToneMap{ToneMap::Clamp, 0.0f}, ToneMap{ToneMap::Clamp, 1.5f}, ToneMap{ToneMap::Reinhard, 2.0f},
+                       ToneMap{ToneMap::Reinhard, -1.0f}}) {
+    gpu::DisplayPush push = tone_map_push(tone);
+    RenderOutput out = pass.render(bvh.gpu, shading, p, uint64_t(1) << 21, {}, &push);
+    std::vector<uint32_t> want = tone_map_rgba8(out.image, tone);
+    ASSERT_EQ(out.display.size(), want.size());
+    size_t wrong = 0, distinct = 0;
+    std::map<uint32_t, int> codes;
+    for (size_t i = 0; i < want.size(); ++i) {
+      codes[want[i]]++;
+      if (out.display[i] != want[i] && wrong++ < 5)
+        ADD_FAILURE() << "pixel " << i << ": GPU " << std::hex << out.display[i] << ", CPU " << want[i] << std::dec;
+    }
+    distinct = codes.size();
+    EXPECT_EQ(wrong, 0u) << "exposure " << tone.exposure;
+    EXPECT_GT(distinct, 20u) << "the image should have many colours for the comparison to mean much";
+  }
+}
+
+// The scalar modes map value / range through the colour scale (the
+// display image's 8-bit conversion may round either way: 1 code).
+TEST(DisplayPass, ScalarViewsUseTheColourScale) {
+  Context& ctx = test::context();
+  Scene scene = load_default_scene();
+  BuiltBvh bvh = build_bvh(ctx, scene, DEFAULT_BUILDER);
+  GpuShading shading = upload_shading(ctx, scene);
+  RenderPass pass(ctx);
+  gpu::RenderParams p = make_render_params(scene_camera(scene), one_sample(24, 18, gpu::VIEW_DEPTH), scene.bounds(),
+                                           bvh.gpu.node_count);
+  gpu::DisplayPush push{};
+  push.mode = gpu::DISPLAY_SCALAR_HITS;
+  push.range_max = 7.0f;
+  push.miss_colour = glm::vec4(0.25f, 0.5f, 0.75f, 1.0f);
+  RenderOutput out = pass.render(bvh.gpu, shading, p, uint64_t(1) << 21, {}, &push);
+  size_t misses = 0, checked = 0;
+  for (size_t i = 0; i < out.display.size(); ++i) {
+    glm::vec4 v = out.image.pixels[i];  // (t, hit, 0)
+    glm::vec3 want = v.y > 0 ? gpu::colour_scale(v.x / push.range_max) : glm::vec3(push.miss_colour);
+    misses += v.y == 0;
+    for (int c = 0; c < 3; ++c) {
+      int got = int((out.display[i] >> (8 * c)) & 255u);
+      EXPECT_NEAR(got, want[c] * 255.0f, 1.0f) << "pixel " << i << " channel " << c;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0u);
+  EXPECT_LT(misses, out.display.size()) << "some pixels should hit";
+}
+
+}  // namespace
+}  // namespace vkrt

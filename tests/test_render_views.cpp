@@ -35,6 +35,23 @@ RenderSettings one_sample(uint32_t w, uint32_t h, uint32_t view_mode) {
   return s;
 }
 
+// The built-in scene on the device, ready to render.
+struct DefaultSceneOnGpu {
+  Scene scene = load_default_scene();
+  BuiltBvh bvh;
+  GpuShading shading;
+  RenderPass pass;
+  explicit DefaultSceneOnGpu(BuilderKind builder = DEFAULT_BUILDER)
+      : bvh(build_bvh(test::context(), scene, builder)), shading(upload_shading(test::context(), scene)),
+        pass(test::context()) {}
+  gpu::RenderParams params(const RenderSettings& s) const {
+    return make_render_params(scene_camera(scene), s, scene.bounds(), bvh.gpu.node_count);
+  }
+  RenderOutput render(const gpu::RenderParams& p, const gpu::DisplayPush* display = nullptr) {
+    return pass.render(bvh.gpu, shading, p, uint64_t(1) << 21, {}, display);
+  }
+};
+
 // The camera ray of sample 0 of `pixel`, as render_main.glsl makes it.
 Ray sample_ray(const gpu::RenderParams& p, glm::uvec2 pixel) {
   glm::vec2 offset = gpu::filter_offset(p.filter_kind, gpu::sample_point(p.sampler_kind, p.seed, pixel, 0, p.spp, 0));
@@ -77,19 +94,15 @@ std::vector<uint32_t> leaf_parent_depths(const Bvh& bvh) {
 class InspectionViews : public ::testing::TestWithParam<BuilderKind> {};
 
 TEST_P(InspectionViews, MatchTheTracePassPerPixel) {
-  Context& ctx = test::context();
-  Scene scene = load_default_scene();
-  BuiltBvh bvh = build_bvh(ctx, scene, GetParam());
-  GpuShading shading = upload_shading(ctx, scene);
-  RenderPass pass(ctx);
+  DefaultSceneOnGpu gpu_scene(GetParam());
+  const Scene& scene = gpu_scene.scene;
   const uint32_t w = 24, h = 18;
-  gpu::RenderParams base = make_render_params(scene_camera(scene), one_sample(w, h, gpu::VIEW_SHADED), scene.bounds(),
-                                              bvh.gpu.node_count);
+  gpu::RenderParams base = gpu_scene.params(one_sample(w, h, gpu::VIEW_SHADED));
   std::vector<Ray> rays;
   for (uint32_t y = 0; y < h; ++y)
     for (uint32_t x = 0; x < w; ++x) rays.push_back(sample_ray(base, {x, y}));
-  std::vector<RayTruth> truth = trace_one_by_one(bvh.gpu, rays);
-  Bvh host = download_bvh(ctx, bvh.gpu);
+  std::vector<RayTruth> truth = trace_one_by_one(gpu_scene.bvh.gpu, rays);
+  Bvh host = download_bvh(test::context(), gpu_scene.bvh.gpu);
   std::vector<uint32_t> depth_of_slot = leaf_parent_depths(host);
   std::map<uint32_t, uint32_t> slot_of_prim;
   for (uint32_t i = 0; i < host.prim_ids.size(); ++i) slot_of_prim[host.prim_ids[i]] = i;
@@ -98,7 +111,7 @@ TEST_P(InspectionViews, MatchTheTracePassPerPixel) {
   for (uint32_t mode = gpu::VIEW_BASE_COLOUR; mode < gpu::VIEW_MODE_COUNT; ++mode) {
     gpu::RenderParams p = base;
     p.view_mode = mode;
-    RenderOutput out = pass.render(bvh.gpu, shading, p);
+    RenderOutput out = gpu_scene.render(p);
     EXPECT_EQ(out.primary_rays(), uint64_t(w) * h);
     EXPECT_EQ(out.shadow_rays(), 0u) << "inspection views trace camera rays only";
     size_t wrong = 0;
@@ -159,20 +172,16 @@ INSTANTIATE_TEST_SUITE_P(Builders, InspectionViews, ::testing::Values(BuilderKin
 // (tone_map_rgba8 of the linear image the host divides), for both curves
 // and several exposures.
 TEST(DisplayPass, ToneMapEqualsTheCpuToneMapCodeForCode) {
-  Context& ctx = test::context();
-  Scene scene = load_default_scene();
-  BuiltBvh bvh = build_bvh(ctx, scene, DEFAULT_BUILDER);
-  GpuShading shading = upload_shading(ctx, scene);
-  RenderPass pass(ctx);
+  DefaultSceneOnGpu gpu_scene;
   RenderSettings s = one_sample(40, 30, gpu::VIEW_SHADED);
   s.spp = 6;
   s.filter = gpu::FILTER_GAUSSIAN;
   s.light.ambient = 0.35f;
-  gpu::RenderParams p = make_render_params(scene_camera(scene), s, scene.bounds(), bvh.gpu.node_count);
+  gpu::RenderParams p = gpu_scene.params(s);
   for (ToneMap tone : {ToneMap{ToneMap::Clamp, 0.0f}, ToneMap{ToneMap::Clamp, 1.5f}, ToneMap{ToneMap::Reinhard, 2.0f},
                        ToneMap{ToneMap::Reinhard, -1.0f}}) {
     gpu::DisplayPush push = tone_map_push(tone);
-    RenderOutput out = pass.render(bvh.gpu, shading, p, uint64_t(1) << 21, {}, &push);
+    RenderOutput out = gpu_scene.render(p, &push);
     std::vector<uint32_t> want = tone_map_rgba8(out.image, tone);
     ASSERT_EQ(out.display.size(), want.size());
     size_t wrong = 0, distinct = 0;
@@ -191,18 +200,13 @@ TEST(DisplayPass, ToneMapEqualsTheCpuToneMapCodeForCode) {
 // The scalar modes map value / range through the colour scale (the
 // display image's 8-bit conversion may round either way: 1 code).
 TEST(DisplayPass, ScalarViewsUseTheColourScale) {
-  Context& ctx = test::context();
-  Scene scene = load_default_scene();
-  BuiltBvh bvh = build_bvh(ctx, scene, DEFAULT_BUILDER);
-  GpuShading shading = upload_shading(ctx, scene);
-  RenderPass pass(ctx);
-  gpu::RenderParams p = make_render_params(scene_camera(scene), one_sample(24, 18, gpu::VIEW_DEPTH), scene.bounds(),
-                                           bvh.gpu.node_count);
+  DefaultSceneOnGpu gpu_scene;
+  gpu::RenderParams p = gpu_scene.params(one_sample(24, 18, gpu::VIEW_DEPTH));
   gpu::DisplayPush push{};
   push.mode = gpu::DISPLAY_SCALAR_HITS;
   push.range_max = 7.0f;
   push.miss_colour = glm::vec4(0.25f, 0.5f, 0.75f, 1.0f);
-  RenderOutput out = pass.render(bvh.gpu, shading, p, uint64_t(1) << 21, {}, &push);
+  RenderOutput out = gpu_scene.render(p, &push);
   size_t misses = 0, checked = 0;
   for (size_t i = 0; i < out.display.size(); ++i) {
     glm::vec4 v = out.image.pixels[i];  // (t, hit, 0)

@@ -154,6 +154,29 @@ TEST(Viewer, EveryViewModeAndControlRunsCleanly) {
   EXPECT_GT(differ, a.pixels.size() / 2) << "the heat view should not look like the shaded one";
 }
 
+// The window shows the display image 1:1 (a still camera at the full size)
+// under the overlay; H hides the overlay: the window is then the image.
+TEST(Viewer, WindowShowsTheImageUnderTheOverlayAndHHidesIt) {
+  REQUIRE_DISPLAY();
+  std::string script = test::temp_path("window.txt"), with = test::temp_path("w-overlay.png");
+  std::string without = test::temp_path("w-plain.png"), image = test::temp_path("w-image.png");
+  write_text(script, "4 window-screenshot " + with + "\n5 key h\n6 window-screenshot " + without + "\n");
+  auto v = test::run_vkrt_windowed("view --size 400x300 --frames 7 --spp 4 --spp-per-frame 1 --script " + script +
+                                   " --screenshot " + image);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  expect_same_png(without, image);
+  Image a = read_png(with), b = read_png(image);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  size_t differ_panel = 0, differ_elsewhere = 0;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = 0; x < a.width; ++x) {
+      bool differ = a.at(x, y) != b.at(x, y);
+      (x < 40 && y < 40 ? differ_panel : differ_elsewhere) += differ;
+    }
+  EXPECT_GT(differ_panel, 800u) << "the overlay's panel should cover the top-left corner";
+  EXPECT_LT(differ_elsewhere, a.pixels.size()) << "and not the whole window";
+}
+
 // A camera path moves the camera every frame: every frame after the first
 // renders the moving camera's preview, and the summary says so.
 TEST(Viewer, CameraPathRendersPreviewsAndSummarisesThem) {

@@ -2,6 +2,7 @@
 // turns the command line into ViewerOptions. Defaults are RenderSettings'
 // (shared with vkrt render) unless named here.
 #include <cstdio>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -13,6 +14,36 @@
 namespace vkrt::cli {
 
 namespace {
+
+constexpr const char* VIEW_HELP = R"(usage: vkrt view [SCENE] [options]
+Opens a window that shows SCENE (.gltf/.glb, a procedural: spec, or the
+built-in Cornell box) refining while nothing changes; docs/viewer.md.
+  --size WxH                 window size, pixels; the render follows it (512x512)
+  --builder B                BVH builder (lbvh); switch live in the overlay
+  --sampler S                random, stratified, r2, sobol (sobol)
+  --filter F                 box, tent, gaussian (gaussian)
+  --spp N                    samples per pixel to accumulate, then stop (16, as vkrt render)
+  --spp-per-frame N|auto     samples of every pixel per still frame, or as the budget allows (auto)
+  --frame-ms MS              frame-time budget of auto and of the moving preview (33)
+  --present fifo|mailbox|immediate   swapchain present mode (fifo)
+  --view MODE                shaded, base-colour, normals, primitive, depth, heat-nodes,
+                             heat-triangles, bvh-depth (shaded)
+  --seed N, --no-shadows, --ao N, --ao-distance D, --exposure STOPS, --tonemap clamp|reinhard
+                             as vkrt render (1, shadows on, 0, 0.2 x scene diagonal, 0, clamp)
+  --no-overlay               start with the overlay hidden (H toggles it)
+scripted runs:
+  --frames N                 render N frames, then exit (until the window closes)
+  --warmup N                 frames left out of the --json summary (10)
+  --screenshot FILE.png      write the last shown image after the last frame
+  --json FILE                per-frame times, rays, samples and their summary
+  --camera-path orbit|FILE   move the camera every frame (a turn around the pivot, or JSON keys)
+  --script FILE              actions at given frames (resize, builder, load, ...)
+  --quiet                    no log lines
+common: --device NAME|INDEX, --validation
+keys: drag orbit, shift/middle drag pan, wheel zoom, right drag look, WASD/QE fly (shift faster),
+      F frame, R reset camera, P screenshot, H overlay, Esc quit; drop a file to load it
+exit codes: 0 ok, 1 error, 3 validation messages, 5 no display
+)";
 
 void parse_size(const std::string& size, uint32_t& w, uint32_t& h) {
   char x = 0, rest = 0;
@@ -27,6 +58,11 @@ void parse_size(const std::string& size, uint32_t& w, uint32_t& h) {
 }  // namespace
 
 int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start) {
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::fputs(VIEW_HELP, stdout);
+      return 0;
+    }
   Args args(argc, argv, 2,
             with_common_valued({"--size", "--builder", "--sampler", "--filter", "--spp", "--spp-per-frame",
                                 "--frame-ms", "--present", "--frames", "--warmup", "--screenshot", "--json",

@@ -1,6 +1,7 @@
 #include "gpu/build_bvh.hpp"
 
 #include <chrono>
+#include <optional>
 
 #include "check.hpp"
 #include "gpu/lbvh_builder.hpp"
@@ -64,13 +65,14 @@ std::string all_builder_names() {
 
 bool is_gpu_builder(BuilderKind kind) { return kind == BuilderKind::Lbvh30 || kind == BuilderKind::Lbvh63; }
 
-BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind) {
+BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh) {
   BuiltBvh out;
   if (is_gpu_builder(kind)) {
     Buffer input = upload_lbvh_input(context, scene.positions);
     LbvhTiming timing;
-    LbvhBuffers buffers = LbvhBuilder(context).build(input, scene.triangle_count(),
-                                                     kind == BuilderKind::Lbvh30 ? 30 : 63, &timing);
+    std::optional<LbvhBuilder> own;
+    if (!lbvh) lbvh = &own.emplace(context);
+    LbvhBuffers buffers = lbvh->build(input, scene.triangle_count(), kind == BuilderKind::Lbvh30 ? 30 : 63, &timing);
     out.gpu = std::move(buffers.bvh);
     out.host_ms = timing.host_ms;
     out.gpu_ms = timing.gpu_ms;

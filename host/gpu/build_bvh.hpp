@@ -34,6 +34,9 @@ struct BuiltBvh {
   std::vector<std::pair<std::string, double>> passes;  // per GPU pass, ms
 };
 
-BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind);
+class LbvhBuilder;
+// `lbvh`: a builder whose pipelines to reuse for the GPU builders (one is
+// made, and its 13 pipelines created, for this call when null).
+BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh = nullptr);
 
 }  // namespace vkrt

@@ -29,6 +29,7 @@ struct LightSetup {
   glm::vec3 towards_light{0.0f};  // zero: a default relative to the camera
   float ambient = 0.2f;
   glm::vec3 background{0.05f, 0.05f, 0.08f};
+  bool operator==(const LightSetup&) const = default;
 };
 
 struct RenderSettings {
@@ -47,6 +48,7 @@ struct RenderSettings {
   // Work per dispatch: at most this many rays (camera samples x rays per
   // sample); the render is split into row tiles and sample passes to fit.
   uint64_t dispatch_ray_budget = uint64_t(1) << 21;
+  bool operator==(const RenderSettings&) const = default;
 };
 
 }  // namespace vkrt

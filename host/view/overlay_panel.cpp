@@ -106,20 +106,20 @@ void controls_section(ViewerControls& c, const ViewerReadout& r, PanelRequests& 
   if (choice("builder", b, uint32_t(builders.size()), [&](uint32_t i) { return builder_name(builders[i]); }))
     c.builder = builders[b];
   if (!r.busy.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s", r.busy.c_str());
-  choice("view", c.view_mode, gpu::VIEW_MODE_COUNT, view_mode_name);
-  choice("sampler", c.sampler, gpu::SAMPLER_SOBOL + 1, sampler_name);
-  choice("filter", c.filter, gpu::FILTER_GAUSSIAN + 1, filter_name);
+  choice("view", c.render.view_mode, gpu::VIEW_MODE_COUNT, view_mode_name);
+  choice("sampler", c.render.sampler, gpu::SAMPLER_SOBOL + 1, sampler_name);
+  choice("filter", c.render.filter, gpu::FILTER_GAUSSIAN + 1, filter_name);
   int spf = int(c.spp_per_frame);
   if (ImGui::SliderInt("spp/frame", &spf, 0, 64, spf == 0 ? "auto" : "%d")) c.spp_per_frame = uint32_t(spf);
-  ImGui::Checkbox("shadows", &c.shadows);
-  int ao = int(c.ao_samples);
-  if (ImGui::SliderInt("AO rays", &ao, 0, 16)) c.ao_samples = uint32_t(ao);
-  if (c.ao_samples > 0) ImGui::SliderFloat("AO distance", &c.ao_distance, 0.0f, 10.0f, c.ao_distance == 0 ? "default" : "%.3f",
+  ImGui::Checkbox("shadows", &c.render.shadows);
+  int ao = int(c.render.ao_samples);
+  if (ImGui::SliderInt("AO rays", &ao, 0, 16)) c.render.ao_samples = uint32_t(ao);
+  if (c.render.ao_samples > 0) ImGui::SliderFloat("AO distance", &c.render.ao_distance, 0.0f, 10.0f, c.render.ao_distance == 0 ? "default" : "%.3f",
                                            ImGuiSliderFlags_Logarithmic);
   ImGui::SliderFloat("exposure", &c.tone.exposure, -8.0f, 8.0f, "%.1f stops");
   bool reinhard = c.tone.curve == ToneMap::Reinhard;
   if (ImGui::Checkbox("Reinhard tone curve", &reinhard)) c.tone.curve = reinhard ? ToneMap::Reinhard : ToneMap::Clamp;
-  if (c.view_mode >= gpu::VIEW_DEPTH) {
+  if (c.render.view_mode >= gpu::VIEW_DEPTH) {
     ImGui::SliderFloat("scale max", &c.scalar_range, 0.0f, std::max(4.0f * r.scalar_range, 1.0f),
                        c.scalar_range == 0 ? "auto" : "%.3g");
     legend(r);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gpu/build_bvh.hpp"
+#include "render/render_settings.hpp"
 #include "render/tone_map.hpp"
 
 namespace vkrt::view {
@@ -17,15 +18,14 @@ namespace vkrt::view {
 // and after the panel to see what changed.
 struct ViewerControls {
   BuilderKind builder = DEFAULT_BUILDER;
-  uint32_t sampler = 0, filter = 0, view_mode = 0;
-  bool shadows = true;
-  uint32_t ao_samples = 0;
-  float ao_distance = 0.0f;   // 0: the default, 0.2 x the scene diagonal
+  // sampler, filter, view_mode, shadows, ao_samples, ao_distance (0: the
+  // default) are the overlay's; the size follows the window, spp and seed
+  // stay as given.
+  RenderSettings render;
   ToneMap tone;
   uint32_t spp_per_frame = 0;  // 0: as many as the frame-time budget allows
   float scalar_range = 0.0f;   // top of the colour scale; 0: automatic
   bool overlay_visible = true;
-  bool operator==(const ViewerControls&) const = default;
 };
 
 struct BvhReadout {

@@ -132,6 +132,7 @@ class Viewer {
   Overlay overlay_;
   RenderPass render_pass_;
   DisplayPass display_pass_;
+  LbvhBuilder lbvh_;
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
   std::vector<std::unique_ptr<FrameSlot>> slots_;
 
@@ -197,6 +198,7 @@ Viewer::Viewer(const ViewerOptions& options)
       }()),
       render_pass_(context_),
       display_pass_(context_),
+      lbvh_(context_),
       rig_(Camera{}, Bounds{}),
       budget_(options.target_frame_ms) {
   VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -207,12 +209,7 @@ Viewer::Viewer(const ViewerOptions& options)
     slots_.push_back(std::make_unique<FrameSlot>(context_, command_pool_, i));
 
   controls_.builder = options.builder;
-  controls_.sampler = options.settings.sampler;
-  controls_.filter = options.settings.filter;
-  controls_.view_mode = options.settings.view_mode;
-  controls_.shadows = options.settings.shadows;
-  controls_.ao_samples = options.settings.ao_samples;
-  controls_.ao_distance = options.settings.ao_distance;
+  controls_.render = options.settings;
   controls_.tone = options.tone;
   controls_.spp_per_frame = options.spp_per_frame;
   controls_.overlay_visible = options.overlay;
@@ -241,7 +238,7 @@ void Viewer::say(const std::string& line) const {
 
 void Viewer::install_scene(PreparedScene prepared) {
   bool new_scene = !scene_.scene || prepared.scene != scene_.scene;
-  ViewerScene next = finish_scene(context_, std::move(prepared), ++generation_);
+  ViewerScene next = finish_scene(context_, lbvh_, std::move(prepared), scene_, ++generation_);
   VK_CHECK(vkDeviceWaitIdle(context_.device()));  // frames in flight read the old buffers
   full_binding_.reset();
   preview_binding_.reset();
@@ -261,8 +258,8 @@ void Viewer::install_scene(PreparedScene prepared) {
 }
 
 void Viewer::rebind() {
-  full_binding_ = render_pass_.bind(scene_.bvh.gpu, scene_.shading, *full_);
-  preview_binding_ = render_pass_.bind(scene_.bvh.gpu, scene_.shading, *preview_);
+  full_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *full_);
+  preview_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *preview_);
 }
 
 void Viewer::request_build(BuilderKind builder) {
@@ -336,29 +333,23 @@ void Viewer::recreate_targets(VkExtent2D extent) {
 }
 
 gpu::RenderParams Viewer::params_for(uint32_t width, uint32_t height) const {
-  RenderSettings s = options_.settings;
+  RenderSettings s = controls_.render;
   s.width = width;
   s.height = height;
-  s.sampler = controls_.sampler;
-  s.filter = controls_.filter;
-  s.view_mode = controls_.view_mode;
-  s.shadows = controls_.shadows;
-  s.ao_samples = controls_.ao_samples;
-  s.ao_distance = controls_.ao_distance;
   s.aovs = false;
   return make_render_params(path_ ? path_camera_ : rig_.camera(), s, scene_.bounds, scene_.bvh.gpu.node_count);
 }
 
 gpu::DisplayPush Viewer::display_push(const Camera& camera) const {
   gpu::DisplayPush p = tone_map_push(controls_.tone);
-  p.mode = display_mode(controls_.view_mode);
-  glm::vec3 bg = options_.settings.light.background;  // linear; the scalar views blend in display space
+  p.mode = display_mode(controls_.render.view_mode);
+  glm::vec3 bg = controls_.render.light.background;  // linear; the scalar views blend in display space
   p.miss_colour = glm::vec4(glm::vec3(linear_to_srgb8(bg.x), linear_to_srgb8(bg.y), linear_to_srgb8(bg.z)) / 255.0f,
                             1.0f);
   float range = controls_.scalar_range;
   if (range <= 0) {
-    if (controls_.view_mode == gpu::VIEW_DEPTH) range = far_distance(camera, scene_.bounds);
-    else if (controls_.view_mode == gpu::VIEW_BVH_DEPTH)
+    if (controls_.render.view_mode == gpu::VIEW_DEPTH) range = far_distance(camera, scene_.bounds);
+    else if (controls_.render.view_mode == gpu::VIEW_BVH_DEPTH)
       range = scene_.readout.metrics_ready ? float(scene_.readout.max_depth) : float(gpu::BVH_MAX_DEPTH);
     else range = auto_heat_range_ > 0 ? auto_heat_range_ : 64.0f;
   }
@@ -483,7 +474,7 @@ bool Viewer::frame() {
   rec.frame = frame_index_;
   rec.rendered = true;
   rec.overlay_cpu_ms = overlay_cpu_ms;
-  rec.view_mode = controls_.view_mode;
+  rec.view_mode = controls_.render.view_mode;
   slot.begin(rec);
   record_frame(slot, image, moving);
   VK_CHECK(vkEndCommandBuffer(slot.cmd()));
@@ -578,11 +569,7 @@ void Viewer::record_frame(FrameSlot& slot, uint32_t image, bool moving) {
   compute_barrier(cmd);
   VkBufferCopy region{0, 0, sizeof(gpu::RenderStats)};
   vkCmdCopyBuffer(cmd, rendered->stats().get(), slot.stats_copy().get(), 1, &region);
-  VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  to_host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0, nullptr, 0,
-                       nullptr);
+  host_read_barrier(cmd);
   rec.spp = shown_.spp;
 }
 
@@ -597,7 +584,7 @@ uint32_t Viewer::record_preview(VkCommandBuffer cmd, FrameRecord& rec) {
   preview_->record_clear_stats(cmd);
   render_pass_.record_params(cmd, *preview_binding_, params);
   ProgressiveSchedule one;
-  one.reset(preview_w_ * preview_h_, 1, rays_per_sample(params), options_.settings.dispatch_ray_budget);
+  one.reset(preview_w_ * preview_h_, 1, rays_per_sample(params), controls_.render.dispatch_ray_budget);
   for (const gpu::RenderPush& push : one.next(uint64_t(preview_w_) * preview_h_))
     render_pass_.record(cmd, *preview_binding_, push);
   rec.moving = true;
@@ -613,7 +600,7 @@ void Viewer::record_refinement(VkCommandBuffer cmd, FrameRecord& rec) {
   uint32_t pixels = full_->width() * full_->height();
   gpu::RenderParams params = params_for(full_->width(), full_->height());
   if (restart_) {
-    schedule_.reset(pixels, params.spp, rays_per_sample(params), options_.settings.dispatch_ray_budget);
+    schedule_.reset(pixels, params.spp, rays_per_sample(params), controls_.render.dispatch_ray_budget);
     restart_ = false;
   }
   full_->record_clear_stats(cmd);
@@ -635,7 +622,7 @@ void Viewer::log_finished(const FrameRecord& r) {
   // measured frame of this view needed (set once, so that the legend holds
   // while samples accumulate).
   bool heat = r.view_mode == gpu::VIEW_HEAT_NODES || r.view_mode == gpu::VIEW_HEAT_TRIANGLES;
-  if (heat && r.view_mode == controls_.view_mode && heat_range_mode_ != r.view_mode && r.max_count > 0) {
+  if (heat && r.view_mode == controls_.render.view_mode && heat_range_mode_ != r.view_mode && r.max_count > 0) {
     auto_heat_range_ = float(r.max_count);
     heat_range_mode_ = r.view_mode;
   }
@@ -660,11 +647,9 @@ void Viewer::handle_keys(const FrameInput& input) {
 void Viewer::apply_controls(const ViewerControls& before) {
   const ViewerControls& now = controls_;
   if (now.builder != before.builder) request_build(now.builder);
-  bool render_changed = now.sampler != before.sampler || now.filter != before.filter ||
-                        now.view_mode != before.view_mode || now.shadows != before.shadows ||
-                        now.ao_samples != before.ao_samples || now.ao_distance != before.ao_distance;
-  if (render_changed) reconfigure();
-  if (now.view_mode != before.view_mode) heat_range_mode_ = UINT32_MAX;
+  // Exposure and tone curve only change the display pass: no restart.
+  if (!(now.render == before.render)) reconfigure();
+  if (now.render.view_mode != before.render.view_mode) heat_range_mode_ = UINT32_MAX;
 }
 
 void Viewer::run_script_actions() {
@@ -689,13 +674,13 @@ void Viewer::apply_action(const ViewAction& a) {
     window_.simulate_minimised(false);
     window_.restore();
   } else if (a.name == "builder") controls_.builder = parse_builder(a.args[0]);
-  else if (a.name == "sampler") controls_.sampler = parse_sampler(a.args[0]);
-  else if (a.name == "filter") controls_.filter = parse_filter(a.args[0]);
-  else if (a.name == "view") controls_.view_mode = parse_view_mode(a.args[0]);
+  else if (a.name == "sampler") controls_.render.sampler = parse_sampler(a.args[0]);
+  else if (a.name == "filter") controls_.render.filter = parse_filter(a.args[0]);
+  else if (a.name == "view") controls_.render.view_mode = parse_view_mode(a.args[0]);
   else if (a.name == "spp-per-frame") controls_.spp_per_frame = a.args[0] == "auto" ? 0 : uint32_t(number(0));
-  else if (a.name == "shadows") controls_.shadows = a.args[0] == "on";
-  else if (a.name == "ao") controls_.ao_samples = uint32_t(number(0));
-  else if (a.name == "ao-distance") controls_.ao_distance = float(number(0));
+  else if (a.name == "shadows") controls_.render.shadows = a.args[0] == "on";
+  else if (a.name == "ao") controls_.render.ao_samples = uint32_t(number(0));
+  else if (a.name == "ao-distance") controls_.render.ao_distance = float(number(0));
   else if (a.name == "exposure") controls_.tone.exposure = float(number(0));
   else if (a.name == "load") request_load(a.args[0]);
   else if (a.name == "window-screenshot") {
@@ -719,10 +704,8 @@ void Viewer::apply_action(const ViewAction& a) {
     if (key == GLFW_KEY_F || key == GLFW_KEY_R)
       apply_camera_input(rig_, keys, window_, window_.framebuffer_extent(), scene_.bounds, 0.0, false, true);
   }
-  if (a.name == "sampler" || a.name == "filter" || a.name == "view" || a.name == "shadows" || a.name == "ao" ||
-      a.name == "ao-distance" || a.name == "builder")
-    apply_controls(before);
-  if (a.name == "ao" && controls_.ao_samples > 1024) throw Error("ao must be 0 to 1024");
+  if (controls_.render.ao_samples > 1024) throw Error("ao must be 0 to 1024");
+  apply_controls(before);
 }
 
 // --- Outputs ------------------------------------------------------------------------
@@ -762,11 +745,7 @@ void Viewer::record_window_copy(VkCommandBuffer cmd, uint32_t image) {
   vkCmdCopyImageToBuffer(cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, window_shot_->get(), 1, &region);
   image_barrier(cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                 VK_PIPELINE_STAGE_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0);
-  VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  to_host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0, nullptr, 0,
-                       nullptr);
+  host_read_barrier(cmd);
 }
 
 void Viewer::write_window_screenshot() {
@@ -796,7 +775,7 @@ ViewerReadout Viewer::readout() const {
   r.fps = last_measured_.ms > 0 ? 1000.0 / last_measured_.ms : 0.0;
   r.mrays = last_measured_.mrays();
   r.spp = shown_.spp;
-  r.target_spp = options_.settings.spp;
+  r.target_spp = controls_.render.spp;
   r.width = shown_.width;
   r.height = shown_.height;
   r.preview = shown_.target && shown_.target == &*preview_;
@@ -804,7 +783,7 @@ ViewerReadout Viewer::readout() const {
   if (job_.busy()) r.busy = job_.what() + " (" + std::to_string(int(job_.elapsed_ms() / 1000)) + " s)";
   r.message = message_;
   r.scalar_range = display_push(path_ ? path_camera_ : rig_.camera()).range_max;
-  r.scalar_unit = scalar_unit(controls_.view_mode);
+  r.scalar_unit = scalar_unit(controls_.render.view_mode);
   return r;
 }
 
@@ -820,7 +799,7 @@ void Viewer::write_json() const {
       {"present_mode", present_mode_name(swapchain_.present_mode())},
       {"target_frame_ms", options_.target_frame_ms},
       {"spp_per_frame", controls_.spp_per_frame},
-      {"spp_target", options_.settings.spp},
+      {"spp_target", controls_.render.spp},
       {"warmup_frames", options_.warmup_frames},
       {"first_image_ms", first_image_ms_},
       {"events", events_},

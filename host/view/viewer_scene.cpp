@@ -29,7 +29,8 @@ PreparedScene prepare_scene(const std::string& path, BuilderKind builder) {
   return prepare_build(std::make_shared<const Scene>(load_scene(path)), builder);
 }
 
-ViewerScene finish_scene(Context& context, PreparedScene prepared, uint64_t generation) {
+ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prepared, const ViewerScene& current,
+                         uint64_t generation) {
   ViewerScene out;
   out.scene = prepared.scene;
   out.bounds = out.scene->bounds();
@@ -40,9 +41,11 @@ ViewerScene finish_scene(Context& context, PreparedScene prepared, uint64_t gene
     out.host_bvh = std::make_shared<const Bvh>(std::move(*prepared.cpu_bvh));
     out.bvh.host_ms = prepared.cpu_build_ms;
   } else {
-    out.bvh = build_bvh(context, *out.scene, prepared.builder);
+    out.bvh = build_bvh(context, *out.scene, prepared.builder, &lbvh);
   }
-  out.shading = upload_shading(context, *out.scene);
+  out.shading = current.scene == out.scene && current.shading
+                    ? current.shading
+                    : std::make_shared<const GpuShading>(upload_shading(context, *out.scene));
   BvhReadout& r = out.readout;
   r.builder = builder_name(out.builder);
   r.build_ms = out.bvh.host_ms;

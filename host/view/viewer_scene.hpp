@@ -12,6 +12,7 @@
 #include "bvh/bvh.hpp"
 #include "bvh/metrics.hpp"
 #include "gpu/build_bvh.hpp"
+#include "gpu/lbvh_builder.hpp"
 #include "gpu/render_pass.hpp"
 #include "scene/scene.hpp"
 #include "view/overlay_panel.hpp"
@@ -24,7 +25,7 @@ struct ViewerScene {
   BuilderKind builder = DEFAULT_BUILDER;
   BuiltBvh bvh;
   std::shared_ptr<const Bvh> host_bvh;  // CPU builders: the host copy, shared with the metrics job
-  GpuShading shading;
+  std::shared_ptr<const GpuShading> shading;  // kept across builder switches (it does not depend on the BVH)
   BvhReadout readout;
   uint64_t generation = 0;  // tells the measurements of one BVH from another's
 };
@@ -41,8 +42,10 @@ struct PreparedScene {
 // Loads `path` ("" = the built-in scene) and runs a CPU builder: any thread.
 PreparedScene prepare_scene(const std::string& path, BuilderKind builder);
 PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind builder);
-// Uploads or builds on the device: the main thread.
-ViewerScene finish_scene(Context& context, PreparedScene prepared, uint64_t generation);
+// Uploads or builds on the device: the main thread. `current`: the scene
+// shown now, whose shading data a rebuild of the same scene reuses.
+ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prepared, const ViewerScene& current,
+                         uint64_t generation);
 
 // One background job at a time: a load or a build.
 class SceneJob {

@@ -96,13 +96,17 @@ void download_bytes(Context& context, const Buffer& src, void* data, VkDeviceSiz
     compute_barrier(cmd);  // earlier submissions' shader writes -> this copy
     VkBufferCopy region{0, 0, bytes};
     vkCmdCopyBuffer(cmd, src.get(), staging.get(), 1, &region);
-    VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    to_host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0, nullptr,
-                         0, nullptr);
+    host_read_barrier(cmd);
   });
   std::memcpy(data, staging.mapped(), bytes);
+}
+
+void host_read_barrier(VkCommandBuffer cmd) {
+  VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  to_host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0, nullptr, 0,
+                       nullptr);
 }
 
 void compute_barrier(VkCommandBuffer cmd) {

@@ -119,11 +119,7 @@ void download_image_rows(Context& context, const Image2D& image, uint32_t first_
     region.imageOffset = {0, int32_t(first_row), 0};
     region.imageExtent = {image.width(), rows, 1};
     vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_GENERAL, staging.get(), 1, &region);
-    VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    to_host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0, nullptr,
-                         0, nullptr);
+    host_read_barrier(cmd);
   });
   std::memcpy(out, staging.mapped(), bytes);
 }

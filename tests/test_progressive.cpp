@@ -140,16 +140,16 @@ TEST(ProgressiveSchedule, AccumulatesTheHeadlessRenderBitForBit) {
 
 TEST(FrameBudget, UnmeasuredDefaultsThenFitsTheTarget) {
   FrameBudget b(30.0);
-  EXPECT_EQ(b.still_pixel_samples(), 1u << 16);
-  EXPECT_FLOAT_EQ(b.preview_scale(1000000), 0.5f);
-  b.record(100000, 20.0, 10.0);  // 2e-4 ms per pixel-sample, 10 ms besides
-  EXPECT_DOUBLE_EQ(b.cost_ms_per_pixel_sample(), 2e-4);
-  EXPECT_EQ(b.still_pixel_samples(), 100000u);  // (30 - 10) / 2e-4
-  // s^2 * 1e6 * 2e-4 <= 20  ->  s <= 0.316, stepped down to 2/8.
+  EXPECT_EQ(b.still_pixel_samples(), 1u << 14);
   EXPECT_FLOAT_EQ(b.preview_scale(1000000), 0.25f);
+  b.record(100000, 5.0, 10.0);  // 5e-5 ms per pixel-sample, 10 ms besides
+  EXPECT_DOUBLE_EQ(b.cost_ms_per_pixel_sample(), 5e-5);
+  EXPECT_EQ(b.still_pixel_samples(), 400000u);  // (30 - 10) / 5e-5
+  // s^2 * 1e6 * 5e-5 <= 20  ->  s <= 0.632, stepped down to 5/8.
+  EXPECT_FLOAT_EQ(b.preview_scale(1000000), 0.625f);
   EXPECT_FLOAT_EQ(b.preview_scale(10), 1.0f);
   b.reset();
-  EXPECT_EQ(b.still_pixel_samples(), 1u << 16);
+  EXPECT_EQ(b.still_pixel_samples(), 1u << 14);
 }
 
 TEST(FrameBudget, OneSlowFrameDoesNotShrinkTheNext) {
@@ -189,7 +189,18 @@ TEST(ViewScript, MalformedLinesNameFileAndLine) {
                {"1 jump", "s.txt:1: unknown action 'jump'"},
                {"\n1 resize 10", "s.txt:2: resize takes 2 argument(s), not 1"},
                {"1 zoom far", "s.txt:1: zoom: 'far' is not a number"},
-               {"-1 restore", "s.txt:1: '-1' is not a frame number"}};
+               {"-1 restore", "s.txt:1: '-1' is not a frame number"},
+               {"1 resize 0 10", "s.txt:1: resize: '0' is outside [1, 16384]"},
+               {"1 resize 10 2.5", "s.txt:1: resize: '2.5' is not an integer"},
+               {"1 ao -1", "s.txt:1: ao: '-1' is outside [0, 1024]"},
+               {"1 ao-distance inf", "s.txt:1: ao-distance: 'inf' is not a number"},
+               {"1 ao-distance nan", "s.txt:1: ao-distance: 'nan' is not a number"},
+               {"1 exposure 99", "s.txt:1: exposure: '99' is outside [-64, 64]"},
+               {"1 spp-per-frame many", "s.txt:1: spp-per-frame: 'many' is not a number"},
+               {"1 builder bogus", "s.txt:1: builder: unknown builder 'bogus'"},
+               {"1 view fancy", "s.txt:1: view: unknown view mode 'fancy'"},
+               {"1 shadows maybe", "s.txt:1: shadows: 'maybe' is not on or off"},
+               {"1 key z", "s.txt:1: key: unknown key 'z'"}};
   for (const Case& c : cases) {
     try {
       parse_view_script(c.text, "s.txt");

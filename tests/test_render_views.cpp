@@ -3,6 +3,8 @@
 // is what the trace pass (the same traversal, single rays) or the host
 // computes for the same camera sample; the display pass's 8-bit output is
 // the CPU tone map's, code for code.
+#include <cmath>
+#include <cstdio>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -168,9 +170,19 @@ INSTANTIATE_TEST_SUITE_P(Builders, InspectionViews, ::testing::Values(BuilderKin
                            return n;
                          });
 
+// True when linear value v lies within 4 ulps of an sRGB threshold, where a
+// GPU division that GLSL allows to be 2.5 ulps off may tip the code.
+bool near_a_threshold(float v) {
+  for (float t : srgb8_thresholds())
+    if (std::abs(v - t) <= 4.0f * (std::nextafter(std::abs(t), 2.0f) - std::abs(t))) return true;
+  return false;
+}
+
 // The display pass's 8-bit codes equal the CPU tone map of the same sums
 // (tone_map_rgba8 of the linear image the host divides), for both curves
-// and several exposures.
+// and several exposures: code for code, except where the value lies within
+// 4 ulps of a threshold and the codes differ by one (counted; none on
+// lavapipe, whose division is correctly rounded).
 TEST(DisplayPass, ToneMapEqualsTheCpuToneMapCodeForCode) {
   DefaultSceneOnGpu gpu_scene;
   RenderSettings s = one_sample(40, 30, gpu::VIEW_SHADED);
@@ -183,22 +195,31 @@ TEST(DisplayPass, ToneMapEqualsTheCpuToneMapCodeForCode) {
     gpu::DisplayPush push = tone_map_push(tone);
     RenderOutput out = gpu_scene.render(p, &push);
     std::vector<uint32_t> want = tone_map_rgba8(out.image, tone);
+    Image mapped = apply_tone_map(out.image, tone);
     ASSERT_EQ(out.display.size(), want.size());
-    size_t wrong = 0, distinct = 0;
+    size_t wrong = 0, tipped = 0;
     std::map<uint32_t, int> codes;
     for (size_t i = 0; i < want.size(); ++i) {
       codes[want[i]]++;
-      if (out.display[i] != want[i] && wrong++ < 5)
-        ADD_FAILURE() << "pixel " << i << ": GPU " << std::hex << out.display[i] << ", CPU " << want[i] << std::dec;
+      for (int c = 0; c < 4; ++c) {
+        int got = int(out.display[i] >> (8 * c) & 255u), expected = int(want[i] >> (8 * c) & 255u);
+        if (got == expected) continue;
+        if (c < 3 && std::abs(got - expected) == 1 && near_a_threshold(mapped.pixels[i][c])) {
+          ++tipped;
+        } else if (wrong++ < 5) {
+          ADD_FAILURE() << "pixel " << i << " channel " << c << ": GPU " << got << ", CPU " << expected;
+        }
+      }
     }
-    distinct = codes.size();
     EXPECT_EQ(wrong, 0u) << "exposure " << tone.exposure;
-    EXPECT_GT(distinct, 20u) << "the image should have many colours for the comparison to mean much";
+    EXPECT_LE(tipped, want.size() / 100) << "codes tipped by the GPU's division near a threshold";
+    if (tipped) std::printf("note: %zu codes tipped near a threshold (GPU division not correctly rounded)\n", tipped);
+    EXPECT_GT(codes.size(), 20u) << "the image should have many colours for the comparison to mean much";
   }
 }
 
-// The scalar modes map value / range through the colour scale (the
-// display image's 8-bit conversion may round either way: 1 code).
+// The scalar modes map value / range through the colour scale (GPU and CPU
+// evaluate the scale's blend with different roundings: 1 code).
 TEST(DisplayPass, ScalarViewsUseTheColourScale) {
   DefaultSceneOnGpu gpu_scene;
   gpu::RenderParams p = gpu_scene.params(one_sample(24, 18, gpu::VIEW_DEPTH));
@@ -220,6 +241,72 @@ TEST(DisplayPass, ScalarViewsUseTheColourScale) {
   }
   EXPECT_GT(checked, 0u);
   EXPECT_LT(misses, out.display.size()) << "some pixels should hit";
+}
+
+// Crafted sums through the display pass alone: every sRGB threshold and the
+// float just below it (w = 1) give codes k + 1 and k, for the tone-mapped
+// and the colour modes; the scalar modes blend a partly covered pixel with
+// the miss colour by its coverage.
+TEST(DisplayPass, EveryThresholdAndTheFloatBelowItEncodeExactly) {
+  Context& ctx = test::context();
+  const auto& t = srgb8_thresholds();
+  RenderTarget target(ctx, 255, 2, false);
+  std::vector<gpu::AccumPixel> sums(255 * 2);
+  for (size_t k = 0; k < 255; ++k) {
+    float below = std::nextafter(t[k], 0.0f);
+    sums[k].weighted = glm::vec4(t[k], below, t[k], 1.0f);
+    sums[255 + k].weighted = glm::vec4(below, t[k], below, 1.0f);
+  }
+  target.upload_sums(ctx, sums);
+  DisplayPass pass(ctx);
+  DescriptorSet set = pass.bind(target);
+  for (uint32_t mode : {gpu::DISPLAY_TONE_MAPPED, gpu::DISPLAY_COLOUR}) {
+    gpu::DisplayPush push = tone_map_push(ToneMap{});
+    push.mode = mode;
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) { pass.record(cmd, target, set, push); });
+    std::vector<uint32_t> codes = target.download_display(ctx);
+    size_t wrong = 0;
+    for (uint32_t k = 0; k < 255; ++k) {
+      uint32_t up = k + 1, down = k;
+      wrong += codes[k] != (up | down << 8 | up << 16 | 255u << 24);
+      wrong += codes[255 + k] != (down | up << 8 | down << 16 | 255u << 24);
+    }
+    EXPECT_EQ(wrong, 0u) << "mode " << mode;
+  }
+}
+
+TEST(DisplayPass, ScalarModesBlendPartialCoverageWithTheMissColour) {
+  Context& ctx = test::context();
+  RenderTarget target(ctx, 4, 1, false);
+  // (sum of w * value, sum of w * hit, 0, sum of w): 4 samples of weight 1.
+  std::vector<gpu::AccumPixel> sums = {{glm::vec4(6.0f, 2.0f, 0.0f, 4.0f)},    // half hit, mean hit value 3
+                                       {glm::vec4(0.0f, 0.0f, 0.0f, 4.0f)},    // no hit
+                                       {glm::vec4(28.0f, 4.0f, 0.0f, 4.0f)},   // all hit, value 7 = range
+                                       {glm::vec4(0.0f, 0.0f, 0.0f, 0.0f)}};   // no samples: black
+  target.upload_sums(ctx, sums);
+  DisplayPass pass(ctx);
+  DescriptorSet set = pass.bind(target);
+  gpu::DisplayPush push{};
+  push.range_max = 7.0f;
+  push.miss_colour = glm::vec4(0.2f, 0.4f, 0.6f, 1.0f);
+  auto codes_of = [](glm::vec3 c) { return glm::uvec3(glm::round(glm::clamp(c, 0.0f, 1.0f) * 255.0f)); };
+  for (uint32_t mode : {gpu::DISPLAY_SCALAR_HITS, gpu::DISPLAY_SCALAR}) {
+    push.mode = mode;
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) { pass.record(cmd, target, set, push); });
+    std::vector<uint32_t> got = target.download_display(ctx);
+    glm::vec3 miss(push.miss_colour);
+    std::vector<glm::vec3> want;
+    if (mode == gpu::DISPLAY_SCALAR_HITS)
+      want = {glm::mix(miss, gpu::colour_scale(3.0f / 7.0f), 0.5f), miss, gpu::colour_scale(1.0f), glm::vec3(0.0f)};
+    else  // the mean over all samples, hit or not
+      want = {gpu::colour_scale(1.5f / 7.0f), gpu::colour_scale(0.0f), gpu::colour_scale(1.0f), glm::vec3(0.0f)};
+    for (size_t i = 0; i < want.size(); ++i) {
+      glm::uvec3 w = codes_of(want[i]);
+      for (int c = 0; c < 3; ++c)  // GPU and CPU may round the blend's last bit differently: 1 code
+        EXPECT_NEAR(double((got[i] >> (8 * c)) & 255u), double(w[c]), 1.0) << "mode " << mode << " pixel " << i;
+      EXPECT_EQ(got[i] >> 24, 255u);
+    }
+  }
 }
 
 }  // namespace

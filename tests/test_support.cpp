@@ -159,8 +159,9 @@ const DisplayRunner& display_runner() {
   return runner;
 }
 
-RunResult run_vkrt_windowed(const std::string& args) {
-  return run_command(display_runner().prefix + std::string(VKRT_BINARY) + " " + args);
+RunResult run_vkrt_windowed(const std::string& args, const std::string& cwd) {
+  std::string in = cwd.empty() ? "" : "cd '" + cwd + "' && ";
+  return run_command(in + display_runner().prefix + std::string(VKRT_BINARY) + " " + args);
 }
 
 std::string temp_path(const std::string& name) {

@@ -71,7 +71,8 @@ struct DisplayRunner {
   std::string why;
 };
 const DisplayRunner& display_runner();
-RunResult run_vkrt_windowed(const std::string& args);
+// `cwd`: the folder to run in (empty: the test's own).
+RunResult run_vkrt_windowed(const std::string& args, const std::string& cwd = "");
 
 // A path in this test process's own temporary folder (created on first use).
 std::string temp_path(const std::string& name);

@@ -4,6 +4,7 @@
 // screenshots are compared with `vkrt render` of the same camera, samples
 // and size, pixel for pixel; its per-frame JSON tells what each frame did.
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -92,52 +93,80 @@ TEST(Viewer, ScriptedSessionSurvivesResizeMinimiseBuilderSwitchAndABadFile) {
                      "12 minimise\n"
                      "15 restore\n"
                      "18 load " + bad + "\n"
-                     "22 load " + good + "\n");
+                     "24 load " + good + "\n");
   std::string json = test::temp_path("session.json"), shot = test::temp_path("session.png");
-  auto v = test::run_vkrt_windowed("view --size 160x100 --frames 70 --spp 6 --spp-per-frame 1 --script " + script +
+  auto v = test::run_vkrt_windowed("view --size 160x100 --frames 75 --spp 40 --spp-per-frame 1 --script " + script +
                                    " --json " + json + " --screenshot " + shot);
   ASSERT_EQ(v.exit_code, 0) << v.output;
   EXPECT_NE(v.output.find(bad), std::string::npos) << "the bad file's error names it:\n" << v.output;
   nlohmann::json j = read_json(json);
   const auto& frames = j["frames"];
-  ASSERT_EQ(frames.size(), 70u);
-  auto frame = [&](int i) { return frames[size_t(i)]; };
-  EXPECT_EQ(frame(2)["width"], 160);
-  EXPECT_EQ(frame(2)["spp"], 3);
+  ASSERT_EQ(frames.size(), 75u);
+  auto spp = [&](int i) { return frames[size_t(i)]["spp"].get<int>(); };
+  auto event_frame = [&](const std::string& kind) {
+    for (const auto& e : j["events"])
+      if (e["event"] == kind) return e["frame"].get<int>();
+    return -1;
+  };
+  EXPECT_EQ(frames[2]["width"], 160);
+  EXPECT_EQ(spp(2), 3);
   // Resize: the new size, accumulation from the start.
-  EXPECT_EQ(frame(4)["width"], 120);
-  EXPECT_EQ(frame(4)["height"], 80);
-  EXPECT_LE(frame(4)["spp"].get<int>(), 2);
-  // Builder switch: the event, and a restart.
-  bool switched = false;
-  for (const auto& e : j["events"]) switched |= e["event"] == "builder" && e["builder"] == "sah-binned";
-  EXPECT_TRUE(switched) << j["events"].dump();
-  // Minimised: nothing rendered from frame 12 to 14, accumulation kept.
-  for (int i = 12; i < 15; ++i) EXPECT_FALSE(frame(i)["rendered"]) << i;
-  EXPECT_TRUE(frame(15)["rendered"]);
-  EXPECT_EQ(frame(15)["spp"], frame(11)["spp"].get<int>() + 1);
-  // The bad file fails and changes nothing; the good one restarts.
-  bool failed = false, loaded = false;
-  for (const auto& e : j["events"]) {
-    if (e["event"] == "load-failed") failed = e["error"].get<std::string>().find(bad) != std::string::npos;
-    if (e["event"] == "load") loaded = e["scene"] == good;
-  }
-  EXPECT_TRUE(failed) << j["events"].dump();
-  EXPECT_TRUE(loaded) << j["events"].dump();
-  EXPECT_EQ(frames.back()["spp"], 6);
+  EXPECT_EQ(frames[4]["width"], 120);
+  EXPECT_EQ(frames[4]["height"], 80);
+  EXPECT_LE(spp(4), 2);
+  // Builder switch: the event, then accumulation from the start.
+  int built = event_frame("builder");
+  ASSERT_GE(built, 8) << j["events"].dump();
+  EXPECT_EQ(j["events"][0]["builder"], "sah-binned");
+  EXPECT_GT(spp(built - 1), 3);
+  EXPECT_EQ(spp(built), 1) << "the frame that installs the new BVH renders its first sample";
+  // Minimised: nothing rendered from frame 12 to 14; accumulation goes on after.
+  for (int i = 12; i < 15; ++i) EXPECT_FALSE(frames[size_t(i)]["rendered"]) << i;
+  EXPECT_EQ(spp(15), spp(11) + 1);
+  // The bad file fails and changes nothing: the samples keep adding up.
+  int failed = event_frame("load-failed");
+  ASSERT_GE(failed, 18) << j["events"].dump();
+  EXPECT_NE(j["events"][1]["error"].get<std::string>().find(bad), std::string::npos);
+  EXPECT_EQ(spp(failed + 2), spp(17) + failed + 2 - 17) << "a failed load must not restart the accumulation";
+  // The good one restarts it, and the run ends on its image at 40 spp.
+  int loaded = event_frame("load");
+  ASSERT_GE(loaded, 24) << j["events"].dump();
+  EXPECT_EQ(j["events"][2]["scene"], good);
+  EXPECT_EQ(spp(loaded), 1);
+  EXPECT_EQ(frames.back()["spp"], 40);
   std::string ref = test::temp_path("session-ref.png");
-  auto r = test::run_vkrt("render " + good + " --width 120 --height 80 --spp 6 --builder sah-binned --quiet -o " + ref);
+  auto r = test::run_vkrt("render " + good + " --width 120 --height 80 --spp 40 --builder sah-binned --quiet -o " + ref);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_png(shot, ref);
+}
+
+// Windows of 1 x 1 and odd sizes render, and equal the headless render.
+TEST(Viewer, TinyAndOddWindowSizes) {
+  REQUIRE_DISPLAY();
+  std::string script = test::temp_path("tiny.txt"), shot = test::temp_path("tiny.png");
+  write_text(script, "1 resize 1 1\n4 resize 3 1\n7 resize 1 5\n10 resize 7 3\n");
+  std::string json = test::temp_path("tiny.json");
+  auto v = test::run_vkrt_windowed("view --size 64x48 --frames 30 --spp 4 --script " + script + " --json " + json +
+                                   " --screenshot " + shot);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  nlohmann::json j = read_json(json);
+  EXPECT_EQ(j["frames"][2]["width"], 1);
+  EXPECT_EQ(j["frames"][2]["height"], 1);
+  EXPECT_EQ(j["frames"][8]["height"], 5);
+  std::string ref = test::temp_path("tiny-ref.png");
+  auto r = test::run_vkrt("render --width 7 --height 3 --spp 4 --quiet -o " + ref);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_same_png(shot, ref);
 }
 
 // Every view mode, sampler and filter, the controls and keys, with the
 // validation layers watching; the inspection views look different from the
-// shaded image.
+// shaded image; P writes SCENE-Nspp.png into the working directory.
 TEST(Viewer, EveryViewModeAndControlRunsCleanly) {
   REQUIRE_DISPLAY();
-  std::string script = test::temp_path("controls.txt"), shaded = test::temp_path("c-shaded.png");
-  std::string heat = test::temp_path("c-heat.png");
+  std::string dir = std::filesystem::path(test::temp_path("controls")).string();
+  std::filesystem::create_directories(dir);
+  std::string script = dir + "/controls.txt", shaded = dir + "/c-shaded.png", heat = dir + "/c-heat.png";
   write_text(script, "3 screenshot " + shaded + "\n"
                      "3 view base-colour\n4 view normals\n5 view primitive\n6 view depth\n7 view heat-triangles\n"
                      "8 view bvh-depth\n9 view heat-nodes\n12 screenshot " + heat + "\n"
@@ -145,13 +174,17 @@ TEST(Viewer, EveryViewModeAndControlRunsCleanly) {
                      "17 ao 2\n18 ao-distance 0.5\n19 exposure 1.5\n20 spp-per-frame auto\n21 key h\n22 key h\n"
                      "23 orbit 0.4 0.2\n24 zoom 2\n25 pan 0.1 0.1\n26 key f\n27 key r\n28 builder median-spatial\n"
                      "30 key p\n");
-  auto v = test::run_vkrt_windowed("view --size 64x48 --frames 34 --spp-per-frame 1 --script " + script);
+  auto v = test::run_vkrt_windowed("view --size 64x48 --frames 34 --spp-per-frame 1 --script " + script, dir);
   ASSERT_EQ(v.exit_code, 0) << v.output;
   Image a = read_png(shaded), b = read_png(heat);
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
   size_t differ = 0;
   for (size_t i = 0; i < a.pixels.size(); ++i) differ += a.pixels[i] != b.pixels[i];
   EXPECT_GT(differ, a.pixels.size() / 2) << "the heat view should not look like the shaded one";
+  bool wrote_p = false;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    wrote_p |= entry.path().filename().string().rfind("cornell_box-", 0) == 0;
+  EXPECT_TRUE(wrote_p) << "P should write cornell_box-Nspp.png in the working directory:\n" << v.output;
 }
 
 // The window shows the display image 1:1 (a still camera at the full size)
@@ -161,28 +194,31 @@ TEST(Viewer, WindowShowsTheImageUnderTheOverlayAndHHidesIt) {
   std::string script = test::temp_path("window.txt"), with = test::temp_path("w-overlay.png");
   std::string without = test::temp_path("w-plain.png"), image = test::temp_path("w-image.png");
   write_text(script, "4 window-screenshot " + with + "\n5 key h\n6 window-screenshot " + without + "\n");
-  auto v = test::run_vkrt_windowed("view --size 400x300 --frames 7 --spp 4 --spp-per-frame 1 --script " + script +
+  auto v = test::run_vkrt_windowed("view --size 800x600 --frames 7 --spp 4 --spp-per-frame 1 --script " + script +
                                    " --screenshot " + image);
   ASSERT_EQ(v.exit_code, 0) << v.output;
   expect_same_png(without, image);
   Image a = read_png(with), b = read_png(image);
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  size_t differ_panel = 0, differ_elsewhere = 0;
+  size_t differ_panel = 0, differ_right = 0;
   for (uint32_t y = 0; y < a.height; ++y)
     for (uint32_t x = 0; x < a.width; ++x) {
       bool differ = a.at(x, y) != b.at(x, y);
-      (x < 40 && y < 40 ? differ_panel : differ_elsewhere) += differ;
+      if (x < 200 && y < 200) differ_panel += differ;
+      if (x >= 500) differ_right += differ;
     }
-  EXPECT_GT(differ_panel, 800u) << "the overlay's panel should cover the top-left corner";
-  EXPECT_LT(differ_elsewhere, a.pixels.size()) << "and not the whole window";
+  EXPECT_GT(differ_panel, 20000u) << "the overlay's panel should cover the top-left corner";
+  EXPECT_EQ(differ_right, 0u) << "the panel (about 330 pixels wide) should leave the right of the window alone";
 }
 
 // A camera path moves the camera every frame: every frame after the first
-// renders the moving camera's preview, and the summary says so.
+// renders the moving camera's preview, the summary says so, and the
+// screenshot is the preview's corner, of the size the last frame rendered.
 TEST(Viewer, CameraPathRendersPreviewsAndSummarisesThem) {
   REQUIRE_DISPLAY();
-  std::string json = test::temp_path("orbit.json");
-  auto v = test::run_vkrt_windowed("view --size 128x96 --frames 16 --warmup 2 --camera-path orbit --json " + json);
+  std::string json = test::temp_path("orbit.json"), shot = test::temp_path("orbit.png");
+  auto v = test::run_vkrt_windowed("view --size 256x192 --frames 16 --warmup 2 --frame-ms 2 --camera-path orbit --json " + json +
+                                   " --screenshot " + shot);
   ASSERT_EQ(v.exit_code, 0) << v.output;
   nlohmann::json j = read_json(json);
   for (size_t i = 1; i < j["frames"].size(); ++i) EXPECT_TRUE(j["frames"][i]["moving"]) << i;
@@ -192,6 +228,10 @@ TEST(Viewer, CameraPathRendersPreviewsAndSummarisesThem) {
   double shares = 0;
   for (auto& [name, share] : j["summary"]["all"]["share"].items()) shares += share.get<double>();
   EXPECT_NEAR(shares, 1.0, 1e-6);
+  Image s = read_png(shot);
+  EXPECT_EQ(s.width, j["frames"].back()["width"].get<uint32_t>());
+  EXPECT_EQ(s.height, j["frames"].back()["height"].get<uint32_t>());
+  EXPECT_LT(s.width, 256u) << "with a 2 ms budget the preview is smaller than the window";
 }
 
 // Without a display: one line that says so, exit code 5, no crash.
@@ -202,13 +242,25 @@ TEST(Viewer, NoDisplayIsOneLineAndExitCode5) {
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
 
+// Bad options and scripts are refused before any window or device exists
+// (so even without a display), with the problem named.
 TEST(Viewer, BadOptionsAreRefusedBeforeAWindowOpens) {
-  for (const char* args : {"view --present sometimes", "view --size 0x10", "view --screenshot x.exr",
-                           "view --spp-per-frame many", "view --script /nonexistent/script.txt --frames 1",
-                           "view a.glb b.glb"}) {
-    auto r = test::run_vkrt_windowed(args);
-    EXPECT_NE(r.exit_code, 0) << args;
-    EXPECT_NE(r.output.find("error"), std::string::npos) << args << ": " << r.output;
+  std::string script = test::temp_path("bad-script.txt");
+  write_text(script, "1 resize 10 10\n2 ao -1\n");
+  struct Case {
+    std::string args, message;
+  } cases[] = {{"view --present sometimes", "unknown present mode 'sometimes'"},
+               {"view --size 0x10", "--size must be WxH"},
+               {"view --screenshot x.exr", "--screenshot writes PNG files"},
+               {"view --spp-per-frame many", "--spp-per-frame"},
+               {"view --script /nonexistent/script.txt", "/nonexistent/script.txt: cannot read the view script"},
+               {"view --script " + script, script + ":2: ao: '-1' is outside [0, 1024]"},
+               {"view a.glb b.glb", "at most one scene"}};
+  for (const Case& c : cases) {
+    auto r = test::run_vkrt_with_env("-u DISPLAY -u WAYLAND_DISPLAY", c.args);
+    EXPECT_EQ(r.exit_code, 1) << c.args << ": " << r.output;
+    EXPECT_NE(r.output.find("vkrt view: error: "), std::string::npos) << c.args << ": " << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ": " << r.output;
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "interactive/view_script.hpp"
 #include "render/render_settings.hpp"
 #include "view/swapchain.hpp"
 #include "view/viewer.hpp"
@@ -96,6 +97,7 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
   o.json = args.value_or("--json", "");
   o.camera_path = args.value_or("--camera-path", "");
   o.script = args.value_or("--script", "");
+  if (!o.script.empty()) o.script_actions = load_view_script(o.script);  // errors before a window opens
   o.tone = ToneMap{parse_tone_curve(args.value_or("--tonemap", "clamp")), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
   o.overlay = !args.flag("--no-overlay");
   o.quiet = args.flag("--quiet");

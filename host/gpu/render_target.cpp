@@ -7,7 +7,8 @@
 namespace vkrt {
 
 namespace {
-constexpr VkImageUsageFlags TARGET_USAGE = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+constexpr VkImageUsageFlags TARGET_USAGE =
+    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 }  // namespace
 
 RenderTarget::RenderTarget(Context& context, uint32_t width, uint32_t height, bool aovs, const std::string& name)
@@ -17,9 +18,11 @@ RenderTarget::RenderTarget(Context& context, uint32_t width, uint32_t height, bo
   accum_ = Image2D(context, width, height, VK_FORMAT_R32G32B32A32_SFLOAT, TARGET_USAGE, name + " accumulation");
   aov_hit_ = Image2D(context, aw, ah, VK_FORMAT_R32G32B32A32_UINT, TARGET_USAGE, name + " AOV hit");
   aov_normal_ = Image2D(context, aw, ah, VK_FORMAT_R32G32B32A32_UINT, TARGET_USAGE, name + " AOV normal");
-  // The display image is also a blit source (the window) and may be cleared.
-  display_ = Image2D(context, width, height, VK_FORMAT_R8G8B8A8_UNORM, TARGET_USAGE | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                     name + " display");
+  // The display image is also a blit source (the window) and may be
+  // cleared. The display pass writes 8-bit codes through an R8G8B8A8_UINT
+  // view (an integer store is exact; a float store to UNORM may round either way).
+  display_ = Image2D(context, width, height, VK_FORMAT_R8G8B8A8_UNORM, TARGET_USAGE,
+                     name + " display", VK_FORMAT_R8G8B8A8_UINT);
   stats_ = Buffer(context, sizeof(gpu::RenderStats), STORAGE_USAGE, MemoryKind::DeviceLocal);
   context.name_object(uint64_t(stats_.get()), VK_OBJECT_TYPE_BUFFER, name + " stats");
   context.submit_and_wait([&](VkCommandBuffer cmd) {
@@ -37,8 +40,14 @@ RenderTarget::RenderTarget(Context& context, uint32_t width, uint32_t height, bo
 }
 
 void RenderTarget::record_clear_stats(VkCommandBuffer cmd) const {
+  compute_barrier(cmd);  // earlier reads of the counters (a frame's copy of them) -> the fill
   vkCmdFillBuffer(cmd, stats_.get(), 0, VK_WHOLE_SIZE, 0);
   compute_barrier(cmd);
+}
+
+void RenderTarget::upload_sums(Context& context, const std::vector<gpu::AccumPixel>& sums) const {
+  CHECK(sums.size() == size_t(width_) * height_);
+  upload_image_rows(context, accum_, 0, height_, sizeof(gpu::AccumPixel), sums.data());
 }
 
 std::vector<gpu::AccumPixel> RenderTarget::download_sums(Context& context) const {

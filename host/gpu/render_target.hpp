@@ -3,7 +3,8 @@
 //   accum    rgba32f  per pixel the filter-weighted sums (rgb = sum w * value, a = sum w)
 //   aov_hit  rgba32ui per pixel the centre ray's t, primitive, u, v (as bits)
 //   aov_normal rgba32ui  its facing shading normal (bits) and nodes visited
-//   display  rgba8    the display pass's output (the window's image, the PNG)
+//   display  rgba8    the display pass's output (the window's image, the PNG),
+//                     written as 8-bit codes through an R8G8B8A8_UINT view
 // The AOV images are 1 x 1 unless the target was made with AOVs.
 #pragma once
 #include <cstdint>
@@ -34,6 +35,9 @@ class RenderTarget {
 
   // Records zeroing the render counters (then a barrier before the render).
   void record_clear_stats(VkCommandBuffer cmd) const;
+
+  // Replaces the sums (waits): a render resumed, or a test's crafted input.
+  void upload_sums(Context& context, const std::vector<gpu::AccumPixel>& sums) const;
 
   // Read-backs (each waits for the device). Rows go through staging buffers
   // of at most ~16 MiB, so an image of any size can be read.

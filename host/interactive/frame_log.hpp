@@ -25,6 +25,7 @@ struct FrameRecord {
   uint64_t pixel_samples = 0;  // camera samples rendered this frame
   uint64_t rays = 0;        // rays traced this frame (the render's counters)
   uint32_t view_mode = 0;   // VIEW_* of the render
+  uint32_t epoch = 0;       // the viewer's configuration (scene, BVH, settings) count: measurements of older ones are not used
   uint32_t max_count = 0;   // heat views: the most nodes or triangles a camera ray needed
   uint32_t spp = 0;         // samples every pixel has after this frame
   uint32_t width = 0, height = 0;  // the rendered size (the preview's when moving)

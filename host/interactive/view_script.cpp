@@ -1,12 +1,16 @@
 #include "interactive/view_script.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "check.hpp"
+#include "gpu/build_bvh.hpp"
+#include "render/render_settings.hpp"
 
 namespace vkrt {
 
@@ -15,17 +19,63 @@ namespace {
 // Arguments each action takes.
 const std::map<std::string, size_t>& action_arity() {
   static const std::map<std::string, size_t> arity = {
-      {"resize", 2},  {"minimise", 0}, {"restore", 0},       {"builder", 1}, {"sampler", 1},
-      {"filter", 1},  {"view", 1},     {"spp-per-frame", 1}, {"shadows", 1}, {"ao", 1},
-      {"ao-distance", 1}, {"exposure", 1}, {"load", 1},      {"screenshot", 1}, {"window-screenshot", 1}, {"key", 1},
-      {"orbit", 2},   {"zoom", 1},     {"pan", 2}};
+      {"resize", 2},      {"minimise", 0},    {"restore", 0}, {"builder", 1},     {"sampler", 1},
+      {"filter", 1},      {"view", 1},        {"spp-per-frame", 1}, {"shadows", 1}, {"ao", 1},
+      {"ao-distance", 1}, {"exposure", 1},    {"load", 1},    {"screenshot", 1},  {"window-screenshot", 1},
+      {"key", 1},         {"orbit", 2},       {"zoom", 1},    {"pan", 2}};
   return arity;
 }
 
-bool is_number(const std::string& s) {
+// A finite number in [lo, hi] (an integer when `integer`), or why not.
+std::string number_problem(const std::string& s, double lo, double hi, bool integer) {
   char* end = nullptr;
-  std::strtod(s.c_str(), &end);
-  return !s.empty() && *end == '\0';
+  double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0' || !std::isfinite(v)) return "'" + s + "' is not a number";
+  if (integer && v != std::floor(v)) return "'" + s + "' is not an integer";
+  if (v < lo || v > hi) {
+    char range[80];
+    std::snprintf(range, sizeof range, " is outside [%g, %g]", lo, hi);
+    return "'" + s + "'" + range;
+  }
+  return "";
+}
+
+// Why the arguments of `a` are wrong, or "" when they are fine.
+std::string argument_problem(const ViewAction& a) {
+  const std::vector<std::string>& v = a.args;
+  auto number = [&](size_t i, double lo, double hi, bool integer) { return number_problem(v[i], lo, hi, integer); };
+  auto named = [&](auto parse) -> std::string {
+    try {
+      parse(v[0]);
+      return "";
+    } catch (const Error& e) {
+      return e.what();
+    }
+  };
+  if (a.name == "resize") {
+    std::string p = number(0, 1, 16384, true);
+    return p.empty() ? number(1, 1, 16384, true) : p;
+  }
+  if (a.name == "builder") return named(parse_builder);
+  if (a.name == "sampler") return named(parse_sampler);
+  if (a.name == "filter") return named(parse_filter);
+  if (a.name == "view") return named(parse_view_mode);
+  if (a.name == "spp-per-frame") return v[0] == "auto" ? "" : number(0, 1, 1024, true);
+  if (a.name == "shadows") return v[0] == "on" || v[0] == "off" ? "" : "'" + v[0] + "' is not on or off";
+  if (a.name == "ao") return number(0, 0, 1024, true);
+  if (a.name == "ao-distance") return number(0, 0, 1e30, false);
+  if (a.name == "exposure") return number(0, -64, 64, false);
+  if (a.name == "orbit" || a.name == "pan") {
+    std::string p = number(0, -1e6, 1e6, false);
+    return p.empty() ? number(1, -1e6, 1e6, false) : p;
+  }
+  if (a.name == "zoom") return number(0, -1e6, 1e6, false);
+  if (a.name == "key") {
+    for (const char* k : {"f", "r", "h", "p", "escape"})
+      if (v[0] == k) return "";
+    return "unknown key '" + v[0] + "' (f, r, h, p, escape)";
+  }
+  return "";
 }
 
 }  // namespace
@@ -57,10 +107,7 @@ std::vector<ViewAction> parse_view_script(const std::string& text, const std::st
     if (a.args.size() != it->second)
       throw fail(a.name + " takes " + std::to_string(it->second) + " argument(s), not " +
                  std::to_string(a.args.size()));
-    for (const char* numeric : {"resize", "orbit", "zoom", "pan", "ao", "ao-distance", "exposure"})
-      if (a.name == numeric)
-        for (const std::string& arg : a.args)
-          if (!is_number(arg)) throw fail(a.name + ": '" + arg + "' is not a number");
+    if (std::string why = argument_problem(a); !why.empty()) throw fail(a.name + ": " + why);
     actions.push_back(std::move(a));
   }
   std::stable_sort(actions.begin(), actions.end(),

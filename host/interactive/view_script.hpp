@@ -31,7 +31,10 @@ struct ViewAction {
 };
 
 // Parses a script; throws vkrt::Error naming the file and line of the
-// first malformed action (unknown action, wrong argument count, bad number).
+// first malformed action: unknown action, wrong argument count, a number
+// that is not one or out of range (resize 1 to 16384, ao 0 to 1024 and
+// spp-per-frame 1 to 1024 integers, ao-distance >= 0, exposure -64 to 64),
+// an unknown builder, sampler, filter, view or key, shadows not on/off.
 std::vector<ViewAction> load_view_script(const std::string& path);
 std::vector<ViewAction> parse_view_script(const std::string& text, const std::string& source);
 

@@ -19,8 +19,8 @@ void keep(std::deque<double>& values, double v) {
 double median(const std::deque<double>& values) {
   return summarize(std::vector<double>(values.begin(), values.end())).median;
 }
-constexpr uint64_t UNMEASURED_PIXEL_SAMPLES = 1u << 16;
-constexpr float UNMEASURED_PREVIEW_SCALE = 0.5f;
+constexpr uint64_t UNMEASURED_PIXEL_SAMPLES = 1u << 14;
+constexpr float UNMEASURED_PREVIEW_SCALE = 0.25f;
 constexpr float PREVIEW_STEP = 1.0f / 8.0f;
 }  // namespace
 

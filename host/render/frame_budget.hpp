@@ -11,8 +11,8 @@
 // shrink the next ones, and a real change of cost is followed within three
 // frames. Until a frame has been measured (at the start, and after reset(),
 // which the viewer calls when the scene, BVH or render settings change) the
-// cost is unknown: a still frame then renders 2^16 pixel-samples and a
-// preview uses scale 1/2.
+// cost is unknown: a still frame then renders 2^14 pixel-samples and a
+// preview uses scale 1/4 (small: a new setting may be far slower).
 #pragma once
 #include <cstdint>
 #include <deque>

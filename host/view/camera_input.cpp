@@ -7,8 +7,8 @@
 
 namespace vkrt::view {
 
-void apply_camera_input(CameraRig& rig, const FrameInput& in, const Window& window, VkExtent2D extent,
-                        const Bounds& bounds, double seconds, bool mouse, bool keys) {
+void apply_camera_input(CameraRig& rig, const FrameInput& in, const Window& window, VkExtent2D extent, double seconds,
+                        bool mouse, bool keys) {
   const glm::dvec2 d = in.cursor_delta;
   const double height = std::max<double>(extent.height, 1.0);
   if (mouse) {
@@ -29,10 +29,6 @@ void apply_camera_input(CameraRig& rig, const FrameInput& in, const Window& wind
   if (window.key_down(GLFW_KEY_E)) move.y += 1.0f;
   if (window.key_down(GLFW_KEY_Q)) move.y -= 1.0f;
   if (move != glm::vec3(0.0f)) rig.fly(move, float(std::min(seconds, 0.1)), in.shift);
-  for (int key : in.keys_pressed) {
-    if (key == GLFW_KEY_F) rig.frame(bounds, float(extent.width) / float(std::max(extent.height, 1u)));
-    if (key == GLFW_KEY_R) rig.reset();
-  }
 }
 
 }  // namespace vkrt::view

@@ -13,28 +13,27 @@ FrameSlot::FrameSlot(Context& context, VkCommandPool pool, uint32_t index) : con
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
   VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd_));
-  VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  fence.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-  VK_CHECK(vkCreateFence(device, &fence, nullptr, &fence_));
-  VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  VK_CHECK(vkCreateSemaphore(device, &sem, nullptr, &image_available_));
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+  VkFence fence = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &fence));
+  fence_ = UniqueHandle<VkFence>(fence, [device](VkFence f) { vkDestroyFence(device, f, nullptr); });
+  VkSemaphoreCreateInfo sem_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  VkSemaphore sem = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSemaphore(device, &sem_info, nullptr, &sem));
+  image_available_ = UniqueHandle<VkSemaphore>(sem, [device](VkSemaphore s) { vkDestroySemaphore(device, s, nullptr); });
   timer_ = std::make_unique<GpuTimer>(context, 4);
   stats_copy_ = Buffer(context, sizeof(gpu::RenderStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::HostVisible);
   std::string name = "frame " + std::to_string(index);
   context.name_object(uint64_t(cmd_), VK_OBJECT_TYPE_COMMAND_BUFFER, name + " commands");
-  context.name_object(uint64_t(fence_), VK_OBJECT_TYPE_FENCE, name + " fence");
-  context.name_object(uint64_t(image_available_), VK_OBJECT_TYPE_SEMAPHORE, name + " image available");
+  context.name_object(uint64_t(fence), VK_OBJECT_TYPE_FENCE, name + " fence");
+  context.name_object(uint64_t(sem), VK_OBJECT_TYPE_SEMAPHORE, name + " image available");
   context.name_object(uint64_t(stats_copy_.get()), VK_OBJECT_TYPE_BUFFER, name + " stats copy");
 }
 
-FrameSlot::~FrameSlot() {
-  VkDevice device = context_.device();  // the viewer waited for the device to be idle
-  vkDestroySemaphore(device, image_available_, nullptr);
-  vkDestroyFence(device, fence_, nullptr);
-}
-
 bool FrameSlot::finish(FrameRecord& out) {
-  VkResult waited = vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, uint64_t(600) * 1000000000ull);
+  VkFence fence = fence_.get();
+  VkResult waited = vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, uint64_t(600) * 1000000000ull);
   if (waited == VK_TIMEOUT) throw Error("a frame did not finish on the GPU within 600 s");
   VK_CHECK(waited);
   if (!pending_) return false;
@@ -58,7 +57,8 @@ bool FrameSlot::finish(FrameRecord& out) {
 }
 
 void FrameSlot::begin(const FrameRecord& record) {
-  VK_CHECK(vkResetFences(context_.device(), 1, &fence_));
+  VkFence fence = fence_.get();
+  VK_CHECK(vkResetFences(context_.device(), 1, &fence));
   VK_CHECK(vkResetCommandBuffer(cmd_, 0));
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;

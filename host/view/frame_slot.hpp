@@ -10,19 +10,19 @@
 #include "render_push.h"
 #include "vk/buffer.hpp"
 #include "vk/gpu_timer.hpp"
+#include "vk/unique_handle.hpp"
 
 namespace vkrt::view {
 
 class FrameSlot {
  public:
   FrameSlot(Context& context, VkCommandPool pool, uint32_t index);
-  ~FrameSlot();
   FrameSlot(const FrameSlot&) = delete;
   FrameSlot& operator=(const FrameSlot&) = delete;
 
   VkCommandBuffer cmd() const { return cmd_; }
-  VkFence fence() const { return fence_; }
-  VkSemaphore image_available() const { return image_available_; }
+  VkFence fence() const { return fence_.get(); }
+  VkSemaphore image_available() const { return image_available_.get(); }
   GpuTimer& timer() { return *timer_; }
   const Buffer& stats_copy() const { return stats_copy_; }
 
@@ -35,9 +35,9 @@ class FrameSlot {
 
  private:
   Context& context_;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
-  VkSemaphore image_available_ = VK_NULL_HANDLE;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the viewer's pool
+  UniqueHandle<VkFence> fence_;             // destroyed after the viewer waited for the device
+  UniqueHandle<VkSemaphore> image_available_;
   std::unique_ptr<GpuTimer> timer_;
   Buffer stats_copy_;
   FrameRecord record_;

@@ -1,5 +1,7 @@
 #include "view/overlay.hpp"
 
+#include <algorithm>
+
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
@@ -14,7 +16,9 @@ void check_imgui_result(VkResult result) {
 }
 }  // namespace
 
-Overlay::Overlay(Context& context, Window& window, const Swapchain& swapchain) : context_(context) {
+namespace {
+
+UniqueHandle<VkDescriptorPool> make_overlay_pool(Context& context) {
   // The backend allocates one combined image sampler (the font texture).
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
   VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -22,40 +26,62 @@ Overlay::Overlay(Context& context, Window& window, const Swapchain& swapchain) :
   info.maxSets = 4;
   info.poolSizeCount = 1;
   info.pPoolSizes = &size;
-  VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool_));
-  context.name_object(uint64_t(pool_), VK_OBJECT_TYPE_DESCRIPTOR_POOL, "overlay descriptor pool");
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
+  context.name_object(uint64_t(pool), VK_OBJECT_TYPE_DESCRIPTOR_POOL, "overlay descriptor pool");
+  VkDevice device = context.device();
+  return UniqueHandle<VkDescriptorPool>(pool, [device](VkDescriptorPool p) { vkDestroyDescriptorPool(device, p, nullptr); });
+}
 
+}  // namespace
+
+Overlay::ImGuiContextOwner::ImGuiContextOwner() {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // no imgui.ini in the working directory
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the working directory
   ImGui::StyleColorsDark();
   ImGui::GetStyle().Alpha = 0.92f;
-  ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
+}
+Overlay::ImGuiContextOwner::~ImGuiContextOwner() { ImGui::DestroyContext(); }
 
+Overlay::GlfwBackend::GlfwBackend(Window& window) {
+  if (!ImGui_ImplGlfw_InitForVulkan(window.handle(), true)) throw Error("ImGui's GLFW backend did not start");
+}
+Overlay::GlfwBackend::~GlfwBackend() { ImGui_ImplGlfw_Shutdown(); }
+
+Overlay::VulkanBackend::VulkanBackend(Context& c, VkDescriptorPool pool, const Swapchain& swapchain) : context(c) {
   ImGui_ImplVulkan_InitInfo init{};
-  init.Instance = context.instance().get();
-  init.PhysicalDevice = context.physical_device();
-  init.Device = context.device();
-  init.QueueFamily = context.queue_family();
-  init.Queue = context.queue();
-  init.DescriptorPool = pool_;
+  init.Instance = c.instance().get();
+  init.PhysicalDevice = c.physical_device();
+  init.Device = c.device();
+  init.QueueFamily = c.queue_family();
+  init.Queue = c.queue();
+  init.DescriptorPool = pool;
   init.MinImageCount = swapchain.min_image_count();
   init.ImageCount = std::max(swapchain.image_count(), swapchain.min_image_count());
   init.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   init.CheckVkResultFn = check_imgui_result;
-  ImGui_ImplVulkan_Init(&init, swapchain.overlay_pass());
-  context.submit_and_wait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+  if (!ImGui_ImplVulkan_Init(&init, swapchain.overlay_pass())) throw Error("ImGui's Vulkan backend did not start");
+  bool fonts = false;
+  try {
+    c.submit_and_wait([&](VkCommandBuffer cmd) { fonts = ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+  } catch (...) {
+    ImGui_ImplVulkan_Shutdown();
+    throw;
+  }
   ImGui_ImplVulkan_DestroyFontUploadObjects();
+  if (!fonts) {
+    ImGui_ImplVulkan_Shutdown();
+    throw Error("ImGui's font texture could not be made");
+  }
+}
+Overlay::VulkanBackend::~VulkanBackend() {
+  vkDeviceWaitIdle(context.device());
+  ImGui_ImplVulkan_Shutdown();
 }
 
-Overlay::~Overlay() {
-  vkDeviceWaitIdle(context_.device());
-  ImGui_ImplVulkan_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  vkDestroyDescriptorPool(context_.device(), pool_, nullptr);
-}
+Overlay::Overlay(Context& context, Window& window, const Swapchain& swapchain)
+    : pool_(make_overlay_pool(context)), glfw_(window), vulkan_(context, pool_.get(), swapchain) {}
 
 void Overlay::swapchain_recreated(const Swapchain& swapchain) {
   ImGui_ImplVulkan_SetMinImageCount(swapchain.min_image_count());

@@ -8,6 +8,7 @@
 #include "view/swapchain.hpp"
 #include "view/window.hpp"
 #include "vk/context.hpp"
+#include "vk/unique_handle.hpp"
 
 namespace vkrt::view {
 
@@ -15,7 +16,6 @@ class Overlay {
  public:
   // Installs ImGui's GLFW callbacks after the window's own (ImGui chains them).
   Overlay(Context& context, Window& window, const Swapchain& swapchain);
-  ~Overlay();
   Overlay(const Overlay&) = delete;
   Overlay& operator=(const Overlay&) = delete;
 
@@ -31,8 +31,25 @@ class Overlay {
   bool wants_keyboard() const;
 
  private:
-  Context& context_;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  // Each piece undoes itself, so that a constructor failing half-way
+  // releases what it had made.
+  struct ImGuiContextOwner {
+    ImGuiContextOwner();
+    ~ImGuiContextOwner();
+  };
+  struct GlfwBackend {
+    explicit GlfwBackend(Window& window);
+    ~GlfwBackend();
+  };
+  struct VulkanBackend {
+    VulkanBackend(Context& context, VkDescriptorPool pool, const Swapchain& swapchain);
+    ~VulkanBackend();
+    Context& context;
+  };
+  UniqueHandle<VkDescriptorPool> pool_;
+  ImGuiContextOwner imgui_;
+  GlfwBackend glfw_;
+  VulkanBackend vulkan_;
 };
 
 }  // namespace vkrt::view

@@ -78,13 +78,23 @@ VkRenderPass make_overlay_pass(VkDevice device, VkFormat format) {
   after_blit.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   after_blit.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
   after_blit.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  // The overlay's writes and the change to PRESENT_SRC -> a window
+  // screenshot's copy (present itself waits on the frame's semaphore).
+  VkSubpassDependency before_copy{};
+  before_copy.srcSubpass = 0;
+  before_copy.dstSubpass = VK_SUBPASS_EXTERNAL;
+  before_copy.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  before_copy.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  before_copy.dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  before_copy.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  VkSubpassDependency dependencies[] = {after_blit, before_copy};
   VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
   info.attachmentCount = 1;
   info.pAttachments = &colour;
   info.subpassCount = 1;
   info.pSubpasses = &subpass;
-  info.dependencyCount = 1;
-  info.pDependencies = &after_blit;
+  info.dependencyCount = 2;
+  info.pDependencies = dependencies;
   VkRenderPass pass = VK_NULL_HANDLE;
   VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
   return pass;
@@ -127,6 +137,7 @@ bool Swapchain::recreate(VkExtent2D window_extent) {
   VkDevice device = context_.device();
   VK_CHECK(vkDeviceWaitIdle(device));
   destroy_images();
+  made_for_ = window_extent;
   VkSurfaceCapabilitiesKHR caps{};
   VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physical_device(), context_.surface(), &caps));
   VkExtent2D extent = caps.currentExtent;

@@ -35,6 +35,9 @@ class Swapchain {
   VkSwapchainKHR get() const { return swapchain_; }
   VkFormat format() const { return format_; }
   VkExtent2D extent() const { return extent_; }
+  // The window extent of the last recreate(): a different one means the
+  // window changed (the surface's own extent may differ from the window's).
+  VkExtent2D made_for() const { return made_for_; }
   VkPresentModeKHR present_mode() const { return present_mode_; }
   uint32_t image_count() const { return uint32_t(images_.size()); }
   uint32_t min_image_count() const { return min_image_count_; }
@@ -54,6 +57,7 @@ class Swapchain {
   VkSurfaceFormatKHR surface_format_{};
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{0, 0};
+  VkExtent2D made_for_{0, 0};
   uint32_t min_image_count_ = 2;
   bool readable_ = false;
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;

@@ -7,10 +7,12 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
 #include "gpu/build_bvh.hpp"
+#include "interactive/view_script.hpp"
 #include "render/render_settings.hpp"
 #include "render/tone_map.hpp"
 #include "vk/context.hpp"
@@ -31,7 +33,8 @@ struct ViewerOptions {
   std::string screenshot;             // written after the last frame
   std::string json;                   // per-frame measurements and their summary
   std::string camera_path;            // "orbit" or a JSON key file (camera_path.hpp)
-  std::string script;                 // view_script.hpp
+  std::string script;                 // the script's path, for messages
+  std::vector<ViewAction> script_actions;  // load_view_script(script): parsed before the window opens
   bool overlay = true;
   bool quiet = false;
   ContextOptions context;

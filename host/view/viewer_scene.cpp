@@ -86,6 +86,7 @@ void MetricsJob::start(Context& context, const ViewerScene& scene) {
   next_ = [bvh, s, generation](double known_sweep_sah) {
     BvhMeasurement m;
     m.generation = generation;
+    m.scene = s.get();
     m.metrics = compute_metrics(*bvh);
     m.sweep_sah = known_sweep_sah;
     if (m.sweep_sah == 0)
@@ -103,7 +104,9 @@ void MetricsJob::launch() {
 void MetricsJob::poll(ViewerScene& scene) {
   if (!future_.valid() || future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
   BvhMeasurement m = future_.get();
-  if (scene.scene.get() == sweep_scene_ && m.sweep_sah > 0) sweep_sah_ = m.sweep_sah;
+  // The sweep cost is kept for the scene it was measured on, if that is
+  // still the scene the next measurements are of.
+  if (m.scene == sweep_scene_ && m.sweep_sah > 0) sweep_sah_ = m.sweep_sah;
   if (next_) launch();
   if (m.generation != scene.generation) return;  // a BVH replaced meanwhile
   BvhReadout& r = scene.readout;

@@ -69,6 +69,7 @@ class SceneJob {
 // reference is built once per scene.
 struct BvhMeasurement {
   uint64_t generation = 0;
+  const Scene* scene = nullptr;  // whose sweep SAH sweep_sah is
   BvhMetrics metrics;
   double sweep_sah = 0;
 };

@@ -162,7 +162,7 @@ DescriptorSet ComputePipeline::bind(std::span<const Binding> bindings) {
         break;
       case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE:
         CHECK_MSG(b.image != nullptr, "binding " + std::to_string(i) + " needs an image");
-        image_infos.push_back({VK_NULL_HANDLE, b.image->view(), VK_IMAGE_LAYOUT_GENERAL});
+        image_infos.push_back({VK_NULL_HANDLE, b.image->storage_view(), VK_IMAGE_LAYOUT_GENERAL});
         w.pImageInfo = &image_infos.back();
         break;
       default:

@@ -9,11 +9,26 @@
 
 namespace vkrt {
 
+namespace {
+
+VkImageView make_view(VkDevice device, VkImage image, VkFormat format, VkImageView& out) {
+  VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view.image = image;
+  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view.format = format;
+  view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  VkResult result = vkCreateImageView(device, &view, nullptr, &out);
+  return result == VK_SUCCESS ? out : VK_NULL_HANDLE;
+}
+
+}  // namespace
+
 Image2D::Image2D(Context& context, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
-                 const std::string& name)
+                 const std::string& name, VkFormat storage_format)
     : device_(context.device()), format_(format), width_(width), height_(height) {
   CHECK(width > 0 && height > 0);
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  if (storage_format != VK_FORMAT_UNDEFINED) info.flags = VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {width, height, 1};
@@ -43,20 +58,17 @@ Image2D::Image2D(Context& context, uint32_t width, uint32_t height, VkFormat for
     VK_CHECK(result);
   }
   result = vkBindImageMemory(device_, image_, memory_, 0);
-  if (result == VK_SUCCESS) {
-    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view.image = image_;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view.format = format;
-    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    result = vkCreateImageView(device_, &view, nullptr, &view_);
-  }
+  if (result == VK_SUCCESS && !make_view(device_, image_, format, view_)) result = VK_ERROR_INITIALIZATION_FAILED;
+  if (result == VK_SUCCESS && storage_format != VK_FORMAT_UNDEFINED &&
+      !make_view(device_, image_, storage_format, storage_view_))
+    result = VK_ERROR_INITIALIZATION_FAILED;
   if (result != VK_SUCCESS) {
     release();  // the destructor does not run for a throwing constructor
     VK_CHECK(result);
   }
   context.name_object(uint64_t(image_), VK_OBJECT_TYPE_IMAGE, name);
   context.name_object(uint64_t(view_), VK_OBJECT_TYPE_IMAGE_VIEW, name + " view");
+  context.name_object(uint64_t(storage_view_), VK_OBJECT_TYPE_IMAGE_VIEW, name + " storage view");
 }
 
 Image2D::~Image2D() { release(); }
@@ -69,6 +81,7 @@ Image2D& Image2D::operator=(Image2D&& other) noexcept {
     device_ = std::exchange(other.device_, VK_NULL_HANDLE);
     image_ = std::exchange(other.image_, VK_NULL_HANDLE);
     view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+    storage_view_ = std::exchange(other.storage_view_, VK_NULL_HANDLE);
     memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
     format_ = std::exchange(other.format_, VK_FORMAT_UNDEFINED);
     width_ = std::exchange(other.width_, 0);
@@ -80,9 +93,11 @@ Image2D& Image2D::operator=(Image2D&& other) noexcept {
 void Image2D::release() {
   if (device_ == VK_NULL_HANDLE) return;
   if (view_) vkDestroyImageView(device_, view_, nullptr);
+  if (storage_view_) vkDestroyImageView(device_, storage_view_, nullptr);
   if (image_) vkDestroyImage(device_, image_, nullptr);
   if (memory_) vkFreeMemory(device_, memory_, nullptr);
   view_ = VK_NULL_HANDLE;
+  storage_view_ = VK_NULL_HANDLE;
   image_ = VK_NULL_HANDLE;
   memory_ = VK_NULL_HANDLE;
 }
@@ -122,6 +137,28 @@ void download_image_rows(Context& context, const Image2D& image, uint32_t first_
     host_read_barrier(cmd);
   });
   std::memcpy(out, staging.mapped(), bytes);
+}
+
+void upload_image_rows(Context& context, const Image2D& image, uint32_t first_row, uint32_t rows,
+                       uint32_t bytes_per_pixel, const void* data) {
+  CHECK(first_row + rows <= image.height());
+  if (rows == 0) return;
+  VkDeviceSize bytes = VkDeviceSize(image.width()) * rows * bytes_per_pixel;
+  Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::HostVisible);
+  std::memcpy(staging.mapped(), data, bytes);
+  context.submit_and_wait([&](VkCommandBuffer cmd) {
+    // Earlier reads and writes of the image -> this copy.
+    image_barrier(cmd, image.get(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_ACCESS_TRANSFER_WRITE_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageOffset = {0, int32_t(first_row), 0};
+    region.imageExtent = {image.width(), rows, 1};
+    vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    compute_barrier(cmd);
+  });
 }
 
 }  // namespace vkrt

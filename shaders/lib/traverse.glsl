@@ -3,8 +3,9 @@
 //   buffer arrays `nodes` (BvhNode[]) and `triangles` (GpuTriangle[]).
 // Optionally TRAVERSE_TRACK_DEPTH, a bool constant (a specialization
 // constant in render.comp): when true, hit_depth is the depth of the node
-// whose leaf child gave the hit (root = 1, as BvhMetrics::max_depth counts);
-// when false (the default) that bookkeeping compiles away.
+// whose leaf child gave the closest hit (root = 1; BvhMetrics::max_depth
+// also counts the leaf level, so the largest value is max_depth - 1); any-hit
+// traversals leave it 0. When false (the default) that bookkeeping compiles away.
 #ifndef VKRT_TRAVERSE_GLSL
 #define VKRT_TRAVERSE_GLSL
 #ifndef TRAVERSE_TRACK_DEPTH

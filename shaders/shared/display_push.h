@@ -10,7 +10,9 @@
 //   DISPLAY_SCALAR_HITS  x = r / g (the mean over the samples that hit),
 //                        mapped as above and blended with miss_colour by the
 //                        share of samples that missed, 1 - g / w.
-// A pixel without samples (w = 0) is black. 8-bit sRGB encoding is exact:
+// A pixel without samples (w = 0) is black. The output is stored as 8-bit
+// codes through the display image's R8G8B8A8_UINT view (an integer store
+// is exact). 8-bit sRGB encoding is exact:
 // the code is the number of thresholds below the value (SRGB8_THRESHOLDS
 // floats: the smallest float whose exact encoding rounds up to the next
 // code, computed on the host, image/image.hpp), so the GPU and the CPU

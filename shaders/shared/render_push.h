@@ -29,7 +29,7 @@ VKRT_CONST(uint, RENDER_BASE_BINDINGS, 9u);
 // + normals (vec4 x3 per primitive) when the scene has vertex normals, then
 // texcoords (vec4 x2 per primitive), textures (GpuTexture[]) and texels (uint[]).
 VKRT_CONST(uint, RENDER_WORKGROUP_SIZE, 64u);
-// Specialization constant: 1 makes the traversal track the BVH depth of the
+// Specialization constant id: 1 makes the traversal track the BVH depth of the
 // hit (VIEW_BVH_DEPTH); 0 (the default) compiles that work away.
 VKRT_CONST(uint, RENDER_SPEC_TRACK_DEPTH, 0u);
 

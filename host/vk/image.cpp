@@ -117,6 +117,27 @@ void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkIma
   vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
+namespace {
+
+// Rows [first_row, first_row + rows) of a colour image.
+VkBufferImageCopy row_region(const Image2D& image, uint32_t first_row, uint32_t rows) {
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageOffset = {0, int32_t(first_row), 0};
+  region.imageExtent = {image.width(), rows, 1};
+  return region;
+}
+
+// Earlier shader and transfer writes of the image -> a copy that `access`es
+// it (the image stays in GENERAL).
+void before_copy(VkCommandBuffer cmd, const Image2D& image, VkAccessFlags access) {
+  image_barrier(cmd, image.get(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, access);
+}
+
+}  // namespace
+
 void download_image_rows(Context& context, const Image2D& image, uint32_t first_row, uint32_t rows,
                          uint32_t bytes_per_pixel, void* out) {
   CHECK(first_row + rows <= image.height());
@@ -124,15 +145,8 @@ void download_image_rows(Context& context, const Image2D& image, uint32_t first_
   VkDeviceSize bytes = VkDeviceSize(image.width()) * rows * bytes_per_pixel;
   Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::HostVisible);
   context.submit_and_wait([&](VkCommandBuffer cmd) {
-    // Earlier submissions' shader writes -> this copy (the image stays in GENERAL).
-    image_barrier(cmd, image.get(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
-                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                  VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                  VK_ACCESS_TRANSFER_READ_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageOffset = {0, int32_t(first_row), 0};
-    region.imageExtent = {image.width(), rows, 1};
+    before_copy(cmd, image, VK_ACCESS_TRANSFER_READ_BIT);
+    VkBufferImageCopy region = row_region(image, first_row, rows);
     vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_GENERAL, staging.get(), 1, &region);
     host_read_barrier(cmd);
   });
@@ -147,15 +161,8 @@ void upload_image_rows(Context& context, const Image2D& image, uint32_t first_ro
   Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::HostVisible);
   std::memcpy(staging.mapped(), data, bytes);
   context.submit_and_wait([&](VkCommandBuffer cmd) {
-    // Earlier reads and writes of the image -> this copy.
-    image_barrier(cmd, image.get(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
-                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                  VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                  VK_ACCESS_TRANSFER_WRITE_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageOffset = {0, int32_t(first_row), 0};
-    region.imageExtent = {image.width(), rows, 1};
+    before_copy(cmd, image, VK_ACCESS_TRANSFER_WRITE_BIT);
+    VkBufferImageCopy region = row_region(image, first_row, rows);
     vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_GENERAL, 1, &region);
     compute_barrier(cmd);
   });

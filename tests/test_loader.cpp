@@ -259,6 +259,131 @@ TEST_F(LoaderErrors, MissingBufferFile) {
   expect_error(write("bad.gltf", doc.dump()), "nonexistent.bin");
 }
 
+// ---- hostile files: URIs confined to the scene's folder, required extensions
+
+using LoaderConfinement = LoaderTest;
+
+// A one-triangle scene whose buffer is the file `uri` (written at `where`,
+// relative to the test folder, with the triangle's 36 bytes).
+std::string external_buffer_scene(Doc& d, const std::string& uri) {
+  d.triangle_mesh(d.positions(kTri));
+  json doc = json::parse(d.text());
+  doc["buffers"][0]["uri"] = uri;
+  return doc.dump();
+}
+
+TEST_F(LoaderConfinement, UrisLeavingTheFolderAreRefusedAndNamed) {
+  fs::create_directories(dir_ / "scene");
+  Doc d;
+  d.triangle_mesh(d.positions(kTri));
+  write("outside.bin", d.bin);  // beside the scene's folder: its bytes would be a valid triangle
+  const std::string outside = (dir_ / "outside.bin").string();
+  struct Case {
+    std::string uri, message;
+  } cases[] = {{"../outside.bin", "resolves outside the scene's folder"},
+               {"sub/../../outside.bin", "resolves outside the scene's folder"},
+               {"%2E%2E/outside.bin", "resolves outside the scene's folder"},
+               {outside, "is an absolute path"},
+               {"file://" + outside, "URI scheme 'file:'"},
+               {"http://example.com/x.bin", "URI scheme 'http:'"}};
+  for (const Case& c : cases) {
+    Doc scene;
+    const std::string path = write("scene/scene.gltf", external_buffer_scene(scene, c.uri));
+    try {
+      vkrt::load_gltf(path);
+      ADD_FAILURE() << "loaded " << c.uri;
+    } catch (const vkrt::Error& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind(path + ": buffer 0's URI '", 0), 0u) << m;
+      EXPECT_NE(m.find(c.uri.substr(0, 20)), std::string::npos) << m;
+      EXPECT_NE(m.find(c.message), std::string::npos) << m;
+    }
+  }
+  // --allow-external-paths reads the relative and absolute ones.
+  for (const std::string& uri : {std::string("../outside.bin"), outside}) {
+    Doc scene;
+    const std::string path = write("scene/scene.gltf", external_buffer_scene(scene, uri));
+    EXPECT_EQ(vkrt::load_gltf(path, {true}).triangle_count(), 1u) << uri;
+  }
+  // Inside the folder, also through a subfolder and '..' that stays inside.
+  write("scene/data.bin", d.bin);
+  fs::create_directories(dir_ / "scene/sub");
+  for (const std::string& uri : {std::string("data.bin"), std::string("sub/../data.bin"), std::string("./data.bin")}) {
+    Doc scene;
+    EXPECT_EQ(vkrt::load_gltf(write("scene/scene.gltf", external_buffer_scene(scene, uri))).triangle_count(), 1u)
+        << uri;
+  }
+}
+
+TEST_F(LoaderConfinement, SymlinksPointingOutsideAreRefused) {
+  fs::create_directories(dir_ / "scene");
+  Doc d;
+  d.triangle_mesh(d.positions(kTri));
+  write("outside.bin", d.bin);
+  fs::create_symlink(dir_ / "outside.bin", dir_ / "scene/link.bin");
+  Doc scene;
+  const std::string path = write("scene/scene.gltf", external_buffer_scene(scene, "link.bin"));
+  expect_error(path, "link.bin' resolves outside the scene's folder");
+  fs::create_directory_symlink(dir_, dir_ / "scene/up");
+  Doc scene2;
+  expect_error(write("scene/scene.gltf", external_buffer_scene(scene2, "up/outside.bin")),
+               "resolves outside the scene's folder");
+}
+
+TEST_F(LoaderConfinement, ImageUrisAreConfinedToo) {
+  fs::create_directories(dir_ / "scene");
+  Doc d;
+  json& prim = d.triangle_mesh(d.positions(kTri));
+  prim["material"] = 0;
+  d.j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  d.j["textures"] = {{{"source", 0}}};
+  d.j["images"] = {{{"uri", "../secret.png"}}};
+  expect_error(write("scene/scene.gltf", d.text()), "image 0's URI '../secret.png' resolves outside");
+}
+
+// tinygltf also looks for a missing file in the working directory; vkrt does not.
+TEST_F(LoaderConfinement, TheWorkingDirectoryIsNotSearched) {
+  fs::create_directories(dir_ / "scene");
+  fs::create_directories(dir_ / "cwd");
+  Doc d;
+  d.triangle_mesh(d.positions(kTri));
+  write("cwd/data.bin", d.bin);
+  Doc scene;
+  const std::string path = write("scene/scene.gltf", external_buffer_scene(scene, "data.bin"));
+  const fs::path before = fs::current_path();
+  fs::current_path(dir_ / "cwd");
+  try {
+    vkrt::load_gltf(path);
+    ADD_FAILURE() << "read data.bin from the working directory";
+  } catch (const vkrt::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("data.bin"), std::string::npos) << e.what();
+  }
+  fs::current_path(before);
+}
+
+TEST_F(LoaderConfinement, DataUrisMustHoldTheirByteLengthBeforeDecoding) {
+  Doc d;
+  d.triangle_mesh(d.positions(kTri));
+  json doc = json::parse(d.text());
+  doc["buffers"][0]["byteLength"] = 2147483648u;  // 2 GiB claimed by a 48-character payload
+  expect_error(write("big.gltf", doc.dump()), "holds 36 bytes where the buffer's byteLength says 2147483648");
+  doc["buffers"][0]["byteLength"] = 36;
+  doc["buffers"][0]["uri"] = "data:application/octet-stream;base64,AAAAA";
+  expect_error(write("odd.gltf", doc.dump()), "not a multiple of 4");
+}
+
+TEST_F(LoaderConfinement, RequiredExtensionsVkrtLacksAreRefused) {
+  Doc d;
+  d.triangle_mesh(d.positions(kTri));
+  d.j["extensionsUsed"] = {"KHR_draco_mesh_compression", "KHR_materials_sheen"};
+  d.j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+  expect_error(d, "requires the glTF extension KHR_draco_mesh_compression, which vkrt does not implement");
+  d.j.erase("extensionsRequired");
+  vkrt::Scene s = load(d);
+  EXPECT_EQ(s.triangle_count(), 1u);
+  EXPECT_EQ(s.ignored_extensions, (std::vector<std::string>{"KHR_draco_mesh_compression", "KHR_materials_sheen"}));
+}
+
 TEST_F(LoaderErrors, BufferViewIndexOutOfRange) {
   Doc d;
   d.triangle_mesh(d.positions(kTri));

@@ -164,7 +164,7 @@ int run_bench(int argc, char** argv) {
 #endif
   std::vector<json> records;
   for (const std::string& path : args.positional()) {
-    Scene scene = load_scene_logged(path);
+    Scene scene = load_scene_logged(path, args);
     Stopwatch watch;
     const BenchRays rays = make_bench_rays(scene, o.width, o.height);
     const std::vector<RaySet> sets = ray_sets(rays, o);

@@ -65,7 +65,7 @@ int run_build_stats(int argc, char** argv) {
               context.info().driver_info.c_str());
   nlohmann::json records = nlohmann::json::array();
   for (const std::string& path : args.positional()) {
-    Scene scene = load_scene_logged(path);
+    Scene scene = load_scene_logged(path, args);
     double sweep_cost = compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
     for (BuilderKind kind : builders) {
       Record r = measure_build(context, scene, kind, reps);

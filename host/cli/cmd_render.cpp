@@ -54,7 +54,7 @@ int run_render(int argc, char** argv) {
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
 
   Stopwatch total;
-  Scene scene = load_scene_logged(scene_path);
+  Scene scene = load_scene_logged(scene_path, args);
   Context context(context_options(args));
   BuiltBvh bvh = build_bvh(context, scene, builder);
   std::fprintf(stderr, "vkrt: built %s BVH on %s: %u nodes in %.1f ms\n", builder_name(builder).c_str(),

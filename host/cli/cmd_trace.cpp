@@ -20,7 +20,7 @@ int run_trace(int argc, char** argv) {
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
 
   std::vector<Ray> rays = read_rays(*rays_path);
-  Scene scene = load_scene_logged(args.positional()[0]);
+  Scene scene = load_scene_logged(args.positional()[0], args);
   Context context(context_options(args));
   BuiltBvh bvh = build_bvh(context, scene, builder);
   TracePass pass(context);
@@ -38,9 +38,9 @@ int run_trace(int argc, char** argv) {
 }
 
 int run_export_triangles(int argc, char** argv) {
-  Args args(argc, argv, 2, {}, {});
+  Args args(argc, argv, 2, {}, {"--allow-external-paths"});
   if (args.positional().size() != 2) throw Error("export-triangles needs SCENE FILE");
-  Scene scene = load_scene_logged(args.positional()[0]);
+  Scene scene = load_scene_logged(args.positional()[0], args);
   write_triangles(args.positional()[1], scene.positions);
   std::printf("%s: %u triangles\n", args.positional()[1].c_str(), scene.triangle_count());
   return 0;

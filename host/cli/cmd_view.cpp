@@ -40,6 +40,7 @@ scripted runs:
   --camera-path orbit|FILE   move the camera every frame (a turn around the pivot, or JSON keys)
   --script FILE              actions at given frames (resize, builder, load, ...)
   --quiet                    no log lines
+  --allow-external-paths     let glTF URIs name files outside the scene's folder (refused by default)
 common: --device NAME|INDEX, --validation
 keys: drag orbit, shift/middle drag pan, wheel zoom, right drag look, WASD/QE fly (shift faster),
       F frame, R reset camera, P screenshot, H overlay, Esc quit; drop a file to load it
@@ -102,6 +103,7 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
   o.overlay = !args.flag("--no-overlay");
   o.quiet = args.flag("--quiet");
   o.context = context_options(args);
+  o.load = load_options(args);
   if (!o.screenshot.empty()) check_image_path(o.screenshot);
   if (!o.screenshot.empty() && !is_png_path(o.screenshot)) throw Error("--screenshot writes PNG files");
   try {

@@ -13,6 +13,7 @@ std::set<std::string> with_common_valued(std::set<std::string> valued) {
 
 std::set<std::string> with_common_flags(std::set<std::string> flags) {
   flags.insert("--validation");
+  flags.insert("--allow-external-paths");
   return flags;
 }
 
@@ -23,9 +24,15 @@ ContextOptions context_options(const Args& args) {
   return options;
 }
 
-Scene load_scene_logged(const std::string& path) {
+GltfLoadOptions load_options(const Args& args) {
+  GltfLoadOptions o;
+  o.allow_external_paths = args.flag("--allow-external-paths");
+  return o;
+}
+
+Scene load_scene_logged(const std::string& path, const Args& args) {
   Stopwatch watch;
-  Scene scene = load_scene(path);
+  Scene scene = load_scene(path, load_options(args));
   std::fprintf(stderr, "vkrt: loaded %s: %u triangles, %u mesh instances, %zu materials in %.1f ms",
                scene.source.c_str(), scene.triangle_count(), scene.mesh_instances, scene.materials.size(),
                watch.ms());
@@ -33,6 +40,11 @@ Scene load_scene_logged(const std::string& path) {
                                             scene.dropped_nonfinite);
   if (scene.skipped_points_lines)
     std::fprintf(stderr, "; skipped %u point/line primitives", scene.skipped_points_lines);
+  if (!scene.ignored_extensions.empty()) {
+    std::string list;
+    for (const std::string& e : scene.ignored_extensions) list += (list.empty() ? "" : ", ") + e;
+    std::fprintf(stderr, "; ignores the extensions it does not implement: %s", list.c_str());
+  }
   std::fprintf(stderr, "\n");
   return scene;
 }

@@ -7,6 +7,7 @@
 
 #include "check.hpp"
 #include "cli/args.hpp"
+#include "scene/gltf_loader.hpp"
 #include "scene/scene.hpp"
 #include "vk/context.hpp"
 
@@ -18,9 +19,11 @@ std::set<std::string> with_common_flags(std::set<std::string> flags);
 ContextOptions context_options(const Args& args);
 
 // Loads SCENE: a glTF file, a procedural: spec (scene/procedural.hpp), or
-// the built-in default scene for an empty path; logs
-// its triangle count, drops and load time to stderr.
-Scene load_scene_logged(const std::string& path);
+// the built-in default scene for an empty path; logs its triangle count,
+// drops, ignored extensions and load time to stderr. `args`: for
+// --allow-external-paths (URIs outside the scene's folder).
+Scene load_scene_logged(const std::string& path, const Args& args);
+GltfLoadOptions load_options(const Args& args);
 
 class Stopwatch {
  public:

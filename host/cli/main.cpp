@@ -36,7 +36,8 @@ commands:
                                                   interactive window (GLFW, X11/Wayland): progressive
                                                   refinement, overlay, live builder switch (docs/viewer.md);
                                                   exit 5 when there is no display
-common options: --device NAME|INDEX, --validation (Vulkan validation layers)
+common options: --device NAME|INDEX, --validation (Vulkan validation layers),
+                --allow-external-paths (glTF URIs may leave the scene's folder)
 builders: lbvh (default), lbvh63, sah-sweep (or sah), sah-binned, median-object, median-spatial
 )";
 

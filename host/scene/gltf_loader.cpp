@@ -24,6 +24,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "scene/gltf_internal.hpp"
+#include "scene/gltf_uris.hpp"
 
 namespace vkrt {
 namespace gltf {
@@ -71,13 +72,20 @@ bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*,
 }
 
 // .glb is recognised by its magic (glTF 2.0 §4.4 "Binary glTF Layout"), so
-// binary bytes load whatever the name; `base` is the folder for external URIs.
-tinygltf::Model parse(const std::string& bytes, const std::string& name, const std::string& base) {
+// binary bytes load whatever the name; the policy's folder is where external
+// URIs must stay. Before tinygltf reads anything, the URIs and the required
+// extensions are checked on the JSON (gltf_uris.hpp).
+tinygltf::Model parse(const std::string& bytes, const std::string& name, const UriPolicy& policy, Scene& scene) {
   if (bytes.empty()) fail(name, "the file is empty");
   if (bytes.size() > UINT32_MAX) fail(name, "the file is larger than 4 GiB");
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  const nlohmann::json doc = document_json(bytes);
+  scene.ignored_extensions = check_extensions(doc, name);
+  check_uris(doc, name, policy);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keep_encoded, nullptr);
+  loader.SetFsCallbacks(confined_file_callbacks(&policy));
+  const std::string base = policy.folder.string();
   tinygltf::Model model;
   std::string err, warn;
   const auto size = static_cast<unsigned int>(bytes.size());
@@ -227,12 +235,11 @@ void finish(const Builder& out) {
 }
 
 // Parses and converts, with every failure one vkrt::Error naming `name`.
-Scene load(const std::string& name, const std::function<std::string()>& read,
-           const std::string& base) {
+Scene load(const std::string& name, const std::function<std::string()>& read, const UriPolicy& policy) {
   try {
     Scene scene;
     scene.source = name;
-    const tinygltf::Model model = parse(read(), name, base);
+    const tinygltf::Model model = parse(read(), name, policy, scene);
     const Source src{model, name};
     load_materials(src, scene);
     Builder out{scene, -1, std::vector<bool>(scene.materials.size(), false), false, true};
@@ -249,18 +256,21 @@ Scene load(const std::string& name, const std::function<std::string()>& read,
 }  // namespace
 }  // namespace gltf
 
-Scene load_gltf(const std::string& path) {
+Scene load_gltf(const std::string& path, const GltfLoadOptions& options) {
   const auto read = [&] {
     std::string bytes = gltf::read_file(path);
     gltf::check_extension(path, bytes);
     return bytes;
   };
-  return gltf::load(path, read, std::filesystem::path(path).parent_path().string());
+  std::error_code ec;
+  std::filesystem::path folder = std::filesystem::absolute(path, ec).parent_path();
+  gltf::UriPolicy policy{std::filesystem::weakly_canonical(folder, ec), options.allow_external_paths};
+  return gltf::load(path, read, policy);
 }
 
-// External URIs, if any, resolve against the working directory.
-Scene load_gltf_text(const std::string& text, const std::string& name) {
-  return gltf::load(name, [&] { return text; }, "");
+Scene load_gltf_text(const std::string& text, const std::string& name, const GltfLoadOptions& options) {
+  gltf::UriPolicy policy{"", options.allow_external_paths};
+  return gltf::load(name, [&] { return text; }, policy);
 }
 
 }  // namespace vkrt

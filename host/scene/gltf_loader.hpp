@@ -6,16 +6,24 @@
 
 namespace vkrt {
 
+struct GltfLoadOptions {
+  // External URIs may name any file (by default they must stay inside the
+  // scene file's folder: scene/gltf_uris.hpp).
+  bool allow_external_paths = false;
+};
+
 // Loads the default scene (or scene 0) of a glTF file. Throws vkrt::Error
-// with the file name and the problem on malformed input.
-Scene load_gltf(const std::string& path);
+// with the file name and the problem on malformed input, on a URI that
+// leaves the file's folder, and on a required extension vkrt lacks.
+Scene load_gltf(const std::string& path, const GltfLoadOptions& options = {});
 
 }  // namespace vkrt
 
 namespace vkrt {
 
-// Loads a .gltf given as JSON text (buffers as data: URIs); `name` is used
-// in messages and as Scene::source.
-Scene load_gltf_text(const std::string& text, const std::string& name);
+// Loads a .gltf given as JSON text (buffers as data: URIs; it has no folder,
+// so paths are refused unless options allow them, then relative to the
+// working directory); `name` is used in messages and as Scene::source.
+Scene load_gltf_text(const std::string& text, const std::string& name, const GltfLoadOptions& options = {});
 
 }  // namespace vkrt

@@ -6,10 +6,10 @@
 
 namespace vkrt {
 
-Scene load_scene(const std::string& spec) {
+Scene load_scene(const std::string& spec, const GltfLoadOptions& options) {
   if (spec.empty()) return load_default_scene();
   if (is_procedural_spec(spec)) return make_procedural_scene(spec);
-  return load_gltf(spec);
+  return load_gltf(spec, options);
 }
 
 }  // namespace vkrt

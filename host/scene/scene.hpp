@@ -67,6 +67,7 @@ struct Scene {
   uint32_t dropped_nonfinite = 0;     // triangles with NaN/inf/huge coordinates
   uint32_t skipped_points_lines = 0;  // primitives of mode POINTS/LINE*
   uint32_t mesh_instances = 0;
+  std::vector<std::string> ignored_extensions;  // in extensionsUsed, not implemented (not required)
 
   uint32_t triangle_count() const { return static_cast<uint32_t>(positions.size() / 3); }
   Bounds bounds() const {

@@ -58,7 +58,7 @@ Viewer::Viewer(const ViewerOptions& options)
 
   // The first scene loads here, in the foreground: there is nothing to show before it.
   Clock::time_point t = Clock::now();
-  install_scene(prepare_scene(options.scene, options.builder));
+  install_scene(prepare_scene(options.scene, options.builder, options.load));
   say("loaded " + scene_.scene->source + ": " + std::to_string(scene_.scene->triangle_count()) + " triangles, " +
       builder_name(scene_.builder) + " BVH in " + std::to_string(int(scene_.bvh.host_ms)) + " ms (" +
       std::to_string(int(ms_between(t, Clock::now()))) + " ms with loading) on " + context_.info().name);

@@ -15,6 +15,7 @@
 #include "interactive/view_script.hpp"
 #include "render/render_settings.hpp"
 #include "render/tone_map.hpp"
+#include "scene/gltf_loader.hpp"
 #include "vk/context.hpp"
 
 namespace vkrt::view {
@@ -38,6 +39,7 @@ struct ViewerOptions {
   bool overlay = true;
   bool quiet = false;
   ContextOptions context;
+  GltfLoadOptions load;               // --allow-external-paths
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();  // for time to first image
 };
 

@@ -25,8 +25,8 @@ PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind buil
   return out;
 }
 
-PreparedScene prepare_scene(const std::string& path, BuilderKind builder) {
-  return prepare_build(std::make_shared<const Scene>(load_scene(path)), builder);
+PreparedScene prepare_scene(const std::string& path, BuilderKind builder, const GltfLoadOptions& options) {
+  return prepare_build(std::make_shared<const Scene>(load_scene(path, options)), builder);
 }
 
 ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prepared, const ViewerScene& current,

@@ -14,6 +14,7 @@
 #include "gpu/build_bvh.hpp"
 #include "gpu/lbvh_builder.hpp"
 #include "gpu/render_pass.hpp"
+#include "scene/gltf_loader.hpp"
 #include "scene/scene.hpp"
 #include "view/overlay_panel.hpp"
 
@@ -40,7 +41,7 @@ struct PreparedScene {
 };
 
 // Loads `path` ("" = the built-in scene) and runs a CPU builder: any thread.
-PreparedScene prepare_scene(const std::string& path, BuilderKind builder);
+PreparedScene prepare_scene(const std::string& path, BuilderKind builder, const GltfLoadOptions& options);
 PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind builder);
 // Uploads or builds on the device: the main thread. `current`: the scene
 // shown now, whose shading data a rebuild of the same scene reuses.

@@ -54,7 +54,8 @@ void Viewer::request_load(const std::string& path) {
     BuilderKind builder = controls_.builder;
     job_kind_ = "load";
     job_requested_ = requested;
-    job_.start("loading " + path, [path, builder] { return prepare_scene(path, builder); });
+    GltfLoadOptions load = options_.load;
+    job_.start("loading " + path, [path, builder, load] { return prepare_scene(path, builder, load); });
   });
 }
 

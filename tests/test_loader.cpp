@@ -592,7 +592,7 @@ TEST_F(LoaderGeometry, MaterialsTexturesAndTexcoords) {
   const vkrt::Scene s = load(d);
   ASSERT_EQ(s.materials.size(), 3u);  // two from the file, then the default
   EXPECT_EQ(s.materials[0].base_color, glm::vec4(1, 0, 0, 1));
-  EXPECT_EQ(s.materials[1].base_color_texture, 0);
+  EXPECT_EQ(s.materials[1].base_color_texture.texture, 0);
   EXPECT_EQ(s.materials[2].base_color, glm::vec4(1));
   EXPECT_EQ(s.material_ids, (std::vector<uint32_t>{1, 2}));
   ASSERT_EQ(s.textures.size(), 1u);

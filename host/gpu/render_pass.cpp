@@ -54,7 +54,7 @@ GpuShading upload_shading(Context& context, const Scene& scene) {
   bool textured = !scene.texcoords.empty() && !scene.textures.empty();
   std::vector<gpu::GpuMaterial> materials;
   for (const Material& m : scene.materials)
-    materials.push_back({m.base_color, textured ? m.base_color_texture : -1, 0, 0, 0});
+    materials.push_back({m.base_color, textured ? m.base_color_texture.texture : -1, 0, 0, 0});
   if (materials.empty()) materials.push_back({glm::vec4(1.0f), -1, 0, 0, 0});
   GpuShading out;
   out.material_ids = make_storage_buffer(context, std::span<const uint32_t>(scene.material_ids));

@@ -79,8 +79,8 @@ class SampleShader {
   glm::vec3 base_colour(uint32_t prim, float u, float v) const {
     const Material& m = scene_.materials[scene_.material_ids[prim]];
     glm::vec3 base(m.base_color);
-    if (m.base_color_texture < 0 || scene_.texcoords.empty()) return base;
-    const Texture& t = scene_.textures[size_t(m.base_color_texture)];
+    if (!m.base_color_texture.used() || scene_.texcoords.empty()) return base;
+    const Texture& t = scene_.textures[size_t(m.base_color_texture.texture)];
     const glm::vec2* c = &scene_.texcoords[3 * size_t(prim)];
     glm::vec2 uv = gpu::interpolate_uv(c[0], c[1], c[2], u, v);
     gpu::TextureTaps taps = gpu::texture_taps(texture_record(t, 0), uv);

@@ -226,7 +226,7 @@ void finish(const Builder& out) {
   if (!out.any_normals) s.normals.clear();
   bool textured = false;
   for (size_t i = 0; i < s.materials.size(); ++i)
-    textured = textured || (out.material_used[i] && s.materials[i].base_color_texture >= 0);
+    textured = textured || (out.material_used[i] && s.materials[i].base_color_texture.used());
   if (!out.all_have_texcoords || !textured) s.texcoords.clear();
   if (s.materials.empty()) s.materials.push_back(Material{});
   CHECK(s.positions.size() == 3 * s.material_ids.size());

@@ -104,7 +104,7 @@ void load_materials(const Source& src, Scene& scene) {
     Material m;
     m.base_color = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
     if (pbr.baseColorTexture.index >= 0)
-      m.base_color_texture = textures.get(pbr.baseColorTexture.index, what + " base colour");
+      m.base_color_texture.texture = textures.get(pbr.baseColorTexture.index, what + " base colour");
     scene.materials.push_back(m);
   }
 }

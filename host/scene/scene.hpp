@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <limits>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -24,17 +25,65 @@ struct Bounds {
   glm::vec3 extent() const { return hi - lo; }
 };
 
+// An image as a material uses it: RGBA8 as stored in the file (sRGB for
+// base colour and emissive, linear for metallic-roughness, normal and
+// occlusion: the material slot says which), with the glTF sampler.
 struct Texture {
   uint32_t width = 0;
   uint32_t height = 0;
-  std::vector<uint8_t> rgba8;  // sRGB-encoded, row-major, top row first
+  std::vector<uint8_t> rgba8;  // row-major, top row first
   int wrap_s = 10497;          // glTF sampler wrap modes (REPEAT default)
   int wrap_t = 10497;
+  int mag_filter = -1;         // glTF sampler filters (9728 NEAREST, 9729 LINEAR, 9984..9987 mipmap modes), -1 unset
+  int min_filter = -1;
+  std::string name;            // for messages: "image 3 'wood' (texture 2)"
 };
 
+// A material's use of a texture (glTF textureInfo): the texture, its
+// texture coordinate set, and KHR_texture_transform as a 2x3 matrix
+// (uv' = transform * (u, v, 1) = T * R * S, identity without the extension).
+struct TextureRef {
+  int32_t texture = -1;  // index into Scene::textures, or -1 (none)
+  uint32_t texcoord = 0; // TEXCOORD_0 or TEXCOORD_1
+  glm::mat3x2 transform{1.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f};  // columns: x axis, y axis, offset
+  bool used() const { return texture >= 0; }
+};
+
+enum class AlphaMode : uint32_t { Opaque = 0, Mask = 1, Blend = 2 };
+
+// glTF 2.0 metallic-roughness material (§3.9), with the defaults of the
+// specification, and KHR_materials_emissive_strength folded into emissive.
 struct Material {
-  glm::vec4 base_color{1.0f};  // linear RGBA factor
-  int32_t base_color_texture = -1;  // index into Scene::textures, or -1
+  glm::vec4 base_color{1.0f};          // linear RGBA factor
+  TextureRef base_color_texture;       // sRGB RGBA
+  float metallic = 1.0f;
+  float roughness = 1.0f;
+  TextureRef metallic_roughness_texture;  // linear: G roughness, B metallic
+  TextureRef normal_texture;           // linear tangent-space normal
+  float normal_scale = 1.0f;
+  TextureRef occlusion_texture;        // linear: R
+  float occlusion_strength = 1.0f;
+  glm::vec3 emissive{0.0f};            // linear factor x emissive strength
+  TextureRef emissive_texture;         // sRGB RGB
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  float alpha_cutoff = 0.5f;
+  bool double_sided = false;
+  std::string name;
+};
+
+// KHR_lights_punctual, in world space. Intensity as the extension defines
+// it: directional lights in lux (lm/m^2), point and spot lights in candela
+// (lm/sr); colour is linear RGB.
+struct Light {
+  enum class Type : uint32_t { Directional = 0, Point = 1, Spot = 2 } type = Type::Point;
+  glm::vec3 colour{1.0f};
+  float intensity = 1.0f;
+  float range = 0.0f;                  // 0: infinite
+  glm::vec3 position{0.0f};            // point and spot
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};  // where it shines (the node's -Z), unit
+  float inner_cone = 0.0f;             // spot, radians
+  float outer_cone = 0.7853982f;
+  std::string name;
 };
 
 struct Camera {
@@ -51,15 +100,25 @@ struct Scene {
   std::vector<glm::vec3> positions;  // size 3 * triangle_count()
   std::vector<uint32_t> material_ids;  // per triangle, index into materials
 
-  // Shading attributes. Normals: present when some mesh has them, zero for
-  // triangles of meshes without (shading uses the geometric normal there).
-  // Texture coordinates: present when every triangle has them and a
-  // material uses a texture (empty otherwise).
-  std::vector<glm::vec3> normals;     // 3 per triangle, world space, unit (or zero)
-  std::vector<glm::vec2> texcoords;   // 3 per triangle (TEXCOORD_0)
+  // Shading attributes, 3 per triangle (its corners), each present only
+  // when the scene needs it (empty otherwise):
+  //   normals    when some mesh has NORMAL; zero for triangles of meshes
+  //              without (shading uses the geometric normal there);
+  //   tangents   when a material uses a normal map: TANGENT from the file
+  //              (xyz world space, w = +-1 the bitangent's sign), else per
+  //              triangle from its positions and texture coordinates;
+  //   texcoords  TEXCOORD_0 when a used texture reads set 0; texcoords1
+  //              TEXCOORD_1 when one reads set 1 (zero where a mesh lacks it);
+  //   colors     COLOR_0 (linear RGBA) when some mesh has it; 1 elsewhere.
+  std::vector<glm::vec3> normals;
+  std::vector<glm::vec4> tangents;
+  std::vector<glm::vec2> texcoords;
+  std::vector<glm::vec2> texcoords1;
+  std::vector<glm::vec4> colors;
 
   std::vector<Material> materials;    // never empty once loaded (default added)
   std::vector<Texture> textures;      // only textures a material uses
+  std::vector<Light> lights;          // KHR_lights_punctual instances, in node order
 
   std::optional<Camera> camera;       // the first camera in the scene, if any
 
@@ -68,6 +127,12 @@ struct Scene {
   uint32_t skipped_points_lines = 0;  // primitives of mode POINTS/LINE*
   uint32_t mesh_instances = 0;
   std::vector<std::string> ignored_extensions;  // in extensionsUsed, not implemented (not required)
+  // What the file has that vkrt does not apply, one line each ("3 skins:
+  // rendered in the rest pose", "animations: not applied", ...), and
+  // warnings (a texture that cannot be decoded: the material renders
+  // without it). The load line prints both.
+  std::vector<std::string> ignored_features;
+  std::vector<std::string> warnings;
 
   uint32_t triangle_count() const { return static_cast<uint32_t>(positions.size() / 3); }
   Bounds bounds() const {

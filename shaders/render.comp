@@ -1,6 +1,4 @@
 #version 460
-// The render pass, variant: vertex normals no, base colour textures no.
+// The render pass; its features are specialization constants (render_main.glsl).
 #extension GL_GOOGLE_include_directive : require
-#define HAS_NORMALS 0
-#define HAS_TEXTURES 0
 #include "render_main.glsl"

@@ -304,18 +304,22 @@ TEST(Render, PlanBoundsEveryDispatch) {
   }
 }
 
-TEST(Render, SceneWithoutTexturesOrNormalsBindsNone) {
+// A scene compiles in only the features it has; the buffers of the others
+// are 16-byte placeholders.
+TEST(Render, SceneWithoutTexturesOrNormalsCompilesNeither) {
   Context& ctx = test::context();
   Scene plain = load_default_scene();
   ASSERT_TRUE(plain.normals.empty() && plain.textures.empty());
   GpuShading shading = upload_shading(ctx, plain);
-  EXPECT_FALSE(shading.has_normals());
-  EXPECT_FALSE(shading.has_textures());
-  EXPECT_FALSE(shading.texcoords || shading.texels);
+  EXPECT_FALSE(shading.has(gpu::RENDER_FEATURE_NORMALS));
+  EXPECT_FALSE(shading.has(gpu::RENDER_FEATURE_TEXTURES));
+  EXPECT_EQ(shading.texcoords.size(), 16u);
+  EXPECT_EQ(shading.texels.size(), 16u);
   if (!test::shared_scenes_present()) return;
   GpuShading duck = upload_shading(ctx, load_gltf(test::shared_scenes_dir() + "/khronos-Duck/Duck.glb"));
-  EXPECT_TRUE(duck.has_normals());
-  EXPECT_TRUE(duck.has_textures());
+  EXPECT_TRUE(duck.has(gpu::RENDER_FEATURE_NORMALS));
+  EXPECT_TRUE(duck.has(gpu::RENDER_FEATURE_TEXTURES));
+  EXPECT_FALSE(duck.has(gpu::RENDER_FEATURE_ALPHA));
 }
 
 TEST(Render, InvalidParametersAreRefused) {

@@ -28,11 +28,10 @@ static_assert(sizeof(TraceStats) == 32);
 
 #include "render_push.h"
 namespace vkrt::gpu {
-static_assert(sizeof(GpuMaterial) == 32 && offsetof(GpuMaterial, texture_index) == 16);
 static_assert(sizeof(AccumPixel) == 16);
 static_assert(sizeof(AovPixel) == 32 && offsetof(AovPixel, depth) == 16 && offsetof(AovPixel, v) == 28);
 static_assert(sizeof(RenderStats) == 48 && offsetof(RenderStats, stack_overflows) == 40);
-static_assert(sizeof(RenderParams) == 144);
+static_assert(sizeof(RenderParams) == 160);
 static_assert(offsetof(RenderParams, light_dir) == 64 && offsetof(RenderParams, width) == 96);
 static_assert(offsetof(RenderParams, ao_distance) == 128 && offsetof(RenderParams, shadows) == 132);
 static_assert(sizeof(RenderPush) == 16);
@@ -40,7 +39,16 @@ static_assert(sizeof(RenderPush) == 16);
 
 #include "shading.h"
 namespace vkrt::gpu {
-static_assert(sizeof(GpuTexture) == 16);
+static_assert(sizeof(GpuTexture) == 32 && offsetof(GpuTexture, levels) == 16);
+}  // namespace vkrt::gpu
+
+#include "material.h"
+namespace vkrt::gpu {
+static_assert(sizeof(GpuTextureRef) == 32 && offsetof(GpuTextureRef, offset) == 16 &&
+              offsetof(GpuTextureRef, texture) == 24 && offsetof(GpuTextureRef, texcoord) == 28);
+static_assert(sizeof(GpuMaterial) == 224 && offsetof(GpuMaterial, factors) == 32 &&
+              offsetof(GpuMaterial, alpha_mode) == 48 && offsetof(GpuMaterial, base_color_texture) == 64 &&
+              offsetof(GpuMaterial, emissive_texture) == 192);
 }  // namespace vkrt::gpu
 
 #include "lbvh.h"

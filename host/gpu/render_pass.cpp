@@ -6,9 +6,6 @@
 
 #include "check.hpp"
 #include "render.spv.h"
-#include "render_normals.spv.h"
-#include "render_textured.spv.h"
-#include "render_textured_normals.spv.h"
 #include "filter.h"
 #include "sampling.h"
 #include "shading.h"
@@ -20,67 +17,35 @@ namespace vkrt {
 
 namespace {
 
-std::vector<glm::vec4> per_primitive_normals(const Scene& scene) {
-  std::vector<glm::vec4> out;
-  out.reserve(scene.normals.size());
-  for (const glm::vec3& n : scene.normals) out.push_back(glm::vec4(n, 0.0f));
-  return out;
-}
-
-std::vector<glm::vec4> per_primitive_texcoords(const Scene& scene) {
-  std::vector<glm::vec4> out;
-  out.reserve(scene.texcoords.size() / 3 * 2);
-  for (size_t i = 0; i + 2 < scene.texcoords.size(); i += 3) {
-    const glm::vec2* t = &scene.texcoords[i];
-    out.push_back(glm::vec4(t[0], t[1]));
-    out.push_back(glm::vec4(t[2], 0.0f, 0.0f));
-  }
-  return out;
+// A storage buffer of `data`, or a 16-byte placeholder for a binding the
+// scene does not use (its feature is compiled out).
+template <typename T>
+Buffer storage_or_placeholder(Context& context, const std::vector<T>& data) {
+  if (data.empty()) return Buffer(context, 16, STORAGE_USAGE, MemoryKind::DeviceLocal);
+  return make_storage_buffer(context, std::span<const T>(data));
 }
 
 }  // namespace
 
-gpu::GpuTexture texture_record(const Texture& t, uint32_t first_texel) {
-  return {first_texel, t.width, t.height, uint32_t(t.wrap_s) | uint32_t(t.wrap_t) << 16};
-}
-
-uint32_t packed_texel(const Texture& t, size_t i) {
-  const uint8_t* p = &t.rgba8[4 * i];
-  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
-}
-
 GpuShading upload_shading(Context& context, const Scene& scene) {
-  // Textures are used only where the mesh has texture coordinates.
-  bool textured = !scene.texcoords.empty() && !scene.textures.empty();
-  std::vector<gpu::GpuMaterial> materials;
-  for (const Material& m : scene.materials)
-    materials.push_back({m.base_color, textured ? m.base_color_texture.texture : -1, 0, 0, 0});
-  if (materials.empty()) materials.push_back({glm::vec4(1.0f), -1, 0, 0, 0});
+  return upload_shading(context, scene, make_shading_data(scene));
+}
+
+GpuShading upload_shading(Context& context, const Scene& scene, const ShadingData& data) {
+  uint64_t texel_bytes = uint64_t(data.texels.size()) * 4, limit = context.info().max_storage_buffer_range;
+  if (texel_bytes > limit)
+    throw Error(scene.source + ": its textures (with their mip levels) need " + std::to_string(texel_bytes) +
+                " bytes, more than the device's maxStorageBufferRange of " + std::to_string(limit));
   GpuShading out;
-  out.material_ids = make_storage_buffer(context, std::span<const uint32_t>(scene.material_ids));
-  out.materials = make_storage_buffer(context, std::span<const gpu::GpuMaterial>(materials));
-  if (!scene.normals.empty()) {
-    std::vector<glm::vec4> normals = per_primitive_normals(scene);
-    out.normals = make_storage_buffer(context, std::span<const glm::vec4>(normals));
-  }
-  if (textured) {
-    std::vector<gpu::GpuTexture> textures;
-    std::vector<uint32_t> texels;
-    for (const Texture& t : scene.textures) {
-      CHECK(t.rgba8.size() == size_t(t.width) * t.height * 4 && t.width > 0 && t.height > 0);
-      if (texels.size() + size_t(t.width) * t.height > UINT32_MAX) throw Error(scene.source + ": textures too large");
-      textures.push_back(texture_record(t, uint32_t(texels.size())));
-      for (size_t i = 0; i < size_t(t.width) * t.height; ++i) texels.push_back(packed_texel(t, i));
-    }
-    uint64_t texel_bytes = uint64_t(texels.size()) * 4, limit = context.info().max_storage_buffer_range;
-    if (texel_bytes > limit)
-      throw Error(scene.source + ": its textures need " + std::to_string(texel_bytes) +
-                  " bytes, more than the device's maxStorageBufferRange of " + std::to_string(limit));
-    std::vector<glm::vec4> texcoords = per_primitive_texcoords(scene);
-    out.texcoords = make_storage_buffer(context, std::span<const glm::vec4>(texcoords));
-    out.textures = make_storage_buffer(context, std::span<const gpu::GpuTexture>(textures));
-    out.texels = make_storage_buffer(context, std::span<const uint32_t>(texels));
-  }
+  out.features = data.features;
+  out.material_ids = storage_or_placeholder(context, scene.material_ids);
+  out.materials = storage_or_placeholder(context, data.materials);
+  out.normals = storage_or_placeholder(context, data.normals);
+  out.tangents = storage_or_placeholder(context, data.tangents);
+  out.texcoords = storage_or_placeholder(context, data.texcoords);
+  out.colors = storage_or_placeholder(context, data.colors);
+  out.textures = storage_or_placeholder(context, data.textures);
+  out.texels = storage_or_placeholder(context, data.texels);
   return out;
 }
 
@@ -113,25 +78,23 @@ uint64_t RenderOutput::ao_rays() const { return uint64_t(stats.ao_hi) << 32 | st
 uint64_t RenderOutput::nodes_visited() const { return uint64_t(stats.nodes_hi) << 32 | stats.nodes_lo; }
 uint64_t RenderOutput::tris_tested() const { return uint64_t(stats.tris_hi) << 32 | stats.tris_lo; }
 
-RenderPass::RenderPass(Context& context) : context_(context), variants_(8) {}
+RenderPass::RenderPass(Context& context) : context_(context) {}
 RenderPass::~RenderPass() = default;
 
-ComputePipeline& RenderPass::pipeline(size_t shading_variant, bool track_depth) {
-  size_t variant = shading_variant + (track_depth ? 4 : 0);
-  if (!variants_[variant]) {
-    bool normals = shading_variant & 1, textures = shading_variant & 2;
-    std::vector<VkDescriptorType> types(gpu::RENDER_BASE_BINDINGS + (normals ? 1 : 0) + (textures ? 3 : 0),
-                                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+// One pipeline per (features, depth tracking), made on first use.
+ComputePipeline& RenderPass::pipeline(uint32_t features, bool track_depth) {
+  uint64_t key = uint64_t(features) << 1 | (track_depth ? 1u : 0u);
+  std::unique_ptr<ComputePipeline>& p = pipelines_[key];
+  if (!p) {
+    std::vector<VkDescriptorType> types(gpu::RENDER_BINDINGS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
     for (uint32_t b : {gpu::RENDER_BINDING_ACCUM, gpu::RENDER_BINDING_AOV_HIT, gpu::RENDER_BINDING_AOV_NORMAL})
       types[b] = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    static const std::span<const uint32_t> spirv[4] = {render_spv, render_normals_spv, render_textured_spv,
-                                                       render_textured_normals_spv};
-    SpecializationConstant track{gpu::RENDER_SPEC_TRACK_DEPTH, track_depth ? 1u : 0u};
-    variants_[variant] = std::make_unique<ComputePipeline>(context_, spirv[shading_variant], std::move(types),
-                                                           sizeof(gpu::RenderPush),
-                                                           std::span<const SpecializationConstant>(&track, 1));
+    SpecializationConstant constants[] = {{gpu::RENDER_SPEC_TRACK_DEPTH, track_depth ? 1u : 0u},
+                                          {gpu::RENDER_SPEC_FEATURES, features}};
+    p = std::make_unique<ComputePipeline>(context_, render_spv, std::move(types), sizeof(gpu::RenderPush),
+                                          std::span<const SpecializationConstant>(constants));
   }
-  return *variants_[variant];
+  return *p;
 }
 
 void check_render_params(const gpu::RenderParams& p) {
@@ -147,18 +110,16 @@ void check_render_params(const gpu::RenderParams& p) {
 
 RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, const RenderTarget& target) {
   RenderBinding b;
-  b.shading_variant_ = (shading.has_normals() ? 1 : 0) + (shading.has_textures() ? 2 : 0);
+  b.features_ = shading.features;
   b.target_ = &target;
   b.params_ = Buffer(context_, sizeof(gpu::RenderParams), STORAGE_USAGE, MemoryKind::DeviceLocal);
   context_.name_object(uint64_t(b.params_.get()), VK_OBJECT_TYPE_BUFFER, "render params");
-  std::vector<Binding> bindings = {&bvh.nodes,        &bvh.triangles,       &shading.material_ids,
-                                   &shading.materials, &target.accum(),      &target.aov_hit(),
-                                   &target.aov_normal(), &target.stats(),    &b.params_};
-  if (shading.normals) bindings.emplace_back(&*shading.normals);
-  if (shading.textures)
-    bindings.insert(bindings.end(), {Binding(&*shading.texcoords), Binding(&*shading.textures),
-                                     Binding(&*shading.texels)});
-  b.set_ = pipeline(b.shading_variant_, false).bind(std::span<const Binding>(bindings));
+  std::vector<Binding> bindings = {&bvh.nodes,        &bvh.triangles,        &shading.material_ids, &shading.materials,
+                                   &target.accum(),    &target.aov_hit(),     &target.aov_normal(),  &target.stats(),
+                                   &b.params_,         &shading.normals,      &shading.tangents,     &shading.texcoords,
+                                   &shading.colors,    &shading.textures,     &shading.texels};
+  CHECK(bindings.size() == gpu::RENDER_BINDINGS);
+  b.set_ = pipeline(b.features_, false).bind(std::span<const Binding>(bindings));
   return b;
 }
 
@@ -176,7 +137,7 @@ void RenderPass::record_params(VkCommandBuffer cmd, RenderBinding& binding, cons
 void RenderPass::record(VkCommandBuffer cmd, const RenderBinding& binding, const gpu::RenderPush& push) {
   // The set was allocated with the layout of the non-tracking variant; the
   // tracking variant's layout is defined identically, hence compatible.
-  const ComputePipeline& p = pipeline(binding.shading_variant_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH);
+  const ComputePipeline& p = pipeline(binding.features_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH);
   compute_barrier(cmd);  // the previous dispatch's sums
   p.dispatch(cmd, binding.set_, &push, push.tile_pixels, gpu::RENDER_WORKGROUP_SIZE);
 }

@@ -7,6 +7,7 @@
 // headless loop over the same calls (vkrt render, the tests).
 #pragma once
 #include <functional>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "gpu/gpu_bvh.hpp"
 #include "gpu/render_target.hpp"
 #include "image/image.hpp"
+#include "render/shading_data.hpp"
 #include "ray.h"
 #include "render_push.h"
 #include "shading.h"
@@ -23,24 +25,24 @@
 
 namespace vkrt {
 
-// What shading reads besides the BVH. Normals and textures exist only where
-// the scene has them; the pipeline variant then binds them (and only then).
+// What shading reads besides the BVH, on the device
+// (render/shading_data.hpp makes it): every binding exists, buffers a scene
+// does not need are placeholders, and `features` is the pipeline's
+// specialization.
 struct GpuShading {
-  Buffer material_ids;               // per primitive (scene order)
-  Buffer materials;                  // GpuMaterial[]
-  std::optional<Buffer> normals;     // vec4 x 3 per primitive
-  std::optional<Buffer> texcoords;   // vec4 x 2 per primitive
-  std::optional<Buffer> textures;    // GpuTexture[]
-  std::optional<Buffer> texels;      // packed RGBA8, all textures
-  bool has_normals() const { return normals.has_value(); }
-  bool has_textures() const { return textures.has_value(); }
+  uint32_t features = 0;  // RENDER_FEATURE_*
+  Buffer material_ids;    // per primitive (scene order)
+  Buffer materials;       // GpuMaterial[]
+  Buffer normals;         // vec4 x 3 per primitive
+  Buffer tangents;        // vec4 x 3 per primitive
+  Buffer texcoords;       // vec4 (uv0, uv1) x 3 per primitive
+  Buffer colors;          // vec4 x 3 per primitive
+  Buffer textures;        // GpuTexture[]
+  Buffer texels;          // packed RGBA8, every texture's mip levels
+  bool has(uint32_t feature) const { return (features & feature) != 0; }
 };
 GpuShading upload_shading(Context& context, const Scene& scene);
-
-// A texture as the shaders see it: its record (first texel in the texel
-// buffer, size, wrap modes) and texel i packed as RGBA8 (shading.h).
-gpu::GpuTexture texture_record(const Texture& texture, uint32_t first_texel);
-uint32_t packed_texel(const Texture& texture, size_t i);
+GpuShading upload_shading(Context& context, const Scene& scene, const ShadingData& data);
 
 // How a render is split into dispatches so that each traces at most the
 // budget's rays: tiles of `tile_pixels` consecutive pixels (row-major; the
@@ -92,7 +94,7 @@ class RenderBinding {
 
  private:
   friend class RenderPass;
-  size_t shading_variant_ = 0;
+  uint32_t features_ = 0;
   uint32_t view_mode_ = gpu::VIEW_SHADED;  // of the last record_params
   DescriptorSet set_;
   Buffer params_;
@@ -127,10 +129,9 @@ class RenderPass {
                       const gpu::DisplayPush* display = nullptr);
 
  private:
-  ComputePipeline& pipeline(size_t shading_variant, bool track_depth);
+  ComputePipeline& pipeline(uint32_t features, bool track_depth);
   Context& context_;
-  // index: normals + 2 * textures + 4 * track_depth
-  std::vector<std::unique_ptr<ComputePipeline>> variants_;
+  std::map<uint64_t, std::unique_ptr<ComputePipeline>> pipelines_;  // key: features << 1 | track_depth
   std::unique_ptr<DisplayPass> display_;  // for render(), on first use
 };
 

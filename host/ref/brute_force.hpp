@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -39,10 +40,16 @@ std::vector<RefHit> trace_reference_all(std::span<const glm::vec3> positions,
 // The same exact reference, culled by a CPU SAH BVH whose boxes are tested in
 // double with conservative padding: results identical to trace_reference
 // (tested). Keeps a copy of the positions. reference_bvh.cpp.
+// A hit filter: whether the triangle `prim` hit at barycentrics (u, v)
+// counts (alpha-masked and stochastically transparent surfaces).
+using RefHitFilter = std::function<bool(uint32_t prim, double u, double v)>;
+
 class ReferenceBvh {
  public:
   explicit ReferenceBvh(std::span<const glm::vec3> positions);
   RefHit trace(const Ray& ray) const;
+  // The closest hit among those `accepts` lets count.
+  RefHit trace(const Ray& ray, const RefHitFilter& accepts) const;
   std::vector<RefHit> trace_all(std::span<const Ray> rays, unsigned threads = 2) const;
 
  private:

@@ -48,7 +48,9 @@ ReferenceBvh::ReferenceBvh(std::span<const glm::vec3> positions)
     : positions_(positions.begin(), positions.end()),
       bvh_(build_cpu_bvh(make_build_input(positions_), CpuBuilder::SahSweep)) {}
 
-RefHit ReferenceBvh::trace(const Ray& ray) const {
+RefHit ReferenceBvh::trace(const Ray& ray) const { return trace(ray, RefHitFilter()); }
+
+RefHit ReferenceBvh::trace(const Ray& ray, const RefHitFilter& accepts) const {
   RefHit best;
   const RefRay r = prepare_ref_ray(ray);
   if (!r.valid || bvh_.nodes.empty()) return best;
@@ -57,6 +59,7 @@ RefHit ReferenceBvh::trace(const Ray& ray) const {
       const uint32_t id = bvh_.prim_ids[k];
       const RefSolution s = solve_ref_triangle(r, &positions_[3 * size_t(id)]);
       if (!ref_accepts(r, s)) continue;
+      if (accepts && !accepts(id, s.b1, s.b2)) continue;
       if (s.t < best.t || (s.t == best.t && id < best.prim))
         best = {s.t, id, s.b1, s.b2, s.min_bary()};
     }

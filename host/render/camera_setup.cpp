@@ -61,6 +61,8 @@ gpu::RenderParams make_render_params(const Camera& camera, const RenderSettings&
   p.shadows = s.shadows ? 1u : 0u;
   p.write_aov = s.aovs ? 1u : 0u;
   p.view_mode = s.view_mode;
+  // One pixel's angle: the spread of the camera's ray cones (texture LOD).
+  p.cone_spread = 2.0f * tan_half / float(s.height);
   return p;
 }
 

@@ -2,6 +2,7 @@
 
 #include "camera.h"
 #include "gpu/render_pass.hpp"
+#include "render/cpu_surface.hpp"
 #include "filter.h"
 #include "sampling.h"
 #include "shading.h"
@@ -28,39 +29,41 @@ std::vector<Ray> camera_rays(const gpu::RenderParams& p) {
 
 namespace {
 
-// Shades one camera sample as render_main.glsl's sample_colour does.
+// Shades one camera sample as render_main.glsl's shaded_colour does.
 class SampleShader {
  public:
-  SampleShader(const Scene& scene, const gpu::RenderParams& p, const ReferenceBvh& bvh, const CpuRenderOptions& o)
-      : scene_(scene), p_(p), bvh_(bvh), options_(o) {}
+  SampleShader(const Scene& scene, const gpu::RenderParams& p, const ReferenceBvh& bvh, const CpuSurfaces& surfaces,
+               const CpuRenderOptions& o)
+      : scene_(scene), p_(p), bvh_(bvh), surfaces_(surfaces), options_(o) {}
 
   bool ambiguous = false;  // set when a traced ray passes near an edge (find_ambiguous)
   float lit_sum = 0;
 
-  RefHit trace(const Ray& ray) {
+  // The closest hit that passes the alpha test of a ray with `seed`.
+  RefHit trace(const Ray& ray, uint32_t seed) {
     if (options_.find_ambiguous && !ambiguous) ambiguous = near_edge(ray);
-    return bvh_.trace(ray);
+    return bvh_.trace(ray, [&](uint32_t prim, double u, double v) {
+      return surfaces_.accepts(prim, float(u), float(v), seed);
+    });
   }
 
   glm::vec3 colour(const Ray& ray, glm::uvec2 pixel, uint32_t k) {
-    RefHit h = trace(ray);
+    uint32_t seed = sample_seed(pixel, k);
+    RefHit h = trace(ray, seed);
     if (h.prim == gpu::HIT_NONE) return glm::vec3(p_.background);
     const glm::vec3* v = &scene_.positions[3 * size_t(h.prim)];
     float u = float(h.u), w = float(h.v);
-    glm::vec3 ng = gpu::facing_geometric_normal(v[0], v[1], v[2], glm::vec3(ray.dir_tmax));
-    glm::vec3 ns = ng;
-    if (!scene_.normals.empty()) {
-      const glm::vec3* n = &scene_.normals[3 * size_t(h.prim)];
-      ns = gpu::facing_shading_normal(n[0], n[1], n[2], u, w, ng);
-    }
-    glm::vec3 base = base_colour(h.prim, u, w);
+    glm::vec3 dir(ray.dir_tmax);
+    glm::vec3 ng = gpu::facing_geometric_normal(v[0], v[1], v[2], dir);
+    gpu::Surface s = surfaces_.at(h.prim, u, w, ng, dir, float(h.t) * glm::length(dir) * p_.cone_spread);
     glm::vec3 origin = gpu::offset_ray(gpu::hit_point(v[0], v[1], v[2], u, w), ng);
     glm::vec3 l(p_.light_dir);
-    float n_dot_l = glm::dot(ns, l);
+    float n_dot_l = glm::dot(s.ns, l);
     float lit = 0.0f;
     if (glm::dot(ng, l) > 0.0f && n_dot_l > 0.0f) {
       lit = 1.0f;
-      if (p_.shadows && trace(Ray{glm::vec4(origin, 0.0f), glm::vec4(l, INFINITY)}).prim != gpu::HIT_NONE) lit = 0.0f;
+      if (p_.shadows && trace(Ray{glm::vec4(origin, 0.0f), glm::vec4(l, INFINITY)}, seed ^ 0x5bd1e995u).prim != gpu::HIT_NONE)
+        lit = 0.0f;
     }
     lit_sum += lit;
     float ao = 1.0f;
@@ -68,28 +71,16 @@ class SampleShader {
       uint32_t open = 0;
       for (uint32_t j = 0; j < p_.ao_samples; ++j) {
         glm::vec3 d = gpu::cosine_direction(ng, gpu::sample_point(p_.sampler_kind, p_.seed, pixel, k, p_.spp, 1 + j));
-        if (trace(Ray{glm::vec4(origin, 0.0f), glm::vec4(d, p_.ao_distance)}).prim == gpu::HIT_NONE) open++;
+        if (trace(Ray{glm::vec4(origin, 0.0f), glm::vec4(d, p_.ao_distance)}, seed ^ (0x27d4eb2du * (j + 1u))).prim ==
+            gpu::HIT_NONE)
+          open++;
       }
       ao = float(open) / float(p_.ao_samples);
     }
-    return gpu::shade_colour(base, p_.light_dir.w, ao, n_dot_l, lit);
+    return gpu::shade_colour(glm::vec3(s.base), p_.light_dir.w, ao * s.occlusion, n_dot_l, lit) + s.emission;
   }
 
  private:
-  glm::vec3 base_colour(uint32_t prim, float u, float v) const {
-    const Material& m = scene_.materials[scene_.material_ids[prim]];
-    glm::vec3 base(m.base_color);
-    if (!m.base_color_texture.used() || scene_.texcoords.empty()) return base;
-    const Texture& t = scene_.textures[size_t(m.base_color_texture.texture)];
-    const glm::vec2* c = &scene_.texcoords[3 * size_t(prim)];
-    glm::vec2 uv = gpu::interpolate_uv(c[0], c[1], c[2], u, v);
-    gpu::TextureTaps taps = gpu::texture_taps(texture_record(t, 0), uv);
-    auto texel = [&](uint32_t i) { return gpu::unpack_srgb8(packed_texel(t, i)); };
-    glm::vec4 tex = gpu::blend_taps(texel(taps.texels.x), texel(taps.texels.y), texel(taps.texels.z),
-                                    texel(taps.texels.w), taps.frac);
-    return base * glm::vec3(tex);
-  }
-
   // Some triangle's plane is crossed within [tmin, tmax] within
   // edge_epsilon of the triangle's boundary.
   bool near_edge(const Ray& ray) const {
@@ -106,6 +97,7 @@ class SampleShader {
   const Scene& scene_;
   const gpu::RenderParams& p_;
   const ReferenceBvh& bvh_;
+  const CpuSurfaces& surfaces_;
   const CpuRenderOptions& options_;
 };
 
@@ -113,6 +105,8 @@ class SampleShader {
 
 CpuRender render_reference(const Scene& scene, const gpu::RenderParams& p, const CpuRenderOptions& options) {
   ReferenceBvh bvh(scene.positions);
+  ShadingData data = make_shading_data(scene);
+  CpuSurfaces surfaces(scene, data);
   size_t pixels = size_t(p.width) * p.height;
   CpuRender out;
   out.image.width = p.width;
@@ -123,7 +117,7 @@ CpuRender render_reference(const Scene& scene, const gpu::RenderParams& p, const
   out.lit.assign(pixels, 0.0f);
   parallel_for_interleaved(pixels, options.threads, [&](size_t i) {
     glm::uvec2 pixel(uint32_t(i % p.width), uint32_t(i / p.width));
-    SampleShader shader(scene, p, bvh, options);
+    SampleShader shader(scene, p, bvh, surfaces, options);
     glm::vec4 sums(0.0f);
     for (uint32_t k = 0; k < p.spp; ++k) {
       glm::vec2 offset =

@@ -7,7 +7,9 @@
 // dispatches or in which order the tiles come (the headless render goes
 // tile by tile, the viewer sample by sample). Shading:
 // shaders/shared/shading.h; view modes other than shaded: render_push.h.
-// Define HAS_NORMALS and HAS_TEXTURES (0 or 1) before including this file.
+// One pipeline for every scene: the features a scene has are
+// specialization constants (render_push.h RENDER_FEATURE_*), so the code of
+// the others compiles away; their bindings are placeholders.
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #include "render_push.h"
 #include "bvh_node.h"
@@ -17,6 +19,7 @@
 #include "sampling.h"
 #include "filter.h"
 #include "shading.h"
+#include "material.h"
 
 layout(local_size_x = RENDER_WORKGROUP_SIZE) in;
 
@@ -29,30 +32,35 @@ layout(binding = RENDER_BINDING_AOV_HIT, rgba32ui) uniform writeonly uimage2D ao
 layout(binding = RENDER_BINDING_AOV_NORMAL, rgba32ui) uniform writeonly uimage2D aov_normal;
 layout(std430, binding = RENDER_BINDING_STATS) buffer Stats { RenderStats stats; };
 layout(std430, binding = RENDER_BINDING_PARAMS) readonly buffer Params { RenderParams params; };
-#if HAS_NORMALS
-layout(std430, binding = RENDER_BASE_BINDINGS) readonly buffer Normals { vec4 normals[]; };  // 3 per primitive
-const uint RENDER_BINDING_TEXCOORDS = RENDER_BASE_BINDINGS + 1u;
-#else
-const uint RENDER_BINDING_TEXCOORDS = RENDER_BASE_BINDINGS;
-#endif
-#if HAS_TEXTURES
-layout(std430, binding = RENDER_BINDING_TEXCOORDS) readonly buffer Texcoords { vec4 texcoords[]; };  // 2 per primitive
-layout(std430, binding = RENDER_BINDING_TEXCOORDS + 1u) readonly buffer Textures { GpuTexture textures[]; };
-layout(std430, binding = RENDER_BINDING_TEXCOORDS + 2u) readonly buffer Texels { uint texels[]; };
-#endif
+layout(std430, binding = RENDER_BINDING_NORMALS) readonly buffer Normals { vec4 normals[]; };
+layout(std430, binding = RENDER_BINDING_TANGENTS) readonly buffer Tangents { vec4 tangents[]; };
+layout(std430, binding = RENDER_BINDING_TEXCOORDS) readonly buffer Texcoords { vec4 texcoords[]; };
+layout(std430, binding = RENDER_BINDING_COLORS) readonly buffer Colors { vec4 colors[]; };
+layout(std430, binding = RENDER_BINDING_TEXTURES) readonly buffer Textures { GpuTexture textures[]; };
+layout(std430, binding = RENDER_BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
 layout(push_constant, std430) uniform Push { RenderPush push; };
+
 layout(constant_id = RENDER_SPEC_TRACK_DEPTH) const bool TRACK_HIT_DEPTH = false;
+layout(constant_id = RENDER_SPEC_FEATURES) const uint FEATURES = 0u;
+const bool HAS_NORMALS = (FEATURES & RENDER_FEATURE_NORMALS) != 0u;
+const bool HAS_TEXTURES = (FEATURES & RENDER_FEATURE_TEXTURES) != 0u;
+const bool HAS_NORMAL_MAPS = (FEATURES & RENDER_FEATURE_NORMAL_MAPS) != 0u;
+const bool HAS_COLORS = (FEATURES & RENDER_FEATURE_COLORS) != 0u;
+const bool HAS_ALPHA = (FEATURES & RENDER_FEATURE_ALPHA) != 0u;
+const bool HAS_EMISSION = (FEATURES & RENDER_FEATURE_EMISSION) != 0u;
 #define TRAVERSE_TRACK_DEPTH TRACK_HIT_DEPTH
+#define TRAVERSE_ALPHA_TEST HAS_ALPHA
 
 #include "common.glsl"
 #include "traverse.glsl"
 #include "atomic_add64.glsl"
+#include "surface.glsl"
 
 // Per-invocation counters, added to `stats` once at the end.
 uint g_nodes = 0u, g_tris = 0u, g_shadow = 0u, g_ao = 0u, g_overflows = 0u, g_max_count = 0u;
 
-TraversalResult trace_counted(Ray ray, bool any_hit) {
-  TraversalResult r = traverse(ray, params.node_count, any_hit);
+TraversalResult trace_counted(Ray ray, bool any_hit, uint alpha_seed) {
+  TraversalResult r = traverse(ray, params.node_count, any_hit, alpha_seed);
   g_nodes += r.nodes_visited;
   g_tris += r.tris_tested;
   g_overflows += r.stack_overflow ? 1u : 0u;
@@ -64,48 +72,24 @@ Ray camera_ray(vec2 pos) {
   return Ray(vec4(params.origin.xyz, 0.0), vec4(dir, 1.0 / 0.0));
 }
 
-vec3 base_colour(uint prim, float u, float v) {
-  GpuMaterial m = materials[material_ids[prim]];
-  vec3 base = m.base_color.rgb;
-#if HAS_TEXTURES
-  if (m.texture_index >= 0) {
-    vec4 a = texcoords[2u * prim], b = texcoords[2u * prim + 1u];
-    vec2 uv = interpolate_uv(a.xy, a.zw, b.xy, u, v);
-    TextureTaps taps = texture_taps(textures[uint(m.texture_index)], uv);
-    vec4 t = blend_taps(unpack_srgb8(texels[taps.texels.x]), unpack_srgb8(texels[taps.texels.y]),
-                        unpack_srgb8(texels[taps.texels.z]), unpack_srgb8(texels[taps.texels.w]), taps.frac);
-    base *= t.rgb;
-  }
-#endif
-  return base;
-}
-
-vec3 shading_normal(uint prim, float u, float v, vec3 ng) {
-#if HAS_NORMALS
-  return facing_shading_normal(normals[3u * prim].xyz, normals[3u * prim + 1u].xyz, normals[3u * prim + 2u].xyz,
-                               u, v, ng);
-#else
-  return ng;
-#endif
-}
-
 // The colour of one camera sample: ray `ray`, sample k of `pixel`.
 vec3 shaded_colour(Ray ray, uvec2 pixel, uint k) {
-  TraversalResult r = trace_counted(ray, false);
+  uint seed = sample_seed(pixel, k);
+  TraversalResult r = trace_counted(ray, false, seed);
   if (r.hit.prim == HIT_NONE) return params.background.rgb;
+  Hit h = r.hit;
   GpuTriangle tri = triangles[r.leaf_slot];
   vec3 ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, ray.dir_tmax.xyz);
-  vec3 ns = shading_normal(r.hit.prim, r.hit.u, r.hit.v, ng);
-  vec3 base = base_colour(r.hit.prim, r.hit.u, r.hit.v);
-  vec3 p = offset_ray(hit_point(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, r.hit.u, r.hit.v), ng);
+  Surface s = surface_at(h.prim, tri, h.u, h.v, ng, ray.dir_tmax.xyz, h.t * length(ray.dir_tmax.xyz) * params.cone_spread);
+  vec3 p = offset_ray(hit_point(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, h.u, h.v), ng);
   vec3 l = params.light_dir.xyz;
-  float n_dot_l = dot(ns, l);
+  float n_dot_l = dot(s.ns, l);
   float lit = 0.0;
   if (dot(ng, l) > 0.0 && n_dot_l > 0.0) {
     lit = 1.0;
     if (params.shadows != 0u) {
       g_shadow++;
-      if (trace_counted(Ray(vec4(p, 0.0), vec4(l, 1.0 / 0.0)), true).hit.prim != HIT_NONE) lit = 0.0;
+      if (trace_counted(Ray(vec4(p, 0.0), vec4(l, 1.0 / 0.0)), true, seed ^ 0x5bd1e995u).hit.prim != HIT_NONE) lit = 0.0;
     }
   }
   float ao = 1.0;
@@ -114,17 +98,18 @@ vec3 shaded_colour(Ray ray, uvec2 pixel, uint k) {
     for (uint j = 0u; j < params.ao_samples; ++j) {
       vec3 d = cosine_direction(ng, sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, 1u + j));
       g_ao++;
-      if (trace_counted(Ray(vec4(p, 0.0), vec4(d, params.ao_distance)), true).hit.prim == HIT_NONE) open++;
+      if (trace_counted(Ray(vec4(p, 0.0), vec4(d, params.ao_distance)), true, seed ^ (0x27d4eb2du * (j + 1u))).hit.prim == HIT_NONE)
+        open++;
     }
     ao = float(open) / float(params.ao_samples);
   }
-  return shade_colour(base, params.light_dir.w, ao, n_dot_l, lit);
+  return shade_colour(s.base.rgb, params.light_dir.w, ao * s.occlusion, n_dot_l, lit) + s.emission;
 }
 
 // The value one camera sample adds in the inspection modes: a linear
 // colour, or (scalar, 1 if hit, 0) for the modes the colour scale shows.
-vec3 inspection_value(Ray ray) {
-  TraversalResult r = trace_counted(ray, false);
+vec3 inspection_value(Ray ray, uint seed) {
+  TraversalResult r = trace_counted(ray, false, seed);
   bool hit = r.hit.prim != HIT_NONE;
   uint mode = params.view_mode;
   if (mode == VIEW_HEAT_NODES || mode == VIEW_HEAT_TRIANGLES) {
@@ -138,29 +123,32 @@ vec3 inspection_value(Ray ray) {
   if (mode == VIEW_PRIMITIVE) return primitive_colour(r.hit.prim);
   GpuTriangle tri = triangles[r.leaf_slot];
   vec3 ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, ray.dir_tmax.xyz);
+  Surface s = surface_at(r.hit.prim, tri, r.hit.u, r.hit.v, ng, ray.dir_tmax.xyz,
+                         r.hit.t * length(ray.dir_tmax.xyz) * params.cone_spread);
   if (mode == VIEW_NORMALS) {
     // Displayed as n * 0.5 + 0.5: decoded here so that the display's sRGB
     // encoding gives those values back.
-    vec3 n = shading_normal(r.hit.prim, r.hit.u, r.hit.v, ng) * 0.5 + 0.5;
+    vec3 n = s.ns * 0.5 + 0.5;
     return vec3(srgb_to_linear(n.x), srgb_to_linear(n.y), srgb_to_linear(n.z));
   }
-  return base_colour(r.hit.prim, r.hit.u, r.hit.v);  // VIEW_BASE_COLOUR
+  return s.base.rgb;  // VIEW_BASE_COLOUR
 }
 
 vec3 sample_value(Ray ray, uvec2 pixel, uint k) {
-  return params.view_mode == VIEW_SHADED ? shaded_colour(ray, pixel, k) : inspection_value(ray);
+  return params.view_mode == VIEW_SHADED ? shaded_colour(ray, pixel, k) : inspection_value(ray, sample_seed(pixel, k));
 }
 
 // The pixel-centre ray's depth, normal, primitive and nodes visited, into
 // the two AOV images.
 void write_centre_aov(uvec2 pixel) {
   Ray ray = camera_ray(vec2(pixel) + 0.5);
-  TraversalResult r = traverse(ray, params.node_count, false);
+  TraversalResult r = traverse(ray, params.node_count, false, sample_seed(pixel, 0xFFFFFFFFu));
   vec3 normal = vec3(0.0);
   if (r.hit.prim != HIT_NONE) {
     GpuTriangle tri = triangles[r.leaf_slot];
     vec3 ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, ray.dir_tmax.xyz);
-    normal = shading_normal(r.hit.prim, r.hit.u, r.hit.v, ng);
+    normal = surface_at(r.hit.prim, tri, r.hit.u, r.hit.v, ng, ray.dir_tmax.xyz,
+                        r.hit.t * length(ray.dir_tmax.xyz) * params.cone_spread).ns;
   }
   imageStore(aov_hit, ivec2(pixel),
              uvec4(floatBitsToUint(r.hit.t), r.hit.prim, floatBitsToUint(r.hit.u), floatBitsToUint(r.hit.v)));

@@ -11,6 +11,13 @@
 #ifndef TRAVERSE_TRACK_DEPTH
 #define TRAVERSE_TRACK_DEPTH false
 #endif
+// Optionally TRAVERSE_ALPHA_TEST, a bool constant: when true, a triangle the
+// ray hits counts only if traversal_accepts(slot, prim, u, v, seed) (defined
+// by the including shader after its bindings) says so: alpha-masked and
+// stochastically transparent surfaces, for closest and any hit alike.
+#ifdef TRAVERSE_ALPHA_TEST
+bool traversal_accepts(uint slot, uint prim, float u, float v, uint seed);
+#endif
 #include "bvh_node.h"
 #include "intersect.glsl"
 #include "ray.h"
@@ -24,7 +31,7 @@ struct TraversalResult {
   bool stack_overflow;
 };
 
-void test_leaf(WatertightRay wr, uint first, uint count, float tmin, bool any_hit, inout Hit best,
+void test_leaf(WatertightRay wr, uint first, uint count, float tmin, bool any_hit, uint alpha_seed, inout Hit best,
                inout uint best_slot, inout uint tris_tested) {
   for (uint i = first; i < first + count; ++i) {
     GpuTriangle tri = triangles[i];
@@ -32,6 +39,9 @@ void test_leaf(WatertightRay wr, uint first, uint count, float tmin, bool any_hi
     tris_tested++;
     if (!intersect_triangle_watertight(wr, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, tmin, best.t, t, u, v)) continue;
     uint prim = floatBitsToUint(tri.v0.w);
+#ifdef TRAVERSE_ALPHA_TEST
+    if (TRAVERSE_ALPHA_TEST && !traversal_accepts(i, prim, u, v, alpha_seed)) continue;
+#endif
     // t <= best.t here; ties at equal t go to the lower primitive id (HARD_CASES.md).
     if (t < best.t || prim < best.prim) {
       best_slot = i;
@@ -44,7 +54,9 @@ void test_leaf(WatertightRay wr, uint first, uint count, float tmin, bool any_hi
   }
 }
 
-TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
+// `alpha_seed`: for stochastic transparency (TRAVERSE_ALPHA_TEST), a hash of
+// the pixel, the sample and the ray's role.
+TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed) {
   TraversalResult result;
   result.hit = Hit(1.0 / 0.0, HIT_NONE, 0.0, 0.0);
   result.nodes_visited = 0u;
@@ -82,13 +94,13 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
 
     // Leaves are intersected at once; internal children are visited nearest first.
     if (hit0 && n.child[0].count != 0u) {
-      test_leaf(wr, n.child[0].ref, n.child[0].count, tmin, any_hit, result.hit, result.leaf_slot,
+      test_leaf(wr, n.child[0].ref, n.child[0].count, tmin, any_hit, alpha_seed, result.hit, result.leaf_slot,
                 result.tris_tested);
       hit0 = false;
       if (any_hit && result.hit.prim != HIT_NONE) break;
     }
     if (hit1 && n.child[1].count != 0u) {
-      test_leaf(wr, n.child[1].ref, n.child[1].count, tmin, any_hit, result.hit, result.leaf_slot,
+      test_leaf(wr, n.child[1].ref, n.child[1].count, tmin, any_hit, alpha_seed, result.hit, result.leaf_slot,
                 result.tris_tested);
       hit1 = false;
       if (any_hit && result.hit.prim != HIT_NONE) break;
@@ -120,5 +132,7 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit) {
   if (result.hit.prim == HIT_NONE) result.hit.t = 1.0 / 0.0;
   return result;
 }
+
+TraversalResult traverse(Ray ray, uint node_count, bool any_hit) { return traverse(ray, node_count, any_hit, 0u); }
 
 #endif

@@ -14,8 +14,8 @@
 #include "glsl_cpp.h"
 VKRT_NAMESPACE_BEGIN
 
-// Bindings of every variant; the optional ones follow, only in the variants
-// that need them (render_normals, render_textured, render_textured_normals).
+// Bindings (every one always bound: buffers a scene does not need are
+// 16-byte placeholders, and the features below compile their use away).
 VKRT_CONST(uint, RENDER_BINDING_NODES, 0u);
 VKRT_CONST(uint, RENDER_BINDING_TRIANGLES, 1u);
 VKRT_CONST(uint, RENDER_BINDING_MATERIAL_IDS, 2u);
@@ -25,13 +25,28 @@ VKRT_CONST(uint, RENDER_BINDING_AOV_HIT, 5u);     // image rgba32ui: depth bits,
 VKRT_CONST(uint, RENDER_BINDING_AOV_NORMAL, 6u);  // image rgba32ui: normal xyz bits, nodes visited
 VKRT_CONST(uint, RENDER_BINDING_STATS, 7u);
 VKRT_CONST(uint, RENDER_BINDING_PARAMS, 8u);
-VKRT_CONST(uint, RENDER_BASE_BINDINGS, 9u);
-// + normals (vec4 x3 per primitive) when the scene has vertex normals, then
-// texcoords (vec4 x2 per primitive), textures (GpuTexture[]) and texels (uint[]).
+VKRT_CONST(uint, RENDER_BINDING_NORMALS, 9u);     // vec4 x 3 per primitive
+VKRT_CONST(uint, RENDER_BINDING_TANGENTS, 10u);   // vec4 x 3 per primitive
+VKRT_CONST(uint, RENDER_BINDING_TEXCOORDS, 11u);  // vec4 (uv0, uv1) x 3 per primitive
+VKRT_CONST(uint, RENDER_BINDING_COLORS, 12u);     // vec4 x 3 per primitive
+VKRT_CONST(uint, RENDER_BINDING_TEXTURES, 13u);   // GpuTexture[]
+VKRT_CONST(uint, RENDER_BINDING_TEXELS, 14u);     // uint[] packed RGBA8
+VKRT_CONST(uint, RENDER_BINDINGS, 15u);
+
+// Specialization constants: ids, and the feature bits of
+// RENDER_SPEC_FEATURES. A scene compiles in only what it has
+// (render/shading_data.hpp decides), so that a scene without textures,
+// normal maps, vertex colours, alpha or emission pays nothing for them.
+VKRT_CONST(uint, RENDER_SPEC_TRACK_DEPTH, 0u);  // 1: the traversal tracks the hit's BVH depth (VIEW_BVH_DEPTH)
+VKRT_CONST(uint, RENDER_SPEC_FEATURES, 1u);
+VKRT_CONST(uint, RENDER_FEATURE_NORMALS, 1u);      // vertex normals
+VKRT_CONST(uint, RENDER_FEATURE_TEXTURES, 2u);     // textures and texture coordinates
+VKRT_CONST(uint, RENDER_FEATURE_NORMAL_MAPS, 4u);  // tangents and normal maps
+VKRT_CONST(uint, RENDER_FEATURE_COLORS, 8u);       // COLOR_0
+VKRT_CONST(uint, RENDER_FEATURE_ALPHA, 16u);       // MASK or BLEND materials: alpha tests in the traversal
+VKRT_CONST(uint, RENDER_FEATURE_EMISSION, 32u);    // emissive materials
+
 VKRT_CONST(uint, RENDER_WORKGROUP_SIZE, 64u);
-// Specialization constant id: 1 makes the traversal track the BVH depth of the
-// hit (VIEW_BVH_DEPTH); 0 (the default) compiles that work away.
-VKRT_CONST(uint, RENDER_SPEC_TRACK_DEPTH, 0u);
 
 // What a sample's value is (RenderParams::view_mode). The colour modes
 // accumulate a linear colour; the scalar modes accumulate (value, 1 if the
@@ -46,14 +61,6 @@ VKRT_CONST(uint, VIEW_HEAT_NODES, 5u);      // scalar: BVH nodes visited by the 
 VKRT_CONST(uint, VIEW_HEAT_TRIANGLES, 6u);  // scalar: triangles tested by the camera ray
 VKRT_CONST(uint, VIEW_BVH_DEPTH, 7u);       // scalar: depth of the BVH node whose leaf gave the hit (root = 1)
 VKRT_CONST(uint, VIEW_MODE_COUNT, 8u);
-
-struct GpuMaterial {
-  vec4 base_color;   // linear RGBA factor
-  int texture_index; // index into the textures, or -1
-  uint pad0;
-  uint pad1;
-  uint pad2;
-};
 
 // Per pixel: the sums of the samples rendered so far (the accumulation
 // image's texel, as the host reads it back).
@@ -103,6 +110,10 @@ struct RenderParams {
   uint shadows;       // 0: no shadow rays (lit = 1)
   uint write_aov;     // 1: the dispatch with sample_begin == 0 writes the AOV images
   uint view_mode;     // VIEW_*
+  float cone_spread;  // texture level of detail: the camera cone's width per unit distance (one pixel's angle)
+  uint pad0;
+  uint pad1;
+  uint pad2;
 };
 
 // What changes per dispatch (push constants).

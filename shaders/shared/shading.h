@@ -89,28 +89,60 @@ VKRT_FN vec3 primitive_colour(uint prim) {
   return vec3(float(h & 255u), float((h >> 8u) & 255u), float((h >> 16u) & 255u)) / 255.0f * 0.8f + 0.1f;
 }
 
-// --- Base colour textures -------------------------------------------------
-// Texels of every texture, one packed RGBA8 (sRGB) uint each, in one buffer;
-// GpuTexture gives each texture's first texel, size and glTF wrap modes.
+// --- Textures ----------------------------------------------------------------
+// Texels of every texture and every mip level, one packed RGBA8 uint each,
+// in one buffer: level l of a texture follows level l - 1, with size
+// max(1, width >> l) x max(1, height >> l). Levels are made on the host
+// (render/shading_data.hpp: 2x2 box filter, sRGB textures averaged in
+// linear space). GpuTexture gives each texture's first texel, size, glTF
+// wrap modes, level count and flags.
 VKRT_CONST(uint, WRAP_REPEAT, 10497u);
 VKRT_CONST(uint, WRAP_CLAMP_TO_EDGE, 33071u);
 VKRT_CONST(uint, WRAP_MIRRORED_REPEAT, 33648u);
+VKRT_CONST(uint, TEXTURE_SRGB, 1u);     // flags: decode texels from sRGB (base colour, emissive)
+VKRT_CONST(uint, TEXTURE_NEAREST, 2u);  // flags: nearest texel and level (glTF NEAREST filters)
 
 struct GpuTexture {
   uint first_texel;
   uint width;
   uint height;
-  uint wrap;  // wrap_s | wrap_t << 16
+  uint wrap;    // wrap_s | wrap_t << 16
+  uint levels;  // mip levels, >= 1
+  uint flags;   // TEXTURE_*
+  uint pad0;
+  uint pad1;
 };
+
+VKRT_FN uint mip_width(GpuTexture t, uint level) { return max(t.width >> level, 1u); }
+VKRT_FN uint mip_height(GpuTexture t, uint level) { return max(t.height >> level, 1u); }
+
+// The record of one level: its first texel and size (levels 1, wrap kept).
+VKRT_FN GpuTexture mip_level(GpuTexture t, uint level) {
+  GpuTexture l = t;
+  for (uint k = 0u; k < level; ++k) l.first_texel += mip_width(t, k) * mip_height(t, k);
+  l.width = mip_width(t, level);
+  l.height = mip_height(t, level);
+  l.levels = 1u;
+  return l;
+}
 
 VKRT_FN float srgb_to_linear(float c) {
   return c <= 0.04045f ? c / 12.92f : pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
+VKRT_FN vec4 unpack_unorm8(uint packed) {
+  return vec4(float(packed & 255u), float((packed >> 8u) & 255u), float((packed >> 16u) & 255u),
+              float(packed >> 24u)) / 255.0f;
+}
+
 VKRT_FN vec4 unpack_srgb8(uint packed) {
-  vec4 c = vec4(float(packed & 255u), float((packed >> 8u) & 255u), float((packed >> 16u) & 255u),
-                float(packed >> 24u)) / 255.0f;
+  vec4 c = unpack_unorm8(packed);
   return vec4(srgb_to_linear(c.x), srgb_to_linear(c.y), srgb_to_linear(c.z), c.w);
+}
+
+// A texel of a texture with these flags: sRGB-decoded or as stored.
+VKRT_FN vec4 unpack_texel(uint flags, uint packed) {
+  return (flags & TEXTURE_SRGB) != 0u ? unpack_srgb8(packed) : unpack_unorm8(packed);
 }
 
 // Texel coordinate i (may be outside [0, n)) wrapped by the glTF mode.
@@ -152,6 +184,32 @@ VKRT_FN TextureTaps texture_taps(GpuTexture tex, vec2 uv) {
 
 VKRT_FN vec4 blend_taps(vec4 t00, vec4 t10, vec4 t01, vec4 t11, vec2 f) {
   return mix(mix(t00, t10, f.x), mix(t01, t11, f.x), f.y);
+}
+
+// Trilinear filtering at a fractional level: the taps of the two levels
+// around it and the weight of the upper one; with TEXTURE_NEAREST (or a
+// single level) both levels are the nearest one, and the taps' fractions
+// are rounded (nearest texel).
+struct TrilinearTaps {
+  TextureTaps a;  // level floor(lod)
+  TextureTaps b;  // the next level
+  float t;        // weight of b
+};
+
+VKRT_FN TrilinearTaps trilinear_taps(GpuTexture tex, vec2 uv, float lod) {
+  TrilinearTaps taps;
+  float l = clamp(lod, 0.0f, float(tex.levels - 1u));
+  bool nearest = (tex.flags & TEXTURE_NEAREST) != 0u;
+  uint l0 = nearest ? uint(l + 0.5f) : uint(l);
+  uint l1 = min(l0 + 1u, tex.levels - 1u);
+  taps.a = texture_taps(mip_level(tex, l0), uv);
+  taps.b = texture_taps(mip_level(tex, nearest ? l0 : l1), uv);
+  taps.t = nearest ? 0.0f : l - float(l0);
+  if (nearest) {
+    taps.a.frac = floor(taps.a.frac + 0.5f);
+    taps.b.frac = taps.a.frac;
+  }
+  return taps;
 }
 
 VKRT_NAMESPACE_END

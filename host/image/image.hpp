@@ -1,5 +1,5 @@
 // Linear float RGBA images and their files: PNG (8-bit, sRGB-encoded), PFM
-// and OpenEXR (32-bit float, linear). docs/formats.md gives the layouts.
+// and OpenEXR (32-bit float, linear); Radiance .hdr (RGBE) for reading. docs/formats.md gives the layouts.
 // Every reader and writer throws vkrt::Error naming the file and the problem.
 #pragma once
 #include <array>
@@ -48,8 +48,13 @@ void write_exr(const std::string& path, const Image& image);
 // Reads RGB(A), grey or alpha-only EXR files (tinyexr's LoadEXR), as float.
 Image read_exr(const std::string& path);
 
-// By extension, case-insensitive: .png, .pfm, .exr; anything else is an
-// Error naming the file and the supported extensions.
+// Radiance .hdr (RGBE, "#?RADIANCE" or "#?RGBE" header, -Y H +X W
+// orientation, flat or RLE scanlines) via stb_image's stbi_loadf: linear
+// float, alpha 1. Reading only.
+Image read_hdr(const std::string& path);
+
+// By extension, case-insensitive: .png, .pfm, .exr, and .hdr for reading;
+// anything else is an Error naming the file and the supported extensions.
 void write_image(const std::string& path, const Image& image);
 Image read_image(const std::string& path);
 

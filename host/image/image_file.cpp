@@ -8,7 +8,7 @@
 namespace vkrt {
 namespace {
 
-enum class Format { png, pfm, exr };
+enum class Format { png, pfm, exr, hdr };
 
 Format format_of(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -16,7 +16,8 @@ Format format_of(const std::string& path) {
   if (ext == ".png") return Format::png;
   if (ext == ".pfm") return Format::pfm;
   if (ext == ".exr") return Format::exr;
-  throw Error(path + ": unsupported image extension '" + ext + "' (supported: .png, .exr, .pfm)");
+  if (ext == ".hdr") return Format::hdr;
+  throw Error(path + ": unsupported image extension '" + ext + "' (supported: .png, .exr, .pfm; .hdr for reading)");
 }
 
 }  // namespace
@@ -26,6 +27,7 @@ void write_image(const std::string& path, const Image& image) {
     case Format::png: return write_png(path, image);
     case Format::pfm: return write_pfm(path, image);
     case Format::exr: return write_exr(path, image);
+    case Format::hdr: throw Error(path + ": writing Radiance .hdr is not supported (write .exr or .pfm)");
   }
 }
 
@@ -34,6 +36,7 @@ Image read_image(const std::string& path) {
     case Format::png: return read_png(path);
     case Format::pfm: return read_pfm(path);
     case Format::exr: return read_exr(path);
+    case Format::hdr: return read_hdr(path);
   }
   CHECK(false);
   return {};

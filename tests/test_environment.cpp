@@ -200,6 +200,32 @@ TEST(Environment, SamplesAreUniformInsideTheirTexel) {
   }
 }
 
+// Near the poles a row spans a tiny range of cos theta (1.2e-6 at 2048
+// rows): the direction of a sample still lies in the texel it was drawn
+// from, at both poles, and is unit length.
+TEST(Environment, SamplesStayInTheirTexelAtThePoles) {
+  for (glm::uvec2 size : {glm::uvec2(1, 2048), glm::uvec2(64, 2048)}) {
+    Image image{size.x, size.y, std::vector<glm::vec4>(size_t(size.x) * size.y, glm::vec4(1e-3f, 1e-3f, 1e-3f, 1))};
+    for (uint32_t i = 0; i < size.x; ++i) {  // bright first and last rows
+      image.pixels[i] = glm::vec4(1e4f);
+      image.pixels[size_t(size.y - 1) * size.x + i] = glm::vec4(1e4f);
+    }
+    EnvironmentMap env = make_environment(image, "poles");
+    std::mt19937 rng(13);
+    int mismatch = 0, pole_samples = 0;
+    for (int k = 0; k < 100000; ++k) {
+      EnvSample s = env.sample(random_u(rng));
+      ASSERT_NEAR(glm::length(s.dir), 1.0f, 2e-6f);
+      uint32_t row = s.texel / size.x;
+      if (row != 0 && row != size.y - 1) continue;
+      ++pole_samples;
+      mismatch += gpu::env_texel_index(env.info, s.dir) != s.texel;
+    }
+    EXPECT_GT(pole_samples, 90000);
+    EXPECT_LT(mismatch, 10) << size.x << "x" << size.y;
+  }
+}
+
 // The pdf over the sphere, by a midpoint rule in (phi, cos theta) whose phi
 // cells line up with the texel columns, and exactly as the sum over texels
 // of pdf * solid angle.

@@ -38,9 +38,10 @@ GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind bu
                      uint64_t budget = uint64_t(1) << 21) {
   Context& ctx = test::context();
   BuiltBvh bvh = build_bvh(ctx, scene, builder);
-  gpu::RenderParams params = make_render_params(scene_camera(scene), s, scene.bounds(), bvh.gpu.node_count);
+  GpuShading shading = upload_shading(ctx, scene, s);
+  gpu::RenderParams params = make_render_params(scene_camera(scene), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
   RenderPass pass(ctx);
-  RenderOutput out = pass.render(bvh.gpu, upload_shading(ctx, scene), params, budget);
+  RenderOutput out = pass.render(bvh.gpu, shading, params, budget);
   EXPECT_EQ(out.stats.stack_overflows, 0u);
   return {std::move(out), params};
 }
@@ -163,7 +164,8 @@ TEST(Render, ConstantSceneMeanIsExact) {
           s.light.background = colour;
           s.light.ambient = 1.0f;
           RenderOutput out = pass.render(
-              bvh.gpu, shading, make_render_params(scene_camera(*scene), s, scene->bounds(), bvh.gpu.node_count));
+              bvh.gpu, shading,
+              make_render_params(scene_camera(*scene), s, scene->bounds(), bvh.gpu.node_count, shading.lighting));
           for (const glm::vec4& p : out.image.pixels) {
             if (powers_of_two) ASSERT_EQ(p, glm::vec4(colour, 1.0f));
             for (int c = 0; c < 3; ++c) ASSERT_LE(ulps_apart(p[c], colour[c]), 2u) << p[c] << " vs " << colour[c];
@@ -193,7 +195,8 @@ TEST(Render, HighSppConvergesToCpuReference) {
   ref.sampler = gpu::SAMPLER_RANDOM;
   ref.spp = 1024;
   ref.seed = 99;
-  CpuRender cpu = render_reference(scene, make_render_params(scene_camera(scene), ref, scene.bounds(), 0));
+  CpuRender cpu = render_reference(
+      scene, make_render_params(scene_camera(scene), ref, scene.bounds(), 0, make_shading_data(scene).lighting.info));
   s.spp = 1;
   GpuRender gpu_low = render_gpu(scene, s);
   double high = rmse(gpu_high.out.image, cpu.image), low = rmse(gpu_low.out.image, cpu.image);
@@ -291,7 +294,7 @@ TEST(Render, PlanBoundsEveryDispatch) {
                                std::tuple{1u, 1u, 1u << 20, 0u}, std::tuple{7u, 3u, 1000u, 3u}}) {
     RenderSettings s = small_settings(w, h, spp, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
     s.ao_samples = ao;
-    gpu::RenderParams p = make_render_params(Camera{}, s, Bounds{}, 1);
+    gpu::RenderParams p = make_render_params(Camera{}, s, Bounds{}, 1, LightingInfo{});
     RenderPlan plan = plan_render(p, budget);
     SCOPED_TRACE(testing::Message() << w << "x" << h << " spp " << spp << " ao " << ao);
     EXPECT_LE(uint64_t(plan.tile_pixels) * plan.samples_per_pass * (2 + ao), budget);

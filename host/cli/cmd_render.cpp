@@ -59,8 +59,9 @@ int run_render(int argc, char** argv) {
   BuiltBvh bvh = build_bvh(context, scene, builder);
   std::fprintf(stderr, "vkrt: built %s BVH on %s: %u nodes in %.1f ms\n", builder_name(builder).c_str(),
                context.info().name.c_str(), bvh.gpu.node_count, bvh.host_ms);
-  GpuShading shading = upload_shading(context, scene);
-  gpu::RenderParams params = make_render_params(scene_camera(scene), settings, scene.bounds(), bvh.gpu.node_count);
+  GpuShading shading = upload_shading(context, scene, settings);
+  gpu::RenderParams params =
+      make_render_params(scene_camera(scene), settings, scene.bounds(), bvh.gpu.node_count, shading.lighting);
   RenderPass pass(context);
   ProgressBar bar(settings.spp, !args.flag("--quiet"));
   Stopwatch render_time;

@@ -31,7 +31,10 @@ namespace vkrt::gpu {
 static_assert(sizeof(AccumPixel) == 16);
 static_assert(sizeof(AovPixel) == 32 && offsetof(AovPixel, depth) == 16 && offsetof(AovPixel, v) == 28);
 static_assert(sizeof(RenderStats) == 48 && offsetof(RenderStats, stack_overflows) == 40);
-static_assert(sizeof(RenderParams) == 160);
+static_assert(sizeof(RenderParams) == 224);
+static_assert(offsetof(RenderParams, cone_spread) == 144 && offsetof(RenderParams, light_count) == 160);
+static_assert(offsetof(RenderParams, env_scale) == 176 && offsetof(RenderParams, emitters) == 192 &&
+              offsetof(RenderParams, environment) == 208);
 static_assert(offsetof(RenderParams, light_dir) == 64 && offsetof(RenderParams, width) == 96);
 static_assert(offsetof(RenderParams, ao_distance) == 128 && offsetof(RenderParams, shadows) == 132);
 static_assert(sizeof(RenderPush) == 16);
@@ -42,8 +45,10 @@ namespace vkrt::gpu {
 static_assert(sizeof(GpuTexture) == 32 && offsetof(GpuTexture, levels) == 16);
 }  // namespace vkrt::gpu
 
+#include "lights.h"
 #include "material.h"
 namespace vkrt::gpu {
+static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, intensity) == 32 && offsetof(GpuLight, type) == 48);
 static_assert(sizeof(GpuTextureRef) == 32 && offsetof(GpuTextureRef, offset) == 16 &&
               offsetof(GpuTextureRef, texture) == 24 && offsetof(GpuTextureRef, texcoord) == 28);
 static_assert(sizeof(GpuMaterial) == 224 && offsetof(GpuMaterial, factors) == 32 &&

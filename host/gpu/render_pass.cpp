@@ -27,8 +27,8 @@ Buffer storage_or_placeholder(Context& context, const std::vector<T>& data) {
 
 }  // namespace
 
-GpuShading upload_shading(Context& context, const Scene& scene) {
-  return upload_shading(context, scene, make_shading_data(scene));
+GpuShading upload_shading(Context& context, const Scene& scene, const RenderSettings& settings) {
+  return upload_shading(context, scene, make_shading_data(scene, settings));
 }
 
 GpuShading upload_shading(Context& context, const Scene& scene, const ShadingData& data) {
@@ -46,14 +46,36 @@ GpuShading upload_shading(Context& context, const Scene& scene, const ShadingDat
   out.colors = storage_or_placeholder(context, data.colors);
   out.textures = storage_or_placeholder(context, data.textures);
   out.texels = storage_or_placeholder(context, data.texels);
+  const LightingData& l = data.lighting;
+  out.lights = storage_or_placeholder(context, l.lights);
+  out.emitters = storage_or_placeholder(context, l.emitters);
+  out.emitter_table = storage_or_placeholder(context, l.distribution.table);
+  out.env_texels = storage_or_placeholder(context, l.environment.texels);
+  out.env_marginal = storage_or_placeholder(context, l.environment.marginal_cdf);
+  out.env_conditional = storage_or_placeholder(context, l.environment.conditional_cdf);
+  out.lighting = l.info;
   return out;
 }
 
 // --- Work split ----------------------------------------------------------------
 
+// An upper bound of the rays one camera sample traces (integrator.glsl):
+// the camera ray, and per bounce a shadow ray per punctual light, the
+// default light's (and its AO rays, direct), one to an emissive triangle,
+// one to the environment, and the continuation ray (not on the last
+// bounce when there is nothing for it to find: no emission, no environment).
 uint64_t rays_per_sample(const gpu::RenderParams& p) {
   if (p.view_mode != gpu::VIEW_SHADED) return 1;
-  return 1 + (p.shadows ? 1 : 0) + p.ao_samples;
+  const bool path = p.integrator == gpu::INTEGRATOR_PATH;
+  const uint64_t bounces = path ? p.max_bounces : 1;
+  const bool ambient_sky = !path && p.default_light;
+  const bool env = p.environment.power > 0.0f && !ambient_sky;
+  const bool emission = p.emitters.count > 0;
+  uint64_t shadow = p.shadows ? p.light_count + (emission ? 1 : 0) + (env ? 1 : 0) + (p.default_light ? 1 : 0) : 0;
+  uint64_t ao = ambient_sky ? p.ao_samples : 0;
+  uint64_t per_bounce = shadow + ao + 1;
+  uint64_t last_continuation = (emission || env) ? 0 : 1;  // the last bounce's continuation is not traced
+  return 1 + bounces * per_bounce - last_continuation;
 }
 
 RenderPlan plan_render(const gpu::RenderParams& p, uint64_t budget) {
@@ -81,16 +103,17 @@ uint64_t RenderOutput::tris_tested() const { return uint64_t(stats.tris_hi) << 3
 RenderPass::RenderPass(Context& context) : context_(context) {}
 RenderPass::~RenderPass() = default;
 
-// One pipeline per (features, depth tracking), made on first use.
-ComputePipeline& RenderPass::pipeline(uint32_t features, bool track_depth) {
-  uint64_t key = uint64_t(features) << 1 | (track_depth ? 1u : 0u);
+// One pipeline per (features, integrator, depth tracking), made on first use.
+ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bool track_depth) {
+  uint64_t key = uint64_t(features) << 8 | uint64_t(integrator) << 1 | (track_depth ? 1u : 0u);
   std::unique_ptr<ComputePipeline>& p = pipelines_[key];
   if (!p) {
     std::vector<VkDescriptorType> types(gpu::RENDER_BINDINGS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
     for (uint32_t b : {gpu::RENDER_BINDING_ACCUM, gpu::RENDER_BINDING_AOV_HIT, gpu::RENDER_BINDING_AOV_NORMAL})
       types[b] = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     SpecializationConstant constants[] = {{gpu::RENDER_SPEC_TRACK_DEPTH, track_depth ? 1u : 0u},
-                                          {gpu::RENDER_SPEC_FEATURES, features}};
+                                          {gpu::RENDER_SPEC_FEATURES, features},
+                                          {gpu::RENDER_SPEC_INTEGRATOR, integrator}};
     p = std::make_unique<ComputePipeline>(context_, render_spv, std::move(types), sizeof(gpu::RenderPush),
                                           std::span<const SpecializationConstant>(constants));
   }
@@ -106,6 +129,8 @@ void check_render_params(const gpu::RenderParams& p) {
   if (!(p.ao_distance > 0.0f) || !std::isfinite(p.ao_distance)) throw Error("ambient-occlusion distance must be positive");
   if (p.sampler_kind > gpu::SAMPLER_SOBOL || p.filter_kind > gpu::FILTER_GAUSSIAN) throw Error("unknown sampler or filter");
   if (p.view_mode >= gpu::VIEW_MODE_COUNT) throw Error("unknown view mode " + std::to_string(p.view_mode));
+  if (p.integrator > gpu::INTEGRATOR_PATH) throw Error("unknown integrator " + std::to_string(p.integrator));
+  if (p.max_bounces > 1024) throw Error("bounces must be 0 to 1024, not " + std::to_string(p.max_bounces));
 }
 
 RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, const RenderTarget& target) {
@@ -117,9 +142,11 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
   std::vector<Binding> bindings = {&bvh.nodes,        &bvh.triangles,        &shading.material_ids, &shading.materials,
                                    &target.accum(),    &target.aov_hit(),     &target.aov_normal(),  &target.stats(),
                                    &b.params_,         &shading.normals,      &shading.tangents,     &shading.texcoords,
-                                   &shading.colors,    &shading.textures,     &shading.texels};
+                                   &shading.colors,    &shading.textures,     &shading.texels,       &shading.lights,
+                                   &shading.emitters,  &shading.emitter_table, &shading.env_texels,  &shading.env_marginal,
+                                   &shading.env_conditional};
   CHECK(bindings.size() == gpu::RENDER_BINDINGS);
-  b.set_ = pipeline(b.features_, false).bind(std::span<const Binding>(bindings));
+  b.set_ = pipeline(b.features_, gpu::INTEGRATOR_DIRECT, false).bind(std::span<const Binding>(bindings));
   return b;
 }
 
@@ -132,12 +159,14 @@ void RenderPass::record_params(VkCommandBuffer cmd, RenderBinding& binding, cons
   vkCmdUpdateBuffer(cmd, binding.params_.get(), 0, sizeof params, &params);
   compute_barrier(cmd);  // the update -> the dispatches
   binding.view_mode_ = params.view_mode;
+  binding.integrator_ = params.integrator;
 }
 
 void RenderPass::record(VkCommandBuffer cmd, const RenderBinding& binding, const gpu::RenderPush& push) {
   // The set was allocated with the layout of the non-tracking variant; the
   // tracking variant's layout is defined identically, hence compatible.
-  const ComputePipeline& p = pipeline(binding.features_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH);
+  const ComputePipeline& p =
+      pipeline(binding.features_, binding.integrator_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH);
   compute_barrier(cmd);  // the previous dispatch's sums
   p.dispatch(cmd, binding.set_, &push, push.tile_pixels, gpu::RENDER_WORKGROUP_SIZE);
 }

@@ -39,9 +39,17 @@ struct GpuShading {
   Buffer colors;          // vec4 x 3 per primitive
   Buffer textures;        // GpuTexture[]
   Buffer texels;          // packed RGBA8, every texture's mip levels
+  Buffer lights;          // GpuLight[]
+  Buffer emitters;        // GpuTriangle[] of the emissive triangles, primitive id in v0.w
+  Buffer emitter_table;   // LightAliasEntry[]
+  Buffer env_texels;      // vec4[]
+  Buffer env_marginal;    // float[]
+  Buffer env_conditional; // float[]
+  LightingInfo lighting;  // what make_render_params needs to know of the lights
   bool has(uint32_t feature) const { return (features & feature) != 0; }
 };
-GpuShading upload_shading(Context& context, const Scene& scene);
+// `settings`: the integrator and the lighting options (render_settings.hpp).
+GpuShading upload_shading(Context& context, const Scene& scene, const RenderSettings& settings = {});
 GpuShading upload_shading(Context& context, const Scene& scene, const ShadingData& data);
 
 // How a render is split into dispatches so that each traces at most the
@@ -95,6 +103,7 @@ class RenderBinding {
  private:
   friend class RenderPass;
   uint32_t features_ = 0;
+  uint32_t integrator_ = gpu::INTEGRATOR_DIRECT;  // of the last record_params
   uint32_t view_mode_ = gpu::VIEW_SHADED;  // of the last record_params
   DescriptorSet set_;
   Buffer params_;
@@ -129,9 +138,9 @@ class RenderPass {
                       const gpu::DisplayPush* display = nullptr);
 
  private:
-  ComputePipeline& pipeline(uint32_t features, bool track_depth);
+  ComputePipeline& pipeline(uint32_t features, uint32_t integrator, bool track_depth);
   Context& context_;
-  std::map<uint64_t, std::unique_ptr<ComputePipeline>> pipelines_;  // key: features << 1 | track_depth
+  std::map<uint64_t, std::unique_ptr<ComputePipeline>> pipelines_;  // key: features, integrator, track_depth
   std::unique_ptr<DisplayPass> display_;  // for render(), on first use
 };
 

@@ -30,11 +30,11 @@ gpu::RenderParams make_render_params(const Camera& camera, uint32_t width, uint3
   settings.width = width;
   settings.height = height;
   settings.light = light;
-  return make_render_params(camera, settings, Bounds{}, node_count);
+  return make_render_params(camera, settings, Bounds{}, node_count, LightingInfo{});
 }
 
 gpu::RenderParams make_render_params(const Camera& camera, const RenderSettings& s, const Bounds& scene_bounds,
-                                     uint32_t node_count) {
+                                     uint32_t node_count, const LightingInfo& lighting) {
   gpu::RenderParams p{};
   float tan_half = std::tan(0.5f * camera.yfov);
   float aspect = float(s.width) / float(s.height);
@@ -63,6 +63,15 @@ gpu::RenderParams make_render_params(const Camera& camera, const RenderSettings&
   p.view_mode = s.view_mode;
   // One pixel's angle: the spread of the camera's ray cones (texture LOD).
   p.cone_spread = 2.0f * tan_half / float(s.height);
+  p.integrator = s.integrator;
+  p.max_bounces = s.integrator == gpu::INTEGRATOR_PATH ? s.max_bounces : 1;
+  p.rr_depth = s.rr_depth;
+  p.light_count = lighting.light_count;
+  p.default_light = lighting.default_light ? 1u : 0u;
+  p.env_visible = lighting.env_visible ? 1u : 0u;
+  p.env_scale = glm::vec4(lighting.env_scale, 0.0f);
+  p.emitters = lighting.emitters;
+  p.environment = lighting.environment;
   return p;
 }
 

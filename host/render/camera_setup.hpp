@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 
+#include "render/lighting_data.hpp"
 #include "render/render_settings.hpp"
 #include "render_push.h"
 #include "scene/scene.hpp"
@@ -22,7 +23,9 @@ gpu::RenderParams make_render_params(const Camera& camera, uint32_t width, uint3
                                      uint32_t node_count);
 
 // The same with every setting; `scene_bounds` gives the default AO distance.
+// `lighting`: the scene's lights as uploaded (GpuShading::lighting,
+// ShadingData::lighting.info).
 gpu::RenderParams make_render_params(const Camera& camera, const RenderSettings& settings, const Bounds& scene_bounds,
-                                     uint32_t node_count);
+                                     uint32_t node_count, const LightingInfo& lighting);
 
 }  // namespace vkrt

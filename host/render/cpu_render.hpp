@@ -7,6 +7,7 @@
 
 #include "image/image.hpp"
 #include "ref/brute_force.hpp"
+#include "render/shading_data.hpp"
 #include "render_push.h"
 #include "scene/scene.hpp"
 
@@ -36,6 +37,9 @@ struct CpuRender {
   std::vector<float> lit;           // per pixel: the share of samples whose hit is lit (shadow ray escapes)
 };
 
+// With the default lighting (make_shading_data(scene)), or with `data`.
 CpuRender render_reference(const Scene& scene, const gpu::RenderParams& params, const CpuRenderOptions& options = {});
+CpuRender render_reference(const Scene& scene, const ShadingData& data, const gpu::RenderParams& params,
+                           const CpuRenderOptions& options = {});
 
 }  // namespace vkrt

@@ -66,6 +66,17 @@ gpu::Surface CpuSurfaces::at(uint32_t prim, float u, float v, glm::vec3 ng, glm:
   return s;
 }
 
+glm::vec3 CpuSurfaces::emission_at(uint32_t prim, glm::vec2 b) const {
+  const gpu::GpuMaterial& m = data_.materials[scene_.material_ids[prim]];
+  glm::vec3 e(m.emissive);
+  if (has(gpu::RENDER_FEATURE_TEXTURES) && m.emissive_texture.texture >= 0) {
+    const size_t c = 3 * size_t(prim);
+    glm::vec4 uvs = corner_mix(data_.texcoords[c], data_.texcoords[c + 1], data_.texcoords[c + 2], b.x, b.y);
+    e *= glm::vec3(sample_texture(m.emissive_texture, glm::vec2(uvs.x, uvs.y), glm::vec2(uvs.z, uvs.w), glm::vec2(-1e30f)));
+  }
+  return e;
+}
+
 bool CpuSurfaces::accepts(uint32_t prim, float u, float v, uint32_t seed) const {
   const gpu::GpuMaterial& m = data_.materials[scene_.material_ids[prim]];
   if (m.alpha_mode == gpu::ALPHA_OPAQUE) return true;

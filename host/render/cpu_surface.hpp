@@ -20,6 +20,8 @@ class CpuSurfaces {
   gpu::Surface at(uint32_t prim, float u, float v, glm::vec3 ng, glm::vec3 dir, float cone_width) const;
   // traversal_accepts: the alpha test of a hit.
   bool accepts(uint32_t prim, float u, float v, uint32_t seed) const;
+  // integrator.glsl emission_at: the emission at barycentrics b, level 0.
+  glm::vec3 emission_at(uint32_t prim, glm::vec2 b) const;
 
  private:
   glm::vec4 sample_texture(const gpu::GpuTextureRef& ref, glm::vec2 uv0, glm::vec2 uv1, glm::vec2 lod_base) const;

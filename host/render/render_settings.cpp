@@ -38,6 +38,18 @@ std::string filter_name(uint32_t filter) {
   throw Error("filter id " + std::to_string(filter) + " is not a filter");
 }
 
+uint32_t parse_integrator(const std::string& name) {
+  if (name == "direct") return gpu::INTEGRATOR_DIRECT;
+  if (name == "path") return gpu::INTEGRATOR_PATH;
+  throw Error("unknown integrator '" + name + "' (direct, path)");
+}
+
+std::string integrator_name(uint32_t integrator) {
+  if (integrator == gpu::INTEGRATOR_DIRECT) return "direct";
+  if (integrator == gpu::INTEGRATOR_PATH) return "path";
+  throw Error("integrator id " + std::to_string(integrator) + " is not an integrator");
+}
+
 namespace {
 constexpr const char* VIEW_MODE_NAMES[gpu::VIEW_MODE_COUNT] = {
     "shaded", "base-colour", "normals", "primitive", "depth", "heat-nodes", "heat-triangles", "bvh-depth"};

@@ -32,6 +32,18 @@ struct LightSetup {
   bool operator==(const LightSetup&) const = default;
 };
 
+// What lights a scene beyond its own lights (docs/rendering.md "Lights").
+struct LightingOptions {
+  std::string environment;       // --env FILE (.exr, .hdr, .pfm): an equirectangular map
+  glm::vec3 sky{-1.0f};          // --sky R,G,B: a constant sky; negative: none given
+  float env_strength = 1.0f;     // --env-strength: scales the map or the sky
+  bool operator==(const LightingOptions&) const = default;
+};
+
+// Parses "direct", "path".
+uint32_t parse_integrator(const std::string& name);
+std::string integrator_name(uint32_t integrator);
+
 struct RenderSettings {
   uint32_t width = 512;
   uint32_t height = 512;
@@ -44,6 +56,10 @@ struct RenderSettings {
   bool shadows = true;
   bool aovs = false;         // also write the pixel-centre AOVs
   uint32_t view_mode = gpu::VIEW_SHADED;
+  uint32_t integrator = gpu::INTEGRATOR_DIRECT;
+  uint32_t max_bounces = 8;      // path: BSDF bounces after the camera ray
+  uint32_t rr_depth = 3;         // path: Russian roulette from this bounce on
+  LightingOptions lighting;
   LightSetup light;
   // Work per dispatch: at most this many rays (camera samples x rays per
   // sample); the render is split into row tiles and sample passes to fit.

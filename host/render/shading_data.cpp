@@ -114,8 +114,10 @@ std::vector<glm::vec4> as_vec4(const std::vector<T>& v, float w) {
 
 }  // namespace
 
-ShadingData make_shading_data(const Scene& scene) {
+ShadingData make_shading_data(const Scene& scene, const RenderSettings& settings) {
   ShadingData out;
+  out.lighting = make_lighting_data(scene, settings);
+  out.features |= out.lighting.info.features;
   TextureTable table(scene, out);
   const bool uv = !scene.texcoords.empty() || !scene.texcoords1.empty();
   bool normal_maps = false, alpha = false, emission = false;

@@ -1,7 +1,7 @@
 // What shading reads, made once from the scene on the host: the GPU
 // materials, mip-mapped texture records and texels, the per-corner vertex
-// attributes the scene has, and the features the render pipeline must
-// compile in. The GPU gets copies (gpu/render_pass.hpp upload_shading); the
+// attributes the scene has, the lights (render/lighting_data.hpp), and the
+// features the render pipeline must compile in. The GPU gets copies (gpu/render_pass.hpp upload_shading); the
 // CPU mirror renderer reads these very vectors, so both shade from the same
 // numbers (the same mip levels, the same packed texels).
 #pragma once
@@ -11,6 +11,8 @@
 #include <glm/glm.hpp>
 
 #include "material.h"
+#include "render/lighting_data.hpp"
+#include "render/render_settings.hpp"
 #include "render_push.h"
 #include "scene/scene.hpp"
 
@@ -26,11 +28,12 @@ struct ShadingData {
   std::vector<glm::vec4> tangents;   // RENDER_FEATURE_NORMAL_MAPS: xyz, w = +-1
   std::vector<glm::vec4> texcoords;  // RENDER_FEATURE_TEXTURES: (uv0, uv1)
   std::vector<glm::vec4> colors;     // RENDER_FEATURE_COLORS: linear RGBA
+  LightingData lighting;             // its features are in `features` too
 };
 
 // Throws vkrt::Error naming the scene when its textures need more than
-// 2^32 texels.
-ShadingData make_shading_data(const Scene& scene);
+// 2^32 texels. `settings`: the integrator and the lighting options.
+ShadingData make_shading_data(const Scene& scene, const RenderSettings& settings = {});
 
 // The mip levels of an RGBA8 image (level 0 first, down to 1 x 1): each
 // texel of level l + 1 is the mean of the (up to) 2 x 2 texels of level l

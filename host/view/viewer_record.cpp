@@ -62,7 +62,7 @@ gpu::RenderParams Viewer::params_for(uint32_t width, uint32_t height) const {
   s.width = width;
   s.height = height;
   s.aovs = false;
-  return make_render_params(camera(), s, scene_.bounds, scene_.bvh.gpu.node_count);
+  return make_render_params(camera(), s, scene_.bounds, scene_.bvh.gpu.node_count, scene_.shading->lighting);
 }
 
 gpu::DisplayPush Viewer::display_push() const {

@@ -30,7 +30,7 @@ PreparedScene prepare_scene(const std::string& path, BuilderKind builder, const 
 }
 
 ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prepared, const ViewerScene& current,
-                         uint64_t generation) {
+                         const RenderSettings& settings, uint64_t generation) {
   ViewerScene out;
   out.scene = prepared.scene;
   out.bounds = out.scene->bounds();
@@ -45,7 +45,7 @@ ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prep
   }
   out.shading = current.scene == out.scene && current.shading
                     ? current.shading
-                    : std::make_shared<const GpuShading>(upload_shading(context, *out.scene));
+                    : std::make_shared<const GpuShading>(upload_shading(context, *out.scene, settings));
   BvhReadout& r = out.readout;
   r.builder = builder_name(out.builder);
   r.build_ms = out.bvh.host_ms;

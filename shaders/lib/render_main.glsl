@@ -20,6 +20,8 @@
 #include "filter.h"
 #include "shading.h"
 #include "material.h"
+#include "lights.h"
+#include "bsdf.h"
 
 layout(local_size_x = RENDER_WORKGROUP_SIZE) in;
 
@@ -38,16 +40,29 @@ layout(std430, binding = RENDER_BINDING_TEXCOORDS) readonly buffer Texcoords { v
 layout(std430, binding = RENDER_BINDING_COLORS) readonly buffer Colors { vec4 colors[]; };
 layout(std430, binding = RENDER_BINDING_TEXTURES) readonly buffer Textures { GpuTexture textures[]; };
 layout(std430, binding = RENDER_BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
+layout(std430, binding = RENDER_BINDING_LIGHTS) readonly buffer Lights { GpuLight lights[]; };
+layout(std430, binding = RENDER_BINDING_EMITTERS) readonly buffer Emitters { GpuTriangle emitters[]; };
+layout(std430, binding = RENDER_BINDING_EMITTER_TABLE) readonly buffer EmitterTable { LightAliasEntry emitter_table[]; };
+layout(std430, binding = RENDER_BINDING_ENV_TEXELS) readonly buffer EnvTexels { vec4 env_texels[]; };
+layout(std430, binding = RENDER_BINDING_ENV_MARGINAL) readonly buffer EnvMarginal { float env_marginal[]; };
+layout(std430, binding = RENDER_BINDING_ENV_CONDITIONAL) readonly buffer EnvConditional { float env_conditional[]; };
+#define VKRT_ENV_MARGINAL(i) env_marginal[i]
+#define VKRT_ENV_CONDITIONAL(i) env_conditional[i]
+#include "environment.h"
 layout(push_constant, std430) uniform Push { RenderPush push; };
 
 layout(constant_id = RENDER_SPEC_TRACK_DEPTH) const bool TRACK_HIT_DEPTH = false;
 layout(constant_id = RENDER_SPEC_FEATURES) const uint FEATURES = 0u;
+layout(constant_id = RENDER_SPEC_INTEGRATOR) const uint INTEGRATOR = INTEGRATOR_DIRECT;
 const bool HAS_NORMALS = (FEATURES & RENDER_FEATURE_NORMALS) != 0u;
 const bool HAS_TEXTURES = (FEATURES & RENDER_FEATURE_TEXTURES) != 0u;
 const bool HAS_NORMAL_MAPS = (FEATURES & RENDER_FEATURE_NORMAL_MAPS) != 0u;
 const bool HAS_COLORS = (FEATURES & RENDER_FEATURE_COLORS) != 0u;
 const bool HAS_ALPHA = (FEATURES & RENDER_FEATURE_ALPHA) != 0u;
 const bool HAS_EMISSION = (FEATURES & RENDER_FEATURE_EMISSION) != 0u;
+const bool HAS_PUNCTUAL = (FEATURES & RENDER_FEATURE_PUNCTUAL) != 0u;
+const bool HAS_AREA_LIGHTS = (FEATURES & RENDER_FEATURE_AREA_LIGHTS) != 0u;
+const bool HAS_ENVIRONMENT = (FEATURES & RENDER_FEATURE_ENVIRONMENT) != 0u;
 #define TRAVERSE_TRACK_DEPTH TRACK_HIT_DEPTH
 #define TRAVERSE_ALPHA_TEST HAS_ALPHA
 
@@ -72,39 +87,7 @@ Ray camera_ray(vec2 pos) {
   return Ray(vec4(params.origin.xyz, 0.0), vec4(dir, 1.0 / 0.0));
 }
 
-// The colour of one camera sample: ray `ray`, sample k of `pixel`.
-vec3 shaded_colour(Ray ray, uvec2 pixel, uint k) {
-  uint seed = sample_seed(pixel, k);
-  TraversalResult r = trace_counted(ray, false, seed);
-  if (r.hit.prim == HIT_NONE) return params.background.rgb;
-  Hit h = r.hit;
-  GpuTriangle tri = triangles[r.leaf_slot];
-  vec3 ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, ray.dir_tmax.xyz);
-  Surface s = surface_at(h.prim, tri, h.u, h.v, ng, ray.dir_tmax.xyz, h.t * length(ray.dir_tmax.xyz) * params.cone_spread);
-  vec3 p = offset_ray(hit_point(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, h.u, h.v), ng);
-  vec3 l = params.light_dir.xyz;
-  float n_dot_l = dot(s.ns, l);
-  float lit = 0.0;
-  if (dot(ng, l) > 0.0 && n_dot_l > 0.0) {
-    lit = 1.0;
-    if (params.shadows != 0u) {
-      g_shadow++;
-      if (trace_counted(Ray(vec4(p, 0.0), vec4(l, 1.0 / 0.0)), true, seed ^ 0x5bd1e995u).hit.prim != HIT_NONE) lit = 0.0;
-    }
-  }
-  float ao = 1.0;
-  if (params.ao_samples > 0u) {
-    uint open = 0u;
-    for (uint j = 0u; j < params.ao_samples; ++j) {
-      vec3 d = cosine_direction(ng, sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, 1u + j));
-      g_ao++;
-      if (trace_counted(Ray(vec4(p, 0.0), vec4(d, params.ao_distance)), true, seed ^ (0x27d4eb2du * (j + 1u))).hit.prim == HIT_NONE)
-        open++;
-    }
-    ao = float(open) / float(params.ao_samples);
-  }
-  return shade_colour(s.base.rgb, params.light_dir.w, ao * s.occlusion, n_dot_l, lit) + s.emission;
-}
+#include "integrator.glsl"
 
 // The value one camera sample adds in the inspection modes: a linear
 // colour, or (scalar, 1 if hit, 0) for the modes the colour scale shows.
@@ -135,7 +118,7 @@ vec3 inspection_value(Ray ray, uint seed) {
 }
 
 vec3 sample_value(Ray ray, uvec2 pixel, uint k) {
-  return params.view_mode == VIEW_SHADED ? shaded_colour(ray, pixel, k) : inspection_value(ray, sample_seed(pixel, k));
+  return params.view_mode == VIEW_SHADED ? integrate(ray, pixel, k) : inspection_value(ray, sample_seed(pixel, k));
 }
 
 // The pixel-centre ray's depth, normal, primitive and nodes visited, into

@@ -128,7 +128,15 @@ struct EnvSample {
   uint texel;  // j * W + i: its radiance is texels[texel]
 };
 
-#if defined(__cplusplus) || defined(VKRT_ENV_MARGINAL)
+VKRT_NAMESPACE_END
+#endif  // VKRT_ENVIRONMENT_H
+
+// The sampling functions have a guard of their own: a shader that includes
+// this header first without the table reads (through render_push.h, for
+// GpuEnvironment) includes it again once its buffers and VKRT_ENV_* exist.
+#if (defined(__cplusplus) || defined(VKRT_ENV_MARGINAL)) && !defined(VKRT_ENVIRONMENT_SAMPLING_H)
+#define VKRT_ENVIRONMENT_SAMPLING_H
+VKRT_NAMESPACE_BEGIN
 #ifdef __cplusplus
 struct EnvTables {
   const float* marginal;
@@ -202,7 +210,5 @@ VKRT_FN float env_pdf(VKRT_ENV_TABLES GpuEnvironment env, vec3 dir) {
 #undef VKRT_ENV_MARGINAL
 #undef VKRT_ENV_CONDITIONAL
 #endif
-#endif
-
 VKRT_NAMESPACE_END
-#endif
+#endif  // VKRT_ENVIRONMENT_SAMPLING_H

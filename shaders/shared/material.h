@@ -7,6 +7,7 @@
 #ifndef VKRT_MATERIAL_H
 #define VKRT_MATERIAL_H
 #include "glsl_cpp.h"
+#include "light_sampling.h"
 #include "sampling.h"
 #include "shading.h"
 VKRT_NAMESPACE_BEGIN
@@ -92,9 +93,8 @@ VKRT_FN Surface make_surface(GpuMaterial m, vec4 base_tex, vec4 mr_tex, vec4 occ
   return s;
 }
 
-// The world-space area of a triangle and the area of its texture
-// coordinates (for cone_lod_base).
-VKRT_FN float triangle_area(vec3 v0, vec3 v1, vec3 v2) { return 0.5f * length(cross(v1 - v0, v2 - v0)); }
+// The area of a triangle's texture coordinates (for cone_lod_base; its
+// world-space area is light_sampling.h's triangle_area).
 VKRT_FN float uv_area(vec2 a, vec2 b, vec2 c) {
   vec2 e1 = b - a, e2 = c - a;
   return 0.5f * abs(e1.x * e2.y - e1.y * e2.x);

@@ -12,6 +12,8 @@
 #ifndef VKRT_RENDER_PUSH_H
 #define VKRT_RENDER_PUSH_H
 #include "glsl_cpp.h"
+#include "environment.h"
+#include "light_sampling.h"
 VKRT_NAMESPACE_BEGIN
 
 // Bindings (every one always bound: buffers a scene does not need are
@@ -31,7 +33,13 @@ VKRT_CONST(uint, RENDER_BINDING_TEXCOORDS, 11u);  // vec4 (uv0, uv1) x 3 per pri
 VKRT_CONST(uint, RENDER_BINDING_COLORS, 12u);     // vec4 x 3 per primitive
 VKRT_CONST(uint, RENDER_BINDING_TEXTURES, 13u);   // GpuTexture[]
 VKRT_CONST(uint, RENDER_BINDING_TEXELS, 14u);     // uint[] packed RGBA8
-VKRT_CONST(uint, RENDER_BINDINGS, 15u);
+VKRT_CONST(uint, RENDER_BINDING_LIGHTS, 15u);     // GpuLight[] (lights.h)
+VKRT_CONST(uint, RENDER_BINDING_EMITTERS, 16u);   // uint[]: the primitive of each emissive triangle
+VKRT_CONST(uint, RENDER_BINDING_EMITTER_TABLE, 17u);  // LightAliasEntry[] (light_sampling.h)
+VKRT_CONST(uint, RENDER_BINDING_ENV_TEXELS, 18u);     // vec4[] (environment.h)
+VKRT_CONST(uint, RENDER_BINDING_ENV_MARGINAL, 19u);   // float[]
+VKRT_CONST(uint, RENDER_BINDING_ENV_CONDITIONAL, 20u);  // float[]
+VKRT_CONST(uint, RENDER_BINDINGS, 21u);
 
 // Specialization constants: ids, and the feature bits of
 // RENDER_SPEC_FEATURES. A scene compiles in only what it has
@@ -39,12 +47,30 @@ VKRT_CONST(uint, RENDER_BINDINGS, 15u);
 // normal maps, vertex colours, alpha or emission pays nothing for them.
 VKRT_CONST(uint, RENDER_SPEC_TRACK_DEPTH, 0u);  // 1: the traversal tracks the hit's BVH depth (VIEW_BVH_DEPTH)
 VKRT_CONST(uint, RENDER_SPEC_FEATURES, 1u);
+VKRT_CONST(uint, RENDER_SPEC_INTEGRATOR, 2u);  // INTEGRATOR_*
 VKRT_CONST(uint, RENDER_FEATURE_NORMALS, 1u);      // vertex normals
 VKRT_CONST(uint, RENDER_FEATURE_TEXTURES, 2u);     // textures and texture coordinates
 VKRT_CONST(uint, RENDER_FEATURE_NORMAL_MAPS, 4u);  // tangents and normal maps
 VKRT_CONST(uint, RENDER_FEATURE_COLORS, 8u);       // COLOR_0
 VKRT_CONST(uint, RENDER_FEATURE_ALPHA, 16u);       // MASK or BLEND materials: alpha tests in the traversal
 VKRT_CONST(uint, RENDER_FEATURE_EMISSION, 32u);    // emissive materials
+VKRT_CONST(uint, RENDER_FEATURE_PUNCTUAL, 64u);    // punctual lights (the file's, or the default light)
+VKRT_CONST(uint, RENDER_FEATURE_AREA_LIGHTS, 128u);  // emissive triangles sampled by next-event estimation
+VKRT_CONST(uint, RENDER_FEATURE_ENVIRONMENT, 256u);  // an environment (map or constant sky) that lights the scene
+
+// The integrators (render/integrators in docs/rendering.md): `direct`
+// gathers emission, every punctual light, one emissive-triangle sample and
+// one environment sample (both with MIS against one BSDF sample) at the
+// camera ray's hit; `path` continues with BSDF-sampled bounces, doing the
+// same at every hit, Russian roulette after rr_depth bounces.
+VKRT_CONST(uint, INTEGRATOR_DIRECT, 0u);
+VKRT_CONST(uint, INTEGRATOR_PATH, 1u);
+// Sample dimension pairs per bounce (sample_point's `dim`): pair 0 places
+// the camera sample; bounce b uses 1 + b * (RENDER_DIMS_PER_BOUNCE + ao) + j:
+// j = 0 the BSDF direction, 1 (lobe choice, Russian roulette), 2 the
+// emissive triangle's slot, 3 the point on it, 4 the environment direction,
+// 5 + i the i-th ambient-occlusion ray of the default light's ambient term.
+VKRT_CONST(uint, RENDER_DIMS_PER_BOUNCE, 5u);
 
 VKRT_CONST(uint, RENDER_WORKGROUP_SIZE, 64u);
 
@@ -111,9 +137,17 @@ struct RenderParams {
   uint write_aov;     // 1: the dispatch with sample_begin == 0 writes the AOV images
   uint view_mode;     // VIEW_*
   float cone_spread;  // texture level of detail: the camera cone's width per unit distance (one pixel's angle)
+  uint integrator;    // INTEGRATOR_* (also the pipeline's specialization)
+  uint max_bounces;   // path: BSDF bounces after the camera ray (direct: 1)
+  uint rr_depth;      // path: Russian roulette from this bounce on
+  uint light_count;   // punctual lights
+  uint default_light; // 1: the file has no light; light 0 is the default directional light and, for direct,
+                      // an ambient term lights the base colour (light_dir.w, with ao and occlusion)
+  uint env_visible;   // 1: camera rays that miss see the environment; 0: the background colour
   uint pad0;
-  uint pad1;
-  uint pad2;
+  vec4 env_scale;     // rgb: the environment's radiance multiplier; w unused
+  GpuLightDistribution emitters;  // emissive triangles (light_sampling.h)
+  GpuEnvironment environment;     // environment.h
 };
 
 // What changes per dispatch (push constants).

@@ -1,0 +1,73 @@
+#include "render/lighting_data.hpp"
+
+#include <cmath>
+
+#include "check.hpp"
+
+namespace vkrt {
+
+namespace {
+
+gpu::GpuLight gpu_light(const Light& l) {
+  gpu::GpuLight g{};
+  g.position = glm::vec4(l.position, l.range);
+  g.direction = glm::vec4(glm::normalize(l.direction), 0.0f);
+  g.intensity = glm::vec4(l.colour * l.intensity, 0.0f);
+  g.type = uint32_t(l.type);
+  if (l.type == Light::Type::Spot) {
+    glm::vec2 so = gpu::spot_scale_offset(l.inner_cone, l.outer_cone);
+    g.direction.w = so.x;
+    g.intensity.w = so.y;
+  }
+  return g;
+}
+
+}  // namespace
+
+LightingData make_lighting_data(const Scene& scene, const RenderSettings& settings) {
+  LightingData out;
+  LightingInfo& info = out.info;
+  for (const Light& l : scene.lights) out.lights.push_back(gpu_light(l));
+  info.light_count = uint32_t(out.lights.size());
+  if (!out.lights.empty()) info.features |= gpu::RENDER_FEATURE_PUNCTUAL;
+
+  // Emissive triangles, with power area x luminance of the emissive factor.
+  std::vector<float> powers;
+  for (uint32_t prim = 0; prim < scene.triangle_count(); ++prim) {
+    const Material& m = scene.materials[scene.material_ids[prim]];
+    float lum = gpu::luminance(m.emissive);
+    if (!(lum > 0.0f)) continue;
+    const glm::vec3* v = &scene.positions[3 * size_t(prim)];
+    float area = gpu::triangle_area(v[0], v[1], v[2]);
+    if (!(area > 0.0f)) continue;
+    out.emitters.push_back({glm::vec4(v[0], glm::uintBitsToFloat(prim)), glm::vec4(v[1], 0.0f), glm::vec4(v[2], 0.0f)});
+    powers.push_back(area * lum);
+  }
+  out.distribution = make_light_distribution(powers);
+  info.emitters = out.distribution.info();
+  if (!out.emitters.empty()) info.features |= gpu::RENDER_FEATURE_AREA_LIGHTS;
+
+  const LightingOptions& o = settings.lighting;
+  const bool sky = o.sky.x >= 0.0f && o.sky.y >= 0.0f && o.sky.z >= 0.0f;
+  info.default_light = out.lights.empty() && out.emitters.empty() && o.environment.empty() && !sky;
+  if (!o.environment.empty()) {
+    out.environment = load_environment(o.environment);
+    info.env_visible = true;
+    info.env_scale = glm::vec3(o.env_strength);
+  } else if (sky) {
+    out.environment = make_environment(constant_sky(o.sky), "--sky");
+    info.env_visible = true;
+    info.env_scale = glm::vec3(o.env_strength);
+  } else if (info.default_light) {
+    // The default light's sky: real light for the path tracer; the direct
+    // integrator shades it as an ambient term instead (integrator.glsl).
+    out.environment = make_environment(constant_sky(glm::vec3(settings.light.ambient)), "the default sky");
+  } else {
+    out.environment = make_environment(constant_sky(glm::vec3(0.0f)), "no environment");
+  }
+  info.environment = out.environment.info;
+  if (info.environment.power > 0.0f) info.features |= gpu::RENDER_FEATURE_ENVIRONMENT;
+  return out;
+}
+
+}  // namespace vkrt

@@ -207,10 +207,9 @@ TEST(Render, HighSppConvergesToCpuReference) {
 
 // A plane lit at a grazing angle (2 degrees), at the origin and far from it,
 // flat (z = 0: the offset works on z alone) and tilted (every coordinate far
-// from 0: the integer-ulp offset): every pixel that sees the plane is lit, at
-// sin(2 degrees) (ambient 0); one shadowed sample of a pixel's two would give
-// half of it. The background (0.05) is brighter, so edge pixels only get
-// brighter.
+// from 0: the integer-ulp offset): every pixel that sees the plane is as
+// bright as without shadow rays (ambient 0); one shadowed sample of a
+// pixel's two would give half of it.
 struct AcneCase {
   glm::vec3 origin;
   float tilt;
@@ -239,11 +238,14 @@ TEST_P(ShadowAcne, GrazingLightLeavesEveryPixelLit) {
   s.light.ambient = 0.0f;
   s.aovs = true;
   GpuRender r = render_gpu(plane, s);
+  s.shadows = false;
+  GpuRender unshadowed = render_gpu(plane, s);
   size_t seen = 0, dark = 0;
   for (size_t i = 0; i < r.out.image.pixels.size(); ++i) {
     if (r.out.aov[i].prim == gpu::HIT_NONE) continue;
     ++seen;
-    dark += r.out.image.pixels[i].x < 0.999f * std::sin(elevation);
+    EXPECT_GT(unshadowed.out.image.pixels[i].x, 0.0f) << "the light should reach the plane";
+    dark += r.out.image.pixels[i].x < 0.999f * unshadowed.out.image.pixels[i].x;
   }
   EXPECT_GT(seen, r.out.image.pixels.size() / 2);
   EXPECT_EQ(dark, 0u) << "pixels with shadow acne";

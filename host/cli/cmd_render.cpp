@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/progress_bar.hpp"
+#include "cli/render_options.hpp"
 #include "gpu/build_bvh.hpp"
 #include "gpu/render_pass.hpp"
 #include "render/aov_images.hpp"
@@ -22,27 +23,20 @@ namespace {
 
 // Every default is RenderSettings' (render_settings.hpp), shared with vkrt view.
 RenderSettings parse_settings(const Args& args) {
-  RenderSettings s;
+  RenderSettings s = parse_render_settings(args);
   s.width = args.uint_or("--width", s.width, 1, 16384);
   s.height = args.uint_or("--height", s.height, 1, 16384);
-  s.spp = args.uint_or("--spp", s.spp, 1, 1u << 20);
-  s.sampler = parse_sampler(args.value_or("--sampler", sampler_name(s.sampler)));
-  s.filter = parse_filter(args.value_or("--filter", filter_name(s.filter)));
-  s.seed = args.uint_or("--seed", s.seed, 0, UINT32_MAX);
-  s.ao_samples = args.uint_or("--ao", s.ao_samples, 0, 1024);
-  s.ao_distance = args.float_or("--ao-distance", s.ao_distance, 1e-30f, 1e30f);  // absent: 0, the default distance
-  s.shadows = !args.flag("--no-shadows");
-  s.view_mode = parse_view_mode(args.value_or("--view", view_mode_name(s.view_mode)));
   return s;
 }
 
 }  // namespace
 
 int run_render(int argc, char** argv) {
-  Args args(argc, argv, 2,
-            with_common_valued({"-o", "--width", "--height", "--builder", "--spp", "--sampler", "--filter", "--seed",
-                                "--ao", "--ao-distance", "--aov", "--exposure", "--tonemap", "--json", "--view"}),
-            with_common_flags({"--no-shadows", "--quiet"}));
+  std::set<std::string> valued = render_valued_options();
+  valued.insert({"-o", "--width", "--height", "--builder", "--aov", "--exposure", "--tonemap", "--json"});
+  std::set<std::string> flags = render_flags();
+  flags.insert("--quiet");
+  Args args(argc, argv, 2, with_common_valued(valued), with_common_flags(flags));
   if (args.positional().size() > 1) throw Error("render takes at most one scene");
   std::string scene_path = args.positional().empty() ? "" : args.positional()[0];
   std::string output = args.value_or("-o", "out/render.png");
@@ -80,6 +74,7 @@ int run_render(int argc, char** argv) {
   std::filesystem::path path(output);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   if (png) write_png_rgba8(output, out.image.width, out.image.height, out.display);
+  else if (!aovs.empty() && is_exr_path(output)) write_layered_exr(output, out, aovs);
   else write_image(output, out.image);
   for (Aov aov : aovs) {
     std::string aov_path = aov_output_path(output, aov);
@@ -110,6 +105,8 @@ int run_render(int argc, char** argv) {
                         {"primary_rays", out.primary_rays()},
                         {"shadow_rays", out.shadow_rays()},
                         {"ao_rays", out.ao_rays()},
+                        {"bounce_rays", out.bounce_rays()},
+                        {"integrator", integrator_name(settings.integrator)},
                         {"mrays", mrays},
                         {"nodes_per_ray", nodes_per_ray},
                         {"tris_per_ray", tris_per_ray},
@@ -119,11 +116,12 @@ int run_render(int argc, char** argv) {
     if (!f) throw Error(*json_path + ": cannot write");
   }
   std::printf("%s: %ux%u, %u spp (%s, %s filter), %.0f ms render (%.1f ms GPU, %llu dispatches), "
-              "%.2f Mrays/s (%.2f M primary, %.2f M shadow, %.2f M AO rays), %.1f nodes and %.1f triangles per ray, "
+              "%.2f Mrays/s (%.2f M primary, %.2f M bounce, %.2f M shadow, %.2f M AO rays), %.1f nodes and %.1f triangles per ray, "
               "total %.1f ms\n",
               output.c_str(), settings.width, settings.height, settings.spp, sampler_name(settings.sampler).c_str(),
               filter_name(settings.filter).c_str(), render_ms, out.gpu_ms, (unsigned long long)out.dispatches,
-              mrays, out.primary_rays() / 1e6, out.shadow_rays() / 1e6, out.ao_rays() / 1e6, nodes_per_ray,
+              mrays, out.primary_rays() / 1e6, out.bounce_rays() / 1e6, out.shadow_rays() / 1e6, out.ao_rays() / 1e6,
+              nodes_per_ray,
               tris_per_ray, total.ms());
   return 0;
 }

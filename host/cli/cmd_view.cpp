@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/render_options.hpp"
 #include "interactive/view_script.hpp"
 #include "render/render_settings.hpp"
 #include "view/swapchain.hpp"
@@ -21,17 +22,12 @@ Opens a window that shows SCENE (.gltf/.glb, a procedural: spec, or the
 built-in Cornell box) refining while nothing changes; docs/viewer.md.
   --size WxH                 window size, pixels; the render follows it (512x512)
   --builder B                BVH builder (lbvh); switch live in the overlay
-  --sampler S                random, stratified, r2, sobol (sobol)
-  --filter F                 box, tent, gaussian (gaussian)
-  --spp N                    samples per pixel to accumulate, then stop (16, as vkrt render)
   --spp-per-frame N|auto     samples of every pixel per still frame, or as the budget allows (auto)
   --frame-ms MS              frame-time budget of auto and of the moving preview (33)
   --present fifo|mailbox|immediate   swapchain present mode (fifo)
-  --view MODE                shaded, base-colour, normals, primitive, depth, heat-nodes,
-                             heat-triangles, bvh-depth (shaded)
-  --seed N, --no-shadows, --ao N, --ao-distance D, --exposure STOPS, --tonemap clamp|reinhard
-                             as vkrt render (1, shadows on, 0, 0.2 x scene diagonal, 0, clamp)
-  --no-overlay               start with the overlay hidden (H toggles it)
+  --exposure STOPS, --tonemap clamp|reinhard   the display (0, clamp)
+render options, as vkrt render (--spp is the number of samples to accumulate, then stop):
+%s  --no-overlay               start with the overlay hidden (H toggles it)
 scripted runs:
   --frames N                 render N frames, then exit (until the window closes)
   --warmup N                 frames left out of the --json summary (10)
@@ -62,32 +58,24 @@ void parse_size(const std::string& size, uint32_t& w, uint32_t& h) {
 int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start) {
   for (int i = 2; i < argc; ++i)
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-      std::fputs(VIEW_HELP, stdout);
+      std::printf(VIEW_HELP, RENDER_OPTIONS_HELP);
       return 0;
     }
-  Args args(argc, argv, 2,
-            with_common_valued({"--size", "--builder", "--sampler", "--filter", "--spp", "--spp-per-frame",
-                                "--frame-ms", "--present", "--frames", "--warmup", "--screenshot", "--json",
-                                "--camera-path", "--script", "--view", "--ao", "--ao-distance", "--exposure",
-                                "--tonemap", "--seed"}),
-            with_common_flags({"--no-overlay", "--no-shadows", "--quiet"}));
+  std::set<std::string> valued = render_valued_options();
+  valued.insert({"--size", "--builder", "--spp-per-frame", "--frame-ms", "--present", "--frames", "--warmup",
+                 "--screenshot", "--json", "--camera-path", "--script", "--exposure", "--tonemap"});
+  std::set<std::string> flags = render_flags();
+  flags.insert({"--no-overlay", "--quiet"});
+  Args args(argc, argv, 2, with_common_valued(valued), with_common_flags(flags));
   if (args.positional().size() > 1) throw Error("view takes at most one scene");
   view::ViewerOptions o;
   o.start = start;
   o.scene = args.positional().empty() ? "" : args.positional()[0];
-  RenderSettings& s = o.settings;
-  o.width = s.width;
-  o.height = s.height;
+  o.settings = parse_render_settings(args);
+  o.width = o.settings.width;
+  o.height = o.settings.height;
   if (auto size = args.value("--size")) parse_size(*size, o.width, o.height);
   o.builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
-  s.sampler = parse_sampler(args.value_or("--sampler", sampler_name(s.sampler)));
-  s.filter = parse_filter(args.value_or("--filter", filter_name(s.filter)));
-  s.spp = args.uint_or("--spp", s.spp, 1, 1u << 20);
-  s.seed = args.uint_or("--seed", s.seed, 0, UINT32_MAX);
-  s.ao_samples = args.uint_or("--ao", s.ao_samples, 0, 1024);
-  s.ao_distance = args.float_or("--ao-distance", s.ao_distance, 1e-30f, 1e30f);
-  s.shadows = !args.flag("--no-shadows");
-  s.view_mode = parse_view_mode(args.value_or("--view", view_mode_name(s.view_mode)));
   std::string spf = args.value_or("--spp-per-frame", "auto");
   o.spp_per_frame = spf == "auto" ? 0 : args.uint_or("--spp-per-frame", 0, 1, 1024);
   o.target_frame_ms = args.float_or("--frame-ms", 33.0f, 1.0f, 10000.0f);

@@ -29,8 +29,10 @@ static_assert(sizeof(TraceStats) == 32);
 #include "render_push.h"
 namespace vkrt::gpu {
 static_assert(sizeof(AccumPixel) == 16);
-static_assert(sizeof(AovPixel) == 32 && offsetof(AovPixel, depth) == 16 && offsetof(AovPixel, v) == 28);
-static_assert(sizeof(RenderStats) == 48 && offsetof(RenderStats, stack_overflows) == 40);
+static_assert(sizeof(AovPixel) == 48 && offsetof(AovPixel, depth) == 16 && offsetof(AovPixel, v) == 28 &&
+              offsetof(AovPixel, albedo) == 32);
+static_assert(sizeof(RenderStats) == 64 && offsetof(RenderStats, stack_overflows) == 40 &&
+              offsetof(RenderStats, bounce_lo) == 48);
 static_assert(sizeof(RenderParams) == 224);
 static_assert(offsetof(RenderParams, cone_spread) == 144 && offsetof(RenderParams, light_count) == 160);
 static_assert(offsetof(RenderParams, env_scale) == 176 && offsetof(RenderParams, emitters) == 192 &&

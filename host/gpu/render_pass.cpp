@@ -97,6 +97,7 @@ RenderPlan plan_render(const gpu::RenderParams& p, uint64_t budget) {
 uint64_t RenderOutput::primary_rays() const { return uint64_t(stats.primary_hi) << 32 | stats.primary_lo; }
 uint64_t RenderOutput::shadow_rays() const { return uint64_t(stats.shadow_hi) << 32 | stats.shadow_lo; }
 uint64_t RenderOutput::ao_rays() const { return uint64_t(stats.ao_hi) << 32 | stats.ao_lo; }
+uint64_t RenderOutput::bounce_rays() const { return uint64_t(stats.bounce_hi) << 32 | stats.bounce_lo; }
 uint64_t RenderOutput::nodes_visited() const { return uint64_t(stats.nodes_hi) << 32 | stats.nodes_lo; }
 uint64_t RenderOutput::tris_tested() const { return uint64_t(stats.tris_hi) << 32 | stats.tris_lo; }
 
@@ -109,7 +110,8 @@ ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bo
   std::unique_ptr<ComputePipeline>& p = pipelines_[key];
   if (!p) {
     std::vector<VkDescriptorType> types(gpu::RENDER_BINDINGS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-    for (uint32_t b : {gpu::RENDER_BINDING_ACCUM, gpu::RENDER_BINDING_AOV_HIT, gpu::RENDER_BINDING_AOV_NORMAL})
+    for (uint32_t b : {gpu::RENDER_BINDING_ACCUM, gpu::RENDER_BINDING_AOV_HIT, gpu::RENDER_BINDING_AOV_NORMAL,
+                       gpu::RENDER_BINDING_AOV_ALBEDO})
       types[b] = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     SpecializationConstant constants[] = {{gpu::RENDER_SPEC_TRACK_DEPTH, track_depth ? 1u : 0u},
                                           {gpu::RENDER_SPEC_FEATURES, features},
@@ -144,7 +146,7 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
                                    &b.params_,         &shading.normals,      &shading.tangents,     &shading.texcoords,
                                    &shading.colors,    &shading.textures,     &shading.texels,       &shading.lights,
                                    &shading.emitters,  &shading.emitter_table, &shading.env_texels,  &shading.env_marginal,
-                                   &shading.env_conditional};
+                                   &shading.env_conditional, &target.aov_albedo()};
   CHECK(bindings.size() == gpu::RENDER_BINDINGS);
   b.set_ = pipeline(b.features_, gpu::INTEGRATOR_DIRECT, false).bind(std::span<const Binding>(bindings));
   return b;

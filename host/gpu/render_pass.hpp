@@ -88,7 +88,8 @@ struct RenderOutput {
   uint64_t primary_rays() const;
   uint64_t shadow_rays() const;
   uint64_t ao_rays() const;
-  uint64_t rays() const { return primary_rays() + shadow_rays() + ao_rays(); }
+  uint64_t bounce_rays() const;  // continuation rays after the camera ray
+  uint64_t rays() const { return primary_rays() + shadow_rays() + ao_rays() + bounce_rays(); }
   uint64_t nodes_visited() const;
   uint64_t tris_tested() const;
 };

@@ -18,6 +18,7 @@ RenderTarget::RenderTarget(Context& context, uint32_t width, uint32_t height, bo
   accum_ = Image2D(context, width, height, VK_FORMAT_R32G32B32A32_SFLOAT, TARGET_USAGE, name + " accumulation");
   aov_hit_ = Image2D(context, aw, ah, VK_FORMAT_R32G32B32A32_UINT, TARGET_USAGE, name + " AOV hit");
   aov_normal_ = Image2D(context, aw, ah, VK_FORMAT_R32G32B32A32_UINT, TARGET_USAGE, name + " AOV normal");
+  aov_albedo_ = Image2D(context, aw, ah, VK_FORMAT_R32G32B32A32_SFLOAT, TARGET_USAGE, name + " AOV albedo");
   // The display image is also a blit source (the window) and may be
   // cleared. The display pass writes 8-bit codes through an R8G8B8A8_UINT
   // view (an integer store is exact; a float store to UNORM may round either way).
@@ -26,7 +27,7 @@ RenderTarget::RenderTarget(Context& context, uint32_t width, uint32_t height, bo
   stats_ = Buffer(context, sizeof(gpu::RenderStats), STORAGE_USAGE, MemoryKind::DeviceLocal);
   context.name_object(uint64_t(stats_.get()), VK_OBJECT_TYPE_BUFFER, name + " stats");
   context.submit_and_wait([&](VkCommandBuffer cmd) {
-    for (const Image2D* image : {&accum_, &aov_hit_, &aov_normal_, &display_})
+    for (const Image2D* image : {&accum_, &aov_hit_, &aov_normal_, &aov_albedo_, &display_})
       image_barrier(cmd, image->get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                     VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT |
@@ -71,6 +72,7 @@ std::vector<gpu::AovPixel> RenderTarget::download_aov(Context& context) const {
   CHECK_MSG(has_aovs_, "the render target has no AOVs");
   std::vector<glm::uvec4> hit = download_image<glm::uvec4>(context, aov_hit_);
   std::vector<glm::uvec4> normal = download_image<glm::uvec4>(context, aov_normal_);
+  std::vector<glm::vec4> albedo = download_image<glm::vec4>(context, aov_albedo_);
   std::vector<gpu::AovPixel> out(hit.size());
   for (size_t i = 0; i < hit.size(); ++i) {
     gpu::AovPixel& a = out[i];
@@ -80,6 +82,7 @@ std::vector<gpu::AovPixel> RenderTarget::download_aov(Context& context) const {
     a.prim = hit[i].y;
     a.u = glm::uintBitsToFloat(hit[i].z);
     a.v = glm::uintBitsToFloat(hit[i].w);
+    a.albedo = albedo[i];
   }
   return out;
 }

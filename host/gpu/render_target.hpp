@@ -3,6 +3,7 @@
 //   accum    rgba32f  per pixel the filter-weighted sums (rgb = sum w * value, a = sum w)
 //   aov_hit  rgba32ui per pixel the centre ray's t, primitive, u, v (as bits)
 //   aov_normal rgba32ui  its facing shading normal (bits) and nodes visited
+//   aov_albedo rgba32f   its base colour
 //   display  rgba8    the display pass's output (the window's image, the PNG),
 //                     written as 8-bit codes through an R8G8B8A8_UINT view
 // The AOV images are 1 x 1 unless the target was made with AOVs.
@@ -30,6 +31,7 @@ class RenderTarget {
   const Image2D& accum() const { return accum_; }
   const Image2D& aov_hit() const { return aov_hit_; }
   const Image2D& aov_normal() const { return aov_normal_; }
+  const Image2D& aov_albedo() const { return aov_albedo_; }
   const Image2D& display() const { return display_; }
   const Buffer& stats() const { return stats_; }
 
@@ -52,7 +54,7 @@ class RenderTarget {
  private:
   uint32_t width_ = 0, height_ = 0;
   bool has_aovs_ = false;
-  Image2D accum_, aov_hit_, aov_normal_, display_;
+  Image2D accum_, aov_hit_, aov_normal_, aov_albedo_, display_;
   Buffer stats_;
 };
 

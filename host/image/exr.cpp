@@ -1,4 +1,6 @@
 // OpenEXR files through tinyexr (Debian's libtinyexr): RGBA float32.
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -26,6 +28,71 @@ void write_exr(const std::string& path, const Image& image) {
   // G, R), 32-bit float (save_as_fp16 = 0), ZIP compressed (none below 16x16).
   int code = SaveEXR(&image.pixels[0].x, int(image.width), int(image.height), 4, 0, path.c_str(), &err);
   if (code != TINYEXR_SUCCESS) fail(path, "cannot write EXR", code, err);
+}
+
+void write_exr_channels(const std::string& path, uint32_t width, uint32_t height, std::vector<ExrChannel> channels) {
+  const size_t pixels = size_t(width) * height;
+  if (pixels == 0 || channels.empty()) throw Error(path + ": cannot write an empty image as EXR");
+  for (const ExrChannel& c : channels) {
+    CHECK_MSG(c.values.size() == pixels, "EXR channel " + c.name + " has the wrong size");
+    if (c.name.empty() || c.name.size() > 255) throw Error(path + ": bad EXR channel name '" + c.name + "'");
+  }
+  // EXR lists channels sorted by name (readers expect it).
+  std::sort(channels.begin(), channels.end(), [](const ExrChannel& a, const ExrChannel& b) { return a.name < b.name; });
+  EXRHeader header;
+  InitEXRHeader(&header);
+  EXRImage image;
+  InitEXRImage(&image);
+  std::vector<EXRChannelInfo> infos(channels.size());
+  std::vector<int> types(channels.size(), TINYEXR_PIXELTYPE_FLOAT);
+  std::vector<unsigned char*> planes;
+  for (size_t i = 0; i < channels.size(); ++i) {
+    std::snprintf(infos[i].name, sizeof infos[i].name, "%s", channels[i].name.c_str());
+    planes.push_back(reinterpret_cast<unsigned char*>(channels[i].values.data()));
+  }
+  header.num_channels = int(channels.size());
+  header.channels = infos.data();
+  header.pixel_types = types.data();
+  header.requested_pixel_types = types.data();
+  header.compression_type = width >= 16 && height >= 16 ? TINYEXR_COMPRESSIONTYPE_ZIP : TINYEXR_COMPRESSIONTYPE_NONE;
+  image.num_channels = int(channels.size());
+  image.images = planes.data();
+  image.width = int(width);
+  image.height = int(height);
+  const char* err = nullptr;
+  int code = SaveEXRImageToFile(&image, &header, path.c_str(), &err);
+  if (code != TINYEXR_SUCCESS) fail(path, "cannot write EXR", code, err);
+}
+
+std::map<std::string, std::vector<float>> read_exr_channels(const std::string& path, uint32_t& width,
+                                                            uint32_t& height) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+  EXRVersion version;
+  if (ParseEXRVersionFromFile(&version, path.c_str()) != TINYEXR_SUCCESS) throw Error(path + ": not an EXR file");
+  EXRHeader header;
+  InitEXRHeader(&header);
+  const char* err = nullptr;
+  int code = ParseEXRHeaderFromFile(&header, &version, path.c_str(), &err);
+  if (code != TINYEXR_SUCCESS) fail(path, "cannot read EXR", code, err);
+  for (int i = 0; i < header.num_channels; ++i) header.requested_pixel_types[i] = TINYEXR_PIXELTYPE_FLOAT;
+  EXRImage image;
+  InitEXRImage(&image);
+  code = LoadEXRImageFromFile(&image, &header, path.c_str(), &err);
+  if (code != TINYEXR_SUCCESS) {
+    FreeEXRHeader(&header);
+    fail(path, "cannot read EXR", code, err);
+  }
+  width = uint32_t(image.width);
+  height = uint32_t(image.height);
+  std::map<std::string, std::vector<float>> out;
+  const size_t pixels = size_t(image.width) * image.height;
+  for (int i = 0; i < header.num_channels; ++i) {
+    const float* p = reinterpret_cast<const float*>(image.images ? image.images[i] : nullptr);
+    if (p) out[header.channels[i].name].assign(p, p + pixels);
+  }
+  FreeEXRImage(&image);
+  FreeEXRHeader(&header);
+  return out;
 }
 
 Image read_exr(const std::string& path) {

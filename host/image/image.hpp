@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,17 @@ Image read_pfm(const std::string& path);
 void write_exr(const std::string& path, const Image& image);
 // Reads RGB(A), grey or alpha-only EXR files (tinyexr's LoadEXR), as float.
 Image read_exr(const std::string& path);
+
+// A multi-channel EXR (layers as compositing tools name them: "R", "G",
+// "B", "A" for the beauty image, "layer.X" for the others), 32-bit float,
+// channels sorted by name as the format wants; one value per pixel, row-major.
+struct ExrChannel {
+  std::string name;
+  std::vector<float> values;
+};
+void write_exr_channels(const std::string& path, uint32_t width, uint32_t height, std::vector<ExrChannel> channels);
+// Every channel of a scanline EXR file, by name.
+std::map<std::string, std::vector<float>> read_exr_channels(const std::string& path, uint32_t& width, uint32_t& height);
 
 // Radiance .hdr (RGBE, "#?RADIANCE" or "#?RGBE" header, -Y H +X W
 // orientation, flat or RLE scanlines) via stb_image's stbi_loadf: linear

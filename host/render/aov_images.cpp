@@ -13,7 +13,8 @@ std::vector<Aov> parse_aovs(const std::string& list) {
     else if (name == "normal") out.push_back(Aov::Normal);
     else if (name == "primid") out.push_back(Aov::PrimId);
     else if (name == "heat") out.push_back(Aov::Heat);
-    else throw Error("unknown AOV '" + name + "' (depth, normal, primid, heat)");
+    else if (name == "albedo") out.push_back(Aov::Albedo);
+    else throw Error("unknown AOV '" + name + "' (depth, normal, primid, heat, albedo)");
   }
   return out;
 }
@@ -24,6 +25,7 @@ std::string aov_name(Aov aov) {
     case Aov::Normal: return "normal";
     case Aov::PrimId: return "primid";
     case Aov::Heat: return "heat";
+    case Aov::Albedo: return "albedo";
   }
   return "?";
 }
@@ -49,6 +51,7 @@ Image aov_image(const RenderOutput& out, Aov aov) {
       case Aov::Normal: c = glm::vec3(a.normal); break;
       case Aov::PrimId: c = glm::vec3(a.prim == gpu::HIT_NONE ? -1.0f : float(a.prim)); break;
       case Aov::Heat: c = glm::vec3(float(glm::floatBitsToUint(a.normal.w))); break;
+      case Aov::Albedo: c = glm::vec3(a.albedo); break;
     }
     img.pixels[i] = glm::vec4(c, 1.0f);
   }
@@ -56,5 +59,28 @@ Image aov_image(const RenderOutput& out, Aov aov) {
 }
 
 void write_aov_image(const std::string& path, const Image& image) { write_image(path, image); }
+
+void write_layered_exr(const std::string& path, const RenderOutput& out, const std::vector<Aov>& aovs) {
+  const Image& beauty = out.image;
+  auto channel = [&](const std::string& name, const Image& img, int c) {
+    ExrChannel ch{name, std::vector<float>(img.pixels.size())};
+    for (size_t i = 0; i < img.pixels.size(); ++i) ch.values[i] = img.pixels[i][c];
+    return ch;
+  };
+  std::vector<ExrChannel> channels = {channel("R", beauty, 0), channel("G", beauty, 1), channel("B", beauty, 2),
+                                      channel("A", beauty, 3)};
+  for (Aov aov : aovs) {
+    Image img = aov_image(out, aov);
+    std::string layer = aov_name(aov) + ".";
+    if (aov == Aov::Normal) {
+      for (int c = 0; c < 3; ++c) channels.push_back(channel(layer + "XYZ"[c], img, c));
+    } else if (aov == Aov::Albedo) {
+      for (int c = 0; c < 3; ++c) channels.push_back(channel(layer + "RGB"[c], img, c));
+    } else {
+      channels.push_back(channel(layer + "Y", img, 0));
+    }
+  }
+  write_exr_channels(path, beauty.width, beauty.height, std::move(channels));
+}
 
 }  // namespace vkrt

@@ -56,7 +56,7 @@ class SampleShader {
     const uint32_t seed = sample_seed(pixel, k);
     const bool path = p_.integrator == INTEGRATOR_PATH;
     const uint32_t bounces = path ? p_.max_bounces : 1u;
-    const bool ambient_sky = !path && p_.default_light != 0u;
+    const bool ambient_sky = !path && has(RENDER_FEATURE_DEFAULT_LIGHT);
     const bool env_lights = has(RENDER_FEATURE_ENVIRONMENT) && !ambient_sky;
     const uint32_t dims = RENDER_DIMS_PER_BOUNCE + (ambient_sky ? p_.ao_samples : 0u);
     const EnvironmentMap& env = data_.lighting.environment;
@@ -117,7 +117,7 @@ class SampleShader {
           radiance += beta * f * li.irradiance * visibility(p, li.wi, li.distance, ray_seed(seed, depth, 16u + i));
         }
       }
-      if (p_.default_light != 0u) {
+      if (has(RENDER_FEATURE_DEFAULT_LIGHT)) {
         glm::vec3 l(p_.light_dir);
         if (glm::dot(ng, l) > 0.0f) {
           glm::vec3 f = bsdf_eval(bsdf, wo, to_local(frame, l));

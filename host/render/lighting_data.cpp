@@ -65,6 +65,7 @@ LightingData make_lighting_data(const Scene& scene, const RenderSettings& settin
   } else {
     out.environment = make_environment(constant_sky(glm::vec3(0.0f)), "no environment");
   }
+  if (info.default_light) info.features |= gpu::RENDER_FEATURE_DEFAULT_LIGHT;
   info.environment = out.environment.info;
   if (info.environment.power > 0.0f) info.features |= gpu::RENDER_FEATURE_ENVIRONMENT;
   return out;

@@ -42,6 +42,11 @@ bool is_png_path(const std::string& path) {
   return extension(path) == ".png";
 }
 
+bool is_exr_path(const std::string& path) {
+  check_image_path(path);
+  return extension(path) == ".exr";
+}
+
 gpu::DisplayPush tone_map_push(const ToneMap& tone) {
   gpu::DisplayPush push{};
   push.mode = gpu::DISPLAY_TONE_MAPPED;

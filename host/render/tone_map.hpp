@@ -32,5 +32,6 @@ void check_image_path(const std::string& path);
 // True for a .png path (the display pass's 8-bit output), false for the
 // float files (.exr, .pfm: the linear colours as rendered).
 bool is_png_path(const std::string& path);
+bool is_exr_path(const std::string& path);
 
 }  // namespace vkrt

@@ -49,7 +49,7 @@ bool FrameSlot::finish(FrameRecord& out) {
     std::memcpy(&stats, stats_copy_.mapped(), sizeof stats);
     auto u64 = [](uint32_t lo, uint32_t hi) { return uint64_t(hi) << 32 | lo; };
     record_.rays = u64(stats.primary_lo, stats.primary_hi) + u64(stats.shadow_lo, stats.shadow_hi) +
-                   u64(stats.ao_lo, stats.ao_hi);
+                   u64(stats.ao_lo, stats.ao_hi) + u64(stats.bounce_lo, stats.bounce_hi);
     record_.max_count = stats.max_count;
   }
   out = record_;

@@ -50,14 +50,15 @@ vec3 integrate(Ray ray, uvec2 pixel, uint k) {
   uint bounces = INTEGRATOR == INTEGRATOR_PATH ? params.max_bounces : 1u;
   // The direct integrator shades the default light's sky as an ambient
   // term, not as an environment to sample.
-  bool ambient_sky = INTEGRATOR == INTEGRATOR_DIRECT && params.default_light != 0u;
-  bool env_lights = HAS_ENVIRONMENT && !ambient_sky;
+  const bool ambient_sky = INTEGRATOR == INTEGRATOR_DIRECT && HAS_DEFAULT_LIGHT;
+  const bool env_lights = HAS_ENVIRONMENT && !ambient_sky;
   uint dims = RENDER_DIMS_PER_BOUNCE + (ambient_sky ? params.ao_samples : 0u);
   vec3 radiance = vec3(0.0), beta = vec3(1.0);
   float bsdf_pdf_in = 0.0;  // the pdf of the BSDF sample that made `ray`; 0 for the camera ray
   float cone = 0.0;         // the ray cone's width at its origin
   for (uint depth = 0u;; ++depth) {
     vec3 dir = ray.dir_tmax.xyz;
+    if (depth > 0u) g_bounce++;
     TraversalResult r = trace_counted(ray, false, ray_seed(seed, depth, 0u));
     if (r.hit.prim == HIT_NONE) {
       if (depth == 0u && params.env_visible == 0u) {
@@ -93,6 +94,12 @@ vec3 integrate(Ray ray, uvec2 pixel, uint k) {
     vec3 wo = to_local(frame, wo_world);
     BsdfInput bsdf = BsdfInput(s.base.rgb, s.metallic, s.roughness);
     uint d0 = 1u + depth * dims;
+    // The default light's, the emissive triangle's and the environment's
+    // shadow rays are traced together at the end (one traversal in the
+    // code instead of three: the driver inlines every call).
+    vec3 shadow_dir[3], shadow_light[3];
+    float shadow_distance[3];
+    uint shadow_role[3], shadows = 0u;
 
     // Punctual lights (the default light among them): every one, shadowed.
     if (HAS_PUNCTUAL) {
@@ -110,12 +117,16 @@ vec3 integrate(Ray ray, uvec2 pixel, uint k) {
     // renderer; and, for the direct integrator, the ambient term of its sky
     // on the base colour, with AO rays when asked for (the path integrator
     // has the sky as a constant environment instead).
-    if (params.default_light != 0u) {
+    if (HAS_DEFAULT_LIGHT) {
       vec3 l = params.light_dir.xyz;
       if (dot(ng, l) > 0.0) {
         vec3 f = bsdf_eval(bsdf, wo, to_local(frame, l));
-        if (f != vec3(0.0))
-          radiance += beta * f * (BSDF_PI * (1.0 - params.light_dir.w)) * visibility(p, l, 1.0 / 0.0, ray_seed(seed, depth, 1u));
+        if (f != vec3(0.0)) {
+          shadow_dir[shadows] = l;
+          shadow_distance[shadows] = 1.0 / 0.0;
+          shadow_light[shadows] = beta * f * (BSDF_PI * (1.0 - params.light_dir.w));
+          shadow_role[shadows++] = 1u;
+        }
       }
     }
     if (ambient_sky) {
@@ -159,8 +170,10 @@ vec3 integrate(Ray ray, uvec2 pixel, uint k) {
           vec3 q_off = offset_ray(q, dot(lw, wi) < 0.0 ? normalize(lw) : -normalize(lw));
           vec3 to_q = q_off - p;
           float w = power_heuristic(light_pdf, bsdf_pdf(bsdf, wo, to_local(frame, wi)));
-          radiance += beta * f * emission_at(prim, b) * (w / light_pdf) *
-                      visibility(p, normalize(to_q), length(to_q), ray_seed(seed, depth, 2u));
+          shadow_dir[shadows] = normalize(to_q);
+          shadow_distance[shadows] = length(to_q);
+          shadow_light[shadows] = beta * f * emission_at(prim, b) * (w / light_pdf);
+          shadow_role[shadows++] = 2u;
         }
       }
     }
@@ -171,11 +184,15 @@ vec3 integrate(Ray ray, uvec2 pixel, uint k) {
         vec3 f = bsdf_eval(bsdf, wo, to_local(frame, es.dir));
         if (f != vec3(0.0)) {
           float w = power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, to_local(frame, es.dir)));
-          radiance += beta * f * env_texels[es.texel].rgb * params.env_scale.rgb * (w / es.pdf) *
-                      visibility(p, es.dir, 1.0 / 0.0, ray_seed(seed, depth, 4u));
+          shadow_dir[shadows] = es.dir;
+          shadow_distance[shadows] = 1.0 / 0.0;
+          shadow_light[shadows] = beta * f * env_texels[es.texel].rgb * params.env_scale.rgb * (w / es.pdf);
+          shadow_role[shadows++] = 4u;
         }
       }
     }
+    for (uint i = 0u; i < shadows; ++i)
+      radiance += shadow_light[i] * visibility(p, shadow_dir[i], shadow_distance[i], ray_seed(seed, depth, shadow_role[i]));
     // The BSDF sample: the next ray. On the last bounce it only looks for
     // emitters and the environment: without either it is not traced.
     if (depth + 1u == bounces && !HAS_EMISSION && !env_lights) break;

@@ -32,6 +32,7 @@ layout(std430, binding = RENDER_BINDING_MATERIALS) readonly buffer Materials { G
 layout(binding = RENDER_BINDING_ACCUM, rgba32f) uniform image2D accum;
 layout(binding = RENDER_BINDING_AOV_HIT, rgba32ui) uniform writeonly uimage2D aov_hit;
 layout(binding = RENDER_BINDING_AOV_NORMAL, rgba32ui) uniform writeonly uimage2D aov_normal;
+layout(binding = RENDER_BINDING_AOV_ALBEDO, rgba32f) uniform writeonly image2D aov_albedo;
 layout(std430, binding = RENDER_BINDING_STATS) buffer Stats { RenderStats stats; };
 layout(std430, binding = RENDER_BINDING_PARAMS) readonly buffer Params { RenderParams params; };
 layout(std430, binding = RENDER_BINDING_NORMALS) readonly buffer Normals { vec4 normals[]; };
@@ -63,6 +64,7 @@ const bool HAS_EMISSION = (FEATURES & RENDER_FEATURE_EMISSION) != 0u;
 const bool HAS_PUNCTUAL = (FEATURES & RENDER_FEATURE_PUNCTUAL) != 0u;
 const bool HAS_AREA_LIGHTS = (FEATURES & RENDER_FEATURE_AREA_LIGHTS) != 0u;
 const bool HAS_ENVIRONMENT = (FEATURES & RENDER_FEATURE_ENVIRONMENT) != 0u;
+const bool HAS_DEFAULT_LIGHT = (FEATURES & RENDER_FEATURE_DEFAULT_LIGHT) != 0u;
 #define TRAVERSE_TRACK_DEPTH TRACK_HIT_DEPTH
 #define TRAVERSE_ALPHA_TEST HAS_ALPHA
 
@@ -72,7 +74,7 @@ const bool HAS_ENVIRONMENT = (FEATURES & RENDER_FEATURE_ENVIRONMENT) != 0u;
 #include "surface.glsl"
 
 // Per-invocation counters, added to `stats` once at the end.
-uint g_nodes = 0u, g_tris = 0u, g_shadow = 0u, g_ao = 0u, g_overflows = 0u, g_max_count = 0u;
+uint g_nodes = 0u, g_tris = 0u, g_shadow = 0u, g_ao = 0u, g_bounce = 0u, g_overflows = 0u, g_max_count = 0u;
 
 TraversalResult trace_counted(Ray ray, bool any_hit, uint alpha_seed) {
   TraversalResult r = traverse(ray, params.node_count, any_hit, alpha_seed);
@@ -126,13 +128,16 @@ vec3 sample_value(Ray ray, uvec2 pixel, uint k) {
 void write_centre_aov(uvec2 pixel) {
   Ray ray = camera_ray(vec2(pixel) + 0.5);
   TraversalResult r = traverse(ray, params.node_count, false, sample_seed(pixel, 0xFFFFFFFFu));
-  vec3 normal = vec3(0.0);
+  vec3 normal = vec3(0.0), albedo = vec3(0.0);
   if (r.hit.prim != HIT_NONE) {
     GpuTriangle tri = triangles[r.leaf_slot];
     vec3 ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, ray.dir_tmax.xyz);
-    normal = surface_at(r.hit.prim, tri, r.hit.u, r.hit.v, ng, ray.dir_tmax.xyz,
-                        r.hit.t * length(ray.dir_tmax.xyz) * params.cone_spread).ns;
+    Surface s = surface_at(r.hit.prim, tri, r.hit.u, r.hit.v, ng, ray.dir_tmax.xyz,
+                           r.hit.t * length(ray.dir_tmax.xyz) * params.cone_spread);
+    normal = s.ns;
+    albedo = s.base.rgb;
   }
+  imageStore(aov_albedo, ivec2(pixel), vec4(albedo, 1.0));
   imageStore(aov_hit, ivec2(pixel),
              uvec4(floatBitsToUint(r.hit.t), r.hit.prim, floatBitsToUint(r.hit.u), floatBitsToUint(r.hit.v)));
   imageStore(aov_normal, ivec2(pixel), uvec4(floatBitsToUint(normal), r.nodes_visited));
@@ -141,10 +146,11 @@ void write_centre_aov(uvec2 pixel) {
 void record_stats(uint primary) {
   uint p = subgroupAdd(primary), s = subgroupAdd(g_shadow), a = subgroupAdd(g_ao);
   uint n = subgroupAdd(g_nodes), t = subgroupAdd(g_tris), o = subgroupAdd(g_overflows);
-  uint m = subgroupMax(g_max_count);
+  uint m = subgroupMax(g_max_count), b = subgroupAdd(g_bounce);
   if (subgroupElect()) {
     ADD64(stats.primary_lo, stats.primary_hi, p);
     ADD64(stats.shadow_lo, stats.shadow_hi, s);
+    ADD64(stats.bounce_lo, stats.bounce_hi, b);
     ADD64(stats.ao_lo, stats.ao_hi, a);
     ADD64(stats.nodes_lo, stats.nodes_hi, n);
     ADD64(stats.tris_lo, stats.tris_hi, t);

@@ -39,7 +39,8 @@ VKRT_CONST(uint, RENDER_BINDING_EMITTER_TABLE, 17u);  // LightAliasEntry[] (ligh
 VKRT_CONST(uint, RENDER_BINDING_ENV_TEXELS, 18u);     // vec4[] (environment.h)
 VKRT_CONST(uint, RENDER_BINDING_ENV_MARGINAL, 19u);   // float[]
 VKRT_CONST(uint, RENDER_BINDING_ENV_CONDITIONAL, 20u);  // float[]
-VKRT_CONST(uint, RENDER_BINDINGS, 21u);
+VKRT_CONST(uint, RENDER_BINDING_AOV_ALBEDO, 21u);  // image rgba32f: base colour of the centre hit
+VKRT_CONST(uint, RENDER_BINDINGS, 22u);
 
 // Specialization constants: ids, and the feature bits of
 // RENDER_SPEC_FEATURES. A scene compiles in only what it has
@@ -57,6 +58,7 @@ VKRT_CONST(uint, RENDER_FEATURE_EMISSION, 32u);    // emissive materials
 VKRT_CONST(uint, RENDER_FEATURE_PUNCTUAL, 64u);    // punctual lights (the file's, or the default light)
 VKRT_CONST(uint, RENDER_FEATURE_AREA_LIGHTS, 128u);  // emissive triangles sampled by next-event estimation
 VKRT_CONST(uint, RENDER_FEATURE_ENVIRONMENT, 256u);  // an environment (map or constant sky) that lights the scene
+VKRT_CONST(uint, RENDER_FEATURE_DEFAULT_LIGHT, 512u);  // the file has no light: the default light (default_light)
 
 // The integrators (render/integrators in docs/rendering.md): `direct`
 // gathers emission, every punctual light, one emissive-triangle sample and
@@ -103,6 +105,7 @@ struct AovPixel {
   uint prim;    // HIT_NONE on a miss
   float u;
   float v;
+  vec4 albedo;  // rgb = the surface's base colour (factor x texture x COLOR_0; 0 on a miss), a = 1
 };
 
 // Counters over the whole render, 64-bit as lo/hi pairs.
@@ -114,6 +117,8 @@ struct RenderStats {
   uint tris_lo, tris_hi;
   uint stack_overflows;
   uint max_count;  // heat views: the most nodes (or triangles) a camera ray needed
+  uint bounce_lo, bounce_hi;  // continuation rays after the camera ray (BSDF samples)
+  uint pad0, pad1;
 };
 
 // What stays fixed during a render (a one-element storage buffer).

@@ -1,0 +1,66 @@
+#include "cli/render_options.hpp"
+
+#include <cstdio>
+
+#include "check.hpp"
+
+namespace vkrt::cli {
+
+const char* const RENDER_OPTIONS_HELP =
+    R"(  --spp N                    samples per pixel (16)
+  --sampler S                random, stratified, r2, sobol (sobol)
+  --filter F                 box, tent, gaussian (gaussian)
+  --seed N                   the samplers' seed (1)
+  --integrator I             direct, path (direct)
+  --bounces N                path: bounces after the camera ray (8)
+  --rr-depth N               path: Russian roulette from this bounce on (3)
+  --env FILE                 environment map, equirectangular .exr/.hdr/.pfm, lights the scene and is seen
+  --sky R,G,B                a constant sky of this radiance instead
+  --env-strength S           multiplies the environment or sky (1)
+  --no-shadows               no shadow rays
+  --ao N, --ao-distance D    the default light's ambient occlusion rays and their length (0, 0.2 x diagonal)
+  --view MODE                shaded, base-colour, normals, primitive, depth, heat-nodes, heat-triangles,
+                             bvh-depth (shaded)
+)";
+
+std::set<std::string> render_valued_options() {
+  return {"--sampler", "--filter", "--spp", "--seed", "--ao", "--ao-distance", "--view", "--integrator",
+          "--bounces", "--rr-depth", "--env", "--sky", "--env-strength"};
+}
+
+std::set<std::string> render_flags() { return {"--no-shadows"}; }
+
+namespace {
+
+glm::vec3 parse_colour(const std::string& option, const std::string& value) {
+  float r = 0, g = 0, b = 0;
+  char rest = 0;
+  if (std::sscanf(value.c_str(), "%f,%f,%f%c", &r, &g, &b, &rest) != 3 || !std::isfinite(r) || !std::isfinite(g) ||
+      !std::isfinite(b) || r < 0 || g < 0 || b < 0)
+    throw Error(option + " must be R,G,B with three non-negative numbers, got '" + value + "'");
+  return {r, g, b};
+}
+
+}  // namespace
+
+RenderSettings parse_render_settings(const Args& args) {
+  RenderSettings s;
+  s.spp = args.uint_or("--spp", s.spp, 1, 1u << 20);
+  s.sampler = parse_sampler(args.value_or("--sampler", sampler_name(s.sampler)));
+  s.filter = parse_filter(args.value_or("--filter", filter_name(s.filter)));
+  s.seed = args.uint_or("--seed", s.seed, 0, UINT32_MAX);
+  s.ao_samples = args.uint_or("--ao", s.ao_samples, 0, 1024);
+  s.ao_distance = args.float_or("--ao-distance", s.ao_distance, 1e-30f, 1e30f);  // absent: 0, the default distance
+  s.shadows = !args.flag("--no-shadows");
+  s.view_mode = parse_view_mode(args.value_or("--view", view_mode_name(s.view_mode)));
+  s.integrator = parse_integrator(args.value_or("--integrator", integrator_name(s.integrator)));
+  s.max_bounces = args.uint_or("--bounces", s.max_bounces, 0, 1024);
+  s.rr_depth = args.uint_or("--rr-depth", s.rr_depth, 0, 1024);
+  s.lighting.environment = args.value_or("--env", "");
+  if (auto sky = args.value("--sky")) s.lighting.sky = parse_colour("--sky", *sky);
+  if (!s.lighting.environment.empty() && s.lighting.sky.x >= 0.0f) throw Error("--env and --sky exclude each other");
+  s.lighting.env_strength = args.float_or("--env-strength", s.lighting.env_strength, 0.0f, 1e30f);
+  return s;
+}
+
+}  // namespace vkrt::cli

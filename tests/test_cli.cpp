@@ -92,6 +92,18 @@ TEST(Cli, RenderWritesFloatImageAndAovs) {
     if (hit) EXPECT_NEAR(glm::length(glm::vec3(normal.pixels[i])), 1.0f, 1e-4f);
   }
   EXPECT_GT(hits, prim.pixels.size() / 2);
+  // The .exr also holds every AOV as a layer, with the separate files' values.
+  uint32_t w = 0, h = 0;
+  auto layers = read_exr_channels(exr, w, h);
+  for (const char* name : {"R", "G", "B", "A", "depth.Y", "normal.X", "normal.Y", "normal.Z", "primid.Y", "heat.Y"})
+    ASSERT_TRUE(layers.count(name)) << name;
+  EXPECT_EQ(layers.size(), 10u);
+  for (size_t i = 0; i < colour.pixels.size(); ++i) {
+    ASSERT_EQ(layers["R"][i], colour.pixels[i].x);
+    ASSERT_EQ(layers["normal.Y"][i], normal.pixels[i].y);
+    ASSERT_EQ(layers["primid.Y"][i], prim.pixels[i].x);
+    if (std::isfinite(depth.pixels[i].x)) ASSERT_EQ(layers["depth.Y"][i], depth.pixels[i].x);
+  }
   std::ifstream in(json);
   nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["spp"], 4);
@@ -103,7 +115,7 @@ TEST(Cli, RenderWritesFloatImageAndAovs) {
   RunResult bad = run_vkrt("render --sampler halton");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.output.find("unknown sampler 'halton'"), std::string::npos) << bad.output;
-  EXPECT_EQ(run_vkrt("render --aov albedo").exit_code, 1);
+  EXPECT_EQ(run_vkrt("render --aov bogus").exit_code, 1);
   EXPECT_EQ(run_vkrt("render -o x.jpg").exit_code, 1);
   EXPECT_EQ(run_vkrt("render --spp 0").exit_code, 1);
 }

@@ -172,6 +172,7 @@ TEST(Viewer, EveryViewModeAndControlRunsCleanly) {
                      "8 view bvh-depth\n9 view heat-nodes\n12 screenshot " + heat + "\n"
                      "12 view shaded\n13 sampler random\n14 sampler r2\n15 filter tent\n16 shadows off\n"
                      "17 ao 2\n18 ao-distance 0.5\n19 exposure 1.5\n20 spp-per-frame auto\n21 key h\n22 key h\n"
+                     "22 integrator path\n23 bounces 3\n24 integrator direct\n"
                      "23 orbit 0.4 0.2\n24 zoom 2\n25 pan 0.1 0.1\n26 key f\n27 key r\n28 builder median-spatial\n"
                      "30 key p\n");
   auto v = test::run_vkrt_windowed("view --size 64x48 --frames 34 --spp-per-frame 1 --script " + script, dir);

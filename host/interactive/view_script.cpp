@@ -22,7 +22,8 @@ const std::map<std::string, size_t>& action_arity() {
       {"resize", 2},      {"minimise", 0},    {"restore", 0}, {"builder", 1},     {"sampler", 1},
       {"filter", 1},      {"view", 1},        {"spp-per-frame", 1}, {"shadows", 1}, {"ao", 1},
       {"ao-distance", 1}, {"exposure", 1},    {"load", 1},    {"screenshot", 1},  {"window-screenshot", 1},
-      {"key", 1},         {"orbit", 2},       {"zoom", 1},    {"pan", 2}};
+      {"key", 1},         {"orbit", 2},       {"zoom", 1},    {"pan", 2},         {"integrator", 1},
+      {"bounces", 1}};
   return arity;
 }
 
@@ -60,6 +61,8 @@ std::string argument_problem(const ViewAction& a) {
   if (a.name == "sampler") return named(parse_sampler);
   if (a.name == "filter") return named(parse_filter);
   if (a.name == "view") return named(parse_view_mode);
+  if (a.name == "integrator") return named(parse_integrator);
+  if (a.name == "bounces") return number(0, 0, 1024, true);
   if (a.name == "spp-per-frame") return v[0] == "auto" ? "" : number(0, 1, 1024, true);
   if (a.name == "shadows") return v[0] == "on" || v[0] == "off" ? "" : "'" + v[0] + "' is not on or off";
   if (a.name == "ao") return number(0, 0, 1024, true);

@@ -10,6 +10,7 @@
 //   restore             restore it
 //   builder NAME        switch the BVH builder (rebuilds; the old BVH renders meanwhile)
 //   sampler NAME | filter NAME | view MODE | spp-per-frame N|auto
+//   integrator direct|path | bounces N
 //   shadows on|off | ao N | ao-distance D | exposure STOPS
 //   load PATH           load a scene, as dropping the file onto the window
 //   screenshot PATH     write the accumulated image (PNG)

@@ -107,6 +107,11 @@ void controls_section(ViewerControls& c, const ViewerReadout& r, PanelRequests& 
     c.builder = builders[b];
   if (!r.busy.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s", r.busy.c_str());
   choice("view", c.render.view_mode, gpu::VIEW_MODE_COUNT, view_mode_name);
+  choice("integrator", c.render.integrator, gpu::INTEGRATOR_PATH + 1, integrator_name);
+  if (c.render.integrator == gpu::INTEGRATOR_PATH) {
+    int bounces = int(c.render.max_bounces);
+    if (ImGui::SliderInt("bounces", &bounces, 1, 32)) c.render.max_bounces = uint32_t(bounces);
+  }
   choice("sampler", c.render.sampler, gpu::SAMPLER_SOBOL + 1, sampler_name);
   choice("filter", c.render.filter, gpu::FILTER_GAUSSIAN + 1, filter_name);
   int spf = int(c.spp_per_frame);

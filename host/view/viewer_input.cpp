@@ -69,6 +69,8 @@ void Viewer::apply_action(const ViewAction& a) {
   else if (a.name == "sampler") controls_.render.sampler = parse_sampler(a.args[0]);
   else if (a.name == "filter") controls_.render.filter = parse_filter(a.args[0]);
   else if (a.name == "view") controls_.render.view_mode = parse_view_mode(a.args[0]);
+  else if (a.name == "integrator") controls_.render.integrator = parse_integrator(a.args[0]);
+  else if (a.name == "bounces") controls_.render.max_bounces = uint32_t(number(0));
   else if (a.name == "spp-per-frame") controls_.spp_per_frame = a.args[0] == "auto" ? 0 : uint32_t(number(0));
   else if (a.name == "shadows") controls_.render.shadows = a.args[0] == "on";
   else if (a.name == "ao") controls_.render.ao_samples = uint32_t(number(0));

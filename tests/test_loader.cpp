@@ -3,131 +3,13 @@
 // path), and topology, index, transform, attribute and material cases built
 // here as small .gltf files with base64 buffers.
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 
-#include <unistd.h>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
-#include "check.hpp"
-#include "scene/gltf_loader.hpp"
+#include "test_loader_doc.hpp"
 
 namespace {
 
-using json = nlohmann::json;
-namespace fs = std::filesystem;
-using glm::vec3;
-
-// ---- helpers ---------------------------------------------------------------
-
-std::string base64(const std::string& in) {
-  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < in.size(); i += 3) {
-    const size_t n = std::min<size_t>(3, in.size() - i);  // n bytes give n + 1 digits
-    uint32_t v = 0;
-    for (size_t k = 0; k < 3; ++k) v = v << 8 | (k < n ? uint8_t(in[i + k]) : 0u);
-    for (size_t k = 0; k < 4; ++k) out += k <= n ? abc[(v >> (18 - 6 * k)) & 63] : '=';
-  }
-  return out;
-}
-
-// A 2x1 RGB PNG: a red pixel, then a green one.
-const char* kPng2x1 =
-    "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAIAAAB7QOjdAAAAD0lEQVR4nGP4z8DA8J8BAAf/"
-    "Af8Bf4mnAAAAAElFTkSuQmCC";
-
-// A 1x1 grey-alpha PNG with 16-bit channels: grey 0x80ff, alpha 0xffff.
-const char* kPngGrey16 =
-    "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABEAQAAADljNBBAAAADUlEQVR4nGNo+P//PwAH/"
-    "wN+E3MBswAAAABJRU5ErkJggg==";
-
-// A glTF document under construction, with one buffer.
-struct Doc {
-  json j = {{"asset", {{"version", "2.0"}}}};
-  std::string bin;
-
-  int view(const void* data, size_t size, size_t stride = 0) {
-    while (bin.size() % 4) bin += '\0';
-    json v = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", size}};
-    if (stride) v["byteStride"] = stride;
-    bin.append(static_cast<const char*>(data), size);
-    return push("bufferViews", v);
-  }
-  int accessor(int view, int component, size_t count, const char* type, size_t offset = 0) {
-    return push("accessors", {{"bufferView", view}, {"componentType", component},
-                              {"count", count}, {"type", type}, {"byteOffset", offset}});
-  }
-  int positions(const std::vector<vec3>& p) {
-    return accessor(view(p.data(), p.size() * 12), 5126, p.size(), "VEC3");
-  }
-  template <class T>
-  int indices(const std::vector<T>& v) {
-    const int component = sizeof(T) == 1 ? 5121 : sizeof(T) == 2 ? 5123 : 5125;
-    return accessor(view(v.data(), v.size() * sizeof(T)), component, v.size(), "SCALAR");
-  }
-  int push(const char* key, const json& value) {
-    j[key].push_back(value);
-    return int(j[key].size()) - 1;
-  }
-  // One mesh of one primitive on one root node; returns the primitive.
-  json& triangle_mesh(int pos, int idx = -1, int mode = 4) {
-    json prim = {{"attributes", {{"POSITION", pos}}}, {"mode", mode}};
-    if (idx >= 0) prim["indices"] = idx;
-    const int mesh = push("meshes", {{"primitives", {prim}}});
-    j["scenes"] = {{{"nodes", {push("nodes", {{"mesh", mesh}})}}}};
-    return j["meshes"][mesh]["primitives"][0];
-  }
-  std::string text() {
-    json out = j;
-    if (!bin.empty())
-      out["buffers"] = {{{"byteLength", bin.size()},
-                         {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
-    return out.dump();
-  }
-};
-
-// Each test writes its files into its own temporary folder.
-class LoaderTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("vkrt_") + info->test_suite_name() + "_" +
-                                        info->name() + "_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& content) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << content;
-    return path;
-  }
-  vkrt::Scene load(Doc& d, const std::string& name = "scene.gltf") {
-    return vkrt::load_gltf(write(name, d.text()));
-  }
-  // Loading `path` throws one vkrt::Error that starts with the path and
-  // contains `word`.
-  static void expect_error(const std::string& path, const std::string& word) {
-    try {
-      vkrt::load_gltf(path);
-      ADD_FAILURE() << "no error loading " << path;
-    } catch (const vkrt::Error& e) {
-      const std::string m = e.what();
-      EXPECT_EQ(m.rfind(path + ": ", 0), 0u) << m;
-      EXPECT_NE(m.find(word), std::string::npos) << "'" << word << "' not in: " << m;
-    }
-  }
-  void expect_error(Doc& d, const std::string& word) { expect_error(write("bad.gltf", d.text()), word); }
-
-  fs::path dir_;
-};
-
-const std::vector<vec3> kTri = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+using namespace loader_test;
 
 // ---- the shared scenes against ../shared/scenes/manifest.json -------------
 
@@ -180,7 +62,16 @@ TEST_P(GltfSharedScene, MatchesManifest) {
   for (uint32_t m : s.material_ids) ASSERT_LT(m, s.materials.size());
   EXPECT_TRUE(s.normals.empty() || s.normals.size() == s.positions.size());
   EXPECT_TRUE(s.texcoords.empty() || s.texcoords.size() == s.positions.size());
+  EXPECT_TRUE(s.texcoords1.empty() || s.texcoords1.size() == s.positions.size());
+  EXPECT_TRUE(s.tangents.empty() || s.tangents.size() == s.positions.size());
+  EXPECT_TRUE(s.colors.empty() || s.colors.size() == s.positions.size());
   for (const auto& t : s.textures) EXPECT_EQ(t.rgba8.size(), size_t(t.width) * t.height * 4);
+  // The manifest's scenes use no glTF extension, no texture fails to decode.
+  EXPECT_TRUE(s.ignored_extensions.empty());
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+  for (const auto& t : s.tangents)  // unit with w = +-1, or zero (a material without a normal map)
+    ASSERT_TRUE(t == vec4(0.0f) || (std::abs(glm::length(vec3(t)) - 1.0f) < 1e-5f && std::abs(t.w) == 1.0f))
+        << t.x << " " << t.y << " " << t.z << " " << t.w;
 }
 
 INSTANTIATE_TEST_SUITE_P(Manifest, GltfSharedScene, ::testing::ValuesIn(shared_scenes()),
@@ -413,10 +304,13 @@ TEST_F(LoaderErrors, WrongAccessorType) {
   d.j["accessors"][0]["componentType"] = 5123;  // POSITION must be float
   expect_error(d, "wrong type: VEC3 of UNSIGNED_SHORT, expected VEC3 of FLOAT");
   d.j["accessors"][0]["componentType"] = 5126;
-  d.j["accessors"][0]["sparse"] = {{"count", 1},
-                                   {"indices", {{"bufferView", 0}, {"componentType", 5125}}},
-                                   {"values", {{"bufferView", 0}}}};
-  expect_error(d, "sparse accessors are not supported");
+  // glTF 2.0 core: UNSIGNED_BYTE texture coordinates must be normalized.
+  json& prim = d.j["meshes"][0]["primitives"][0];
+  prim["attributes"]["TEXCOORD_0"] = d.ints(std::vector<uint8_t>{0, 0, 255, 0, 0, 255}, kUByte, "VEC2", 2, false);
+  prim["material"] = 0;
+  d.j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", d.texture()}}}}}}};
+  expect_error(d, "wrong type: VEC2 of UNSIGNED_BYTE, expected VEC2 of FLOAT, normalized UNSIGNED_BYTE or "
+                  "normalized UNSIGNED_SHORT (KHR_mesh_quantization allows it");
 }
 
 // ---- geometry ---------------------------------------------------------------
@@ -616,7 +510,7 @@ TEST_F(LoaderGeometry, TextureToRgba8) {
   ASSERT_EQ(s.textures.size(), 1u);  // grey to RGB, 16 bits to 8 (the high byte)
   EXPECT_EQ(s.textures[0].rgba8, (std::vector<uint8_t>{128, 128, 128, 255}));
   EXPECT_EQ(s.textures[0].wrap_s, 10497);  // no sampler: REPEAT
-  EXPECT_TRUE(s.texcoords.empty());  // the primitive has no TEXCOORD_0
+  EXPECT_EQ(s.textures[0].mag_filter, -1);  // unset
 }
 
 TEST_F(LoaderGeometry, BinaryGlb) {

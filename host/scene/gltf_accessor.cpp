@@ -1,10 +1,14 @@
 // Bounds-checked accessor reads. glTF 2.0 references: §3.6.2 "Accessors",
-// §3.6.2.4 "Data Alignment" (byteStride), §3.6.1 "Buffers and Buffer Views".
+// §3.6.2.3 "Sparse Accessors", §3.6.2.4 "Data Alignment" (byteStride),
+// §3.6.1 "Buffers and Buffer Views", §3.11 "Animations" (the int-to-float
+// table for normalized components), KHR_mesh_quantization (component types).
 #include "scene/gltf_accessor.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
-#include <initializer_list>
+#include <limits>
+#include <type_traits>
 
 namespace vkrt::gltf {
 namespace {
@@ -69,39 +73,101 @@ const tinygltf::Accessor& find(const Source& src, int index, const std::string& 
   return src.model.accessors[size_t(index)];
 }
 
-void check_format(const Source& src, const tinygltf::Accessor& acc, int index,
-                  const std::string& role, int type, std::initializer_list<int> components,
-                  const char* expected) {
-  bool ok = acc.type == type;
-  bool component_ok = false;
-  for (int c : components) component_ok = component_ok || acc.componentType == c;
-  if (!ok || !component_ok)
-    src.fail(label(index, role) + " has the wrong type: " + type_name(acc.type) + " of " +
-             component_name(acc.componentType) + ", expected " + expected);
+// ---- formats: which (type, component type, normalized) each semantic allows
+
+// One allowed component type; `normalized` -1: either.
+struct Format {
+  int component;
+  int normalized;
+};
+constexpr int kEither = -1;
+constexpr int B = TINYGLTF_COMPONENT_TYPE_BYTE, UB = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+              S = TINYGLTF_COMPONENT_TYPE_SHORT, US = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+              F = TINYGLTF_COMPONENT_TYPE_FLOAT;
+
+struct Allowed {
+  std::vector<int> types;
+  std::vector<Format> core, quantized;  // quantized: added by KHR_mesh_quantization
+};
+
+Allowed allowed(Semantic s) {
+  const std::vector<Format> any8or16 = {{B, kEither}, {UB, kEither}, {S, kEither}, {US, kEither}};
+  const std::vector<Format> snorm = {{B, 1}, {S, 1}};
+  switch (s) {
+    case Semantic::Position: return {{TINYGLTF_TYPE_VEC3}, {{F, 0}}, any8or16};
+    case Semantic::Normal: return {{TINYGLTF_TYPE_VEC3}, {{F, 0}}, snorm};
+    case Semantic::Tangent: return {{TINYGLTF_TYPE_VEC4}, {{F, 0}}, snorm};
+    case Semantic::Texcoord: return {{TINYGLTF_TYPE_VEC2}, {{F, 0}, {UB, 1}, {US, 1}}, any8or16};
+    case Semantic::Color:
+      return {{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, {{F, 0}, {UB, 1}, {US, 1}}, {}};
+    case Semantic::TargetPosition: return {{TINYGLTF_TYPE_VEC3}, {{F, 0}}, {{B, kEither}, {S, kEither}}};
+    case Semantic::TargetNormal:
+    case Semantic::TargetTangent: return {{TINYGLTF_TYPE_VEC3}, {{F, 0}}, snorm};
+  }
+  return {};
 }
 
-// Checks that every element of the accessor lies inside its buffer view.
-Elements locate(const Source& src, const tinygltf::Accessor& acc, int index,
-                const std::string& role) {
-  const std::string what = label(index, role);
-  if (acc.sparse.isSparse) src.fail(what + " is sparse: sparse accessors are not supported");
-  if (acc.bufferView < 0)  // zeros unless sparse (§3.6.2): no geometry to read
-    src.fail(what + " has no buffer view: zero-filled accessors are not supported");
+std::string describe(const std::vector<int>& types, const std::vector<Format>& formats) {
+  std::string t;
+  for (int type : types) t += std::string(t.empty() ? "" : " or ") + type_name(type);
+  std::string c;
+  for (size_t i = 0; i < formats.size(); ++i) {
+    const Format& f = formats[i];
+    c += i == 0 ? "" : i + 1 == formats.size() ? " or " : ", ";
+    c += std::string(f.normalized == 1 ? "normalized " : "") + component_name(f.component);
+  }
+  return t + " of " + c;
+}
+
+bool matches(const std::vector<Format>& formats, const tinygltf::Accessor& acc) {
+  for (const Format& f : formats)
+    if (f.component == acc.componentType && (f.normalized == kEither || f.normalized == int(acc.normalized)))
+      return true;
+  return false;
+}
+
+void check_format(const Source& src, const tinygltf::Accessor& acc, int index,
+                  const std::string& role, Semantic semantic) {
+  const Allowed a = allowed(semantic);
+  const bool type_ok = std::find(a.types.begin(), a.types.end(), acc.type) != a.types.end();
+  if (type_ok && (matches(a.core, acc) || (src.mesh_quantization && matches(a.quantized, acc))))
+    return;
+  const bool integer = acc.componentType != F;
+  std::string got = std::string(type_name(acc.type)) + " of " +
+                    (integer && acc.normalized ? "normalized " : "") + component_name(acc.componentType);
+  std::vector<Format> expected = a.core;
+  if (src.mesh_quantization) expected.insert(expected.end(), a.quantized.begin(), a.quantized.end());
+  std::string message = label(index, role) + " has the wrong type: " + got + ", expected " +
+                        describe(a.types, expected);
+  if (!src.mesh_quantization && type_ok && matches(a.quantized, acc))
+    message += " (KHR_mesh_quantization allows it, but the file does not use that extension)";
+  src.fail(message);
+}
+
+// ---- locating bytes ----------------------------------------------------------
+
+size_t element_size(const tinygltf::Accessor& acc) {
+  return size_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType))) *
+         size_t(tinygltf::GetNumComponentsInType(uint32_t(acc.type)));
+}
+
+// Checks that every element of the accessor lies inside its buffer view;
+// no data for an accessor without one.
+Elements locate(const Source& src, const tinygltf::Accessor& acc, const std::string& what) {
+  Elements e{nullptr, element_size(acc), acc.count};
+  if (acc.bufferView < 0) return e;
   const ByteRange view = buffer_view_bytes(src, acc.bufferView, what);
-  const size_t element = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType))) *
-                         size_t(tinygltf::GetNumComponentsInType(uint32_t(acc.type)));
-  Elements e{view.data, element, acc.count};
   const size_t stride = src.model.bufferViews[size_t(acc.bufferView)].byteStride;
   if (stride != 0) {  // 0: tightly packed (§3.6.2.4)
-    if (stride < element)
+    if (stride < e.stride)
       src.fail(what + ": its buffer view " + std::to_string(acc.bufferView) + " has byteStride " +
-               std::to_string(stride) + ", less than the " + std::to_string(element) +
+               std::to_string(stride) + ", less than the " + std::to_string(e.stride) +
                "-byte elements");
     e.stride = stride;
   }
   if (acc.count == 0) return e;
   const u128 begin = acc.byteOffset;
-  const u128 end = begin + u128(e.stride) * (acc.count - 1) + element;
+  const u128 end = begin + u128(e.stride) * (acc.count - 1) + element_size(acc);
   if (end > view.size)
     src.fail(what + " reads bytes [" + to_string(begin) + ", " + to_string(end) +
              ") beyond its buffer view of " + std::to_string(view.size) + " bytes");
@@ -109,11 +175,130 @@ Elements locate(const Source& src, const tinygltf::Accessor& acc, int index,
   return e;
 }
 
+// `count` tightly packed elements of `size` bytes at `offset` of a sparse
+// buffer view (whose byteStride must be undefined).
+const uint8_t* sparse_bytes(const Source& src, int view, int offset, size_t count, size_t size,
+                            const std::string& what) {
+  const ByteRange bytes = buffer_view_bytes(src, view, what);
+  if (const size_t stride = src.model.bufferViews[size_t(view)].byteStride; stride != 0)
+    src.fail(what + ": its buffer view " + std::to_string(view) + " has byteStride " +
+             std::to_string(stride) + ", but sparse data must be tightly packed (no byteStride)");
+  if (offset < 0) src.fail(what + " has byteOffset " + std::to_string(offset) + ", below 0");
+  const u128 end = u128(offset) + u128(count) * size;
+  if (end > bytes.size)
+    src.fail(what + " reads bytes [" + std::to_string(offset) + ", " + to_string(end) +
+             ") beyond its buffer view of " + std::to_string(bytes.size) + " bytes");
+  return bytes.data + offset;
+}
+
 template <class T>
 T load(const uint8_t* p) {
   T v;
   std::memcpy(&v, p, sizeof v);
   return v;
+}
+
+uint32_t load_index(const uint8_t* p, int component) {
+  switch (component) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return load<uint16_t>(p);
+    default: return load<uint32_t>(p);
+  }
+}
+
+// The sparse substitution (§3.6.2.3): `count` strictly increasing indices,
+// each below the accessor's count, and as many tightly packed values of the
+// accessor's element type. Calls put(index, value bytes) for each.
+template <class Put>
+void apply_sparse(const Source& src, const tinygltf::Accessor& acc, const std::string& what, Put put) {
+  if (!acc.sparse.isSparse) return;
+  const auto& sp = acc.sparse;
+  if (sp.count < 1 || size_t(sp.count) > acc.count)
+    src.fail(what + " has a sparse count of " + std::to_string(sp.count) + ", expected 1 to its " +
+             std::to_string(acc.count) + " elements");
+  const int ic = sp.indices.componentType;
+  if (ic != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ic != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      ic != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+    src.fail(what + " has sparse indices of " + component_name(ic) +
+             ", expected UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
+  const size_t isize = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(ic)));
+  const size_t n = size_t(sp.count), esize = element_size(acc);
+  const uint8_t* indices =
+      sparse_bytes(src, sp.indices.bufferView, sp.indices.byteOffset, n, isize, what + " sparse indices");
+  const uint8_t* values =
+      sparse_bytes(src, sp.values.bufferView, sp.values.byteOffset, n, esize, what + " sparse values");
+  for (size_t j = 0; j < n; ++j) {
+    const uint32_t i = load_index(indices + j * isize, ic);
+    if (i >= acc.count)
+      src.fail(what + " sparse index " + std::to_string(j) + " is " + std::to_string(i) +
+               ", beyond its " + std::to_string(acc.count) + " elements");
+    if (j > 0 && i <= load_index(indices + (j - 1) * isize, ic))
+      src.fail(what + " sparse index " + std::to_string(j) + " is " + std::to_string(i) +
+               ", not above the one before it: sparse indices must strictly increase");
+    put(i, values + j * esize);
+  }
+}
+
+// ---- conversion to float ----------------------------------------------------
+
+// §3.11's table: normalized integers to [0, 1] or [-1, 1]; others as is.
+template <class T>
+float to_float(T c, bool normalized) {
+  if constexpr (std::is_same_v<T, float>) {
+    return c;
+  } else {
+    if (!normalized) return float(c);
+    if constexpr (std::is_signed_v<T>)
+      return std::max(float(c) / float(std::numeric_limits<T>::max()), -1.0f);
+    else
+      return float(c) / float(std::numeric_limits<T>::max());
+  }
+}
+
+template <class T>
+void convert(const uint8_t* p, int n, bool normalized, float* out) {
+  for (int c = 0; c < n; ++c) out[c] = to_float(load<T>(p + c * sizeof(T)), normalized);
+}
+
+using Converter = void (*)(const uint8_t*, int, bool, float*);
+
+Converter converter(int component) {
+  switch (component) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return convert<int8_t>;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return convert<uint8_t>;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return convert<int16_t>;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return convert<uint16_t>;
+    default: return convert<float>;
+  }
+}
+
+// The accessor's elements as floats, `Vec::length()` per element (fewer
+// components than that leave `fill` in the rest), base then sparse.
+template <class Vec>
+std::vector<Vec> read_floats(const Source& src, int index, Semantic semantic, const std::string& role,
+                             const Vec& fill) {
+  const auto& acc = find(src, index, role);
+  check_format(src, acc, index, role, semantic);
+  const std::string what = label(index, role);
+  const Elements e = locate(src, acc, what);
+  const int n = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
+  std::vector<Vec> out(e.count, fill);
+  const Converter f = converter(acc.componentType);
+  if (e.data != nullptr) {
+    if (acc.componentType == F && n == Vec::length()) {  // the common case: plain copies
+      for (size_t i = 0; i < e.count; ++i) std::memcpy(&out[i], e.at(i), sizeof(Vec));
+    } else {
+      for (size_t i = 0; i < e.count; ++i) f(e.at(i), n, acc.normalized, &out[i][0]);
+    }
+  } else {
+    // No buffer view: zeros (§3.6.2.3; the schema: "When undefined, the
+    // accessor MUST be initialized with zeros"), which sparse data may
+    // replace (or an extension such as Draco, which vkrt refuses).
+    for (Vec& v : out)
+      for (int c = 0; c < n; ++c) v[c] = 0.0f;
+  }
+  apply_sparse(src, acc, what, [&](uint32_t i, const uint8_t* p) { f(p, n, acc.normalized, &out[i][0]); });
+  return out;
 }
 
 }  // namespace
@@ -138,56 +323,44 @@ ByteRange buffer_view_bytes(const Source& src, int view, const std::string& what
   return {buffer.data.data() + bv.byteOffset, bv.byteLength};
 }
 
-std::vector<glm::vec3> read_vec3(const Source& src, int index, const std::string& role) {
-  const auto& acc = find(src, index, role);
-  check_format(src, acc, index, role, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT},
-               "VEC3 of FLOAT");
-  const Elements e = locate(src, acc, index, role);
-  std::vector<glm::vec3> out(e.count);
-  for (size_t i = 0; i < e.count; ++i)
-    out[i] = {load<float>(e.at(i)), load<float>(e.at(i) + 4), load<float>(e.at(i) + 8)};
-  return out;
+std::vector<glm::vec3> read_vec3(const Source& src, int index, Semantic semantic, const std::string& role) {
+  CHECK(semantic != Semantic::Tangent && semantic != Semantic::Color && semantic != Semantic::Texcoord);
+  return read_floats(src, index, semantic, role, glm::vec3(0.0f));
+}
+
+std::vector<glm::vec4> read_vec4(const Source& src, int index, Semantic semantic, const std::string& role) {
+  CHECK(semantic == Semantic::Tangent || semantic == Semantic::Color);
+  return read_floats(src, index, semantic, role, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
 }
 
 std::vector<glm::vec2> read_texcoords(const Source& src, int index, const std::string& role) {
-  const auto& acc = find(src, index, role);
-  check_format(src, acc, index, role, TINYGLTF_TYPE_VEC2,
-               {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-               "VEC2 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT");
-  const Elements e = locate(src, acc, index, role);
-  std::vector<glm::vec2> out(e.count);
-  for (size_t i = 0; i < e.count; ++i) {
-    const uint8_t* p = e.at(i);
-    switch (acc.componentType) {  // normalized unsigned ints: c / (2^n - 1) (§3.6.2)
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        out[i] = glm::vec2(p[0], p[1]) / 255.0f;
-        break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        out[i] = glm::vec2(load<uint16_t>(p), load<uint16_t>(p + 2)) / 65535.0f;
-        break;
-      default:
-        out[i] = {load<float>(p), load<float>(p + 4)};
-    }
-  }
-  return out;
+  return read_floats(src, index, Semantic::Texcoord, role, glm::vec2(0.0f));
 }
 
 std::vector<uint32_t> read_indices(const Source& src, int index, const std::string& role) {
   const auto& acc = find(src, index, role);
-  check_format(src, acc, index, role, TINYGLTF_TYPE_SCALAR,
-               {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-               "SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
-  const Elements e = locate(src, acc, index, role);
-  std::vector<uint32_t> out(e.count);
-  for (size_t i = 0; i < e.count; ++i) {
-    switch (acc.componentType) {
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[i] = *e.at(i); break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: out[i] = load<uint16_t>(e.at(i)); break;
-      default: out[i] = load<uint32_t>(e.at(i));
+  const int c = acc.componentType;
+  if (acc.type != TINYGLTF_TYPE_SCALAR ||
+      (c != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && c != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+       c != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+    src.fail(label(index, role) + " has the wrong type: " + type_name(acc.type) + " of " +
+             component_name(c) + ", expected SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
+  const std::string what = label(index, role);
+  const Elements e = locate(src, acc, what);
+  std::vector<uint32_t> out(e.count, 0u);
+  if (e.data != nullptr) {
+    switch (c) {
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        for (size_t i = 0; i < e.count; ++i) out[i] = *e.at(i);
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        for (size_t i = 0; i < e.count; ++i) out[i] = load<uint16_t>(e.at(i));
+        break;
+      default:
+        for (size_t i = 0; i < e.count; ++i) out[i] = load<uint32_t>(e.at(i));
     }
   }
+  apply_sparse(src, acc, what, [&](uint32_t i, const uint8_t* p) { out[i] = load_index(p, c); });
   return out;
 }
 

@@ -1,6 +1,8 @@
-// Bounds-checked reads of glTF accessors (glTF 2.0 §3.6.2 "Accessors").
-// Every index, offset, stride and count is checked against the file before a
-// byte is read; problems throw vkrt::Error naming the accessor and its use.
+// Bounds-checked reads of glTF accessors (glTF 2.0 §3.6.2 "Accessors"),
+// sparse ones included (§3.6.2.3), in the component types glTF core and
+// KHR_mesh_quantization allow for each attribute. Every index, offset,
+// stride and count is checked against the file before a byte is read;
+// problems throw vkrt::Error naming the accessor and its use.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -12,13 +14,35 @@
 
 namespace vkrt::gltf {
 
+// What an accessor holds, which decides the accessor types and component
+// types it may use (§3.7.2.1 and §3.7.2.2 tables; KHR_mesh_quantization's
+// "Extending Mesh Attributes" and "Extending Morph Target Attributes"
+// tables when the file uses that extension).
+enum class Semantic {
+  Position,        // VEC3 FLOAT; quantized: (UNSIGNED_)BYTE/SHORT, normalized or not
+  Normal,          // VEC3 FLOAT; quantized: normalized BYTE/SHORT
+  Tangent,         // VEC4 FLOAT; quantized: normalized BYTE/SHORT
+  Texcoord,        // VEC2 FLOAT, normalized UNSIGNED_BYTE/SHORT; quantized: any 8/16-bit
+  Color,           // VEC3/VEC4 FLOAT, normalized UNSIGNED_BYTE/SHORT
+  TargetPosition,  // morph target deltas: VEC3 FLOAT; quantized: BYTE/SHORT, normalized or not
+  TargetNormal,    // VEC3 FLOAT; quantized: normalized BYTE/SHORT
+  TargetTangent,   // VEC3 FLOAT; quantized: normalized BYTE/SHORT
+};
+
 // `role` says what the accessor is for, e.g. "POSITION of mesh 0 'Box'
-// primitive 0"; it appears in messages.
+// primitive 0"; it appears in messages. Integer components convert to
+// float as §3.11's table says: normalized c / 255, c / 65535,
+// max(c / 127, -1), max(c / 32767, -1); not normalized, their value.
 
-// VEC3 of FLOAT (POSITION, NORMAL).
-std::vector<glm::vec3> read_vec3(const Source& src, int accessor, const std::string& role);
+// Position, Normal and the Target* semantics.
+std::vector<glm::vec3> read_vec3(const Source& src, int accessor, Semantic semantic,
+                                 const std::string& role);
 
-// VEC2 of FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT (TEXCOORD_n).
+// Tangent (VEC4) and Color (VEC3 gets alpha 1).
+std::vector<glm::vec4> read_vec4(const Source& src, int accessor, Semantic semantic,
+                                 const std::string& role);
+
+// Texcoord.
 std::vector<glm::vec2> read_texcoords(const Source& src, int accessor, const std::string& role);
 
 // SCALAR of UNSIGNED_BYTE/UNSIGNED_SHORT/UNSIGNED_INT (primitive indices).

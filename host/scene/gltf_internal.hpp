@@ -7,10 +7,13 @@
 #endif
 #include <tiny_gltf.h>
 
+#include <set>
+#include <utility>
 #include <string>
 #include <vector>
 
 #include "check.hpp"
+#include "scene/gltf_loader.hpp"
 #include "scene/scene.hpp"
 
 namespace vkrt::gltf {
@@ -19,6 +22,8 @@ namespace vkrt::gltf {
 struct Source {
   const tinygltf::Model& model;
   std::string path;
+  GltfLoadOptions options;
+  bool mesh_quantization = false;  // KHR_mesh_quantization in extensionsUsed
 
   [[noreturn]] void fail(const std::string& what) const { throw Error(path + ": " + what); }
 };
@@ -34,23 +39,59 @@ inline std::string primitive_label(const tinygltf::Model& m, int mesh, int prim)
          " primitive " + std::to_string(prim);
 }
 
+inline std::string material_label(const tinygltf::Model& m, int material) {
+  return "material " + std::to_string(material) + quoted(m.materials[size_t(material)].name);
+}
+
+// A primitive is drawn when it is a triangle topology with POSITION
+// (points and lines are skipped; §3.7.2.1: no POSITION, nothing to draw).
+bool drawn(const tinygltf::Primitive& p);
+
+// What the emitted triangles carry beside positions (scene.hpp: an array is
+// present only when the scene needs it), decided before any triangle is
+// emitted from the drawn primitives and the materials they use.
+struct Needs {
+  bool normals = false;     // some drawn primitive has NORMAL
+  bool colors = false;      // some drawn primitive has COLOR_0
+  bool texcoords0 = false;  // a used material reads a texture with set 0
+  bool texcoords1 = false;  // ... with set 1
+  bool tangents = false;    // a used material has a normal map
+};
+
 // Geometry accumulated over the scene walk (gltf_primitive.cpp), finished
 // into Scene by gltf_loader.cpp.
 struct Builder {
   Scene& scene;
-  int32_t default_material = -1;     // index in scene.materials once added
-  std::vector<bool> material_used;   // per scene material, by emitted triangles
-  bool any_normals = false;          // some emitted triangle has vertex normals
-  bool all_have_texcoords = true;
+  Needs needs;
+  int32_t default_material = -1;  // index in scene.materials, when a drawn primitive has none
+  std::set<std::pair<int, uint32_t>> warned_texcoords;  // (mesh, set) lacking a set a material reads
+  std::set<int> unapplied_target_meshes;  // meshes whose TEXCOORD_n/COLOR_n morph targets have weight
+};
+
+// An instance's morph target weights (§3.7.2.2: node.weights, else
+// mesh.weights; empty: all zero) and where they come from, for messages.
+struct MorphWeights {
+  std::vector<double> values;
+  std::string from;  // "node 3", "mesh 1"
 };
 
 // Materials and the textures they use (gltf_material.cpp): appends one
 // scene material per glTF material, in file order, so glTF material i is
-// scene material i.
-void load_materials(const Source& src, Scene& scene);
+// scene material i. Textures are decoded only for materials `used` marks
+// (drawn); the others keep their factors and TextureRef::texture = -1.
+// Texture problems are warnings (errors with options.strict); material
+// extensions vkrt does not apply are listed in scene.ignored_features.
+void load_materials(const Source& src, const std::vector<bool>& used, Scene& scene);
+
+// KHR_lights_punctual: the file's light definitions, checked
+// (gltf_lights.cpp), and one light instance for a node.
+std::vector<Light> load_lights(const Source& src);
+void instance_light(const Source& src, int node, const glm::dmat4& world,
+                    const std::vector<Light>& lights, Scene& scene);
 
 // Appends the triangles of one mesh instance with world transform `world`
-// (gltf_primitive.cpp).
-void append_mesh(const Source& src, int mesh, const glm::dmat4& world, Builder& out);
+// and its morph target weights (gltf_primitive.cpp).
+void append_mesh(const Source& src, int mesh, const glm::dmat4& world, const MorphWeights& weights,
+                 Builder& out);
 
 }  // namespace vkrt::gltf

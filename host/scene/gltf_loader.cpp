@@ -62,9 +62,9 @@ std::string one_line(std::string s) {
 }
 
 // Keeps a URI image's encoded bytes: images are decoded later, and only those
-// a material's base colour uses (gltf_material.cpp). A bufferView image's
+// a drawn material uses (gltf_textures.cpp). A bufferView image's
 // bytes are left alone: tinygltf passes them without checking the view
-// against its buffer, so gltf_material.cpp reads them with checks.
+// against its buffer, so gltf_textures.cpp reads them with checks.
 bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                   const unsigned char* bytes, int size, void*) {
   if (image->bufferView < 0 && bytes != nullptr && size > 0) image->image.assign(bytes, bytes + size);
@@ -177,17 +177,27 @@ void take_camera(const Source& src, int node, const glm::dmat4& world, Scene& sc
   scene.camera = Camera{glm::vec3(position), glm::vec3(f), glm::vec3(glm::normalize(u)), float(yfov)};
 }
 
+// A mesh as a node places it: the walk's output, emitted once the
+// materials are known.
+struct Instance {
+  int node;
+  int mesh;
+  glm::dmat4 world;
+};
+
 // Depth first over the node trees, a node before its children, with an
 // explicit stack (deep hierarchies must not overflow the call stack). The
 // hierarchy must be disjoint trees (§3.5.2), so a node reached twice (a
 // cycle, or a shared child) is an error rather than an endless walk.
-void walk(const Source& src, Builder& out) {
+// Cameras and lights are taken on the way; meshes are returned in order.
+std::vector<Instance> walk(const Source& src, const std::vector<Light>& lights, Scene& scene) {
   const auto& m = src.model;
   struct Visit {
     int node;
     glm::dmat4 parent;
   };
   std::vector<Visit> stack;
+  std::vector<Instance> instances;
   std::vector<bool> seen(m.nodes.size(), false);
   auto push = [&](int n, const glm::dmat4& parent, const std::string& from) {
     if (n < 0 || size_t(n) >= m.nodes.size())
@@ -211,40 +221,125 @@ void walk(const Source& src, Builder& out) {
         src.fail("node " + std::to_string(v.node) + " refers to missing mesh " +
                  std::to_string(node.mesh) + ": the file has " + std::to_string(m.meshes.size()) +
                  " meshes");
-      ++out.scene.mesh_instances;
-      append_mesh(src, node.mesh, world, out);
+      instances.push_back({v.node, node.mesh, world});
     }
-    if (node.camera >= 0) take_camera(src, v.node, world, out.scene);
+    if (node.camera >= 0) take_camera(src, v.node, world, scene);
+    instance_light(src, v.node, world, lights, scene);
     const std::string from = "node " + std::to_string(v.node);
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) push(*it, world, from);
   }
+  return instances;
 }
 
-// Drops attributes that not every triangle has, or that nothing uses.
-void finish(const Builder& out) {
-  Scene& s = out.scene;
-  if (!out.any_normals) s.normals.clear();
-  bool textured = false;
-  for (size_t i = 0; i < s.materials.size(); ++i)
-    textured = textured || (out.material_used[i] && s.materials[i].base_color_texture.used());
-  if (!out.all_have_texcoords || !textured) s.texcoords.clear();
+// The materials the drawn primitives use: the file's by index, then the
+// default material (added here, after the file's) for primitives without one.
+std::vector<bool> used_materials(const Source& src, const std::vector<Instance>& instances, Builder& out) {
+  const size_t n = src.model.materials.size();
+  std::vector<bool> used(n + 1, false);
+  for (const Instance& in : instances)
+    for (const auto& p : src.model.meshes[size_t(in.mesh)].primitives) {
+      if (!drawn(p)) continue;
+      if (p.material < 0) used[n] = true;
+      else if (size_t(p.material) < n) used[size_t(p.material)] = true;  // else: an error when emitted
+    }
+  if (used.back()) out.default_material = int32_t(src.model.materials.size());
+  return used;
+}
+
+// What the triangles must carry (scene.hpp), from the drawn primitives'
+// attributes and the used materials' textures (those that decoded).
+Needs needs_of(const Source& src, const std::vector<Instance>& instances, const std::vector<bool>& used,
+               const Scene& scene) {
+  Needs n;
+  for (const Instance& in : instances)
+    for (const auto& p : src.model.meshes[size_t(in.mesh)].primitives) {
+      if (!drawn(p)) continue;
+      n.normals = n.normals || p.attributes.count("NORMAL") != 0;
+      n.colors = n.colors || p.attributes.count("COLOR_0") != 0;
+    }
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    if (!used[i]) continue;
+    const Material& m = scene.materials[i];
+    for (const TextureRef* r : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,
+                                &m.occlusion_texture, &m.emissive_texture}) {
+      if (!r->used()) continue;
+      (r->texcoord == 0 ? n.texcoords0 : n.texcoords1) = true;
+    }
+    n.tangents = n.tangents || m.normal_texture.used();
+  }
+  return n;
+}
+
+// §3.7.2.2: node.weights, else mesh.weights (else none: all zero).
+MorphWeights weights_of(const Source& src, const Instance& in) {
+  const auto& node = src.model.nodes[size_t(in.node)];
+  if (!node.weights.empty()) return {node.weights, "node " + std::to_string(in.node)};
+  return {src.model.meshes[size_t(in.mesh)].weights, "mesh " + std::to_string(in.mesh)};
+}
+
+std::string count(size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// What the file has that vkrt does not apply, one line each (the material
+// and texture extensions are added by load_materials).
+void ignored_features(const Source& src, const Builder& out, Scene& scene) {
+  const auto& m = src.model;
+  if (!m.skins.empty())
+    scene.ignored_features.push_back(count(m.skins.size(), "skin", "skins") +
+                                     ": meshes are drawn in their rest pose (not skinned)");
+  if (!out.unapplied_target_meshes.empty())
+    scene.ignored_features.push_back(
+        count(out.unapplied_target_meshes.size(), "mesh has", "meshes have") +
+        " TEXCOORD or COLOR morph targets with a weight: drawn without those (POSITION, NORMAL and "
+        "TANGENT targets are applied with the default weights)");
+  if (!m.animations.empty())
+    scene.ignored_features.push_back(count(m.animations.size(), "animation", "animations") +
+                                     ": not played; the scene is shown as its nodes are");
+  size_t ortho = 0;
+  for (const auto& c : m.cameras) ortho += c.type == "orthographic";
+  if (ortho != 0)
+    scene.ignored_features.push_back(count(ortho, "orthographic camera", "orthographic cameras") +
+                                     ": not used (vkrt takes the first perspective camera)");
+}
+
+// The default material when nothing else gave one; invariants.
+void finish(Scene& s) {
   if (s.materials.empty()) s.materials.push_back(Material{});
-  CHECK(s.positions.size() == 3 * s.material_ids.size());
-  CHECK(s.normals.empty() || s.normals.size() == s.positions.size());
-  CHECK(s.texcoords.empty() || s.texcoords.size() == s.positions.size());
+  const size_t corners = s.positions.size();
+  CHECK(corners == 3 * s.material_ids.size());
+  CHECK(s.normals.empty() || s.normals.size() == corners);
+  CHECK(s.tangents.empty() || s.tangents.size() == corners);
+  CHECK(s.texcoords.empty() || s.texcoords.size() == corners);
+  CHECK(s.texcoords1.empty() || s.texcoords1.size() == corners);
+  CHECK(s.colors.empty() || s.colors.size() == corners);
+}
+
+bool uses_extension(const tinygltf::Model& m, const char* name) {
+  return std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), name) != m.extensionsUsed.end();
 }
 
 // Parses and converts, with every failure one vkrt::Error naming `name`.
-Scene load(const std::string& name, const std::function<std::string()>& read, const UriPolicy& policy) {
+Scene load(const std::string& name, const std::function<std::string()>& read, const UriPolicy& policy,
+           const GltfLoadOptions& options) {
   try {
     Scene scene;
     scene.source = name;
     const tinygltf::Model model = parse(read(), name, policy, scene);
-    const Source src{model, name};
-    load_materials(src, scene);
-    Builder out{scene, -1, std::vector<bool>(scene.materials.size(), false), false, true};
-    walk(src, out);
-    finish(out);
+    const Source src{model, name, options, uses_extension(model, "KHR_mesh_quantization")};
+    const std::vector<Light> lights = load_lights(src);
+    const std::vector<Instance> instances = walk(src, lights, scene);
+    Builder out{scene};
+    const std::vector<bool> used = used_materials(src, instances, out);
+    load_materials(src, used, scene);
+    if (out.default_material >= 0) scene.materials.push_back(Material{});
+    out.needs = needs_of(src, instances, used, scene);
+    for (const Instance& in : instances) {
+      ++scene.mesh_instances;
+      append_mesh(src, in.mesh, in.world, weights_of(src, in), out);
+    }
+    ignored_features(src, out, scene);
+    finish(scene);
     return scene;
   } catch (const Error&) {
     throw;
@@ -265,12 +360,12 @@ Scene load_gltf(const std::string& path, const GltfLoadOptions& options) {
   std::error_code ec;
   std::filesystem::path folder = std::filesystem::absolute(path, ec).parent_path();
   gltf::UriPolicy policy{std::filesystem::weakly_canonical(folder, ec), options.allow_external_paths};
-  return gltf::load(path, read, policy);
+  return gltf::load(path, read, policy, options);
 }
 
 Scene load_gltf_text(const std::string& text, const std::string& name, const GltfLoadOptions& options) {
   gltf::UriPolicy policy{"", options.allow_external_paths};
-  return gltf::load(name, [&] { return text; }, policy);
+  return gltf::load(name, [&] { return text; }, policy, options);
 }
 
 }  // namespace vkrt

@@ -10,11 +10,18 @@ struct GltfLoadOptions {
   // External URIs may name any file (by default they must stay inside the
   // scene file's folder: scene/gltf_uris.hpp).
   bool allow_external_paths = false;
+  // A texture whose image is missing or cannot be decoded is an error (by
+  // default a warning in Scene::warnings, and the material keeps its factor).
+  bool strict = false;
 };
 
 // Loads the default scene (or scene 0) of a glTF file. Throws vkrt::Error
 // with the file name and the problem on malformed input, on a URI that
 // leaves the file's folder, and on a required extension vkrt lacks.
+// Implemented beside glTF 2.0 core (sparse accessors included):
+// KHR_mesh_quantization, KHR_texture_transform, KHR_materials_emissive_strength
+// and KHR_lights_punctual; what the file has that vkrt does not apply is
+// listed in Scene::ignored_features.
 Scene load_gltf(const std::string& path, const GltfLoadOptions& options = {});
 
 }  // namespace vkrt

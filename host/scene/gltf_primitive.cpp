@@ -1,10 +1,12 @@
-// World-space triangles of mesh primitives. glTF 2.0 §3.7.2 "Meshes",
-// §3.7.2.1 "Overview" (attributes, topology types, winding under mirroring).
+// World-space triangles of mesh primitives and their corners' attributes.
+// glTF 2.0 §3.7.2 "Meshes": §3.7.2.1 "Overview" (attributes, topology
+// types, winding under mirroring, tangents), §3.7.2.2 "Morph Targets".
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "scene/gltf_accessor.hpp"
+#include "scene/tangents.hpp"
 
 namespace vkrt::gltf {
 namespace {
@@ -13,18 +15,22 @@ namespace {
 // load so BVH bounds and Morton normalisation stay finite.
 constexpr double kHuge = 1.8e18;
 
-// An instance's transform for positions and for normals (inverse transpose).
-// A negative determinant mirrors the mesh, which flips its winding
-// (§3.7.2.1): swapping two vertices keeps front faces counter-clockwise.
+// An instance's transform for positions, tangents (its linear part) and
+// normals (inverse transpose). A negative determinant mirrors the mesh,
+// which flips its winding (§3.7.2.1): swapping two vertices keeps front
+// faces counter-clockwise. It also flips the handedness of tangent frames:
+// for a linear map L, cross(L^-T n, L t) = det(L) L^-T cross(n, t), so the
+// bitangent cross(n', t') w' stays L (cross(n, t) w) only with w' = w sign(det L).
 struct Transform {
   glm::dmat4 m;
+  glm::dmat3 linear;
   glm::dmat3 normal;
   bool flip = false;
 };
 
 Transform make_transform(const glm::dmat4& world) {
   const glm::dmat3 linear(world);
-  return {world, glm::transpose(glm::inverse(linear)), glm::determinant(linear) < 0.0};
+  return {world, linear, glm::transpose(glm::inverse(linear)), glm::determinant(linear) < 0.0};
 }
 
 // Vertex ids, three per triangle, for a triangle topology (§3.7.2.1
@@ -45,15 +51,24 @@ std::vector<uint32_t> assemble(int mode, const std::vector<uint32_t>& v) {
   return t;
 }
 
-int attribute(const tinygltf::Primitive& p, const char* name) {
-  const auto it = p.attributes.find(name);
-  return it == p.attributes.end() ? -1 : it->second;
+int attribute(const std::map<std::string, int>& attributes, const char* name) {
+  const auto it = attributes.find(name);
+  return it == attributes.end() ? -1 : it->second;
 }
+
+// What one primitive's corners need, from the scene's needs and its material.
+struct Wants {
+  bool uv[2] = {false, false};  // read TEXCOORD_0 / TEXCOORD_1
+  bool tangents = false;        // read TANGENT (needs NORMAL too: §3.7.2.1)
+  bool colors = false;
+  int normal_map_set = -1;      // the material's normal map reads this set: generate tangents
+};
 
 // One primitive's vertex attributes, read and checked.
 struct Vertices {
   std::vector<glm::vec3> positions, normals;
-  std::vector<glm::vec2> texcoords;
+  std::vector<glm::vec4> tangents, colors;
+  std::vector<glm::vec2> uv[2];
 };
 
 // §3.7.2.1: all attribute accessors of a primitive have the same count.
@@ -64,17 +79,71 @@ void check_count(const Source& src, int accessor, const std::string& role, size_
              std::to_string(count) + " elements, but POSITION has " + std::to_string(vertices));
 }
 
-Vertices read_vertices(const Source& src, const tinygltf::Primitive& p, const std::string& where) {
+// §3.7.2.2: attributes += sum of weight * target delta, for POSITION, NORMAL
+// and TANGENT (xyz); TEXCOORD_n and COLOR_n targets are not applied
+// (counted for the load summary).
+void apply_targets(const Source& src, const tinygltf::Primitive& p, const std::string& where,
+                   const MorphWeights& weights, Vertices& v, bool& unapplied) {
+  if (p.targets.empty() || weights.values.empty()) return;
+  if (weights.values.size() != p.targets.size())
+    src.fail(where + " has " + std::to_string(p.targets.size()) + " morph targets, but " + weights.from +
+             " has " + std::to_string(weights.values.size()) + " weights");
+  for (size_t t = 0; t < p.targets.size(); ++t) {
+    const float w = float(weights.values[t]);
+    if (w == 0.0f) continue;
+    const std::string target = "morph target " + std::to_string(t) + " of " + where;
+    for (const auto& [name, accessor] : p.targets[t]) {
+      const std::string role = name + " of " + target;
+      auto add = [&](Semantic semantic, bool present, auto apply) {
+        if (!present) src.fail(target + " has " + name + ", but the primitive has none");
+        const std::vector<glm::vec3> d = read_vec3(src, accessor, semantic, role);
+        check_count(src, accessor, role, d.size(), v.positions.size());
+        for (size_t i = 0; i < d.size(); ++i) apply(i, w * d[i]);
+      };
+      if (name == "POSITION") {
+        add(Semantic::TargetPosition, true, [&](size_t i, glm::vec3 d) { v.positions[i] += d; });
+      } else if (name == "NORMAL") {
+        add(Semantic::TargetNormal, attribute(p.attributes, "NORMAL") >= 0,
+            [&](size_t i, glm::vec3 d) { v.normals[i] += d; });
+      } else if (name == "TANGENT") {
+        const bool present = attribute(p.attributes, "TANGENT") >= 0;
+        if (!present || !v.tangents.empty())  // tangents are read only when a normal map needs them
+          add(Semantic::TargetTangent, present, [&](size_t i, glm::vec3 d) { v.tangents[i] += glm::vec4(d, 0.0f); });
+      } else {
+        unapplied = true;
+      }
+    }
+  }
+}
+
+Vertices read_vertices(const Source& src, const tinygltf::Primitive& p, const std::string& where,
+                       const Wants& wants, const MorphWeights& weights, bool& unapplied) {
   Vertices v;
-  v.positions = read_vec3(src, attribute(p, "POSITION"), "POSITION of " + where);
-  if (const int a = attribute(p, "NORMAL"); a >= 0) {
-    v.normals = read_vec3(src, a, "NORMAL of " + where);
-    check_count(src, a, "NORMAL of " + where, v.normals.size(), v.positions.size());
+  const auto& a = p.attributes;
+  v.positions = read_vec3(src, attribute(a, "POSITION"), Semantic::Position, "POSITION of " + where);
+  const size_t n = v.positions.size();
+  if (const int i = attribute(a, "NORMAL"); i >= 0) {
+    v.normals = read_vec3(src, i, Semantic::Normal, "NORMAL of " + where);
+    check_count(src, i, "NORMAL of " + where, v.normals.size(), n);
+    // §3.7.2.1: without normals, the file's tangents are ignored.
+    if (const int t = attribute(a, "TANGENT"); t >= 0 && wants.tangents) {
+      v.tangents = read_vec4(src, t, Semantic::Tangent, "TANGENT of " + where);
+      check_count(src, t, "TANGENT of " + where, v.tangents.size(), n);
+    }
   }
-  if (const int a = attribute(p, "TEXCOORD_0"); a >= 0) {
-    v.texcoords = read_texcoords(src, a, "TEXCOORD_0 of " + where);
-    check_count(src, a, "TEXCOORD_0 of " + where, v.texcoords.size(), v.positions.size());
+  for (int set = 0; set < 2; ++set) {
+    const std::string name = "TEXCOORD_" + std::to_string(set);
+    if (const int i = attribute(a, name.c_str()); i >= 0 && wants.uv[set]) {
+      v.uv[set] = read_texcoords(src, i, name + " of " + where);
+      check_count(src, i, name + " of " + where, v.uv[set].size(), n);
+    }
   }
+  if (const int i = attribute(a, "COLOR_0"); i >= 0 && wants.colors) {
+    v.colors = read_vec4(src, i, Semantic::Color, "COLOR_0 of " + where);
+    check_count(src, i, "COLOR_0 of " + where, v.colors.size(), n);
+    for (glm::vec4& c : v.colors) c = glm::clamp(c, 0.0f, 1.0f);  // §3.7.2.1: COLOR_0 clamped to [0, 1]
+  }
+  apply_targets(src, p, where, weights, v, unapplied);
   return v;
 }
 
@@ -98,13 +167,9 @@ std::vector<uint32_t> vertex_ids(const Source& src, const tinygltf::Primitive& p
 }
 
 uint32_t material_for(const Source& src, const tinygltf::Primitive& p, const std::string& where,
-                      Builder& out) {
-  if (p.material < 0) {  // glTF 2.0 §3.9 "Default Material": white
-    if (out.default_material < 0) {
-      out.default_material = int32_t(out.scene.materials.size());
-      out.scene.materials.push_back(Material{});
-      out.material_used.push_back(false);
-    }
+                      const Builder& out) {
+  if (p.material < 0) {  // glTF 2.0 §3.9 "Default Material": white (added by the loader)
+    CHECK(out.default_material >= 0);
     return uint32_t(out.default_material);
   }
   if (size_t(p.material) >= src.model.materials.size())
@@ -117,21 +182,21 @@ bool in_range(const glm::dvec3& p) {
   return std::abs(p.x) < kHuge && std::abs(p.y) < kHuge && std::abs(p.z) < kHuge;  // false for NaN
 }
 
-// Unit world normal; the face normal where the transformed one is degenerate.
-glm::vec3 world_normal(const Transform& xf, const glm::vec3& n, const glm::dvec3& face) {
-  const glm::dvec3 w = xf.normal * glm::dvec3(n);
-  const double len = glm::length(w);
-  if (len > 0.0 && std::isfinite(len)) return glm::vec3(w / len);
-  const double face_len = glm::length(face);
-  if (face_len > 0.0 && std::isfinite(face_len)) return glm::vec3(face / face_len);
-  return {0.0f, 0.0f, 1.0f};
+bool usable(const glm::dvec3& v) {
+  const double len = glm::length(v);
+  return len > 0.0 && std::isfinite(len);
+}
+
+glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
+  return usable(v) ? glm::normalize(v) : fallback;
 }
 
 // Appends the triangles `tri` (vertex ids), dropping non-finite ones.
-void emit(const Vertices& v, const std::vector<uint32_t>& tri, const Transform& xf,
-          uint32_t material, Builder& out) {
+void emit(const Vertices& v, const std::vector<uint32_t>& tri, const Transform& xf, uint32_t material,
+          const Wants& wants, Builder& out) {
   Scene& s = out.scene;
-  const bool has_normals = !v.normals.empty(), has_texcoords = !v.texcoords.empty();
+  const Needs& needs = out.needs;
+  const glm::mat3x2 normal_map_uv = s.materials[material].normal_texture.transform;
   for (size_t t = 0; t + 2 < tri.size(); t += 3) {
     uint32_t id[3] = {tri[t], tri[t + 1], tri[t + 2]};
     if (xf.flip) std::swap(id[1], id[2]);
@@ -147,49 +212,117 @@ void emit(const Vertices& v, const std::vector<uint32_t>& tri, const Transform& 
     }
     for (const auto& q : p) s.positions.push_back(glm::vec3(q));
     s.material_ids.push_back(material);
-    out.material_used[material] = true;
-    // Normals: zero for triangles without them (shading then uses the
-    // geometric normal), dropped when no triangle has any. Texture
-    // coordinates are kept only while every emitted triangle has them.
-    if (!has_texcoords && out.all_have_texcoords) out.all_have_texcoords = false, s.texcoords = {};
     const glm::dvec3 face = glm::cross(p[1] - p[0], p[2] - p[0]);
-    out.any_normals = out.any_normals || has_normals;
-    for (int k = 0; k < 3; ++k) s.normals.push_back(has_normals ? world_normal(xf, v.normals[id[k]], face) : glm::vec3(0.0f));
-    for (int k = 0; k < 3 && out.all_have_texcoords; ++k) s.texcoords.push_back(v.texcoords[id[k]]);
+    const glm::dvec3 face_unit = unit_or(face, glm::dvec3(0.0, 0.0, 1.0));
+    // Unit world normals; zero for triangles without (shading then uses the
+    // geometric normal); the face normal where a transformed one degenerates.
+    glm::dvec3 n[3] = {face_unit, face_unit, face_unit};
+    for (int k = 0; k < 3 && !v.normals.empty(); ++k)
+      n[k] = unit_or(xf.normal * glm::dvec3(v.normals[id[k]]), face_unit);
+    if (needs.normals)
+      for (int k = 0; k < 3; ++k) s.normals.push_back(v.normals.empty() ? glm::vec3(0.0f) : glm::vec3(n[k]));
+    if (needs.tangents) {
+      if (!v.tangents.empty()) {  // the file's, to world space
+        for (int k = 0; k < 3; ++k) {
+          const glm::vec4& ft = v.tangents[id[k]];
+          const glm::dvec3 wt = unit_or(xf.linear * glm::dvec3(ft), any_tangent(n[k]));
+          s.tangents.push_back(glm::vec4(glm::vec3(wt), (ft.w < 0.0f) != xf.flip ? -1.0f : 1.0f));
+        }
+      } else if (wants.normal_map_set >= 0) {
+        const std::vector<glm::vec2>& uv = v.uv[wants.normal_map_set];
+        glm::dvec2 c[3] = {};
+        for (int k = 0; k < 3 && !uv.empty(); ++k)  // in the normal map's (transformed) coordinates
+          c[k] = glm::dvec2(normal_map_uv * glm::vec3(uv[id[k]], 1.0f));
+        const TriangleTangent tt = triangle_tangent(p, c, face);
+        for (int k = 0; k < 3; ++k) s.tangents.push_back(corner_tangent(tt, n[k]));
+      } else {
+        s.tangents.insert(s.tangents.end(), 3, glm::vec4(0.0f));
+      }
+    }
+    for (int set = 0; set < 2; ++set) {
+      if (!(set == 0 ? needs.texcoords0 : needs.texcoords1)) continue;
+      std::vector<glm::vec2>& dst = set == 0 ? s.texcoords : s.texcoords1;
+      for (int k = 0; k < 3; ++k) dst.push_back(v.uv[set].empty() ? glm::vec2(0.0f) : v.uv[set][id[k]]);
+    }
+    if (needs.colors)
+      for (int k = 0; k < 3; ++k) s.colors.push_back(v.colors.empty() ? glm::vec4(1.0f) : v.colors[id[k]]);
   }
 }
 
-void append_primitive(const Source& src, int mesh, int index, const Transform& xf, Builder& out) {
+// The texture coordinate sets the material reads, as bits (set 0: 1, set 1: 2).
+unsigned sets_read(const Material& m) {
+  unsigned sets = 0;
+  for (const TextureRef* r : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,
+                              &m.occlusion_texture, &m.emissive_texture})
+    if (r->used()) sets |= 1u << r->texcoord;
+  return sets;
+}
+
+Wants wants_for(const tinygltf::Primitive& p, const Material& m, const Needs& needs) {
+  Wants w;
+  w.uv[0] = needs.texcoords0;
+  w.uv[1] = needs.texcoords1;
+  w.colors = needs.colors;
+  // The file's tangents wherever the scene carries tangents; generated ones
+  // only where this material has a normal map and the file gives none.
+  w.tangents = needs.tangents;
+  const bool file_tangents = attribute(p.attributes, "TANGENT") >= 0 && attribute(p.attributes, "NORMAL") >= 0;
+  if (m.normal_texture.used() && !file_tangents) {
+    w.normal_map_set = int(m.normal_texture.texcoord);
+    w.uv[w.normal_map_set] = true;
+  }
+  return w;
+}
+
+// A texture coordinate set a material reads that the mesh lacks: zeros,
+// with one warning per mesh and set.
+void warn_missing_sets(const Source& src, const tinygltf::Primitive& p, int mesh, uint32_t material,
+                       Builder& out) {
+  const unsigned sets = sets_read(out.scene.materials[material]);
+  for (uint32_t set = 0; set < 2; ++set) {
+    const std::string name = "TEXCOORD_" + std::to_string(set);
+    if (!(sets & (1u << set)) || attribute(p.attributes, name.c_str()) >= 0) continue;
+    if (!out.warned_texcoords.insert({mesh, set}).second) continue;
+    const std::string who = p.material < 0 ? "its material" : material_label(src.model, p.material);
+    out.scene.warnings.push_back("mesh " + std::to_string(mesh) + quoted(src.model.meshes[size_t(mesh)].name) +
+                                 " has no " + name + ", which " + who +
+                                 " reads: its texture coordinates are zero there");
+  }
+}
+
+void append_primitive(const Source& src, int mesh, int index, const Transform& xf,
+                      const MorphWeights& weights, Builder& out) {
   const auto& p = src.model.meshes[size_t(mesh)].primitives[size_t(index)];
   const std::string where = primitive_label(src.model, mesh, index);
-  switch (p.mode) {
-    case TINYGLTF_MODE_POINTS:
-    case TINYGLTF_MODE_LINE:
-    case TINYGLTF_MODE_LINE_LOOP:
-    case TINYGLTF_MODE_LINE_STRIP:
-      ++out.scene.skipped_points_lines;
-      return;
-    case TINYGLTF_MODE_TRIANGLES:
-    case TINYGLTF_MODE_TRIANGLE_STRIP:
-    case TINYGLTF_MODE_TRIANGLE_FAN:
-      break;
-    default:
-      src.fail(where + " has mode " + std::to_string(p.mode) +
-               ", not a glTF primitive mode (0 to 6)");
+  if (p.mode >= TINYGLTF_MODE_POINTS && p.mode <= TINYGLTF_MODE_LINE_STRIP) {
+    ++out.scene.skipped_points_lines;
+    return;
   }
+  if (p.mode < TINYGLTF_MODE_POINTS || p.mode > TINYGLTF_MODE_TRIANGLE_FAN)
+    src.fail(where + " has mode " + std::to_string(p.mode) + ", not a glTF primitive mode (0 to 6)");
   // §3.7.2.1: a primitive without POSITION is not rendered.
-  if (attribute(p, "POSITION") < 0) return;
+  if (attribute(p.attributes, "POSITION") < 0) return;
   const uint32_t material = material_for(src, p, where, out);
-  const Vertices v = read_vertices(src, p, where);
-  emit(v, assemble(p.mode, vertex_ids(src, p, where, v.positions.size())), xf, material, out);
+  const Wants wants = wants_for(p, out.scene.materials[material], out.needs);
+  warn_missing_sets(src, p, mesh, material, out);
+  bool unapplied = false;
+  const Vertices v = read_vertices(src, p, where, wants, weights, unapplied);
+  if (unapplied) out.unapplied_target_meshes.insert(mesh);
+  emit(v, assemble(p.mode, vertex_ids(src, p, where, v.positions.size())), xf, material, wants, out);
 }
 
 }  // namespace
 
-void append_mesh(const Source& src, int mesh, const glm::dmat4& world, Builder& out) {
+bool drawn(const tinygltf::Primitive& p) {
+  return p.mode >= TINYGLTF_MODE_TRIANGLES && p.mode <= TINYGLTF_MODE_TRIANGLE_FAN &&
+         attribute(p.attributes, "POSITION") >= 0;
+}
+
+void append_mesh(const Source& src, int mesh, const glm::dmat4& world, const MorphWeights& weights,
+                 Builder& out) {
   const Transform xf = make_transform(world);
   const auto& primitives = src.model.meshes[size_t(mesh)].primitives;
-  for (size_t i = 0; i < primitives.size(); ++i) append_primitive(src, mesh, int(i), xf, out);
+  for (size_t i = 0; i < primitives.size(); ++i) append_primitive(src, mesh, int(i), xf, weights, out);
 }
 
 }  // namespace vkrt::gltf

@@ -12,9 +12,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The extensions vkrt implements (none of glTF's yet; see docs/rendering.md).
+// The extensions the loader implements (scene/gltf_loader.hpp); a file that
+// requires any other is refused.
 const std::vector<std::string>& supported_extensions() {
-  static const std::vector<std::string> supported;
+  static const std::vector<std::string> supported = {
+      "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_mesh_quantization",
+      "KHR_texture_transform"};
   return supported;
 }
 

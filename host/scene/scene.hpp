@@ -105,8 +105,10 @@ struct Scene {
   //   normals    when some mesh has NORMAL; zero for triangles of meshes
   //              without (shading uses the geometric normal there);
   //   tangents   when a material uses a normal map: TANGENT from the file
-  //              (xyz world space, w = +-1 the bitangent's sign), else per
-  //              triangle from its positions and texture coordinates;
+  //              (xyz world space, w = +-1 the bitangent's sign), else, for
+  //              triangles whose material has a normal map, per triangle
+  //              from its positions and texture coordinates
+  //              (scene/tangents.hpp); zero for the other triangles;
   //   texcoords  TEXCOORD_0 when a used texture reads set 0; texcoords1
   //              TEXCOORD_1 when one reads set 1 (zero where a mesh lacks it);
   //   colors     COLOR_0 (linear RGBA) when some mesh has it; 1 elsewhere.

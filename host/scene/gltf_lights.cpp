@@ -41,11 +41,13 @@ Light read_light(const Source& src, int index, const tinygltf::Value& v) {
     l.range = float(range);
   }
   if (l.type == Light::Type::Spot) {
-    const auto* spot = member(v, "spot");
-    if (spot == nullptr || !spot->IsObject()) src.fail(what + " is a spot light without its spot object");
+    // tinygltf refuses a spot light without its spot object, and keeps an
+    // empty one ({}, all defaults) as a null value.
     double inner = 0.0, outer = glm::quarter_pi<double>();
-    if (const auto* a = member(*spot, "innerConeAngle")) inner = number(src, what, "spot.innerConeAngle", *a);
-    if (const auto* a = member(*spot, "outerConeAngle")) outer = number(src, what, "spot.outerConeAngle", *a);
+    if (const auto* spot = member(v, "spot")) {
+      if (const auto* a = member(*spot, "innerConeAngle")) inner = number(src, what, "spot.innerConeAngle", *a);
+      if (const auto* a = member(*spot, "outerConeAngle")) outer = number(src, what, "spot.outerConeAngle", *a);
+    }
     if (!(inner >= 0.0 && inner < outer && outer <= glm::half_pi<double>()))
       src.fail(what + " has spot cone angles inner " + num(inner) + " and outer " + num(outer) +
                ", expected 0 <= inner < outer <= pi/2");

@@ -38,7 +38,7 @@ int run_trace(int argc, char** argv) {
 }
 
 int run_export_triangles(int argc, char** argv) {
-  Args args(argc, argv, 2, {}, {"--allow-external-paths"});
+  Args args(argc, argv, 2, {}, with_load_flags({}));
   if (args.positional().size() != 2) throw Error("export-triangles needs SCENE FILE");
   Scene scene = load_scene_logged(args.positional()[0], args);
   write_triangles(args.positional()[1], scene.positions);

@@ -1,6 +1,7 @@
 #include "cli/common.hpp"
 
 #include <cstdio>
+#include <utility>
 
 #include "scene/load_scene.hpp"
 
@@ -11,10 +12,15 @@ std::set<std::string> with_common_valued(std::set<std::string> valued) {
   return valued;
 }
 
+std::set<std::string> with_load_flags(std::set<std::string> flags) {
+  flags.insert("--allow-external-paths");
+  flags.insert("--strict");
+  return flags;
+}
+
 std::set<std::string> with_common_flags(std::set<std::string> flags) {
   flags.insert("--validation");
-  flags.insert("--allow-external-paths");
-  return flags;
+  return with_load_flags(std::move(flags));
 }
 
 ContextOptions context_options(const Args& args) {
@@ -27,6 +33,7 @@ ContextOptions context_options(const Args& args) {
 GltfLoadOptions load_options(const Args& args) {
   GltfLoadOptions o;
   o.allow_external_paths = args.flag("--allow-external-paths");
+  o.strict = args.flag("--strict");
   return o;
 }
 
@@ -45,7 +52,15 @@ Scene load_scene_logged(const std::string& path, const Args& args) {
     for (const std::string& e : scene.ignored_extensions) list += (list.empty() ? "" : ", ") + e;
     std::fprintf(stderr, "; ignores the extensions it does not implement: %s", list.c_str());
   }
+  if (scene.lights.empty()) std::fprintf(stderr, "; no punctual lights");
+  else std::fprintf(stderr, "; %zu punctual light%s", scene.lights.size(), scene.lights.size() == 1 ? "" : "s");
   std::fprintf(stderr, "\n");
+  // Then what vkrt did not apply and what went wrong, each line once.
+  std::set<std::string> printed;
+  for (const std::string& w : scene.warnings)
+    if (printed.insert("w" + w).second) std::fprintf(stderr, "vkrt: warning: %s\n", w.c_str());
+  for (const std::string& f : scene.ignored_features)
+    if (printed.insert("n" + f).second) std::fprintf(stderr, "vkrt: note: %s\n", f.c_str());
   return scene;
 }
 

@@ -13,15 +13,20 @@
 
 namespace vkrt::cli {
 
-// Options every GPU command accepts.
+// Options every GPU command accepts (the load flags included).
 std::set<std::string> with_common_valued(std::set<std::string> valued);
 std::set<std::string> with_common_flags(std::set<std::string> flags);
+// Options every command that loads a scene accepts: --allow-external-paths, --strict.
+std::set<std::string> with_load_flags(std::set<std::string> flags);
 ContextOptions context_options(const Args& args);
 
 // Loads SCENE: a glTF file, a procedural: spec (scene/procedural.hpp), or
 // the built-in default scene for an empty path; logs its triangle count,
-// drops, ignored extensions and load time to stderr. `args`: for
-// --allow-external-paths (URIs outside the scene's folder).
+// drops, ignored extensions, lights and load time to stderr on one line,
+// then each warning ("vkrt: warning: ...") and each feature the file has
+// that vkrt does not apply ("vkrt: note: ...") on its own. `args`: for
+// --allow-external-paths (URIs outside the scene's folder) and --strict
+// (a texture that cannot be read or decoded is an error).
 Scene load_scene_logged(const std::string& path, const Args& args);
 GltfLoadOptions load_options(const Args& args);
 

@@ -101,17 +101,24 @@ struct Scene {
   std::vector<uint32_t> material_ids;  // per triangle, index into materials
 
   // Shading attributes, 3 per triangle (its corners), each present only
-  // when the scene needs it (empty otherwise):
+  // when the scene needs it (empty otherwise). "Used" and "some mesh" mean
+  // by a drawn primitive (a triangle topology with POSITION), and a texture
+  // counts when it decoded:
   //   normals    when some mesh has NORMAL; zero for triangles of meshes
   //              without (shading uses the geometric normal there);
-  //   tangents   when a material uses a normal map: TANGENT from the file
-  //              (xyz world space, w = +-1 the bitangent's sign), else, for
-  //              triangles whose material has a normal map, per triangle
-  //              from its positions and texture coordinates
-  //              (scene/tangents.hpp); zero for the other triangles;
+  //   tangents   when a used material has a normal map: TANGENT from the
+  //              file where the mesh has it with NORMAL (xyz world space,
+  //              w = +-1 the bitangent's sign: bitangent = cross(normal,
+  //              tangent.xyz) * w), else, for triangles whose material has
+  //              a normal map, per triangle from its positions and the
+  //              normal map's texture coordinates (scene/tangents.hpp);
+  //              zero for the other triangles;
   //   texcoords  TEXCOORD_0 when a used texture reads set 0; texcoords1
-  //              TEXCOORD_1 when one reads set 1 (zero where a mesh lacks it);
-  //   colors     COLOR_0 (linear RGBA) when some mesh has it; 1 elsewhere.
+  //              TEXCOORD_1 when one reads set 1; as stored (TextureRef::
+  //              transform applies at lookup); zero where a mesh lacks the
+  //              set (with a warning when its material reads it);
+  //   colors     COLOR_0 (linear RGBA, clamped to [0, 1]) when some mesh
+  //              has it; 1 elsewhere.
   std::vector<glm::vec3> normals;
   std::vector<glm::vec4> tangents;
   std::vector<glm::vec2> texcoords;
@@ -119,7 +126,7 @@ struct Scene {
   std::vector<glm::vec4> colors;
 
   std::vector<Material> materials;    // never empty once loaded (default added)
-  std::vector<Texture> textures;      // only textures a material uses
+  std::vector<Texture> textures;      // only textures a drawn material uses, each decoded once
   std::vector<Light> lights;          // KHR_lights_punctual instances, in node order
 
   std::optional<Camera> camera;       // the first camera in the scene, if any
@@ -129,10 +136,12 @@ struct Scene {
   uint32_t skipped_points_lines = 0;  // primitives of mode POINTS/LINE*
   uint32_t mesh_instances = 0;
   std::vector<std::string> ignored_extensions;  // in extensionsUsed, not implemented (not required)
-  // What the file has that vkrt does not apply, one line each ("3 skins:
-  // rendered in the rest pose", "animations: not applied", ...), and
-  // warnings (a texture that cannot be decoded: the material renders
-  // without it). The load line prints both.
+  // What the file has that vkrt does not apply, one line each ("1 skin:
+  // meshes are drawn in their rest pose (not skinned)", "2 animations: not
+  // played; ...", "KHR_materials_clearcoat on 3 materials: not applied
+  // ...", ...), and warnings (a texture whose image is missing or cannot be
+  // decoded: its materials keep their factors; a texture coordinate set a
+  // mesh lacks). The load line prints both.
   std::vector<std::string> ignored_features;
   std::vector<std::string> warnings;
 

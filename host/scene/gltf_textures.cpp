@@ -1,7 +1,10 @@
 // Textures, images and samplers (glTF 2.0 §3.8).
 #include "scene/gltf_textures.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <climits>
+#include <thread>
 
 #include <stb_image.h>
 
@@ -10,40 +13,20 @@
 namespace vkrt::gltf {
 namespace {
 
-// Decoding an image either gives a texture or says why not.
-struct Decoded {
-  Texture texture;
-  std::string problem;  // empty: decoded
-};
-
-// The encoded bytes of an image: its buffer view, or the URI's contents that
-// gltf_loader.cpp's image callback kept (empty when the file was missing).
-ByteRange encoded_image(const Source& src, int index, const std::string& what) {
-  const auto& image = src.model.images[size_t(index)];
-  if (image.bufferView >= 0) return buffer_view_bytes(src, image.bufferView, what);
-  return {image.image.data(), image.image.size()};
-}
-
-// Decodes to RGBA8: stb_image expands 1 to 3 channels to RGBA (grey to RGB,
-// opaque alpha) and converts 16-bit channels to 8-bit.
-Decoded decode(const Source& src, int index, const std::string& what) {
-  const auto& image = src.model.images[size_t(index)];
-  const ByteRange bytes = encoded_image(src, index, what);
-  if (bytes.size == 0) {
-    const bool file = !image.uri.empty() && image.uri.rfind("data:", 0) != 0;
-    return {{}, file ? "could not be read from '" + image.uri + "'" : "has no data"};
-  }
-  if (bytes.size > size_t(INT_MAX)) return {{}, "is larger than 2 GiB"};
+// Decodes to RGBA8 (stb_image expands 1 to 3 channels to RGBA, grey to RGB
+// with opaque alpha, and converts 16-bit channels to 8-bit), or says why not.
+// Thread-safe: stb_image keeps its failure reason per thread.
+std::string decode(const uint8_t* bytes, size_t size, Texture& t) {
+  if (size > size_t(INT_MAX)) return "is larger than 2 GiB";
   int w = 0, h = 0, channels = 0;
-  stbi_uc* pixels = stbi_load_from_memory(bytes.data, int(bytes.size), &w, &h, &channels, 4);
+  stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
   if (pixels == nullptr)
-    return {{}, std::string("cannot be decoded (PNG and JPEG are supported): ") + stbi_failure_reason()};
-  Decoded d;
-  d.texture.width = uint32_t(w);
-  d.texture.height = uint32_t(h);
-  d.texture.rgba8.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
+    return std::string("cannot be decoded (PNG and JPEG are supported): ") + stbi_failure_reason();
+  t.width = uint32_t(w);
+  t.height = uint32_t(h);
+  t.rgba8.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
   stbi_image_free(pixels);
-  return d;
+  return "";
 }
 
 void check_value(const Source& src, const std::string& what, const char* field, int value,
@@ -83,7 +66,8 @@ int32_t TextureTable::get(int index, const std::string& user) {
     src_.fail(user + " refers to missing texture " + std::to_string(index) + ": the file has " +
               std::to_string(textures.size()) + " textures");
   if (const auto it = remap_.find(index); it != remap_.end()) {
-    if (const auto f = failures_.find(index); f != failures_.end()) f->second.users.push_back(user);
+    if (it->second >= 0) pending_[size_t(it->second)].users.push_back(user);
+    if (const auto f = no_source_.find(index); f != no_source_.end()) failures_[f->second].users.push_back(user);
     return it->second;
   }
   return remap_[index] = add(index, user);
@@ -101,30 +85,71 @@ int32_t TextureTable::add(int index, const std::string& user) {
         ++extension_only_[name];
         return -1;
       }
-    failures_[index] = {what, "has no image source", {user}};
     if (src_.options.strict) src_.fail(what + " has no image source (used by " + user + ")");
+    no_source_[index] = failures_.size();
+    failures_.push_back({what, "has no image source", {user}});
     return -1;
   }
   const auto& images = src_.model.images;
   if (size_t(tex.source) >= images.size())
     src_.fail(what + " refers to missing image " + std::to_string(tex.source) + ": the file has " +
               std::to_string(images.size()) + " images");
-  const std::string name =
-      "image " + std::to_string(tex.source) + quoted(images[size_t(tex.source)].name) + " (" + what + ")";
-  Decoded d = decode(src_, tex.source, name);
-  if (!d.problem.empty()) {
-    if (src_.options.strict) src_.fail(name + " " + d.problem + " (used by " + user + ")");
-    failures_[index] = {name, d.problem, {user}};
-    return -1;
-  }
-  d.texture.name = name;
-  apply_sampler(src_, tex.sampler, what, d.texture);
-  scene_.textures.push_back(std::move(d.texture));
-  return int32_t(scene_.textures.size() - 1);
+  const auto& image = images[size_t(tex.source)];
+  Pending p{index, "image " + std::to_string(tex.source) + quoted(image.name) + " (" + what + ")", nullptr, 0,
+            "", {}, "", {user}};
+  // The encoded bytes: the image's buffer view, or the URI's contents that
+  // gltf_loader.cpp's image callback kept (none when the file was missing).
+  const ByteRange bytes = image.bufferView >= 0 ? buffer_view_bytes(src_, image.bufferView, p.name)
+                                                : ByteRange{image.image.data(), image.image.size()};
+  p.bytes = bytes.data;
+  p.size = bytes.size;
+  if (p.size == 0)
+    p.missing = !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? "could not be read from '" + image.uri + "'"
+                                                                       : "has no data";
+  p.sampled.name = p.name;
+  apply_sampler(src_, tex.sampler, what, p.sampled);
+  pending_.push_back(std::move(p));
+  return int32_t(pending_.size() - 1);
+}
+
+// One thread per core (at most one per image), each taking the next image.
+void TextureTable::decode_all() {
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < pending_.size();) {
+      Pending& p = pending_[i];
+      try {
+        p.problem = p.size == 0 ? p.missing : decode(p.bytes, p.size, p.sampled);
+      } catch (const std::bad_alloc&) {
+        p.problem = "cannot be decoded: out of memory";
+      }
+    }
+  };
+  const size_t threads = std::min<size_t>(pending_.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
 }
 
 void TextureTable::finish() {
-  for (const auto& [index, f] : failures_) {
+  decode_all();
+  std::vector<int32_t> scene_index(pending_.size(), -1);
+  for (size_t i = 0; i < pending_.size(); ++i) {
+    Pending& p = pending_[i];
+    if (!p.problem.empty()) {
+      if (src_.options.strict) src_.fail(p.name + " " + p.problem + " (used by " + p.users.front() + ")");
+      failures_.push_back({p.name, p.problem, p.users});
+      continue;
+    }
+    scene_index[i] = int32_t(scene_.textures.size());
+    scene_.textures.push_back(std::move(p.sampled));
+  }
+  for (Material& m : scene_.materials)
+    for (TextureRef* r : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,
+                          &m.occlusion_texture, &m.emissive_texture})
+      if (r->texture >= 0) r->texture = scene_index[size_t(r->texture)];
+  for (const Failure& f : failures_) {
     std::string users;
     for (size_t i = 0; i < f.users.size(); ++i) users += (i == 0 ? "" : ", ") + f.users[i];
     scene_.warnings.push_back(f.what + " " + f.reason + ": not used by " + users +

@@ -48,6 +48,15 @@ TEST_F(LoaderSparse, SubstitutesOverZeros) {
   EXPECT_EQ(load(d).positions, kTri);
 }
 
+// Zeros no byte of the file bounds are capped (2^26 elements).
+TEST_F(LoaderSparse, ZerosAreBounded) {
+  Doc d;
+  const int pos = d.push("accessors", {{"componentType", kFloat}, {"count", 1u << 30}, {"type", "VEC3"}});
+  d.triangle_mesh(pos);
+  expect_error(d, "accessor 0 (POSITION of mesh 0 primitive 0) has no buffer view and 1073741824 elements; vkrt "
+                  "reads at most 67108864 elements without a buffer view");
+}
+
 TEST_F(LoaderSparse, IndicesTexcoordsNormalsAndColorsToo) {
   Doc d;
   const int pos = d.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});

@@ -116,6 +116,10 @@ TEST_F(LoaderLights, DegenerateTransformIsAnError) {
   Doc d = with_lights(json::array({{{"type", "spot"}, {"spot", json::object()}}}));
   light_node(d, 0, {{"scale", {1, 1, 0}}});
   expect_error(d, "node 1 (light 0) has a degenerate or non-finite transform");
+  d.j["extensions"]["KHR_lights_punctual"]["lights"][0] = {{"type", "point"}};  // no direction to lose
+  const vkrt::Scene s = load(d);
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].direction, vec3(0, 0, -1));
 }
 
 // ---- what vkrt does not apply, each once ------------------------------------

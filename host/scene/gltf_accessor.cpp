@@ -132,9 +132,8 @@ void check_format(const Source& src, const tinygltf::Accessor& acc, int index,
   const bool type_ok = std::find(a.types.begin(), a.types.end(), acc.type) != a.types.end();
   if (type_ok && (matches(a.core, acc) || (src.mesh_quantization && matches(a.quantized, acc))))
     return;
-  const bool integer = acc.componentType != F;
-  std::string got = std::string(type_name(acc.type)) + " of " +
-                    (integer && acc.normalized ? "normalized " : "") + component_name(acc.componentType);
+  std::string got = std::string(type_name(acc.type)) + " of " + (acc.normalized ? "normalized " : "") +
+                    component_name(acc.componentType);
   std::vector<Format> expected = a.core;
   if (src.mesh_quantization) expected.insert(expected.end(), a.quantized.begin(), a.quantized.end());
   std::string message = label(index, role) + " has the wrong type: " + got + ", expected " +
@@ -146,6 +145,10 @@ void check_format(const Source& src, const tinygltf::Accessor& acc, int index,
 
 // ---- locating bytes ----------------------------------------------------------
 
+// An accessor without a buffer view has count zeros (then its sparse
+// values): at most this many (64M elements, 1 GiB of positions).
+constexpr size_t kMaxZeroElements = size_t(1) << 26;
+
 size_t element_size(const tinygltf::Accessor& acc) {
   return size_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType))) *
          size_t(tinygltf::GetNumComponentsInType(uint32_t(acc.type)));
@@ -155,7 +158,13 @@ size_t element_size(const tinygltf::Accessor& acc) {
 // no data for an accessor without one.
 Elements locate(const Source& src, const tinygltf::Accessor& acc, const std::string& what) {
   Elements e{nullptr, element_size(acc), acc.count};
-  if (acc.bufferView < 0) return e;
+  if (acc.bufferView < 0) {
+    // Its zeros cost memory that no byte of the file bounds: cap them.
+    if (acc.count > kMaxZeroElements)
+      src.fail(what + " has no buffer view and " + std::to_string(acc.count) + " elements; vkrt reads at most " +
+               std::to_string(kMaxZeroElements) + " elements without a buffer view");
+    return e;
+  }
   const ByteRange view = buffer_view_bytes(src, acc.bufferView, what);
   const size_t stride = src.model.bufferViews[size_t(acc.bufferView)].byteStride;
   if (stride != 0) {  // 0: tightly packed (§3.6.2.4)

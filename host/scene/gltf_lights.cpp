@@ -91,11 +91,13 @@ void instance_light(const Source& src, int node, const glm::dmat4& world, const 
   Light l = lights[size_t(index)];
   const glm::dvec3 position(world[3]);
   const glm::dvec3 direction = glm::dmat3(world) * glm::dvec3(0.0, 0.0, -1.0);
-  if (!usable(direction) || !std::isfinite(glm::length(position)))
+  // A point light has no direction, a directional light no position.
+  const bool positioned = l.type != Light::Type::Directional, directed = l.type != Light::Type::Point;
+  if ((directed && !usable(direction)) || (positioned && !std::isfinite(glm::length(position))))
     src.fail(what + " (light " + std::to_string(index) + quoted(l.name) +
              ") has a degenerate or non-finite transform");
   l.position = glm::vec3(position);
-  l.direction = glm::vec3(glm::normalize(direction));
+  if (usable(direction)) l.direction = glm::vec3(glm::normalize(direction));
   scene.lights.push_back(std::move(l));
 }
 

@@ -55,12 +55,9 @@ Scene load_scene_logged(const std::string& path, const Args& args) {
   if (scene.lights.empty()) std::fprintf(stderr, "; no punctual lights");
   else std::fprintf(stderr, "; %zu punctual light%s", scene.lights.size(), scene.lights.size() == 1 ? "" : "s");
   std::fprintf(stderr, "\n");
-  // Then what vkrt did not apply and what went wrong, each line once.
-  std::set<std::string> printed;
-  for (const std::string& w : scene.warnings)
-    if (printed.insert("w" + w).second) std::fprintf(stderr, "vkrt: warning: %s\n", w.c_str());
-  for (const std::string& f : scene.ignored_features)
-    if (printed.insert("n" + f).second) std::fprintf(stderr, "vkrt: note: %s\n", f.c_str());
+  // Then what went wrong and what vkrt did not apply (the loader says each once).
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "vkrt: warning: %s\n", w.c_str());
+  for (const std::string& f : scene.ignored_features) std::fprintf(stderr, "vkrt: note: %s\n", f.c_str());
   return scene;
 }
 

@@ -123,7 +123,7 @@ class LoaderTest : public ::testing::Test {
                                         info->name() + "_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
   }
-  void TearDown() override { if (!getenv("KEEP")) fs::remove_all(dir_); }
+  void TearDown() override { fs::remove_all(dir_); }
 
   std::string write(const std::string& name, const std::string& content) {
     const std::string path = (dir_ / name).string();

@@ -110,7 +110,13 @@ TEST(Cli, RenderWritesFloatImageAndAovs) {
   EXPECT_EQ(j["sampler"], "r2");
   EXPECT_EQ(j["primary_rays"], 48 * 32 * 4);
   EXPECT_GT(j["shadow_rays"].get<uint64_t>(), 0u);
-  EXPECT_GT(j["ao_rays"].get<uint64_t>(), 0u);
+  // The box's only light is its emissive ceiling: --ao belongs to the
+  // default light, so it traces nothing here, and the render says so.
+  EXPECT_EQ(j["ao_rays"].get<uint64_t>(), 0u);
+  EXPECT_GT(j["bounce_rays"].get<uint64_t>(), 0u) << "MIS: the BSDF's rays that may find the ceiling light";
+  EXPECT_NE(r.output.find("vkrt: lit by 2 emissive triangles (--ao is the default light's and traces nothing here)\n"),
+            std::string::npos)
+      << r.output;
 
   RunResult bad = run_vkrt("render --sampler halton");
   EXPECT_EQ(bad.exit_code, 1);

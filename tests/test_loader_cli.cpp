@@ -68,4 +68,23 @@ TEST_F(LoaderCli, NoLightsSaysSo) {
   EXPECT_EQ(r.output.find("vkrt: note"), std::string::npos) << r.output;
 }
 
+// vkrt render of a file without lights: the default light, said so, with
+// the AO rays asked for.
+TEST_F(LoaderCli, RenderWithoutLightsUsesTheDefaultLight) {
+  Doc d;
+  d.triangle_mesh(d.positions(kTri));
+  const std::string json_path = (dir_ / "r.json").string();
+  const auto r = vkrt::test::run_vkrt("render " + write("plain.gltf", d.text()) + " -o " + (dir_ / "r.exr").string() +
+                                      " --width 16 --height 16 --spp 2 --ao 3 --quiet --json " + json_path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\nvkrt: no light in the file: lit by the default light (a directional light and a constant "
+                          "sky), 3 AO rays per sample\n"),
+            std::string::npos)
+      << r.output;
+  std::ifstream in(json_path);
+  const json j = json::parse(in);
+  EXPECT_GT(j["ao_rays"].get<uint64_t>(), 0u);
+  EXPECT_EQ(j["bounce_rays"].get<uint64_t>(), 0u) << "direct light from a directional light needs no BSDF ray";
+}
+
 }  // namespace

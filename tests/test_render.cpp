@@ -13,79 +13,39 @@
 #include "render/cpu_render.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/gltf_loader.hpp"
+#include "render_helpers.hpp"
 #include "test_support.hpp"
 
 namespace vkrt {
 namespace {
 
-RenderSettings small_settings(uint32_t w, uint32_t h, uint32_t spp, uint32_t sampler, uint32_t filter) {
-  RenderSettings s;
-  s.width = w;
-  s.height = h;
-  s.spp = spp;
-  s.sampler = sampler;
-  s.filter = filter;
-  s.seed = 11;
-  return s;
-}
+using test::GpuRender;
+using test::render_gpu;
+using test::small_settings;
+using test::expect_matches_cpu;
+using test::rmse;
 
-struct GpuRender {
-  RenderOutput out;
-  gpu::RenderParams params;
-};
-
-GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind builder = DEFAULT_BUILDER,
-                     uint64_t budget = uint64_t(1) << 21) {
-  Context& ctx = test::context();
-  BuiltBvh bvh = build_bvh(ctx, scene, builder);
-  GpuShading shading = upload_shading(ctx, scene, s);
-  gpu::RenderParams params = make_render_params(scene_camera(scene), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
-  RenderPass pass(ctx);
-  RenderOutput out = pass.render(bvh.gpu, shading, params, budget);
-  EXPECT_EQ(out.stats.stack_overflows, 0u);
-  return {std::move(out), params};
-}
-
-float max_abs_diff(const glm::vec4& a, const glm::vec4& b) {
-  glm::vec4 d = glm::abs(a - b);
-  return std::max({d.x, d.y, d.z, d.w});
-}
-
-// Every pixel equals the CPU reference within 1e-4, except pixels where a
-// ray of some sample passes within 1e-4 (barycentric) of a triangle edge,
-// whose outcome float rounding may decide; those stay few. The pixel-centre
-// hits (AOVs) agree per ray with the double-precision reference.
-void expect_matches_cpu(const Scene& scene, const RenderSettings& s) {
-  RenderSettings with_aov = s;
-  with_aov.aovs = true;
-  GpuRender gpu_render = render_gpu(scene, with_aov);
-  CpuRenderOptions options;
-  options.find_ambiguous = true;
-  CpuRender cpu = render_reference(scene, gpu_render.params, options);
-  size_t mismatched = 0, ambiguous = 0, hits = 0;
-  HitComparison cmp;
-  for (size_t i = 0; i < cpu.image.pixels.size(); ++i) {
-    ambiguous += cpu.ambiguous[i];
-    const gpu::AovPixel& a = gpu_render.out.aov[i];
-    hits += a.prim != gpu::HIT_NONE;
-    compare_hit(scene.positions, camera_ray(gpu_render.params, uint32_t(i % s.width), uint32_t(i / s.width)),
-                gpu::Hit{a.depth, a.prim, a.u, a.v}, cpu.centre_hits[i], cmp);
-    if (!cpu.ambiguous[i] && max_abs_diff(gpu_render.out.image.pixels[i], cpu.image.pixels[i]) > 1e-4f) ++mismatched;
-  }
-  EXPECT_EQ(mismatched, 0u) << "pixels that differ from the CPU reference with no ray near an edge";
-  EXPECT_LT(ambiguous, cpu.image.pixels.size() / 4) << "too many ambiguous pixels for the comparison to mean much";
-  EXPECT_TRUE(cmp.exact()) << cmp.summary();
-  EXPECT_GT(hits, cpu.image.pixels.size() / 10) << "the scene should cover part of the image";
+// The built-in Cornell box without its ceiling light's emission: a file
+// with no light, so the default directional light (with its shadow rays and
+// ambient term) lights it.
+Scene default_lit_box() {
+  Scene box = load_default_scene();
+  for (Material& m : box.materials) m.emissive = glm::vec3(0.0f);
+  return box;
 }
 
 TEST(Render, DefaultSceneMatchesCpuReferencePerPixel) {
   expect_matches_cpu(load_default_scene(), small_settings(48, 36, 4, gpu::SAMPLER_STRATIFIED, gpu::FILTER_TENT));
 }
 
+TEST(Render, DefaultLightMatchesCpuReferencePerPixel) {
+  expect_matches_cpu(default_lit_box(), small_settings(48, 36, 4, gpu::SAMPLER_STRATIFIED, gpu::FILTER_TENT));
+}
+
 TEST(Render, AmbientOcclusionMatchesCpuReferencePerPixel) {
   RenderSettings s = small_settings(32, 24, 2, gpu::SAMPLER_SOBOL, gpu::FILTER_GAUSSIAN);
   s.ao_samples = 3;
-  expect_matches_cpu(load_default_scene(), s);
+  expect_matches_cpu(default_lit_box(), s);
 }
 
 TEST(Render, TexturedSceneMatchesCpuReferencePerPixel) {
@@ -108,7 +68,7 @@ TEST(Render, NormalMappedTexturedDuckMatchesCpuReferencePerPixel) {
 // GPU (its colour changes when shadow rays are turned off) exactly where it
 // is on the CPU, unless a ray passes near an edge.
 TEST(Render, ShadowsMatchCpuVisibilityPerPixel) {
-  Scene scene = load_default_scene();
+  Scene scene = default_lit_box();
   RenderSettings s = small_settings(64, 48, 1, gpu::SAMPLER_RANDOM, gpu::FILTER_BOX);
   GpuRender on = render_gpu(scene, s);
   s.shadows = false;
@@ -147,7 +107,7 @@ TEST(Render, ConstantSceneMeanIsExact) {
   Scene empty;
   empty.source = "empty";
   empty.materials.push_back({});
-  Scene box = load_default_scene();
+  Scene box = default_lit_box();
   Context& ctx = test::context();
   RenderPass pass(ctx);
   for (const glm::vec3 colour : {glm::vec3(0.5f, 0.25f, 1.0f), glm::vec3(0.3f, 0.7f, 0.1f)}) {
@@ -173,36 +133,6 @@ TEST(Render, ConstantSceneMeanIsExact) {
         }
     }
   }
-}
-
-double rmse(const Image& a, const Image& b) {
-  double sum = 0;
-  for (size_t i = 0; i < a.pixels.size(); ++i) {
-    glm::dvec3 d = glm::dvec3(glm::vec3(a.pixels[i])) - glm::dvec3(glm::vec3(b.pixels[i]));
-    sum += glm::dot(d, d) / 3.0;
-  }
-  return std::sqrt(sum / double(a.pixels.size()));
-}
-
-// At high spp the GPU image converges to the CPU reference rendered with a
-// different sampler and 4x the samples: RMSE below 0.01 (measured: ~0.004),
-// while 1 spp is far off (> 0.03).
-TEST(Render, HighSppConvergesToCpuReference) {
-  Scene scene = load_default_scene();
-  RenderSettings s = small_settings(32, 24, 256, gpu::SAMPLER_SOBOL, gpu::FILTER_GAUSSIAN);
-  GpuRender gpu_high = render_gpu(scene, s);
-  RenderSettings ref = s;
-  ref.sampler = gpu::SAMPLER_RANDOM;
-  ref.spp = 1024;
-  ref.seed = 99;
-  CpuRender cpu = render_reference(
-      scene, make_render_params(scene_camera(scene), ref, scene.bounds(), 0, make_shading_data(scene).lighting.info));
-  s.spp = 1;
-  GpuRender gpu_low = render_gpu(scene, s);
-  double high = rmse(gpu_high.out.image, cpu.image), low = rmse(gpu_low.out.image, cpu.image);
-  EXPECT_LT(high, 0.01);
-  EXPECT_GT(low, 0.03);
-  EXPECT_LT(high, 0.25 * low);
 }
 
 // A plane lit at a grazing angle (2 degrees), at the origin and far from it,
@@ -262,7 +192,7 @@ INSTANTIATE_TEST_SUITE_P(Offsets, ShadowAcne,
 // 1024 samples per pixel in many small dispatches finish, and the image does
 // not depend on the split: bit-identical across runs and budgets.
 TEST(Render, ThousandSppInPassesIsBitIdentical) {
-  Scene scene = load_default_scene();
+  Scene scene = default_lit_box();
   RenderSettings s = small_settings(24, 16, 1024, gpu::SAMPLER_SOBOL, gpu::FILTER_TENT);
   GpuRender a = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 12);
   GpuRender b = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 12);
@@ -275,7 +205,7 @@ TEST(Render, ThousandSppInPassesIsBitIdentical) {
 }
 
 TEST(Render, TilesGiveTheSameImageAsOneDispatch) {
-  Scene scene = load_default_scene();
+  Scene scene = default_lit_box();
   RenderSettings s = small_settings(40, 30, 6, gpu::SAMPLER_STRATIFIED, gpu::FILTER_GAUSSIAN);
   s.aovs = true;
   // 37 samples per dispatch: tiles of 37 pixels across row ends, the last one shorter.
@@ -285,6 +215,21 @@ TEST(Render, TilesGiveTheSameImageAsOneDispatch) {
   EXPECT_EQ(tiled.out.dispatches, 33u * 6u);  // ceil(1200 / 37) tiles x 6 passes
   EXPECT_EQ(tiled.out.image.pixels, whole.out.image.pixels);
   for (size_t i = 0; i < whole.out.aov.size(); ++i) ASSERT_EQ(tiled.out.aov[i].prim, whole.out.aov[i].prim);
+}
+
+// The same for the path tracer in the emissive box: a path's random numbers
+// depend on its pixel and sample alone, not on the dispatch it ran in.
+TEST(Render, PathTilesGiveTheSameImageAsOneDispatch) {
+  Scene scene = load_default_scene();
+  RenderSettings s = small_settings(40, 30, 6, gpu::SAMPLER_SOBOL, gpu::FILTER_GAUSSIAN);
+  s.integrator = gpu::INTEGRATOR_PATH;
+  s.max_bounces = 5;
+  GpuRender tiled = render_gpu(scene, s, DEFAULT_BUILDER, 300);
+  GpuRender whole = render_gpu(scene, s);
+  EXPECT_EQ(whole.out.dispatches, 1u);
+  EXPECT_GT(tiled.out.dispatches, 6u);
+  EXPECT_EQ(tiled.out.image.pixels, whole.out.image.pixels);
+  EXPECT_EQ(tiled.out.rays(), whole.out.rays());
 }
 
 // Every dispatch traces at most the budget's rays, its tile buffers hold at

@@ -10,7 +10,10 @@ blocks stand rotated on the floor as measured. The quads are flat (no
 normals); each is wound counter-clockwise seen from the inside of the room
 (walls) or from outside the block (blocks), so geometric normals face the
 viewer. The ceiling light is a quad just below the ceiling with an emissive
-material (the renderer may or may not use emission).
+material: radiance (17, 12, 4) W/(sr m^2), the value of the pbrt and Mitsuba
+Cornell scenes, written as emissiveFactor (1, 12/17, 4/17) times
+KHR_materials_emissive_strength 17. It is the box's only light, so renderers
+light the box by it (and not by a default light).
 
 The camera is the measured one: at (0.278, 0.273, -0.8) looking along +z
 (the node is turned 180 degrees about y, since a glTF camera looks down -z),
@@ -62,7 +65,9 @@ MATERIALS = [
         "baseColorFactor": [0.63, 0.065, 0.05, 1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}},
     {"name": "Green", "pbrMetallicRoughness": {
         "baseColorFactor": [0.14, 0.45, 0.091, 1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}},
-    {"name": "Light", "emissiveFactor": [1.0, 1.0, 1.0], "pbrMetallicRoughness": {
+    {"name": "Light", "emissiveFactor": [1.0, 0.7059, 0.2353],
+     "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 17.0}},
+     "pbrMetallicRoughness": {
         "baseColorFactor": [0.78, 0.78, 0.78, 1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}},
 ]
 WHITE, RED, GREEN, LIGHT_MAT = range(4)
@@ -163,6 +168,7 @@ def build():
     yfov = 2.0 * math.atan(12.5 / 35.0)
     return {
         "asset": {"version": "2.0", "generator": "vkrt tools/make-cornell-box.py"},
+        "extensionsUsed": ["KHR_materials_emissive_strength"],
         "scene": 0,
         "scenes": [{"name": "Cornell box", "nodes": [0, 1, 2, 3, 4]}],
         "nodes": [

@@ -54,6 +54,7 @@ int run_render(int argc, char** argv) {
   std::fprintf(stderr, "vkrt: built %s BVH on %s: %u nodes in %.1f ms\n", builder_name(builder).c_str(),
                context.info().name.c_str(), bvh.gpu.node_count, bvh.host_ms);
   GpuShading shading = upload_shading(context, scene, settings);
+  std::fprintf(stderr, "vkrt: %s\n", shading.lighting.summary.c_str());
   gpu::RenderParams params =
       make_render_params(scene_camera(scene), settings, scene.bounds(), bvh.gpu.node_count, shading.lighting);
   RenderPass pass(context);

@@ -17,7 +17,7 @@ std::string ProgressBar::line(const RenderProgress& p) const {
   bar.resize(WIDTH, '.');
   double elapsed = p.elapsed_ms / 1e3;
   double remaining = done > 0 ? elapsed * (1.0 - done) / done : 0.0;
-  double mrays = p.elapsed_ms > 0 ? double(p.rays_done) / (p.elapsed_ms * 1e3) : 0.0;
+  double mrays = p.gpu_ms > 0 ? double(p.rays_done) / (p.gpu_ms * 1e3) : 0.0;
   char text[200];
   std::snprintf(text, sizeof text, "[%s] %5.1f%% of %.2fM samples (%u spp)  %.1f s elapsed, %.1f s left, %.2f Mrays/s",
                 bar.c_str(), 100.0 * done, double(p.samples_total) / 1e6, spp_, elapsed, remaining, mrays);

@@ -201,9 +201,17 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
       out.gpu_ms += timer.total_ms();
       out.dispatches++;
       state.samples_done += uint64_t(invocations) * push.sample_count;
-      state.rays_done = state.samples_done * rays_per_sample(params);
-      state.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      if (progress) progress(state);
+      if (progress) {
+        // The rays counted by the shader so far (the same counters as the
+        // final figure), not an estimate: paths end early by Russian
+        // roulette or on a miss, so rays per sample is only a bound.
+        RenderOutput so_far;
+        so_far.stats = target.download_stats(context_);
+        state.rays_done = so_far.rays();
+        state.gpu_ms = out.gpu_ms;
+        state.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        progress(state);
+      }
     }
   }
   if (display) {

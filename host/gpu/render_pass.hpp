@@ -75,7 +75,8 @@ struct RenderProgress {
   uint64_t samples_done = 0;   // camera samples (pixels x spp) so far
   uint64_t samples_total = 0;
   double elapsed_ms = 0;       // wall time since the render started
-  uint64_t rays_done = 0;      // estimate: camera samples x rays per sample traced so far
+  double gpu_ms = 0;           // the dispatches' timestamps so far (Mrays/s is rays / GPU time everywhere)
+  uint64_t rays_done = 0;      // rays of every kind traced so far, as counted by the shader
 };
 
 struct RenderOutput {

@@ -261,7 +261,11 @@ CpuRender render_reference(const Scene& scene, const ShadingData& data, const gp
       sums += glm::vec4(w * c, w);
     }
     out.image.pixels[i] = glm::vec4(glm::vec3(sums) / sums.w, 1.0f);
-    out.centre_hits[i] = bvh.trace(camera_ray(p, pixel.x, pixel.y));
+    // The AOVs' pixel-centre ray, with the alpha test of its own seed (render_main.glsl write_centre_aov).
+    const uint32_t centre_seed = sample_seed(pixel, 0xFFFFFFFFu);
+    out.centre_hits[i] = bvh.trace(camera_ray(p, pixel.x, pixel.y), [&](uint32_t prim, double u, double v) {
+      return surfaces.accepts(prim, float(u), float(v), centre_seed);
+    });
     out.ambiguous[i] = shader.ambiguous;
     out.lit[i] = shader.lit_sum / float(p.spp);
   });

@@ -22,6 +22,29 @@ gpu::GpuLight gpu_light(const Light& l) {
   return g;
 }
 
+std::string plural(size_t n, const char* what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+std::string describe(const LightingData& d, const RenderSettings& settings) {
+  const LightingOptions& o = settings.lighting;
+  if (d.info.default_light) {
+    std::string s = "no light in the file: lit by the default light (a directional light";
+    s += settings.light.ambient > 0.0f ? " and a constant sky)" : ")";
+    if (settings.ao_samples > 0) s += ", " + plural(settings.ao_samples, "AO ray") + " per sample";
+    return s;
+  }
+  std::vector<std::string> parts;
+  if (!d.lights.empty()) parts.push_back(plural(d.lights.size(), "punctual light"));
+  if (!d.emitters.empty()) parts.push_back(plural(d.emitters.size(), "emissive triangle"));
+  if (!o.environment.empty()) parts.push_back("the environment " + o.environment);
+  else if (o.sky.x >= 0.0f) parts.push_back("a constant sky");
+  std::string s = "lit by ";
+  for (size_t i = 0; i < parts.size(); ++i) s += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  if (settings.ao_samples > 0) s += " (--ao is the default light's and traces nothing here)";
+  return s;
+}
+
 }  // namespace
 
 LightingData make_lighting_data(const Scene& scene, const RenderSettings& settings) {
@@ -68,6 +91,7 @@ LightingData make_lighting_data(const Scene& scene, const RenderSettings& settin
   if (info.default_light) info.features |= gpu::RENDER_FEATURE_DEFAULT_LIGHT;
   info.environment = out.environment.info;
   if (info.environment.power > 0.0f) info.features |= gpu::RENDER_FEATURE_ENVIRONMENT;
+  info.summary = describe(out, settings);
   return out;
 }
 

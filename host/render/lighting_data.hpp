@@ -7,6 +7,7 @@
 // (render_push.h default_light), and the load summary says so.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "lights.h"
@@ -28,6 +29,10 @@ struct LightingInfo {
   glm::vec3 env_scale{1.0f};
   gpu::GpuLightDistribution emitters{};
   gpu::GpuEnvironment environment{};
+  // One line for the load summary: what lights the scene, e.g. "lit by 1
+  // punctual light and 2 emissive triangles" or "no light in the file: the
+  // default light (a directional light and a constant sky)".
+  std::string summary;
 };
 
 struct LightingData {

@@ -52,6 +52,7 @@ std::vector<std::vector<uint8_t>> make_mip_levels(const std::vector<uint8_t>& rg
 namespace {
 
 constexpr int GLTF_NEAREST = 9728;
+constexpr int GLTF_LINEAR = 9729;
 constexpr int GLTF_NEAREST_MIPMAP_NEAREST = 9984;
 
 // GPU textures by (scene texture, colour space): a texture a material reads
@@ -67,6 +68,9 @@ class TextureTable {
     const Texture& t = scene_.textures[size_t(texture)];
     CHECK(t.width > 0 && t.height > 0 && t.rgba8.size() == size_t(t.width) * t.height * 4);
     std::vector<std::vector<uint8_t>> levels = make_mip_levels(t.rgba8, t.width, t.height, srgb);
+    // A minification filter without a mipmap mode (NEAREST, LINEAR) reads
+    // level 0 only, as glTF (and OpenGL) define it.
+    if (t.min_filter == GLTF_NEAREST || t.min_filter == GLTF_LINEAR) levels.resize(1);
     uint64_t texels = 0;
     for (const auto& l : levels) texels += l.size() / 4;
     if (out_.texels.size() + texels > UINT32_MAX)

@@ -62,6 +62,7 @@ Viewer::Viewer(const ViewerOptions& options)
   say("loaded " + scene_.scene->source + ": " + std::to_string(scene_.scene->triangle_count()) + " triangles, " +
       builder_name(scene_.builder) + " BVH in " + std::to_string(int(scene_.bvh.host_ms)) + " ms (" +
       std::to_string(int(ms_between(t, Clock::now()))) + " ms with loading) on " + context_.info().name);
+  say_scene_notes();
   window_.set_title("vkrt view - " + scene_stem(scene_.scene->source));
 }
 
@@ -72,6 +73,12 @@ Viewer::~Viewer() {
 
 void Viewer::say(const std::string& line) const {
   if (!options_.quiet) std::fprintf(stderr, "vkrt view: %s\n", line.c_str());
+}
+
+void Viewer::say_scene_notes() const {
+  for (const std::string& w : scene_.scene->warnings) say("warning: " + w);
+  for (const std::string& f : scene_.scene->ignored_features) say("note: " + f);
+  say(scene_.shading->lighting.summary);
 }
 
 void Viewer::run() {

@@ -107,6 +107,8 @@ class Viewer {
   ViewerReadout readout() const;
   void write_json() const;
   void say(const std::string& line) const;
+  // The scene's warnings, what vkrt did not apply, and what lights it.
+  void say_scene_notes() const;
 
   ViewerOptions options_;
   Window window_;

@@ -75,6 +75,7 @@ void Viewer::poll_jobs() {
           " in " + std::to_string(int(ms)) + " ms");
       events_.push_back({{"frame", frame_index_}, {"event", kind}, {"builder", builder_name(scene_.builder)},
                          {"scene", scene_.scene->source}, {"ms", ms}});
+      if (kind != "builder") say_scene_notes();
       window_.set_title("vkrt view - " + scene_stem(scene_.scene->source));
     } catch (const std::exception& e) {
       error = e.what();

@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(vkrt LANGUAGES CXX)
+project(vkrt VERSION 0.10.0 LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -79,9 +79,23 @@ target_link_libraries(vkrt_view PUBLIC vkrt_core glfw ${IMGUI_LIBRARY} ${STB_LIB
 target_compile_options(vkrt_view PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 
 # ---- the vkrt command ------------------------------------------------------
+# The commands are a library, so that the tests can compare each command's
+# --help with what its parser accepts; main.cpp dispatches, and cmd_view.cpp
+# (the only command that needs GLFW and ImGui) stays with it in the binary.
+set(VKRT_REVISION_CPP ${CMAKE_BINARY_DIR}/generated/git_revision.cpp)
+add_custom_target(vkrt_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${VKRT_REVISION_CPP} -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${VKRT_REVISION_CPP}
+  COMMENT "git revision for vkrt --version")
 file(GLOB VKRT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
-add_executable(vkrt ${VKRT_CLI_SOURCES})
-target_link_libraries(vkrt PRIVATE vkrt_core vkrt_view)
+list(REMOVE_ITEM VKRT_CLI_SOURCES ${CMAKE_SOURCE_DIR}/host/cli/main.cpp ${CMAKE_SOURCE_DIR}/host/cli/cmd_view.cpp)
+add_library(vkrt_cli STATIC ${VKRT_CLI_SOURCES} ${VKRT_REVISION_CPP})
+add_dependencies(vkrt_cli vkrt_revision)
+target_link_libraries(vkrt_cli PUBLIC vkrt_core)
+target_compile_options(vkrt_cli PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+add_executable(vkrt host/cli/main.cpp host/cli/cmd_view.cpp)
+target_link_libraries(vkrt PRIVATE vkrt_cli vkrt_view)
 target_compile_options(vkrt PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 
 # ---- tests -----------------------------------------------------------------

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 file(GLOB VKRT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vkrt_tests ${VKRT_TEST_SOURCES})
-target_link_libraries(vkrt_tests PRIVATE vkrt_core GTest::gtest)
+target_link_libraries(vkrt_tests PRIVATE vkrt_cli vkrt_core GTest::gtest)
 target_compile_definitions(vkrt_tests PRIVATE
   VKRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   VKRT_SHARED_SCENES="${CMAKE_SOURCE_DIR}/../shared/scenes"

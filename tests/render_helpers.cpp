@@ -27,7 +27,7 @@ GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind bu
   BuiltBvh bvh = build_bvh(ctx, scene, builder);
   GpuShading shading = upload_shading(ctx, scene, s);
   gpu::RenderParams params =
-      make_render_params(scene_camera(scene), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+      make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
   RenderPass pass(ctx);
   RenderOutput out = pass.render(bvh.gpu, shading, params, budget);
   EXPECT_EQ(out.stats.stack_overflows, 0u);

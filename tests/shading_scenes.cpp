@@ -24,7 +24,7 @@ void SceneBuilder::look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float 
   c.forward = glm::normalize(target - eye);
   c.up = glm::normalize(up - glm::dot(up, c.forward) * c.forward);
   c.yfov = yfov;
-  scene_.camera = c;
+  scene_.cameras = {{c, "test"}};
 }
 
 void SceneBuilder::triangle(const std::array<glm::vec3, 3>& p, uint32_t material, const std::array<Corner, 3>& c) {

@@ -71,7 +71,7 @@ TEST(Cli, RenderWritesPngAndReportsSizeAndTime) {
 // render within one sRGB step, and the AOVs say what the centre rays saw.
 TEST(Cli, RenderWritesFloatImageAndAovs) {
   std::string exr = temp_path("aov.exr"), png = temp_path("aov.png"), json = temp_path("aov.json");
-  std::string opts = " --width 48 --height 32 --spp 4 --sampler r2 --filter tent --ao 2 --quiet";
+  std::string opts = " --width 48 --height 32 --spp 4 --sampler r2 --filter tent --ao 2";
   RunResult r = run_vkrt("render -o " + exr + opts + " --aov depth,normal,primid,heat --json " + json);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_EQ(run_vkrt("render -o " + png + opts).exit_code, 0);

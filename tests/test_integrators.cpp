@@ -30,7 +30,7 @@ TEST_P(Convergence, RmseFallsAsSppToTheMinusHalf) {
   ref.sampler = gpu::SAMPLER_RANDOM;
   ref.seed = 99;
   ref.spp = 2048;
-  CpuRender cpu = test::render_cpu(scene, ref, make_render_params(scene_camera(scene), ref, scene.bounds(), 0,
+  CpuRender cpu = test::render_cpu(scene, ref, make_render_params(scene_camera(scene, ref.width, ref.height), ref, scene.bounds(), 0,
                                                                  make_shading_data(scene, ref).lighting.info),
                                    false);
   ASSERT_TRUE(test::all_finite(cpu.image));

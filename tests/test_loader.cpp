@@ -98,11 +98,12 @@ TEST(LoaderCornellBox, Loads) {
     const vec3* p = &s.positions[size_t(3 * t)];
     EXPECT_GT(glm::cross(p[1] - p[0], p[2] - p[0]).y, 0.0f);
   }
-  ASSERT_TRUE(s.camera.has_value());
-  EXPECT_NEAR(glm::distance(s.camera->position, vec3(0.278f, 0.273f, -0.8f)), 0.0f, 1e-6f);
-  EXPECT_NEAR(glm::distance(s.camera->forward, vec3(0, 0, 1)), 0.0f, 1e-6f);
-  EXPECT_NEAR(glm::distance(s.camera->up, vec3(0, 1, 0)), 0.0f, 1e-6f);
-  EXPECT_NEAR(s.camera->yfov, 2.0f * std::atan(12.5f / 35.0f), 1e-5f);  // 35 mm lens, 25 mm film
+  ASSERT_EQ(s.cameras.size(), 1u);
+  const vkrt::Camera& camera = s.cameras[0].camera;
+  EXPECT_NEAR(glm::distance(camera.position, vec3(0.278f, 0.273f, -0.8f)), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::distance(camera.forward, vec3(0, 0, 1)), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::distance(camera.up, vec3(0, 1, 0)), 0.0f, 1e-6f);
+  EXPECT_NEAR(camera.yfov, 2.0f * std::atan(12.5f / 35.0f), 1e-5f);  // 35 mm lens, 25 mm film
 }
 
 // ---- malformed files: one clear error each ---------------------------------
@@ -463,11 +464,15 @@ TEST_F(LoaderGeometry, FirstPerspectiveCamera) {
   d.push("nodes", {{"camera", 1}});
   d.j["scenes"][0]["nodes"] = {0, 2, 3};
   const vkrt::Scene s = load(d);
-  ASSERT_TRUE(s.camera.has_value());
-  EXPECT_EQ(s.camera->position, vec3(4, 5, 6));
-  EXPECT_NEAR(glm::distance(s.camera->forward, vec3(-1, 0, 0)), 0.0f, 1e-6f);
-  EXPECT_NEAR(glm::distance(s.camera->up, vec3(0, 1, 0)), 0.0f, 1e-6f);
-  EXPECT_FLOAT_EQ(s.camera->yfov, 0.5f);
+  // The orthographic camera is left out; the perspective one, used by two
+  // nodes, is there twice, in node order.
+  ASSERT_EQ(s.cameras.size(), 2u);
+  const vkrt::Camera& first = s.cameras[0].camera;
+  EXPECT_EQ(first.position, vec3(4, 5, 6));
+  EXPECT_NEAR(glm::distance(first.forward, vec3(-1, 0, 0)), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::distance(first.up, vec3(0, 1, 0)), 0.0f, 1e-6f);
+  EXPECT_FLOAT_EQ(first.yfov, 0.5f);
+  EXPECT_EQ(s.cameras[1].camera.position, vec3(0, 0, 0));
 }
 
 TEST_F(LoaderGeometry, MaterialsTexturesAndTexcoords) {

@@ -277,7 +277,7 @@ void add_view_and_sun(Scene& scene) {
   c.forward = glm::normalize(glm::vec3(0.0f, 0.3f, 0.0f) - c.position);
   c.up = glm::normalize(glm::vec3(0, 1, 0) - glm::dot(glm::vec3(0, 1, 0), c.forward) * c.forward);
   c.yfov = glm::radians(30.0f);
-  scene.camera = c;
+  scene.cameras = {{c, "test"}};
   Light sun;
   sun.type = Light::Type::Directional;
   sun.intensity = 2.0f;

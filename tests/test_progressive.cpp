@@ -114,7 +114,7 @@ TEST(ProgressiveSchedule, AccumulatesTheHeadlessRenderBitForBit) {
   settings.sampler = gpu::SAMPLER_STRATIFIED;
   settings.ao_samples = 2;
   gpu::RenderParams params =
-      make_render_params(scene_camera(scene), settings, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+      make_render_params(scene_camera(scene, settings.width, settings.height), settings, scene.bounds(), bvh.gpu.node_count, shading.lighting);
   RenderPass pass(ctx);
   RenderOutput headless = pass.render(bvh.gpu, shading, params);
 

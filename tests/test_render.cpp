@@ -58,7 +58,7 @@ TEST(Render, TexturedSceneMatchesCpuReferencePerPixel) {
 TEST(Render, NormalMappedTexturedDuckMatchesCpuReferencePerPixel) {
   if (!test::shared_scenes_present()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
   Scene scene = load_gltf(test::shared_scenes_dir() + "/khronos-Duck/Duck.glb");
-  scene.camera.reset();  // its own camera sees the duck small in a 4:3 image
+  scene.cameras.clear();  // its own camera sees the duck small in a 4:3 image
   ASSERT_FALSE(scene.normals.empty());
   ASSERT_FALSE(scene.textures.empty());
   expect_matches_cpu(scene, small_settings(40, 30, 2, gpu::SAMPLER_RANDOM, gpu::FILTER_TENT));
@@ -125,7 +125,7 @@ TEST(Render, ConstantSceneMeanIsExact) {
           s.light.ambient = 1.0f;
           RenderOutput out = pass.render(
               bvh.gpu, shading,
-              make_render_params(scene_camera(*scene), s, scene->bounds(), bvh.gpu.node_count, shading.lighting));
+              make_render_params(scene_camera(*scene, s.width, s.height), s, scene->bounds(), bvh.gpu.node_count, shading.lighting));
           for (const glm::vec4& p : out.image.pixels) {
             if (powers_of_two) ASSERT_EQ(p, glm::vec4(colour, 1.0f));
             for (int c = 0; c < 3; ++c) ASSERT_LE(ulps_apart(p[c], colour[c]), 2u) << p[c] << " vs " << colour[c];
@@ -161,7 +161,7 @@ TEST_P(ShadowAcne, GrazingLightLeavesEveryPixelLit) {
   cam.position = o - 1.0f * bt + 3.0f * n;
   cam.forward = glm::normalize(0.3f * bt - n);
   cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, bt), cam.forward));
-  plane.camera = cam;
+  plane.cameras = {{cam, "test"}};
   RenderSettings s = small_settings(64, 48, 2, gpu::SAMPLER_RANDOM, gpu::FILTER_BOX);
   float elevation = glm::radians(2.0f);
   s.light.towards_light = std::cos(elevation) * t + std::sin(elevation) * n;

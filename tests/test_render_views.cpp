@@ -47,7 +47,7 @@ struct DefaultSceneOnGpu {
       : bvh(build_bvh(test::context(), scene, builder)), shading(upload_shading(test::context(), scene)),
         pass(test::context()) {}
   gpu::RenderParams params(const RenderSettings& s) const {
-    return make_render_params(scene_camera(scene), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+    return make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
   }
   RenderOutput render(const gpu::RenderParams& p, const gpu::DisplayPush* display = nullptr) {
     return pass.render(bvh.gpu, shading, p, uint64_t(1) << 21, {}, display);

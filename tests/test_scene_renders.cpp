@@ -129,7 +129,7 @@ TEST_P(SceneRenders, BothIntegratorsGiveFinitePixels) {
       SCOPED_TRACE(testing::Message() << integrator_name(integrator) << ", " << spp << " spp");
       s.spp = spp;
       gpu::RenderParams params =
-          make_render_params(scene_camera(scene), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+          make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
       RenderOutput out = pass.render(bvh.gpu, shading, params);
       EXPECT_TRUE(test::all_finite(out.image));
       EXPECT_EQ(out.stats.stack_overflows, 0u);

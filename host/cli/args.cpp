@@ -2,32 +2,67 @@
 
 #include <cmath>
 #include <cstdio>
-
 #include <cstdlib>
+#include <stdexcept>
 
 #include "check.hpp"
 
 namespace vkrt::cli {
 
-Args::Args(int argc, char** argv, int first, std::set<std::string> valued, std::set<std::string> flags) {
+Args::Args(int argc, char** argv, int first, const Command& command)
+    : command_(command.name), options_(command.options) {
+  bool options_ended = false;
   for (int i = first; i < argc; ++i) {
     std::string a = argv[i];
-    if (a.size() > 1 && a[0] == '-') {
-      if (valued.count(a)) {
-        if (i + 1 >= argc) throw Error("option " + a + " needs a value");
-        values_[a] = argv[++i];
-      } else if (flags.count(a)) {
-        flags_.insert(a);
-      } else {
-        throw Error("unknown option " + a);
-      }
-    } else {
+    if (options_ended || a.size() < 2 || a[0] != '-') {
       positional_.push_back(a);
+      continue;
+    }
+    if (a == "--") {
+      options_ended = true;
+      continue;
+    }
+    if (a == "-h" || a == "--help") {
+      help_ = true;
+      continue;
+    }
+    std::string name = a, inline_value;
+    bool has_inline = false;
+    if (size_t eq = a.find('='); a.rfind("--", 0) == 0 && eq != std::string::npos) {
+      name = a.substr(0, eq);
+      inline_value = a.substr(eq + 1);
+      has_inline = true;
+    }
+    const Option* option = nullptr;
+    for (const Option& o : options_)
+      if (o.name == name) option = &o;
+    if (!option) throw Error("unknown option " + name + " (vkrt " + command_ + " --help lists the options)");
+    if (option->value.empty()) {
+      if (has_inline) throw Error("option " + name + " takes no value, got '" + a + "'");
+      flags_.insert(name);
+    } else if (has_inline) {
+      values_[name] = inline_value;
+    } else {
+      if (i + 1 >= argc) throw Error("option " + name + " needs a value (" + option->value + ")");
+      values_[name] = argv[++i];
     }
   }
 }
 
+const Option& Args::declared(const std::string& name, bool valued) const {
+  for (const Option& o : options_)
+    if (o.name == name && o.value.empty() != valued) return o;
+  throw std::logic_error("vkrt " + command_ + " reads " + (valued ? "valued option " : "flag ") + name +
+                         ", which it does not declare");
+}
+
+bool Args::flag(const std::string& name) const {
+  declared(name, false);
+  return flags_.count(name) != 0;
+}
+
 std::optional<std::string> Args::value(const std::string& name) const {
+  declared(name, true);
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
   return it->second;

@@ -1,5 +1,7 @@
-// A small command-line parser: positional arguments and --name VALUE / --flag
-// options; unknown options are errors naming them.
+// The command-line parser: positional arguments, `--name VALUE`,
+// `--name=VALUE` and `--flag`, for exactly the options a Command declares
+// (options.hpp); `--` ends the options. Unknown options are errors naming
+// them; `-h` and `--help` ask for the command's help.
 #pragma once
 #include <map>
 #include <optional>
@@ -7,15 +9,20 @@
 #include <string>
 #include <vector>
 
+#include "cli/options.hpp"
+
 namespace vkrt::cli {
 
 class Args {
  public:
-  // `valued`: options taking a value (e.g. "--width", "-o"); `flags`: boolean options.
-  Args(int argc, char** argv, int first, std::set<std::string> valued, std::set<std::string> flags);
+  // argv[first...] against `command`'s options.
+  Args(int argc, char** argv, int first, const Command& command);
 
+  bool help() const { return help_; }
   const std::vector<std::string>& positional() const { return positional_; }
-  bool flag(const std::string& name) const { return flags_.count(name) != 0; }
+  // Reading an option the command does not declare is a programming
+  // error (std::logic_error), so every option read is one --help lists.
+  bool flag(const std::string& name) const;
   std::optional<std::string> value(const std::string& name) const;
   std::string value_or(const std::string& name, const std::string& fallback) const;
   uint32_t uint_or(const std::string& name, uint32_t fallback, uint32_t min, uint32_t max) const;
@@ -23,6 +30,11 @@ class Args {
   float float_or(const std::string& name, float fallback, float min, float max) const;
 
  private:
+  const Option& declared(const std::string& name, bool valued) const;
+
+  std::string command_;
+  std::vector<Option> options_;
+  bool help_ = false;
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
   std::set<std::string> flags_;

@@ -19,6 +19,7 @@
 #include "cli/build_measure.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "io/output_path.hpp"
 #include "gpu/trace_pass.hpp"
 #include "render/bench_rays.hpp"
 #include "util/split_list.hpp"
@@ -148,10 +149,29 @@ json bench_builder(Context& context, TracePass& tracer, const Scene& scene, Buil
 
 }  // namespace
 
+Command bench_command() {
+  return {"bench", "SCENE... [options]",
+          "Benchmark every builder and the references on the same rays.",
+          "Per SCENE: build times, BVH quality, trace speed and agreement with the double-precision reference,\n"
+          "for vkrt's builders, Embree and the driver's acceleration structures (docs/benchmarks.md).",
+          std::vector<Option>{
+              {"--builders", "LIST", "comma-separated: the builders " + spaced_list(all_builder_names()) +
+               " and the references embree (Embree, when built with it) and driver-as (the driver's ray query)",
+               "all of them"},
+              {"--rays", "LIST", "ray sets: primary, shadow, diffuse", "primary,shadow,diffuse"},
+              {"--reps", "R", "timed repetitions of each build and trace (medians), 1 to 1000", "5"},
+              {"--size", "W[xH]", "camera resolution of the ray sets, 1 to 8192 each", "1024"},
+              {"--json", "FILE", "also write every record as JSON (docs/formats.md)", "none"}} +
+              quiet_option() + load_option_group() + device_option_group(),
+          ""};
+}
+
 int run_bench(int argc, char** argv) {
-  Args args(argc, argv, 2, with_common_valued({"--builders", "--rays", "--reps", "--size", "--json"}),
-            with_common_flags({}));
+  Args args(argc, argv, 2, bench_command());
+  if (args.help()) return print_help(bench_command());
+  apply_quiet(args);
   if (args.positional().empty()) throw Error("bench needs at least one SCENE");
+  if (auto json_path = args.value("--json")) prepare_output_file(*json_path);
   const Options o = parse_options(args);
   ContextOptions copts = context_options(args);
   copts.ray_query = o.driver;

@@ -12,6 +12,7 @@
 #include "cli/build_measure.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "io/output_path.hpp"
 #include "gpu/build_bvh.hpp"
 #include "util/summary.hpp"
 
@@ -55,9 +56,23 @@ void print(const Record& r) {
 
 }  // namespace
 
+Command build_stats_command() {
+  return {"build-stats", "SCENE... [options]",
+          "Build each scene with each builder: times per pass, nodes, depth, memory, SAH cost.",
+          "docs/bvh.md explains the figures.",
+          std::vector<Option>{{"--builder", "LIST", "comma-separated builders: " + spaced_list(all_builder_names()), "all"},
+                              {"--reps", "R", "timed builds per builder after a warm-up (medians), 1 to 1000", "5"},
+                              {"--json", "FILE", "also write the records as JSON (docs/formats.md)", "none"}} +
+              quiet_option() + load_option_group() + device_option_group(),
+          ""};
+}
+
 int run_build_stats(int argc, char** argv) {
-  Args args(argc, argv, 2, with_common_valued({"--builder", "--reps", "--json"}), with_common_flags({}));
+  Args args(argc, argv, 2, build_stats_command());
+  if (args.help()) return print_help(build_stats_command());
+  apply_quiet(args);
   if (args.positional().empty()) throw Error("build-stats needs at least one SCENE");
+  if (auto json_path = args.value("--json")) prepare_output_file(*json_path);
   std::vector<BuilderKind> builders = parse_builder_list(args.value_or("--builder", all_builder_names()));
   uint32_t reps = args.uint_or("--reps", 5, 1, 1000);
   Context context(context_options(args));

@@ -9,14 +9,27 @@
 #include "check.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "io/output_path.hpp"
 #include "image/flip.hpp"
 #include "image/image_error.hpp"
 
 namespace vkrt::cli {
 
+Command compare_command() {
+  return {"compare", "REFERENCE TEST [options]",
+          "Image error of TEST against REFERENCE: RMSE, PSNR, mean FLIP.",
+          "Images: .png, .exr, .pfm (docs/commands.md \"Image error\"). Needs no GPU.",
+          std::vector<Option>{{"--json", "FILE", "also write the figures as JSON", "none"}} + quiet_option(),
+          ""};
+}
+
 int run_compare(int argc, char** argv) {
-  Args args(argc, argv, 2, {"--json"}, {});
+  Args args(argc, argv, 2, compare_command());
+  if (args.help()) return print_help(compare_command());
+  apply_quiet(args);
   if (args.positional().size() != 2) throw Error("compare needs two images: REFERENCE TEST");
+  if (auto json_path = args.value("--json")) prepare_output_file(*json_path);
   const std::string& path_a = args.positional()[0];
   const std::string& path_b = args.positional()[1];
   Image a = read_image(path_a), b = read_image(path_b);

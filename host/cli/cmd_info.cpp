@@ -35,8 +35,15 @@ void print_device(const DeviceInfo& d, bool selected) {
 
 }  // namespace
 
+Command info_command() {
+  return {"info", "[options]",
+          "List the Vulkan devices and the features vkrt uses.",
+          "* marks the device vkrt would use; exit code 1 when none is usable.", device_option_group(), ""};
+}
+
 int run_info(int argc, char** argv) {
-  Args args(argc, argv, 2, with_common_valued({}), with_common_flags({}));
+  Args args(argc, argv, 2, info_command());
+  if (args.help()) return print_help(info_command());
   Instance instance(args.flag("--validation"));
   std::vector<DeviceInfo> devices;
   auto handles = instance.physical_devices();

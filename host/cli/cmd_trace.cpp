@@ -8,15 +8,38 @@
 #include "gpu/build_bvh.hpp"
 #include "gpu/trace_pass.hpp"
 #include "io/binary_files.hpp"
+#include "io/output_path.hpp"
 
 namespace vkrt::cli {
 
+Command trace_command() {
+  return {"trace", "SCENE --rays FILE --hits FILE [options]",
+          "Trace a file of rays through a scene's BVH; write the hits.",
+          "Rays are 32-byte records, hits 16-byte records, one per ray (docs/formats.md).",
+          std::vector<Option>{{"--rays", "FILE", "the rays to trace (required)", ""},
+                              {"--hits", "FILE", "where the hits go (required)", ""},
+                              {"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()), builder_name(DEFAULT_BUILDER)},
+                              {"--any-hit", "", "stop at the first hit within each ray's range (shadow rays)", ""}} +
+              quiet_option() + load_option_group() + device_option_group(),
+          ""};
+}
+
+Command export_triangles_command() {
+  return {"export-triangles", "SCENE FILE [options]",
+          "Write a scene's triangles to a binary file.",
+          "36-byte records in primitive id order (docs/formats.md).",
+          quiet_option() + load_option_group(), ""};
+}
+
 int run_trace(int argc, char** argv) {
-  Args args(argc, argv, 2, with_common_valued({"--rays", "--hits", "--builder"}), with_common_flags({"--any-hit"}));
+  Args args(argc, argv, 2, trace_command());
+  if (args.help()) return print_help(trace_command());
+  apply_quiet(args);
   if (args.positional().size() != 1) throw Error("trace needs exactly one SCENE");
   auto rays_path = args.value("--rays");
   auto hits_path = args.value("--hits");
   if (!rays_path || !hits_path) throw Error("trace needs --rays FILE and --hits FILE");
+  prepare_output_file(*hits_path);
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
 
   std::vector<Ray> rays = read_rays(*rays_path);
@@ -38,8 +61,11 @@ int run_trace(int argc, char** argv) {
 }
 
 int run_export_triangles(int argc, char** argv) {
-  Args args(argc, argv, 2, {}, with_load_flags({}));
+  Args args(argc, argv, 2, export_triangles_command());
+  if (args.help()) return print_help(export_triangles_command());
+  apply_quiet(args);
   if (args.positional().size() != 2) throw Error("export-triangles needs SCENE FILE");
+  prepare_output_file(args.positional()[1]);
   Scene scene = load_scene_logged(args.positional()[0], args);
   write_triangles(args.positional()[1], scene.positions);
   std::printf("%s: %u triangles\n", args.positional()[1].c_str(), scene.triangle_count());

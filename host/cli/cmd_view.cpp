@@ -8,6 +8,7 @@
 #include "cli/common.hpp"
 #include "cli/render_options.hpp"
 #include "interactive/view_script.hpp"
+#include "io/output_path.hpp"
 #include "render/render_settings.hpp"
 #include "view/swapchain.hpp"
 #include "view/viewer.hpp"
@@ -16,32 +17,6 @@
 namespace vkrt::cli {
 
 namespace {
-
-constexpr const char* VIEW_HELP = R"(usage: vkrt view [SCENE] [options]
-Opens a window that shows SCENE (.gltf/.glb, a procedural: spec, or the
-built-in Cornell box) refining while nothing changes; docs/viewer.md.
-  --size WxH                 window size, pixels; the render follows it (512x512)
-  --builder B                BVH builder (lbvh); switch live in the overlay
-  --spp-per-frame N|auto     samples of every pixel per still frame, or as the budget allows (auto)
-  --frame-ms MS              frame-time budget of auto and of the moving preview (33)
-  --present fifo|mailbox|immediate   swapchain present mode (fifo)
-  --exposure STOPS, --tonemap clamp|reinhard   the display (0, clamp)
-render options, as vkrt render (--spp is the number of samples to accumulate, then stop):
-%s  --no-overlay               start with the overlay hidden (H toggles it)
-scripted runs:
-  --frames N                 render N frames, then exit (until the window closes)
-  --warmup N                 frames left out of the --json summary (10)
-  --screenshot FILE.png      write the last shown image after the last frame
-  --json FILE                per-frame times, rays, samples and their summary
-  --camera-path orbit|FILE   move the camera every frame (a turn around the pivot, or JSON keys)
-  --script FILE              actions at given frames (resize, builder, load, ...)
-  --quiet                    no log lines
-  --allow-external-paths     let glTF URIs name files outside the scene's folder (refused by default)
-common: --device NAME|INDEX, --validation
-keys: drag orbit, shift/middle drag pan, wheel zoom, right drag look, WASD/QE fly (shift faster),
-      F frame, R reset camera, P screenshot, H overlay, Esc quit; drop a file to load it
-exit codes: 0 ok, 1 error, 3 validation messages, 5 no display
-)";
 
 void parse_size(const std::string& size, uint32_t& w, uint32_t& h) {
   char x = 0, rest = 0;
@@ -56,17 +31,8 @@ void parse_size(const std::string& size, uint32_t& w, uint32_t& h) {
 }  // namespace
 
 int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start) {
-  for (int i = 2; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-      std::printf(VIEW_HELP, RENDER_OPTIONS_HELP);
-      return 0;
-    }
-  std::set<std::string> valued = render_valued_options();
-  valued.insert({"--size", "--builder", "--spp-per-frame", "--frame-ms", "--present", "--frames", "--warmup",
-                 "--screenshot", "--json", "--camera-path", "--script", "--exposure", "--tonemap"});
-  std::set<std::string> flags = render_flags();
-  flags.insert({"--no-overlay", "--quiet"});
-  Args args(argc, argv, 2, with_common_valued(valued), with_common_flags(flags));
+  Args args(argc, argv, 2, view_command());
+  if (args.help()) return print_help(view_command());
   if (args.positional().size() > 1) throw Error("view takes at most one scene");
   view::ViewerOptions o;
   o.start = start;
@@ -94,6 +60,8 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
   o.load = load_options(args);
   if (!o.screenshot.empty()) check_image_path(o.screenshot);
   if (!o.screenshot.empty() && !is_png_path(o.screenshot)) throw Error("--screenshot writes PNG files");
+  if (!o.screenshot.empty()) prepare_output_file(o.screenshot);
+  if (!o.json.empty()) prepare_output_file(o.json);
   try {
     view::run_viewer(o);
   } catch (const view::NoDisplayError& e) {

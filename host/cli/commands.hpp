@@ -2,7 +2,22 @@
 #pragma once
 #include <chrono>
 
+#include "cli/options.hpp"
+
 namespace vkrt::cli {
+
+// What each command accepts (its --help).
+Command info_command();
+Command render_command();
+Command trace_command();
+Command export_triangles_command();
+Command build_stats_command();
+Command bench_sort_command();
+Command compare_command();
+Command bench_command();
+Command view_command();
+// Every command's Command, in `vkrt help` order (main.cpp's table follows it).
+std::vector<Command> all_commands();
 
 int run_info(int argc, char** argv);
 int run_render(int argc, char** argv);

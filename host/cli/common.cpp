@@ -1,27 +1,12 @@
 #include "cli/common.hpp"
 
+#include <cstdarg>
 #include <cstdio>
 #include <utility>
 
 #include "scene/load_scene.hpp"
 
 namespace vkrt::cli {
-
-std::set<std::string> with_common_valued(std::set<std::string> valued) {
-  valued.insert("--device");
-  return valued;
-}
-
-std::set<std::string> with_load_flags(std::set<std::string> flags) {
-  flags.insert("--allow-external-paths");
-  flags.insert("--strict");
-  return flags;
-}
-
-std::set<std::string> with_common_flags(std::set<std::string> flags) {
-  flags.insert("--validation");
-  return with_load_flags(std::move(flags));
-}
 
 ContextOptions context_options(const Args& args) {
   ContextOptions options;
@@ -37,27 +22,53 @@ GltfLoadOptions load_options(const Args& args) {
   return o;
 }
 
+namespace {
+bool g_quiet = false;
+}  // namespace
+
+void apply_quiet(const Args& args) {
+  g_quiet = args.flag("--quiet");
+  if (g_quiet) {
+    std::fflush(stdout);
+    if (!std::freopen("/dev/null", "w", stdout)) throw Error("--quiet: cannot open /dev/null");
+  }
+}
+
+bool quiet() { return g_quiet; }
+
+void say(const char* format, ...) {
+  if (g_quiet) return;
+  char text[4096];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  std::fprintf(stderr, "vkrt: %s\n", text);
+}
+
 Scene load_scene_logged(const std::string& path, const Args& args) {
   Stopwatch watch;
   Scene scene = load_scene(path, load_options(args));
-  std::fprintf(stderr, "vkrt: loaded %s: %u triangles, %u mesh instances, %zu materials in %.1f ms",
-               scene.source.c_str(), scene.triangle_count(), scene.mesh_instances, scene.materials.size(),
-               watch.ms());
-  if (scene.dropped_nonfinite) std::fprintf(stderr, "; dropped %u triangles with NaN/inf/huge coordinates",
-                                            scene.dropped_nonfinite);
+  char head[1024];
+  std::snprintf(head, sizeof head, "loaded %s: %u triangles, %u mesh instances, %zu materials in %.1f ms",
+                scene.source.c_str(), scene.triangle_count(), scene.mesh_instances, scene.materials.size(),
+                watch.ms());
+  std::string line = head;
+  if (scene.dropped_nonfinite)
+    line += "; dropped " + std::to_string(scene.dropped_nonfinite) + " triangles with NaN/inf/huge coordinates";
   if (scene.skipped_points_lines)
-    std::fprintf(stderr, "; skipped %u point/line primitives", scene.skipped_points_lines);
+    line += "; skipped " + std::to_string(scene.skipped_points_lines) + " point/line primitives";
   if (!scene.ignored_extensions.empty()) {
     std::string list;
     for (const std::string& e : scene.ignored_extensions) list += (list.empty() ? "" : ", ") + e;
-    std::fprintf(stderr, "; ignores the extensions it does not implement: %s", list.c_str());
+    line += "; ignores the extensions it does not implement: " + list;
   }
-  if (scene.lights.empty()) std::fprintf(stderr, "; no punctual lights");
-  else std::fprintf(stderr, "; %zu punctual light%s", scene.lights.size(), scene.lights.size() == 1 ? "" : "s");
-  std::fprintf(stderr, "\n");
+  if (scene.lights.empty()) line += "; no punctual lights";
+  else line += "; " + std::to_string(scene.lights.size()) + " punctual light" + (scene.lights.size() == 1 ? "" : "s");
+  say("%s", line.c_str());
   // Then what went wrong and what vkrt did not apply (the loader says each once).
-  for (const std::string& w : scene.warnings) std::fprintf(stderr, "vkrt: warning: %s\n", w.c_str());
-  for (const std::string& f : scene.ignored_features) std::fprintf(stderr, "vkrt: note: %s\n", f.c_str());
+  for (const std::string& w : scene.warnings) say("warning: %s", w.c_str());
+  for (const std::string& f : scene.ignored_features) say("note: %s", f.c_str());
   return scene;
 }
 

@@ -13,11 +13,14 @@
 
 namespace vkrt::cli {
 
-// Options every GPU command accepts (the load flags included).
-std::set<std::string> with_common_valued(std::set<std::string> valued);
-std::set<std::string> with_common_flags(std::set<std::string> flags);
-// Options every command that loads a scene accepts: --allow-external-paths, --strict.
-std::set<std::string> with_load_flags(std::set<std::string> flags);
+// --quiet (quiet_option()): print only errors. apply_quiet sends stdout to
+// /dev/null and silences say(); every log line goes through say().
+void apply_quiet(const Args& args);
+bool quiet();
+// A log line on stderr ("vkrt: " + text + newline) unless --quiet.
+void say(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
+// --device, --validation (device_option_group()) as ContextOptions.
 ContextOptions context_options(const Args& args);
 
 // Loads SCENE: a glTF file, a procedural: spec (scene/procedural.hpp), or

@@ -1,61 +1,79 @@
-// vkrt: GPU compute ray tracer on Vulkan. `vkrt help` lists the commands.
+// vkrt: GPU compute ray tracer on Vulkan. `vkrt help` lists the commands,
+// `vkrt CMD --help` (or `vkrt help CMD`) one command's options.
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/version.hpp"
+#include "vk/device_info.hpp"
 #include "vk/instance.hpp"
 
 namespace {
 
-constexpr const char* USAGE = R"(usage: vkrt COMMAND [options]
-commands:
-  info [--device NAME|INDEX]                      list Vulkan devices and the features vkrt uses
-  render [SCENE] [-o FILE.png|.exr|.pfm] [--width W] [--height H] [--spp N] [--sampler S]
-         [--filter F] [--seed N] [--ao N] [--ao-distance D] [--no-shadows] [--aov LIST]
-         [--tonemap clamp|reinhard] [--exposure STOPS] [--builder B] [--json FILE] [--quiet]
-                                                  render SCENE (default: the built-in Cornell box);
-                                                  samplers random, stratified, r2, sobol (default);
-                                                  filters box, tent, gaussian (default);
-                                                  AOVs depth, normal, primid, heat (float files)
-  trace SCENE --rays FILE --hits FILE [--builder B] [--any-hit] [--device D]
-                                                  trace binary rays, write binary hits (docs/formats.md)
-  export-triangles SCENE FILE                     write the scene's triangles (docs/formats.md)
-  build-stats SCENE... [--builder LIST] [--reps N] [--json FILE]
-                                                  build times per pass, nodes, depth, memory, SAH cost
-  bench-sort [--n N,N...] [--reps R]              GPU radix sort against std::stable_sort, same pairs
-  compare A B [--json FILE]                       RMSE, PSNR and mean FLIP of image B against reference A
-                                                  (.png, .exr, .pfm; no GPU)
-  bench SCENE... [--builders LIST] [--rays primary,shadow,diffuse] [--reps N] [--size W[xH]] [--json FILE]
-                                                  every builder, Embree and the driver's acceleration
-                                                  structures on the same rays: build, trace, agreement
-  view [SCENE] [--size WxH] [--builder B] [--sampler S] [--filter F] [--spp TARGET] [--spp-per-frame N|auto]
-       [--frame-ms MS] [--present fifo|mailbox|immediate] [--view MODE] [--no-overlay] [--frames N]
-       [--warmup N] [--screenshot FILE.png] [--json FILE] [--camera-path FILE|orbit] [--script FILE]
-                                                  interactive window (GLFW, X11/Wayland): progressive
-                                                  refinement, overlay, live builder switch (docs/viewer.md);
-                                                  exit 5 when there is no display
-common options: --device NAME|INDEX, --validation (Vulkan validation layers),
-                --allow-external-paths (glTF URIs may leave the scene's folder)
-builders: lbvh (default), lbvh63, sah-sweep (or sah), sah-binned, median-object, median-spatial
-)";
+using namespace vkrt::cli;
 
 const auto g_process_start = std::chrono::steady_clock::now();
 
-int run(const std::string& command, int argc, char** argv) {
+struct Entry {
+  Command (*spec)();
+  int (*run)(int, char**);
+};
+
+int run_view_now(int argc, char** argv) { return run_view(argc, argv, g_process_start); }
+
+const Entry COMMANDS[] = {
+    {info_command, run_info},
+    {render_command, run_render},
+    {view_command, run_view_now},
+    {compare_command, run_compare},
+    {trace_command, run_trace},
+    {export_triangles_command, run_export_triangles},
+    {build_stats_command, run_build_stats},
+    {bench_command, run_bench},
+    {bench_sort_command, run_bench_sort},
+};
+
+const Entry* find(const std::string& name) {
+  for (const Entry& e : COMMANDS)
+    if (e.spec().name == name) return &e;
+  return nullptr;
+}
+
+void print_usage(std::FILE* to) {
+  std::fprintf(to, "usage: vkrt COMMAND [options]   (vkrt COMMAND --help: its options and their defaults)\n");
+  std::fprintf(to, "commands:\n");
+  for (const Entry& e : COMMANDS) {
+    Command c = e.spec();
+    std::fprintf(to, "  %-17s %s\n", c.name.c_str(), c.summary.c_str());
+  }
+  std::fprintf(to, "  %-17s %s\n", "help [COMMAND]", "This list, or COMMAND's options.");
+  std::fprintf(to, "  %-17s %s\n", "--version", "Version, git revision and the Vulkan device vkrt would use.");
+  std::fprintf(to, "exit codes: 0 ok, 1 error (a bad option included), 2 no or unknown command, 3 Vulkan validation messages, 5 no display (view)\n");
+}
+
+// The version, the revision and the device a command would pick (or why none).
+int print_version() {
+  std::printf("vkrt %s (git %s)\n", VERSION, GIT_REVISION);
   try {
-    if (command == "info") return vkrt::cli::run_info(argc, argv);
-    if (command == "render") return vkrt::cli::run_render(argc, argv);
-    if (command == "trace") return vkrt::cli::run_trace(argc, argv);
-    if (command == "export-triangles") return vkrt::cli::run_export_triangles(argc, argv);
-    if (command == "build-stats") return vkrt::cli::run_build_stats(argc, argv);
-    if (command == "bench-sort") return vkrt::cli::run_bench_sort(argc, argv);
-    if (command == "compare") return vkrt::cli::run_compare(argc, argv);
-    if (command == "bench") return vkrt::cli::run_bench(argc, argv);
-    if (command == "view") return vkrt::cli::run_view(argc, argv, g_process_start);
-    std::cerr << "vkrt: unknown command '" << command << "'\n" << USAGE;
-    return 2;
+    vkrt::Instance instance(false);
+    std::vector<vkrt::DeviceInfo> devices;
+    auto handles = instance.physical_devices();
+    for (uint32_t i = 0; i < handles.size(); ++i) devices.push_back(vkrt::describe_device(handles[i], i));
+    vkrt::DeviceInfo d = vkrt::select_device(devices, "");
+    std::printf("device: [%u] %s (%s %s, Vulkan %s)\n", d.index, d.name.c_str(), d.driver_name.c_str(),
+                d.driver_info.c_str(), d.api_version.c_str());
+  } catch (const std::exception& e) {
+    std::printf("device: none usable (%s)\n", e.what());
+  }
+  return 0;
+}
+
+int run(const Entry& entry, const std::string& command, int argc, char** argv) {
+  try {
+    return entry.run(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "vkrt " << command << ": error: " << e.what() << "\n";
     return 1;
@@ -65,12 +83,32 @@ int run(const std::string& command, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::cout << USAGE;
-    return argc < 2 ? 2 : 0;
+  if (argc < 2) {
+    print_usage(stderr);
+    return 2;
   }
   std::string command = argv[1];
-  int code = run(command, argc, argv);
+  if (command == "--help" || command == "-h" || (command == "help" && argc == 2)) {
+    print_usage(stdout);
+    return 0;
+  }
+  if (command == "--version" || command == "version") return print_version();
+  if (command == "help") {
+    const Entry* e = find(argv[2]);
+    if (!e) {
+      std::fprintf(stderr, "vkrt: unknown command '%s'\n", argv[2]);
+      print_usage(stderr);
+      return 2;
+    }
+    return print_help(e->spec());
+  }
+  const Entry* entry = find(command);
+  if (!entry) {
+    std::fprintf(stderr, "vkrt: unknown command '%s'\n", command.c_str());
+    print_usage(stderr);
+    return 2;
+  }
+  int code = run(*entry, command, argc, argv);
   // With the validation layers on, any message they printed fails the command.
   if (code == 0 && vkrt::validation_messages_in_process() > 0) {
     std::cerr << "vkrt " << command << ": error: " << vkrt::validation_messages_in_process()

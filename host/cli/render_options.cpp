@@ -6,30 +6,6 @@
 
 namespace vkrt::cli {
 
-const char* const RENDER_OPTIONS_HELP =
-    R"(  --spp N                    samples per pixel (16)
-  --sampler S                random, stratified, r2, sobol (sobol)
-  --filter F                 box, tent, gaussian (gaussian)
-  --seed N                   the samplers' seed (1)
-  --integrator I             direct, path (direct)
-  --bounces N                path: bounces after the camera ray (8)
-  --rr-depth N               path: Russian roulette from this bounce on (3)
-  --env FILE                 environment map, equirectangular .exr/.hdr/.pfm, lights the scene and is seen
-  --sky R,G,B                a constant sky of this radiance instead
-  --env-strength S           multiplies the environment or sky (1)
-  --no-shadows               no shadow rays
-  --ao N, --ao-distance D    the default light's ambient occlusion rays and their length (0, 0.2 x diagonal)
-  --view MODE                shaded, base-colour, normals, primitive, depth, heat-nodes, heat-triangles,
-                             bvh-depth (shaded)
-)";
-
-std::set<std::string> render_valued_options() {
-  return {"--sampler", "--filter", "--spp", "--seed", "--ao", "--ao-distance", "--view", "--integrator",
-          "--bounces", "--rr-depth", "--env", "--sky", "--env-strength"};
-}
-
-std::set<std::string> render_flags() { return {"--no-shadows"}; }
-
 namespace {
 
 glm::vec3 parse_colour(const std::string& option, const std::string& value) {

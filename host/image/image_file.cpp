@@ -4,6 +4,7 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "io/output_path.hpp"
 
 namespace vkrt {
 namespace {
@@ -11,8 +12,7 @@ namespace {
 enum class Format { png, pfm, exr, hdr };
 
 Format format_of(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::string ext = lowercase_extension(path);
   if (ext == ".png") return Format::png;
   if (ext == ".pfm") return Format::pfm;
   if (ext == ".exr") return Format::exr;

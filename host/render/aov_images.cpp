@@ -2,6 +2,7 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "io/output_path.hpp"
 #include "util/split_list.hpp"
 
 namespace vkrt {
@@ -33,8 +34,7 @@ std::string aov_name(Aov aov) {
 std::string aov_output_path(const std::string& output, Aov aov) {
   size_t dot = output.rfind('.');
   std::string stem = dot == std::string::npos ? output : output.substr(0, dot);
-  std::string ext = dot == std::string::npos ? "" : output.substr(dot);
-  return stem + "." + aov_name(aov) + (ext == ".pfm" ? ".pfm" : ".exr");
+  return stem + "." + aov_name(aov) + (lowercase_extension(output) == ".pfm" ? ".pfm" : ".exr");
 }
 
 Image aov_image(const RenderOutput& out, Aov aov) {

@@ -1,28 +1,69 @@
 #include "render/camera_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "check.hpp"
 
 namespace vkrt {
 
-Camera frame_camera(const Bounds& bounds, float yfov) {
-  Camera camera;
-  camera.yfov = yfov;
-  if (bounds.empty()) {
-    camera.position = glm::vec3(0, 0, 1);
-    return camera;
-  }
-  glm::vec3 centre = bounds.centre();
-  float radius = 0.5f * glm::length(bounds.extent());
-  if (!(radius > 0.0f)) radius = 1.0f;
-  glm::vec3 view = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));  // from the front, slightly above
-  float distance = radius / std::sin(0.5f * yfov) * 1.05f;
-  camera.position = centre + view * distance;
-  camera.forward = -view;
-  camera.up = glm::normalize(glm::vec3(0, 1, 0) - glm::dot(glm::vec3(0, 1, 0), camera.forward) * camera.forward);
-  return camera;
+Camera look_at_camera(glm::vec3 eye, glm::vec3 look_at, glm::vec3 up, float yfov) {
+  auto finite = [](glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  if (!finite(eye) || !finite(look_at) || !finite(up)) throw Error("a camera's eye, look-at and up must be finite");
+  if (!(yfov > 0.0f && yfov < 3.14159f)) throw Error("a camera's field of view must be in (0, 180) degrees");
+  glm::vec3 view = look_at - eye;
+  float length = glm::length(view);
+  if (!(length > 0.0f) || !std::isfinite(length)) throw Error("a camera's eye and look-at point must differ");
+  Camera c;
+  c.forward = view / length;
+  glm::vec3 ortho = up - glm::dot(up, c.forward) * c.forward;
+  // Parallel when what is left is tiny against up itself.
+  if (!(glm::length(ortho) > 1e-4f * glm::length(up))) throw Error("a camera's up must not be parallel to its view");
+  c.up = glm::normalize(ortho);
+  c.position = eye;
+  c.yfov = yfov;
+  return c;
 }
 
-Camera scene_camera(const Scene& scene) { return scene.camera ? *scene.camera : frame_camera(scene.bounds()); }
+// Worked example of the fit: a unit cube at the origin seen along +z from
+// distance d, square image, yfov 90 degrees (tan = 1), margin 1: the near
+// corner (0.5, 0.5, 0.5) is at depth d - 0.5 and needs 0.5 <= (d - 0.5) * 1,
+// so d >= 1; the far corners need less. In general a corner at offset o
+// from the centre, with o_x = o.right, o_y = o.up and o_z = o.view (towards
+// the camera), lies at depth d - o_z and is inside when
+// |o_x| <= (d - o_z) tan(xfov/2) / margin, likewise for y:
+//   d >= o_z + margin |o_x| / tan(xfov/2)  and  d >= o_z + margin |o_y| / tan(yfov/2),
+// with tan(xfov/2) = aspect tan(yfov/2). d is the largest such bound over
+// the 8 corners, and at least the largest o_z plus a sliver (every corner in
+// front of the camera).
+Camera frame_camera(const Bounds& bounds, float yfov, float aspect) {
+  if (!(std::isfinite(aspect) && aspect > 0.0f)) aspect = 1.0f;
+  const glm::vec3 world_up(0.0f, 1.0f, 0.0f);
+  const glm::vec3 view = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));  // from the front, slightly above
+  if (bounds.empty()) return look_at_camera(view, glm::vec3(0.0f), world_up, yfov);
+  const glm::vec3 centre = bounds.centre();
+  // The orientation look_at_camera will give, to measure the corners in.
+  const Camera oriented = look_at_camera(centre + view, centre, world_up, yfov);
+  const glm::vec3 right = glm::normalize(glm::cross(oriented.forward, oriented.up));
+  const float tan_y = std::tan(0.5f * yfov), tan_x = aspect * tan_y;
+  const float size = glm::length(bounds.extent());
+  float distance = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    glm::vec3 corner((i & 1) ? bounds.hi.x : bounds.lo.x, (i & 2) ? bounds.hi.y : bounds.lo.y,
+                     (i & 4) ? bounds.hi.z : bounds.lo.z);
+    glm::vec3 o = corner - centre;
+    float oz = glm::dot(o, -oriented.forward);
+    distance = std::max({distance, oz + FRAME_MARGIN * std::abs(glm::dot(o, right)) / tan_x,
+                         oz + FRAME_MARGIN * std::abs(glm::dot(o, oriented.up)) / tan_y, oz + 1e-3f * size});
+  }
+  if (!(distance > 0.0f) || !std::isfinite(distance)) distance = 1.0f;  // a point, or overflow
+  return look_at_camera(centre + view * distance, centre, world_up, yfov);
+}
+
+Camera scene_camera(const Scene& scene, uint32_t width, uint32_t height) {
+  if (!scene.cameras.empty()) return scene.cameras[0].camera;
+  return frame_camera(scene.bounds(), DEFAULT_YFOV, float(width) / float(std::max(height, 1u)));
+}
 
 gpu::RenderParams make_render_params(const Camera& camera, uint32_t width, uint32_t height, const LightSetup& light,
                                      uint32_t node_count) {

@@ -4,14 +4,12 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "io/output_path.hpp"
 
 namespace vkrt {
 
 namespace {
-std::string extension(const std::string& path) {
-  size_t dot = path.rfind('.');
-  return dot == std::string::npos ? "" : path.substr(dot);
-}
+std::string extension(const std::string& path) { return lowercase_extension(path); }
 }  // namespace
 
 ToneMap::Curve parse_tone_curve(const std::string& curve) {

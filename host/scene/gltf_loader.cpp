@@ -23,6 +23,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "io/output_path.hpp"
 #include "scene/gltf_internal.hpp"
 #include "scene/gltf_uris.hpp"
 
@@ -99,8 +100,7 @@ tinygltf::Model parse(const std::string& bytes, const std::string& name, const U
 
 // A .glb without the magic is an error, not JSON to try.
 void check_extension(const std::string& path, const std::string& bytes) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::string ext = lowercase_extension(path);
   if (ext == ".glb" && !bytes.empty() && (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0))
     fail(path, "not a binary glTF file: it lacks the 'glTF' magic");
 }
@@ -162,7 +162,7 @@ void take_camera(const Source& src, int node, const glm::dmat4& world, Scene& sc
   if (size_t(c) >= m.cameras.size())
     src.fail("node " + std::to_string(node) + " refers to missing camera " + std::to_string(c) +
              ": the file has " + std::to_string(m.cameras.size()) + " cameras");
-  if (scene.camera || m.cameras[size_t(c)].type != "perspective") return;  // orthographic: ignored
+  if (m.cameras[size_t(c)].type != "perspective") return;  // orthographic: ignored (and said)
   const double yfov = m.cameras[size_t(c)].perspective.yfov;
   if (!(yfov > 0.0 && yfov < glm::pi<double>()))
     src.fail("camera " + std::to_string(c) + " has yfov " + std::to_string(yfov) +
@@ -174,7 +174,8 @@ void take_camera(const Source& src, int node, const glm::dmat4& world, Scene& sc
   if (!usable(forward) || !usable(u) || !std::isfinite(glm::length(position)))
     src.fail("node " + std::to_string(node) + " (camera " + std::to_string(c) +
              ") has a degenerate or non-finite transform");
-  scene.camera = Camera{glm::vec3(position), glm::vec3(f), glm::vec3(glm::normalize(u)), float(yfov)};
+  std::string name = m.cameras[size_t(c)].name.empty() ? m.nodes[size_t(node)].name : m.cameras[size_t(c)].name;
+  scene.cameras.push_back({Camera{glm::vec3(position), glm::vec3(f), glm::vec3(glm::normalize(u)), float(yfov)}, name});
 }
 
 // A mesh as a node places it: the walk's output, emitted once the

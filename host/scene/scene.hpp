@@ -129,7 +129,13 @@ struct Scene {
   std::vector<Texture> textures;      // only textures a drawn material uses, each decoded once
   std::vector<Light> lights;          // KHR_lights_punctual instances, in node order
 
-  std::optional<Camera> camera;       // the first camera in the scene, if any
+  // The file's perspective cameras in node order (the first is the default
+  // view), each with its glTF name ("" when it has none).
+  struct NamedCamera {
+    Camera camera;
+    std::string name;
+  };
+  std::vector<NamedCamera> cameras;
 
   // Load statistics for the log.
   uint32_t dropped_nonfinite = 0;     // triangles with NaN/inf/huge coordinates

@@ -2,6 +2,7 @@
 // worker (SceneJob) while the window renders the old scene; the main
 // thread, which alone uses the queue, installs the result. One job at a
 // time; a request made meanwhile waits (only the latest).
+#include <algorithm>
 #include <cstdio>
 
 #include "render/camera_setup.hpp"
@@ -18,7 +19,9 @@ void Viewer::install_scene(PreparedScene prepared) {
   preview_binding_.reset();
   scene_ = std::move(next);
   if (new_scene) {
-    rig_ = CameraRig(scene_camera(*scene_.scene), scene_.bounds);
+    // Framed for the window as it is now (a later resize keeps the camera).
+    VkExtent2D e = window_.framebuffer_extent();
+    rig_ = CameraRig(scene_camera(*scene_.scene, std::max(e.width, 1u), std::max(e.height, 1u)), scene_.bounds);
     if (options_.camera_path == "orbit") path_ = CameraPath::orbit(rig_.camera(), rig_.pivot());
     else if (!options_.camera_path.empty()) path_ = CameraPath::load(options_.camera_path, rig_.camera());
     camera_version_ = rig_.version();

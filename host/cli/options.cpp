@@ -1,0 +1,115 @@
+#include "cli/options.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "render/render_settings.hpp"
+
+namespace vkrt::cli {
+
+namespace {
+
+std::string number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  return b;
+}
+
+// Words of `text` in lines of at most `width` characters.
+std::vector<std::string> wrap(const std::string& text, size_t width) {
+  std::vector<std::string> lines;
+  std::istringstream words(text);
+  std::string line, word;
+  while (words >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+std::string spaced_list(const std::string& comma_list) {
+  std::string out;
+  for (char c : comma_list) out += c == ',' ? std::string(", ") : std::string(1, c);
+  return out;
+}
+
+std::vector<Option> operator+(std::vector<Option> a, const std::vector<Option>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+std::vector<Option> device_option_group() {
+  return {{"--device", "NAME|INDEX", "the Vulkan device: an index of `vkrt info` or part of its name",
+           "a discrete GPU, then an integrated one, then any usable device"},
+          {"--validation", "", "enable the Vulkan validation layers; any message they print fails the command (exit 3)",
+           ""}};
+}
+
+std::vector<Option> quiet_option() {
+  return {{"--quiet", "", "print only errors: no progress, log or summary lines (the output files are written)", ""}};
+}
+
+std::vector<Option> load_option_group() {
+  return {{"--allow-external-paths", "",
+           "let glTF URIs name files outside the scene's folder (refused by default: a scene cannot read other files)",
+           ""},
+          {"--strict", "", "a texture that cannot be read or decoded is an error, not a warning", ""}};
+}
+
+std::vector<Option> render_option_group() {
+  const RenderSettings d;
+  return {{"--spp", "N", "samples per pixel, 1 to 1048576", std::to_string(d.spp)},
+          {"--sampler", "S", "sample sequence: random, stratified, r2, sobol", sampler_name(d.sampler)},
+          {"--filter", "F", "pixel filter: box, tent, gaussian", filter_name(d.filter)},
+          {"--seed", "N", "the samplers' seed, 0 to 4294967295", std::to_string(d.seed)},
+          {"--integrator", "I", "direct (one bounce of light: every light, shadow rays) or path (path tracing)",
+           integrator_name(d.integrator)},
+          {"--bounces", "N", "path: bounces after the camera ray, 0 to 1024", std::to_string(d.max_bounces)},
+          {"--rr-depth", "N", "path: Russian roulette from this bounce on, 0 to 1024", std::to_string(d.rr_depth)},
+          {"--env", "FILE", "environment map (equirectangular .exr, .hdr or .pfm) that lights the scene and is seen",
+           "none"},
+          {"--sky", "R,G,B", "a constant sky of this linear radiance instead of --env", "none"},
+          {"--env-strength", "S", "multiplies the environment or the sky", number(d.lighting.env_strength)},
+          {"--no-shadows", "", "trace no shadow rays (every light is unoccluded)", ""},
+          {"--ao", "N", "the default light's ambient-occlusion rays per sample, 0 to 1024",
+           std::to_string(d.ao_samples)},
+          {"--ao-distance", "D", "length of the AO rays, scene units", "0.2 x the scene's bounding-box diagonal"},
+          {"--view", "MODE", "what a pixel shows: " + all_view_mode_names(), view_mode_name(d.view_mode)}};
+}
+
+std::string help_text(const Command& c) {
+  constexpr size_t NAME_COLUMN = 28, WIDTH = 100;
+  std::string out = "usage: vkrt " + c.name + (c.operands.empty() ? "" : " " + c.operands) + "\n";
+  for (const std::string& line : wrap(c.summary, WIDTH)) out += line + "\n";
+  if (!c.details.empty()) out += c.details + (c.details.back() == '\n' ? "" : "\n");
+  out += "options:\n";
+  for (const Option& o : c.options) {
+    std::string head = "  " + o.name + (o.value.empty() ? "" : " " + o.value);
+    std::string text = o.help + (o.fallback.empty() ? "" : " (default: " + o.fallback + ")");
+    std::vector<std::string> lines = wrap(text, WIDTH - NAME_COLUMN);
+    if (head.size() + 1 > NAME_COLUMN) {
+      out += head + "\n";
+      head.clear();
+    }
+    for (size_t i = 0; i < lines.size(); ++i) {
+      std::string left = i == 0 ? head : "";
+      out += left + std::string(NAME_COLUMN - left.size(), ' ') + lines[i] + "\n";
+    }
+  }
+  out += "  -h, --help" + std::string(NAME_COLUMN - 12, ' ') + "this text\n";
+  if (!c.footer.empty()) out += c.footer + (c.footer.back() == '\n' ? "" : "\n");
+  return out;
+}
+
+int print_help(const Command& command) {
+  std::fputs(help_text(command).c_str(), stdout);
+  return 0;
+}
+
+}  // namespace vkrt::cli

@@ -1,0 +1,19 @@
+// File names as every command treats them: extensions compared without
+// case, and output files checked (their folder made) before any work.
+#pragma once
+#include <string>
+
+namespace vkrt {
+
+// The extension with its dot, in lower case: "a/B.PNG" -> ".png"; "" when
+// the file name has none (a dot in a folder name does not count).
+std::string lowercase_extension(const std::string& path);
+
+// Makes PATH's folder (and its parents) and checks that PATH can be
+// written, so that a command fails before its work, not after it. Throws
+// vkrt::Error naming PATH and the system's reason ("cannot write
+// /proc/a.png: No such file or directory"). A file that did not exist is
+// not left behind.
+void prepare_output_file(const std::string& path);
+
+}  // namespace vkrt

@@ -1,0 +1,360 @@
+// The command line as a user meets it (issue 11): help per command, the
+// parser against the help, --version, --opt=value, --quiet, output paths,
+// extensions, and the camera flags and automatic framing.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "check.hpp"
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "image/image.hpp"
+#include "render/camera_setup.hpp"
+#include "test_support.hpp"
+
+namespace vkrt {
+namespace {
+
+using test::RunResult;
+using test::run_vkrt;
+using test::temp_path;
+
+// The option names a help text lists: each line's first word when it
+// starts with "-" after two spaces.
+std::set<std::string> listed_options(const std::string& help) {
+  std::set<std::string> out;
+  std::regex line(R"(^  (-[-a-zA-Z0-9]+))");
+  std::istringstream in(help);
+  for (std::string l; std::getline(in, l);) {
+    std::smatch m;
+    if (std::regex_search(l, m, line)) out.insert(m[1]);
+  }
+  return out;
+}
+
+cli::Args parse(const cli::Command& c, std::vector<std::string> words) {
+  words.insert(words.begin(), {"vkrt", c.name});
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  return cli::Args(int(argv.size()), argv.data(), 2, c);
+}
+
+// Each command's --help, -h and `vkrt help CMD` print the same text, and it
+// lists exactly the options its parser accepts: every listed option parses
+// (in both --opt VALUE and --opt=VALUE forms), an unlisted one does not.
+TEST(CliHelp, EveryCommandListsExactlyWhatItsParserAccepts) {
+  const std::vector<cli::Command> commands = cli::all_commands();
+  RunResult list = run_vkrt("help");
+  ASSERT_EQ(list.exit_code, 0) << list.output;
+  size_t at = 0;
+  for (const cli::Command& c : commands) {
+    SCOPED_TRACE(c.name);
+    // `vkrt help` names every command, in all_commands() order.
+    size_t found = list.output.find("\n  " + c.name + " ", at);
+    ASSERT_NE(found, std::string::npos) << list.output;
+    at = found;
+    RunResult help = run_vkrt(c.name + " --help");
+    ASSERT_EQ(help.exit_code, 0) << help.output;
+    EXPECT_EQ(help.output, cli::help_text(c));
+    EXPECT_EQ(run_vkrt(c.name + " -h").output, help.output);
+    EXPECT_EQ(run_vkrt("help " + c.name).output, help.output);
+    std::set<std::string> listed = listed_options(help.output);
+    std::set<std::string> declared = {"-h"};
+    // The text with its line wraps undone, to find the defaults in.
+    const std::string flat = std::regex_replace(help.output, std::regex(R"(\s+)"), " ");
+    for (const cli::Option& o : c.options) {
+      declared.insert(o.name);
+      EXPECT_NE(help.output.find("  " + o.name + (o.value.empty() ? "" : " " + o.value)), std::string::npos)
+          << o.name;
+      if (!o.fallback.empty()) EXPECT_NE(flat.find("(default: " + o.fallback + ")"), std::string::npos) << o.name;
+      // The parser takes it, in both forms, and gives the value back.
+      if (o.value.empty()) {
+        EXPECT_TRUE(parse(c, {o.name}).flag(o.name)) << o.name;
+        EXPECT_THROW(parse(c, {o.name + "=1"}), Error) << o.name;
+      } else {
+        EXPECT_EQ(parse(c, {o.name, "v1"}).value(o.name), "v1") << o.name;
+        if (o.name.rfind("--", 0) == 0) EXPECT_EQ(parse(c, {o.name + "=v=2"}).value(o.name), "v=2") << o.name;
+        EXPECT_THROW(parse(c, {o.name}), Error) << o.name << " without its value";
+      }
+    }
+    EXPECT_EQ(listed, declared);
+    EXPECT_THROW(parse(c, {"--no-such-option"}), Error);
+    // Reading an option the command does not declare is a programming error.
+    EXPECT_THROW(parse(c, {}).value("--no-such-option"), std::logic_error);
+  }
+  RunResult unknown = run_vkrt("help no-such-command");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("unknown command 'no-such-command'"), std::string::npos) << unknown.output;
+}
+
+TEST(CliHelp, DoubleDashEndsTheOptions) {
+  cli::Args a = parse(cli::compare_command(), {"--json", "x.json", "--", "--a.png", "b.png"});
+  EXPECT_EQ(a.positional(), (std::vector<std::string>{"--a.png", "b.png"}));
+  EXPECT_EQ(a.value("--json"), "x.json");
+}
+
+TEST(CliHelp, VersionNamesTheRevisionAndTheDevice) {
+  RunResult r = run_vkrt("--version");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(^vkrt \d+\.\d+\.\d+ \(git [0-9a-z.-]+\)\n)"))) << r.output;
+  EXPECT_NE(r.output.find("\ndevice: "), std::string::npos) << r.output;
+}
+
+TEST(CliOutput, EqualsFormGivesTheSameRender) {
+  std::string a = temp_path("eq_a.exr"), b = temp_path("eq_b.exr");
+  RunResult ra = run_vkrt("render --width=24 --height=16 --spp=2 --sampler=r2 -o " + a);
+  RunResult rb = run_vkrt("render --width 24 --height 16 --spp 2 --sampler r2 -o " + b);
+  ASSERT_EQ(ra.exit_code, 0) << ra.output;
+  ASSERT_EQ(rb.exit_code, 0) << rb.output;
+  EXPECT_EQ(read_image(a).pixels, read_image(b).pixels);
+}
+
+TEST(CliOutput, QuietPrintsNothingAndStillWrites) {
+  std::string out = temp_path("quiet.png"), json = temp_path("quiet.json");
+  RunResult r = run_vkrt("render --width 16 --height 16 --spp 1 --quiet -o " + out + " --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, "");
+  EXPECT_TRUE(std::filesystem::exists(out));
+  EXPECT_TRUE(std::filesystem::exists(json));
+  // Errors still show.
+  RunResult bad = run_vkrt("render --quiet --spp 0");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("--spp must be"), std::string::npos) << bad.output;
+}
+
+// An output that cannot be written fails before the scene is loaded, with
+// the system's reason; a missing folder is made by every command.
+TEST(CliOutput, OutputsAreCheckedBeforeAnyWork) {
+  RunResult r = run_vkrt("render -o /proc/no-such-dir/a.png");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("cannot write /proc/no-such-dir/a.png: "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("loaded"), std::string::npos) << "it loaded the scene first: " << r.output;
+  RunResult json = run_vkrt("render --width 8 --height 8 -o " + temp_path("ok.png") + " --json /proc/x.json");
+  EXPECT_EQ(json.exit_code, 1);
+  EXPECT_NE(json.output.find("cannot write /proc/x.json: "), std::string::npos) << json.output;
+  EXPECT_EQ(json.output.find("loaded"), std::string::npos) << json.output;
+
+  std::string dir = temp_path("made/for/render");
+  std::filesystem::remove_all(temp_path("made"));
+  RunResult made = run_vkrt("render --width 8 --height 8 --spp 1 -o " + dir + "/a.png --json " + dir + "/a.json");
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/a.png"));
+  RunResult compared = run_vkrt("compare " + dir + "/a.png " + dir + "/a.png --json " + temp_path("made/c/d/x.json"));
+  ASSERT_EQ(compared.exit_code, 0) << compared.output;
+  EXPECT_TRUE(std::filesystem::exists(temp_path("made/c/d/x.json")));
+  // A file where a folder should be.
+  RunResult over = run_vkrt("compare " + dir + "/a.png " + dir + "/a.png --json " + dir + "/a.png/x.json");
+  EXPECT_EQ(over.exit_code, 1);
+  EXPECT_NE(over.output.find("cannot write " + dir + "/a.png/x.json: cannot make its folder"), std::string::npos)
+      << over.output;
+}
+
+TEST(CliOutput, ImageExtensionsIgnoreCase) {
+  std::string upper = temp_path("CASE.PNG"), lower = temp_path("case.png"), exr = temp_path("case.EXR");
+  ASSERT_EQ(run_vkrt("render --width 16 --height 8 --spp 1 -o " + upper).exit_code, 0);
+  ASSERT_EQ(run_vkrt("render --width 16 --height 8 --spp 1 -o " + lower).exit_code, 0);
+  ASSERT_EQ(run_vkrt("render --width 16 --height 8 --spp 1 -o " + exr).exit_code, 0);
+  EXPECT_EQ(read_image(upper).pixels, read_image(lower).pixels);
+  RunResult c = run_vkrt("compare " + upper + " " + lower);
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_NE(c.output.find("rmse 0 "), std::string::npos) << c.output;
+  EXPECT_EQ(read_image(exr).width, 16u);
+}
+
+// ---- camera ------------------------------------------------------------------
+
+// Corners of `b` in the image of `c` (aspect w/h): the largest of |x| / tan_x
+// and |y| / tan_y, i.e. 1 on the image's edge; infinity behind the camera.
+double largest_extent(const Camera& c, const Bounds& b, double aspect) {
+  glm::dvec3 f(c.forward), u(c.up), r = glm::normalize(glm::cross(f, u));
+  double ty = std::tan(0.5 * double(c.yfov)), tx = aspect * ty, worst = 0;
+  for (int i = 0; i < 8; ++i) {
+    glm::dvec3 p((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
+    glm::dvec3 v = p - glm::dvec3(c.position);
+    double z = glm::dot(v, f);
+    if (!(z > 0)) return INFINITY;
+    worst = std::max({worst, std::abs(glm::dot(v, r)) / (z * tx), std::abs(glm::dot(v, u)) / (z * ty)});
+  }
+  return worst;
+}
+
+// Automatic framing fits the box's corners to both fields of view with the
+// stated margin, and no further away: some corner touches the margin.
+TEST(Framing, BoxFitsBothFieldsOfViewWithTheMargin) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> pos(-50.0f, 50.0f), size(0.01f, 30.0f);
+  for (float aspect : {0.25f, 0.5f, 0.75f, 1.0f, 4.0f / 3.0f, 16.0f / 9.0f, 4.0f}) {
+    for (int k = 0; k < 50; ++k) {
+      Bounds b;
+      glm::vec3 lo(pos(rng), pos(rng), pos(rng));
+      b.grow(lo);
+      b.grow(lo + glm::vec3(size(rng), size(rng) * (k % 5 == 0 ? 0.0f : 1.0f), size(rng)));  // flat ones too
+      for (float yfov : {0.3f, DEFAULT_YFOV, 1.5f}) {
+        Camera c = frame_camera(b, yfov, aspect);
+        double e = largest_extent(c, b, aspect) * FRAME_MARGIN;
+        EXPECT_LE(e, 1.0 + 1e-4) << "aspect " << aspect << " box " << k << " fov " << yfov;
+        EXPECT_GE(e, 1.0 - 1e-3) << "aspect " << aspect << " box " << k << " fov " << yfov << ": farther than needed";
+      }
+    }
+  }
+}
+
+// The same through the renderer: portrait, square and landscape renders of
+// a scene keep every border pixel's centre off the scene (primitive AOV),
+// and the scene reaches near two opposite borders.
+TEST(Framing, RendersKeepTheSceneInsideTheImage) {
+  for (auto [w, h] : {std::pair{24u, 60u}, std::pair{40u, 40u}, std::pair{80u, 30u}}) {
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    std::string out = temp_path("frame.exr");
+    RunResult r = run_vkrt("render procedural:terrain:2000 --spp 1 --aov primid -o " + out + " --width " +
+                           std::to_string(w) + " --height " + std::to_string(h));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    Image prim = read_image(temp_path("frame.primid.exr"));
+    auto hit = [&](uint32_t x, uint32_t y) { return prim.pixels[y * w + x].x >= 0.0f; };
+    uint32_t x_lo = w, x_hi = 0, y_lo = h, y_hi = 0;
+    for (uint32_t y = 0; y < h; ++y)
+      for (uint32_t x = 0; x < w; ++x)
+        if (hit(x, y)) {
+          x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x), y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+          EXPECT_TRUE(x > 0 && y > 0 && x + 1 < w && y + 1 < h) << "border pixel " << x << "," << y << " sees the scene";
+        }
+    ASSERT_LE(x_lo, x_hi);
+    // Tight in at least one direction: within 3 pixels of both borders.
+    bool wide = x_lo <= 3 && x_hi + 4 >= w, tall = y_lo <= 3 && y_hi + 4 >= h;
+    EXPECT_TRUE(wide || tall) << "x " << x_lo << "-" << x_hi << ", y " << y_lo << "-" << y_hi;
+  }
+}
+
+nlohmann::json render_json(const std::string& args, const std::string& json_name) {
+  std::string json = temp_path(json_name);
+  RunResult r = run_vkrt("render " + args + " --json " + json);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(json);
+  return nlohmann::json::parse(in);
+}
+
+std::string vec(const nlohmann::json& v) {
+  char b[128];
+  std::snprintf(b, sizeof b, "%.9g,%.9g,%.9g", v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+  return b;
+}
+
+// The camera line and JSON let a render be repeated: --eye, --look-at, --up
+// and --fov with the automatic camera's values give the same image bit for
+// bit; other values give another image.
+TEST(CameraFlags, PrintedAutomaticCameraRepeatsTheRender) {
+  const std::string scene = "procedural:terrain:2000", size = " --width 40 --height 24 --spp 2";
+  std::string auto_out = temp_path("cam_auto.exr"), again = temp_path("cam_again.exr");
+  RunResult r = run_vkrt("render " + scene + size + " -o " + auto_out + " --json " + temp_path("cam_auto.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(vkrt: camera \(automatic framing\): (eye [^\n]*)\n)")))
+      << r.output;
+  std::string flags = std::regex_replace(m[1].str(), std::regex("(eye|look-at|up|fov) "), "--$1 ");
+  RunResult r2 = run_vkrt("render " + scene + size + " -o " + again + " " + flags);
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_EQ(read_image(auto_out).pixels, read_image(again).pixels) << flags;
+
+  std::ifstream in(temp_path("cam_auto.json"));
+  nlohmann::json j = nlohmann::json::parse(in)["camera"];
+  EXPECT_EQ(j["source"], "automatic framing");
+  // Moved, the image changes; --fov alone keeps the framing's direction.
+  std::string moved = temp_path("cam_moved.exr");
+  ASSERT_EQ(run_vkrt("render " + scene + size + " -o " + moved + " --eye 0,0,300 --look-at " + vec(j["look_at"]))
+                .exit_code,
+            0);
+  EXPECT_NE(read_image(auto_out).pixels, read_image(moved).pixels);
+  nlohmann::json narrow = render_json(scene + size + " -o " + temp_path("cam_fov.exr") + " --fov 20", "cam_fov.json");
+  EXPECT_NEAR(narrow["camera"]["fov_degrees"].get<double>(), 20.0, 1e-5);
+  EXPECT_EQ(vec(narrow["camera"]["look_at"]), vec(j["look_at"]));
+
+  RunResult bad = run_vkrt("render " + scene + " --eye 1,2,3 --look-at 1,2,3");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("eye and look-at point must differ"), std::string::npos) << bad.output;
+  RunResult parallel = run_vkrt("render " + scene + " --eye 0,10,0 --look-at 0,0,0 --up 0,1,0");
+  EXPECT_NE(parallel.output.find("up must not be parallel"), std::string::npos) << parallel.output;
+  RunResult nan = run_vkrt("render " + scene + " --eye 1,nan,3");
+  EXPECT_NE(nan.output.find("--eye must be X,Y,Z"), std::string::npos) << nan.output;
+  RunResult fov = run_vkrt("render " + scene + " --fov 180");
+  EXPECT_NE(fov.output.find("--fov must be a number of degrees in (0, 180)"), std::string::npos) << fov.output;
+}
+
+// A file's cameras by index and by name; auto ignores them; a wrong one is
+// an error listing them.
+TEST(CameraFlags, FileCamerasByIndexAndName) {
+  nlohmann::json gltf = {
+      {"asset", {{"version", "2.0"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0, 1, 2}}}}},
+      {"nodes",
+       {{{"mesh", 0}},
+        {{"camera", 0}, {"translation", {0.0, 0.0, 3.0}}},
+        {{"camera", 1}, {"translation", {0.5, 0.0, 4.0}}, {"name", "side node"}}}},
+      {"cameras",
+       {{{"type", "perspective"}, {"name", "front"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.01}}}},
+        {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.01}}}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}}}}}}},
+      {"buffers", {{{"byteLength", 36}, {"uri", "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}}}},
+      {"bufferViews", {{{"buffer", 0}, {"byteLength", 36}}}},
+      {"accessors",
+       {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}}}}};
+  std::string path = temp_path("two_cameras.gltf");
+  std::ofstream(path) << gltf.dump();
+  const std::string base = path + " --width 16 --height 16 --spp 1 -o " + temp_path("cams.exr");
+  auto source = [&](const std::string& flags) {
+    return render_json(base + flags, "cams.json")["camera"]["source"].get<std::string>();
+  };
+  EXPECT_EQ(source(""), "file camera 0 'front'");
+  EXPECT_EQ(source(" --camera 1"), "file camera 1 'side node'");
+  EXPECT_EQ(source(" --camera 'side node'"), "file camera 1 'side node'");
+  EXPECT_EQ(source(" --camera front"), "file camera 0 'front'");
+  EXPECT_EQ(source(" --camera auto"), "automatic framing");
+  nlohmann::json side = render_json(base + " --camera 1", "cams.json")["camera"];
+  EXPECT_EQ(vec(side["eye"]), "0.5,0,4");
+  EXPECT_NEAR(side["fov_degrees"].get<double>(), 0.5 * 180 / M_PI, 1e-5);
+  RunResult bad = run_vkrt("render " + base + " --camera back");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("--camera back: no such camera (the file's cameras: 0 'front' 1 'side node'; or auto)"),
+            std::string::npos)
+      << bad.output;
+  EXPECT_NE(run_vkrt("render " + base + " --camera 2").output.find("no such camera"), std::string::npos);
+}
+
+// --turntable N: numbered files; frame 0 is the plain render; the camera
+// turns about the vertical through its look-at point at a fixed distance.
+TEST(CameraFlags, TurntableWritesNumberedFrames) {
+  const std::string scene = "procedural:terrain:2000", size = " --width 20 --height 16 --spp 1";
+  std::string stem = temp_path("turn/t");
+  std::filesystem::remove_all(temp_path("turn"));
+  std::string json = temp_path("turn.json");
+  RunResult r = run_vkrt("render " + scene + size + " --turntable 3 -o " + stem + ".exr --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(json);
+  nlohmann::json frames = nlohmann::json::parse(in);
+  ASSERT_EQ(frames.size(), 3u);
+  std::string plain = temp_path("turn_plain.exr");
+  ASSERT_EQ(run_vkrt("render " + scene + size + " -o " + plain).exit_code, 0);
+  EXPECT_EQ(read_image(stem + "-0000.exr").pixels, read_image(plain).pixels);
+  auto dvec = [](const nlohmann::json& v) { return glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()); };
+  glm::dvec3 look = dvec(frames[0]["camera"]["look_at"]);
+  glm::dvec3 e0 = dvec(frames[0]["camera"]["eye"]) - look;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(frames[i]["output"], stem + "-000" + std::to_string(i) + ".exr");
+    EXPECT_TRUE(std::filesystem::exists(stem + "-000" + std::to_string(i) + ".exr"));
+    glm::dvec3 e = dvec(frames[i]["camera"]["eye"]) - look;
+    EXPECT_NEAR(e.y, e0.y, 1e-4 * glm::length(e0));
+    EXPECT_NEAR(glm::length(e), glm::length(e0), 1e-4 * glm::length(e0));
+    double angle = std::atan2(e.x, e.z) - std::atan2(e0.x, e0.z);
+    EXPECT_NEAR(std::remainder(angle - 2 * M_PI * i / 3, 2 * M_PI), 0.0, 1e-4) << "frame " << i;
+  }
+  EXPECT_NE(read_image(stem + "-0001.exr").pixels, read_image(stem + "-0000.exr").pixels);
+}
+
+}  // namespace
+}  // namespace vkrt

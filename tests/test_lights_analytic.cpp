@@ -326,3 +326,72 @@ INSTANTIATE_TEST_SUITE_P(Integrators, EmissiveQuadLighting,
 
 }  // namespace
 }  // namespace vkrt
+
+namespace vkrt {
+namespace {
+
+// Which files keep the default light: none with a punctual light or a
+// uniformly emissive surface (a light panel); a file whose only emission
+// is textured (a glowing visor) keeps it, and its emitters are still
+// sampled.
+TEST(DefaultLight, StaysUnlessTheFileBringsItsOwnLight) {
+  auto lighting = [](bool emissive, bool textured, bool punctual) {
+    test::SceneBuilder b("default light");
+    Material plain = test::make_material(glm::vec3(0.5f), 0.0f, 1.0f);
+    Material glow = plain;
+    glow.emissive = emissive ? glm::vec3(1.0f) : glm::vec3(0.0f);
+    if (textured) glow.emissive_texture.texture = int32_t(b.texture(test::make_texture(1, 1, {255, 255, 255, 255}, true)));
+    b.quad({glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)}, b.material(plain));
+    b.quad({glm::vec3(-1, -1, 1), glm::vec3(-1, 1, 1), glm::vec3(1, 1, 1), glm::vec3(1, -1, 1)}, b.material(glow));
+    if (punctual) {
+      Light l;
+      l.type = Light::Type::Point;
+      l.position = glm::vec3(0, 0, 0.5f);
+      b.light(l);
+    }
+    b.look_at(glm::vec3(0, -3, 0.5f), glm::vec3(0, 0, 0.5f), glm::vec3(0, 0, 1), 0.8f);
+    return make_lighting_data(b.finish(), RenderSettings{});
+  };
+  LightingData none = lighting(false, false, false);
+  EXPECT_TRUE(none.info.default_light);
+  EXPECT_EQ(none.info.summary, "no light in the file: lit by the default light (a directional light and a constant sky)");
+  LightingData panel = lighting(true, false, false);
+  EXPECT_FALSE(panel.info.default_light);
+  EXPECT_EQ(panel.emitters.size(), 2u);
+  EXPECT_EQ(panel.info.summary, "lit by 2 emissive triangles");
+  LightingData decal = lighting(true, true, false);
+  EXPECT_TRUE(decal.info.default_light);
+  EXPECT_EQ(decal.emitters.size(), 2u) << "textured emitters are still sampled";
+  EXPECT_NE(decal.info.features & gpu::RENDER_FEATURE_AREA_LIGHTS, 0u);
+  EXPECT_EQ(decal.info.summary, "no light in the file but textured emission (2 emissive triangles, glowing and sampled): "
+                                "lit by the default light (a directional light and a constant sky)");
+  LightingData lamp = lighting(true, true, true);
+  EXPECT_FALSE(lamp.info.default_light);
+  EXPECT_EQ(lamp.info.summary, "lit by 1 punctual light and 2 emissive triangles");
+}
+
+// The default light and textured emitters together: the GPU matches the
+// CPU mirror per pixel, both integrators.
+TEST(DefaultLight, WithTexturedEmissionMatchesCpuMirror) {
+  test::SceneBuilder b("default light and a glowing quad");
+  Material plain = test::make_material(glm::vec3(0.6f), 0.0f, 0.8f);
+  Material glow = plain;
+  glow.emissive = glm::vec3(2.0f);
+  glow.emissive_texture.texture =
+      int32_t(b.texture(test::make_texture(2, 2, {255, 0, 0, 255, 0, 0, 0, 255, 0, 0, 0, 255, 0, 255, 0, 255}, true)));
+  b.quad({glm::vec3(-2, -2, 0), glm::vec3(2, -2, 0), glm::vec3(2, 2, 0), glm::vec3(-2, 2, 0)}, b.material(plain));
+  b.quad({glm::vec3(-0.5f, 0, 0.2f), glm::vec3(0.5f, 0, 0.2f), glm::vec3(0.5f, 0, 1.2f), glm::vec3(-0.5f, 0, 1.2f)},
+         b.material(glow));
+  b.look_at(glm::vec3(0, -3, 2), glm::vec3(0, 0, 0.4f), glm::vec3(0, 0, 1), 0.9f);
+  Scene scene = b.finish();
+  for (uint32_t integrator : {gpu::INTEGRATOR_DIRECT, gpu::INTEGRATOR_PATH}) {
+    RenderSettings s = test::small_settings(24, 18, 2, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
+    s.integrator = integrator;
+    s.max_bounces = 3;
+    SCOPED_TRACE(integrator_name(integrator));
+    test::expect_matches_cpu(scene, s);
+  }
+}
+
+}  // namespace
+}  // namespace vkrt

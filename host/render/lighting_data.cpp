@@ -29,7 +29,10 @@ std::string plural(size_t n, const char* what) {
 std::string describe(const LightingData& d, const RenderSettings& settings) {
   const LightingOptions& o = settings.lighting;
   if (d.info.default_light) {
-    std::string s = "no light in the file: lit by the default light (a directional light";
+    std::string s = d.emitters.empty() ? "no light in the file: lit by the default light (a directional light"
+                                       : "no light in the file but textured emission (" +
+                                             plural(d.emitters.size(), "emissive triangle") +
+                                             ", glowing and sampled): lit by the default light (a directional light";
     s += settings.light.ambient > 0.0f ? " and a constant sky)" : ")";
     if (settings.ao_samples > 0) s += ", " + plural(settings.ao_samples, "AO ray") + " per sample";
     return s;
@@ -56,10 +59,12 @@ LightingData make_lighting_data(const Scene& scene, const RenderSettings& settin
 
   // Emissive triangles, with power area x luminance of the emissive factor.
   std::vector<float> powers;
+  bool light_panels = false;  // an emitter whose material has no emissive texture
   for (uint32_t prim = 0; prim < scene.triangle_count(); ++prim) {
     const Material& m = scene.materials[scene.material_ids[prim]];
     float lum = gpu::luminance(m.emissive);
     if (!(lum > 0.0f)) continue;
+    light_panels |= !m.emissive_texture.used();
     const glm::vec3* v = &scene.positions[3 * size_t(prim)];
     float area = gpu::triangle_area(v[0], v[1], v[2]);
     if (!(area > 0.0f)) continue;
@@ -72,7 +77,12 @@ LightingData make_lighting_data(const Scene& scene, const RenderSettings& settin
 
   const LightingOptions& o = settings.lighting;
   const bool sky = o.sky.x >= 0.0f && o.sky.y >= 0.0f && o.sky.z >= 0.0f;
-  info.default_light = out.lights.empty() && out.emitters.empty() && o.environment.empty() && !sky;
+  // The default light stays unless the file brings its own: a punctual
+  // light, or an emitter whose emission is uniform (a light panel, like the
+  // Cornell box's ceiling). Textured emission (a helmet's glowing visor, a
+  // screen, a decal) glows and is sampled as light, but does not by itself
+  // light a scene, so such files keep the default light beside it.
+  info.default_light = out.lights.empty() && !light_panels && o.environment.empty() && !sky;
   if (!o.environment.empty()) {
     out.environment = load_environment(o.environment);
     info.env_visible = true;

@@ -16,6 +16,7 @@ find_path(STB_INCLUDE stb_image.h PATHS /usr/include/stb REQUIRED)
 find_path(GLM_INCLUDE glm/glm.hpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyexr REQUIRED)  # Debian libtinyexr-dev: EXR image files
+find_package(tinyobjloader REQUIRED)  # Debian libtinyobjloader-dev: Wavefront OBJ scenes
 
 include(cmake/EmbedShaders.cmake)
 add_subdirectory(shaders)
@@ -58,7 +59,7 @@ target_include_directories(vkrt_core PUBLIC
   ${TINYGLTF_INCLUDE} ${STB_INCLUDE} ${GLM_INCLUDE})
 target_link_libraries(vkrt_core PUBLIC Vulkan::Vulkan Threads::Threads
   nlohmann_json::nlohmann_json vkrt_shaders)
-target_link_libraries(vkrt_core PRIVATE tinyexr::tinyexr)
+target_link_libraries(vkrt_core PRIVATE tinyexr::tinyexr tinyobjloader::tinyobjloader)
 target_include_directories(vkrt_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(vkrt_core vkrt_default_scene)
 target_compile_definitions(vkrt_core PUBLIC GLM_FORCE_XYZW_ONLY)

@@ -2,6 +2,7 @@
 // parser against the help, --version, --opt=value, --quiet, output paths,
 // extensions, and the camera flags and automatic framing.
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -15,7 +16,11 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "image/image.hpp"
+#include "io/binary_files.hpp"
+#include "ref/brute_force.hpp"
+#include "render/bench_rays.hpp"
 #include "render/camera_setup.hpp"
+#include "scene/load_scene.hpp"
 #include "test_support.hpp"
 
 namespace vkrt {
@@ -354,6 +359,43 @@ TEST(CameraFlags, TurntableWritesNumberedFrames) {
     EXPECT_NEAR(std::remainder(angle - 2 * M_PI * i / 3, 2 * M_PI), 0.0, 1e-4) << "frame " << i;
   }
   EXPECT_NE(read_image(stem + "-0001.exr").pixels, read_image(stem + "-0000.exr").pixels);
+}
+
+// vkrt rays writes the bench's rays bit for bit, and they trace to the
+// reference's hits through vkrt trace.
+TEST(RaysCommand, FilesHoldTheBenchRaysAndTraceToTheReference) {
+  const std::string scene = "procedural:terrain:3000", prefix = temp_path("rays/terrain");
+  RunResult r = run_vkrt("rays " + scene + " -o " + prefix + " --size 32x24 --random 500");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Scene s = load_scene(scene);
+  const BenchRays bench = make_bench_rays(s, 32, 24);
+  auto same = [](const std::vector<Ray>& a, const std::vector<Ray>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Ray)) == 0;
+  };
+  EXPECT_TRUE(same(read_rays(prefix + ".primary.rays"), bench.primary));
+  EXPECT_TRUE(same(read_rays(prefix + ".shadow.rays"), bench.shadow));
+  EXPECT_TRUE(same(read_rays(prefix + ".diffuse.rays"), bench.diffuse));
+  EXPECT_TRUE(same(read_rays(prefix + ".random.rays"), random_rays(s.bounds(), 500, 1)));
+  EXPECT_EQ(bench.primary.size(), 32u * 24u);
+  EXPECT_NE(r.output.find(prefix + ".shadow.rays: " + std::to_string(bench.shadow.size()) + " rays (vkrt trace " +
+                          scene + " --rays " + prefix + ".shadow.rays --hits HITS --any-hit)"),
+            std::string::npos)
+      << r.output;
+  for (const char* set : {"primary", "diffuse"}) {
+    std::string hits = prefix + "." + set + ".hits";
+    RunResult t = run_vkrt("trace " + scene + " --rays " + prefix + "." + set + ".rays --hits " + hits);
+    ASSERT_EQ(t.exit_code, 0) << t.output;
+    const std::vector<Hit> got = read_hits(hits);
+    const std::vector<RefHit>& ref = std::string(set) == "primary" ? bench.primary_ref : bench.diffuse_ref;
+    const std::vector<Ray>& rays = std::string(set) == "primary" ? bench.primary : bench.diffuse;
+    ASSERT_EQ(got.size(), ref.size());
+    HitComparison cmp;
+    for (size_t i = 0; i < got.size(); ++i) compare_hit(s.positions, rays[i], got[i], ref[i], cmp);
+    EXPECT_TRUE(cmp.exact()) << set << ": " << cmp.summary();
+  }
+  RunResult bad = run_vkrt("rays " + scene + " -o " + prefix + " --sets primary,sideways");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("unknown ray set 'sideways'"), std::string::npos) << bad.output;
 }
 
 }  // namespace

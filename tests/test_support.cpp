@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include "render/bench_rays.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,16 +51,7 @@ std::vector<gpu::Ray> camera_rays(const Bounds& bounds, uint32_t width, uint32_t
 }
 
 std::vector<gpu::Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-0.1f, 1.1f);
-  glm::vec3 e = bounds.extent();
-  auto point = [&] { return bounds.lo + glm::vec3(u(rng), u(rng), u(rng)) * e; };
-  std::vector<gpu::Ray> rays;
-  for (uint32_t i = 0; i < count; ++i) {
-    glm::vec3 a = point(), b = point();
-    rays.push_back({glm::vec4(a, 0.0f), glm::vec4(b - a, INFINITY)});
-  }
-  return rays;
+  return vkrt::random_rays(bounds, count, seed);
 }
 
 }  // namespace vkrt::test

@@ -13,6 +13,7 @@ Command trace_command();
 Command export_triangles_command();
 Command build_stats_command();
 Command bench_sort_command();
+Command rays_command();
 Command compare_command();
 Command bench_command();
 Command view_command();
@@ -27,6 +28,7 @@ int run_build_stats(int argc, char** argv);
 int run_bench_sort(int argc, char** argv);
 int run_compare(int argc, char** argv);
 int run_bench(int argc, char** argv);
+int run_rays(int argc, char** argv);
 // `start`: when the process started, for the viewer's time to first image.
 int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start);
 

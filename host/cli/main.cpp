@@ -30,6 +30,7 @@ const Entry COMMANDS[] = {
     {view_command, run_view_now},
     {compare_command, run_compare},
     {trace_command, run_trace},
+    {rays_command, run_rays},
     {export_triangles_command, run_export_triangles},
     {build_stats_command, run_build_stats},
     {bench_command, run_bench},

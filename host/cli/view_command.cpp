@@ -44,7 +44,8 @@ Command view_command() {
 
 std::vector<Command> all_commands() {
   return {info_command(),       render_command(),      view_command(),    compare_command(),   trace_command(),
-          export_triangles_command(), build_stats_command(), bench_command(), bench_sort_command()};
+          rays_command(),        export_triangles_command(), build_stats_command(), bench_command(),
+          bench_sort_command()};
 }
 
 }  // namespace vkrt::cli

@@ -1,6 +1,7 @@
 #include "render/bench_rays.hpp"
 
 #include <cmath>
+#include <random>
 
 #include "render/camera_setup.hpp"
 #include "render/cpu_render.hpp"
@@ -53,6 +54,20 @@ BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, u
   out.shadow_ref = reference.trace_all(out.shadow);
   out.diffuse_ref = reference.trace_all(out.diffuse);
   return out;
+}
+
+std::vector<Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-0.1f, 1.1f);
+  glm::vec3 e = bounds.extent();
+  auto point = [&] { return bounds.lo + glm::vec3(u(rng), u(rng), u(rng)) * e; };
+  std::vector<Ray> rays;
+  rays.reserve(count);
+  for (uint32_t i = 0; i < count; ++i) {
+    glm::vec3 a = point(), b = point();
+    rays.push_back({glm::vec4(a, 0.0f), glm::vec4(b - a, INFINITY)});
+  }
+  return rays;
 }
 
 }  // namespace vkrt

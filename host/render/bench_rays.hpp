@@ -27,4 +27,10 @@ struct BenchRays {
 
 BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t seed = 1);
 
+// `count` rays between two points drawn uniformly (std::mt19937 of `seed`)
+// from `bounds` grown by 10% of its extent on each side: direction b - a
+// (not unit), tmin 0, tmax infinity. Many start outside the scene, many
+// inside; the hard-case tests and `vkrt rays` use them.
+std::vector<Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed);
+
 }  // namespace vkrt

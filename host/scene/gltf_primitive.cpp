@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "scene/gltf_accessor.hpp"
+#include "scene/mesh_append.hpp"
 #include "scene/tangents.hpp"
 
 namespace vkrt::gltf {
@@ -13,7 +14,7 @@ namespace {
 
 // HARD_CASES.md: triangles with |x| >= 1.8e18 (or NaN/inf) are rejected at
 // load so BVH bounds and Morton normalisation stay finite.
-constexpr double kHuge = 1.8e18;
+constexpr double kHuge = kHugeCoordinate;  // mesh_append.hpp
 
 // An instance's transform for positions, tangents (its linear part) and
 // normals (inverse transpose). A negative determinant mirrors the mesh,

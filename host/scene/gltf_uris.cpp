@@ -94,6 +94,10 @@ void check_one(const std::string& uri, const nlohmann::json& object, const std::
 
 }  // namespace
 
+bool path_inside_folder(const std::filesystem::path& folder, const std::filesystem::path& path) {
+  return inside(folder, path);
+}
+
 nlohmann::json document_json(const std::string& bytes) {
   // .glb: 12-byte header, then the JSON chunk (length, type "JSON", data).
   if (bytes.size() >= 20 && std::memcmp(bytes.data(), "glTF", 4) == 0) {

@@ -21,6 +21,10 @@ struct UriPolicy {
   bool allow_external = false;   // --allow-external-paths: any path the URI names
 };
 
+// True when `path`, with '..' and symbolic links resolved, lies strictly
+// inside `folder` (canonical). Also used for the files an OBJ names.
+bool path_inside_folder(const std::filesystem::path& folder, const std::filesystem::path& path);
+
 // The JSON of a .gltf file or of a .glb's JSON chunk; null when it does
 // not parse (tinygltf then reports why, with its own message).
 nlohmann::json document_json(const std::string& bytes);

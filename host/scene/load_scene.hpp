@@ -7,8 +7,10 @@
 
 namespace vkrt {
 
-// A .gltf/.glb path, a procedural: spec (scene/procedural.hpp), or, for an
-// empty string, the built-in default scene.
+// A .gltf/.glb, .obj or .ply path (by its extension, in any case;
+// mesh_files.hpp), a procedural: spec (scene/procedural.hpp), or, for an
+// empty string, the built-in default scene. Another extension is an error
+// naming the formats vkrt reads.
 Scene load_scene(const std::string& spec, const GltfLoadOptions& options = {});
 
 }  // namespace vkrt

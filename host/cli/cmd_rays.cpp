@@ -1,0 +1,89 @@
+// vkrt rays: the ray sets of `vkrt bench` (and random rays) for a scene as
+// ray files for `vkrt trace` (docs/formats.md), so that nobody writes the
+// 32-byte records by hand.
+#include <cstdio>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "io/binary_files.hpp"
+#include "io/output_path.hpp"
+#include "render/bench_rays.hpp"
+#include "util/split_list.hpp"
+
+namespace vkrt::cli {
+
+namespace {
+constexpr const char* DEFAULT_SETS = "primary,shadow,diffuse,random";
+constexpr uint32_t DEFAULT_RANDOM = 100000;
+
+void parse_size(const std::string& size, uint32_t& w, uint32_t& h) {
+  unsigned a = 0, b = 0;
+  char x = 0, rest = 0;
+  int n = std::sscanf(size.c_str(), "%u%c%u%c", &a, &x, &b, &rest);
+  if (n == 1) b = a;
+  else if (n != 3 || x != 'x') throw Error("--size must be W or WxH, got '" + size + "'");
+  if (a < 1 || b < 1 || a > 8192 || b > 8192) throw Error("--size: W and H must be in [1, 8192]");
+  w = a;
+  h = b;
+}
+}  // namespace
+
+Command rays_command() {
+  return {"rays", "SCENE -o PREFIX [options]",
+          "Write the bench's ray sets of a scene as ray files for vkrt trace.",
+          "PREFIX.SET.rays for each set: primary (one ray per pixel of the bench's frontal camera, rows from the\n"
+          "top), shadow (any-hit: from each primary hit towards the default light; trace with --any-hit), diffuse\n"
+          "(a cosine-weighted bounce from each primary hit), random (between random points of the grown bounds).\n"
+          "The same rays, bit for bit, as `vkrt bench --size` traces (docs/benchmarks.md).",
+          std::vector<Option>{{"-o", "PREFIX", "where the files go: PREFIX.primary.rays, ... (folders are made)", ""},
+                              {"--sets", "LIST", "comma-separated: primary, shadow, diffuse, random", DEFAULT_SETS},
+                              {"--size", "W[xH]", "the camera's resolution, as vkrt bench --size", "1024"},
+                              {"--random", "N", "random rays, 1 to 2^26", std::to_string(DEFAULT_RANDOM)},
+                              {"--seed", "S", "seed of the diffuse and random rays", "1"}} +
+              quiet_option() + load_option_group(),
+          ""};
+}
+
+int run_rays(int argc, char** argv) {
+  Args args(argc, argv, 2, rays_command());
+  if (args.help()) return print_help(rays_command());
+  apply_quiet(args);
+  if (args.positional().size() != 1) throw Error("rays needs exactly one SCENE");
+  auto prefix = args.value("-o");
+  if (!prefix) throw Error("rays needs -o PREFIX");
+  uint32_t w = 1024, h = 1024;
+  if (auto size = args.value("--size")) parse_size(*size, w, h);
+  const uint32_t random = args.uint_or("--random", DEFAULT_RANDOM, 1, 1u << 26);
+  const uint32_t seed = args.uint_or("--seed", 1, 0, UINT32_MAX);
+  std::vector<std::string> sets = split_list(args.value_or("--sets", DEFAULT_SETS));
+  for (const std::string& s : sets)
+    if (s != "primary" && s != "shadow" && s != "diffuse" && s != "random")
+      throw Error("--sets: unknown ray set '" + s + "' (primary, shadow, diffuse, random)");
+  for (const std::string& s : sets) prepare_output_file(*prefix + "." + s + ".rays");
+
+  Scene scene = load_scene_logged(args.positional()[0], args);
+  bool camera_sets = false;
+  for (const std::string& s : sets) camera_sets |= s != "random";
+  BenchRays bench;
+  if (camera_sets) {
+    Stopwatch watch;
+    bench = make_bench_rays(scene, w, h, seed);
+    say("made the camera, shadow and diffuse rays of a %ux%u camera in %.0f ms", w, h, watch.ms());
+  }
+  for (const std::string& s : sets) {
+    const std::string path = *prefix + "." + s + ".rays";
+    std::vector<Ray> random_set;
+    if (s == "random") random_set = random_rays(scene.bounds(), random, seed);
+    const std::vector<Ray>& rays = s == "primary" ? bench.primary
+                                   : s == "shadow" ? bench.shadow
+                                   : s == "diffuse" ? bench.diffuse
+                                                    : random_set;
+    write_rays(path, rays);
+    std::printf("%s: %zu rays (vkrt trace %s --rays %s --hits HITS%s)\n", path.c_str(), rays.size(),
+                scene.source.c_str(), path.c_str(), s == "shadow" ? " --any-hit" : "");
+  }
+  return 0;
+}
+
+}  // namespace vkrt::cli

@@ -1,0 +1,257 @@
+// Wavefront OBJ with its MTL files (mesh_files.hpp), through tinyobjloader.
+// The OBJ's own text is read here and the MTL files it names are checked
+// against the folder policy and read here too, so that tinyobjloader never
+// opens a file itself.
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <stb_image.h>
+#include <tiny_obj_loader.h>
+
+#include "check.hpp"
+#include "scene/gltf_uris.hpp"
+#include "scene/mesh_append.hpp"
+#include "scene/mesh_files.hpp"
+
+namespace vkrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& path, const std::string& problem) { throw Error(path + ": " + problem); }
+
+std::string read_text(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open " + what + ": " + std::strerror(errno));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Folder {
+  fs::path canonical;  // the OBJ's folder
+  bool allow_external = false;
+
+  // The file `name` (relative to the folder) names, or an error naming the
+  // OBJ, what it is and the name.
+  std::string resolve(const std::string& obj, const std::string& what, const std::string& name) const {
+    fs::path p(name);
+    if (p.is_absolute() && !allow_external)
+      fail(obj, what + " '" + name + "' is an absolute path (--allow-external-paths lets files leave the OBJ's folder)");
+    fs::path full = p.is_absolute() ? p : canonical / p;
+    if (!allow_external && !gltf::path_inside_folder(canonical, full))
+      fail(obj, what + " '" + name + "' leaves the OBJ's folder (--allow-external-paths lets it)");
+    return full.string();
+  }
+};
+
+// Every `mtllib` file of the OBJ text, concatenated (tinyobjloader takes one
+// MTL stream). A missing MTL file is a warning: the faces keep the default
+// material.
+std::string material_text(const std::string& obj_path, const std::string& obj, const Folder& folder, Scene& scene) {
+  std::string out;
+  std::istringstream lines(obj);
+  for (std::string line; std::getline(lines, line);) {
+    size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, 7, "mtllib ") != 0) continue;
+    std::istringstream names(line.substr(start + 7));
+    for (std::string name; names >> name;) {
+      std::string path = folder.resolve(obj_path, "material library", name);
+      std::ifstream in(path, std::ios::binary);
+      if (!in) {
+        scene.warnings.push_back(obj_path + ": material library '" + name + "' cannot be read (" +
+                                 std::strerror(errno) + "): its materials are white");
+        continue;
+      }
+      std::ostringstream s;
+      s << in.rdbuf();
+      out += s.str() + "\n";
+    }
+  }
+  return out;
+}
+
+// Pr when above 0 (tinyobjloader gives 0 when it is absent), else from the
+// Phong exponent Ns.
+float roughness_of(const tinyobj::material_t& m) {
+  if (m.roughness > 0.0f) return std::min(m.roughness, 1.0f);
+  double ns = std::max(double(m.shininess), 0.0);
+  double alpha = std::sqrt(2.0 / (ns + 2.0));
+  return float(std::sqrt(alpha));
+}
+
+// map_Kd as an sRGB RGBA8 texture; -1 with a warning (an error when strict)
+// when it cannot be read.
+int32_t load_texture(const std::string& obj_path, const std::string& name, const Folder& folder,
+                     const GltfLoadOptions& options, Scene& scene) {
+  std::string path = folder.resolve(obj_path, "texture", name);
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* pixels = stbi_load(path.c_str(), &w, &h, &channels, 4);
+  if (!pixels) {
+    std::string problem = "texture '" + name + "' cannot be read or decoded (" +
+                          (stbi_failure_reason() ? stbi_failure_reason() : "unknown") + ")";
+    if (options.strict) fail(obj_path, problem);
+    scene.warnings.push_back(obj_path + ": " + problem + ": its materials keep their Kd");
+    return -1;
+  }
+  Texture t;
+  t.width = uint32_t(w);
+  t.height = uint32_t(h);
+  t.rgba8.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
+  stbi_image_free(pixels);
+  t.mag_filter = 9729;  // LINEAR
+  t.min_filter = 9987;  // LINEAR_MIPMAP_LINEAR
+  t.name = "map_Kd '" + name + "'";
+  scene.textures.push_back(std::move(t));
+  return int32_t(scene.textures.size() - 1);
+}
+
+Material convert(const std::string& obj_path, const tinyobj::material_t& m, const Folder& folder, const GltfLoadOptions& options, Scene& scene) {
+  Material out = mesh_file_default_material();
+  out.base_color = glm::vec4(m.diffuse[0], m.diffuse[1], m.diffuse[2], 1.0f);
+  out.metallic = std::clamp(m.metallic, 0.0f, 1.0f);
+  out.roughness = roughness_of(m);
+  out.emissive = glm::max(glm::vec3(m.emission[0], m.emission[1], m.emission[2]), glm::vec3(0.0f));
+  if (m.dissolve < 1.0f) {
+    out.base_color.w = std::clamp(m.dissolve, 0.0f, 1.0f);
+    out.alpha_mode = AlphaMode::Blend;
+  }
+  if (!m.diffuse_texname.empty())
+    out.base_color_texture.texture = load_texture(obj_path, m.diffuse_texname, folder, options, scene);
+  return out;
+}
+
+// Vertices (0-based, in `v` line order) whose coordinates are NaN,
+// infinite or huge as written: tinyobjloader reads "nan" and "inf" as 0, so
+// the text is checked here, and their triangles are dropped as glTF's are.
+std::vector<bool> unusable_vertices(const std::string& obj) {
+  std::vector<bool> bad;
+  std::istringstream lines(obj);
+  for (std::string line; std::getline(lines, line);) {
+    size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, 2, "v ") != 0) continue;
+    std::istringstream words(line.substr(start + 2));
+    bool ok = true;
+    for (int k = 0; k < 3; ++k) {
+      std::string w;
+      words >> w;
+      char* end = nullptr;
+      double x = std::strtod(w.c_str(), &end);
+      ok = ok && !w.empty() && std::isfinite(x) && std::abs(x) < kHugeCoordinate;
+    }
+    bad.push_back(!ok);
+  }
+  return bad;
+}
+
+glm::dvec3 vertex(const tinyobj::attrib_t& a, int i) {
+  return {a.vertices[3 * size_t(i)], a.vertices[3 * size_t(i) + 1], a.vertices[3 * size_t(i) + 2]};
+}
+
+}  // namespace
+
+Scene load_obj(const std::string& path, const GltfLoadOptions& options) {
+  Scene scene;
+  scene.source = path;
+  std::error_code ec;
+  Folder folder{fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec), options.allow_external_paths};
+  const std::string obj = read_text(path, "the file");
+  const std::string mtl = material_text(path, obj, folder, scene);
+
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = false;  // fans below, as for PLY and glTF's TRIANGLE_FAN
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromString(obj, mtl, config)) {
+    std::string e = reader.Error();
+    while (!e.empty() && (e.back() == '\n' || e.back() == '\r')) e.pop_back();
+    fail(path, "invalid OBJ: " + (e.empty() ? std::string("tinyobjloader refused it") : e));
+  }
+  const tinyobj::attrib_t& a = reader.GetAttrib();
+  const auto& shapes = reader.GetShapes();
+  const auto& materials = reader.GetMaterials();
+
+  for (const auto& m : materials) scene.materials.push_back(convert(path, m, folder, options, scene));
+  const uint32_t default_material = uint32_t(scene.materials.size());
+  bool default_used = false;
+  const size_t vertex_count = a.vertices.size() / 3;
+  const bool has_normals = !a.normals.empty();
+  bool textured = false;
+  for (const auto& m : scene.materials) textured |= m.base_color_texture.used();
+  bool missing_uv_warned = false;
+  const std::vector<bool> unusable = unusable_vertices(obj);
+  auto bad_vertex = [&](int i) { return size_t(i) < unusable.size() && unusable[size_t(i)]; };
+
+  for (const auto& shape : shapes) {
+    scene.skipped_points_lines += uint32_t(shape.lines.num_line_vertices.size() + shape.points.indices.size());
+    const auto& mesh = shape.mesh;
+    size_t first = 0;
+    for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
+      const size_t n = mesh.num_face_vertices[f];
+      const int mat_id = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
+      const uint32_t material = mat_id >= 0 && size_t(mat_id) < materials.size() ? uint32_t(mat_id) : default_material;
+      for (size_t k = 0; k < n; ++k) {
+        const tinyobj::index_t& idx = mesh.indices[first + k];
+        if (idx.vertex_index < 0 || size_t(idx.vertex_index) >= vertex_count)
+          fail(path, "shape '" + shape.name + "' face " + std::to_string(f) + " refers to vertex " +
+                         std::to_string(idx.vertex_index + 1) + ": the file has " + std::to_string(vertex_count));
+      }
+      for (size_t k = 1; k + 1 < n; ++k) {
+        const tinyobj::index_t c[3] = {mesh.indices[first], mesh.indices[first + k], mesh.indices[first + k + 1]};
+        if (bad_vertex(c[0].vertex_index) || bad_vertex(c[1].vertex_index) || bad_vertex(c[2].vertex_index)) {
+          ++scene.dropped_nonfinite;
+          continue;
+        }
+        const glm::dvec3 p[3] = {vertex(a, c[0].vertex_index), vertex(a, c[1].vertex_index),
+                                 vertex(a, c[2].vertex_index)};
+        if (!append_triangle(scene, p[0], p[1], p[2], material)) continue;
+        default_used |= material == default_material;
+        if (has_normals) {
+          for (const auto& i : c) {
+            glm::vec3 nrm(0.0f);
+            if (i.normal_index >= 0 && size_t(3 * i.normal_index + 2) < a.normals.size()) {
+              glm::dvec3 v(a.normals[3 * size_t(i.normal_index)], a.normals[3 * size_t(i.normal_index) + 1],
+                           a.normals[3 * size_t(i.normal_index) + 2]);
+              double len = glm::length(v);
+              if (len > 0.0 && std::isfinite(len)) nrm = glm::vec3(v / len);
+            }
+            scene.normals.push_back(nrm);
+          }
+        }
+        if (textured) {
+          bool reads = material < materials.size() && scene.materials[material].base_color_texture.used();
+          for (const auto& i : c) {
+            glm::vec2 uv(0.0f);
+            if (i.texcoord_index >= 0 && size_t(2 * i.texcoord_index + 1) < a.texcoords.size()) {
+              // OBJ's v runs up from the bottom row; glTF's (and vkrt's) down from the top.
+              uv = glm::vec2(a.texcoords[2 * size_t(i.texcoord_index)], 1.0f - a.texcoords[2 * size_t(i.texcoord_index) + 1]);
+            } else if (reads && !missing_uv_warned) {
+              scene.warnings.push_back(path + ": shape '" + shape.name +
+                                       "' has a textured material but faces without texture coordinates (vt)");
+              missing_uv_warned = true;
+            }
+            scene.texcoords.push_back(uv);
+          }
+        }
+      }
+      if (n < 3) ++scene.skipped_points_lines;
+      first += n;
+    }
+    ++scene.mesh_instances;
+  }
+  if (default_used || scene.materials.empty()) scene.materials.push_back(mesh_file_default_material());
+  if (!reader.Warning().empty() && scene.triangle_count() == 0) {
+    std::string w = reader.Warning();
+    while (!w.empty() && (w.back() == '\n' || w.back() == '\r')) w.pop_back();
+    scene.warnings.push_back(path + ": " + w);
+  }
+  return scene;
+}
+
+}  // namespace vkrt

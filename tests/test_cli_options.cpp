@@ -8,6 +8,7 @@
 #include <random>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -170,6 +171,30 @@ TEST(CliOutput, ImageExtensionsIgnoreCase) {
   ASSERT_EQ(c.exit_code, 0) << c.output;
   EXPECT_NE(c.output.find("rmse 0 "), std::string::npos) << c.output;
   EXPECT_EQ(read_image(exr).width, 16u);
+}
+
+// build-stats: a header row, rows within 120 columns, "-" for the GPU time
+// of CPU builders (not 0.00).
+TEST(CliOutput, BuildStatsIsATableWithinTheWidth) {
+  RunResult r = run_vkrt("build-stats procedural:terrain:3000 --reps 1 --builder lbvh,sah-sweep,median-object");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\nscene                builder        triangles    gpu ms   host ms  spread"), std::string::npos)
+      << r.output;
+  std::istringstream lines(r.output);
+  int rows = 0;
+  for (std::string l; std::getline(lines, l);) {
+    if (l.rfind("vkrt: ", 0) == 0 || l.rfind("device: ", 0) == 0) continue;
+    EXPECT_LE(l.size(), 120u) << l;
+    std::istringstream words(l);
+    std::string scene, builder, triangles, gpu;
+    words >> scene >> builder >> triangles >> gpu;
+    if (builder == "sah-sweep" || builder == "median-object") {
+      EXPECT_EQ(gpu, "-") << l;
+      ++rows;
+    }
+    if (builder == "lbvh") EXPECT_GT(std::stod(gpu), 0.0) << l;
+  }
+  EXPECT_EQ(rows, 2);
 }
 
 // ---- camera ------------------------------------------------------------------

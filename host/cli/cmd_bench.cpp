@@ -52,15 +52,7 @@ Options parse_options(const Args& args) {
     o.ray_sets.push_back(name);
   }
   o.reps = args.uint_or("--reps", 5, 1, 1000);
-  const std::string size = args.value_or("--size", "1024");
-  unsigned w = 0, h = 0;
-  char x = 0, rest = 0;
-  int n = std::sscanf(size.c_str(), "%u%c%u%c", &w, &x, &h, &rest);
-  if (n == 1) h = w;
-  else if (n != 3 || x != 'x') throw Error("--size must be W or WxH, got '" + size + "'");
-  if (w < 1 || h < 1 || w > 8192 || h > 8192) throw Error("--size: W and H must be in [1, 8192]");
-  o.width = w;
-  o.height = h;
+  parse_bench_size(args.value_or("--size", "1024"), o.width, o.height);
   return o;
 }
 

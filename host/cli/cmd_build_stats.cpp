@@ -2,6 +2,7 @@
 // timestamps, host wall time; median and min-max over --reps after one
 // warm-up), nodes, depth, memory, SAH cost and its ratio to the CPU sweep SAH.
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -41,16 +42,39 @@ nlohmann::json to_json(const Record& r) {
           {"sah_ratio", r.sah_ratio}};
 }
 
+// One row per scene and builder, under print_header's names: at most 118
+// columns. The build time is the GPU timestamps' for GPU builders and the
+// host's for CPU ones ("-" where a figure does not apply); spread is
+// (max - min) / median of the timed builds; the passes follow on their own
+// line; every figure is in the JSON.
+void print_header() {
+  std::printf("%-20s %-14s %9s %9s %9s %7s %9s %5s %8s %9s %7s\n", "scene", "builder", "triangles", "gpu ms",
+              "host ms", "spread", "nodes", "depth", "MiB", "SAH", "x sweep");
+}
+
 void print(const Record& r) {
-  std::printf("%-28s %-15s %9u  gpu %8.2f ms [%7.2f-%7.2f]  host %8.2f ms [%7.2f-%7.2f]  nodes %8u  depth %3u  "
-              "%7.2f MiB  SAH %8.3f (x%.3f)\n",
-              r.scene.substr(r.scene.find_last_of('/') + 1).c_str(), r.builder.c_str(), r.triangles, r.gpu_ms.median,
-              r.gpu_ms.min, r.gpu_ms.max, r.host_ms.median, r.host_ms.min, r.host_ms.max, r.metrics.nodes,
-              r.metrics.max_depth, double(r.metrics.bytes) / (1 << 20), r.metrics.sah_cost, r.sah_ratio);
-  if (!r.passes.empty()) {
-    std::printf("%44s", "passes:");
-    for (const auto& [name, ms] : r.passes) std::printf(" %s %.2f", name.c_str(), ms);
-    std::printf(" ms\n");
+  const bool gpu = is_gpu_builder(parse_builder(r.builder));
+  const Summary& timed = gpu ? r.gpu_ms : r.host_ms;
+  char gpu_ms[16] = "-", spread[16] = "-";
+  if (gpu) std::snprintf(gpu_ms, sizeof gpu_ms, "%.2f", r.gpu_ms.median);
+  if (timed.median > 0) std::snprintf(spread, sizeof spread, "%.0f%%", 100.0 * (timed.max - timed.min) / timed.median);
+  std::string scene = r.scene.substr(r.scene.find_last_of('/') + 1);
+  if (scene.size() > 20) scene = "~" + scene.substr(scene.size() - 19);  // the end tells scenes apart
+  std::printf("%-20s %-14s %9u %9s %9.2f %7s %9u %5u %8.2f %9.3f %7.3f\n", scene.c_str(), r.builder.c_str(),
+              r.triangles, gpu_ms, r.host_ms.median, spread, r.metrics.nodes, r.metrics.max_depth,
+              double(r.metrics.bytes) / (1 << 20), r.metrics.sah_cost, r.sah_ratio);
+  if (!r.passes.empty()) {  // wrapped at 118 columns
+    std::string line = "    passes (GPU ms):";
+    for (const auto& [name, ms] : r.passes) {
+      char item[64];
+      std::snprintf(item, sizeof item, " %s %.2f", name.c_str(), ms);
+      if (line.size() + std::strlen(item) > 118) {
+        std::printf("%s\n", line.c_str());
+        line = std::string(20, ' ');
+      }
+      line += item;
+    }
+    std::printf("%s\n", line.c_str());
   }
 }
 
@@ -79,6 +103,7 @@ int run_build_stats(int argc, char** argv) {
   std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
               context.info().driver_info.c_str());
   nlohmann::json records = nlohmann::json::array();
+  print_header();
   for (const std::string& path : args.positional()) {
     Scene scene = load_scene_logged(path, args);
     double sweep_cost = compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;

@@ -16,17 +16,6 @@ namespace vkrt::cli {
 namespace {
 constexpr const char* DEFAULT_SETS = "primary,shadow,diffuse,random";
 constexpr uint32_t DEFAULT_RANDOM = 100000;
-
-void parse_size(const std::string& size, uint32_t& w, uint32_t& h) {
-  unsigned a = 0, b = 0;
-  char x = 0, rest = 0;
-  int n = std::sscanf(size.c_str(), "%u%c%u%c", &a, &x, &b, &rest);
-  if (n == 1) b = a;
-  else if (n != 3 || x != 'x') throw Error("--size must be W or WxH, got '" + size + "'");
-  if (a < 1 || b < 1 || a > 8192 || b > 8192) throw Error("--size: W and H must be in [1, 8192]");
-  w = a;
-  h = b;
-}
 }  // namespace
 
 Command rays_command() {
@@ -53,7 +42,7 @@ int run_rays(int argc, char** argv) {
   auto prefix = args.value("-o");
   if (!prefix) throw Error("rays needs -o PREFIX");
   uint32_t w = 1024, h = 1024;
-  if (auto size = args.value("--size")) parse_size(*size, w, h);
+  if (auto size = args.value("--size")) parse_bench_size(*size, w, h);
   const uint32_t random = args.uint_or("--random", DEFAULT_RANDOM, 1, 1u << 26);
   const uint32_t seed = args.uint_or("--seed", 1, 0, UINT32_MAX);
   std::vector<std::string> sets = split_list(args.value_or("--sets", DEFAULT_SETS));

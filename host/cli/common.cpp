@@ -36,6 +36,17 @@ void apply_quiet(const Args& args) {
 
 bool quiet() { return g_quiet; }
 
+void parse_bench_size(const std::string& size, uint32_t& width, uint32_t& height) {
+  unsigned w = 0, h = 0;
+  char x = 0, rest = 0;
+  int n = std::sscanf(size.c_str(), "%u%c%u%c", &w, &x, &h, &rest);
+  if (n == 1) h = w;
+  else if (n != 3 || x != 'x') throw Error("--size must be W or WxH, got '" + size + "'");
+  if (w < 1 || h < 1 || w > 8192 || h > 8192) throw Error("--size: W and H must be in [1, 8192]");
+  width = w;
+  height = h;
+}
+
 void say(const char* format, ...) {
   if (g_quiet) return;
   char text[4096];

@@ -197,6 +197,37 @@ TEST(CliOutput, BuildStatsIsATableWithinTheWidth) {
   EXPECT_EQ(rows, 2);
 }
 
+// vkrt bench: a header, rows within 120 columns, a line per long step, and
+// the lavapipe ray query left out where it would be slow (said in the
+// record), unless --slow-references.
+TEST(CliOutput, BenchIsATableAndSkipsSlowReferences) {
+  std::string json = temp_path("bench_table.json");
+  RunResult r = run_vkrt("bench procedural:terrain:300000 --builders lbvh,driver-as --reps 1 --size 256 --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\n  builder               build ms spread     MiB  SAH x  primary   shadow  diffuse"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("vkrt: [1/1] lbvh: 1 timed builds after a warm-up, then 3 ray sets"), std::string::npos)
+      << r.output;
+  std::istringstream lines(r.output);
+  for (std::string l; std::getline(lines, l);)
+    if (l.rfind("vkrt: ", 0) != 0) EXPECT_LE(l.size(), 120u) << l;
+  std::ifstream in(json);
+  nlohmann::json records = nlohmann::json::parse(in);
+  bool driver = false;
+  for (const auto& rec : records) {
+    if (rec["builder"] != "driver-as") continue;
+    driver = true;
+    if (rec.contains("skipped")) GTEST_SKIP() << "no ray query on this device: " << rec["skipped"];
+    if (r.output.find("llvmpipe") != std::string::npos) {  // a CPU device
+      ASSERT_TRUE(rec.contains("trace_skipped")) << rec.dump();
+      EXPECT_NE(rec["trace_skipped"].get<std::string>().find("--slow-references traces it"), std::string::npos);
+      EXPECT_TRUE(rec["mrays"].empty()) << rec.dump();
+    }
+  }
+  EXPECT_TRUE(driver);
+}
+
 // ---- camera ------------------------------------------------------------------
 
 // Corners of `b` in the image of `c` (aspect w/h): the largest of |x| / tan_x

@@ -76,33 +76,47 @@ static std::string fmt(const json& v, const char* f = "%.2f") {
   return b;
 }
 
+void print_record_header() {
+  std::printf("  %-20s %9s %6s %7s %6s %8s %8s %8s %6s %6s %14s\n", "builder", "build ms", "spread", "MiB", "SAH x",
+              "primary", "shadow", "diffuse", "nodes", "tris", "miss/hit/prim");
+  std::printf("  %-20s %9s %6s %7s %6s %26s %6s %6s %14s\n", "", "(median)", "", "", "", "Mrays/s of each set",
+              "/ray", "/ray", "vs reference");
+  std::fflush(stdout);
+}
+
 void print_record(const json& r) {
-  if (r.contains("skipped")) {
-    std::printf("  %-22s skipped: %s\n", r["builder"].get<std::string>().c_str(),
-                r["skipped"].get<std::string>().c_str());
-    return;
-  }
   char name[64];
   std::snprintf(name, sizeof(name), "%s%s", r["builder"].get<std::string>().c_str(),
                 r.contains("threads") ? (r["threads"].get<int>() == 1 ? " 1t" : " 2t") : "");
-  std::printf("  %-22s build %9s ms [%s-%s]  %7s MiB  SAH x%s  Mrays/s", name, fmt(r["build_ms"]).c_str(),
-              fmt(r["build_ms_min"]).c_str(), fmt(r["build_ms_max"]).c_str(),
+  if (r.contains("skipped")) {
+    std::printf("  %-20s skipped: %s\n", name, r["skipped"].get<std::string>().c_str());
+    return;
+  }
+  std::string spread = "-";
+  if (r["build_ms"].is_number() && r["build_ms"].get<double>() > 0 && r["build_ms_min"].is_number()) {
+    char b[16];
+    std::snprintf(b, sizeof b, "%.0f%%",
+                  100.0 * (r["build_ms_max"].get<double>() - r["build_ms_min"].get<double>()) / r["build_ms"].get<double>());
+    spread = b;
+  }
+  auto set_mrays = [&](const char* set) { return r["mrays"].contains(set) ? fmt(r["mrays"][set]) : std::string("-"); };
+  char errors[48];
+  std::snprintf(errors, sizeof errors, "%llu/%llu/%llu", (unsigned long long)r["false_miss"].get<uint64_t>(),
+                (unsigned long long)r["false_hit"].get<uint64_t>(), (unsigned long long)r["wrong_prim"].get<uint64_t>());
+  std::printf("  %-20s %9s %6s %7s %6s %8s %8s %8s %6s %6s %14s\n", name, fmt(r["build_ms"]).c_str(), spread.c_str(),
               r["bytes"].is_null() ? "-" : fmt(json(r["bytes"].get<double>() / (1 << 20))).c_str(),
-              fmt(r["sah_ratio"], "%.3f").c_str());
-  for (const char* set : {"primary", "shadow", "diffuse"})
-    if (r["mrays"].contains(set)) std::printf(" %s %s", set, fmt(r["mrays"][set]).c_str());
-  std::printf("  nodes/ray %s tris/ray %s  miss/hit/prim %llu/%llu/%llu", fmt(r["nodes_per_ray"], "%.1f").c_str(),
-              fmt(r["tris_per_ray"], "%.1f").c_str(), (unsigned long long)r["false_miss"].get<uint64_t>(),
-              (unsigned long long)r["false_hit"].get<uint64_t>(), (unsigned long long)r["wrong_prim"].get<uint64_t>());
+              fmt(r["sah_ratio"], "%.3f").c_str(), set_mrays("primary").c_str(), set_mrays("shadow").c_str(),
+              set_mrays("diffuse").c_str(), fmt(r["nodes_per_ray"], "%.1f").c_str(),
+              fmt(r["tris_per_ray"], "%.1f").c_str(), errors);
   uint64_t differ = 0, ours_right = 0;
   for (const auto& [set, p] : r["per_rays"].items()) {
     differ += p.value("embree_differs", uint64_t(0));
     ours_right += p.value("embree_differs_ours_right", uint64_t(0));
   }
-  if (differ) std::printf("  vs Embree: %llu differ, reference sides with us on %llu", (unsigned long long)differ,
-                          (unsigned long long)ours_right);
-  std::printf("\n");
-  if (r.contains("trace_skipped")) std::printf("%26s trace skipped: %s\n", "", r["trace_skipped"].get<std::string>().c_str());
+  if (differ)
+    std::printf("  %-20s vs Embree: %llu rays differ, the reference sides with us on %llu\n", "",
+                (unsigned long long)differ, (unsigned long long)ours_right);
+  if (r.contains("trace_skipped")) std::printf("  %-20s trace skipped: %s\n", "", r["trace_skipped"].get<std::string>().c_str());
   std::fflush(stdout);
 }
 

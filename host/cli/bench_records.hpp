@@ -32,6 +32,9 @@ void set_build(nlohmann::json& r, const Summary& ms);
 // (false_miss, false_hit, wrong_prim, edge_ambiguous) against the reference.
 void add_trace(nlohmann::json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits, double ms,
                std::optional<double> nodes_per_ray, std::optional<double> tris_per_ray);
+// The table's two header lines, then one row per record (within 120 columns;
+// "-" where a figure does not apply; the JSON holds every figure).
+void print_record_header();
 void print_record(const nlohmann::json& r);
 
 }  // namespace vkrt::cli

@@ -1,9 +1,11 @@
 #include "cli/bench_references.hpp"
 
+#include <cstdio>
 #include <numeric>
 
 #include "bvh/lbvh_reference.hpp"
 #include "check.hpp"
+#include "cli/common.hpp"
 #include "gpu/driver_as_build.hpp"
 #ifdef VKRT_HAVE_EMBREE
 #include "ref/embree_reference.hpp"
@@ -88,7 +90,11 @@ std::vector<uint32_t> morton_order(std::span<const glm::vec3> positions) {
 // timed: lavapipe's builder does not sort them itself). The fast-build one
 // is not traced (lavapipe's ray query is slow).
 void bench_driver(std::vector<json>& out, Context& context, const Scene& scene, const std::vector<RaySet>& sets,
-                  uint32_t reps) {
+                  uint32_t reps, bool slow_references) {
+  size_t rays = 0;
+  for (const RaySet& set : sets) rays += set.rays->size();
+  const double estimate = SLOW_RAY_QUERY_SECONDS_PER_RAY_TRIANGLE * double(rays) * double(scene.triangle_count());
+  const bool too_slow = context.info().type == "cpu" && estimate > SLOW_REFERENCE_LIMIT_SECONDS && !slow_references;
   struct Variant {
     const char* name;
     bool fast_trace, sorted, traced;
@@ -120,14 +126,31 @@ void bench_driver(std::vector<json>& out, Context& context, const Scene& scene, 
       r["host_ms"] = t.host_ms;
       r["bytes"] = t.as_bytes;
       r["scratch_bytes"] = t.scratch_bytes;
-      if (v.traced)
+      if (v.traced && too_slow) {
+        char why[256];
+        std::snprintf(why, sizeof why,
+                      "ray query on a CPU device: about %.0f s (limit %.0f s); --slow-references traces it",
+                      estimate, SLOW_REFERENCE_LIMIT_SECONDS);
+        r["trace_skipped"] = why;
+      } else if (v.traced) {
+        // The driver's ray query can be slow (lavapipe): a line per set, with
+        // the time left from the rate so far.
+        size_t total = 0, done = 0;
+        for (const RaySet& set : sets) total += set.rays->size();
+        Stopwatch traced;
         for (const RaySet& set : sets) {
+          if (done == 0) say("%s: tracing %zu %s rays with the driver's ray query", v.name, set.rays->size(), set.name);
+          else
+            say("%s: tracing %zu %s rays (%.0f s so far, about %.0f s left)", v.name, set.rays->size(), set.name,
+                traced.ms() / 1e3, traced.ms() / 1e3 * double(total - done) / double(done));
+          done += set.rays->size();
           TraceResult tr = as.trace(*set.rays, set.any_hit);
           if (v.sorted)
             for (Hit& h : tr.hits)
               if (h.prim != gpu::HIT_NONE) h.prim = order[h.prim];
           add_trace(r, scene, set, tr.hits, tr.gpu_ms, std::nullopt, std::nullopt);
         }
+      }
     } catch (const Error& e) {
       r["skipped"] = e.what();
     }

@@ -20,8 +20,14 @@ void bench_embree(std::vector<nlohmann::json>& out, const Context& context, cons
                   const std::vector<RaySet>& sets, uint32_t reps);
 
 // driver-as, driver-as-fast-build, driver-as-sorted (skipped with the reason
-// where the device lacks ray query). Appends and prints the records.
+// where the device lacks ray query). Appends and prints the records. On a
+// CPU device (lavapipe) the ray query's trace is left out, with the reason
+// in trace_skipped, when it would take more than about 20 s (estimate:
+// SLOW_RAY_QUERY_SECONDS_PER_RAY_TRIANGLE x rays x triangles), unless
+// slow_references.
+inline constexpr double SLOW_RAY_QUERY_SECONDS_PER_RAY_TRIANGLE = 6.7e-10;  // lavapipe, bunny: 65 s
+inline constexpr double SLOW_REFERENCE_LIMIT_SECONDS = 20.0;
 void bench_driver(std::vector<nlohmann::json>& out, Context& context, const Scene& scene,
-                  const std::vector<RaySet>& sets, uint32_t reps);
+                  const std::vector<RaySet>& sets, uint32_t reps, bool slow_references);
 
 }  // namespace vkrt::cli

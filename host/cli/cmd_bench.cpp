@@ -153,7 +153,9 @@ Command bench_command() {
               {"--rays", "LIST", "ray sets: primary, shadow, diffuse", "primary,shadow,diffuse"},
               {"--reps", "R", "timed repetitions of each build and trace (medians), 1 to 1000", "5"},
               {"--size", "W[xH]", "camera resolution of the ray sets, 1 to 8192 each", "1024"},
-              {"--json", "FILE", "also write every record as JSON (docs/formats.md)", "none"}} +
+              {"--json", "FILE", "also write every record as JSON (docs/formats.md)", "none"},
+              {"--slow-references", "", "also trace with the driver's ray query on a CPU device (lavapipe) where "
+               "that takes more than about 20 s (skipped by default, with the reason in the record)", ""}} +
               quiet_option() + load_option_group() + device_option_group(),
           ""};
 }
@@ -178,20 +180,26 @@ int run_bench(int argc, char** argv) {
   for (const std::string& path : args.positional()) {
     Scene scene = load_scene_logged(path, args);
     Stopwatch watch;
+    say("making %ux%u camera rays, their shadow and diffuse rays, and the double-precision reference hits", o.width,
+        o.height);
     const BenchRays rays = make_bench_rays(scene, o.width, o.height);
     const std::vector<RaySet> sets = ray_sets(rays, o);
     const std::vector<std::vector<Hit>> second = o.embree ? second_reference(scene, sets) : decltype(second){};
     const double sweep_cost =
         compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
-    std::printf("%s: %u triangles; rays primary %zu, shadow %zu, diffuse %zu (%ux%u; rays and reference %.0f ms)\n",
+    std::printf("%s: %u triangles\n  rays: primary %zu, shadow %zu, diffuse %zu (%ux%u; rays and reference %.0f ms)\n",
                 scene.source.c_str(), scene.triangle_count(), rays.primary.size(), rays.shadow.size(),
                 rays.diffuse.size(), o.width, o.height, watch.ms());
-    for (BuilderKind kind : o.builders) {
+    print_record_header();
+    for (size_t i = 0; i < o.builders.size(); ++i) {
+      const BuilderKind kind = o.builders[i];
+      say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets", i + 1, o.builders.size(),
+          builder_name(kind).c_str(), o.reps, sets.size());
       records.push_back(bench_builder(context, tracer, scene, kind, sets, o.reps, sweep_cost, second));
       print_record(records.back());
     }
     if (o.embree) bench_embree(records, context, scene, sets, o.reps);
-    if (o.driver) bench_driver(records, context, scene, sets, o.reps);
+    if (o.driver) bench_driver(records, context, scene, sets, o.reps, args.flag("--slow-references"));
   }
   for (json& r : records) {
     r["reps"] = o.reps;

@@ -21,15 +21,19 @@ HitComparison agreement(const Scene& scene, const RaySet& set, const std::vector
 
 // The trace figures of one ray set, added to record r: mrays, per_rays, and
 // the agreement totals (false_miss, false_hit, wrong_prim, edge_ambiguous).
-void add_trace(json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits, double ms,
-               std::optional<double> nodes_per_ray, std::optional<double> tris_per_ray) {
+void add_trace(json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits,
+               const std::vector<double>& trace_ms, std::optional<double> nodes_per_ray,
+               std::optional<double> tris_per_ray) {
   const HitComparison cmp = agreement(scene, set, hits);
-  const double mrays = ms > 0 ? double(set.rays->size()) / (ms * 1e3) : 0.0;
+  const Summary ms = summarize(trace_ms);
+  auto rate = [&](double t) { return t > 0 ? double(set.rays->size()) / (t * 1e3) : 0.0; };
+  const double mrays = rate(ms.median);
   r["mrays"][set.name] = mrays;
   json& p = r["per_rays"][set.name];
-  p = {{"rays", set.rays->size()}, {"ms", ms}, {"mrays", mrays}, {"false_miss", cmp.false_miss},
-       {"false_hit", cmp.false_hit}, {"wrong_prim", cmp.wrong_prim}, {"edge_ambiguous", cmp.edge_ambiguous},
-       {"ties", cmp.ties}};
+  p = {{"rays", set.rays->size()}, {"ms", ms.median}, {"ms_min", ms.min}, {"ms_max", ms.max},
+       {"trace_reps", trace_ms.size()}, {"mrays", mrays}, {"mrays_min", rate(ms.max)}, {"mrays_max", rate(ms.min)},
+       {"false_miss", cmp.false_miss}, {"false_hit", cmp.false_hit}, {"wrong_prim", cmp.wrong_prim},
+       {"edge_ambiguous", cmp.edge_ambiguous}, {"ties", cmp.ties}};
   if (nodes_per_ray) p["nodes_per_ray"] = *nodes_per_ray;
   if (tris_per_ray) p["tris_per_ray"] = *tris_per_ray;
   if (std::string(set.name) == "primary") {
@@ -77,10 +81,10 @@ static std::string fmt(const json& v, const char* f = "%.2f") {
 }
 
 void print_record_header() {
-  std::printf("  %-20s %9s %6s %7s %6s %8s %8s %8s %6s %6s %14s\n", "builder", "build ms", "spread", "MiB", "SAH x",
-              "primary", "shadow", "diffuse", "nodes", "tris", "miss/hit/prim");
-  std::printf("  %-20s %9s %6s %7s %6s %26s %6s %6s %14s\n", "", "(median)", "", "", "", "Mrays/s of each set",
-              "/ray", "/ray", "vs reference");
+  std::printf("  %-20s %9s %6s %7s %6s %8s %8s %8s %6s %6s %6s %14s\n", "builder", "build ms", "spread", "MiB",
+              "SAH x", "primary", "shadow", "diffuse", "spread", "nodes", "tris", "miss/hit/prim");
+  std::printf("  %-20s %9s %6s %7s %6s %26s %6s %6s %6s %14s\n", "", "(median)", "", "", "", "Mrays/s of each set",
+              "", "/ray", "/ray", "vs reference");
   std::fflush(stdout);
 }
 
@@ -100,13 +104,20 @@ void print_record(const json& r) {
     spread = b;
   }
   auto set_mrays = [&](const char* set) { return r["mrays"].contains(set) ? fmt(r["mrays"][set]) : std::string("-"); };
+  // The trace spread: the largest (slowest - fastest) / median over the sets.
+  double trace_spread = -1;
+  for (const auto& [set, p] : r["per_rays"].items())
+    if (p.contains("ms_min") && p["ms"].get<double>() > 0)
+      trace_spread = std::max(trace_spread, (p["ms_max"].get<double>() - p["ms_min"].get<double>()) / p["ms"].get<double>());
+  char trace_spread_text[16] = "-";
+  if (trace_spread >= 0) std::snprintf(trace_spread_text, sizeof trace_spread_text, "%.0f%%", 100.0 * trace_spread);
   char errors[48];
   std::snprintf(errors, sizeof errors, "%llu/%llu/%llu", (unsigned long long)r["false_miss"].get<uint64_t>(),
                 (unsigned long long)r["false_hit"].get<uint64_t>(), (unsigned long long)r["wrong_prim"].get<uint64_t>());
-  std::printf("  %-20s %9s %6s %7s %6s %8s %8s %8s %6s %6s %14s\n", name, fmt(r["build_ms"]).c_str(), spread.c_str(),
-              r["bytes"].is_null() ? "-" : fmt(json(r["bytes"].get<double>() / (1 << 20))).c_str(),
+  std::printf("  %-20s %9s %6s %7s %6s %8s %8s %8s %6s %6s %6s %14s\n", name, fmt(r["build_ms"]).c_str(),
+              spread.c_str(), r["bytes"].is_null() ? "-" : fmt(json(r["bytes"].get<double>() / (1 << 20))).c_str(),
               fmt(r["sah_ratio"], "%.3f").c_str(), set_mrays("primary").c_str(), set_mrays("shadow").c_str(),
-              set_mrays("diffuse").c_str(), fmt(r["nodes_per_ray"], "%.1f").c_str(),
+              set_mrays("diffuse").c_str(), trace_spread_text, fmt(r["nodes_per_ray"], "%.1f").c_str(),
               fmt(r["tris_per_ray"], "%.1f").c_str(), errors);
   uint64_t differ = 0, ours_right = 0;
   for (const auto& [set, p] : r["per_rays"].items()) {

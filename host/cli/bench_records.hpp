@@ -30,7 +30,9 @@ nlohmann::json base_record(const Scene& scene, const std::string& builder, const
 void set_build(nlohmann::json& r, const Summary& ms);
 // The trace figures of one ray set: mrays, per_rays and the agreement totals
 // (false_miss, false_hit, wrong_prim, edge_ambiguous) against the reference.
-void add_trace(nlohmann::json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits, double ms,
+// trace_ms: the GPU (or host) time of each repetition of the trace.
+void add_trace(nlohmann::json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits,
+               const std::vector<double>& trace_ms,
                std::optional<double> nodes_per_ray, std::optional<double> tris_per_ray);
 // The table's two header lines, then one row per record (within 120 columns;
 // "-" where a figure does not apply; the JSON holds every figure).

@@ -49,8 +49,13 @@ void bench_embree(std::vector<json>& out, const Context& context, const Scene& s
         set_build(r, summarize(ms));
         r["host_ms"] = r["build_ms"];
         for (const RaySet& set : sets) {
-          double trace_ms = 0;
-          std::vector<Hit> hits = embree.trace(*set.rays, set.any_hit, threads, &trace_ms);
+          std::vector<double> trace_ms;
+          std::vector<Hit> hits;
+          for (uint32_t rep = 0; rep < reps; ++rep) {
+            double ms = 0;
+            hits = embree.trace(*set.rays, set.any_hit, threads, &ms);
+            trace_ms.push_back(ms);
+          }
           add_trace(r, scene, set, hits, trace_ms, std::nullopt, std::nullopt);
         }
       } catch (const Error& e) {
@@ -148,7 +153,7 @@ void bench_driver(std::vector<json>& out, Context& context, const Scene& scene, 
           if (v.sorted)
             for (Hit& h : tr.hits)
               if (h.prim != gpu::HIT_NONE) h.prim = order[h.prim];
-          add_trace(r, scene, set, tr.hits, tr.gpu_ms, std::nullopt, std::nullopt);
+          add_trace(r, scene, set, tr.hits, {tr.gpu_ms}, std::nullopt, std::nullopt);  // once: it is slow
         }
       }
     } catch (const Error& e) {

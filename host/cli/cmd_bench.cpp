@@ -124,8 +124,15 @@ json bench_builder(Context& context, TracePass& tracer, const Scene& scene, Buil
     r["passes"] = m.passes;
     set_metrics(r, m.metrics, sweep_cost);
     for (size_t k = 0; k < sets.size(); ++k) {
-      TraceResult t = tracer.trace(m.last->gpu, *sets[k].rays, sets[k].any_hit);
-      add_trace(r, scene, sets[k], t.hits, t.gpu_ms, t.nodes_per_ray(), t.tris_per_ray());
+      // `reps` traces (the build's warm-up compiled what they need): the
+      // median and the spread; the hits of the last (all are the same).
+      std::vector<double> trace_ms;
+      TraceResult t;
+      for (uint32_t rep = 0; rep < reps; ++rep) {
+        t = tracer.trace(m.last->gpu, *sets[k].rays, sets[k].any_hit);
+        trace_ms.push_back(t.gpu_ms);
+      }
+      add_trace(r, scene, sets[k], t.hits, trace_ms, t.nodes_per_ray(), t.tris_per_ray());
       if (k < second.size()) add_second_reference(r, sets[k], t.hits, second[k]);
     }
   } catch (const Error& e) {  // e.g. a GPU buffer limit: record it and go on

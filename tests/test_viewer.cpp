@@ -58,6 +58,22 @@ TEST(Viewer, ScreenshotEqualsTheHeadlessRenderWithFixedSamplesPerFrame) {
   expect_same_png(shot, ref);
 }
 
+// The camera flags work in the viewer as in vkrt render: the same image,
+// and automatic framing for the window's (non-square) size.
+TEST(Viewer, CameraFlagsGiveTheHeadlessRendersCamera) {
+  REQUIRE_DISPLAY();
+  for (std::string flags : {std::string(""), std::string(" --eye 20,-60,80 --look-at 50,50,0 --up 0,0,1 --fov 50")}) {
+    SCOPED_TRACE(flags);
+    std::string shot = test::temp_path("view-cam.png"), ref = test::temp_path("render-cam.png");
+    auto v = test::run_vkrt_windowed("view procedural:terrain:2000 --size 64x40 --frames 2 --spp-per-frame 2 --spp 4 "
+                                     "--screenshot " + shot + flags);
+    ASSERT_EQ(v.exit_code, 0) << v.output;
+    auto r = test::run_vkrt("render procedural:terrain:2000 --width 64 --height 40 --spp 4 --quiet -o " + ref + flags);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    expect_same_png(shot, ref);
+  }
+}
+
 // The frame-time budget decides how many samples each frame renders (and
 // the first frame is a preview); once the target is reached the result is
 // the same as above. A textured scene with normals.

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/camera_options.hpp"
 #include "cli/render_options.hpp"
 #include "interactive/view_script.hpp"
 #include "io/output_path.hpp"
@@ -57,6 +58,15 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
   o.overlay = !args.flag("--no-overlay");
   o.quiet = args.flag("--quiet");
   o.context = context_options(args);
+  for (const char* flag : {"--camera", "--eye", "--look-at", "--up", "--fov"})
+    if (args.value(flag)) {
+      o.start_camera = [&args](const Scene& scene, uint32_t w, uint32_t h) {
+        CameraChoice c = choose_camera(args, scene, w, h);
+        if (!args.flag("--quiet")) std::fprintf(stderr, "vkrt: camera (%s): %s\n", c.source.c_str(), describe_camera(c).c_str());
+        return c.camera;
+      };
+      break;
+    }
   o.load = load_options(args);
   if (!o.screenshot.empty()) check_image_path(o.screenshot);
   if (!o.screenshot.empty() && !is_png_path(o.screenshot)) throw Error("--screenshot writes PNG files");

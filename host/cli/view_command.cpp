@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/camera_options.hpp"
 #include "gpu/build_bvh.hpp"
 #include "render/render_settings.hpp"
 
@@ -36,7 +37,7 @@ Command view_command() {
               {"--camera-path", "orbit|FILE", "move the camera every frame: a turn around the pivot, or JSON keys",
                "none"},
               {"--script", "FILE", "actions at given frames (resize, builder, load, ...; docs/viewer.md)", "none"}} +
-              quiet_option() + render_option_group() + load_option_group() + device_option_group(),
+              camera_option_group() + quiet_option() + render_option_group() + load_option_group() + device_option_group(),
           "keys: drag orbit, shift/middle drag pan, wheel zoom, right drag look, WASD/QE fly (shift faster),\n"
           "      F frame, R reset camera, P screenshot, H overlay, Esc quit; drop a file to load it\n"
           "exit codes: 0 ok, 1 error, 3 validation messages, 5 no display"};

@@ -6,6 +6,7 @@
 #pragma once
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ struct ViewerOptions {
   std::string screenshot;             // written after the last frame
   std::string json;                   // per-frame measurements and their summary
   std::string camera_path;            // "orbit" or a JSON key file (camera_path.hpp)
+  // The first scene's start camera for a width x height window (vkrt view's
+  // --camera/--eye/--look-at/--up/--fov); empty: scene_camera. Scenes loaded
+  // later (a dropped file, a script's load) start from scene_camera.
+  std::function<Camera(const Scene&, uint32_t width, uint32_t height)> start_camera;
   std::string script;                 // the script's path, for messages
   std::vector<ViewAction> script_actions;  // load_view_script(script): parsed before the window opens
   bool overlay = true;

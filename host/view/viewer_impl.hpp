@@ -153,6 +153,7 @@ class Viewer {
   uint32_t heat_range_mode_ = UINT32_MAX;
 
   size_t next_action_ = 0;
+  bool first_scene_installed_ = false;  // options_.start_camera is for the first scene only
   uint32_t frame_index_ = 0;
   std::vector<FrameRecord> log_;
   FrameRecord last_measured_;

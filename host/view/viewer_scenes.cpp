@@ -21,7 +21,12 @@ void Viewer::install_scene(PreparedScene prepared) {
   if (new_scene) {
     // Framed for the window as it is now (a later resize keeps the camera).
     VkExtent2D e = window_.framebuffer_extent();
-    rig_ = CameraRig(scene_camera(*scene_.scene, std::max(e.width, 1u), std::max(e.height, 1u)), scene_.bounds);
+    const uint32_t w = std::max(e.width, 1u), h = std::max(e.height, 1u);
+    const bool first = !first_scene_installed_;
+    first_scene_installed_ = true;
+    rig_ = CameraRig(first && options_.start_camera ? options_.start_camera(*scene_.scene, w, h)
+                                                    : scene_camera(*scene_.scene, w, h),
+                     scene_.bounds);
     if (options_.camera_path == "orbit") path_ = CameraPath::orbit(rig_.camera(), rig_.pivot());
     else if (!options_.camera_path.empty()) path_ = CameraPath::load(options_.camera_path, rig_.camera());
     camera_version_ = rig_.version();

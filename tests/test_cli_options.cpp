@@ -266,6 +266,32 @@ TEST(Framing, BoxFitsBothFieldsOfViewWithTheMargin) {
   }
 }
 
+// Far from the origin (where centre + a unit step rounds to the centre) and
+// for a single point, framing still gives a camera, and the box fits.
+TEST(Framing, FarFromTheOriginAndAPoint) {
+  for (float at : {1e6f, 1e8f, 3e12f}) {
+    Bounds b;
+    b.grow(glm::vec3(at));
+    b.grow(glm::vec3(at) + glm::vec3(at * 1e-3f));
+    Camera c = frame_camera(b, DEFAULT_YFOV, 1.5f);
+    EXPECT_LE(largest_extent(c, b, 1.5) * FRAME_MARGIN, 1.0 + 1e-3) << at;
+  }
+  Bounds point;
+  point.grow(glm::vec3(1e8f));
+  EXPECT_NO_THROW(frame_camera(point));
+}
+
+// A failed command removes the folders it made for its outputs.
+TEST(CliOutput, AFailedRenderLeavesNoFolders) {
+  std::filesystem::remove_all(temp_path("never"));
+  RunResult r = run_vkrt("render " + temp_path("no-such-scene.glb") + " -o " + temp_path("never/a/b.png"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_FALSE(std::filesystem::exists(temp_path("never"))) << r.output;
+  RunResult cam = run_vkrt("render --eye 1,2 -o " + temp_path("never/c.png"));
+  EXPECT_NE(cam.output.find("--eye must be X,Y,Z"), std::string::npos) << cam.output;
+  EXPECT_FALSE(std::filesystem::exists(temp_path("never"))) << "checked before the folder is made";
+}
+
 // The same through the renderer: portrait, square and landscape renders of
 // a scene keep every border pixel's centre off the scene (primitive AOV),
 // and the scene reaches near two opposite borders.

@@ -365,6 +365,19 @@ TEST(DefaultLight, StaysUnlessTheFileBringsItsOwnLight) {
   EXPECT_NE(decal.info.features & gpu::RENDER_FEATURE_AREA_LIGHTS, 0u);
   EXPECT_EQ(decal.info.summary, "no light in the file but textured emission (2 emissive triangles, glowing and sampled): "
                                 "lit by the default light (a directional light and a constant sky)");
+  // A zero-area emitter lights nothing and is no light panel.
+  {
+    test::SceneBuilder b("degenerate emitter");
+    Material glow = test::make_material(glm::vec3(0.5f), 0.0f, 1.0f);
+    glow.emissive = glm::vec3(1.0f);
+    b.quad({glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)},
+           b.material(test::make_material(glm::vec3(0.5f), 0.0f, 1.0f)));
+    b.triangle({glm::vec3(0, 0, 1), glm::vec3(0, 0, 1), glm::vec3(0, 0, 1)}, b.material(glow));
+    b.look_at(glm::vec3(0, -3, 0.5f), glm::vec3(0, 0, 0.5f), glm::vec3(0, 0, 1), 0.8f);
+    LightingData degenerate = make_lighting_data(b.finish(), RenderSettings{});
+    EXPECT_TRUE(degenerate.info.default_light);
+    EXPECT_TRUE(degenerate.emitters.empty());
+  }
   LightingData lamp = lighting(true, true, true);
   EXPECT_FALSE(lamp.info.default_light);
   EXPECT_EQ(lamp.info.summary, "lit by 1 punctual light and 2 emissive triangles");

@@ -241,6 +241,51 @@ TEST(MeshFiles, MalformedFilesNameTheFileAndTheProblem) {
   expect_error(write_file("bad/model.stl", "solid x\n"), "unknown scene format '.stl' (vkrt reads .gltf, .glb, .obj and .ply");
 }
 
+// Cases a review found (each crashed, hung or loaded wrongly before).
+TEST(MeshFiles, HostileAndAwkwardFiles) {
+  // Two vertex elements: refused (their normals could not be matched).
+  expect_error(write_file("hostile/two.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                             "property float z\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                             "property float z\nend_header\n0 0 0\n1 1 1\n"),
+               "more than one element vertex");
+  // An element without properties and a count of 2^64 - 1 takes no bytes: skipped at once.
+  std::string junk = "ply\nformat binary_little_endian 1.0\nelement junk 18446744073709551615\nelement vertex 3\n"
+                     "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                     "property list uchar int vertex_indices\nend_header\n";
+  for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) junk.append(reinterpret_cast<const char*>(&v), 4);
+  junk += '\x03';
+  for (int32_t i : {0, 1, 2}) junk.append(reinterpret_cast<const char*>(&i), 4);
+  EXPECT_EQ(load_scene(write_file("hostile/junk.ply", junk)).triangle_count(), 1u);
+  // List counts must be whole numbers the file can hold.
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  expect_error(write_file("hostile/half.ply", head + "2.5 0 1 2\n"), "face 0 has a list of 2.5");
+  expect_error(write_file("hostile/nan.ply", head + "nan 0 1 2\n"), "not a count the file can hold");
+  expect_error(write_file("hostile/many.ply", head + "200 0 1 2\n"), "not a count the file can hold");
+
+  // An OBJ normal index whose 3 x index overflows int: no read out of bounds.
+  Scene n = load_scene(write_file("hostile/n.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1431655766 2//1 3//1\n"));
+  ASSERT_EQ(n.triangle_count(), 1u);
+  EXPECT_EQ(n.normals[0], glm::vec3(0.0f)) << "an index past the normals gives no normal";
+  EXPECT_EQ(n.normals[1], glm::vec3(0, 0, 1));
+  // Tabs after 'v' and CR-only lines count vertices as tinyobjloader does.
+  Scene tabs = load_scene(write_file("hostile/tabs.obj", "v\t0 0 0\rv 1 0 0\rv 0 1 0\rv\tnan 0 0\rf 1 2 3\rf 1 2 4\r"));
+  EXPECT_EQ(tabs.triangle_count(), 1u);
+  EXPECT_EQ(tabs.dropped_nonfinite, 1u);
+  // A material without Kd is white (tinyobjloader would give 0, or 0.6 with a texture).
+  write_file("hostile/nokd.mtl", "newmtl shiny\nNs 50\n");
+  Scene nokd = load_scene(write_file("hostile/nokd.obj", "mtllib nokd.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl shiny\nf 1 2 3\n"));
+  EXPECT_EQ(nokd.materials[nokd.material_ids[0]].base_color, glm::vec4(1.0f));
+  // map_Kd is relative to its MTL file's folder.
+  std::filesystem::create_directories(temp_path("hostile/sub"));
+  write_png_rgba8(temp_path("hostile/sub/t.png"), 1, 1, {0xff00ff00u});
+  write_file("hostile/sub/m.mtl", "newmtl t\nmap_Kd t.png\n");
+  Scene sub = load_scene(write_file("hostile/sub.obj", "mtllib sub/m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl t\nf 1/1 2/2 3/3\n"));
+  EXPECT_TRUE(sub.warnings.empty()) << sub.warnings[0];
+  EXPECT_TRUE(sub.materials[sub.material_ids[0]].base_color_texture.used());
+  EXPECT_EQ(sub.materials[sub.material_ids[0]].base_color, glm::vec4(1.0f)) << "map_Kd without Kd: white";
+}
+
 // Through the command line: a PLY renders; an unknown format is one error.
 TEST(MeshFiles, RenderAPlyAndRefuseAnStl) {
   std::string ply = write_file("cli/tri.ply", to_ply(load_default_scene(), "binary_little_endian"));

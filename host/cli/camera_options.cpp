@@ -59,6 +59,19 @@ std::vector<Option> camera_option_group() {
            "the file camera's, else " + std::to_string(int(std::lround(degrees_of(DEFAULT_YFOV))))}};
 }
 
+void check_camera_options(const Args& args) {
+  for (const char* v : {"--eye", "--look-at", "--up"})
+    if (auto value = args.value(v)) parse_vec3(v, *value);
+  if (auto v = args.value("--fov")) {
+    char* end = nullptr;
+    double deg = std::strtod(v->c_str(), &end);
+    if (v->empty() || *end || !(deg > 0.0 && deg < 180.0))
+      throw Error("option --fov must be a number of degrees in (0, 180), got '" + *v + "'");
+  }
+  if (auto c = args.value("--camera"))
+    if (c->empty()) throw Error("option --camera needs N, NAME or auto");
+}
+
 CameraChoice choose_camera(const Args& args, const Scene& scene, uint32_t width, uint32_t height) {
   std::optional<float> yfov;
   if (auto v = args.value("--fov")) {

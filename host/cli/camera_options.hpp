@@ -33,6 +33,10 @@ struct CameraChoice {
 // Throws vkrt::Error naming the option for a bad value or camera.
 CameraChoice choose_camera(const Args& args, const Scene& scene, uint32_t width, uint32_t height);
 
+// The camera options' syntax (numbers, vectors, the field of view's range),
+// before anything is loaded; choose_camera checks the rest against the scene.
+void check_camera_options(const Args& args);
+
 // "eye X,Y,Z look-at X,Y,Z up X,Y,Z fov DEG": the values as --eye, --look-at,
 // --up and --fov take them, printed so that they read back as the same floats.
 std::string describe_camera(const CameraChoice& choice);

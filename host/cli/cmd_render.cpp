@@ -39,7 +39,7 @@ Command render_command() {
   const RenderSettings d;
   return {"render", "[SCENE] [options]",
           "Render a scene to an image file.",
-          "SCENE: .gltf/.glb, a procedural: spec, or the built-in Cornell box when absent. Progress and log lines\n"
+          "SCENE: .gltf/.glb, .obj, .ply, a procedural: spec, or the built-in Cornell box when absent. Progress and log lines\n"
           "go to stderr, one summary line per image to stdout.",
           std::vector<Option>{
               {"-o", "FILE", "the image: .png (8-bit sRGB, tone-mapped), .exr or .pfm (linear float); folders are made",
@@ -103,13 +103,14 @@ int run_render(int argc, char** argv) {
   const bool png = is_png_path(output);
   if (png && settings.view_mode != gpu::VIEW_SHADED)
     throw Error("--view " + view_mode_name(settings.view_mode) + " is for vkrt view and float outputs (.exr, .pfm)");
+  BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
+  check_camera_options(args);
   // Every output file is checked (its folder made) before any work.
   for (uint32_t f = 0; f < frames; f += std::max(1u, frames - 1)) {  // the first and the last frame's names
     prepare_output_file(frame_path(output, f, frames));
     for (Aov aov : aovs) prepare_output_file(aov_output_path(frame_path(output, f, frames), aov));
   }
   if (auto json_path = args.value("--json")) prepare_output_file(*json_path);
-  BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
 
   Stopwatch total;
   Scene scene = load_scene_logged(scene_path, args);

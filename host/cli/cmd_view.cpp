@@ -68,6 +68,7 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
       break;
     }
   o.load = load_options(args);
+  check_camera_options(args);
   if (!o.screenshot.empty()) check_image_path(o.screenshot);
   if (!o.screenshot.empty() && !is_png_path(o.screenshot)) throw Error("--screenshot writes PNG files");
   if (!o.screenshot.empty()) prepare_output_file(o.screenshot);

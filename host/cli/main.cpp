@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/version.hpp"
+#include "io/output_path.hpp"
 #include "vk/device_info.hpp"
 #include "vk/instance.hpp"
 
@@ -77,6 +78,7 @@ int run(const Entry& entry, const std::string& command, int argc, char** argv) {
     return entry.run(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "vkrt " << command << ": error: " << e.what() << "\n";
+    vkrt::remove_empty_output_folders();  // what it made for outputs it never wrote
     return 1;
   }
 }

@@ -57,7 +57,8 @@ std::vector<Option> quiet_option() {
 
 std::vector<Option> load_option_group() {
   return {{"--allow-external-paths", "",
-           "let glTF URIs name files outside the scene's folder (refused by default: a scene cannot read other files)",
+           "let a scene's references (glTF URIs, OBJ mtllib and map_Kd) name files outside its folder (refused by "
+           "default: a scene cannot read other files)",
            ""},
           {"--strict", "", "a texture that cannot be read or decoded is an error, not a warning", ""}};
 }

@@ -14,7 +14,7 @@ Command view_command() {
   const RenderSettings d;
   return {"view", "[SCENE] [options]",
           "Open an interactive window on a scene.",
-          "It shows SCENE (.gltf/.glb, a procedural: spec, or the built-in Cornell box) refining while nothing\n"
+          "It shows SCENE (.gltf/.glb, .obj, .ply, a procedural: spec, or the Cornell box) refining while nothing\n"
           "changes (docs/viewer.md). The render options are vkrt render's; --spp is the number of samples to\n"
           "accumulate, then stop.",
           std::vector<Option>{

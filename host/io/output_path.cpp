@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 #include "check.hpp"
 
@@ -17,12 +18,22 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
+namespace {
+std::vector<std::filesystem::path> g_made_folders;  // in the order made: parents first
+}  // namespace
+
 void prepare_output_file(const std::string& path) {
   namespace fs = std::filesystem;
   if (path.empty()) throw Error("an output file name is empty");
   fs::path p(path);
   if (p.has_parent_path()) {
     std::error_code ec;
+    std::vector<fs::path> missing;
+    for (fs::path f = p.parent_path(); !f.empty() && !fs::exists(f, ec); f = f.parent_path()) {
+      missing.push_back(f);
+      if (f == f.parent_path()) break;
+    }
+    g_made_folders.insert(g_made_folders.end(), missing.rbegin(), missing.rend());
     fs::create_directories(p.parent_path(), ec);
     if (ec) throw Error("cannot write " + path + ": cannot make its folder " + p.parent_path().string() + ": " +
                         ec.message());
@@ -35,6 +46,13 @@ void prepare_output_file(const std::string& path) {
   if (!f) throw Error("cannot write " + path + ": " + std::strerror(errno));
   std::fclose(f);
   if (!existed) fs::remove(p, ec);
+}
+
+void remove_empty_output_folders() {
+  std::error_code ec;
+  for (auto it = g_made_folders.rbegin(); it != g_made_folders.rend(); ++it)
+    if (std::filesystem::is_empty(*it, ec)) std::filesystem::remove(*it, ec);
+  g_made_folders.clear();
 }
 
 }  // namespace vkrt

@@ -16,4 +16,8 @@ std::string lowercase_extension(const std::string& path);
 // not left behind.
 void prepare_output_file(const std::string& path);
 
+// Removes the folders prepare_output_file made that are still empty
+// (deepest first), for a command that failed after preparing its outputs.
+void remove_empty_output_folders();
+
 }  // namespace vkrt

@@ -28,7 +28,7 @@ glm::dvec3 cosine_direction(const glm::dvec3& n, double u1, double u2) {
 BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t seed) {
   BenchRays out;
   const Bounds bounds = scene.bounds();
-  const gpu::RenderParams push = make_render_params(frame_camera(bounds), width, height, LightSetup{}, 0);
+  const gpu::RenderParams push = make_render_params(frame_camera(bounds, DEFAULT_YFOV, float(width) / float(height)), width, height, LightSetup{}, 0);
   out.primary = camera_rays(push);
   const ReferenceBvh reference(scene.positions);
   out.primary_ref = reference.trace_all(out.primary);

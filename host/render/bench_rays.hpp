@@ -12,7 +12,8 @@ namespace vkrt {
 
 struct BenchRays {
   // primary: one ray per pixel centre of a width x height frontal camera
-  // (frame_camera of the scene bounds), row by row from the top.
+  // (frame_camera of the scene bounds for the width/height aspect), row by
+  // row from the top.
   std::vector<Ray> primary;
   // shadow (any-hit): from each primary hit point, offset along the geometric
   // normal to the side the ray came from, towards the default light of

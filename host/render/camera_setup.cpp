@@ -42,11 +42,14 @@ Camera frame_camera(const Bounds& bounds, float yfov, float aspect) {
   const glm::vec3 view = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));  // from the front, slightly above
   if (bounds.empty()) return look_at_camera(view, glm::vec3(0.0f), world_up, yfov);
   const glm::vec3 centre = bounds.centre();
+  const float size = glm::length(bounds.extent());
+  // A distance that moves the eye off the centre also far from the origin,
+  // where centre + view would round back to centre.
+  const float scale = std::max({1.0f, size, glm::length(centre) * 1e-3f});
   // The orientation look_at_camera will give, to measure the corners in.
-  const Camera oriented = look_at_camera(centre + view, centre, world_up, yfov);
+  const Camera oriented = look_at_camera(centre + view * scale, centre, world_up, yfov);
   const glm::vec3 right = glm::normalize(glm::cross(oriented.forward, oriented.up));
   const float tan_y = std::tan(0.5f * yfov), tan_x = aspect * tan_y;
-  const float size = glm::length(bounds.extent());
   float distance = 0.0f;
   for (int i = 0; i < 8; ++i) {
     glm::vec3 corner((i & 1) ? bounds.hi.x : bounds.lo.x, (i & 2) ? bounds.hi.y : bounds.lo.y,
@@ -56,7 +59,9 @@ Camera frame_camera(const Bounds& bounds, float yfov, float aspect) {
     distance = std::max({distance, oz + FRAME_MARGIN * std::abs(glm::dot(o, right)) / tan_x,
                          oz + FRAME_MARGIN * std::abs(glm::dot(o, oriented.up)) / tan_y, oz + 1e-3f * size});
   }
-  if (!(distance > 0.0f) || !std::isfinite(distance)) distance = 1.0f;  // a point, or overflow
+  if (!(distance > 0.0f) || !std::isfinite(distance)) distance = scale;  // a point, or overflow
+  // At least a few float steps of the centre's coordinates away from it.
+  distance = std::max(distance, glm::length(centre) * 1e-5f);
   return look_at_camera(centre + view * distance, centre, world_up, yfov);
 }
 

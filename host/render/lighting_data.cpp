@@ -42,6 +42,7 @@ std::string describe(const LightingData& d, const RenderSettings& settings) {
   if (!d.emitters.empty()) parts.push_back(plural(d.emitters.size(), "emissive triangle"));
   if (!o.environment.empty()) parts.push_back("the environment " + o.environment);
   else if (o.sky.x >= 0.0f) parts.push_back("a constant sky");
+  if (parts.empty()) return "lit by nothing: the file's lights give no light and the default light is off";
   std::string s = "lit by ";
   for (size_t i = 0; i < parts.size(); ++i) s += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
   if (settings.ao_samples > 0) s += " (--ao is the default light's and traces nothing here)";
@@ -64,10 +65,10 @@ LightingData make_lighting_data(const Scene& scene, const RenderSettings& settin
     const Material& m = scene.materials[scene.material_ids[prim]];
     float lum = gpu::luminance(m.emissive);
     if (!(lum > 0.0f)) continue;
-    light_panels |= !m.emissive_texture.used();
     const glm::vec3* v = &scene.positions[3 * size_t(prim)];
     float area = gpu::triangle_area(v[0], v[1], v[2]);
-    if (!(area > 0.0f)) continue;
+    if (!(area > 0.0f)) continue;  // no light from it, and it does not count as a light panel
+    light_panels |= !m.emissive_texture.used();
     out.emitters.push_back({glm::vec4(v[0], glm::uintBitsToFloat(prim)), glm::vec4(v[1], 0.0f), glm::vec4(v[2], 0.0f)});
     powers.push_back(area * lum);
   }

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include <stb_image.h>
@@ -38,31 +40,65 @@ struct Folder {
   fs::path canonical;  // the OBJ's folder
   bool allow_external = false;
 
-  // The file `name` (relative to the folder) names, or an error naming the
-  // OBJ, what it is and the name.
-  std::string resolve(const std::string& obj, const std::string& what, const std::string& name) const {
+  // The file `name` names relative to `base` (the OBJ's folder, or the
+  // folder of the MTL file that names it), or an error naming the OBJ, what
+  // it is and the name; it must lie inside the OBJ's folder.
+  std::string resolve(const std::string& obj, const std::string& what, const std::string& name,
+                      const fs::path& base) const {
     fs::path p(name);
     if (p.is_absolute() && !allow_external)
       fail(obj, what + " '" + name + "' is an absolute path (--allow-external-paths lets files leave the OBJ's folder)");
-    fs::path full = p.is_absolute() ? p : canonical / p;
+    fs::path full = p.is_absolute() ? p : base / p;
     if (!allow_external && !gltf::path_inside_folder(canonical, full))
       fail(obj, what + " '" + name + "' leaves the OBJ's folder (--allow-external-paths lets it)");
     return full.string();
   }
 };
 
+// The lines of `text` as tinyobjloader splits them: at \n, \r\n or a lone \r.
+std::vector<std::string> text_lines(const std::string& text) {
+  std::vector<std::string> out(1);
+  for (size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') continue;
+    if (c == '\n' || c == '\r') out.emplace_back();
+    else out.back() += c;
+  }
+  return out;
+}
+
+// When `line` is the keyword followed by a space or tab (after leading
+// whitespace), what follows it; else nullopt.
+std::optional<std::string> after_keyword(const std::string& line, const char* keyword) {
+  size_t start = line.find_first_not_of(" \t");
+  size_t n = std::strlen(keyword);
+  if (start == std::string::npos || line.compare(start, n, keyword) != 0 || start + n >= line.size() ||
+      (line[start + n] != ' ' && line[start + n] != '\t'))
+    return std::nullopt;
+  return line.substr(start + n + 1);
+}
+
+// What the MTL files say beyond tinyobjloader's material_t: the folder each
+// material's file is in (its textures are relative to it) and whether it
+// gives Kd (tinyobjloader fills a missing Kd with 0 or 0.6; vkrt's default is
+// white).
+struct MtlFacts {
+  std::map<std::string, fs::path> folder;
+  std::map<std::string, bool> has_kd;
+};
+
 // Every `mtllib` file of the OBJ text, concatenated (tinyobjloader takes one
 // MTL stream). A missing MTL file is a warning: the faces keep the default
 // material.
-std::string material_text(const std::string& obj_path, const std::string& obj, const Folder& folder, Scene& scene) {
+std::string material_text(const std::string& obj_path, const std::string& obj, const Folder& folder, Scene& scene,
+                          MtlFacts& facts) {
   std::string out;
-  std::istringstream lines(obj);
-  for (std::string line; std::getline(lines, line);) {
-    size_t start = line.find_first_not_of(" \t");
-    if (start == std::string::npos || line.compare(start, 7, "mtllib ") != 0) continue;
-    std::istringstream names(line.substr(start + 7));
+  for (const std::string& line : text_lines(obj)) {
+    std::optional<std::string> rest = after_keyword(line, "mtllib");
+    if (!rest) continue;
+    std::istringstream names(*rest);
     for (std::string name; names >> name;) {
-      std::string path = folder.resolve(obj_path, "material library", name);
+      std::string path = folder.resolve(obj_path, "material library", name, folder.canonical);
       std::ifstream in(path, std::ios::binary);
       if (!in) {
         scene.warnings.push_back(obj_path + ": material library '" + name + "' cannot be read (" +
@@ -71,7 +107,19 @@ std::string material_text(const std::string& obj_path, const std::string& obj, c
       }
       std::ostringstream s;
       s << in.rdbuf();
-      out += s.str() + "\n";
+      const std::string text = s.str();
+      std::string current;
+      for (const std::string& l : text_lines(text)) {
+        if (auto n = after_keyword(l, "newmtl")) {
+          std::istringstream w(*n);
+          w >> current;
+          facts.folder[current] = fs::path(path).parent_path();
+          facts.has_kd[current] = false;
+        } else if (after_keyword(l, "Kd") && !current.empty()) {
+          facts.has_kd[current] = true;
+        }
+      }
+      out += text + "\n";
     }
   }
   return out;
@@ -89,8 +137,8 @@ float roughness_of(const tinyobj::material_t& m) {
 // map_Kd as an sRGB RGBA8 texture; -1 with a warning (an error when strict)
 // when it cannot be read.
 int32_t load_texture(const std::string& obj_path, const std::string& name, const Folder& folder,
-                     const GltfLoadOptions& options, Scene& scene) {
-  std::string path = folder.resolve(obj_path, "texture", name);
+                     const fs::path& base, const GltfLoadOptions& options, Scene& scene) {
+  std::string path = folder.resolve(obj_path, "texture", name, base);
   int w = 0, h = 0, channels = 0;
   stbi_uc* pixels = stbi_load(path.c_str(), &w, &h, &channels, 4);
   if (!pixels) {
@@ -112,9 +160,11 @@ int32_t load_texture(const std::string& obj_path, const std::string& name, const
   return int32_t(scene.textures.size() - 1);
 }
 
-Material convert(const std::string& obj_path, const tinyobj::material_t& m, const Folder& folder, const GltfLoadOptions& options, Scene& scene) {
+Material convert(const std::string& obj_path, const tinyobj::material_t& m, const Folder& folder, const MtlFacts& facts,
+                 const GltfLoadOptions& options, Scene& scene) {
   Material out = mesh_file_default_material();
-  out.base_color = glm::vec4(m.diffuse[0], m.diffuse[1], m.diffuse[2], 1.0f);
+  auto kd = facts.has_kd.find(m.name);
+  if (kd != facts.has_kd.end() && kd->second) out.base_color = glm::vec4(m.diffuse[0], m.diffuse[1], m.diffuse[2], 1.0f);
   out.metallic = std::clamp(m.metallic, 0.0f, 1.0f);
   out.roughness = roughness_of(m);
   out.emissive = glm::max(glm::vec3(m.emission[0], m.emission[1], m.emission[2]), glm::vec3(0.0f));
@@ -123,7 +173,12 @@ Material convert(const std::string& obj_path, const tinyobj::material_t& m, cons
     out.alpha_mode = AlphaMode::Blend;
   }
   if (!m.diffuse_texname.empty())
-    out.base_color_texture.texture = load_texture(obj_path, m.diffuse_texname, folder, options, scene);
+  {
+    auto base = facts.folder.find(m.name);
+    out.base_color_texture.texture = load_texture(obj_path, m.diffuse_texname, folder,
+                                                  base != facts.folder.end() ? base->second : folder.canonical,
+                                                  options, scene);
+  }
   return out;
 }
 
@@ -132,11 +187,10 @@ Material convert(const std::string& obj_path, const tinyobj::material_t& m, cons
 // the text is checked here, and their triangles are dropped as glTF's are.
 std::vector<bool> unusable_vertices(const std::string& obj) {
   std::vector<bool> bad;
-  std::istringstream lines(obj);
-  for (std::string line; std::getline(lines, line);) {
-    size_t start = line.find_first_not_of(" \t");
-    if (start == std::string::npos || line.compare(start, 2, "v ") != 0) continue;
-    std::istringstream words(line.substr(start + 2));
+  for (const std::string& line : text_lines(obj)) {
+    std::optional<std::string> rest = after_keyword(line, "v");
+    if (!rest) continue;
+    std::istringstream words(*rest);
     bool ok = true;
     for (int k = 0; k < 3; ++k) {
       std::string w;
@@ -162,7 +216,8 @@ Scene load_obj(const std::string& path, const GltfLoadOptions& options) {
   std::error_code ec;
   Folder folder{fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec), options.allow_external_paths};
   const std::string obj = read_text(path, "the file");
-  const std::string mtl = material_text(path, obj, folder, scene);
+  MtlFacts facts;
+  const std::string mtl = material_text(path, obj, folder, scene, facts);
 
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;  // fans below, as for PLY and glTF's TRIANGLE_FAN
@@ -177,7 +232,7 @@ Scene load_obj(const std::string& path, const GltfLoadOptions& options) {
   const auto& shapes = reader.GetShapes();
   const auto& materials = reader.GetMaterials();
 
-  for (const auto& m : materials) scene.materials.push_back(convert(path, m, folder, options, scene));
+  for (const auto& m : materials) scene.materials.push_back(convert(path, m, folder, facts, options, scene));
   const uint32_t default_material = uint32_t(scene.materials.size());
   bool default_used = false;
   const size_t vertex_count = a.vertices.size() / 3;
@@ -185,7 +240,11 @@ Scene load_obj(const std::string& path, const GltfLoadOptions& options) {
   bool textured = false;
   for (const auto& m : scene.materials) textured |= m.base_color_texture.used();
   bool missing_uv_warned = false;
-  const std::vector<bool> unusable = unusable_vertices(obj);
+  std::vector<bool> unusable = unusable_vertices(obj);
+  if (unusable.size() != vertex_count) {  // the text and tinyobjloader disagree on the vertices: do not guess
+    scene.warnings.push_back(path + ": the vertex lines could not be checked for NaN and infinite coordinates");
+    unusable.clear();
+  }
   auto bad_vertex = [&](int i) { return size_t(i) < unusable.size() && unusable[size_t(i)]; };
 
   for (const auto& shape : shapes) {
@@ -215,7 +274,7 @@ Scene load_obj(const std::string& path, const GltfLoadOptions& options) {
         if (has_normals) {
           for (const auto& i : c) {
             glm::vec3 nrm(0.0f);
-            if (i.normal_index >= 0 && size_t(3 * i.normal_index + 2) < a.normals.size()) {
+            if (i.normal_index >= 0 && size_t(i.normal_index) < a.normals.size() / 3) {
               glm::dvec3 v(a.normals[3 * size_t(i.normal_index)], a.normals[3 * size_t(i.normal_index) + 1],
                            a.normals[3 * size_t(i.normal_index) + 2]);
               double len = glm::length(v);
@@ -228,7 +287,7 @@ Scene load_obj(const std::string& path, const GltfLoadOptions& options) {
           bool reads = material < materials.size() && scene.materials[material].base_color_texture.used();
           for (const auto& i : c) {
             glm::vec2 uv(0.0f);
-            if (i.texcoord_index >= 0 && size_t(2 * i.texcoord_index + 1) < a.texcoords.size()) {
+            if (i.texcoord_index >= 0 && size_t(i.texcoord_index) < a.texcoords.size() / 2) {
               // OBJ's v runs up from the bottom row; glTF's (and vkrt's) down from the top.
               uv = glm::vec2(a.texcoords[2 * size_t(i.texcoord_index)], 1.0f - a.texcoords[2 * size_t(i.texcoord_index) + 1]);
             } else if (reads && !missing_uv_warned) {

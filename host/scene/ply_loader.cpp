@@ -90,6 +90,16 @@ class Body {
   }
   size_t remaining() const { return bytes_.size() - at_; }
 
+  // A list's item count: a whole number, at least 0, and no more items than
+  // the rest of the file could hold (one byte each, or two characters).
+  uint64_t count(Type t, const std::string& what) {
+    double n = read(t);
+    const double most = double(format_ == Format::Ascii ? remaining() / 2 + 1 : remaining());
+    if (!(n >= 0.0) || n != std::floor(n) || n > most)
+      fail(path_, what + " has a list of " + std::to_string(n) + " items, not a count the file can hold");
+    return uint64_t(n);
+  }
+
  private:
   double read_ascii() {
     while (at_ < bytes_.size() && std::isspace((unsigned char)bytes_[at_])) ++at_;
@@ -200,7 +210,12 @@ Scene load_ply(const std::string& path) {
     if (e.count > 0 && min_size > 0 && e.count > data.remaining() / min_size)
       fail(path, "element '" + e.name + "' claims " + std::to_string(e.count) +
                      " entries, more than the file's remaining " + std::to_string(data.remaining()) + " bytes hold");
+    if (e.properties.empty()) {  // takes no bytes: nothing to read, whatever its count
+      if (e.name == "vertex" || e.name == "face") fail(path, "element " + e.name + " has no properties");
+      continue;
+    }
     if (e.name == "vertex") {
+      if (have_vertices) fail(path, "the file has more than one element vertex");
       int x = -1, y = -1, z = -1, nx = -1, ny = -1, nz = -1;
       for (size_t i = 0; i < e.properties.size(); ++i) {
         const std::string& n = e.properties[i].name;
@@ -217,8 +232,8 @@ Scene load_ply(const std::string& path) {
         for (size_t i = 0; i < e.properties.size(); ++i) {
           const Property& p = e.properties[i];
           if (p.list) {
-            double n = data.read(p.count_type);
-            for (uint64_t k = 0; k < uint64_t(std::max(n, 0.0)); ++k) data.read(p.type);
+            uint64_t n = data.count(p.count_type, "vertex " + std::to_string(v));
+            for (uint64_t k = 0; k < n; ++k) data.read(p.type);
           } else {
             values[i] = data.read(p.type);
           }
@@ -242,14 +257,13 @@ Scene load_ply(const std::string& path) {
             data.read(p.type);
             continue;
           }
-          double n = data.read(p.count_type);
-          if (!(n >= 0) || n > 1e6) fail(path, "face " + std::to_string(f) + " has " + std::to_string(n) + " corners");
+          const uint64_t n = data.count(p.count_type, "face " + std::to_string(f));
           if (int(i) != list) {
-            for (uint64_t k = 0; k < uint64_t(n); ++k) data.read(p.type);
+            for (uint64_t k = 0; k < n; ++k) data.read(p.type);
             continue;
           }
           corners.resize(size_t(n));
-          for (uint64_t k = 0; k < uint64_t(n); ++k) {
+          for (uint64_t k = 0; k < n; ++k) {
             double id = data.read(p.type);
             if (!(id >= 0) || id >= double(positions.size()) || id != std::floor(id))
               fail(path, "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) + ": the file has " +
@@ -278,9 +292,8 @@ Scene load_ply(const std::string& path) {
             data.read(p.type);
             continue;
           }
-          double n = data.read(p.count_type);
-          if (!(n >= 0) || n > 1e9) fail(path, "element '" + e.name + "' has a list of " + std::to_string(n) + " items");
-          for (uint64_t j = 0; j < uint64_t(n); ++j) data.read(p.type);
+          const uint64_t n = data.count(p.count_type, "element '" + e.name + "'");
+          for (uint64_t j = 0; j < n; ++j) data.read(p.type);
         }
     }
   }

@@ -8,7 +8,8 @@
 // dielectric (metallic 0) and rough (roughness 1), not glTF's metal.
 //
 // OBJ (tinyobjloader): v, vn, vt, f, o/g, usemtl, mtllib. MTL: Kd the
-// linear base-colour factor, map_Kd its texture (sRGB, like glTF's),
+// linear base-colour factor (white when absent), map_Kd its texture (sRGB,
+// like glTF's; relative to the MTL file's folder),
 // d/Tr < 1 alpha BLEND, Ke emission, Pm metallic, Pr roughness when above
 // 0, else roughness from the Phong exponent Ns (alpha = sqrt(2 / (Ns + 2)),
 // roughness = sqrt(alpha)). mtllib and map_Kd files must lie inside the

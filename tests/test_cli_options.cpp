@@ -447,7 +447,7 @@ TEST(CameraFlags, TurntableWritesNumberedFrames) {
 // reference's hits through vkrt trace.
 TEST(RaysCommand, FilesHoldTheBenchRaysAndTraceToTheReference) {
   const std::string scene = "procedural:terrain:3000", prefix = temp_path("rays/terrain");
-  RunResult r = run_vkrt("rays " + scene + " -o " + prefix + " --size 32x24 --random 500");
+  RunResult r = run_vkrt("rays " + scene + " -o " + prefix + " --size 32x24 --count 500");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Scene s = load_scene(scene);
   const BenchRays bench = make_bench_rays(s, 32, 24);
@@ -458,6 +458,44 @@ TEST(RaysCommand, FilesHoldTheBenchRaysAndTraceToTheReference) {
   EXPECT_TRUE(same(read_rays(prefix + ".shadow.rays"), bench.shadow));
   EXPECT_TRUE(same(read_rays(prefix + ".diffuse.rays"), bench.diffuse));
   EXPECT_TRUE(same(read_rays(prefix + ".random.rays"), random_rays(s.bounds(), 500, 1)));
+  EXPECT_TRUE(same(read_rays(prefix + ".edges.rays"), edge_rays(s, 32, 24, 500, 1)));
+  EXPECT_EQ(read_rays(prefix + ".nonfinite.rays").size(), 500u);
+  // The hard cases through vkrt trace: the edge rays agree with the
+  // double-precision reference (no leak through a shared edge: a miss
+  // where the reference hits clear of every edge would count; rays through
+  // the terrain's outer border may miss, as the reference says), and every
+  // non-finite ray misses.
+  for (const char* set : {"edges", "nonfinite"}) {
+    std::string hits = prefix + "." + set + ".hits";
+    RunResult t = run_vkrt("trace " + scene + " --rays " + prefix + "." + set + ".rays --hits " + hits);
+    ASSERT_EQ(t.exit_code, 0) << t.output;
+    const std::vector<Hit> got = read_hits(hits);
+    if (std::string(set) == "nonfinite") {
+      for (const Hit& h : got) EXPECT_EQ(h.prim, gpu::HIT_NONE);
+      continue;
+    }
+    const std::vector<Ray> rays = edge_rays(s, 32, 24, 500, 1);
+    const std::vector<RefHit> ref = ReferenceBvh(s.positions).trace_all(rays);
+    HitComparison cmp;
+    size_t hit = 0;
+    const Bounds b = s.bounds();
+    for (size_t i = 0; i < got.size(); ++i) {
+      compare_hit(s.positions, rays[i], got[i], ref[i], cmp);
+      hit += got[i].prim != gpu::HIT_NONE;
+      // A hit where the reference misses is only allowed on the terrain's
+      // outer border (a ray exactly through a border edge or corner).
+      if (got[i].prim != gpu::HIT_NONE && ref[i].prim == gpu::HIT_NONE) {
+        glm::vec3 p = glm::vec3(rays[i].origin_tmin) + got[i].t * glm::vec3(rays[i].dir_tmax);
+        float e = 1e-4f * glm::length(b.extent());
+        EXPECT_TRUE(std::abs(p.x - b.lo.x) < e || std::abs(p.x - b.hi.x) < e || std::abs(p.y - b.lo.y) < e ||
+                    std::abs(p.y - b.hi.y) < e)
+            << "ray " << i << " hits at " << p.x << "," << p.y << "," << p.z << " where the reference misses";
+      }
+    }
+    EXPECT_EQ(cmp.false_miss, 0u) << cmp.summary();
+    EXPECT_EQ(cmp.wrong_prim, 0u) << cmp.summary();
+    EXPECT_GT(hit, 450u) << "most edge rays pass through the inside of the terrain";
+  }
   EXPECT_EQ(bench.primary.size(), 32u * 24u);
   EXPECT_NE(r.output.find(prefix + ".shadow.rays: " + std::to_string(bench.shadow.size()) + " rays (vkrt trace " +
                           scene + " --rays " + prefix + ".shadow.rays --hits HITS --any-hit)"),

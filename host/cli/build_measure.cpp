@@ -1,6 +1,7 @@
 #include "cli/build_measure.hpp"
 
 #include "check.hpp"
+#include "cli/common.hpp"
 #include "util/split_list.hpp"
 
 namespace vkrt::cli {
@@ -21,9 +22,14 @@ BuildMeasurement measure_build(Context& context, const Scene& scene, BuilderKind
   std::vector<double> gpu, host;
   std::map<std::string, std::vector<double>> passes;
   for (uint32_t rep = 0; rep <= reps; ++rep) {  // rep 0 is the warm-up
+    Stopwatch watch;
     BuiltBvh built = build_bvh(context, scene, kind);
     if (rep == 0) {
       r.metrics = built.host ? compute_metrics(*built.host) : compute_metrics(download_bvh(context, built.gpu));
+      // The time left: the warm-up's wall time per timed build.
+      if (watch.ms() * reps > 2000.0)
+        say("%s: warm-up build %.1f s; %u timed builds, about %.0f s", r.builder.c_str(), watch.ms() / 1e3, reps,
+            watch.ms() * reps / 1e3);
       continue;
     }
     gpu.push_back(built.gpu_ms);

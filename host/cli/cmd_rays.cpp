@@ -14,8 +14,8 @@
 namespace vkrt::cli {
 
 namespace {
-constexpr const char* DEFAULT_SETS = "primary,shadow,diffuse,random";
-constexpr uint32_t DEFAULT_RANDOM = 100000;
+constexpr const char* DEFAULT_SETS = "primary,shadow,diffuse,random,edges,nonfinite";
+constexpr uint32_t DEFAULT_COUNT = 100000;
 }  // namespace
 
 Command rays_command() {
@@ -23,13 +23,17 @@ Command rays_command() {
           "Write the bench's ray sets of a scene as ray files for vkrt trace.",
           "PREFIX.SET.rays for each set: primary (one ray per pixel of the bench's frontal camera, rows from the\n"
           "top), shadow (any-hit: from each primary hit towards the default light; trace with --any-hit), diffuse\n"
-          "(a cosine-weighted bounce from each primary hit), random (between random points of the grown bounds).\n"
+          "(a cosine-weighted bounce from each primary hit), random (between random points of the grown bounds),\n"
+          "and two hard cases (../shared/HARD_CASES.md): edges (from the camera's eye exactly through triangle\n"
+          "corners and edge midpoints) and nonfinite (NaN or infinite origins and directions: all must miss).\n"
           "The same rays, bit for bit, as `vkrt bench --size` traces (docs/benchmarks.md).",
           std::vector<Option>{{"-o", "PREFIX", "where the files go: PREFIX.primary.rays, ... (folders are made)", ""},
-                              {"--sets", "LIST", "comma-separated: primary, shadow, diffuse, random", DEFAULT_SETS},
+                              {"--sets", "LIST", "comma-separated: primary, shadow, diffuse, random, edges, nonfinite",
+                               DEFAULT_SETS},
                               {"--size", "W[xH]", "the camera's resolution, as vkrt bench --size", "1024"},
-                              {"--random", "N", "random rays, 1 to 2^26", std::to_string(DEFAULT_RANDOM)},
-                              {"--seed", "S", "seed of the diffuse and random rays", "1"}} +
+                              {"--count", "N", "rays in each of the random, edges and nonfinite sets, 1 to 2^26",
+                               std::to_string(DEFAULT_COUNT)},
+                              {"--seed", "S", "seed of the diffuse, random and edges rays", "1"}} +
               quiet_option() + load_option_group(),
           ""};
 }
@@ -43,17 +47,17 @@ int run_rays(int argc, char** argv) {
   if (!prefix) throw Error("rays needs -o PREFIX");
   uint32_t w = 1024, h = 1024;
   if (auto size = args.value("--size")) parse_bench_size(*size, w, h);
-  const uint32_t random = args.uint_or("--random", DEFAULT_RANDOM, 1, 1u << 26);
+  const uint32_t count = args.uint_or("--count", DEFAULT_COUNT, 1, 1u << 26);
   const uint32_t seed = args.uint_or("--seed", 1, 0, UINT32_MAX);
   std::vector<std::string> sets = split_list(args.value_or("--sets", DEFAULT_SETS));
   for (const std::string& s : sets)
-    if (s != "primary" && s != "shadow" && s != "diffuse" && s != "random")
-      throw Error("--sets: unknown ray set '" + s + "' (primary, shadow, diffuse, random)");
+    if (s != "primary" && s != "shadow" && s != "diffuse" && s != "random" && s != "edges" && s != "nonfinite")
+      throw Error("--sets: unknown ray set '" + s + "' (primary, shadow, diffuse, random, edges, nonfinite)");
   for (const std::string& s : sets) prepare_output_file(*prefix + "." + s + ".rays");
 
   Scene scene = load_scene_logged(args.positional()[0], args);
   bool camera_sets = false;
-  for (const std::string& s : sets) camera_sets |= s != "random";
+  for (const std::string& s : sets) camera_sets |= s == "primary" || s == "shadow" || s == "diffuse";
   BenchRays bench;
   if (camera_sets) {
     Stopwatch watch;
@@ -62,12 +66,14 @@ int run_rays(int argc, char** argv) {
   }
   for (const std::string& s : sets) {
     const std::string path = *prefix + "." + s + ".rays";
-    std::vector<Ray> random_set;
-    if (s == "random") random_set = random_rays(scene.bounds(), random, seed);
+    std::vector<Ray> generated;
+    if (s == "random") generated = random_rays(scene.bounds(), count, seed);
+    if (s == "edges") generated = edge_rays(scene, w, h, count, seed);
+    if (s == "nonfinite") generated = nonfinite_rays(count);
     const std::vector<Ray>& rays = s == "primary" ? bench.primary
                                    : s == "shadow" ? bench.shadow
                                    : s == "diffuse" ? bench.diffuse
-                                                    : random_set;
+                                                    : generated;
     write_rays(path, rays);
     std::printf("%s: %zu rays (vkrt trace %s --rays %s --hits HITS%s)\n", path.c_str(), rays.size(),
                 scene.source.c_str(), path.c_str(), s == "shadow" ? " --any-hit" : "");

@@ -1,6 +1,7 @@
 #include "render/bench_rays.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "render/camera_setup.hpp"
@@ -67,6 +68,35 @@ std::vector<Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed
     glm::vec3 a = point(), b = point();
     rays.push_back({glm::vec4(a, 0.0f), glm::vec4(b - a, INFINITY)});
   }
+  return rays;
+}
+
+std::vector<Ray> edge_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t count, uint32_t seed) {
+  std::vector<Ray> rays;
+  if (scene.triangle_count() == 0) return rays;
+  const glm::vec3 eye = frame_camera(scene.bounds(), DEFAULT_YFOV, float(width) / float(height)).position;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<uint32_t> triangle(0, scene.triangle_count() - 1), which(0, 5);
+  rays.reserve(count);
+  for (uint32_t i = 0; i < count; ++i) {
+    const glm::vec3* v = &scene.positions[3 * size_t(triangle(rng))];
+    uint32_t k = which(rng);
+    // 0-2: a corner; 3-5: the midpoint of edge (k - 3, k - 2 mod 3).
+    glm::vec3 target = k < 3 ? v[k] : 0.5f * (v[k - 3] + v[(k - 2) % 3]);
+    rays.push_back({glm::vec4(eye, 0.0f), glm::vec4(target - eye, INFINITY)});
+  }
+  return rays;
+}
+
+std::vector<Ray> nonfinite_rays(uint32_t count) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const glm::vec4 origins[] = {glm::vec4(nan, 0, 0, 0), glm::vec4(0, inf, 0, 0), glm::vec4(0, 0, -inf, 0),
+                               glm::vec4(0, 0, 0, 0), glm::vec4(0, 0, 0, 0), glm::vec4(0, 0, 0, nan)};
+  const glm::vec4 dirs[] = {glm::vec4(0, 0, 1, inf), glm::vec4(1, 0, 0, inf), glm::vec4(0, 1, 0, inf),
+                            glm::vec4(nan, 1, 0, inf), glm::vec4(inf, -inf, 0, inf), glm::vec4(1, 1, 1, inf)};
+  std::vector<Ray> rays;
+  rays.reserve(count);
+  for (uint32_t i = 0; i < count; ++i) rays.push_back({origins[i % 6], dirs[i % 6]});
   return rays;
 }
 

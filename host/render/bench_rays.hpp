@@ -34,4 +34,15 @@ BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, u
 // inside; the hard-case tests and `vkrt rays` use them.
 std::vector<Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed);
 
+// Hard cases (../shared/HARD_CASES.md) for any scene:
+// edge_rays: `count` rays from the eye of make_bench_rays' camera aimed
+// exactly at a corner or an edge midpoint of triangles drawn uniformly
+// (std::mt19937 of `seed`): each passes through a shared edge or vertex,
+// where a test that is not watertight can miss both triangles. Direction
+// target - eye, tmax infinity.
+std::vector<Ray> edge_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t count, uint32_t seed);
+// nonfinite_rays: `count` rays whose origin or direction holds NaN or an
+// infinity, in turn (each must end as a miss, in bounded time).
+std::vector<Ray> nonfinite_rays(uint32_t count);
+
 }  // namespace vkrt

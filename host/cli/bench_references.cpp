@@ -36,6 +36,8 @@ void bench_embree(std::vector<json>& out, const Context& context, const Scene& s
   for (EmbreeQuality q : {EmbreeQuality::Low, EmbreeQuality::Medium, EmbreeQuality::High}) {
     for (int threads : {1, 2}) {
       json r = base_record(scene, std::string("embree-") + embree_quality_name(q), "reference", context);
+      say("embree-%s, %d thread%s: %u timed builds after a warm-up, then %zu ray sets %u times",
+          embree_quality_name(q), threads, threads == 1 ? "" : "s", reps, sets.size(), reps);
       r["threads"] = threads;
       r["version"] = version;
       r["gpu_timestamps"] = false;

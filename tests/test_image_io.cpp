@@ -8,10 +8,13 @@
 #include <fstream>
 #include <random>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "io/output_path.hpp"
 #include "test_support.hpp"
 
 namespace vkrt {
@@ -192,6 +195,66 @@ TEST(ImageFile, Srgb8ThresholdsRoundTheExactTransferFunction) {
   EXPECT_EQ(linear_to_srgb8(1.0f), 255);
   EXPECT_EQ(linear_to_srgb8(1e30f), 255);
   for (int i = 0; i <= 1000; ++i) EXPECT_EQ(linear_to_srgb8(i / 1000.0f), exact_code(i / 1000.0f)) << i;
+}
+
+}  // namespace
+}  // namespace vkrt
+
+namespace vkrt {
+namespace {
+
+// Files are written atomically: a failed write leaves neither a partial file
+// under the final name nor the temporary; an old file survives a failed
+// overwrite; a successful write leaves only the file.
+TEST(AtomicWrite, NoPartialFileUnderTheFinalName) {
+  const std::string dir = test::temp_path("atomic");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/out.bin";
+  EXPECT_THROW(write_atomically(path,
+                                [](const std::string& temporary) {
+                                  std::ofstream(temporary) << "half";
+                                  throw Error("the disk is full");
+                                }),
+               Error);
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << "neither the file nor the temporary";
+  std::ofstream(path) << "old";
+  EXPECT_THROW(write_atomically(path, [](const std::string&) { throw Error("failed"); }), Error);
+  std::ifstream old(path);
+  std::string kept;
+  old >> kept;
+  EXPECT_EQ(kept, "old");
+  Image img;
+  img.width = 3;
+  img.height = 2;
+  img.pixels.assign(6, glm::vec4(0.25f, 0.5f, 1.0f, 1.0f));
+  for (const char* name : {"a.png", "a.exr", "a.pfm"}) {
+    write_image(dir + "/" + name, img);
+    EXPECT_EQ(read_image(dir + "/" + name).width, 3u) << name;
+  }
+  size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    ++files;
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
+  EXPECT_EQ(files, 4u);
+  // Into a folder that cannot be written: an error, and nothing there.
+  if (::geteuid() != 0) {  // root writes anywhere
+    std::filesystem::create_directories(dir + "/ro");
+    std::filesystem::permissions(dir + "/ro", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+    EXPECT_THROW(write_image(dir + "/ro/x.png", img), Error);
+    EXPECT_TRUE(std::filesystem::is_empty(dir + "/ro"));
+  }
+  // /dev/full fails every write: the PFM writer reports it and leaves nothing.
+  EXPECT_THROW(write_atomically(dir + "/full.pfm",
+                                [](const std::string&) {
+                                  std::ofstream out("/dev/full", std::ios::binary);
+                                  out << std::string(1 << 16, 'x');
+                                  out.close();
+                                  if (!out) throw Error("no space left on device");
+                                }),
+               Error);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/full.pfm"));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "io/output_path.hpp"
 
 namespace vkrt {
 namespace {
@@ -26,8 +27,10 @@ void write_exr(const std::string& path, const Image& image) {
   const char* err = nullptr;
   // SaveEXR takes interleaved RGBA, writes the channels in EXR order (A, B,
   // G, R), 32-bit float (save_as_fp16 = 0), ZIP compressed (none below 16x16).
-  int code = SaveEXR(&image.pixels[0].x, int(image.width), int(image.height), 4, 0, path.c_str(), &err);
-  if (code != TINYEXR_SUCCESS) fail(path, "cannot write EXR", code, err);
+  write_atomically(path, [&](const std::string& temporary) {
+    int code = SaveEXR(&image.pixels[0].x, int(image.width), int(image.height), 4, 0, temporary.c_str(), &err);
+    if (code != TINYEXR_SUCCESS) fail(path, "cannot write EXR", code, err);
+  });
 }
 
 void write_exr_channels(const std::string& path, uint32_t width, uint32_t height, std::vector<ExrChannel> channels) {
@@ -60,8 +63,10 @@ void write_exr_channels(const std::string& path, uint32_t width, uint32_t height
   image.width = int(width);
   image.height = int(height);
   const char* err = nullptr;
-  int code = SaveEXRImageToFile(&image, &header, path.c_str(), &err);
-  if (code != TINYEXR_SUCCESS) fail(path, "cannot write EXR", code, err);
+  write_atomically(path, [&](const std::string& temporary) {
+    int code = SaveEXRImageToFile(&image, &header, temporary.c_str(), &err);
+    if (code != TINYEXR_SUCCESS) fail(path, "cannot write EXR", code, err);
+  });
 }
 
 std::map<std::string, std::vector<float>> read_exr_channels(const std::string& path, uint32_t& width,

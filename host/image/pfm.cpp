@@ -9,6 +9,7 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "io/output_path.hpp"
 
 namespace vkrt {
 namespace {
@@ -47,20 +48,23 @@ PfmHeader read_header(std::istream& in, const std::string& path) {
 
 void write_pfm(const std::string& path, const Image& image) {
   CHECK(image.pixels.size() == size_t(image.width) * image.height);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw Error(path + ": cannot open for writing");
-  out << "PF\n" << image.width << " " << image.height << "\n-1\n";
-  std::vector<float> row(size_t(image.width) * 3);
-  for (uint32_t y = image.height; y-- > 0;) {  // bottom row first
-    for (uint32_t x = 0; x < image.width; ++x) {
-      const glm::vec4& p = image.at(x, y);
-      row[3 * x + 0] = p.x;
-      row[3 * x + 1] = p.y;
-      row[3 * x + 2] = p.z;
+  write_atomically(path, [&](const std::string& temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw Error(path + ": cannot open for writing");
+    out << "PF\n" << image.width << " " << image.height << "\n-1\n";
+    std::vector<float> row(size_t(image.width) * 3);
+    for (uint32_t y = image.height; y-- > 0;) {  // bottom row first
+      for (uint32_t x = 0; x < image.width; ++x) {
+        const glm::vec4& p = image.at(x, y);
+        row[3 * x + 0] = p.x;
+        row[3 * x + 1] = p.y;
+        row[3 * x + 2] = p.z;
+      }
+      out.write(reinterpret_cast<const char*>(row.data()), std::streamsize(row.size() * sizeof(float)));
     }
-    out.write(reinterpret_cast<const char*>(row.data()), std::streamsize(row.size() * sizeof(float)));
-  }
-  if (!out) throw Error(path + ": cannot write PFM");
+    out.close();
+    if (!out) throw Error(path + ": cannot write PFM");
+  });
 }
 
 Image read_pfm(const std::string& path) {

@@ -5,6 +5,7 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "io/output_path.hpp"
 #include "shading.h"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -65,8 +66,10 @@ void write_png(const std::string& path, const Image& image) {
     float a = std::isnan(p.w) ? 0.0f : std::clamp(p.w, 0.0f, 1.0f);
     bytes[4 * i + 3] = uint8_t(std::lround(a * 255.0f));
   }
-  if (!stbi_write_png(path.c_str(), int(image.width), int(image.height), 4, bytes.data(), int(image.width * 4)))
-    throw Error(path + ": cannot write PNG");
+  write_atomically(path, [&](const std::string& temporary) {
+    if (!stbi_write_png(temporary.c_str(), int(image.width), int(image.height), 4, bytes.data(), int(image.width * 4)))
+      throw Error(path + ": cannot write PNG");
+  });
 }
 
 void write_png_rgba8(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint32_t>& rgba8) {
@@ -74,8 +77,10 @@ void write_png_rgba8(const std::string& path, uint32_t width, uint32_t height, c
   std::vector<uint8_t> bytes(rgba8.size() * 4);
   for (size_t i = 0; i < rgba8.size(); ++i)
     for (int c = 0; c < 4; ++c) bytes[4 * i + size_t(c)] = uint8_t(rgba8[i] >> (8 * c));
-  if (!stbi_write_png(path.c_str(), int(width), int(height), 4, bytes.data(), int(width * 4)))
-    throw Error(path + ": cannot write PNG");
+  write_atomically(path, [&](const std::string& temporary) {
+    if (!stbi_write_png(temporary.c_str(), int(width), int(height), 4, bytes.data(), int(width * 4)))
+      throw Error(path + ": cannot write PNG");
+  });
 }
 
 Image read_png(const std::string& path) {

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "check.hpp"
+#include "io/output_path.hpp"
 
 static_assert(std::endian::native == std::endian::little, "the file formats are little-endian");
 
@@ -26,10 +27,13 @@ std::vector<T> read_records(const std::string& path, size_t record_bytes, const 
 }
 
 void write_bytes(const std::string& path, const void* data, size_t bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(path + ": cannot create file");
-  out.write(static_cast<const char*>(data), std::streamsize(bytes));
-  if (!out) throw Error(path + ": write error");
+  write_atomically(path, [&](const std::string& temporary) {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path + ": cannot create file");
+    out.write(static_cast<const char*>(data), std::streamsize(bytes));
+    out.close();
+    if (!out) throw Error(path + ": write error");
+  });
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+
+#include <unistd.h>
 #include <vector>
 
 #include "check.hpp"
@@ -46,6 +48,25 @@ void prepare_output_file(const std::string& path) {
   if (!f) throw Error("cannot write " + path + ": " + std::strerror(errno));
   std::fclose(f);
   if (!existed) fs::remove(p, ec);
+}
+
+void write_atomically(const std::string& path, const std::function<void(const std::string& temporary)>& write) {
+  namespace fs = std::filesystem;
+  fs::path p(path);
+  const std::string temporary =
+      (p.parent_path() / ("." + p.filename().string() + ".vkrt-" + std::to_string(::getpid()) + ".tmp")).string();
+  std::error_code ec;
+  try {
+    write(temporary);
+  } catch (...) {
+    fs::remove(temporary, ec);
+    throw;
+  }
+  fs::rename(temporary, p, ec);
+  if (ec) {
+    fs::remove(temporary, ec);
+    throw Error("cannot write " + path + ": " + ec.message());
+  }
 }
 
 void remove_empty_output_folders() {

@@ -1,6 +1,7 @@
 // File names as every command treats them: extensions compared without
 // case, and output files checked (their folder made) before any work.
 #pragma once
+#include <functional>
 #include <string>
 
 namespace vkrt {
@@ -15,6 +16,13 @@ std::string lowercase_extension(const std::string& path);
 // /proc/a.png: No such file or directory"). A file that did not exist is
 // not left behind.
 void prepare_output_file(const std::string& path);
+
+// Writes PATH atomically: `write` writes a temporary file beside it (same
+// folder: ".NAME.vkrt-PID.tmp"), which is then renamed to PATH, so a crash, a
+// full disk or a failed write never leaves a partial file under PATH (the
+// temporary is removed when `write` throws). Throws vkrt::Error naming PATH
+// and the system's reason when the rename fails.
+void write_atomically(const std::string& path, const std::function<void(const std::string& temporary)>& write);
 
 // Removes the folders prepare_output_file made that are still empty
 // (deepest first), for a command that failed after preparing its outputs.

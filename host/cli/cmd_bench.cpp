@@ -9,7 +9,6 @@
 // traversal kernel (Mrays/s from timestamps, nodes and triangles per ray)
 // and its agreement with the reference, ray by ray.
 #include <cstdio>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -213,9 +212,7 @@ int run_bench(int argc, char** argv) {
     r["ray_size"] = std::to_string(o.width) + "x" + std::to_string(o.height);
   }
   if (auto path = args.value("--json")) {
-    std::ofstream out(*path);
-    if (!out) throw Error(*path + ": cannot create file");
-    out << json(records).dump(1) << "\n";
+    write_text_file(*path, json(records).dump(1) + "\n");
   }
   return 0;
 }

@@ -3,7 +3,6 @@
 // warm-up), nodes, depth, memory, SAH cost and its ratio to the CPU sweep SAH.
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -115,9 +114,7 @@ int run_build_stats(int argc, char** argv) {
     }
   }
   if (auto json = args.value("--json")) {
-    std::ofstream out(*json);
-    if (!out) throw Error(*json + ": cannot create file");
-    out << records.dump(1) << "\n";
+    write_text_file(*json, records.dump(1) + "\n");
   }
   return 0;
 }

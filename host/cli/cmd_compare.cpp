@@ -2,7 +2,6 @@
 // against reference image A (host/image/image_error.hpp). No GPU.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -47,10 +46,7 @@ int run_compare(int argc, char** argv) {
                         {"height", a.height}, {"rmse", e.rmse}, {"psnr", nullptr},
                         {"flip", e.flip},     {"ppd", FlipOptions{}.ppd}};
     if (std::isfinite(e.psnr)) j["psnr"] = e.psnr;
-    std::ofstream out(*json_path);
-    if (!out) throw Error(*json_path + ": cannot create file");
-    out << j.dump(2) << "\n";
-    if (!out) throw Error(*json_path + ": cannot write");
+    write_text_file(*json_path, j.dump(2) + "\n");
   }
   return 0;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -189,10 +188,8 @@ int run_render(int argc, char** argv) {
                 out.ao_rays() / 1e6, nodes_per_ray, tris_per_ray, total.ms());
   }
   if (auto json_path = args.value("--json")) {
-    std::ofstream f(*json_path);
     // One render: its object; a turntable: an array of one object per frame.
-    f << (frames == 1 ? records[0] : records).dump(2) << "\n";
-    if (!f) throw Error(*json_path + ": cannot write");
+    write_text_file(*json_path, (frames == 1 ? records[0] : records).dump(2) + "\n");
   }
   return 0;
 }

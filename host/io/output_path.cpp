@@ -69,6 +69,16 @@ void write_atomically(const std::string& path, const std::function<void(const st
   }
 }
 
+void write_text_file(const std::string& path, const std::string& text) {
+  write_atomically(path, [&](const std::string& temporary) {
+    std::FILE* f = std::fopen(temporary.c_str(), "wb");
+    if (!f) throw Error("cannot write " + path + ": " + std::strerror(errno));
+    size_t written = std::fwrite(text.data(), 1, text.size(), f);
+    int closed = std::fclose(f);
+    if (written != text.size() || closed != 0) throw Error("cannot write " + path + ": " + std::strerror(errno));
+  });
+}
+
 void remove_empty_output_folders() {
   std::error_code ec;
   for (auto it = g_made_folders.rbegin(); it != g_made_folders.rend(); ++it)

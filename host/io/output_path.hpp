@@ -24,6 +24,9 @@ void prepare_output_file(const std::string& path);
 // and the system's reason when the rename fails.
 void write_atomically(const std::string& path, const std::function<void(const std::string& temporary)>& write);
 
+// `text` as the whole of PATH, written atomically.
+void write_text_file(const std::string& path, const std::string& text);
+
 // Removes the folders prepare_output_file made that are still empty
 // (deepest first), for a command that failed after preparing its outputs.
 void remove_empty_output_folders();

@@ -2,8 +2,8 @@
 // and of the window, the overlay's readout, the --json file.
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
+#include "io/output_path.hpp"
 #include "view/viewer_impl.hpp"
 #include "vk/vk_check.hpp"
 
@@ -144,9 +144,7 @@ void Viewer::write_json() const {
         {"moving", summary_json(summarize_frames(log_, options_.warmup_frames, 1))}}},
       {"frames", frames}};
   make_parent_folder(options_.json);
-  std::ofstream f(options_.json);
-  f << j.dump(1) << "\n";
-  if (!f) throw Error(options_.json + ": cannot write");
+  write_text_file(options_.json, j.dump(1) + "\n");
 }
 
 }  // namespace vkrt::view

@@ -29,15 +29,7 @@ double chi_square_limit(int dof) {
   return dof * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
 }
 
-template <class F>
-void expect_error(F f, std::initializer_list<std::string> parts) {
-  try {
-    f();
-    ADD_FAILURE() << "no error thrown";
-  } catch (const Error& e) {
-    for (const std::string& part : parts) EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
+using test::expect_error;
 
 glm::vec2 random_u(std::mt19937& rng) { return {gpu::unit_float(rng()), gpu::unit_float(rng())}; }
 

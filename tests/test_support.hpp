@@ -3,16 +3,30 @@
 // test_main.cpp), paths to the scenes, and small geometry generators.
 #pragma once
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
+#include "check.hpp"
 #include "ray.h"
 #include "scene/scene.hpp"
 #include "vk/context.hpp"
 
 namespace vkrt::test {
+
+// Expects `f` to throw vkrt::Error whose message contains every one of `parts`.
+template <class F>
+void expect_error(F f, std::initializer_list<std::string> parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no error thrown";
+  } catch (const Error& e) {
+    for (const std::string& part : parts) EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
 
 Context& context();
 bool context_created();

@@ -459,6 +459,21 @@ TEST(RaysCommand, FilesHoldTheBenchRaysAndTraceToTheReference) {
   EXPECT_TRUE(same(read_rays(prefix + ".diffuse.rays"), bench.diffuse));
   EXPECT_TRUE(same(read_rays(prefix + ".random.rays"), random_rays(s.bounds(), 500, 1)));
   EXPECT_TRUE(same(read_rays(prefix + ".edges.rays"), edge_rays(s, 32, 24, 500, 1)));
+  // Each edge ray aims at a triangle corner or an edge midpoint (origin +
+  // direction, within the float rounding of the scene's coordinates).
+  {
+    const double tolerance = 1e-6 * glm::length(s.bounds().extent());
+    for (const Ray& ray : read_rays(prefix + ".edges.rays")) {
+      const glm::dvec3 target = glm::dvec3(glm::vec3(ray.origin_tmin)) + glm::dvec3(glm::vec3(ray.dir_tmax));
+      double nearest = INFINITY;
+      for (size_t t = 0; t < s.positions.size(); t += 3)
+        for (int k = 0; k < 3; ++k) {
+          glm::dvec3 a(s.positions[t + k]), b(s.positions[t + (k + 1) % 3]);
+          nearest = std::min({nearest, glm::distance(target, a), glm::distance(target, 0.5 * (a + b))});
+        }
+      ASSERT_LE(nearest, tolerance) << "an edge ray that aims at no corner or edge midpoint";
+    }
+  }
   EXPECT_EQ(read_rays(prefix + ".nonfinite.rays").size(), 500u);
   // The hard cases through vkrt trace: the edge rays agree with the
   // double-precision reference (no leak through a shared edge: a miss

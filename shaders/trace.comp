@@ -1,32 +1,4 @@
 #version 460
-// Traces a batch of rays through the BVH: closest hit, or any hit with
-// TRACE_FLAG_ANY_HIT. One invocation per ray.
+// The trace pass over the binary BVH (lib/trace_main.glsl).
 #extension GL_GOOGLE_include_directive : require
-#include "trace_push.h"
-#include "bvh_node.h"
-#include "triangle.h"
-#include "ray.h"
-
-layout(local_size_x = TRACE_WORKGROUP_SIZE) in;
-
-layout(std430, binding = TRACE_BINDING_NODES) readonly buffer Nodes { BvhNode nodes[]; };
-layout(std430, binding = TRACE_BINDING_TRIANGLES) readonly buffer Triangles { GpuTriangle triangles[]; };
-layout(std430, binding = TRACE_BINDING_RAYS) readonly buffer Rays { Ray rays[]; };
-layout(std430, binding = TRACE_BINDING_HITS) writeonly buffer Hits { Hit hits[]; };
-layout(std430, binding = TRACE_BINDING_STATS) buffer Stats { TraceStats stats; };
-layout(push_constant, std430) uniform Push { TracePush push; };
-
-#include "common.glsl"
-#include "traverse.glsl"
-#include "stats.glsl"
-
-void main() {
-  uint id = linear_invocation_id();
-  bool in_range = id < push.ray_count;
-  TraversalResult r;
-  if (in_range) {
-    r = traverse(rays[id], push.node_count, (push.flags & TRACE_FLAG_ANY_HIT) != 0u);
-    hits[id] = r.hit;
-  }
-  record_traversal_stats(r, in_range);
-}
+#include "trace_main.glsl"

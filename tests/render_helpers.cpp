@@ -22,9 +22,11 @@ RenderSettings small_settings(uint32_t w, uint32_t h, uint32_t spp, uint32_t sam
   return s;
 }
 
-GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind builder, uint64_t budget) {
+GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind builder, uint64_t budget,
+                     BvhLayout layout) {
   Context& ctx = context();
   BuiltBvh bvh = build_bvh(ctx, scene, builder);
+  encode_layout(ctx, scene, bvh, layout);
   GpuShading shading = upload_shading(ctx, scene, s);
   gpu::RenderParams params =
       make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);

@@ -24,7 +24,7 @@ struct GpuRender {
 // Builds the BVH, uploads the shading data for `s` and renders; expects no
 // traversal stack overflow.
 GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind builder = DEFAULT_BUILDER,
-                     uint64_t budget = uint64_t(1) << 21);
+                     uint64_t budget = uint64_t(1) << 21, BvhLayout layout = DEFAULT_LAYOUT);
 
 // The CPU mirror of the same render (the lighting of `s`).
 CpuRender render_cpu(const Scene& scene, const RenderSettings& s, const gpu::RenderParams& params,

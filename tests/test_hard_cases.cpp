@@ -24,10 +24,13 @@ Scene scene_of(std::vector<vec3> positions) {
   return s;
 }
 
-// Builds `positions` with `builder` and traces `rays` (closest hit, or any hit).
-TraceResult trace_scene(const std::vector<vec3>& positions, BuilderKind builder, const std::vector<Ray>& rays,
+using test::BvhConfig;
+
+// Builds `positions` with `config`'s builder, in its layout, and traces
+// `rays` (closest hit, or any hit).
+TraceResult trace_scene(const std::vector<vec3>& positions, BvhConfig config, const std::vector<Ray>& rays,
                         bool any_hit = false) {
-  BuiltBvh built = build_bvh(test::context(), scene_of(positions), builder);
+  BuiltBvh built = test::build_config(scene_of(positions), config);
   return TracePass(test::context()).trace(built.gpu, rays, any_hit);
 }
 
@@ -51,9 +54,9 @@ TEST(HardCases, WatertightSplitSquareHasNoLeaks) {
   for (uint32_t points : {1u, 100u, 2000u, 32767u}) {  // 4 to 65536 triangles
     Scene scene = scene_of(test::split_square(points, 42 + points));
     std::vector<Ray> rays = rays_down_through_pixels(256);
-    for (BuilderKind b : all_builders()) {
-      SCOPED_TRACE(builder_name(b) + " with " + std::to_string(scene.triangle_count()) + " triangles");
-      BuiltBvh built = build_bvh(test::context(), scene, b);
+    for (BvhConfig b : test::all_bvh_configs()) {
+      SCOPED_TRACE(b.name() + " with " + std::to_string(scene.triangle_count()) + " triangles");
+      BuiltBvh built = test::build_config(scene, b);
       EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), 0u);
       EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, true).hits), 0u);
     }
@@ -88,9 +91,9 @@ TEST(HardCases, FarSphereFromInsideHasNoLeaks) {
     rays.push_back({glm::vec4(o, 0.0f), glm::vec4(u(rng), u(rng), u(rng), INFINITY)});
   }
   TracePass pass(test::context());
-  for (BuilderKind b : all_builders()) {
-    SCOPED_TRACE(builder_name(b));
-    BuiltBvh built = build_bvh(test::context(), scene, b);
+  for (BvhConfig b : test::all_bvh_configs()) {
+    SCOPED_TRACE(b.name());
+    BuiltBvh built = test::build_config(scene, b);
     EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), 0u);
   }
 }
@@ -120,8 +123,8 @@ TEST(HardCases, DegenerateTrianglesNeverHit) {
   for (int i = 0; i <= 40; ++i)
     for (int j = 0; j <= 40; ++j)
       rays.push_back({glm::vec4(i * 0.05f, j * 0.05f, 1.0f, 0.0f), glm::vec4(0, 0, -1, INFINITY)});
-  for (BuilderKind k : all_builders()) {
-    SCOPED_TRACE(builder_name(k));
+  for (BvhConfig k : test::all_bvh_configs()) {
+    SCOPED_TRACE(k.name());
     EXPECT_EQ(count_misses(trace_scene(p, k, rays).hits), rays.size());
   }
 }
@@ -138,9 +141,9 @@ TEST(HardCases, NanInfAndZeroRaysMissInBoundedTime) {
       {{0, 0, 5, -inf}, {0, 0, 1, inf}},  // tmin = -inf: a miss even with triangles behind the origin
       {{0, 0, 5, inf}, {0, 0, -1, inf}}};
   TracePass pass(test::context());
-  for (BuilderKind k : all_builders()) {
-    SCOPED_TRACE(builder_name(k));
-    BuiltBvh built = build_bvh(test::context(), scene, k);
+  for (BvhConfig k : test::all_bvh_configs()) {
+    SCOPED_TRACE(k.name());
+    BuiltBvh built = test::build_config(scene, k);
     EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, false).hits), rays.size());
     EXPECT_EQ(count_misses(pass.trace(built.gpu, rays, true).hits), rays.size());
   }
@@ -188,8 +191,8 @@ TEST(HardCases, TiesGoToTheLowerPrimitiveId) {
   std::vector<vec3> p;
   for (int c = 0; c < 4; ++c) p.insert(p.end(), quad.begin(), quad.end());
   std::vector<Ray> rays = rays_down_through_pixels(32);
-  for (BuilderKind k : all_builders()) {
-    SCOPED_TRACE(builder_name(k));
+  for (BvhConfig k : test::all_bvh_configs()) {
+    SCOPED_TRACE(k.name());
     auto hits = trace_scene(p, k, rays).hits;
     for (size_t i = 0; i < rays.size(); ++i) ASSERT_LE(hits[i].prim, 1u) << "ray " << i;
   }
@@ -205,8 +208,8 @@ TEST(HardCases, TiesOnASharedEdgeGoToTheLowerIdWhateverTheVisitOrder) {
   std::vector<Ray> rays;
   for (int i = 1; i < 64; ++i)
     rays.push_back({glm::vec4(0.5f, i / 64.0f, 1.0f, 0.0f), glm::vec4(0, 0, -1, INFINITY)});
-  for (BuilderKind k : all_builders()) {
-    SCOPED_TRACE(builder_name(k));
+  for (BvhConfig k : test::all_bvh_configs()) {
+    SCOPED_TRACE(k.name());
     auto hits = trace_scene(p, k, rays).hits;
     for (size_t i = 0; i < rays.size(); ++i) {
       ASSERT_EQ(hits[i].prim, 0u) << "ray " << i;
@@ -227,8 +230,8 @@ TEST(HardCases, AxisParallelRaysInABoxFacePlaneEnterTheBox) {
       rays.push_back({glm::vec4(0.5f, y, 1.0f, 0.0f), glm::vec4(dx, 0, -1, INFINITY)});
       rays.push_back({glm::vec4(0.0f, 0.0f, 1.0f, 0.0f), glm::vec4(dx, -0.0f, -1, INFINITY)});  // the vertex at lo
     }
-  for (BuilderKind k : all_builders()) {
-    SCOPED_TRACE(builder_name(k));
+  for (BvhConfig k : test::all_bvh_configs()) {
+    SCOPED_TRACE(k.name());
     auto hits = trace_scene(p, k, rays).hits;
     for (size_t i = 0; i < rays.size(); ++i) ASSERT_EQ(hits[i].prim, 0u) << "ray " << i;
   }
@@ -237,13 +240,13 @@ TEST(HardCases, AxisParallelRaysInABoxFacePlaneEnterTheBox) {
 TEST(HardCases, EmptyAndSingleTriangleScenes) {
   std::vector<Ray> rays = rays_down_through_pixels(16);
   TracePass pass(test::context());
-  for (BuilderKind k : all_builders()) {
-    SCOPED_TRACE(builder_name(k));
-    BuiltBvh empty = build_bvh(test::context(), scene_of({}), k);
+  for (BvhConfig k : test::all_bvh_configs()) {
+    SCOPED_TRACE(k.name());
+    BuiltBvh empty = test::build_config(scene_of({}), k);
     EXPECT_EQ(empty.gpu.node_count, 0u);
     EXPECT_EQ(count_misses(pass.trace(empty.gpu, rays, false).hits), rays.size());
     std::vector<vec3> one = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-    test::expect_exact_trace(one, rays, k);
+    if (k.layout == BvhLayout::Bvh2) test::expect_exact_trace(one, rays, k.builder);  // every layout
   }
 }
 
@@ -251,8 +254,8 @@ TEST(HardCases, HundredThousandCopiesOfOneTriangle) {
   std::vector<vec3> p;
   for (int i = 0; i < 100000; ++i) p.insert(p.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
   std::vector<Ray> rays = rays_down_through_pixels(16);
-  for (BuilderKind k : all_builders()) {
-    SCOPED_TRACE(builder_name(k));
+  for (BvhConfig k : test::all_bvh_configs()) {
+    SCOPED_TRACE(k.name());
     TraceResult r = trace_scene(p, k, rays);
     EXPECT_EQ(r.stats.stack_overflows, 0u);
     for (size_t i = 0; i < rays.size(); ++i) {
@@ -303,9 +306,9 @@ TEST(HardCases, OffsetRaysLeaveTheirSurfaceAndHitACloseParallelOne) {
           vec3 dir = i % 2 ? n : glm::normalize(n + 0.7f * t);
           rays.push_back({glm::vec4(p, 0.0f), glm::vec4(dir, INFINITY)});
         }
-        EXPECT_EQ(count_misses(trace_scene(lower, DEFAULT_BUILDER, rays).hits), rays.size())
+        EXPECT_EQ(count_misses(trace_scene(lower, {DEFAULT_BUILDER, DEFAULT_LAYOUT}, rays).hits), rays.size())
             << "offset rays re-hit their own plane";
-        std::vector<Hit> hits = trace_scene(both, DEFAULT_BUILDER, rays).hits;
+        std::vector<Hit> hits = trace_scene(both, {DEFAULT_BUILDER, DEFAULT_LAYOUT}, rays).hits;
         for (size_t i = 0; i < hits.size(); ++i) {
           ASSERT_NE(hits[i].prim, gpu::HIT_NONE) << "ray " << i << " missed the plane " << gap << " above";
           ASSERT_GE(hits[i].prim, 2u) << "ray " << i << " hit its own plane";

@@ -45,6 +45,14 @@ TEST_P(TraceSharedScene, AgreesWithReferencePerRay) {
   auto random = test::random_rays(scene.bounds(), 4096, 7);
   rays.insert(rays.end(), random.begin(), random.end());
   test::expect_exact_trace(scene.positions, built.gpu, rays);
+  // The wide layouts encoded from this BVH: valid, and the same per-ray agreement.
+  for (BvhLayout layout : {BvhLayout::Bvh4, BvhLayout::Bvh8}) {
+    SCOPED_TRACE(layout_name(layout));
+    const WideBvh wide = wide_bvh_of(test::context(), scene, built, layout);
+    const auto wide_problems = validate_wide_bvh(wide, scene.positions);
+    ASSERT_TRUE(wide_problems.empty()) << wide_problems.front();
+    test::expect_exact_trace(scene.positions, upload_wide_bvh(test::context(), scene.positions, wide), rays);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, TraceSharedScene, testing::ValuesIn(trace_cases()),

@@ -6,6 +6,19 @@
 
 namespace vkrt::test {
 
+std::vector<BvhConfig> all_bvh_configs() {
+  std::vector<BvhConfig> out;
+  for (BuilderKind b : all_builders())
+    for (BvhLayout l : all_layouts()) out.push_back({b, l});
+  return out;
+}
+
+BuiltBvh build_config(const Scene& scene, BvhConfig config) {
+  BuiltBvh built = build_bvh(context(), scene, config.builder);
+  encode_layout(context(), scene, built, config.layout);
+  return built;
+}
+
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuBvh& bvh,
                                  std::span<const Ray> rays) {
   TracePass pass(context());
@@ -42,7 +55,15 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span
   Scene scene;
   scene.positions.assign(positions.begin(), positions.end());
   BuiltBvh built = build_bvh(context(), scene, builder);
-  return expect_exact_trace(positions, built.gpu, rays);
+  HitComparison binary = expect_exact_trace(positions, built.gpu, rays);
+  for (BvhLayout layout : {BvhLayout::Bvh4, BvhLayout::Bvh8}) {
+    SCOPED_TRACE(layout_name(layout));
+    const WideBvh wide = wide_bvh_of(context(), scene, built, layout);
+    const auto problems = validate_wide_bvh(wide, positions);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+    expect_exact_trace(positions, upload_wide_bvh(context(), positions, wide), rays);
+  }
+  return binary;
 }
 
 }  // namespace vkrt::test

@@ -2,6 +2,7 @@
 // the double-precision reference.
 #pragma once
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -12,13 +13,25 @@
 
 namespace vkrt::test {
 
+// A builder and the layout its BVH is traced in.
+struct BvhConfig {
+  BuilderKind builder;
+  BvhLayout layout;
+  std::string name() const { return builder_name(builder) + "/" + layout_name(layout); }
+};
+std::vector<BvhConfig> all_bvh_configs();  // every builder in every layout
+// build_bvh, then encode_layout.
+BuiltBvh build_config(const Scene& scene, BvhConfig config);
+
 // Traces `rays` on the GPU (closest hit, and any hit) and expects zero false
 // misses, false hits and wrong primitives against the reference, no stack
 // overflow, and any-hit hitting exactly where the reference hits.
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuBvh& bvh,
                                  std::span<const Ray> rays);
 
-// Builds with `builder` and runs expect_exact_trace.
+// Builds with `builder` and runs expect_exact_trace on its BVH in every
+// layout (bvh2, and bvh4 and bvh8 encoded from it, each validated first);
+// returns the binary layout's comparison.
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span<const Ray> rays,
                                  BuilderKind builder);
 

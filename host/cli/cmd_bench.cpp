@@ -32,6 +32,7 @@ struct Options {
   std::vector<BuilderKind> builders;
   bool embree = true, driver = true;
   std::vector<std::string> ray_sets;
+  std::vector<BvhLayout> layouts;
   uint32_t reps = 5, width = 1024, height = 1024;
 };
 
@@ -50,6 +51,9 @@ Options parse_options(const Args& args) {
       throw Error("--rays: unknown ray set '" + name + "' (known: primary, shadow, diffuse)");
     o.ray_sets.push_back(name);
   }
+  for (const std::string& name : split_list(args.value_or("--layouts", all_layout_names())))
+    o.layouts.push_back(parse_layout(name));
+  if (o.layouts.empty()) throw Error("--layouts needs at least one layout");
   o.reps = args.uint_or("--reps", 5, 1, 1000);
   parse_bench_size(args.value_or("--size", "1024"), o.width, o.height);
   return o;
@@ -107,11 +111,34 @@ void add_cpu_build_only(json& r, const Scene& scene, BuilderKind kind, uint32_t 
   set_metrics(r, metrics, sweep_cost);
 }
 
-// --- vkrt builders: build timing, then the same traversal kernel ------------
-json bench_builder(Context& context, TracePass& tracer, const Scene& scene, BuilderKind kind,
-                   const std::vector<RaySet>& sets, uint32_t reps, double sweep_cost,
-                   const std::vector<std::vector<Hit>>& second) {
+// --- vkrt builders: build timing, then the traversal kernel of each layout --
+// `reps` traces of each set (the build's warm-up compiled what they need):
+// the median and the spread; the hits of the last (all are the same).
+void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuBvh& bvh, const std::vector<RaySet>& sets,
+                uint32_t reps, const std::vector<std::vector<Hit>>& second) {
+  for (size_t k = 0; k < sets.size(); ++k) {
+    std::vector<double> trace_ms;
+    TraceResult t;
+    for (uint32_t rep = 0; rep < reps; ++rep) {
+      t = tracer.trace(bvh, *sets[k].rays, sets[k].any_hit);
+      trace_ms.push_back(t.gpu_ms);
+    }
+    if (t.stats.stack_overflows)
+      throw Error(std::to_string(t.stats.stack_overflows) + " " + sets[k].name + " rays overflowed the traversal stack");
+    add_trace(r, scene, sets[k], t.hits, trace_ms, t.nodes_per_ray(), t.tris_per_ray());
+    if (k < second.size()) add_second_reference(r, sets[k], t.hits, second[k]);
+  }
+}
+
+// One record per layout: the builder's build figures (and its binary tree's
+// SAH cost) in each; bytes, nodes and depth of the layout; for a wide layout
+// encode_ms, the host time to encode it from the binary BVH.
+std::vector<json> bench_builder(Context& context, TracePass& tracer, const Scene& scene, BuilderKind kind,
+                                const std::vector<BvhLayout>& layouts, const std::vector<RaySet>& sets, uint32_t reps,
+                                double sweep_cost, const std::vector<std::vector<Hit>>& second) {
+  std::vector<json> out;
   json r = base_record(scene, builder_name(kind), is_gpu_builder(kind) ? "gpu" : "cpu", context);
+  r["layout"] = layout_name(BvhLayout::Bvh2);
   try {
     BuildMeasurement m = measure_build(context, scene, kind, reps, true);
     const bool gpu = is_gpu_builder(kind);
@@ -122,17 +149,26 @@ json bench_builder(Context& context, TracePass& tracer, const Scene& scene, Buil
     r["host_ms_max"] = m.host_ms.max;
     r["passes"] = m.passes;
     set_metrics(r, m.metrics, sweep_cost);
-    for (size_t k = 0; k < sets.size(); ++k) {
-      // `reps` traces (the build's warm-up compiled what they need): the
-      // median and the spread; the hits of the last (all are the same).
-      std::vector<double> trace_ms;
-      TraceResult t;
-      for (uint32_t rep = 0; rep < reps; ++rep) {
-        t = tracer.trace(m.last->gpu, *sets[k].rays, sets[k].any_hit);
-        trace_ms.push_back(t.gpu_ms);
+    for (BvhLayout layout : layouts) {
+      json lr = r;
+      lr["layout"] = layout_name(layout);
+      try {
+        if (layout == BvhLayout::Bvh2) {
+          trace_sets(lr, tracer, scene, m.last->gpu, sets, reps, second);
+        } else {
+          Stopwatch watch;
+          const WideBvh wide = wide_bvh_of(context, scene, *m.last, layout);
+          lr["encode_ms"] = watch.ms();
+          lr["bytes"] = wide.bytes();
+          lr["nodes"] = wide.node_count;
+          lr["depth"] = wide.max_depth;
+          const GpuBvh g = upload_wide_bvh(context, scene.positions, wide);
+          trace_sets(lr, tracer, scene, g, sets, reps, second);
+        }
+      } catch (const Error& e) {
+        lr["trace_skipped"] = e.what();
       }
-      add_trace(r, scene, sets[k], t.hits, trace_ms, t.nodes_per_ray(), t.tris_per_ray());
-      if (k < second.size()) add_second_reference(r, sets[k], t.hits, second[k]);
+      out.push_back(lr);
     }
   } catch (const Error& e) {  // e.g. a GPU buffer limit: record it and go on
     if (is_gpu_builder(kind)) {
@@ -141,8 +177,9 @@ json bench_builder(Context& context, TracePass& tracer, const Scene& scene, Buil
       r["trace_skipped"] = e.what();
       add_cpu_build_only(r, scene, kind, reps, sweep_cost);
     }
+    out.push_back(r);
   }
-  return r;
+  return out;
 }
 
 }  // namespace
@@ -157,6 +194,8 @@ Command bench_command() {
                " and the references embree (Embree, when built with it) and driver-as (the driver's ray query)",
                "all of them"},
               {"--rays", "LIST", "ray sets: primary, shadow, diffuse", "primary,shadow,diffuse"},
+              {"--layouts", "LIST", "node layouts each vkrt builder's BVH is traced in: " +
+               spaced_list(all_layout_names()) + " (a record per layout)", all_layout_names()},
               {"--reps", "R", "timed repetitions of each build and trace (medians), 1 to 1000", "5"},
               {"--size", "W[xH]", "camera resolution of the ray sets, 1 to 8192 each", "1024"},
               {"--json", "FILE", "also write every record as JSON (docs/formats.md)", "none"},
@@ -199,10 +238,13 @@ int run_bench(int argc, char** argv) {
     print_record_header();
     for (size_t i = 0; i < o.builders.size(); ++i) {
       const BuilderKind kind = o.builders[i];
-      say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets", i + 1, o.builders.size(),
-          builder_name(kind).c_str(), o.reps, sets.size());
-      records.push_back(bench_builder(context, tracer, scene, kind, sets, o.reps, sweep_cost, second));
-      print_record(records.back());
+      say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets in %zu layout%s", i + 1,
+          o.builders.size(), builder_name(kind).c_str(), o.reps, sets.size(), o.layouts.size(),
+          o.layouts.size() == 1 ? "" : "s");
+      for (json& r : bench_builder(context, tracer, scene, kind, o.layouts, sets, o.reps, sweep_cost, second)) {
+        records.push_back(std::move(r));
+        print_record(records.back());
+      }
     }
     if (o.embree) bench_embree(records, context, scene, sets, o.reps);
     if (o.driver) bench_driver(records, context, scene, sets, o.reps, args.flag("--slow-references"));

@@ -19,6 +19,9 @@ Command trace_command() {
           std::vector<Option>{{"--rays", "FILE", "the rays to trace (required)", ""},
                               {"--hits", "FILE", "where the hits go (required)", ""},
                               {"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()), builder_name(DEFAULT_BUILDER)},
+                              {"--layout", "L", "node layout: " + spaced_list(all_layout_names()) +
+                               " (binary, or 4-/8-wide with quantised boxes, encoded from the builder's BVH)",
+                               layout_name(DEFAULT_LAYOUT)},
                               {"--any-hit", "", "stop at the first hit within each ray's range (shadow rays)", ""}} +
               quiet_option() + load_option_group() + device_option_group(),
           ""};
@@ -41,11 +44,13 @@ int run_trace(int argc, char** argv) {
   if (!rays_path || !hits_path) throw Error("trace needs --rays FILE and --hits FILE");
   prepare_output_file(*hits_path);
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
+  const BvhLayout layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
 
   std::vector<Ray> rays = read_rays(*rays_path);
   Scene scene = load_scene_logged(args.positional()[0], args);
   Context context(context_options(args));
   BuiltBvh bvh = build_bvh(context, scene, builder);
+  encode_layout(context, scene, bvh, layout);
   TracePass pass(context);
   TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"));
   if (result.stats.stack_overflows)
@@ -53,8 +58,9 @@ int run_trace(int argc, char** argv) {
   write_hits(*hits_path, result.hits);
   size_t hit_count = 0;
   for (const auto& h : result.hits) hit_count += h.prim != gpu::HIT_NONE;
-  std::printf("%s: %zu rays, %zu hits, build %.1f ms (%s), trace %.2f ms GPU (%.2f Mrays/s), %.1f nodes/ray\n",
-              hits_path->c_str(), rays.size(), hit_count, bvh.host_ms + bvh.gpu_ms, builder_name(builder).c_str(),
+  std::printf("%s: %zu rays, %zu hits, build %.1f ms (%s, %s), trace %.2f ms GPU (%.2f Mrays/s), %.1f nodes/ray\n",
+              hits_path->c_str(), rays.size(), hit_count, bvh.host_ms + bvh.gpu_ms + bvh.encode_ms,
+              builder_name(builder).c_str(), layout_name(layout).c_str(),
               result.gpu_ms, result.gpu_ms > 0 ? rays.size() / (result.gpu_ms * 1e3) : 0.0,
               result.nodes_per_ray());
   return 0;

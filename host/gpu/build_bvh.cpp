@@ -88,4 +88,21 @@ BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhB
   return out;
 }
 
+WideBvh wide_bvh_of(Context& context, const Scene& scene, const BuiltBvh& built, BvhLayout layout) {
+  CHECK_MSG(built.gpu.layout == BvhLayout::Bvh2 && layout != BvhLayout::Bvh2, "wide_bvh_of: binary to wide only");
+  std::optional<Bvh> downloaded;
+  const Bvh& binary = built.host ? *built.host : downloaded.emplace(download_bvh(context, built.gpu));
+  return encode_wide_bvh(binary, scene.positions, layout_width(layout));
+}
+
+void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLayout layout) {
+  if (layout == built.gpu.layout) return;
+  CHECK_MSG(built.gpu.layout == BvhLayout::Bvh2, "encode_layout: the BVH is already wide");
+  if (layout == BvhLayout::Bvh2) return;
+  auto start = std::chrono::steady_clock::now();
+  built.wide = wide_bvh_of(context, scene, built, layout);
+  built.gpu = upload_wide_bvh(context, scene.positions, *built.wide);
+  built.encode_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace vkrt

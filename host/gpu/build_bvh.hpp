@@ -32,11 +32,22 @@ struct BuiltBvh {
   double host_ms = 0;       // wall time of the build (CPU build, or GPU submit to finish)
   double gpu_ms = 0;        // timestamp time of the GPU passes (GPU builders)
   std::vector<std::pair<std::string, double>> passes;  // per GPU pass, ms
+  // The layout of `gpu` (encode_layout): for a wide one, its host form and
+  // the time to encode it (download of a GPU builder's BVH included).
+  std::optional<WideBvh> wide;
+  double encode_ms = 0;
 };
 
 class LbvhBuilder;
 // `lbvh`: a builder whose pipelines to reuse for the GPU builders (one is
 // made, and its 13 pipelines created, for this call when null).
 BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh = nullptr);
+
+// Re-encodes a built BVH in `layout` (nothing to do for bvh2): the binary
+// BVH, read back from the device for a GPU builder, collapsed on the host
+// by encode_wide_bvh and uploaded in place of `built.gpu`.
+void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLayout layout);
+// The wide BVH of a binary one (layout bvh4 or bvh8), `built` unchanged.
+WideBvh wide_bvh_of(Context& context, const Scene& scene, const BuiltBvh& built, BvhLayout layout);
 
 }  // namespace vkrt

@@ -1,6 +1,6 @@
 // A BVH on the device, in the layout the traversal reads: nodes
-// (shaders/shared/bvh_node.h) and triangles in leaf order with their
-// primitive ids (shaders/shared/triangle.h).
+// (shaders/shared/bvh_node.h, or wide_node.h for the wide layouts) and
+// triangles in leaf order with their primitive ids (shaders/shared/triangle.h).
 #pragma once
 #include <cstdint>
 #include <span>
@@ -9,6 +9,8 @@
 #include <glm/glm.hpp>
 
 #include "bvh/bvh.hpp"
+#include "bvh/bvh_layout.hpp"
+#include "bvh/wide_bvh.hpp"
 #include "triangle.h"
 #include "vk/buffer.hpp"
 
@@ -19,6 +21,7 @@ struct GpuBvh {
   Buffer triangles;
   uint32_t node_count = 0;
   uint32_t triangle_count = 0;
+  BvhLayout layout = BvhLayout::Bvh2;
 };
 
 // Triangles in the BVH's leaf order, primitive id in v0.w.
@@ -27,7 +30,10 @@ std::vector<gpu::GpuTriangle> leaf_ordered_triangles(std::span<const glm::vec3> 
 // Uploads a host-built BVH.
 GpuBvh upload_bvh(Context& context, std::span<const glm::vec3> positions, const Bvh& bvh);
 
-// Reads a device BVH back into host form (nodes and prim_ids), e.g. to validate it.
+// Uploads a wide BVH (layout Bvh4 or Bvh8 by its width).
+GpuBvh upload_wide_bvh(Context& context, std::span<const glm::vec3> positions, const WideBvh& bvh);
+
+// Reads a binary device BVH back into host form (nodes and prim_ids), e.g. to validate it.
 Bvh download_bvh(Context& context, const GpuBvh& gpu_bvh);
 
 }  // namespace vkrt

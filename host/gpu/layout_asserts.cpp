@@ -6,6 +6,7 @@
 #include "ray.h"
 #include "trace_push.h"
 #include "triangle.h"
+#include "wide_node.h"
 
 namespace vkrt::gpu {
 
@@ -13,6 +14,14 @@ static_assert(sizeof(ChildBox) == 32);
 static_assert(offsetof(ChildBox, lo) == 0 && offsetof(ChildBox, ref) == 12);
 static_assert(offsetof(ChildBox, hi) == 16 && offsetof(ChildBox, count) == 28);
 static_assert(sizeof(BvhNode) == 64);
+
+// wide_node.h: host/bvh/wide_bvh.cpp addresses the words by these offsets.
+static_assert(sizeof(WideNode4) == 52 && sizeof(WideNode8) == 80);
+static_assert(offsetof(WideNode4, exponents_imask) == 12 && offsetof(WideNode8, exponents_imask) == 12);
+static_assert(offsetof(WideNode4, tri_base) == 20 && offsetof(WideNode8, tri_base) == 20);
+static_assert(offsetof(WideNode4, meta) == 24 && offsetof(WideNode4, qlo_x) == 28 && offsetof(WideNode4, qhi_x) == 40);
+static_assert(offsetof(WideNode8, meta) == 24 && offsetof(WideNode8, qlo_x) == 32 && offsetof(WideNode8, qhi_x) == 56);
+static_assert(offsetof(WideNode4, qhi_z) == 48 && offsetof(WideNode8, qhi_z) == 72);
 
 static_assert(sizeof(GpuTriangle) == 48);
 static_assert(offsetof(GpuTriangle, v1) == 16 && offsetof(GpuTriangle, v2) == 32);

@@ -6,6 +6,8 @@
 
 #include "check.hpp"
 #include "render.spv.h"
+#include "render_wide4.spv.h"
+#include "render_wide8.spv.h"
 #include "filter.h"
 #include "sampling.h"
 #include "shading.h"
@@ -104,9 +106,10 @@ uint64_t RenderOutput::tris_tested() const { return uint64_t(stats.tris_hi) << 3
 RenderPass::RenderPass(Context& context) : context_(context) {}
 RenderPass::~RenderPass() = default;
 
-// One pipeline per (features, integrator, depth tracking), made on first use.
-ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bool track_depth) {
-  uint64_t key = uint64_t(features) << 8 | uint64_t(integrator) << 1 | (track_depth ? 1u : 0u);
+// One pipeline per (features, integrator, depth tracking, layout), made on first use.
+ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout) {
+  uint64_t key = uint64_t(features) << 8 | uint64_t(integrator) << 1 | (track_depth ? 1u : 0u) |
+                 uint64_t(layout) << 40;
   std::unique_ptr<ComputePipeline>& p = pipelines_[key];
   if (!p) {
     std::vector<VkDescriptorType> types(gpu::RENDER_BINDINGS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
@@ -116,7 +119,10 @@ ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bo
     SpecializationConstant constants[] = {{gpu::RENDER_SPEC_TRACK_DEPTH, track_depth ? 1u : 0u},
                                           {gpu::RENDER_SPEC_FEATURES, features},
                                           {gpu::RENDER_SPEC_INTEGRATOR, integrator}};
-    p = std::make_unique<ComputePipeline>(context_, render_spv, std::move(types), sizeof(gpu::RenderPush),
+    const std::span<const uint32_t> spirv = layout == BvhLayout::Bvh8   ? std::span<const uint32_t>(render_wide8_spv)
+                                            : layout == BvhLayout::Bvh4 ? std::span<const uint32_t>(render_wide4_spv)
+                                                                        : std::span<const uint32_t>(render_spv);
+    p = std::make_unique<ComputePipeline>(context_, spirv, std::move(types), sizeof(gpu::RenderPush),
                                           std::span<const SpecializationConstant>(constants));
   }
   return *p;
@@ -138,6 +144,7 @@ void check_render_params(const gpu::RenderParams& p) {
 RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, const RenderTarget& target) {
   RenderBinding b;
   b.features_ = shading.features;
+  b.layout_ = bvh.layout;
   b.target_ = &target;
   b.params_ = Buffer(context_, sizeof(gpu::RenderParams), STORAGE_USAGE, MemoryKind::DeviceLocal);
   context_.name_object(uint64_t(b.params_.get()), VK_OBJECT_TYPE_BUFFER, "render params");
@@ -148,7 +155,7 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
                                    &shading.emitters,  &shading.emitter_table, &shading.env_texels,  &shading.env_marginal,
                                    &shading.env_conditional, &target.aov_albedo()};
   CHECK(bindings.size() == gpu::RENDER_BINDINGS);
-  b.set_ = pipeline(b.features_, gpu::INTEGRATOR_DIRECT, false).bind(std::span<const Binding>(bindings));
+  b.set_ = pipeline(b.features_, gpu::INTEGRATOR_DIRECT, false, b.layout_).bind(std::span<const Binding>(bindings));
   return b;
 }
 
@@ -168,7 +175,7 @@ void RenderPass::record(VkCommandBuffer cmd, const RenderBinding& binding, const
   // The set was allocated with the layout of the non-tracking variant; the
   // tracking variant's layout is defined identically, hence compatible.
   const ComputePipeline& p =
-      pipeline(binding.features_, binding.integrator_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH);
+      pipeline(binding.features_, binding.integrator_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH, binding.layout_);
   compute_barrier(cmd);  // the previous dispatch's sums
   p.dispatch(cmd, binding.set_, &push, push.tile_pixels, gpu::RENDER_WORKGROUP_SIZE);
 }

@@ -105,6 +105,7 @@ class RenderBinding {
  private:
   friend class RenderPass;
   uint32_t features_ = 0;
+  BvhLayout layout_ = BvhLayout::Bvh2;
   uint32_t integrator_ = gpu::INTEGRATOR_DIRECT;  // of the last record_params
   uint32_t view_mode_ = gpu::VIEW_SHADED;  // of the last record_params
   DescriptorSet set_;
@@ -140,9 +141,9 @@ class RenderPass {
                       const gpu::DisplayPush* display = nullptr);
 
  private:
-  ComputePipeline& pipeline(uint32_t features, uint32_t integrator, bool track_depth);
+  ComputePipeline& pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout);
   Context& context_;
-  std::map<uint64_t, std::unique_ptr<ComputePipeline>> pipelines_;  // key: features, integrator, track_depth
+  std::map<uint64_t, std::unique_ptr<ComputePipeline>> pipelines_;  // key: features, integrator, track_depth, layout
   std::unique_ptr<DisplayPass> display_;  // for render(), on first use
 };
 

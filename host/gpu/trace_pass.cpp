@@ -1,6 +1,9 @@
 #include "gpu/trace_pass.hpp"
 
+#include "check.hpp"
 #include "trace.spv.h"
+#include "trace_wide4.spv.h"
+#include "trace_wide8.spv.h"
 #include "vk/gpu_timer.hpp"
 
 namespace vkrt {
@@ -15,15 +18,27 @@ double TraceResult::nodes_per_ray() const { return hits.empty() ? 0 : double(nod
 
 double TraceResult::tris_per_ray() const { return hits.empty() ? 0 : double(tris_tested(stats)) / hits.size(); }
 
-TracePass::TracePass(Context& context)
-    : context_(context), pipeline_(context, trace_spv, 5, sizeof(gpu::TracePush)) {}
+TracePass::TracePass(Context& context) : context_(context) {}
+TracePass::~TracePass() = default;
+
+ComputePipeline& TracePass::pipeline(BvhLayout layout) {
+  std::unique_ptr<ComputePipeline>& p = pipelines_[size_t(layout)];
+  if (!p) {
+    const std::span<const uint32_t> spirv = layout == BvhLayout::Bvh8   ? std::span<const uint32_t>(trace_wide8_spv)
+                                            : layout == BvhLayout::Bvh4 ? std::span<const uint32_t>(trace_wide4_spv)
+                                                                        : std::span<const uint32_t>(trace_spv);
+    p = std::make_unique<ComputePipeline>(context_, spirv, 5, sizeof(gpu::TracePush));
+  }
+  return *p;
+}
 
 void TracePass::record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
                        const Buffer& stats, uint32_t ray_count, bool any_hit) {
   sets_.clear();
-  sets_.push_back(pipeline_.bind({&bvh.nodes, &bvh.triangles, &rays, &hits, &stats}));
+  ComputePipeline& p = pipeline(bvh.layout);
+  sets_.push_back(p.bind({&bvh.nodes, &bvh.triangles, &rays, &hits, &stats}));
   gpu::TracePush push{ray_count, bvh.node_count, any_hit ? gpu::TRACE_FLAG_ANY_HIT : 0u, 0u};
-  pipeline_.dispatch(cmd, sets_.back(), &push, ray_count, gpu::TRACE_WORKGROUP_SIZE);
+  p.dispatch(cmd, sets_.back(), &push, ray_count, gpu::TRACE_WORKGROUP_SIZE);
 }
 
 TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit) {

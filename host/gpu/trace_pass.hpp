@@ -1,6 +1,7 @@
 // The trace pass (shaders/trace.comp): rays in, hits out, with traversal
 // counters, for any builder's BVH.
 #pragma once
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct TraceResult {
 class TracePass {
  public:
   explicit TracePass(Context& context);
+  ~TracePass();
 
   // Records the dispatch; `stats` must be zeroed before (see trace()).
   void record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
@@ -39,8 +41,9 @@ class TracePass {
   TraceResult trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit);
 
  private:
+  ComputePipeline& pipeline(BvhLayout layout);
   Context& context_;
-  ComputePipeline pipeline_;
+  std::unique_ptr<ComputePipeline> pipelines_[3];  // by BvhLayout, made on first use
   std::vector<DescriptorSet> sets_;  // kept alive until the next record()
 };
 

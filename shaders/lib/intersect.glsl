@@ -92,4 +92,27 @@ bool intersect_box(SlabRay r, vec3 lo, vec3 hi, float tmin, float tmax, out floa
   return tnear <= tfar;  // flat boxes give tnear == tfar
 }
 
+// intersect_box for a ray with no direction component below FLT_MIN (every
+// ray but the axis-parallel ones): inv_dir is finite and nonzero, so t0 and
+// t1 are never NaN and the parallel selects drop out. Same result, bit for
+// bit, as intersect_box for such a ray.
+bool intersect_box_oblique(SlabRay r, vec3 lo, vec3 hi, float tmin, float tmax, out float tnear) {
+  vec3 t0 = (lo - r.origin) * r.inv_dir;
+  vec3 t1 = (hi - r.origin) * r.inv_dir;
+  vec3 tn = min(t0, t1);
+  vec3 tf = max(t0, t1);
+  tnear = max(max(tn.x, tn.y), max(tn.z, tmin));
+  float tfar = min(min(tf.x, tf.y), min(tf.z, tmax));
+  tfar *= tfar >= 0.0 ? ROBUST_FAR_SCALE : ROBUST_FAR_SCALE_NEGATIVE;
+  return tnear <= tfar;
+}
+
+// The box test of a ray whose parallel components are known: `has_parallel`
+// is any(r.parallel), decided once per ray, so a subgroup of oblique rays
+// takes the short test.
+bool intersect_box(SlabRay r, bool has_parallel, vec3 lo, vec3 hi, float tmin, float tmax, out float tnear) {
+  if (has_parallel) return intersect_box(r, lo, hi, tmin, tmax, tnear);
+  return intersect_box_oblique(r, lo, hi, tmin, tmax, tnear);
+}
+
 #endif

@@ -25,7 +25,12 @@
 
 layout(local_size_x = RENDER_WORKGROUP_SIZE) in;
 
+#include "wide_node.h"
+#ifdef BVH_WIDTH  // render_wide4.comp, render_wide8.comp: a wide layout (traverse_wide.glsl)
+layout(std430, binding = RENDER_BINDING_NODES) readonly buffer Nodes { WideNode nodes[]; };
+#else
 layout(std430, binding = RENDER_BINDING_NODES) readonly buffer Nodes { BvhNode nodes[]; };
+#endif
 layout(std430, binding = RENDER_BINDING_TRIANGLES) readonly buffer Triangles { GpuTriangle triangles[]; };
 layout(std430, binding = RENDER_BINDING_MATERIAL_IDS) readonly buffer MaterialIds { uint material_ids[]; };
 layout(std430, binding = RENDER_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
@@ -69,7 +74,11 @@ const bool HAS_DEFAULT_LIGHT = (FEATURES & RENDER_FEATURE_DEFAULT_LIGHT) != 0u;
 #define TRAVERSE_ALPHA_TEST HAS_ALPHA
 
 #include "common.glsl"
+#ifdef BVH_WIDTH
+#include "traverse_wide.glsl"
+#else
 #include "traverse.glsl"
+#endif
 #include "atomic_add64.glsl"
 #include "surface.glsl"
 

@@ -8,51 +8,8 @@
 // traversals leave it 0. When false (the default) that bookkeeping compiles away.
 #ifndef VKRT_TRAVERSE_GLSL
 #define VKRT_TRAVERSE_GLSL
-#ifndef TRAVERSE_TRACK_DEPTH
-#define TRAVERSE_TRACK_DEPTH false
-#endif
-// Optionally TRAVERSE_ALPHA_TEST, a bool constant: when true, a triangle the
-// ray hits counts only if traversal_accepts(slot, prim, u, v, seed) (defined
-// by the including shader after its bindings) says so: alpha-masked and
-// stochastically transparent surfaces, for closest and any hit alike.
-#ifdef TRAVERSE_ALPHA_TEST
-bool traversal_accepts(uint slot, uint prim, float u, float v, uint seed);
-#endif
 #include "bvh_node.h"
-#include "intersect.glsl"
-#include "ray.h"
-
-struct TraversalResult {
-  Hit hit;
-  uint leaf_slot;  // index of the hit triangle in `triangles` (leaf order)
-  uint nodes_visited;
-  uint tris_tested;
-  uint hit_depth;  // TRAVERSE_TRACK_DEPTH only; 0 otherwise
-  bool stack_overflow;
-};
-
-void test_leaf(WatertightRay wr, uint first, uint count, float tmin, bool any_hit, uint alpha_seed, inout Hit best,
-               inout uint best_slot, inout uint tris_tested) {
-  for (uint i = first; i < first + count; ++i) {
-    GpuTriangle tri = triangles[i];
-    float t, u, v;
-    tris_tested++;
-    if (!intersect_triangle_watertight(wr, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, tmin, best.t, t, u, v)) continue;
-    uint prim = floatBitsToUint(tri.v0.w);
-#ifdef TRAVERSE_ALPHA_TEST
-    if (TRAVERSE_ALPHA_TEST && !traversal_accepts(i, prim, u, v, alpha_seed)) continue;
-#endif
-    // t <= best.t here; ties at equal t go to the lower primitive id (HARD_CASES.md).
-    if (t < best.t || prim < best.prim) {
-      best_slot = i;
-      best.t = t;
-      best.prim = prim;
-      best.u = u;
-      best.v = v;
-      if (any_hit) return;
-    }
-  }
-}
+#include "traverse_leaf.glsl"
 
 // `alpha_seed`: for stochastic transparency (TRAVERSE_ALPHA_TEST), a hash of
 // the pixel, the sample and the ray's role.
@@ -74,6 +31,7 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed
     return result;
   result.hit.t = ray.dir_tmax.w;  // the current upper bound; reset to inf on a miss
   SlabRay sr = make_slab_ray(origin, dir);
+  bool has_parallel = any(sr.parallel);
   WatertightRay wr = make_watertight_ray(origin, dir);
 
   uint stack[TRAVERSAL_STACK_SIZE];
@@ -89,8 +47,8 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed
     float tnear0, tnear1;
     bool hit0 = n.child[0].count != 0u || n.child[0].ref != BVH_EMPTY;
     bool hit1 = n.child[1].count != 0u || n.child[1].ref != BVH_EMPTY;
-    hit0 = hit0 && intersect_box(sr, n.child[0].lo, n.child[0].hi, tmin, result.hit.t, tnear0);
-    hit1 = hit1 && intersect_box(sr, n.child[1].lo, n.child[1].hi, tmin, result.hit.t, tnear1);
+    hit0 = hit0 && intersect_box(sr, has_parallel, n.child[0].lo, n.child[0].hi, tmin, result.hit.t, tnear0);
+    hit1 = hit1 && intersect_box(sr, has_parallel, n.child[1].lo, n.child[1].hi, tmin, result.hit.t, tnear1);
 
     // Leaves are intersected at once; internal children are visited nearest first.
     if (hit0 && n.child[0].count != 0u) {

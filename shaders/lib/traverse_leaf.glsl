@@ -1,0 +1,50 @@
+// What both traversals (traverse.glsl, traverse_wide.glsl) share: their
+// options (documented in traverse.glsl), the result and the leaf test.
+#ifndef VKRT_TRAVERSE_LEAF_GLSL
+#define VKRT_TRAVERSE_LEAF_GLSL
+#ifndef TRAVERSE_TRACK_DEPTH
+#define TRAVERSE_TRACK_DEPTH false
+#endif
+// Optionally TRAVERSE_ALPHA_TEST, a bool constant: when true, a triangle the
+// ray hits counts only if traversal_accepts(slot, prim, u, v, seed) (defined
+// by the including shader after its bindings) says so: alpha-masked and
+// stochastically transparent surfaces, for closest and any hit alike.
+#ifdef TRAVERSE_ALPHA_TEST
+bool traversal_accepts(uint slot, uint prim, float u, float v, uint seed);
+#endif
+#include "intersect.glsl"
+#include "ray.h"
+
+struct TraversalResult {
+  Hit hit;
+  uint leaf_slot;  // index of the hit triangle in `triangles` (leaf order)
+  uint nodes_visited;
+  uint tris_tested;
+  uint hit_depth;  // TRAVERSE_TRACK_DEPTH only; 0 otherwise
+  bool stack_overflow;
+};
+
+void test_leaf(WatertightRay wr, uint first, uint count, float tmin, bool any_hit, uint alpha_seed, inout Hit best,
+               inout uint best_slot, inout uint tris_tested) {
+  for (uint i = first; i < first + count; ++i) {
+    GpuTriangle tri = triangles[i];
+    float t, u, v;
+    tris_tested++;
+    if (!intersect_triangle_watertight(wr, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, tmin, best.t, t, u, v)) continue;
+    uint prim = floatBitsToUint(tri.v0.w);
+#ifdef TRAVERSE_ALPHA_TEST
+    if (TRAVERSE_ALPHA_TEST && !traversal_accepts(i, prim, u, v, alpha_seed)) continue;
+#endif
+    // t <= best.t here; ties at equal t go to the lower primitive id (HARD_CASES.md).
+    if (t < best.t || prim < best.prim) {
+      best_slot = i;
+      best.t = t;
+      best.prim = prim;
+      best.u = u;
+      best.v = v;
+      if (any_hit) return;
+    }
+  }
+}
+
+#endif

@@ -46,6 +46,8 @@ Command render_command() {
               {"--width", "W", "image width, pixels, 1 to 16384", std::to_string(d.width)},
               {"--height", "H", "image height, pixels, 1 to 16384", std::to_string(d.height)},
               {"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()), builder_name(DEFAULT_BUILDER)},
+              {"--layout", "L", "node layout: " + spaced_list(all_layout_names()) +
+               " (binary, or 4-/8-wide with quantised boxes; the same image)", layout_name(DEFAULT_LAYOUT)},
               {"--aov", "LIST", "also write these float images (comma-separated): depth, normal, primid, heat, albedo; each "
                "beside FILE as STEM.NAME.exr (.pfm for a .pfm FILE), and as layers of FILE when it is .exr", "none"},
               {"--tonemap", "CURVE", "PNG tone curve: clamp, reinhard", "clamp"},
@@ -103,6 +105,7 @@ int run_render(int argc, char** argv) {
   if (png && settings.view_mode != gpu::VIEW_SHADED)
     throw Error("--view " + view_mode_name(settings.view_mode) + " is for vkrt view and float outputs (.exr, .pfm)");
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
+  const BvhLayout layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
   check_camera_options(args);
   // Every output file is checked (its folder made) before any work.
   for (uint32_t f = 0; f < frames; f += std::max(1u, frames - 1)) {  // the first and the last frame's names
@@ -118,6 +121,11 @@ int run_render(int argc, char** argv) {
   BuiltBvh bvh = build_bvh(context, scene, builder);
   say("built %s BVH on %s: %u nodes in %.1f ms", builder_name(builder).c_str(), context.info().name.c_str(),
       bvh.gpu.node_count, bvh.host_ms);
+  if (layout != BvhLayout::Bvh2) {
+    encode_layout(context, scene, bvh, layout);
+    say("encoded it as %s: %u nodes, %.1f MiB, in %.1f ms", layout_name(layout).c_str(), bvh.gpu.node_count,
+        double(bvh.wide->bytes()) / (1 << 20), bvh.encode_ms);
+  }
   GpuShading shading = upload_shading(context, scene, settings);
   say("%s", shading.lighting.summary.c_str());
   RenderPass pass(context);
@@ -158,6 +166,7 @@ int run_render(int argc, char** argv) {
                        {"device", context.info().name},
                        {"triangles", scene.triangle_count()},
                        {"builder", builder_name(builder)},
+                       {"layout", layout_name(layout)},
                        {"width", settings.width},
                        {"height", settings.height},
                        {"spp", settings.spp},

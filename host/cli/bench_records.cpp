@@ -91,7 +91,7 @@ void print_record_header() {
 
 void print_record(const json& r) {
   char name[64];
-  const std::string layout = r.value("layout", std::string("bvh2"));
+  const std::string layout = r.contains("layout") && r["layout"].is_string() ? r["layout"].get<std::string>() : "bvh2";
   std::snprintf(name, sizeof(name), "%s%s%s", r["builder"].get<std::string>().c_str(),
                 layout == "bvh2" ? "" : ("/" + layout).c_str(),
                 r.contains("threads") ? (r["threads"].get<int>() == 1 ? " 1t" : " 2t") : "");

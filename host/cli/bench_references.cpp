@@ -28,7 +28,9 @@ std::vector<std::vector<Hit>> second_reference(const Scene& scene, const std::ve
   return out;
 }
 
-// --- Embree: LOW / MEDIUM / HIGH on 1 and 2 threads --------------------------
+// --- Embree: LOW / MEDIUM / HIGH on 1 and 2 threads, single rays and packets --
+// Two records per quality and thread count, the same build figures in both:
+// embree-Q traced with single rays, embree-Q-p8 with packets of 8.
 void bench_embree(std::vector<json>& out, const Context& context, const Scene& scene,
                   const std::vector<RaySet>& sets, uint32_t reps) {
 #ifdef VKRT_HAVE_EMBREE
@@ -41,8 +43,12 @@ void bench_embree(std::vector<json>& out, const Context& context, const Scene& s
       r["threads"] = threads;
       r["version"] = version;
       r["gpu_timestamps"] = false;
+      r["api"] = embree_api_name(EmbreeApi::Single);
+      json packets;
       try {
         EmbreeReference embree(scene.positions, threads);
+        r["vertices"] = embree.vertex_count();
+        r["native_packets"] = embree.native_packets();
         std::vector<double> ms;
         for (uint32_t rep = 0; rep <= reps; ++rep) {
           double t = embree.build(q);
@@ -60,11 +66,31 @@ void bench_embree(std::vector<json>& out, const Context& context, const Scene& s
           }
           add_trace(r, scene, set, hits, trace_ms, std::nullopt, std::nullopt);
         }
+        packets = r;
+        packets["builder"] = std::string("embree-") + embree_quality_name(q) + "-p8";
+        packets["api"] = embree_api_name(EmbreeApi::Packet8);
+        packets["mrays"] = json::object();
+        packets["per_rays"] = json::object();
+        for (const char* k : {"false_miss", "false_hit", "wrong_prim", "edge_ambiguous"}) packets[k] = uint64_t(0);
+        for (const RaySet& set : sets) {
+          std::vector<double> trace_ms;
+          std::vector<Hit> hits;
+          for (uint32_t rep = 0; rep < reps; ++rep) {
+            double ms = 0;
+            hits = embree.trace(*set.rays, set.any_hit, threads, &ms, EmbreeApi::Packet8);
+            trace_ms.push_back(ms);
+          }
+          add_trace(packets, scene, set, hits, trace_ms, std::nullopt, std::nullopt);
+        }
       } catch (const Error& e) {
         r["skipped"] = e.what();
       }
       out.push_back(r);
       print_record(r);
+      if (!packets.is_null()) {
+        out.push_back(packets);
+        print_record(packets);
+      }
     }
   }
 #else

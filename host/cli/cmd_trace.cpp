@@ -22,6 +22,8 @@ Command trace_command() {
                               {"--layout", "L", "node layout: " + spaced_list(all_layout_names()) +
                                " (binary, or 4-/8-wide with quantised boxes, encoded from the builder's BVH)",
                                layout_name(DEFAULT_LAYOUT)},
+                              {"--access", "A", "how the kernel reads nodes and triangles: bindings (descriptors) or "
+                               "addresses (buffer device addresses; needs bufferDeviceAddress)", "bindings"},
                               {"--any-hit", "", "stop at the first hit within each ray's range (shadow rays)", ""}} +
               quiet_option() + load_option_group() + device_option_group(),
           ""};
@@ -52,7 +54,10 @@ int run_trace(int argc, char** argv) {
   BuiltBvh bvh = build_bvh(context, scene, builder);
   encode_layout(context, scene, bvh, layout);
   TracePass pass(context);
-  TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"));
+  const std::string access = args.value_or("--access", "bindings");
+  if (access != "bindings" && access != "addresses") throw Error("--access: bindings or addresses, not '" + access + "'");
+  TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"),
+                                  access == "addresses" ? TraceAccess::Addresses : TraceAccess::Bindings);
   if (result.stats.stack_overflows)
     throw Error(std::to_string(result.stats.stack_overflows) + " rays overflowed the traversal stack");
   write_hits(*hits_path, result.hits);

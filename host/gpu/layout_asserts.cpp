@@ -30,7 +30,7 @@ static_assert(sizeof(Ray) == 32 && offsetof(Ray, dir_tmax) == 16);
 static_assert(sizeof(Hit) == 16);
 static_assert(offsetof(Hit, prim) == 4 && offsetof(Hit, u) == 8 && offsetof(Hit, v) == 12);
 
-static_assert(sizeof(TracePush) == 16);
+static_assert(sizeof(TracePush) == 32 && offsetof(TracePush, nodes_address) == 16);
 static_assert(sizeof(TraceStats) == 32);
 
 }  // namespace vkrt::gpu

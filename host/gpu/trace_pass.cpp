@@ -4,6 +4,9 @@
 #include "trace.spv.h"
 #include "trace_wide4.spv.h"
 #include "trace_wide8.spv.h"
+#include "trace_address.spv.h"
+#include "trace_address_wide4.spv.h"
+#include "trace_address_wide8.spv.h"
 #include "vk/gpu_timer.hpp"
 
 namespace vkrt {
@@ -21,27 +24,39 @@ double TraceResult::tris_per_ray() const { return hits.empty() ? 0 : double(tris
 TracePass::TracePass(Context& context) : context_(context) {}
 TracePass::~TracePass() = default;
 
-ComputePipeline& TracePass::pipeline(BvhLayout layout) {
-  std::unique_ptr<ComputePipeline>& p = pipelines_[size_t(layout)];
+ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access) {
+  std::unique_ptr<ComputePipeline>& p = pipelines_[size_t(layout)][size_t(access)];
   if (!p) {
-    const std::span<const uint32_t> spirv = layout == BvhLayout::Bvh8   ? std::span<const uint32_t>(trace_wide8_spv)
-                                            : layout == BvhLayout::Bvh4 ? std::span<const uint32_t>(trace_wide4_spv)
-                                                                        : std::span<const uint32_t>(trace_spv);
+    const bool a = access == TraceAccess::Addresses;
+    const std::span<const uint32_t> spirv =
+        layout == BvhLayout::Bvh8   ? (a ? std::span<const uint32_t>(trace_address_wide8_spv) : std::span<const uint32_t>(trace_wide8_spv))
+        : layout == BvhLayout::Bvh4 ? (a ? std::span<const uint32_t>(trace_address_wide4_spv) : std::span<const uint32_t>(trace_wide4_spv))
+                                    : (a ? std::span<const uint32_t>(trace_address_spv) : std::span<const uint32_t>(trace_spv));
     p = std::make_unique<ComputePipeline>(context_, spirv, 5, sizeof(gpu::TracePush));
   }
   return *p;
 }
 
 void TracePass::record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
-                       const Buffer& stats, uint32_t ray_count, bool any_hit) {
+                       const Buffer& stats, uint32_t ray_count, bool any_hit, TraceAccess access) {
+  if (access == TraceAccess::Addresses && !context_.device_addresses_enabled())
+    throw Error("trace through device addresses: the device has no bufferDeviceAddress");
   sets_.clear();
-  ComputePipeline& p = pipeline(bvh.layout);
+  ComputePipeline& p = pipeline(bvh.layout, access);
   sets_.push_back(p.bind({&bvh.nodes, &bvh.triangles, &rays, &hits, &stats}));
-  gpu::TracePush push{ray_count, bvh.node_count, any_hit ? gpu::TRACE_FLAG_ANY_HIT : 0u, 0u};
+  auto address = [](const Buffer& b) {
+    const uint64_t a = b.device_address();
+    return glm::uvec2(uint32_t(a), uint32_t(a >> 32));
+  };
+  gpu::TracePush push{ray_count, bvh.node_count, any_hit ? gpu::TRACE_FLAG_ANY_HIT : 0u, 0u, glm::uvec2(0), glm::uvec2(0)};
+  if (access == TraceAccess::Addresses) {
+    push.nodes_address = address(bvh.nodes);
+    push.triangles_address = address(bvh.triangles);
+  }
   p.dispatch(cmd, sets_.back(), &push, ray_count, gpu::TRACE_WORKGROUP_SIZE);
 }
 
-TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit) {
+TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit, TraceAccess access) {
   TraceResult result;
   Buffer ray_buffer = make_storage_buffer(context_, rays);
   Buffer hit_buffer(context_, rays.size() * sizeof(Hit), STORAGE_USAGE, MemoryKind::DeviceLocal);
@@ -51,7 +66,7 @@ TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool 
     vkCmdFillBuffer(cmd, stats_buffer.get(), 0, VK_WHOLE_SIZE, 0);
     compute_barrier(cmd);
     timer.reset(cmd);
-    record(cmd, bvh, ray_buffer, hit_buffer, stats_buffer, uint32_t(rays.size()), any_hit);
+    record(cmd, bvh, ray_buffer, hit_buffer, stats_buffer, uint32_t(rays.size()), any_hit, access);
     timer.mark(cmd, "trace");
   });
   result.gpu_ms = timer.total_ms();

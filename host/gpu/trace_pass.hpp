@@ -20,6 +20,10 @@ using gpu::TraceStats;
 uint64_t nodes_visited(const TraceStats& stats);
 uint64_t tris_tested(const TraceStats& stats);
 
+// How the trace kernel reads nodes and triangles: through descriptor
+// bindings, or through device addresses (needs Context::device_addresses_enabled()).
+enum class TraceAccess { Bindings, Addresses };
+
 struct TraceResult {
   std::vector<Hit> hits;
   TraceStats stats{};
@@ -35,15 +39,16 @@ class TracePass {
 
   // Records the dispatch; `stats` must be zeroed before (see trace()).
   void record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
-              const Buffer& stats, uint32_t ray_count, bool any_hit);
+              const Buffer& stats, uint32_t ray_count, bool any_hit, TraceAccess access = TraceAccess::Bindings);
 
   // Uploads the rays, traces them and reads the hits back.
-  TraceResult trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit);
+  TraceResult trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit,
+                    TraceAccess access = TraceAccess::Bindings);
 
  private:
-  ComputePipeline& pipeline(BvhLayout layout);
+  ComputePipeline& pipeline(BvhLayout layout, TraceAccess access);
   Context& context_;
-  std::unique_ptr<ComputePipeline> pipelines_[3];  // by BvhLayout, made on first use
+  std::unique_ptr<ComputePipeline> pipelines_[3][2];  // by BvhLayout and TraceAccess, made on first use
   std::vector<DescriptorSet> sets_;  // kept alive until the next record()
 };
 

@@ -12,6 +12,12 @@ Buffer::Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, M
   if (bytes > context.info().max_storage_buffer_range && (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && !addressed)
     throw Error("buffer of " + std::to_string(bytes) + " bytes exceeds the device's maxStorageBufferRange of " +
                 std::to_string(context.info().max_storage_buffer_range));
+  // Every storage buffer gets a device address where the device has them
+  // (the traversal's address loads); the range check above still applies
+  // to buffers bound as descriptors.
+  if ((usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && context.device_addresses_enabled())
+    usage |= VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+  const bool has_address = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = bytes == 0 ? 16 : bytes;
   info.usage = usage;
@@ -23,7 +29,7 @@ Buffer::Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, M
   VkMemoryAllocateFlagsInfo address_flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
   address_flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.pNext = addressed ? &address_flags : nullptr;
+  alloc.pNext = has_address ? &address_flags : nullptr;
   alloc.allocationSize = req.size;
   alloc.memoryTypeIndex =
       kind == MemoryKind::DeviceLocal
@@ -45,7 +51,7 @@ Buffer::Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, M
     release();  // the destructor does not run for a throwing constructor
     VK_CHECK(bound);
   }
-  if (addressed) {
+  if (has_address) {
     VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
     info.buffer = buffer_;
     address_ = vkGetBufferDeviceAddress(device_, &info);

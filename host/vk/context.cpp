@@ -126,6 +126,20 @@ void Context::create_device(const ContextOptions& options) {
       ray_query_enabled_ = true;
     }
   }
+  // bufferDeviceAddress (core in Vulkan 1.2) on its own, for the traversal's
+  // loads through device addresses (docs/traversal.md), when supported.
+  if (!ray_query_enabled_ && info_.api_version_raw >= VK_API_VERSION_1_2) {
+    VkPhysicalDeviceVulkan12Features supported12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    supported.pNext = &supported12;
+    vkGetPhysicalDeviceFeatures2(info_.handle, &supported);
+    if (supported12.bufferDeviceAddress) {
+      features12 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+      features12.bufferDeviceAddress = VK_TRUE;
+      features.pNext = &features12;
+    }
+  }
+  device_addresses_enabled_ = features12.bufferDeviceAddress == VK_TRUE;
 
   VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   device_info.pNext = &features;

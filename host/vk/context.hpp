@@ -47,6 +47,9 @@ class Context {
   bool int64_enabled() const { return int64_enabled_; }
   // True when options.ray_query was set and the device has everything it needs.
   bool ray_query_enabled() const { return ray_query_enabled_; }
+  // bufferDeviceAddress is on (Vulkan 1.2 devices that support it): storage
+  // buffers get device addresses (Buffer::device_address()).
+  bool device_addresses_enabled() const { return device_addresses_enabled_; }
 
   // Records commands with `record`, submits them and waits (with a timeout,
   // VKRT_FENCE_TIMEOUT_S, default 600 s: a hung dispatch is an error, not a hang).
@@ -72,6 +75,7 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_{};
   bool int64_enabled_ = false;
   bool ray_query_enabled_ = false;
+  bool device_addresses_enabled_ = false;
 };
 
 }  // namespace vkrt

@@ -8,12 +8,12 @@
 
 void record_traversal_stats(TraversalResult r, bool in_range) {
   uint overflows = subgroupAdd(in_range && r.stack_overflow ? 1u : 0u);
-  uint nodes = subgroupAdd(in_range ? r.nodes_visited : 0u);
-  uint tris = subgroupAdd(in_range ? r.tris_tested : 0u);
+  uint node_sum = subgroupAdd(in_range ? r.nodes_visited : 0u);
+  uint tri_sum = subgroupAdd(in_range ? r.tris_tested : 0u);
   if (subgroupElect()) {
     if (overflows != 0u) atomicAdd(stats.stack_overflows, overflows);
-    ADD64(stats.nodes_visited_lo, stats.nodes_visited_hi, nodes);
-    ADD64(stats.tris_tested_lo, stats.tris_tested_hi, tris);
+    ADD64(stats.nodes_visited_lo, stats.nodes_visited_hi, node_sum);
+    ADD64(stats.tris_tested_lo, stats.tris_tested_hi, tri_sum);
   }
 }
 

@@ -10,16 +10,31 @@
 
 layout(local_size_x = TRACE_WORKGROUP_SIZE) in;
 
+layout(push_constant, std430) uniform Push { TracePush push; };
+#ifdef TRACE_DEVICE_ADDRESSES
+// Nodes and triangles through device addresses: plain loads, where a
+// descriptor's accesses may be bounds-checked per lane (lavapipe's are).
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+#ifdef BVH_WIDTH
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer NodeArray { WideNode v[]; };
+#else
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer NodeArray { BvhNode v[]; };
+#endif
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer TriangleArray { GpuTriangle v[]; };
+#define nodes (NodeArray(push.nodes_address).v)
+#define triangles (TriangleArray(push.triangles_address).v)
+#else
 #ifdef BVH_WIDTH
 layout(std430, binding = TRACE_BINDING_NODES) readonly buffer Nodes { WideNode nodes[]; };
 #else
 layout(std430, binding = TRACE_BINDING_NODES) readonly buffer Nodes { BvhNode nodes[]; };
 #endif
 layout(std430, binding = TRACE_BINDING_TRIANGLES) readonly buffer Triangles { GpuTriangle triangles[]; };
+#endif
 layout(std430, binding = TRACE_BINDING_RAYS) readonly buffer Rays { Ray rays[]; };
 layout(std430, binding = TRACE_BINDING_HITS) writeonly buffer Hits { Hit hits[]; };
 layout(std430, binding = TRACE_BINDING_STATS) buffer Stats { TraceStats stats; };
-layout(push_constant, std430) uniform Push { TracePush push; };
 
 #include "common.glsl"
 #ifdef BVH_WIDTH

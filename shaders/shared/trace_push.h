@@ -24,6 +24,10 @@ struct TracePush {
   uint node_count;  // 0 for an empty scene: every ray misses
   uint flags;       // TRACE_FLAG_*
   uint pad;
+  // The address variants (trace_address*.comp) read the nodes and the
+  // triangles through these device addresses (lo, hi), not the bindings.
+  uvec2 nodes_address;
+  uvec2 triangles_address;
 };
 
 // Counters the trace pass accumulates with atomics (one instance per dispatch).

@@ -1,5 +1,7 @@
 #include "trace_helpers.hpp"
 
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
@@ -47,6 +49,16 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const Gpu
   }
   EXPECT_TRUE(cmp.exact()) << cmp.summary();
   EXPECT_EQ(any_disagree, 0u) << "any-hit and closest-hit disagree on whether a ray hits";
+  // The kernel reading through device addresses returns the same hits, bit
+  // for bit, as the one reading through bindings.
+  if (context().device_addresses_enabled()) {
+    TraceResult other = pass.trace(bvh, rays, false, TraceAccess::Bindings);
+    TraceResult addressed = pass.trace(bvh, rays, false, TraceAccess::Addresses);
+    size_t differ = 0;
+    for (size_t i = 0; i < rays.size(); ++i)
+      differ += std::memcmp(&other.hits[i], &addressed.hits[i], sizeof(Hit)) != 0;
+    EXPECT_EQ(differ, 0u) << "hits through bindings and through device addresses differ";
+  }
   return cmp;
 }
 

@@ -25,7 +25,9 @@ BuiltBvh build_config(const Scene& scene, BvhConfig config);
 
 // Traces `rays` on the GPU (closest hit, and any hit) and expects zero false
 // misses, false hits and wrong primitives against the reference, no stack
-// overflow, and any-hit hitting exactly where the reference hits.
+// overflow, any-hit hitting exactly where the reference hits, and (where
+// the device has device addresses) the same hits through bindings and
+// through addresses.
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuBvh& bvh,
                                  std::span<const Ray> rays);
 

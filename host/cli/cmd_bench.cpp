@@ -9,6 +9,7 @@
 // traversal kernel (Mrays/s from timestamps, nodes and triangles per ray)
 // and its agreement with the reference, ray by ray.
 #include <cstdio>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,7 @@ struct Options {
   bool embree = true, driver = true;
   std::vector<std::string> ray_sets;
   std::vector<BvhLayout> layouts;
+  std::vector<std::string> accesses;  // parsed with the context (parse_access)
   uint32_t reps = 5, width = 1024, height = 1024;
 };
 
@@ -54,6 +56,8 @@ Options parse_options(const Args& args) {
   for (const std::string& name : split_list(args.value_or("--layouts", all_layout_names())))
     o.layouts.push_back(parse_layout(name));
   if (o.layouts.empty()) throw Error("--layouts needs at least one layout");
+  o.accesses = split_list(args.value_or("--access", "auto"));
+  if (o.accesses.empty()) throw Error("--access needs at least one of auto, bindings, addresses");
   o.reps = args.uint_or("--reps", 5, 1, 1000);
   parse_bench_size(args.value_or("--size", "1024"), o.width, o.height);
   return o;
@@ -114,13 +118,13 @@ void add_cpu_build_only(json& r, const Scene& scene, BuilderKind kind, uint32_t 
 // --- vkrt builders: build timing, then the traversal kernel of each layout --
 // `reps` traces of each set (the build's warm-up compiled what they need):
 // the median and the spread; the hits of the last (all are the same).
-void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuBvh& bvh, const std::vector<RaySet>& sets,
-                uint32_t reps, const std::vector<std::vector<Hit>>& second) {
+void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuBvh& bvh, TraceAccess access,
+                const std::vector<RaySet>& sets, uint32_t reps, const std::vector<std::vector<Hit>>& second) {
   for (size_t k = 0; k < sets.size(); ++k) {
     std::vector<double> trace_ms;
     TraceResult t;
     for (uint32_t rep = 0; rep < reps; ++rep) {
-      t = tracer.trace(bvh, *sets[k].rays, sets[k].any_hit);
+      t = tracer.trace(bvh, *sets[k].rays, sets[k].any_hit, access);
       trace_ms.push_back(t.gpu_ms);
     }
     if (t.stats.stack_overflows)
@@ -130,12 +134,13 @@ void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuBvh& bv
   }
 }
 
-// One record per layout: the builder's build figures (and its binary tree's
-// SAH cost) in each; bytes, nodes and depth of the layout; for a wide layout
-// encode_ms, the host time to encode it from the binary BVH.
+// One record per layout and access: the builder's build figures (and its
+// binary tree's SAH cost) in each; bytes, nodes and depth of the layout; for
+// a wide layout encode_ms, the host time to encode it from the binary BVH.
 std::vector<json> bench_builder(Context& context, TracePass& tracer, const Scene& scene, BuilderKind kind,
-                                const std::vector<BvhLayout>& layouts, const std::vector<RaySet>& sets, uint32_t reps,
-                                double sweep_cost, const std::vector<std::vector<Hit>>& second) {
+                                const std::vector<BvhLayout>& layouts, const std::vector<TraceAccess>& accesses,
+                                const std::vector<RaySet>& sets, uint32_t reps, double sweep_cost,
+                                const std::vector<std::vector<Hit>>& second) {
   std::vector<json> out;
   json r = base_record(scene, builder_name(kind), is_gpu_builder(kind) ? "gpu" : "cpu", context);
   r["layout"] = layout_name(BvhLayout::Bvh2);
@@ -152,23 +157,32 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, const Scene
     for (BvhLayout layout : layouts) {
       json lr = r;
       lr["layout"] = layout_name(layout);
+      std::optional<GpuBvh> wide_gpu;
       try {
-        if (layout == BvhLayout::Bvh2) {
-          trace_sets(lr, tracer, scene, m.last->gpu, sets, reps, second);
-        } else {
+        if (layout != BvhLayout::Bvh2) {
           Stopwatch watch;
           const WideBvh wide = wide_bvh_of(context, scene, *m.last, layout);
           lr["encode_ms"] = watch.ms();
           lr["bytes"] = wide.bytes();
           lr["nodes"] = wide.node_count;
           lr["depth"] = wide.max_depth;
-          const GpuBvh g = upload_wide_bvh(context, scene.positions, wide);
-          trace_sets(lr, tracer, scene, g, sets, reps, second);
+          wide_gpu = upload_wide_bvh(context, scene.positions, wide);
         }
       } catch (const Error& e) {
         lr["trace_skipped"] = e.what();
+        out.push_back(lr);
+        continue;
       }
-      out.push_back(lr);
+      for (TraceAccess access : accesses) {
+        json ar = lr;
+        ar["access"] = access_name(access);
+        try {
+          trace_sets(ar, tracer, scene, wide_gpu ? *wide_gpu : m.last->gpu, access, sets, reps, second);
+        } catch (const Error& e) {
+          ar["trace_skipped"] = e.what();
+        }
+        out.push_back(ar);
+      }
     }
   } catch (const Error& e) {  // e.g. a GPU buffer limit: record it and go on
     if (is_gpu_builder(kind)) {
@@ -196,6 +210,8 @@ Command bench_command() {
               {"--rays", "LIST", "ray sets: primary, shadow, diffuse", "primary,shadow,diffuse"},
               {"--layouts", "LIST", "node layouts each vkrt builder's BVH is traced in: " +
                spaced_list(all_layout_names()) + " (a record per layout)", all_layout_names()},
+              {"--access", "LIST", "how the trace kernel reads nodes and triangles: auto, bindings, addresses "
+               "(a record per entry; auto = addresses where the device has them)", "auto"},
               {"--reps", "R", "timed repetitions of each build and trace (medians), 1 to 1000", "5"},
               {"--size", "W[xH]", "camera resolution of the ray sets, 1 to 8192 each", "1024"},
               {"--json", "FILE", "also write every record as JSON (docs/formats.md)", "none"},
@@ -216,6 +232,8 @@ int run_bench(int argc, char** argv) {
   copts.ray_query = o.driver;
   Context context(copts);
   TracePass tracer(context);
+  std::vector<TraceAccess> accesses;
+  for (const std::string& a : o.accesses) accesses.push_back(parse_access(a, context));
   std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
               context.info().driver_info.c_str());
 #ifndef VKRT_HAVE_EMBREE
@@ -241,7 +259,7 @@ int run_bench(int argc, char** argv) {
       say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets in %zu layout%s", i + 1,
           o.builders.size(), builder_name(kind).c_str(), o.reps, sets.size(), o.layouts.size(),
           o.layouts.size() == 1 ? "" : "s");
-      for (json& r : bench_builder(context, tracer, scene, kind, o.layouts, sets, o.reps, sweep_cost, second)) {
+      for (json& r : bench_builder(context, tracer, scene, kind, o.layouts, accesses, sets, o.reps, sweep_cost, second)) {
         records.push_back(std::move(r));
         print_record(records.back());
       }

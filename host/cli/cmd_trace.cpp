@@ -22,8 +22,8 @@ Command trace_command() {
                               {"--layout", "L", "node layout: " + spaced_list(all_layout_names()) +
                                " (binary, or 4-/8-wide with quantised boxes, encoded from the builder's BVH)",
                                layout_name(DEFAULT_LAYOUT)},
-                              {"--access", "A", "how the kernel reads nodes and triangles: bindings (descriptors) or "
-                               "addresses (buffer device addresses; needs bufferDeviceAddress)", "bindings"},
+                              {"--access", "A", "how the kernel reads nodes and triangles: bindings (descriptors), "
+                               "addresses (buffer device addresses) or auto (addresses where the device has them)", "auto"},
                               {"--any-hit", "", "stop at the first hit within each ray's range (shadow rays)", ""}} +
               quiet_option() + load_option_group() + device_option_group(),
           ""};
@@ -54,19 +54,17 @@ int run_trace(int argc, char** argv) {
   BuiltBvh bvh = build_bvh(context, scene, builder);
   encode_layout(context, scene, bvh, layout);
   TracePass pass(context);
-  const std::string access = args.value_or("--access", "bindings");
-  if (access != "bindings" && access != "addresses") throw Error("--access: bindings or addresses, not '" + access + "'");
-  TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"),
-                                  access == "addresses" ? TraceAccess::Addresses : TraceAccess::Bindings);
+  const TraceAccess access = parse_access(args.value_or("--access", "auto"), context);
+  TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"), access);
   if (result.stats.stack_overflows)
     throw Error(std::to_string(result.stats.stack_overflows) + " rays overflowed the traversal stack");
   write_hits(*hits_path, result.hits);
   size_t hit_count = 0;
   for (const auto& h : result.hits) hit_count += h.prim != gpu::HIT_NONE;
-  std::printf("%s: %zu rays, %zu hits, build %.1f ms (%s, %s), trace %.2f ms GPU (%.2f Mrays/s), %.1f nodes/ray\n",
+  std::printf("%s: %zu rays, %zu hits, build %.1f ms (%s, %s), trace %.2f ms GPU (%s, %.2f Mrays/s), %.1f nodes/ray\n",
               hits_path->c_str(), rays.size(), hit_count, bvh.host_ms + bvh.gpu_ms + bvh.encode_ms,
-              builder_name(builder).c_str(), layout_name(layout).c_str(),
-              result.gpu_ms, result.gpu_ms > 0 ? rays.size() / (result.gpu_ms * 1e3) : 0.0,
+              builder_name(builder).c_str(), layout_name(layout).c_str(), result.gpu_ms, access_name(access).c_str(),
+              result.gpu_ms > 0 ? rays.size() / (result.gpu_ms * 1e3) : 0.0,
               result.nodes_per_ray());
   return 0;
 }

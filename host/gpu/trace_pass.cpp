@@ -11,6 +11,23 @@
 
 namespace vkrt {
 
+std::string access_name(TraceAccess access) { return access == TraceAccess::Addresses ? "addresses" : "bindings"; }
+
+TraceAccess default_access(const Context& context) {
+  return context.device_addresses_enabled() ? TraceAccess::Addresses : TraceAccess::Bindings;
+}
+
+TraceAccess parse_access(const std::string& name, const Context& context) {
+  if (name == "auto") return default_access(context);
+  if (name == "bindings") return TraceAccess::Bindings;
+  if (name == "addresses") {
+    if (!context.device_addresses_enabled())
+      throw Error("--access addresses: " + context.info().name + " has no bufferDeviceAddress (use bindings)");
+    return TraceAccess::Addresses;
+  }
+  throw Error("--access: unknown '" + name + "' (known: auto, bindings, addresses)");
+}
+
 uint64_t nodes_visited(const TraceStats& stats) {
   return (uint64_t(stats.nodes_visited_hi) << 32) | stats.nodes_visited_lo;
 }

@@ -3,6 +3,7 @@
 #pragma once
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "gpu/gpu_bvh.hpp"
@@ -23,6 +24,14 @@ uint64_t tris_tested(const TraceStats& stats);
 // How the trace kernel reads nodes and triangles: through descriptor
 // bindings, or through device addresses (needs Context::device_addresses_enabled()).
 enum class TraceAccess { Bindings, Addresses };
+
+std::string access_name(TraceAccess access);  // "bindings", "addresses"
+// "bindings", "addresses", or "auto": addresses where the device has them
+// (faster on lavapipe, whose descriptor accesses are bounds-checked per
+// lane; docs/traversal.md), else bindings. Throws for another name, or for
+// "addresses" on a device without bufferDeviceAddress.
+TraceAccess parse_access(const std::string& name, const Context& context);
+TraceAccess default_access(const Context& context);
 
 struct TraceResult {
   std::vector<Hit> hits;

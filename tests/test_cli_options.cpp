@@ -457,7 +457,21 @@ TEST(RaysCommand, FilesHoldTheBenchRaysAndTraceToTheReference) {
   EXPECT_TRUE(same(read_rays(prefix + ".primary.rays"), bench.primary));
   EXPECT_TRUE(same(read_rays(prefix + ".shadow.rays"), bench.shadow));
   EXPECT_TRUE(same(read_rays(prefix + ".diffuse.rays"), bench.diffuse));
-  EXPECT_TRUE(same(read_rays(prefix + ".random.rays"), random_rays(s.bounds(), 500, 1)));
+  EXPECT_TRUE(same(read_rays(prefix + ".closeup.rays"), bench.closeup));
+  EXPECT_TRUE(same(read_rays(prefix + ".ao.rays"), bench.ao));
+  EXPECT_TRUE(same(read_rays(prefix + ".random.rays"), random_rays(s.bounds(), 500, 1)));  // --count given
+  // Without --count the random set is the bench's.
+  RunResult bench_random = run_vkrt("rays " + scene + " -o " + prefix + "-bench --size 32x24 --sets random");
+  ASSERT_EQ(bench_random.exit_code, 0) << bench_random.output;
+  EXPECT_TRUE(same(read_rays(prefix + "-bench.random.rays"), bench.random));
+  EXPECT_EQ(bench.random.size(), bench.primary.size() / 4);
+  // The close-up camera sees the object's centre: more of its rays hit.
+  size_t primary_hits = 0, closeup_hits = 0;
+  for (const RefHit& h : bench.primary_ref) primary_hits += h.prim != gpu::HIT_NONE;
+  for (const RefHit& h : bench.closeup_ref) closeup_hits += h.prim != gpu::HIT_NONE;
+  EXPECT_GT(closeup_hits, primary_hits);
+  // AO rays end at 0.2 x the diagonal.
+  for (const Ray& ray : bench.ao) ASSERT_EQ(ray.dir_tmax.w, 0.2f * glm::length(s.bounds().extent()));
   EXPECT_TRUE(same(read_rays(prefix + ".edges.rays"), edge_rays(s, 32, 24, 500, 1)));
   // Each edge ray aims at a triangle corner or an edge midpoint (origin +
   // direction, within the float rounding of the scene's coordinates).

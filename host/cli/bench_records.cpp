@@ -132,6 +132,11 @@ void print_record(const json& r) {
   if (differ)
     std::printf("  %-20s vs Embree: %llu rays differ, the reference sides with us on %llu\n", "",
                 (unsigned long long)differ, (unsigned long long)ours_right);
+  // The sets beyond the table's three columns, on a line of their own.
+  std::string more;
+  for (const char* set : {"closeup", "ao", "random"})
+    if (r["mrays"].contains(set)) more += std::string(more.empty() ? "" : ", ") + set + " " + set_mrays(set);
+  if (!more.empty()) std::printf("  %-20s Mrays/s: %s\n", "", more.c_str());
   if (r.contains("trace_skipped")) std::printf("  %-20s trace skipped: %s\n", "", r["trace_skipped"].get<std::string>().c_str());
   std::fflush(stdout);
 }

@@ -29,6 +29,8 @@ namespace {
 
 using nlohmann::json;
 
+constexpr const char* BENCH_RAY_SETS = "primary,closeup,shadow,diffuse,ao,random";
+
 struct Options {
   std::vector<BuilderKind> builders;
   bool embree = true, driver = true;
@@ -48,9 +50,10 @@ Options parse_options(const Args& args) {
     else builders += name + ",";
   }
   if (!builders.empty()) o.builders = parse_builder_list(builders);
-  for (const std::string& name : split_list(args.value_or("--rays", "primary,shadow,diffuse"))) {
-    if (name != "primary" && name != "shadow" && name != "diffuse")
-      throw Error("--rays: unknown ray set '" + name + "' (known: primary, shadow, diffuse)");
+  for (const std::string& name : split_list(args.value_or("--rays", BENCH_RAY_SETS))) {
+    if (name != "primary" && name != "closeup" && name != "shadow" && name != "diffuse" && name != "ao" &&
+        name != "random")
+      throw Error("--rays: unknown ray set '" + name + "' (known: " + BENCH_RAY_SETS + ")");
     o.ray_sets.push_back(name);
   }
   for (const std::string& name : split_list(args.value_or("--layouts", all_layout_names())))
@@ -69,6 +72,9 @@ std::vector<RaySet> ray_sets(const BenchRays& rays, const Options& o) {
     if (name == "primary") out.push_back({"primary", &rays.primary, &rays.primary_ref, false});
     if (name == "shadow") out.push_back({"shadow", &rays.shadow, &rays.shadow_ref, true});
     if (name == "diffuse") out.push_back({"diffuse", &rays.diffuse, &rays.diffuse_ref, false});
+    if (name == "closeup") out.push_back({"closeup", &rays.closeup, &rays.closeup_ref, false});
+    if (name == "ao") out.push_back({"ao", &rays.ao, &rays.ao_ref, true});
+    if (name == "random") out.push_back({"random", &rays.random, &rays.random_ref, false});
   }
   return out;
 }
@@ -207,7 +213,8 @@ Command bench_command() {
               {"--builders", "LIST", "comma-separated: the builders " + spaced_list(all_builder_names()) +
                " and the references embree (Embree, when built with it) and driver-as (the driver's ray query)",
                "all of them"},
-              {"--rays", "LIST", "ray sets: primary, shadow, diffuse", "primary,shadow,diffuse"},
+              {"--rays", "LIST", "ray sets: primary (frontal camera), closeup (its centre: most rays hit), shadow, "
+               "diffuse, ao (bounded any-hit), random (docs/benchmarks.md)", BENCH_RAY_SETS},
               {"--layouts", "LIST", "node layouts each vkrt builder's BVH is traced in: " +
                spaced_list(all_layout_names()) + " (a record per layout)", all_layout_names()},
               {"--access", "LIST", "how the trace kernel reads nodes and triangles: auto, bindings, addresses "
@@ -243,16 +250,18 @@ int run_bench(int argc, char** argv) {
   for (const std::string& path : args.positional()) {
     Scene scene = load_scene_logged(path, args);
     Stopwatch watch;
-    say("making %ux%u camera rays, their shadow and diffuse rays, and the double-precision reference hits", o.width,
-        o.height);
+    say("making %ux%u camera rays, their shadow, diffuse and AO rays, close-up and random rays, and the "
+        "double-precision reference hits", o.width, o.height);
     const BenchRays rays = make_bench_rays(scene, o.width, o.height);
     const std::vector<RaySet> sets = ray_sets(rays, o);
     const std::vector<std::vector<Hit>> second = o.embree ? second_reference(scene, sets) : decltype(second){};
     const double sweep_cost =
         compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
-    std::printf("%s: %u triangles\n  rays: primary %zu, shadow %zu, diffuse %zu (%ux%u; rays and reference %.0f ms)\n",
-                scene.source.c_str(), scene.triangle_count(), rays.primary.size(), rays.shadow.size(),
-                rays.diffuse.size(), o.width, o.height, watch.ms());
+    std::printf("%s: %u triangles\n  rays: primary %zu, closeup %zu, shadow %zu, diffuse %zu, ao %zu, random %zu "
+                "(%ux%u; rays and reference %.0f ms)\n",
+                scene.source.c_str(), scene.triangle_count(), rays.primary.size(), rays.closeup.size(),
+                rays.shadow.size(), rays.diffuse.size(), rays.ao.size(), rays.random.size(), o.width, o.height,
+                watch.ms());
     print_record_header();
     for (size_t i = 0; i < o.builders.size(); ++i) {
       const BuilderKind kind = o.builders[i];

@@ -14,7 +14,7 @@
 namespace vkrt::cli {
 
 namespace {
-constexpr const char* DEFAULT_SETS = "primary,shadow,diffuse,random,edges,nonfinite";
+constexpr const char* DEFAULT_SETS = "primary,closeup,shadow,diffuse,ao,random,edges,nonfinite";
 constexpr uint32_t DEFAULT_COUNT = 100000;
 }  // namespace
 
@@ -22,17 +22,19 @@ Command rays_command() {
   return {"rays", "SCENE -o PREFIX [options]",
           "Write the bench's ray sets of a scene as ray files for vkrt trace.",
           "PREFIX.SET.rays for each set: primary (one ray per pixel of the bench's frontal camera, rows from the\n"
-          "top), shadow (any-hit: from each primary hit towards the default light; trace with --any-hit), diffuse\n"
-          "(a cosine-weighted bounce from each primary hit), random (between random points of the grown bounds),\n"
-          "and two hard cases (../shared/HARD_CASES.md): edges (from the camera's eye exactly through triangle\n"
+          "top), closeup (the same camera's centre, its field of view narrowed: most rays hit), shadow (any-hit:\n"
+          "from each primary hit towards the default light; trace with --any-hit), diffuse (a cosine-weighted\n"
+          "bounce from each primary hit), ao (any-hit: a cosine-weighted ray of 0.2 x the scene's diagonal from\n"
+          "each primary hit), random (between random points of the grown bounds: a quarter of the primary count,\n"
+          "or --count), and two hard cases (../shared/HARD_CASES.md): edges (from the camera's eye exactly through triangle\n"
           "corners and edge midpoints) and nonfinite (NaN or infinite origins and directions: all must miss).\n"
           "The same rays, bit for bit, as `vkrt bench --size` traces (docs/benchmarks.md).",
           std::vector<Option>{{"-o", "PREFIX", "where the files go: PREFIX.primary.rays, ... (folders are made)", ""},
-                              {"--sets", "LIST", "comma-separated: primary, shadow, diffuse, random, edges, nonfinite",
-                               DEFAULT_SETS},
+                              {"--sets", "LIST", "comma-separated: primary, closeup, shadow, diffuse, ao, random, edges, "
+                               "nonfinite", DEFAULT_SETS},
                               {"--size", "W[xH]", "the camera's resolution, as vkrt bench --size", "1024"},
-                              {"--count", "N", "rays in each of the random, edges and nonfinite sets, 1 to 2^26",
-                               std::to_string(DEFAULT_COUNT)},
+                              {"--count", "N", "rays in each of the edges and nonfinite sets (and random, then "
+                               "not the bench's), 1 to 2^26", std::to_string(DEFAULT_COUNT)},
                               {"--seed", "S", "seed of the diffuse, random and edges rays", "1"}} +
               quiet_option() + load_option_group(),
           ""};
@@ -51,32 +53,39 @@ int run_rays(int argc, char** argv) {
   const uint32_t seed = args.uint_or("--seed", 1, 0, UINT32_MAX);
   std::vector<std::string> sets = split_list(args.value_or("--sets", DEFAULT_SETS));
   for (const std::string& s : sets)
-    if (s != "primary" && s != "shadow" && s != "diffuse" && s != "random" && s != "edges" && s != "nonfinite")
-      throw Error("--sets: unknown ray set '" + s + "' (primary, shadow, diffuse, random, edges, nonfinite)");
+    if (s != "primary" && s != "closeup" && s != "shadow" && s != "diffuse" && s != "ao" && s != "random" &&
+        s != "edges" && s != "nonfinite")
+      throw Error("--sets: unknown ray set '" + s + "' (primary, closeup, shadow, diffuse, ao, random, edges, nonfinite)");
   for (const std::string& s : sets) prepare_output_file(*prefix + "." + s + ".rays");
 
   Scene scene = load_scene_logged(args.positional()[0], args);
   bool camera_sets = false;
-  for (const std::string& s : sets) camera_sets |= s == "primary" || s == "shadow" || s == "diffuse";
+  const bool bench_random = !args.value("--count");
+  for (const std::string& s : sets)
+    camera_sets |= s == "primary" || s == "closeup" || s == "shadow" || s == "diffuse" || s == "ao" ||
+                   (s == "random" && bench_random);
   BenchRays bench;
   if (camera_sets) {
     Stopwatch watch;
     bench = make_bench_rays(scene, w, h, seed);
-    say("made the camera, shadow and diffuse rays of a %ux%u camera in %.0f ms", w, h, watch.ms());
+    say("made the bench's rays of a %ux%u camera in %.0f ms", w, h, watch.ms());
   }
   for (const std::string& s : sets) {
     const std::string path = *prefix + "." + s + ".rays";
     std::vector<Ray> generated;
-    if (s == "random") generated = random_rays(scene.bounds(), count, seed);
+    if (s == "random" && !bench_random) generated = random_rays(scene.bounds(), count, seed);
     if (s == "edges") generated = edge_rays(scene, w, h, count, seed);
     if (s == "nonfinite") generated = nonfinite_rays(count);
-    const std::vector<Ray>& rays = s == "primary" ? bench.primary
-                                   : s == "shadow" ? bench.shadow
-                                   : s == "diffuse" ? bench.diffuse
-                                                    : generated;
+    const std::vector<Ray>& rays = s == "primary"                    ? bench.primary
+                                   : s == "closeup"                  ? bench.closeup
+                                   : s == "shadow"                   ? bench.shadow
+                                   : s == "diffuse"                  ? bench.diffuse
+                                   : s == "ao"                       ? bench.ao
+                                   : s == "random" && bench_random   ? bench.random
+                                                                     : generated;
     write_rays(path, rays);
     std::printf("%s: %zu rays (vkrt trace %s --rays %s --hits HITS%s)\n", path.c_str(), rays.size(),
-                scene.source.c_str(), path.c_str(), s == "shadow" ? " --any-hit" : "");
+                scene.source.c_str(), path.c_str(), s == "shadow" || s == "ao" ? " --any-hit" : "");
   }
   return 0;
 }

@@ -38,6 +38,7 @@ BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, u
   // float rounding of the hit point, far below any feature of the scenes.
   const double offset = 1e-5 * std::max(1e-30, double(glm::length(bounds.extent())));
   const glm::dvec3 light = glm::normalize(glm::dvec3(glm::vec3(push.light_dir)));
+  const float ao_length = 0.2f * glm::length(bounds.extent());
   for (size_t i = 0; i < out.primary.size(); ++i) {
     const RefHit& h = out.primary_ref[i];
     if (h.prim == gpu::HIT_NONE) continue;
@@ -51,9 +52,19 @@ BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, u
     out.shadow.push_back({glm::vec4(glm::vec3(p), 0.0f), glm::vec4(glm::vec3(light), INFINITY)});
     const glm::dvec3 bounce = cosine_direction(n, unit_random(seed, uint32_t(i), 0), unit_random(seed, uint32_t(i), 1));
     out.diffuse.push_back({glm::vec4(glm::vec3(p), 0.0f), glm::vec4(glm::vec3(bounce), INFINITY)});
+    const glm::dvec3 occlusion = cosine_direction(n, unit_random(seed, uint32_t(i), 2), unit_random(seed, uint32_t(i), 3));
+    out.ao.push_back({glm::vec4(glm::vec3(p), 0.0f), glm::vec4(glm::vec3(occlusion), ao_length)});
   }
   out.shadow_ref = reference.trace_all(out.shadow);
   out.diffuse_ref = reference.trace_all(out.diffuse);
+  out.ao_ref = reference.trace_all(out.ao);
+
+  Camera closeup = frame_camera(bounds, DEFAULT_YFOV, float(width) / float(height));
+  closeup.yfov = 2.0f * std::atan(CLOSEUP_FOV_FRACTION * std::tan(0.5f * closeup.yfov));
+  out.closeup = camera_rays(make_render_params(closeup, width, height, LightSetup{}, 0));
+  out.closeup_ref = reference.trace_all(out.closeup);
+  out.random = random_rays(bounds, uint32_t(out.primary.size() / 4), seed);
+  out.random_ref = reference.trace_all(out.random);
   return out;
 }
 

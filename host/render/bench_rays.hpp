@@ -23,8 +23,21 @@ struct BenchRays {
   // origin as its shadow ray) about the normal facing the incoming ray;
   // deterministic for the seed and the ray index.
   std::vector<Ray> diffuse;
-  std::vector<RefHit> primary_ref, shadow_ref, diffuse_ref;  // ReferenceBvh hits
+  // closeup: one ray per pixel centre of the same camera with its field of
+  // view narrowed to the central CLOSEUP_FOV_FRACTION (tan of the half
+  // angle): the object fills the image, most rays hit.
+  std::vector<Ray> closeup;
+  // ao (any-hit): one cosine-weighted ray from each primary hit (same origin
+  // as its shadow ray, another random stream than diffuse) of length
+  // 0.2 x the bounding-box diagonal, the render's default AO distance.
+  std::vector<Ray> ao;
+  // random: primary.size() / 4 rays between random points of the grown
+  // bounds (random_rays with the seed): incoherent, many inside the scene.
+  std::vector<Ray> random;
+  std::vector<RefHit> primary_ref, shadow_ref, diffuse_ref, closeup_ref, ao_ref, random_ref;  // ReferenceBvh hits
 };
+
+inline constexpr float CLOSEUP_FOV_FRACTION = 0.35f;
 
 BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t seed = 1);
 

@@ -207,7 +207,8 @@ TEST(CliOutput, BenchIsATableAndSkipsSlowReferences) {
   EXPECT_NE(r.output.find("\n  builder               build ms spread     MiB  SAH x  primary   shadow  diffuse"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("vkrt: [1/1] lbvh: 1 timed builds after a warm-up, then 3 ray sets"), std::string::npos)
+  EXPECT_NE(r.output.find("vkrt: [1/1] lbvh: 1 timed builds after a warm-up, then 6 ray sets in 3 layouts"),
+            std::string::npos)
       << r.output;
   std::istringstream lines(r.output);
   for (std::string l; std::getline(lines, l);)

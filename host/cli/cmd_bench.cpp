@@ -257,8 +257,8 @@ int run_bench(int argc, char** argv) {
     const std::vector<std::vector<Hit>> second = o.embree ? second_reference(scene, sets) : decltype(second){};
     const double sweep_cost =
         compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
-    std::printf("%s: %u triangles\n  rays: primary %zu, closeup %zu, shadow %zu, diffuse %zu, ao %zu, random %zu "
-                "(%ux%u; rays and reference %.0f ms)\n",
+    std::printf("%s: %u triangles\n  rays: primary %zu, closeup %zu, shadow %zu, diffuse %zu, ao %zu, random %zu\n"
+                "  (a %ux%u camera; rays and reference hits made in %.0f ms)\n",
                 scene.source.c_str(), scene.triangle_count(), rays.primary.size(), rays.closeup.size(),
                 rays.shadow.size(), rays.diffuse.size(), rays.ao.size(), rays.random.size(), o.width, o.height,
                 watch.ms());

@@ -1,6 +1,7 @@
 // vkrt bench-sort: the GPU radix sort against std::stable_sort of the same
 // pairs on the host, measured side by side (a benchmark, not a test).
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "cli/commands.hpp"
@@ -12,6 +13,24 @@ namespace vkrt::cli {
 namespace {
 constexpr const char* DEFAULT_SIZES = "1048576,8388608";
 constexpr uint32_t DEFAULT_REPS = 5;
+
+// Median GPU ms per pass and in total, the sums per step over the passes,
+// std::stable_sort's median and the ratio.
+void print_sort(const SortBenchmark& b) {
+  std::printf("sort %u pairs, %d-bit keys (random), %d reps, medians:\n", b.pairs, b.key_bits, b.reps);
+  std::map<std::string, double> steps;  // sums of the medians per step, over passes
+  for (const auto& [name, ms] : b.gpu_ms) {
+    std::printf("  gpu %-16s %9.3f ms\n", name.c_str(), ms);
+    steps[name.substr(0, name.find_first_of("0123456789"))] += ms;
+  }
+  for (const char* step : {"sort.hist", "sort.scan", "sort.scatter", "sort.unpack"})
+    std::printf("  gpu all %-12s %9.3f ms\n", step, steps[step]);
+  const double total = b.gpu_ms.empty() ? 0.0 : b.gpu_ms.back().second;
+  std::printf("  std::stable_sort     %9.3f ms\n", b.host_ms);
+  std::printf("  ratio stable_sort/gpu %8.2fx   (GPU result %s std::stable_sort)\n",
+              total > 0 ? b.host_ms / total : 0.0, b.matches ? "matches" : "DIFFERS FROM");
+}
+
 }  // namespace
 
 Command bench_sort_command() {
@@ -39,7 +58,10 @@ int run_bench_sort(int argc, char** argv) {
     sizes.push_back(uint32_t(n));
   }
   Context context(context_options(args));
-  for (uint32_t n : sizes) print_sort_benchmark(context, n, int(reps));
+  std::printf("device: %s (%s)\n", context.info().name.c_str(), context.info().driver_info.c_str());
+  if (!context.info().timestamp_valid_bits) std::printf("  (no timestamps: GPU times read 0)\n");
+  for (uint32_t n : sizes)
+    for (const SortBenchmark& b : benchmark_sort(context, n, int(reps))) print_sort(b);
   return 0;
 }
 

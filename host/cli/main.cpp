@@ -1,6 +1,7 @@
 // vkrt: GPU compute ray tracer on Vulkan. `vkrt help` lists the commands,
 // `vkrt CMD --help` (or `vkrt help CMD`) one command's options.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "io/output_path.hpp"
 #include "vk/device_info.hpp"
 #include "vk/instance.hpp"
+#include "vk/vk_check.hpp"
 
 namespace {
 
@@ -53,7 +55,9 @@ void print_usage(std::FILE* to) {
   }
   std::fprintf(to, "  %-17s %s\n", "help [COMMAND]", "This list, or COMMAND's options.");
   std::fprintf(to, "  %-17s %s\n", "--version", "Version, git revision and the Vulkan device vkrt would use.");
-  std::fprintf(to, "exit codes: 0 ok, 1 error (a bad option included), 2 no or unknown command, 3 Vulkan validation messages, 5 no display (view)\n");
+  std::fprintf(to, "exit codes: 0 ok, 1 error (a bad option included), 2 no or unknown command, 3 Vulkan validation\n"
+                  "messages, 4 GPU fault (device lost, or work not done within VKRT_FENCE_TIMEOUT_S), 5 no display (view),\n"
+                  "6 out of memory (host or device)\n");
 }
 
 // The version, the revision and the device a command would pick (or why none).
@@ -76,6 +80,14 @@ int print_version() {
 int run(const Entry& entry, const std::string& command, int argc, char** argv) {
   try {
     return entry.run(argc, argv);
+  } catch (const vkrt::DeviceFault& e) {  // the device, not the input: its own exit code
+    std::cerr << "vkrt " << command << ": error: " << e.what() << "\n";
+    vkrt::remove_empty_output_folders();
+    if (e.kind == vkrt::DeviceFault::Kind::OutOfMemory) return 6;
+    // A timed-out device may still be running: leave at once, without the
+    // destructors of static objects.
+    if (vkrt::device_work_abandoned()) std::_Exit(4);
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "vkrt " << command << ": error: " << e.what() << "\n";
     vkrt::remove_empty_output_folders();  // what it made for outputs it never wrote

@@ -104,7 +104,9 @@ struct Structure {
     VkAccelerationStructureKHR h = VK_NULL_HANDLE;
     VK_CHECK(fn.create(device, &create, nullptr, &h));
     handle = UniqueHandle<VkAccelerationStructureKHR>(
-        h, [device, destroy = fn.destroy](VkAccelerationStructureKHR x) { destroy(device, x, nullptr); });
+        h, [device, destroy = fn.destroy](VkAccelerationStructureKHR x) {
+          if (!device_work_abandoned()) destroy(device, x, nullptr);
+        });
     scratch = addressed_buffer(context, sizes.buildScratchSize + scratch_alignment, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     build.dstAccelerationStructure = handle.get();
     build.scratchData.deviceAddress = align_up(scratch.device_address(), scratch_alignment);

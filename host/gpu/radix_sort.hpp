@@ -103,9 +103,18 @@ void sort_on_gpu(Context& context, std::vector<uint32_t>& keys, std::vector<uint
 void sort_on_gpu(Context& context, std::vector<uint64_t>& keys, std::vector<uint32_t>& values,
                  uint32_t key_bits = 64);
 
-// Prints median GPU ms per pass and in total (timestamps) for sorting n
-// random (32-bit key, value) and (64-bit key, value) pairs, the median ms of
-// std::stable_sort of the same pairs on the host, and the ratio.
-void print_sort_benchmark(Context& context, uint32_t n, int reps);
+// The sort of n random (key, value) pairs on the GPU and by std::stable_sort
+// on the host, side by side (`vkrt bench-sort` prints it).
+struct SortBenchmark {
+  uint32_t pairs = 0;
+  int key_bits = 32;
+  int reps = 0;
+  std::vector<std::pair<std::string, double>> gpu_ms;  // median per pass (timestamps), then "total"
+  double host_ms = 0;  // median of std::stable_sort
+  bool matches = false;  // the GPU result equals std::stable_sort's
+};
+
+// For 32-bit and then 64-bit keys: `reps` timed sorts after a warm-up.
+std::vector<SortBenchmark> benchmark_sort(Context& context, uint32_t n, int reps);
 
 }  // namespace vkrt

@@ -87,38 +87,28 @@ Medians gpu_sort_ms(Context& context, const std::vector<Key>& keys, int reps, st
 }
 
 template <typename Key>
-void benchmark(Context& context, uint32_t n, int reps) {
+SortBenchmark benchmark(Context& context, uint32_t n, int reps) {
   std::vector<Key> keys = random_keys<Key>(n, 12345);
   std::vector<Key> gpu_keys;
   std::vector<uint32_t> gpu_values;
-  auto gpu = gpu_sort_ms(context, keys, reps, gpu_keys, gpu_values);
+  SortBenchmark out;
+  out.pairs = n;
+  out.key_bits = int(sizeof(Key) * 8);
+  out.reps = reps;
+  out.gpu_ms = gpu_sort_ms(context, keys, reps, gpu_keys, gpu_values);
   std::vector<std::pair<Key, uint32_t>> sorted;
-  double host = host_sort_ms(keys, reps, sorted);
-  bool same = true;
-  for (uint32_t i = 0; i < n && same; ++i) same = gpu_keys[i] == sorted[i].first && gpu_values[i] == sorted[i].second;
-
-  std::printf("sort %u pairs, %zu-bit keys (random), %d reps, medians:\n", n, sizeof(Key) * 8, reps);
-  std::map<std::string, double> steps;  // sums of the medians per step, over passes
-  for (const auto& [name, ms] : gpu) {
-    std::printf("  gpu %-16s %9.3f ms\n", name.c_str(), ms);
-    steps[name.substr(0, name.find_first_of("0123456789"))] += ms;
-  }
-  for (const char* step : {"sort.hist", "sort.scan", "sort.scatter", "sort.unpack"})
-    std::printf("  gpu all %-12s %9.3f ms\n", step, steps[step]);
-  double total = gpu.back().second;
-  std::printf("  std::stable_sort     %9.3f ms\n", host);
-  std::printf("  ratio stable_sort/gpu %8.2fx   (GPU result %s std::stable_sort)\n",
-              total > 0 ? host / total : 0.0, same ? "matches" : "DIFFERS FROM");
+  out.host_ms = host_sort_ms(keys, reps, sorted);
+  out.matches = true;
+  for (uint32_t i = 0; i < n && out.matches; ++i)
+    out.matches = gpu_keys[i] == sorted[i].first && gpu_values[i] == sorted[i].second;
+  return out;
 }
 
 }  // namespace
 
-void print_sort_benchmark(Context& context, uint32_t n, int reps) {
-  std::printf("device: %s (%s)\n", context.info().name.c_str(), context.info().driver_info.c_str());
-  if (!context.info().timestamp_valid_bits) std::printf("  (no timestamps: GPU times read 0)\n");
+std::vector<SortBenchmark> benchmark_sort(Context& context, uint32_t n, int reps) {
   reps = std::max(reps, 1);
-  benchmark<uint32_t>(context, n, reps);
-  benchmark<uint64_t>(context, n, reps);
+  return {benchmark<uint32_t>(context, n, reps), benchmark<uint64_t>(context, n, reps)};
 }
 
 }  // namespace vkrt

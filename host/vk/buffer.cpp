@@ -76,6 +76,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 }
 
 void Buffer::release() {
+  if (device_work_abandoned()) return;  // a fence timed out: the device may still use it
   if (device_ == VK_NULL_HANDLE) return;
   if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
   if (memory_) vkFreeMemory(device_, memory_, nullptr);  // unmaps implicitly

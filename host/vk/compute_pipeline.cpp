@@ -11,7 +11,7 @@ namespace vkrt {
 constexpr uint32_t DESCRIPTOR_SETS_PER_PIPELINE = 64;
 
 DescriptorSet::~DescriptorSet() {
-  if (set_ != VK_NULL_HANDLE) vkFreeDescriptorSets(device_, pool_, 1, &set_);
+  if (set_ != VK_NULL_HANDLE && !device_work_abandoned()) vkFreeDescriptorSets(device_, pool_, 1, &set_);
 }
 
 DescriptorSet::DescriptorSet(DescriptorSet&& other) noexcept { *this = std::move(other); }
@@ -99,6 +99,7 @@ ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spi
 }
 
 ComputePipeline::~ComputePipeline() {
+  if (device_work_abandoned()) return;  // a fence timed out: the device may still use it
   VkDevice device = context_.device();
   vkDestroyDescriptorPool(device, pool_, nullptr);
   vkDestroyPipeline(device, pipeline_, nullptr);

@@ -21,13 +21,17 @@ struct UniqueCommandBuffer {
   VkDevice device;
   VkCommandPool pool;
   VkCommandBuffer cmd;
-  ~UniqueCommandBuffer() { vkFreeCommandBuffers(device, pool, 1, &cmd); }
+  ~UniqueCommandBuffer() {
+    if (!device_work_abandoned()) vkFreeCommandBuffers(device, pool, 1, &cmd);
+  }
 };
 
 struct UniqueFence {
   VkDevice device;
   VkFence fence;
-  ~UniqueFence() { vkDestroyFence(device, fence, nullptr); }
+  ~UniqueFence() {
+    if (!device_work_abandoned()) vkDestroyFence(device, fence, nullptr);
+  }
 };
 
 // Windowed contexts: the first queue family of `device` that computes,
@@ -162,6 +166,7 @@ void Context::create_device(const ContextOptions& options) {
 }
 
 Context::~Context() {
+  if (device_work_abandoned()) return;  // the device may still be busy: left to the process's exit
   if (device_ != VK_NULL_HANDLE) {
     vkDeviceWaitIdle(device_);
     vkDestroyCommandPool(device_, command_pool_, nullptr);
@@ -205,10 +210,14 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
   VK_CHECK(vkQueueSubmit(queue_, 1, &submit, fence));
   VkResult waited = vkWaitForFences(device_, 1, &fence, VK_TRUE, fence_timeout_ns());
   if (waited == VK_TIMEOUT) {
-    // The work is still pending: unwinding would free buffers, descriptor sets
-    // and this command buffer while the device may still use them. Fatal.
-    std::fprintf(stderr, "vkrt: fatal: GPU work did not finish within VKRT_FENCE_TIMEOUT_S (default 600 s)\n");
-    std::_Exit(4);
+    // The work is still pending: unwinding must not free the buffers,
+    // descriptor sets and this command buffer while the device may use
+    // them, so every wrapper leaves its objects to the process's exit.
+    abandon_device_work();
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", double(fence_timeout_ns()) / 1e9);
+    throw DeviceFault(DeviceFault::Kind::Timeout, std::string("GPU work did not finish within VKRT_FENCE_TIMEOUT_S (") +
+                                                      limit + " s; default 600)");
   }
   VK_CHECK(waited);
 }

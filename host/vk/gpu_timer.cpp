@@ -13,7 +13,7 @@ GpuTimer::GpuTimer(Context& context, uint32_t max_marks) : context_(context), ma
 }
 
 GpuTimer::~GpuTimer() {
-  if (pool_) vkDestroyQueryPool(context_.device(), pool_, nullptr);
+  if (pool_ && !device_work_abandoned()) vkDestroyQueryPool(context_.device(), pool_, nullptr);
 }
 
 void GpuTimer::reset(VkCommandBuffer cmd) {

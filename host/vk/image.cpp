@@ -91,6 +91,7 @@ Image2D& Image2D::operator=(Image2D&& other) noexcept {
 }
 
 void Image2D::release() {
+  if (device_work_abandoned()) return;  // a fence timed out: the device may still use it
   if (device_ == VK_NULL_HANDLE) return;
   if (view_) vkDestroyImageView(device_, view_, nullptr);
   if (storage_view_) vkDestroyImageView(device_, storage_view_, nullptr);

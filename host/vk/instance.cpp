@@ -107,6 +107,7 @@ Instance::Instance(bool validation, const std::vector<std::string>& window_exten
 }
 
 Instance::~Instance() {
+  if (device_work_abandoned()) return;  // its device was left busy (a fence timeout)
   if (messenger_ != VK_NULL_HANDLE) {
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));

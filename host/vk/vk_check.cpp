@@ -1,5 +1,6 @@
 #include "vk/vk_check.hpp"
 
+#include <atomic>
 #include <sstream>
 
 namespace vkrt {
@@ -30,10 +31,21 @@ const char* vk_result_name(VkResult result) {
   }
 }
 
+namespace {
+std::atomic<bool> abandoned{false};
+}  // namespace
+
+void abandon_device_work() { abandoned.store(true); }
+bool device_work_abandoned() { return abandoned.load(); }
+
 void fail_vk(VkResult result, const char* expr, const char* file, int line) {
   std::ostringstream s;
   s << "Vulkan call failed with " << vk_result_name(result) << " (" << int(result) << "): " << expr
     << " at " << file << ":" << line;
+  if (result == VK_ERROR_DEVICE_LOST)
+    throw DeviceFault(DeviceFault::Kind::DeviceLost, "the GPU device was lost (a driver reset or a hung dispatch): " + s.str());
+  if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
+    throw DeviceFault(DeviceFault::Kind::OutOfMemory, "out of memory: " + s.str());
   throw Error(s.str());
 }
 

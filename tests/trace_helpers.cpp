@@ -59,6 +59,23 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const Gpu
       differ += std::memcmp(&other.hits[i], &addressed.hits[i], sizeof(Hit)) != 0;
     EXPECT_EQ(differ, 0u) << "hits through bindings and through device addresses differ";
   }
+  // The subgroup-packet kernel (binary layout) against the same reference:
+  // zero false misses, false hits and wrong primitives (a lane may test a
+  // leaf its own path would have culled, so a tie may go another way), and
+  // any-hit rays occluded exactly where its closest-hit rays hit.
+  if (bvh.layout == BvhLayout::Bvh2) {
+    TraceResult packets = pass.trace(bvh, rays, false, TraceAccess::Bindings, TraceKernel::Packet);
+    TraceResult packets_any = pass.trace(bvh, rays, true, TraceAccess::Bindings, TraceKernel::Packet);
+    EXPECT_EQ(packets.stats.stack_overflows, 0u);
+    HitComparison packet_cmp;
+    size_t occlusion_differs = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      compare_hit(positions, rays[i], packets.hits[i], ref[i], packet_cmp);
+      occlusion_differs += (packets.hits[i].prim != gpu::HIT_NONE) != (packets_any.hits[i].prim != gpu::HIT_NONE);
+    }
+    EXPECT_TRUE(packet_cmp.exact()) << "packet kernel: " << packet_cmp.summary();
+    EXPECT_EQ(occlusion_differs, 0u) << "the packet kernel's any-hit and closest-hit disagree on whether a ray hits";
+  }
   return cmp;
 }
 

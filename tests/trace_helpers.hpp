@@ -27,7 +27,8 @@ BuiltBvh build_config(const Scene& scene, BvhConfig config);
 // misses, false hits and wrong primitives against the reference, no stack
 // overflow, any-hit hitting exactly where the reference hits, and (where
 // the device has device addresses) the same hits through bindings and
-// through addresses.
+// through addresses, and (binary layout) the packet kernel exact against
+// the reference too.
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuBvh& bvh,
                                  std::span<const Ray> rays);
 

@@ -63,6 +63,7 @@ json base_record(const Scene& scene, const std::string& builder, const std::stri
     r[k] = nullptr;
   r["layout"] = nullptr;  // vkrt's builders: the node layout traced (bvh2, bvh4, bvh8)
   r["access"] = nullptr;  // vkrt's builders: how the kernel read it (bindings, addresses)
+  r["kernel"] = nullptr;  // vkrt's builders: the traversal kernel (ray, packet)
   r["mrays"] = json::object();
   r["per_rays"] = json::object();
   for (const char* k : {"false_miss", "false_hit", "wrong_prim", "edge_ambiguous"}) r[k] = uint64_t(0);
@@ -94,8 +95,9 @@ void print_record(const json& r) {
   char name[64];
   const std::string layout = r.contains("layout") && r["layout"].is_string() ? r["layout"].get<std::string>() : "bvh2";
   const bool bindings = r.contains("access") && r["access"] == "bindings";
-  std::snprintf(name, sizeof(name), "%s%s%s%s", r["builder"].get<std::string>().c_str(),
-                layout == "bvh2" ? "" : ("/" + layout).c_str(), bindings ? " b" : "",
+  const bool packets = r.contains("kernel") && r["kernel"] == "packet";
+  std::snprintf(name, sizeof(name), "%s%s%s%s%s", r["builder"].get<std::string>().c_str(),
+                layout == "bvh2" ? "" : ("/" + layout).c_str(), packets ? " p" : "", bindings ? " b" : "",
                 r.contains("threads") ? (r["threads"].get<int>() == 1 ? " 1t" : " 2t") : "");
   if (r.contains("skipped")) {
     std::printf("  %-20s skipped: %s\n", name, r["skipped"].get<std::string>().c_str());

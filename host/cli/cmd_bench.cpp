@@ -37,6 +37,7 @@ struct Options {
   std::vector<std::string> ray_sets;
   std::vector<BvhLayout> layouts;
   std::vector<std::string> accesses;  // parsed with the context (parse_access)
+  std::vector<TraceKernel> kernels;
   uint32_t reps = 5, width = 1024, height = 1024;
 };
 
@@ -61,6 +62,8 @@ Options parse_options(const Args& args) {
   if (o.layouts.empty()) throw Error("--layouts needs at least one layout");
   o.accesses = split_list(args.value_or("--access", "auto"));
   if (o.accesses.empty()) throw Error("--access needs at least one of auto, bindings, addresses");
+  for (const std::string& k : split_list(args.value_or("--kernels", "ray"))) o.kernels.push_back(parse_kernel(k));
+  if (o.kernels.empty()) throw Error("--kernels needs at least one of ray, packet");
   o.reps = args.uint_or("--reps", 5, 1, 1000);
   parse_bench_size(args.value_or("--size", "1024"), o.width, o.height);
   return o;
@@ -125,12 +128,13 @@ void add_cpu_build_only(json& r, const Scene& scene, BuilderKind kind, uint32_t 
 // `reps` traces of each set (the build's warm-up compiled what they need):
 // the median and the spread; the hits of the last (all are the same).
 void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuBvh& bvh, TraceAccess access,
-                const std::vector<RaySet>& sets, uint32_t reps, const std::vector<std::vector<Hit>>& second) {
+                TraceKernel kernel, const std::vector<RaySet>& sets, uint32_t reps,
+                const std::vector<std::vector<Hit>>& second) {
   for (size_t k = 0; k < sets.size(); ++k) {
     std::vector<double> trace_ms;
     TraceResult t;
     for (uint32_t rep = 0; rep < reps; ++rep) {
-      t = tracer.trace(bvh, *sets[k].rays, sets[k].any_hit, access);
+      t = tracer.trace(bvh, *sets[k].rays, sets[k].any_hit, access, kernel);
       trace_ms.push_back(t.gpu_ms);
     }
     if (t.stats.stack_overflows)
@@ -145,6 +149,7 @@ void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuBvh& bv
 // a wide layout encode_ms, the host time to encode it from the binary BVH.
 std::vector<json> bench_builder(Context& context, TracePass& tracer, const Scene& scene, BuilderKind kind,
                                 const std::vector<BvhLayout>& layouts, const std::vector<TraceAccess>& accesses,
+                                const std::vector<TraceKernel>& kernels,
                                 const std::vector<RaySet>& sets, uint32_t reps, double sweep_cost,
                                 const std::vector<std::vector<Hit>>& second) {
   std::vector<json> out;
@@ -179,16 +184,19 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, const Scene
         out.push_back(lr);
         continue;
       }
-      for (TraceAccess access : accesses) {
-        json ar = lr;
-        ar["access"] = access_name(access);
-        try {
-          trace_sets(ar, tracer, scene, wide_gpu ? *wide_gpu : m.last->gpu, access, sets, reps, second);
-        } catch (const Error& e) {
-          ar["trace_skipped"] = e.what();
+      for (TraceAccess access : accesses)
+        for (TraceKernel kernel : kernels) {
+          if (kernel == TraceKernel::Packet && layout != BvhLayout::Bvh2) continue;  // binary layout only
+          json ar = lr;
+          ar["access"] = access_name(access);
+          ar["kernel"] = kernel_name(kernel);
+          try {
+            trace_sets(ar, tracer, scene, wide_gpu ? *wide_gpu : m.last->gpu, access, kernel, sets, reps, second);
+          } catch (const Error& e) {
+            ar["trace_skipped"] = e.what();
+          }
+          out.push_back(ar);
         }
-        out.push_back(ar);
-      }
     }
   } catch (const Error& e) {  // e.g. a GPU buffer limit: record it and go on
     if (is_gpu_builder(kind)) {
@@ -219,6 +227,8 @@ Command bench_command() {
                spaced_list(all_layout_names()) + " (a record per layout)", all_layout_names()},
               {"--access", "LIST", "how the trace kernel reads nodes and triangles: auto, bindings, addresses "
                "(a record per entry; auto = addresses where the device has them)", "auto"},
+              {"--kernels", "LIST", "traversal kernels: ray (one path per ray), packet (subgroup packets, bvh2 "
+               "only); a record per entry", "ray"},
               {"--reps", "R", "timed repetitions of each build and trace (medians), 1 to 1000", "5"},
               {"--size", "W[xH]", "camera resolution of the ray sets, 1 to 8192 each", "1024"},
               {"--json", "FILE", "also write every record as JSON (docs/formats.md)", "none"},
@@ -268,7 +278,8 @@ int run_bench(int argc, char** argv) {
       say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets in %zu layout%s", i + 1,
           o.builders.size(), builder_name(kind).c_str(), o.reps, sets.size(), o.layouts.size(),
           o.layouts.size() == 1 ? "" : "s");
-      for (json& r : bench_builder(context, tracer, scene, kind, o.layouts, accesses, sets, o.reps, sweep_cost, second)) {
+      for (json& r : bench_builder(context, tracer, scene, kind, o.layouts, accesses, o.kernels, sets, o.reps,
+                                   sweep_cost, second)) {
         records.push_back(std::move(r));
         print_record(records.back());
       }

@@ -24,6 +24,8 @@ Command trace_command() {
                                layout_name(DEFAULT_LAYOUT)},
                               {"--access", "A", "how the kernel reads nodes and triangles: bindings (descriptors), "
                                "addresses (buffer device addresses) or auto (addresses where the device has them)", "auto"},
+                              {"--kernel", "K", "the traversal: ray (one path per ray) or packet (the lanes of a "
+                               "subgroup walk one path; coherent rays; bvh2 only)", "ray"},
                               {"--any-hit", "", "stop at the first hit within each ray's range (shadow rays)", ""}} +
               quiet_option() + load_option_group() + device_option_group(),
           ""};
@@ -55,7 +57,8 @@ int run_trace(int argc, char** argv) {
   encode_layout(context, scene, bvh, layout);
   TracePass pass(context);
   const TraceAccess access = parse_access(args.value_or("--access", "auto"), context);
-  TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"), access);
+  const TraceKernel kernel = parse_kernel(args.value_or("--kernel", "ray"));
+  TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"), access, kernel);
   if (result.stats.stack_overflows)
     throw Error(std::to_string(result.stats.stack_overflows) + " rays overflowed the traversal stack");
   write_hits(*hits_path, result.hits);

@@ -7,11 +7,21 @@
 #include "trace_address.spv.h"
 #include "trace_address_wide4.spv.h"
 #include "trace_address_wide8.spv.h"
+#include "trace_packet.spv.h"
+#include "trace_address_packet.spv.h"
 #include "vk/gpu_timer.hpp"
 
 namespace vkrt {
 
 std::string access_name(TraceAccess access) { return access == TraceAccess::Addresses ? "addresses" : "bindings"; }
+
+std::string kernel_name(TraceKernel kernel) { return kernel == TraceKernel::Packet ? "packet" : "ray"; }
+
+TraceKernel parse_kernel(const std::string& name) {
+  if (name == "ray") return TraceKernel::PerRay;
+  if (name == "packet") return TraceKernel::Packet;
+  throw Error("--kernel: unknown '" + name + "' (known: ray, packet)");
+}
 
 TraceAccess default_access(const Context& context) {
   return context.device_addresses_enabled() ? TraceAccess::Addresses : TraceAccess::Bindings;
@@ -41,7 +51,17 @@ double TraceResult::tris_per_ray() const { return hits.empty() ? 0 : double(tris
 TracePass::TracePass(Context& context) : context_(context) {}
 TracePass::~TracePass() = default;
 
-ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access) {
+ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access, TraceKernel kernel) {
+  if (kernel == TraceKernel::Packet) {
+    if (layout != BvhLayout::Bvh2) throw Error("the packet kernel traces the bvh2 layout only, not " + layout_name(layout));
+    std::unique_ptr<ComputePipeline>& p = packet_pipelines_[size_t(access)];
+    if (!p)
+      p = std::make_unique<ComputePipeline>(context_, access == TraceAccess::Addresses
+                                                          ? std::span<const uint32_t>(trace_address_packet_spv)
+                                                          : std::span<const uint32_t>(trace_packet_spv),
+                                            5, sizeof(gpu::TracePush));
+    return *p;
+  }
   std::unique_ptr<ComputePipeline>& p = pipelines_[size_t(layout)][size_t(access)];
   if (!p) {
     const bool a = access == TraceAccess::Addresses;
@@ -55,11 +75,12 @@ ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access) {
 }
 
 void TracePass::record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
-                       const Buffer& stats, uint32_t ray_count, bool any_hit, TraceAccess access) {
+                       const Buffer& stats, uint32_t ray_count, bool any_hit, TraceAccess access,
+                       TraceKernel kernel) {
   if (access == TraceAccess::Addresses && !context_.device_addresses_enabled())
     throw Error("trace through device addresses: the device has no bufferDeviceAddress");
   sets_.clear();
-  ComputePipeline& p = pipeline(bvh.layout, access);
+  ComputePipeline& p = pipeline(bvh.layout, access, kernel);
   sets_.push_back(p.bind({&bvh.nodes, &bvh.triangles, &rays, &hits, &stats}));
   auto address = [](const Buffer& b) {
     const uint64_t a = b.device_address();
@@ -73,7 +94,8 @@ void TracePass::record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& ray
   p.dispatch(cmd, sets_.back(), &push, ray_count, gpu::TRACE_WORKGROUP_SIZE);
 }
 
-TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit, TraceAccess access) {
+TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit, TraceAccess access,
+                             TraceKernel kernel) {
   TraceResult result;
   Buffer ray_buffer = make_storage_buffer(context_, rays);
   Buffer hit_buffer(context_, rays.size() * sizeof(Hit), STORAGE_USAGE, MemoryKind::DeviceLocal);
@@ -83,7 +105,7 @@ TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool 
     vkCmdFillBuffer(cmd, stats_buffer.get(), 0, VK_WHOLE_SIZE, 0);
     compute_barrier(cmd);
     timer.reset(cmd);
-    record(cmd, bvh, ray_buffer, hit_buffer, stats_buffer, uint32_t(rays.size()), any_hit, access);
+    record(cmd, bvh, ray_buffer, hit_buffer, stats_buffer, uint32_t(rays.size()), any_hit, access, kernel);
     timer.mark(cmd, "trace");
   });
   result.gpu_ms = timer.total_ms();

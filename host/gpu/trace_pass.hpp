@@ -25,7 +25,13 @@ uint64_t tris_tested(const TraceStats& stats);
 // bindings, or through device addresses (needs Context::device_addresses_enabled()).
 enum class TraceAccess { Bindings, Addresses };
 
+// The traversal: one path per ray, or (binary layout) the lanes of a
+// subgroup in packets (traverse_packet.glsl), for coherent rays.
+enum class TraceKernel { PerRay, Packet };
+
 std::string access_name(TraceAccess access);  // "bindings", "addresses"
+std::string kernel_name(TraceKernel kernel);  // "ray", "packet"
+TraceKernel parse_kernel(const std::string& name);  // throws listing them
 // "bindings", "addresses", or "auto": addresses where the device has them
 // (faster on lavapipe, whose descriptor accesses are bounds-checked per
 // lane; docs/traversal.md), else bindings. Throws for another name, or for
@@ -48,16 +54,19 @@ class TracePass {
 
   // Records the dispatch; `stats` must be zeroed before (see trace()).
   void record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
-              const Buffer& stats, uint32_t ray_count, bool any_hit, TraceAccess access = TraceAccess::Bindings);
+              const Buffer& stats, uint32_t ray_count, bool any_hit, TraceAccess access = TraceAccess::Bindings,
+              TraceKernel kernel = TraceKernel::PerRay);
 
-  // Uploads the rays, traces them and reads the hits back.
+  // Uploads the rays, traces them and reads the hits back. The packet
+  // kernel is for the binary layout only (throws for a wide one).
   TraceResult trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit,
-                    TraceAccess access = TraceAccess::Bindings);
+                    TraceAccess access = TraceAccess::Bindings, TraceKernel kernel = TraceKernel::PerRay);
 
  private:
-  ComputePipeline& pipeline(BvhLayout layout, TraceAccess access);
+  ComputePipeline& pipeline(BvhLayout layout, TraceAccess access, TraceKernel kernel);
   Context& context_;
-  std::unique_ptr<ComputePipeline> pipelines_[3][2];  // by BvhLayout and TraceAccess, made on first use
+  std::unique_ptr<ComputePipeline> pipelines_[3][2];  // per-ray kernels by BvhLayout and TraceAccess, on first use
+  std::unique_ptr<ComputePipeline> packet_pipelines_[2];  // the packet kernel by TraceAccess
   std::vector<DescriptorSet> sets_;  // kept alive until the next record()
 };
 

@@ -1,7 +1,9 @@
-// The trace pass (trace.comp, trace_wide4.comp, trace_wide8.comp): a batch
-// of rays through the BVH, closest hit or any hit with TRACE_FLAG_ANY_HIT,
-// one invocation per ray. BVH_WIDTH (4 or 8), when defined, selects the
-// wide layout (wide_node.h, traverse_wide.glsl); else the binary one.
+// The trace pass (trace*.comp): a batch of rays through the BVH, closest
+// hit or any hit with TRACE_FLAG_ANY_HIT, one invocation per ray. BVH_WIDTH
+// (4 or 8), when defined, selects the wide layout (wide_node.h,
+// traverse_wide.glsl); else the binary one, per ray (traverse.glsl) or with
+// TRACE_PACKETS in subgroup packets (traverse_packet.glsl).
+// TRACE_DEVICE_ADDRESSES reads nodes and triangles through device addresses.
 #include "trace_push.h"
 #include "bvh_node.h"
 #include "triangle.h"
@@ -37,7 +39,9 @@ layout(std430, binding = TRACE_BINDING_HITS) writeonly buffer Hits { Hit hits[];
 layout(std430, binding = TRACE_BINDING_STATS) buffer Stats { TraceStats stats; };
 
 #include "common.glsl"
-#ifdef BVH_WIDTH
+#if defined(TRACE_PACKETS)
+#include "traverse_packet.glsl"
+#elif defined(BVH_WIDTH)
 #include "traverse_wide.glsl"
 #else
 #include "traverse.glsl"
@@ -47,10 +51,18 @@ layout(std430, binding = TRACE_BINDING_STATS) buffer Stats { TraceStats stats; }
 void main() {
   uint id = linear_invocation_id();
   bool in_range = id < push.ray_count;
+  bool any_hit = (push.flags & TRACE_FLAG_ANY_HIT) != 0u;
   TraversalResult r;
+#ifdef TRACE_PACKETS  // every lane takes part, in uniform control flow
+  Ray ray = Ray(vec4(0.0), vec4(0.0));
+  if (in_range) ray = rays[id];
+  r = traverse_packet(ray, push.node_count, any_hit, in_range);
+  if (in_range) hits[id] = r.hit;
+#else
   if (in_range) {
-    r = traverse(rays[id], push.node_count, (push.flags & TRACE_FLAG_ANY_HIT) != 0u);
+    r = traverse(rays[id], push.node_count, any_hit);
     hits[id] = r.hit;
   }
+#endif
   record_traversal_stats(r, in_range);
 }

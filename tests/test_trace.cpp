@@ -5,6 +5,7 @@
 #include "bvh/metrics.hpp"
 #include "gpu/build_bvh.hpp"
 #include "gpu/trace_pass.hpp"
+#include "gpu/wide_encode_pass.hpp"
 #include "ref/brute_force.hpp"
 #include "scene/gltf_loader.hpp"
 #include "test_support.hpp"
@@ -52,6 +53,17 @@ TEST_P(TraceSharedScene, AgreesWithReferencePerRay) {
     const auto wide_problems = validate_wide_bvh(wide, scene.positions);
     ASSERT_TRUE(wide_problems.empty()) << wide_problems.front();
     test::expect_exact_trace(scene.positions, upload_wide_bvh(test::context(), scene.positions, wide), rays);
+    if (is_gpu_builder(c.builder)) {  // the GPU encoder's wide BVH: valid, the same tree shape, exact
+      SCOPED_TRACE("GPU encoder");
+      WideEncodeResult encoded = WideEncodePass(test::context()).encode(built.gpu, layout_width(layout));
+      const WideBvh gpu_wide = download_wide_bvh(test::context(), encoded.gpu, encoded.depth);
+      const auto gpu_problems = validate_wide_bvh(gpu_wide, scene.positions);
+      ASSERT_TRUE(gpu_problems.empty()) << gpu_problems.front();
+      EXPECT_EQ(gpu_wide.node_count, wide.node_count);
+      EXPECT_EQ(gpu_wide.max_depth, wide.max_depth);
+      EXPECT_NEAR(wide_sah_cost(gpu_wide), wide_sah_cost(wide), 0.01 * wide_sah_cost(wide));
+      test::expect_exact_trace(scene.positions, encoded.gpu, rays);
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "bvh/metrics.hpp"
 #include "bvh/wide_bvh.hpp"
+#include "gpu/wide_encode_pass.hpp"
 #include "render_helpers.hpp"
 #include "scene/default_scene.hpp"
 #include "test_support.hpp"
@@ -208,6 +209,45 @@ TEST(WideBvh, ValidatorRejectsALostTriangleAndAShrunkBox) {
   WideBvh twice = good;
   twice.prim_ids[1] = twice.prim_ids[0];
   EXPECT_NE(joined(validate_wide_bvh(twice, p)), "");
+}
+
+// The GPU encoder on the LBVH of tiny trees: valid, and the host encoder's
+// tree shape (node count, depth, leaves) for the same binary BVH.
+TEST(WideBvh, GpuEncoderOnTreesOfZeroToNineLeaves) {
+  WideEncodePass pass(test::context());
+  for (uint32_t leaves : {0u, 1u, 2u, 3u, 9u, 100u})
+    for (uint32_t width : {4u, 8u}) {
+      SCOPED_TRACE(std::to_string(leaves) + " leaves, width " + std::to_string(width));
+      Scene scene;
+      scene.positions = spaced_triangles(leaves);
+      scene.material_ids.assign(leaves, 0);
+      BuiltBvh built = build_bvh(test::context(), scene, BuilderKind::Lbvh30);
+      WideEncodeResult encoded = pass.encode(built.gpu, width);
+      const WideBvh gpu = download_wide_bvh(test::context(), encoded.gpu, encoded.depth);
+      EXPECT_EQ(joined(validate_wide_bvh(gpu, scene.positions)), "");
+      const WideBvh host = encode_wide_bvh(download_bvh(test::context(), built.gpu), scene.positions, width);
+      EXPECT_EQ(gpu.node_count, host.node_count);
+      EXPECT_EQ(gpu.max_depth, host.max_depth);
+      if (leaves > 0) EXPECT_EQ(census(gpu).leaves, census(host).leaves);
+    }
+}
+
+// A binary BVH with leaves the GPU encoder cannot take whole: a clear
+// refusal (encode_layout then encodes on the host).
+TEST(WideBvh, GpuEncoderRefusesLeavesOfMoreThanEight) {
+  const std::vector<vec3> p = test::random_triangles(500, 3);
+  CpuBuildOptions big_leaves;
+  big_leaves.max_leaf_size = 40;
+  big_leaves.intersection_cost = 0.05f;
+  const Bvh binary = build_cpu_bvh(make_build_input(p), CpuBuilder::SahSweep, big_leaves);
+  const GpuBvh uploaded = upload_bvh(test::context(), p, binary);
+  WideEncodePass pass(test::context());
+  try {
+    pass.encode(uploaded, 8);
+    ADD_FAILURE() << "no refusal";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 8 triangles"), std::string::npos) << e.what();
+  }
 }
 
 // A render over the wide layouts is the binary layout's, bit for bit: the

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gpu/wide_encode_pass.hpp"
 #include "test_support.hpp"
 
 namespace vkrt::test {
@@ -91,6 +92,16 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span
     const auto problems = validate_wide_bvh(wide, positions);
     EXPECT_TRUE(problems.empty()) << problems.front();
     expect_exact_trace(positions, upload_wide_bvh(context(), positions, wide), rays);
+    if (is_gpu_builder(builder)) {  // and the GPU encoder's wide BVH of it
+      SCOPED_TRACE("GPU encoder");
+      BuiltBvh rebuilt = build_bvh(context(), scene, builder);
+      encode_layout(context(), scene, rebuilt, layout);
+      EXPECT_EQ(rebuilt.encoder, "gpu");
+      const WideBvh gpu_wide = download_wide_bvh(context(), rebuilt.gpu, rebuilt.wide_depth);
+      const auto gpu_problems = validate_wide_bvh(gpu_wide, positions);
+      EXPECT_TRUE(gpu_problems.empty()) << gpu_problems.front();
+      expect_exact_trace(positions, rebuilt.gpu, rays);
+    }
   }
   return binary;
 }

@@ -21,6 +21,7 @@
 #include "cli/common.hpp"
 #include "io/output_path.hpp"
 #include "gpu/trace_pass.hpp"
+#include "gpu/wide_encode_pass.hpp"
 #include "render/bench_rays.hpp"
 #include "util/split_list.hpp"
 
@@ -144,10 +145,13 @@ void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuBvh& bv
   }
 }
 
-// One record per layout and access: the builder's build figures (and its
-// binary tree's SAH cost) in each; bytes, nodes and depth of the layout; for
-// a wide layout encode_ms, the host time to encode it from the binary BVH.
-std::vector<json> bench_builder(Context& context, TracePass& tracer, const Scene& scene, BuilderKind kind,
+// One record per layout, access and kernel: the builder's build figures (and
+// its binary tree's SAH cost) in each; bytes, nodes and depth of the layout;
+// for a wide layout the encoder (a GPU builder's: the GPU encoder, its
+// timestamps in encode_gpu_ms; a CPU builder's: the host) and encode_ms,
+// the wall time to encode it from the binary BVH.
+std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodePass& wide_pass, const Scene& scene,
+                                BuilderKind kind,
                                 const std::vector<BvhLayout>& layouts, const std::vector<TraceAccess>& accesses,
                                 const std::vector<TraceKernel>& kernels,
                                 const std::vector<RaySet>& sets, uint32_t reps, double sweep_cost,
@@ -170,9 +174,30 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, const Scene
       lr["layout"] = layout_name(layout);
       std::optional<GpuBvh> wide_gpu;
       try {
-        if (layout != BvhLayout::Bvh2) {
+        if (layout != BvhLayout::Bvh2 && !m.last->host) {
+          // A GPU builder's BVH: the GPU encoder, timed after a warm-up (its
+          // pipeline is made on first use).
+          std::optional<WideEncodeResult> encoded;
+          try {
+            wide_pass.encode(m.last->gpu, layout_width(layout));
+            encoded = wide_pass.encode(m.last->gpu, layout_width(layout));
+          } catch (const Error& e) {
+            lr["gpu_encoder_refused"] = e.what();
+          }
+          if (encoded) {
+            lr["encoder"] = "gpu";
+            lr["encode_ms"] = encoded->host_ms;
+            lr["encode_gpu_ms"] = encoded->gpu_ms;
+            lr["bytes"] = layout_bytes(encoded->gpu);
+            lr["nodes"] = encoded->gpu.node_count;
+            lr["depth"] = encoded->depth;
+            wide_gpu = std::move(encoded->gpu);
+          }
+        }
+        if (layout != BvhLayout::Bvh2 && !wide_gpu) {
           Stopwatch watch;
           const WideBvh wide = wide_bvh_of(context, scene, *m.last, layout);
+          lr["encoder"] = "host";
           lr["encode_ms"] = watch.ms();
           lr["bytes"] = wide.bytes();
           lr["nodes"] = wide.node_count;
@@ -249,6 +274,7 @@ int run_bench(int argc, char** argv) {
   copts.ray_query = o.driver;
   Context context(copts);
   TracePass tracer(context);
+  WideEncodePass wide_pass(context);
   std::vector<TraceAccess> accesses;
   for (const std::string& a : o.accesses) accesses.push_back(parse_access(a, context));
   std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
@@ -278,7 +304,7 @@ int run_bench(int argc, char** argv) {
       say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets in %zu layout%s", i + 1,
           o.builders.size(), builder_name(kind).c_str(), o.reps, sets.size(), o.layouts.size(),
           o.layouts.size() == 1 ? "" : "s");
-      for (json& r : bench_builder(context, tracer, scene, kind, o.layouts, accesses, o.kernels, sets, o.reps,
+      for (json& r : bench_builder(context, tracer, wide_pass, scene, kind, o.layouts, accesses, o.kernels, sets, o.reps,
                                    sweep_cost, second)) {
         records.push_back(std::move(r));
         print_record(records.back());

@@ -123,8 +123,9 @@ int run_render(int argc, char** argv) {
       bvh.gpu.node_count, bvh.host_ms);
   if (layout != BvhLayout::Bvh2) {
     encode_layout(context, scene, bvh, layout);
-    say("encoded it as %s: %u nodes, %.1f MiB, in %.1f ms", layout_name(layout).c_str(), bvh.gpu.node_count,
-        double(bvh.wide->bytes()) / (1 << 20), bvh.encode_ms);
+    say("encoded it as %s on the %s: %u nodes, %.1f MiB, in %.1f ms", layout_name(layout).c_str(),
+        bvh.encoder == "gpu" ? "device" : "host", bvh.gpu.node_count, double(layout_bytes(bvh.gpu)) / (1 << 20),
+        bvh.encode_ms);
   }
   GpuShading shading = upload_shading(context, scene, settings);
   say("%s", shading.lighting.summary.c_str());

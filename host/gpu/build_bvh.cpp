@@ -5,6 +5,7 @@
 
 #include "check.hpp"
 #include "gpu/lbvh_builder.hpp"
+#include "gpu/wide_encode_pass.hpp"
 
 namespace vkrt {
 namespace {
@@ -95,14 +96,35 @@ WideBvh wide_bvh_of(Context& context, const Scene& scene, const BuiltBvh& built,
   return encode_wide_bvh(binary, scene.positions, layout_width(layout));
 }
 
-void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLayout layout) {
+void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLayout layout, WideEncodePass* pass) {
   if (layout == built.gpu.layout) return;
   CHECK_MSG(built.gpu.layout == BvhLayout::Bvh2, "encode_layout: the BVH is already wide");
   if (layout == BvhLayout::Bvh2) return;
   auto start = std::chrono::steady_clock::now();
+  if (!built.host) {  // a GPU builder's: encode on the device
+    std::optional<WideEncodePass> own;
+    if (!pass) pass = &own.emplace(context);
+    try {
+      WideEncodeResult r = pass->encode(built.gpu, layout_width(layout));
+      built.gpu = std::move(r.gpu);
+      built.wide_depth = r.depth;
+      built.encoder = "gpu";
+      built.encode_ms = r.host_ms;
+      return;
+    } catch (const Error&) {
+      // a tree the GPU encoder does not take (leaves to cut or group): on the host
+    }
+  }
   built.wide = wide_bvh_of(context, scene, built, layout);
   built.gpu = upload_wide_bvh(context, scene.positions, *built.wide);
+  built.wide_depth = built.wide->max_depth;
+  built.encoder = "host";
   built.encode_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+uint64_t layout_bytes(const GpuBvh& bvh) {
+  const uint64_t node_bytes = bvh.layout == BvhLayout::Bvh2 ? sizeof(BvhNode) : 4ull * wide_node_words(layout_width(bvh.layout));
+  return uint64_t(bvh.node_count) * node_bytes + 4ull * bvh.triangle_count;
 }
 
 }  // namespace vkrt

@@ -32,21 +32,31 @@ struct BuiltBvh {
   double host_ms = 0;       // wall time of the build (CPU build, or GPU submit to finish)
   double gpu_ms = 0;        // timestamp time of the GPU passes (GPU builders)
   std::vector<std::pair<std::string, double>> passes;  // per GPU pass, ms
-  // The layout of `gpu` (encode_layout): for a wide one, its host form and
-  // the time to encode it (download of a GPU builder's BVH included).
+  // The layout of `gpu` (encode_layout): for a wide one, its host form when
+  // the host encoded it, its depth, the time to encode it, and which encoder.
   std::optional<WideBvh> wide;
+  uint32_t wide_depth = 0;
   double encode_ms = 0;
+  std::string encoder;  // "host" or "gpu" (wide layouts)
 };
 
 class LbvhBuilder;
+class WideEncodePass;
 // `lbvh`: a builder whose pipelines to reuse for the GPU builders (one is
 // made, and its 13 pipelines created, for this call when null).
 BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh = nullptr);
 
-// Re-encodes a built BVH in `layout` (nothing to do for bvh2): the binary
-// BVH, read back from the device for a GPU builder, collapsed on the host
-// by encode_wide_bvh and uploaded in place of `built.gpu`.
-void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLayout layout);
+// Re-encodes a built BVH in `layout` (nothing to do for bvh2), in place of
+// `built.gpu`: a CPU builder's on the host (encode_wide_bvh, then upload); a
+// GPU builder's on the device (WideEncodePass; `pass` to reuse, else one is
+// made), or, where the GPU encoder refuses the tree, read back and encoded
+// on the host.
+void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLayout layout,
+                   WideEncodePass* pass = nullptr);
+
+// Bytes of the layout on the device as BvhMetrics counts them: nodes (64,
+// 52 or 80 bytes each) and one 4-byte reference per triangle.
+uint64_t layout_bytes(const GpuBvh& bvh);
 // The wide BVH of a binary one (layout bvh4 or bvh8), `built` unchanged.
 WideBvh wide_bvh_of(Context& context, const Scene& scene, const BuiltBvh& built, BvhLayout layout);
 

@@ -105,6 +105,31 @@ TEST(ReferenceCompare, Categories) {
   EXPECT_NE(c.summary().find("wrong_prim=1"), std::string::npos) << c.summary();
 }
 
+// A graze decided by float rounding far from the origin is ambiguous, not a
+// false hit: the bench's closeup ray 780315 on procedural:spheres:500000
+// (1024², lbvh) passes 3.3e-5 (barycentric) outside a 0.3-wide facet 222
+// units away on the sphere's silhouette, where the float watertight test
+// (rounding of v - o ~ 1e-5 units) says it clips the facet. The same miss
+// by 1e-3 near the origin stays a false hit.
+TEST(ReferenceCompare, EdgeToleranceGrowsWithDistanceOverTriangleSize) {
+  const std::vector<vec3> facet = {{19.4808064f, 28.5520191f, 27.8166847f},
+                                   {19.5101318f, 28.3715763f, 27.5461922f},
+                                   {19.3677483f, 28.5520191f, 27.6051693f}};
+  const Ray far{{50.0026588f, 97.7301483f, 239.67865f, 0.0f}, {-0.137188017f, -0.311347842f, -0.952939451f, INFINITY}};
+  ASSERT_EQ(trace_reference(facet, far).prim, gpu::HIT_NONE);
+  HitComparison graze;
+  compare_hit(facet, far, {222.589355f, 0, 0.690446854f, 0.30948478f}, RefHit{}, graze);
+  EXPECT_EQ(graze.edge_ambiguous, 1u) << graze.summary();
+  // A unit triangle at the origin, a ray 1e-3 outside its hypotenuse from 1
+  // unit away: rounding there is ~1e-7, so claiming a hit is a false hit.
+  const std::vector<vec3> unit = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const Ray near{{0.5005f, 0.5005f, 1.0f, 0.0f}, {0, 0, -1, INFINITY}};
+  ASSERT_EQ(trace_reference(unit, near).prim, gpu::HIT_NONE);
+  HitComparison wrong;
+  compare_hit(unit, near, {1.0f, 0, 0.5005f, 0.5005f}, RefHit{}, wrong);
+  EXPECT_EQ(wrong.false_hit, 1u) << wrong.summary();
+}
+
 // --- The BVH-accelerated reference equals brute force, ray by ray ----------------------
 void expect_same_hits(const std::vector<vec3>& p, const std::vector<Ray>& rays, const std::string& what) {
   const std::vector<RefHit> brute = trace_reference_all(p, rays);

@@ -120,6 +120,17 @@ TEST(ReferenceCompare, EdgeToleranceGrowsWithDistanceOverTriangleSize) {
   HitComparison graze;
   compare_hit(facet, far, {222.589355f, 0, 0.690446854f, 0.30948478f}, RefHit{}, graze);
   EXPECT_EQ(graze.edge_ambiguous, 1u) << graze.summary();
+  // A 2e-5-wide facet of MetalRoughSpheres 0.01 from the origin (bench
+  // primary ray 233640 at 512²): missed by 2.0e-5, hit by the float test.
+  const std::vector<vec3> tiny = {{0.00114955904f, -0.000698051474f, 4.39762559e-20f},
+                                  {0.00114811712f, -0.00071870425f, 4.85620936e-20f},
+                                  {0.0011589356f, -0.000718017574f, 4.84096274e-20f}};
+  const Ray close{{0.00277612312f, 0.00567289582f, 0.0102242976f, 0.0f},
+                  {-0.141576901f, -0.557262778f, -0.891460657f, INFINITY}};
+  ASSERT_EQ(trace_reference(tiny, close).prim, gpu::HIT_NONE);
+  HitComparison small;
+  compare_hit(tiny, close, {0.0114691518f, 0, 0.608166516f, 0.391832441f}, RefHit{}, small);
+  EXPECT_EQ(small.edge_ambiguous, 1u) << small.summary();
   // A unit triangle at the origin, a ray 1e-3 outside its hypotenuse from 1
   // unit away: rounding there is ~1e-7, so claiming a hit is a false hit.
   const std::vector<vec3> unit = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};

@@ -89,10 +89,12 @@ std::vector<RefHit> trace_reference_all(std::span<const glm::vec3> positions,
 //   both miss, or the same primitive: agree (max_t_ulp: |t - t_ref| in float
 //     ulps of t_ref).
 //   ours misses, ref hits: false_miss if the reference passes more than
-//     kEdge (barycentric) inside its triangle, else edge_ambiguous.
+//     the edge tolerance (barycentric; edge_tolerance below: at least kEdge,
+//     more for a triangle small against its distance from the origin)
+//     inside its triangle, else edge_ambiguous.
 //   ours hits, ref misses: edge_ambiguous if our triangle, solved in double,
-//     is within kEdge of its edges at (within tolerance) our t and range,
-//     else false_hit.
+//     is within the edge tolerance of its edges at (within tolerance) our t
+//     and range, else false_hit.
 //   different primitives: ties if |t - t_ref| <= tolerance and our triangle,
 //     solved in double, contains the hit up to kNear (barycentric) at our t;
 //     a wrong_prim if not (our t with another triangle's id); otherwise
@@ -113,9 +115,32 @@ double ulp_float(double t) {
 
 double t_tolerance(double t_ref) { return 1e-5 * std::fabs(t_ref) + 4 * ulp_float(t_ref); }
 
-bool plausible(const RefRay& r, const RefSolution& own, double t) {
+// How close to an edge (barycentric) a float test's answer is decided by
+// rounding, for this ray and triangle: the float watertight test first
+// translates the vertices to the ray origin, rounding each coordinate by up
+// to half an ulp of |v - o|, and decides the edges in coordinates of that
+// size; moving a vertex by d moves the barycentrics by up to d over the
+// triangle's smallest height. Four float units of roundoff of the largest
+// |v - o| coordinate over that height, and never below kEdge. Worked
+// example: a 0.3-wide sphere facet (height 0.13) 212 units from the origin
+// gives 4 x 2^-24 x 212 / 0.13 = 3.9e-4, where the float test was measured
+// deciding a graze 3.3e-5 outside the edge (bench closeup rays on
+// procedural:spheres:500000).
+double edge_tolerance(const Ray& ray, const glm::vec3* v) {
+  const glm::dvec3 o(glm::vec3(ray.origin_tmin)), a(v[0]), b(v[1]), c(v[2]);
+  double reach = 0;
+  for (const glm::dvec3& p : {a, b, c})
+    reach = std::max({reach, std::fabs(p.x - o.x), std::fabs(p.y - o.y), std::fabs(p.z - o.z)});
+  const double twice_area = glm::length(glm::cross(b - a, c - a));
+  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+  const double height = longest > 0 ? twice_area / longest : 0.0;
+  if (!(height > 0) || !std::isfinite(reach)) return kEdge;
+  return std::max(kEdge, 4.0 * 0x1p-24 * reach / height);
+}
+
+bool plausible(const RefRay& r, const RefSolution& own, double t, double edge) {
   const double tol = t_tolerance(own.t);
-  return r.valid && !own.degenerate && own.min_bary() >= -kEdge && std::fabs(own.t - t) <= tol &&
+  return r.valid && !own.degenerate && own.min_bary() >= -edge && std::fabs(own.t - t) <= tol &&
          own.t >= r.tmin - tol && own.t <= r.tmax + tol;
 }
 
@@ -141,7 +166,7 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
   } else if (origin_on_surface && ours.prim != ref.prim) {
     out.edge_ambiguous++;  // decided by the rounding of the origin, not by the traversal
   } else if (!ours_hit) {
-    (ref.margin > kEdge ? out.false_miss : out.edge_ambiguous)++;
+    (ref.margin > edge_tolerance(ray, &positions[3 * size_t(ref.prim)]) ? out.false_miss : out.edge_ambiguous)++;
   } else if (ours.prim >= positions.size() / 3 || !std::isfinite(ours.t)) {
     (ref_hit ? out.wrong_prim : out.false_hit)++;
   } else if (ours.prim == ref.prim) {
@@ -151,7 +176,8 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
   } else {
     const RefRay r = prepare_ref_ray(ray);
     const RefSolution own = solve_ref_triangle(r, &positions[3 * size_t(ours.prim)]);
-    const bool ok = plausible(r, own, ours.t);
+    const double own_edge = edge_tolerance(ray, &positions[3 * size_t(ours.prim)]);
+    const bool ok = plausible(r, own, ours.t, own_edge);
     if (!ref_hit) {
       (ok ? out.edge_ambiguous : out.false_hit)++;
     } else if (std::fabs(double(ours.t) - ref.t) <= t_tolerance(ref.t) + origin_t_tolerance(ray)) {
@@ -161,7 +187,8 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
                           std::fabs(own.t - double(ours.t)) <= t_tolerance(own.t) + origin_t_tolerance(ray);
       (on_own ? out.ties : out.wrong_prim)++;
     } else {
-      const bool graze = ours.t > ref.t ? ref.margin <= kEdge : own.min_bary() <= kEdge;
+      const bool graze = ours.t > ref.t ? ref.margin <= edge_tolerance(ray, &positions[3 * size_t(ref.prim)])
+                                        : own.min_bary() <= own_edge;
       (ok && graze ? out.edge_ambiguous : out.wrong_prim)++;
     }
   }
@@ -176,13 +203,14 @@ void compare_occlusion(std::span<const glm::vec3> positions, const Ray& ray, con
   } else if (ref_hit && ref.t <= double(ray.origin_tmin.w) + origin_t_tolerance(ray)) {
     out.edge_ambiguous++;  // the occluder is the surface the origin lies on
   } else if (!ours_hit) {
-    (ref.margin > kEdge ? out.false_miss : out.edge_ambiguous)++;
+    (ref.margin > edge_tolerance(ray, &positions[3 * size_t(ref.prim)]) ? out.false_miss : out.edge_ambiguous)++;
   } else if (ours.prim >= positions.size() / 3) {  // unknown primitive (or out of range)
     out.false_hit++;
   } else {
     const RefRay r = prepare_ref_ray(ray);
     const RefSolution own = solve_ref_triangle(r, &positions[3 * size_t(ours.prim)]);
-    (plausible(r, own, ours.t) ? out.edge_ambiguous : out.false_hit)++;
+    (plausible(r, own, ours.t, edge_tolerance(ray, &positions[3 * size_t(ours.prim)])) ? out.edge_ambiguous
+                                                                                        : out.false_hit)++;
   }
 }
 

@@ -24,6 +24,27 @@ struct TraversalResult {
   bool stack_overflow;
 };
 
+// A miss with zero counters, the start of every traversal.
+TraversalResult empty_traversal_result() {
+  TraversalResult r;
+  r.hit = Hit(1.0 / 0.0, HIT_NONE, 0.0, 0.0);
+  r.nodes_visited = 0u;
+  r.tris_tested = 0u;
+  r.leaf_slot = 0u;
+  r.hit_depth = 0u;
+  r.stack_overflow = false;
+  return r;
+}
+
+// Whether a ray can hit anything: a scene with nodes, a finite origin,
+// direction and tmin, a tmax that is not NaN, a nonzero direction.
+bool traceable(Ray ray, uint node_count) {
+  vec3 origin = ray.origin_tmin.xyz, dir = ray.dir_tmax.xyz;
+  float tmin = ray.origin_tmin.w;
+  return node_count != 0u && all_finite(origin) && all_finite(dir) && !isnan(tmin) && !isinf(tmin) &&
+         !isnan(ray.dir_tmax.w) && dir != vec3(0.0);
+}
+
 void test_leaf(WatertightRay wr, uint first, uint count, float tmin, bool any_hit, uint alpha_seed, inout Hit best,
                inout uint best_slot, inout uint tris_tested) {
   for (uint i = first; i < first + count; ++i) {

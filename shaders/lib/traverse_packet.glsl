@@ -24,21 +24,13 @@
 #include "traverse_leaf.glsl"
 
 TraversalResult traverse_packet(Ray ray, uint node_count, bool any_hit, bool lane_active) {
-  TraversalResult result;
-  result.hit = Hit(1.0 / 0.0, HIT_NONE, 0.0, 0.0);
-  result.nodes_visited = 0u;
-  result.tris_tested = 0u;
-  result.leaf_slot = 0u;
-  result.hit_depth = 0u;
-  result.stack_overflow = false;
+  TraversalResult result = empty_traversal_result();
 
   vec3 origin = ray.origin_tmin.xyz;
   vec3 dir = ray.dir_tmax.xyz;
   float tmin = ray.origin_tmin.w;
-  // NaN/inf rays and empty scenes take no part (they miss).
   const bool has_ray = lane_active;
-  lane_active = lane_active && node_count != 0u && all_finite(origin) && all_finite(dir) && !isnan(tmin) && !isinf(tmin) &&
-           !isnan(ray.dir_tmax.w) && dir != vec3(0.0);
+  lane_active = lane_active && traceable(ray, node_count);  // NaN/inf rays and empty scenes take no part (they miss)
   result.hit.t = lane_active ? ray.dir_tmax.w : 0.0;
   SlabRay sr = make_slab_ray(lane_active ? origin : vec3(0.0), lane_active ? dir : vec3(1.0));
   bool has_parallel = any(sr.parallel);

@@ -42,21 +42,12 @@ uint visit_order(uint mask, uint octant) {
 }
 
 TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed) {
-  TraversalResult result;
-  result.hit = Hit(1.0 / 0.0, HIT_NONE, 0.0, 0.0);
-  result.nodes_visited = 0u;
-  result.tris_tested = 0u;
-  result.leaf_slot = 0u;
-  result.hit_depth = 0u;
-  result.stack_overflow = false;
+  TraversalResult result = empty_traversal_result();
 
   vec3 origin = ray.origin_tmin.xyz;
   vec3 dir = ray.dir_tmax.xyz;
   float tmin = ray.origin_tmin.w;
-  // NaN/inf rays and empty scenes terminate at once as misses.
-  if (node_count == 0u || !all_finite(origin) || !all_finite(dir) || isnan(tmin) || isinf(tmin) || isnan(ray.dir_tmax.w) ||
-      dir == vec3(0.0))
-    return result;
+  if (!traceable(ray, node_count)) return result;  // NaN/inf rays and empty scenes miss at once
   result.hit.t = ray.dir_tmax.w;  // the current upper bound; reset to inf on a miss
   SlabRay sr = make_slab_ray(origin, dir);
   bool has_parallel = any(sr.parallel);

@@ -42,6 +42,19 @@ const uint NODE_WORDS = 6u + 7u * WORDS_PER_ARRAY;
 const float FLT_MIN_NORMAL = 1.17549435e-38;
 const float FLT_MAX_VALUE = 3.40282347e38;
 
+// Appends node's valid children (box, ref, count) at n.
+void append_children(BvhNode node, inout vec3 lo[BVH_WIDTH], inout vec3 hi[BVH_WIDTH], inout uint ref[BVH_WIDTH],
+                     inout uint count[BVH_WIDTH], inout uint n) {
+  for (uint c = 0u; c < 2u; ++c)
+    if (node.child[c].count != 0u || node.child[c].ref != BVH_EMPTY) {
+      lo[n] = node.child[c].lo;
+      hi[n] = node.child[c].hi;
+      ref[n] = node.child[c].ref;
+      count[n] = node.child[c].count;
+      n++;
+    }
+}
+
 float half_area(vec3 lo, vec3 hi) {
   vec3 e = hi - lo;
   return e.x * e.y + e.y * e.z + e.z * e.x;
@@ -88,15 +101,7 @@ void main() {
   vec3 lo[BVH_WIDTH], hi[BVH_WIDTH];
   uint ref[BVH_WIDTH], count[BVH_WIDTH];
   uint n = 0u;
-  BvhNode start = binary_nodes[work.x];
-  for (uint c = 0u; c < 2u; ++c)
-    if (start.child[c].count != 0u || start.child[c].ref != BVH_EMPTY) {
-      lo[n] = start.child[c].lo;
-      hi[n] = start.child[c].hi;
-      ref[n] = start.child[c].ref;
-      count[n] = start.child[c].count;
-      n++;
-    }
+  append_children(binary_nodes[work.x], lo, hi, ref, count, n);
   while (n < BVH_WIDTH) {
     int best = -1;
     float best_area = -1.0;
@@ -114,15 +119,7 @@ void main() {
       count[i] = count[i + 1u];
     }
     n--;
-    BvhNode o = binary_nodes[opened];
-    for (uint c = 0u; c < 2u; ++c)
-      if (o.child[c].count != 0u || o.child[c].ref != BVH_EMPTY) {
-        lo[n] = o.child[c].lo;
-        hi[n] = o.child[c].hi;
-        ref[n] = o.child[c].ref;
-        count[n] = o.child[c].count;
-        n++;
-      }
+    append_children(binary_nodes[opened], lo, hi, ref, count, n);
   }
   uint total = 0u, largest = 0u, internal = 0u, error = 0u;
   for (uint i = 0u; i < n; ++i) {

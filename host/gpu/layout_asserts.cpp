@@ -42,7 +42,7 @@ static_assert(sizeof(AovPixel) == 48 && offsetof(AovPixel, depth) == 16 && offse
               offsetof(AovPixel, albedo) == 32);
 static_assert(sizeof(RenderStats) == 64 && offsetof(RenderStats, stack_overflows) == 40 &&
               offsetof(RenderStats, bounce_lo) == 48);
-static_assert(sizeof(RenderParams) == 224);
+static_assert(sizeof(RenderParams) == 240 && offsetof(RenderParams, nodes_address) == 224);
 static_assert(offsetof(RenderParams, cone_spread) == 144 && offsetof(RenderParams, light_count) == 160);
 static_assert(offsetof(RenderParams, env_scale) == 176 && offsetof(RenderParams, emitters) == 192 &&
               offsetof(RenderParams, environment) == 208);

@@ -8,6 +8,9 @@
 #include "render.spv.h"
 #include "render_wide4.spv.h"
 #include "render_wide8.spv.h"
+#include "render_address.spv.h"
+#include "render_address_wide4.spv.h"
+#include "render_address_wide8.spv.h"
 #include "filter.h"
 #include "sampling.h"
 #include "shading.h"
@@ -106,10 +109,11 @@ uint64_t RenderOutput::tris_tested() const { return uint64_t(stats.tris_hi) << 3
 RenderPass::RenderPass(Context& context) : context_(context) {}
 RenderPass::~RenderPass() = default;
 
-// One pipeline per (features, integrator, depth tracking, layout), made on first use.
-ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout) {
+// One pipeline per (features, integrator, depth tracking, layout, access), made on first use.
+ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout,
+                                      bool addresses) {
   uint64_t key = uint64_t(features) << 8 | uint64_t(integrator) << 1 | (track_depth ? 1u : 0u) |
-                 uint64_t(layout) << 40;
+                 uint64_t(layout) << 40 | uint64_t(addresses ? 1 : 0) << 44;
   std::unique_ptr<ComputePipeline>& p = pipelines_[key];
   if (!p) {
     std::vector<VkDescriptorType> types(gpu::RENDER_BINDINGS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
@@ -119,9 +123,13 @@ ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bo
     SpecializationConstant constants[] = {{gpu::RENDER_SPEC_TRACK_DEPTH, track_depth ? 1u : 0u},
                                           {gpu::RENDER_SPEC_FEATURES, features},
                                           {gpu::RENDER_SPEC_INTEGRATOR, integrator}};
-    const std::span<const uint32_t> spirv = layout == BvhLayout::Bvh8   ? std::span<const uint32_t>(render_wide8_spv)
-                                            : layout == BvhLayout::Bvh4 ? std::span<const uint32_t>(render_wide4_spv)
-                                                                        : std::span<const uint32_t>(render_spv);
+    const std::span<const uint32_t> spirv =
+        addresses ? (layout == BvhLayout::Bvh8   ? std::span<const uint32_t>(render_address_wide8_spv)
+                     : layout == BvhLayout::Bvh4 ? std::span<const uint32_t>(render_address_wide4_spv)
+                                                 : std::span<const uint32_t>(render_address_spv))
+                  : (layout == BvhLayout::Bvh8   ? std::span<const uint32_t>(render_wide8_spv)
+                     : layout == BvhLayout::Bvh4 ? std::span<const uint32_t>(render_wide4_spv)
+                                                 : std::span<const uint32_t>(render_spv));
     p = std::make_unique<ComputePipeline>(context_, spirv, std::move(types), sizeof(gpu::RenderPush),
                                           std::span<const SpecializationConstant>(constants));
   }
@@ -145,6 +153,13 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
   RenderBinding b;
   b.features_ = shading.features;
   b.layout_ = bvh.layout;
+  // Device addresses where the device has them (faster on lavapipe, the
+  // same image: docs/traversal.md).
+  b.addresses_ = context_.device_addresses_enabled();
+  if (b.addresses_) {
+    b.nodes_address_ = bvh.nodes.device_address();
+    b.triangles_address_ = bvh.triangles.device_address();
+  }
   b.target_ = &target;
   b.params_ = Buffer(context_, sizeof(gpu::RenderParams), STORAGE_USAGE, MemoryKind::DeviceLocal);
   context_.name_object(uint64_t(b.params_.get()), VK_OBJECT_TYPE_BUFFER, "render params");
@@ -155,7 +170,7 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
                                    &shading.emitters,  &shading.emitter_table, &shading.env_texels,  &shading.env_marginal,
                                    &shading.env_conditional, &target.aov_albedo()};
   CHECK(bindings.size() == gpu::RENDER_BINDINGS);
-  b.set_ = pipeline(b.features_, gpu::INTEGRATOR_DIRECT, false, b.layout_).bind(std::span<const Binding>(bindings));
+  b.set_ = pipeline(b.features_, gpu::INTEGRATOR_DIRECT, false, b.layout_, b.addresses_).bind(std::span<const Binding>(bindings));
   return b;
 }
 
@@ -164,8 +179,12 @@ void RenderPass::record_params(VkCommandBuffer cmd, RenderBinding& binding, cons
   CHECK_MSG(params.width <= binding.target().width() && params.height <= binding.target().height(),
             "render parameters for a larger image than the target");
   CHECK_MSG(!params.write_aov || binding.target().has_aovs(), "AOVs asked of a target without AOV images");
+  gpu::RenderParams with_addresses = params;
+  with_addresses.nodes_address = glm::uvec2(uint32_t(binding.nodes_address_), uint32_t(binding.nodes_address_ >> 32));
+  with_addresses.triangles_address =
+      glm::uvec2(uint32_t(binding.triangles_address_), uint32_t(binding.triangles_address_ >> 32));
   compute_barrier(cmd);  // dispatches reading the old parameters -> the update
-  vkCmdUpdateBuffer(cmd, binding.params_.get(), 0, sizeof params, &params);
+  vkCmdUpdateBuffer(cmd, binding.params_.get(), 0, sizeof with_addresses, &with_addresses);
   compute_barrier(cmd);  // the update -> the dispatches
   binding.view_mode_ = params.view_mode;
   binding.integrator_ = params.integrator;
@@ -175,7 +194,8 @@ void RenderPass::record(VkCommandBuffer cmd, const RenderBinding& binding, const
   // The set was allocated with the layout of the non-tracking variant; the
   // tracking variant's layout is defined identically, hence compatible.
   const ComputePipeline& p =
-      pipeline(binding.features_, binding.integrator_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH, binding.layout_);
+      pipeline(binding.features_, binding.integrator_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH, binding.layout_,
+               binding.addresses_);
   compute_barrier(cmd);  // the previous dispatch's sums
   p.dispatch(cmd, binding.set_, &push, push.tile_pixels, gpu::RENDER_WORKGROUP_SIZE);
 }

@@ -106,6 +106,8 @@ class RenderBinding {
   friend class RenderPass;
   uint32_t features_ = 0;
   BvhLayout layout_ = BvhLayout::Bvh2;
+  bool addresses_ = false;  // the pipeline reads nodes and triangles through device addresses
+  uint64_t nodes_address_ = 0, triangles_address_ = 0;
   uint32_t integrator_ = gpu::INTEGRATOR_DIRECT;  // of the last record_params
   uint32_t view_mode_ = gpu::VIEW_SHADED;  // of the last record_params
   DescriptorSet set_;
@@ -141,9 +143,10 @@ class RenderPass {
                       const gpu::DisplayPush* display = nullptr);
 
  private:
-  ComputePipeline& pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout);
+  ComputePipeline& pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout,
+                            bool addresses);
   Context& context_;
-  std::map<uint64_t, std::unique_ptr<ComputePipeline>> pipelines_;  // key: features, integrator, track_depth, layout
+  std::map<uint64_t, std::unique_ptr<ComputePipeline>> pipelines_;  // key: features, integrator, track_depth, layout, access
   std::unique_ptr<DisplayPass> display_;  // for render(), on first use
 };
 

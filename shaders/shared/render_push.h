@@ -153,6 +153,11 @@ struct RenderParams {
   vec4 env_scale;     // rgb: the environment's radiance multiplier; w unused
   GpuLightDistribution emitters;  // emissive triangles (light_sampling.h)
   GpuEnvironment environment;     // environment.h
+  // The address variants (render_address*.comp) read the BVH's nodes and
+  // triangles through these device addresses (lo, hi), not the bindings;
+  // RenderPass::record_params fills them from the bound BVH.
+  uvec2 nodes_address;
+  uvec2 triangles_address;
 };
 
 // What changes per dispatch (push constants).

@@ -3,5 +3,5 @@
 // device addresses; its features are specialization constants (render_main.glsl).
 #extension GL_GOOGLE_include_directive : require
 #define BVH_WIDTH 4
-#define RENDER_DEVICE_ADDRESSES
+#define BVH_DEVICE_ADDRESSES
 #include "render_main.glsl"

@@ -2,5 +2,5 @@
 // The trace pass over the binary BVH, nodes and triangles read through
 // device addresses (lib/trace_main.glsl).
 #extension GL_GOOGLE_include_directive : require
-#define TRACE_DEVICE_ADDRESSES
+#define BVH_DEVICE_ADDRESSES
 #include "trace_main.glsl"

@@ -3,5 +3,5 @@
 // device addresses (lib/trace_main.glsl).
 #extension GL_GOOGLE_include_directive : require
 #define BVH_WIDTH 8
-#define TRACE_DEVICE_ADDRESSES
+#define BVH_DEVICE_ADDRESSES
 #include "trace_main.glsl"

@@ -25,26 +25,12 @@
 
 layout(local_size_x = RENDER_WORKGROUP_SIZE) in;
 
-#include "wide_node.h"
-#ifdef RENDER_DEVICE_ADDRESSES  // render_address*.comp: nodes and triangles through device addresses
-#extension GL_EXT_buffer_reference : require
-#extension GL_EXT_buffer_reference_uvec2 : require
-#ifdef BVH_WIDTH
-layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer NodeArray { WideNode v[]; };
-#else
-layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer NodeArray { BvhNode v[]; };
-#endif
-layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer TriangleArray { GpuTriangle v[]; };
-#define nodes (NodeArray(params.nodes_address).v)
-#define triangles (TriangleArray(params.triangles_address).v)
-#else
-#ifdef BVH_WIDTH  // render_wide4.comp, render_wide8.comp: a wide layout (traverse_wide.glsl)
-layout(std430, binding = RENDER_BINDING_NODES) readonly buffer Nodes { WideNode nodes[]; };
-#else
-layout(std430, binding = RENDER_BINDING_NODES) readonly buffer Nodes { BvhNode nodes[]; };
-#endif
-layout(std430, binding = RENDER_BINDING_TRIANGLES) readonly buffer Triangles { GpuTriangle triangles[]; };
-#endif
+// render_address*.comp: nodes and triangles through device addresses (in RenderParams).
+#define BVH_NODES_ADDRESS params.nodes_address
+#define BVH_TRIANGLES_ADDRESS params.triangles_address
+#define BVH_NODES_BINDING RENDER_BINDING_NODES
+#define BVH_TRIANGLES_BINDING RENDER_BINDING_TRIANGLES
+#include "bvh_buffers.glsl"
 layout(std430, binding = RENDER_BINDING_MATERIAL_IDS) readonly buffer MaterialIds { uint material_ids[]; };
 layout(std430, binding = RENDER_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
 layout(binding = RENDER_BINDING_ACCUM, rgba32f) uniform image2D accum;

@@ -3,7 +3,7 @@
 // (4 or 8), when defined, selects the wide layout (wide_node.h,
 // traverse_wide.glsl); else the binary one, per ray (traverse.glsl) or with
 // TRACE_PACKETS in subgroup packets (traverse_packet.glsl).
-// TRACE_DEVICE_ADDRESSES reads nodes and triangles through device addresses.
+// BVH_DEVICE_ADDRESSES reads nodes and triangles through device addresses.
 #include "trace_push.h"
 #include "bvh_node.h"
 #include "triangle.h"
@@ -13,27 +13,11 @@
 layout(local_size_x = TRACE_WORKGROUP_SIZE) in;
 
 layout(push_constant, std430) uniform Push { TracePush push; };
-#ifdef TRACE_DEVICE_ADDRESSES
-// Nodes and triangles through device addresses: plain loads, where a
-// descriptor's accesses may be bounds-checked per lane (lavapipe's are).
-#extension GL_EXT_buffer_reference : require
-#extension GL_EXT_buffer_reference_uvec2 : require
-#ifdef BVH_WIDTH
-layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer NodeArray { WideNode v[]; };
-#else
-layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer NodeArray { BvhNode v[]; };
-#endif
-layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer TriangleArray { GpuTriangle v[]; };
-#define nodes (NodeArray(push.nodes_address).v)
-#define triangles (TriangleArray(push.triangles_address).v)
-#else
-#ifdef BVH_WIDTH
-layout(std430, binding = TRACE_BINDING_NODES) readonly buffer Nodes { WideNode nodes[]; };
-#else
-layout(std430, binding = TRACE_BINDING_NODES) readonly buffer Nodes { BvhNode nodes[]; };
-#endif
-layout(std430, binding = TRACE_BINDING_TRIANGLES) readonly buffer Triangles { GpuTriangle triangles[]; };
-#endif
+#define BVH_NODES_ADDRESS push.nodes_address
+#define BVH_TRIANGLES_ADDRESS push.triangles_address
+#define BVH_NODES_BINDING TRACE_BINDING_NODES
+#define BVH_TRIANGLES_BINDING TRACE_BINDING_TRIANGLES
+#include "bvh_buffers.glsl"
 layout(std430, binding = TRACE_BINDING_RAYS) readonly buffer Rays { Ray rays[]; };
 layout(std430, binding = TRACE_BINDING_HITS) writeonly buffer Hits { Hit hits[]; };
 layout(std430, binding = TRACE_BINDING_STATS) buffer Stats { TraceStats stats; };

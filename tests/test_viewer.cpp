@@ -74,6 +74,27 @@ TEST(Viewer, CameraFlagsGiveTheHeadlessRendersCamera) {
   }
 }
 
+// --layout: the viewer traces the wide BVHs (the GPU encoder's, for the
+// LBVH) and shows vkrt render's image of the binary layout, pixel for pixel.
+TEST(Viewer, WideLayoutsShowTheBinaryLayoutsImage) {
+  REQUIRE_DISPLAY();
+  std::string ref = test::temp_path("render-layout.png");
+  auto r = test::run_vkrt("render procedural:terrain:2000 --width 64 --height 40 --spp 4 --quiet -o " + ref);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* layout : {"bvh4", "bvh8"}) {
+    SCOPED_TRACE(layout);
+    std::string shot = test::temp_path(std::string("view-") + layout + ".png");
+    std::string json = test::temp_path(std::string("view-") + layout + ".json");
+    auto v = test::run_vkrt_windowed("view procedural:terrain:2000 --size 64x40 --frames 2 --spp-per-frame 2 --spp 4 "
+                                     "--layout " + std::string(layout) + " --screenshot " + shot + " --json " + json);
+    ASSERT_EQ(v.exit_code, 0) << v.output;
+    expect_same_png(shot, ref);
+    nlohmann::json j = read_json(json);
+    EXPECT_EQ(j["layout"], layout);
+    EXPECT_LT(j["bvh_nodes"].get<uint32_t>(), 1999u * 6 / 10) << "a wide BVH has far fewer nodes than the binary 1999";
+  }
+}
+
 // The frame-time budget decides how many samples each frame renders (and
 // the first frame is a preview); once the target is reached the result is
 // the same as above. A textured scene with normals.

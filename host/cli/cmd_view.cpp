@@ -43,6 +43,7 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
   o.height = o.settings.height;
   if (auto size = args.value("--size")) parse_size(*size, o.width, o.height);
   o.builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
+  o.layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
   std::string spf = args.value_or("--spp-per-frame", "auto");
   o.spp_per_frame = spf == "auto" ? 0 : args.uint_or("--spp-per-frame", 0, 1, 1024);
   o.target_frame_ms = args.float_or("--frame-ms", 33.0f, 1.0f, 10000.0f);

@@ -22,6 +22,8 @@ Command view_command() {
                std::to_string(d.width) + "x" + std::to_string(d.height)},
               {"--builder", "B", "BVH builder (switch live in the overlay): " + spaced_list(all_builder_names()),
                builder_name(DEFAULT_BUILDER)},
+              {"--layout", "L", "node layout: " + spaced_list(all_layout_names()) + " (the same image)",
+               layout_name(DEFAULT_LAYOUT)},
               {"--spp-per-frame", "N|auto", "samples of every pixel per still frame (1 to 1024), or as the budget allows",
                "auto"},
               {"--frame-ms", "MS", "frame-time budget of auto and of the moving preview, milliseconds, 1 to 10000",

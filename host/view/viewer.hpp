@@ -25,6 +25,7 @@ struct ViewerOptions {
   std::string scene;                  // "" = the built-in scene
   uint32_t width = 1280, height = 720;  // the window's initial size; the render follows the window
   BuilderKind builder = DEFAULT_BUILDER;
+  BvhLayout layout = DEFAULT_LAYOUT;  // every BVH the viewer builds is traced in it
   RenderSettings settings;            // spp = the accumulation target; width/height unused
   ToneMap tone;
   uint32_t spp_per_frame = 0;         // 0: as many as the frame-time budget allows

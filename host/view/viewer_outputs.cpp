@@ -130,6 +130,8 @@ void Viewer::write_json() const {
       {"triangles", scene_.scene->triangle_count()},
       {"device", context_.info().name},
       {"builder", builder_name(scene_.builder)},
+      {"layout", layout_name(scene_.bvh.gpu.layout)},
+      {"bvh_nodes", scene_.bvh.gpu.node_count},
       {"window", {options_.width, options_.height}},
       {"present_mode", present_mode_name(swapchain_.present_mode())},
       {"target_frame_ms", options_.target_frame_ms},

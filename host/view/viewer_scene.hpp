@@ -46,7 +46,7 @@ PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind buil
 // Uploads or builds on the device: the main thread. `current`: the scene
 // shown now, whose shading data a rebuild of the same scene reuses.
 ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prepared, const ViewerScene& current,
-                         const RenderSettings& settings, uint64_t generation);
+                         const RenderSettings& settings, uint64_t generation, BvhLayout layout = DEFAULT_LAYOUT);
 
 // One background job at a time: a load or a build.
 class SceneJob {

@@ -13,7 +13,8 @@ namespace vkrt::view {
 
 void Viewer::install_scene(PreparedScene prepared) {
   bool new_scene = !scene_.scene || prepared.scene != scene_.scene;
-  ViewerScene next = finish_scene(context_, lbvh_, std::move(prepared), scene_, options_.settings, ++generation_);
+  ViewerScene next = finish_scene(context_, lbvh_, std::move(prepared), scene_, options_.settings, ++generation_,
+                                  options_.layout);
   VK_CHECK(vkDeviceWaitIdle(context_.device()));  // frames in flight read the old buffers
   full_binding_.reset();
   preview_binding_.reset();

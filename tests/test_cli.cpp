@@ -219,6 +219,14 @@ TEST(Cli, BenchJsonHasEveryFieldAndNoFalseMisses) {
     EXPECT_EQ(rec.value("false_hit", 1u), 0u) << builder << ": " << rec["per_rays"].dump();
     EXPECT_EQ(rec.value("wrong_prim", 1u), 0u) << builder << ": " << rec["per_rays"].dump();
     EXPECT_GT(rec["mrays"].value("primary", 0.0), 0.0) << builder;
+    // Every layout of every builder is traced, each with a real render frame
+    // (the default access is the render pass's own), all six ray sets.
+    EXPECT_TRUE(rec["layout"] == "bvh2" || rec["layout"] == "bvh4" || rec["layout"] == "bvh8") << rec.dump();
+    ASSERT_TRUE(rec.contains("render_frame")) << builder << " " << rec["layout"];
+    EXPECT_EQ(rec["render_frame"]["rays"].get<uint64_t>() >= 48u * 32u, true) << rec["render_frame"].dump();
+    EXPECT_GT(rec["render_frame"]["mrays"].get<double>(), 0.0);
+    EXPECT_EQ(rec["mrays"].size(), 6u) << rec["mrays"].dump();
+    if (rec["layout"] != "bvh2") EXPECT_GT(rec["encode_ms"].get<double>(), 0.0) << rec.dump();
     if (builder == "sah-sweep") EXPECT_DOUBLE_EQ(rec["sah_ratio"].get<double>(), 1.0);
   }
   for (BuilderKind kind : all_builders()) EXPECT_TRUE(builders.count(builder_name(kind))) << builder_name(kind);

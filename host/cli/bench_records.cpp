@@ -138,6 +138,8 @@ void print_record(const json& r) {
   std::string more;
   for (const char* set : {"closeup", "ao", "random"})
     if (r["mrays"].contains(set)) more += std::string(more.empty() ? "" : ", ") + set + " " + set_mrays(set);
+  if (r.contains("render_frame"))
+    more += std::string(more.empty() ? "" : ", ") + "a render frame " + fmt(r["render_frame"]["mrays"]);
   if (!more.empty()) std::printf("  %-20s Mrays/s: %s\n", "", more.c_str());
   if (r.contains("trace_skipped")) std::printf("  %-20s trace skipped: %s\n", "", r["trace_skipped"].get<std::string>().c_str());
   std::fflush(stdout);

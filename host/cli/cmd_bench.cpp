@@ -21,7 +21,10 @@
 #include "cli/common.hpp"
 #include "io/output_path.hpp"
 #include "gpu/trace_pass.hpp"
+#include "gpu/render_pass.hpp"
 #include "gpu/wide_encode_pass.hpp"
+#include "render/camera_setup.hpp"
+#include "render/render_settings.hpp"
 #include "render/bench_rays.hpp"
 #include "util/split_list.hpp"
 
@@ -39,6 +42,7 @@ struct Options {
   std::vector<BvhLayout> layouts;
   std::vector<std::string> accesses;  // parsed with the context (parse_access)
   std::vector<TraceKernel> kernels;
+  bool render_frame = true;
   uint32_t reps = 5, width = 1024, height = 1024;
 };
 
@@ -66,6 +70,7 @@ Options parse_options(const Args& args) {
   for (const std::string& k : split_list(args.value_or("--kernels", "ray"))) o.kernels.push_back(parse_kernel(k));
   if (o.kernels.empty()) throw Error("--kernels needs at least one of ray, packet");
   o.reps = args.uint_or("--reps", 5, 1, 1000);
+  o.render_frame = !args.flag("--no-render-frame");
   parse_bench_size(args.value_or("--size", "1024"), o.width, o.height);
   return o;
 }
@@ -145,13 +150,35 @@ void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuBvh& bv
   }
 }
 
+// A real frame of `vkrt render` over the same BVH: the render's defaults
+// (direct lighting with shadows, the scene's camera or the framed one) at
+// the bench's size, 1 sample per pixel, after a warm-up frame (pipelines);
+// every ray the shader traced (camera, shadow, AO) over the frame's GPU time.
+struct RenderFrame {
+  RenderPass& pass;
+  const GpuShading& shading;
+  RenderSettings settings;
+  const Scene& scene;
+};
+
+void add_render_frame(json& r, RenderFrame& frame, const GpuBvh& bvh) {
+  const gpu::RenderParams params =
+      make_render_params(scene_camera(frame.scene, frame.settings.width, frame.settings.height), frame.settings,
+                         frame.scene.bounds(), bvh.node_count, frame.shading.lighting);
+  frame.pass.render(bvh, frame.shading, params);  // warm-up
+  const RenderOutput out = frame.pass.render(bvh, frame.shading, params);
+  if (out.stats.stack_overflows) throw Error("render frame: rays overflowed the traversal stack");
+  r["render_frame"] = {{"spp", frame.settings.spp}, {"rays", out.rays()}, {"gpu_ms", out.gpu_ms},
+                       {"mrays", out.gpu_ms > 0 ? double(out.rays()) / (out.gpu_ms * 1e3) : 0.0}};
+}
+
 // One record per layout, access and kernel: the builder's build figures (and
 // its binary tree's SAH cost) in each; bytes, nodes and depth of the layout;
 // for a wide layout the encoder (a GPU builder's: the GPU encoder, its
 // timestamps in encode_gpu_ms; a CPU builder's: the host) and encode_ms,
 // the wall time to encode it from the binary BVH.
-std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodePass& wide_pass, const Scene& scene,
-                                BuilderKind kind,
+std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodePass& wide_pass,
+                                std::optional<RenderFrame>& frame, const Scene& scene, BuilderKind kind,
                                 const std::vector<BvhLayout>& layouts, const std::vector<TraceAccess>& accesses,
                                 const std::vector<TraceKernel>& kernels,
                                 const std::vector<RaySet>& sets, uint32_t reps, double sweep_cost,
@@ -216,7 +243,11 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
           ar["access"] = access_name(access);
           ar["kernel"] = kernel_name(kernel);
           try {
-            trace_sets(ar, tracer, scene, wide_gpu ? *wide_gpu : m.last->gpu, access, kernel, sets, reps, second);
+            const GpuBvh& traced = wide_gpu ? *wide_gpu : m.last->gpu;
+            trace_sets(ar, tracer, scene, traced, access, kernel, sets, reps, second);
+            // The render pass reads as `auto` would: its frame goes with that record.
+            if (frame && kernel == TraceKernel::PerRay && access == default_access(context))
+              add_render_frame(ar, *frame, traced);
           } catch (const Error& e) {
             ar["trace_skipped"] = e.what();
           }
@@ -252,6 +283,8 @@ Command bench_command() {
                spaced_list(all_layout_names()) + " (a record per layout)", all_layout_names()},
               {"--access", "LIST", "how the trace kernel reads nodes and triangles: auto, bindings, addresses "
                "(a record per entry; auto = addresses where the device has them)", "auto"},
+              {"--no-render-frame", "", "leave out the frame of vkrt render (1 spp at --size, direct lighting) "
+               "traced over each builder's BVH in each layout", ""},
               {"--kernels", "LIST", "traversal kernels: ray (one path per ray), packet (subgroup packets, bvh2 "
                "only); a record per entry", "ray"},
               {"--reps", "R", "timed repetitions of each build and trace (medians), 1 to 1000", "5"},
@@ -275,6 +308,7 @@ int run_bench(int argc, char** argv) {
   Context context(copts);
   TracePass tracer(context);
   WideEncodePass wide_pass(context);
+  RenderPass render_pass(context);
   std::vector<TraceAccess> accesses;
   for (const std::string& a : o.accesses) accesses.push_back(parse_access(a, context));
   std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
@@ -289,6 +323,16 @@ int run_bench(int argc, char** argv) {
     say("making %ux%u camera rays, their shadow, diffuse and AO rays, close-up and random rays, and the "
         "double-precision reference hits", o.width, o.height);
     const BenchRays rays = make_bench_rays(scene, o.width, o.height);
+    std::optional<GpuShading> shading;
+    std::optional<RenderFrame> frame;
+    if (o.render_frame) {
+      RenderSettings s;
+      s.width = o.width;
+      s.height = o.height;
+      s.spp = 1;
+      shading.emplace(upload_shading(context, scene, s));
+      frame.emplace(RenderFrame{render_pass, *shading, s, scene});
+    }
     const std::vector<RaySet> sets = ray_sets(rays, o);
     const std::vector<std::vector<Hit>> second = o.embree ? second_reference(scene, sets) : decltype(second){};
     const double sweep_cost =
@@ -304,7 +348,7 @@ int run_bench(int argc, char** argv) {
       say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets in %zu layout%s", i + 1,
           o.builders.size(), builder_name(kind).c_str(), o.reps, sets.size(), o.layouts.size(),
           o.layouts.size() == 1 ? "" : "s");
-      for (json& r : bench_builder(context, tracer, wide_pass, scene, kind, o.layouts, accesses, o.kernels, sets, o.reps,
+      for (json& r : bench_builder(context, tracer, wide_pass, frame, scene, kind, o.layouts, accesses, o.kernels, sets, o.reps,
                                    sweep_cost, second)) {
         records.push_back(std::move(r));
         print_record(records.back());

@@ -49,5 +49,16 @@ TEST(Faults, AFenceTimeoutIsOneLineAndExitCode4) {
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(out).parent_path())) << "the folder it made stays";
 }
 
+// A timed-out device ends the whole command (exit 4): a bench does not
+// record the step as skipped and go on submitting work behind it.
+TEST(Faults, ABenchWhoseDeviceTimesOutExits4) {
+  test::RunResult r = test::run_vkrt_with_env(
+      "VKRT_FENCE_TIMEOUT_S=0.00001", "bench " + test::source_dir() + "/scenes/cornell_box.gltf --builders "
+                                      "sah-sweep,median-object --rays primary,shadow --layouts bvh2,bvh8 --reps 1 "
+                                      "--size 512 --no-render-frame");
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("did not finish within VKRT_FENCE_TIMEOUT_S"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace vkrt

@@ -131,6 +131,17 @@ TEST(ReferenceCompare, EdgeToleranceGrowsWithDistanceOverTriangleSize) {
   HitComparison small;
   compare_hit(tiny, close, {0.0114691518f, 0, 0.608166516f, 0.391832441f}, RefHit{}, small);
   EXPECT_EQ(small.edge_ambiguous, 1u) << small.summary();
+  // A sliver (1 x 1e-4) 10 units away, missed by the GPU 1e-3 inside its
+  // short edge: the rounding there is ~1e-6 over the sliver's long height,
+  // so it is a false miss, not a graze (the sliver's small height matters
+  // only for the barycentrics of its long edges).
+  const std::vector<vec3> sliver = {{0, 0, 10}, {1, 0, 10}, {1, 1e-4f, 10}};
+  const Ray inside{{0.999f, 0.5e-4f, 0.0f, 0.0f}, {0, 0, 1, INFINITY}};
+  const RefHit sliver_hit = trace_reference(sliver, inside);
+  ASSERT_EQ(sliver_hit.prim, 0u);
+  HitComparison missed;
+  compare_hit(sliver, inside, {INFINITY, gpu::HIT_NONE, 0, 0}, sliver_hit, missed);
+  EXPECT_EQ(missed.false_miss, 1u) << missed.summary();
   // A unit triangle at the origin, a ray 1e-3 outside its hypotenuse from 1
   // unit away: rounding there is ~1e-7, so claiming a hit is a false hit.
   const std::vector<vec3> unit = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};

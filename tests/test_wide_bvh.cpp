@@ -175,6 +175,21 @@ TEST(WideBvh, QuantisedBoxesContainTheExactOnes) {
       }
 }
 
+// Coordinates near 1e20: surface areas overflow float (the encoder compares
+// them in double), and the boxes still contain their triangles.
+TEST(WideBvh, HugeCoordinatesEncode) {
+  std::vector<vec3> p = test::random_triangles(3000, 17);
+  for (vec3& v : p) v *= 1e20f;
+  CpuBuildOptions big_leaves;
+  big_leaves.max_leaf_size = 40;
+  for (CpuBuilder builder : {CpuBuilder::SahSweep, CpuBuilder::MedianSpatial})
+    for (uint32_t width : {4u, 8u}) {
+      SCOPED_TRACE("width " + std::to_string(width));
+      const Bvh binary = build_cpu_bvh(make_build_input(p), builder, big_leaves);
+      EXPECT_EQ(joined(validate_wide_bvh(encode_wide_bvh(binary, p, width), p)), "");
+    }
+}
+
 // The quantised box of a tiny triangle far from its node's origin is tight
 // to a few grid steps, not the node's size.
 TEST(WideBvh, TinyBoxFarFromTheOriginStaysTight) {

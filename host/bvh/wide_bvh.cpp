@@ -78,6 +78,13 @@ uint32_t quantise_upper(float origin, float scale, float exact) {
   return qi;
 }
 
+// Half the surface area in double: a float one overflows for extents above
+// about 1.8e19, where every candidate would tie at infinity.
+double area(const Bounds& b) {
+  const glm::dvec3 e = glm::dvec3(b.hi) - glm::dvec3(b.lo);
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
 Bounds triangle_box(std::span<const glm::vec3> positions, uint32_t prim) {
   Bounds b;
   for (int k = 0; k < 3; ++k) b.grow(positions[3 * size_t(prim) + k]);
@@ -165,11 +172,11 @@ class Encoder {
     open(item, items);
     while (items.size() < width_) {
       int best = -1;
-      float best_area = -1.0f;
+      double best_area = -1.0;
       for (size_t i = 0; i < items.size(); ++i)
-        if (items[i].kind != Item::Kind::Leaf && detail::half_area(items[i].box) > best_area) {
+        if (items[i].kind != Item::Kind::Leaf && area(items[i].box) > best_area) {
           best = int(i);
-          best_area = detail::half_area(items[i].box);
+          best_area = area(items[i].box);
         }
       if (best < 0) break;
       Item opened = std::move(items[size_t(best)]);
@@ -199,14 +206,14 @@ class Encoder {
     while (items.size() > width_ || !offsets_fit(items)) {
       const bool need_leaf = items.size() <= width_;
       size_t a = 0, b = 0;
-      float best = INFINITY;
+      double best = -1.0;
       for (size_t i = 0; i < items.size(); ++i)
         for (size_t j = i + 1; j < items.size(); ++j) {
           if (need_leaf && items[i].kind != Item::Kind::Leaf && items[j].kind != Item::Kind::Leaf) continue;
           Bounds u = items[i].box;
           u.grow(items[j].box);
-          if (detail::half_area(u) < best) {
-            best = detail::half_area(u);
+          if (best < 0.0 || area(u) < best) {
+            best = area(u);
             a = i;
             b = j;
           }
@@ -444,14 +451,14 @@ double wide_sah_cost(const WideBvh& bvh) {
     WideChild c = wide_child(bvh, 0, s);
     if (c.kind != WideChild::Kind::Empty) root.grow(c.box);
   }
-  const double root_area = detail::half_area(root);
+  const double root_area = area(root);
   if (!(root_area > 0)) return 0.0;
   double cost = SAH_TRAVERSAL_COST;  // the root is always visited
   for (uint32_t n = 0; n < bvh.node_count; ++n)
     for (uint32_t s = 0; s < bvh.width; ++s) {
       WideChild c = wide_child(bvh, n, s);
-      if (c.kind == WideChild::Kind::Internal) cost += SAH_TRAVERSAL_COST * detail::half_area(c.box) / root_area;
-      if (c.kind == WideChild::Kind::Leaf) cost += SAH_INTERSECTION_COST * c.count * detail::half_area(c.box) / root_area;
+      if (c.kind == WideChild::Kind::Internal) cost += SAH_TRAVERSAL_COST * area(c.box) / root_area;
+      if (c.kind == WideChild::Kind::Leaf) cost += SAH_INTERSECTION_COST * c.count * area(c.box) / root_area;
     }
   return cost;
 }

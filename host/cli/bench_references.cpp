@@ -5,6 +5,7 @@
 
 #include "bvh/lbvh_reference.hpp"
 #include "check.hpp"
+#include "vk/vk_check.hpp"
 #include "cli/common.hpp"
 #include "gpu/driver_as_build.hpp"
 #ifdef VKRT_HAVE_EMBREE
@@ -184,6 +185,8 @@ void bench_driver(std::vector<json>& out, Context& context, const Scene& scene, 
           add_trace(r, scene, set, tr.hits, {tr.gpu_ms}, std::nullopt, std::nullopt);  // once: it is slow
         }
       }
+    } catch (const DeviceFault&) {  // the device, not this reference: the command ends (exit 4 or 6)
+      throw;
     } catch (const Error& e) {
       r["skipped"] = e.what();
     }

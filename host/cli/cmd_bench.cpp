@@ -19,6 +19,7 @@
 #include "cli/build_measure.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "vk/vk_check.hpp"
 #include "io/output_path.hpp"
 #include "gpu/trace_pass.hpp"
 #include "gpu/render_pass.hpp"
@@ -208,6 +209,8 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
           try {
             wide_pass.encode(m.last->gpu, layout_width(layout));
             encoded = wide_pass.encode(m.last->gpu, layout_width(layout));
+          } catch (const DeviceFault&) {  // the device, not this step: the command ends (exit 4 or 6)
+            throw;
           } catch (const Error& e) {
             lr["gpu_encoder_refused"] = e.what();
           }
@@ -231,6 +234,8 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
           lr["depth"] = wide.max_depth;
           wide_gpu = upload_wide_bvh(context, scene.positions, wide);
         }
+      } catch (const DeviceFault&) {  // the device, not this step: the command ends (exit 4 or 6)
+        throw;
       } catch (const Error& e) {
         lr["trace_skipped"] = e.what();
         out.push_back(lr);
@@ -248,12 +253,16 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
             // The render pass reads as `auto` would: its frame goes with that record.
             if (frame && kernel == TraceKernel::PerRay && access == default_access(context))
               add_render_frame(ar, *frame, traced);
+          } catch (const DeviceFault&) {  // the device, not this step: the command ends (exit 4 or 6)
+            throw;
           } catch (const Error& e) {
             ar["trace_skipped"] = e.what();
           }
           out.push_back(ar);
         }
     }
+  } catch (const DeviceFault&) {  // the device, not this step: the command ends (exit 4 or 6)
+    throw;
   } catch (const Error& e) {  // e.g. a GPU buffer limit: record it and go on
     if (is_gpu_builder(kind)) {
       r["skipped"] = e.what();

@@ -86,7 +86,11 @@ int run(const Entry& entry, const std::string& command, int argc, char** argv) {
     if (e.kind == vkrt::DeviceFault::Kind::OutOfMemory) return 6;
     // A timed-out device may still be running: leave at once, without the
     // destructors of static objects.
-    if (vkrt::device_work_abandoned()) std::_Exit(4);
+    if (vkrt::device_work_abandoned()) {
+      std::cout.flush();
+      std::fflush(nullptr);
+      std::_Exit(4);
+    }
     return 4;
   } catch (const std::exception& e) {
     std::cerr << "vkrt " << command << ": error: " << e.what() << "\n";

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "check.hpp"
+#include "vk/vk_check.hpp"
 #include "gpu/lbvh_builder.hpp"
 #include "gpu/wide_encode_pass.hpp"
 
@@ -111,6 +112,8 @@ void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLay
       built.encoder = "gpu";
       built.encode_ms = r.host_ms;
       return;
+    } catch (const DeviceFault&) {  // the device, not this step: the command ends (exit 4 or 6)
+      throw;
     } catch (const Error&) {
       // a tree the GPU encoder does not take (leaves to cut or group): on the host
     }

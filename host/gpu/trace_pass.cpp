@@ -54,6 +54,8 @@ TracePass::~TracePass() = default;
 ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access, TraceKernel kernel) {
   if (kernel == TraceKernel::Packet) {
     if (layout != BvhLayout::Bvh2) throw Error("the packet kernel traces the bvh2 layout only, not " + layout_name(layout));
+    if (!context_.info().subgroup_vote)
+      throw Error("the packet kernel needs subgroup vote operations, which " + context_.info().name + " lacks");
     std::unique_ptr<ComputePipeline>& p = packet_pipelines_[size_t(access)];
     if (!p)
       p = std::make_unique<ComputePipeline>(context_, access == TraceAccess::Addresses

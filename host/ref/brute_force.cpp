@@ -116,26 +116,40 @@ double ulp_float(double t) {
 double t_tolerance(double t_ref) { return 1e-5 * std::fabs(t_ref) + 4 * ulp_float(t_ref); }
 
 // How close to an edge (barycentric) a float test's answer is decided by
-// rounding, for this ray and triangle: the float watertight test first
+// rounding, for this ray, triangle and edge: the float watertight test first
 // translates the vertices to the ray origin, rounding each coordinate by up
 // to half an ulp of |v - o|, and decides the edges in coordinates of that
-// size; moving a vertex by d moves the barycentrics by up to d over the
-// triangle's smallest height. Four float units of roundoff of the largest
-// |v - o| coordinate over that height, and never below kEdge. Worked
-// example: a 0.3-wide sphere facet (height 0.13) 212 units from the origin
-// gives 4 x 2^-24 x 212 / 0.13 = 3.9e-4, where the float test was measured
-// deciding a graze 3.3e-5 outside the edge (bench closeup rays on
-// procedural:spheres:500000).
-double edge_tolerance(const Ray& ray, const glm::vec3* v) {
-  const glm::dvec3 o(glm::vec3(ray.origin_tmin)), a(v[0]), b(v[1]), c(v[2]);
+// size; moving a vertex by d moves barycentric i (vertex i's, whose zero is
+// the edge opposite vertex i) by up to d over the height from vertex i onto
+// that edge. Four float units of roundoff of the largest |v - o| coordinate
+// over that height, and never below kEdge. Worked example: a 0.3-wide
+// sphere facet (height 0.18 onto the edge in question) 212 units from the
+// origin gives 4 x 2^-24 x 212 / 0.18 = 2.8e-4, where the float test was
+// measured deciding a graze 3.3e-5 outside that edge (bench closeup rays on
+// procedural:spheres:500000). A sliver's long edges get the sliver's small
+// height only for its own barycentric, not for the other two.
+double edge_tolerance(const Ray& ray, const glm::vec3* v, int vertex) {
+  const glm::dvec3 o(glm::vec3(ray.origin_tmin)), p[3] = {glm::dvec3(v[0]), glm::dvec3(v[1]), glm::dvec3(v[2])};
   double reach = 0;
-  for (const glm::dvec3& p : {a, b, c})
-    reach = std::max({reach, std::fabs(p.x - o.x), std::fabs(p.y - o.y), std::fabs(p.z - o.z)});
-  const double twice_area = glm::length(glm::cross(b - a, c - a));
-  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
-  const double height = longest > 0 ? twice_area / longest : 0.0;
+  for (const glm::dvec3& q : p)
+    reach = std::max({reach, std::fabs(q.x - o.x), std::fabs(q.y - o.y), std::fabs(q.z - o.z)});
+  const double twice_area = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+  const double opposite = glm::length(p[(vertex + 2) % 3] - p[(vertex + 1) % 3]);
+  const double height = opposite > 0 ? twice_area / opposite : 0.0;
   if (!(height > 0) || !std::isfinite(reach)) return kEdge;
   return std::max(kEdge, 4.0 * 0x1p-24 * reach / height);
+}
+
+// The vertex whose barycentric is the smallest (the edge the hit is nearest).
+int nearest_edge(double b0, double b1, double b2) { return b0 <= b1 && b0 <= b2 ? 0 : (b1 <= b2 ? 1 : 2); }
+
+// The tolerance at the reference hit's nearest edge (RefHit: u = b1, v = b2).
+double ref_edge_tolerance(const Ray& ray, std::span<const glm::vec3> positions, const RefHit& ref) {
+  return edge_tolerance(ray, &positions[3 * size_t(ref.prim)], nearest_edge(1.0 - ref.u - ref.v, ref.u, ref.v));
+}
+
+double own_edge_tolerance(const Ray& ray, const glm::vec3* v, const RefSolution& own) {
+  return edge_tolerance(ray, v, nearest_edge(own.b0, own.b1, own.b2));
 }
 
 bool plausible(const RefRay& r, const RefSolution& own, double t, double edge) {
@@ -166,7 +180,7 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
   } else if (origin_on_surface && ours.prim != ref.prim) {
     out.edge_ambiguous++;  // decided by the rounding of the origin, not by the traversal
   } else if (!ours_hit) {
-    (ref.margin > edge_tolerance(ray, &positions[3 * size_t(ref.prim)]) ? out.false_miss : out.edge_ambiguous)++;
+    (ref.margin > ref_edge_tolerance(ray, positions, ref) ? out.false_miss : out.edge_ambiguous)++;
   } else if (ours.prim >= positions.size() / 3 || !std::isfinite(ours.t)) {
     (ref_hit ? out.wrong_prim : out.false_hit)++;
   } else if (ours.prim == ref.prim) {
@@ -176,7 +190,7 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
   } else {
     const RefRay r = prepare_ref_ray(ray);
     const RefSolution own = solve_ref_triangle(r, &positions[3 * size_t(ours.prim)]);
-    const double own_edge = edge_tolerance(ray, &positions[3 * size_t(ours.prim)]);
+    const double own_edge = own_edge_tolerance(ray, &positions[3 * size_t(ours.prim)], own);
     const bool ok = plausible(r, own, ours.t, own_edge);
     if (!ref_hit) {
       (ok ? out.edge_ambiguous : out.false_hit)++;
@@ -187,7 +201,7 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
                           std::fabs(own.t - double(ours.t)) <= t_tolerance(own.t) + origin_t_tolerance(ray);
       (on_own ? out.ties : out.wrong_prim)++;
     } else {
-      const bool graze = ours.t > ref.t ? ref.margin <= edge_tolerance(ray, &positions[3 * size_t(ref.prim)])
+      const bool graze = ours.t > ref.t ? ref.margin <= ref_edge_tolerance(ray, positions, ref)
                                         : own.min_bary() <= own_edge;
       (ok && graze ? out.edge_ambiguous : out.wrong_prim)++;
     }
@@ -203,14 +217,14 @@ void compare_occlusion(std::span<const glm::vec3> positions, const Ray& ray, con
   } else if (ref_hit && ref.t <= double(ray.origin_tmin.w) + origin_t_tolerance(ray)) {
     out.edge_ambiguous++;  // the occluder is the surface the origin lies on
   } else if (!ours_hit) {
-    (ref.margin > edge_tolerance(ray, &positions[3 * size_t(ref.prim)]) ? out.false_miss : out.edge_ambiguous)++;
+    (ref.margin > ref_edge_tolerance(ray, positions, ref) ? out.false_miss : out.edge_ambiguous)++;
   } else if (ours.prim >= positions.size() / 3) {  // unknown primitive (or out of range)
     out.false_hit++;
   } else {
     const RefRay r = prepare_ref_ray(ray);
     const RefSolution own = solve_ref_triangle(r, &positions[3 * size_t(ours.prim)]);
-    (plausible(r, own, ours.t, edge_tolerance(ray, &positions[3 * size_t(ours.prim)])) ? out.edge_ambiguous
-                                                                                        : out.false_hit)++;
+    (plausible(r, own, ours.t, own_edge_tolerance(ray, &positions[3 * size_t(ours.prim)], own)) ? out.edge_ambiguous
+                                                                                                : out.false_hit)++;
   }
 }
 

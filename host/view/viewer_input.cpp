@@ -48,6 +48,8 @@ void Viewer::run_script_actions() {
     const ViewAction& a = script[next_action_++];
     try {
       apply_action(a);
+    } catch (const DeviceFault&) {
+      throw;
     } catch (const Error& e) {
       throw Error(options_.script + ":" + std::to_string(a.line) + ": " + a.name + ": " + e.what());
     }

@@ -57,6 +57,8 @@ void Viewer::key_screenshot() {
   for (int i = 2; std::filesystem::exists(name); ++i) name = stem + "-" + std::to_string(i) + ".png";
   try {
     write_screenshot(name);
+  } catch (const DeviceFault&) {
+    throw;
   } catch (const Error& e) {
     message_ = std::string("error: ") + e.what();
     std::fprintf(stderr, "vkrt view: error: %s\n", e.what());

@@ -1,5 +1,7 @@
 #include "view/viewer_scene.hpp"
 
+#include "vk/vk_check.hpp"
+
 #include <chrono>
 
 #include "scene/load_scene.hpp"
@@ -74,6 +76,8 @@ std::optional<PreparedScene> SceneJob::take(std::string& error) {
   if (!future_.valid() || future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
   try {
     return future_.get();
+  } catch (const DeviceFault&) {  // the device, not the scene: the viewer ends (exit 4 or 6)
+    throw;
   } catch (const std::exception& e) {
     error = e.what();
     return std::nullopt;

@@ -86,6 +86,8 @@ void Viewer::poll_jobs() {
                          {"scene", scene_.scene->source}, {"ms", ms}});
       if (kind != "builder") say_scene_notes();
       window_.set_title("vkrt view - " + scene_stem(scene_.scene->source));
+    } catch (const DeviceFault&) {  // the device, not the scene: the viewer ends (exit 4 or 6)
+      throw;
     } catch (const std::exception& e) {
       error = e.what();
     }

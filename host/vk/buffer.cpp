@@ -41,7 +41,8 @@ Buffer::Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, M
   if (result != VK_SUCCESS) {
     release();
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-      throw Error("out of memory allocating a buffer of " + std::to_string(bytes) + " bytes");
+      throw DeviceFault(DeviceFault::Kind::OutOfMemory,
+                        "out of memory allocating a buffer of " + std::to_string(bytes) + " bytes");
     VK_CHECK(result);
   }
   VkResult bound = vkBindBufferMemory(device_, buffer_, memory_, 0);

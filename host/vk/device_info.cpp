@@ -92,6 +92,7 @@ DeviceInfo describe_device(VkPhysicalDevice device, uint32_t index) {
   bool compute = subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT;
   info.subgroup_basic = compute && (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BASIC_BIT);
   info.subgroup_arithmetic = compute && (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);
+  info.subgroup_vote = compute && (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_VOTE_BIT);
   info.subgroup_ballot = compute && (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT);
   info.subgroup_shuffle = compute && (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_SHUFFLE_BIT);
   info.denorm_flush_to_zero_f32 = floats.shaderDenormFlushToZeroFloat32;

@@ -24,7 +24,7 @@ struct DeviceInfo {
   float timestamp_period_ns = 0;
   uint32_t subgroup_size = 0;
   bool subgroup_basic = false, subgroup_arithmetic = false, subgroup_ballot = false,
-       subgroup_shuffle = false;
+       subgroup_shuffle = false, subgroup_vote = false;
   bool shader_int64 = false;
   bool ray_query = false;                 // VK_KHR_ray_query, acceleration structures, deferred host ops
   bool denorm_flush_to_zero_f32 = false;

@@ -41,8 +41,8 @@ Image2D::Image2D(Context& context, uint32_t width, uint32_t height, VkFormat for
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VkResult result = vkCreateImage(device_, &info, nullptr, &image_);
   if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-    throw Error("out of memory creating the " + std::to_string(width) + "x" + std::to_string(height) + " image '" +
-                name + "'");
+    throw DeviceFault(DeviceFault::Kind::OutOfMemory, "out of memory creating the " + std::to_string(width) + "x" +
+                                                          std::to_string(height) + " image '" + name + "'");
   VK_CHECK(result);
 
   VkMemoryRequirements req{};

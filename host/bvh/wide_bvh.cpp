@@ -78,8 +78,8 @@ uint32_t quantise_upper(float origin, float scale, float exact) {
   return qi;
 }
 
-// Half the surface area in double: a float one overflows for extents above
-// about 1.8e19, where every candidate would tie at infinity.
+// Half the surface area in double, for the grouping and the cost: a float
+// one overflows for extents above about 1.8e19.
 double area(const Bounds& b) {
   const glm::dvec3 e = glm::dvec3(b.hi) - glm::dvec3(b.lo);
   return e.x * e.y + e.y * e.z + e.z * e.x;
@@ -171,12 +171,14 @@ class Encoder {
     std::vector<Item> items;
     open(item, items);
     while (items.size() < width_) {
+      // Float areas, as the GPU encoder computes them, so that both open the
+      // same children (an overflowed area ties at infinity: the first wins).
       int best = -1;
-      double best_area = -1.0;
+      float best_area = -1.0f;
       for (size_t i = 0; i < items.size(); ++i)
-        if (items[i].kind != Item::Kind::Leaf && area(items[i].box) > best_area) {
+        if (items[i].kind != Item::Kind::Leaf && detail::half_area(items[i].box) > best_area) {
           best = int(i);
-          best_area = area(items[i].box);
+          best_area = detail::half_area(items[i].box);
         }
       if (best < 0) break;
       Item opened = std::move(items[size_t(best)]);

@@ -9,7 +9,9 @@
 
 #include "bvh/lbvh_reference.hpp"
 #include "bvh/metrics.hpp"
+#include "gpu/build_bvh.hpp"
 #include "gpu/lbvh_builder.hpp"
+#include "vk/compute_pipeline.hpp"
 #include "test_support.hpp"
 #include "trace_helpers.hpp"
 
@@ -226,6 +228,28 @@ TEST(LbvhKarras, ExampleKeysOnTheGpu) {
   std::vector<DescriptorSet> sets;
   ctx.submit_and_wait([&](VkCommandBuffer cmd) { pass.record(cmd, key_buffer, nodes, parents, 8, 30, sets); });
   EXPECT_EQ(preorder(read<BvhNode>(nodes, 7)), KARRAS_PREORDER);
+}
+
+}  // namespace
+}  // namespace vkrt
+
+namespace vkrt {
+namespace {
+
+// Issue 13, item 5: the LBVH builder (its 13 pipelines) and the GPU wide
+// encoder are made once per Context; later builds and encodes make none.
+TEST(LbvhBuilderReuse, BuildsAfterTheFirstCreateNoPipelines) {
+  Scene scene;
+  scene.positions = test::random_triangles(2000, 11);
+  scene.material_ids.assign(2000, 0);
+  BuiltBvh first = build_bvh(test::context(), scene, BuilderKind::Lbvh30);
+  encode_layout(test::context(), scene, first, BvhLayout::Bvh8);
+  const uint64_t before = ComputePipeline::created();
+  for (int i = 0; i < 3; ++i) {
+    BuiltBvh again = build_bvh(test::context(), scene, BuilderKind::Lbvh30);
+    encode_layout(test::context(), scene, again, BvhLayout::Bvh8);
+  }
+  EXPECT_EQ(ComputePipeline::created(), before);
 }
 
 }  // namespace

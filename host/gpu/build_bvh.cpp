@@ -72,8 +72,7 @@ BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhB
   if (is_gpu_builder(kind)) {
     Buffer input = upload_lbvh_input(context, scene.positions);
     LbvhTiming timing;
-    std::optional<LbvhBuilder> own;
-    if (!lbvh) lbvh = &own.emplace(context);
+    if (!lbvh) lbvh = &context.per_context<LbvhBuilder>();
     LbvhBuffers buffers = lbvh->build(input, scene.triangle_count(), kind == BuilderKind::Lbvh30 ? 30 : 63, &timing);
     out.gpu = std::move(buffers.bvh);
     out.host_ms = timing.host_ms;
@@ -103,8 +102,7 @@ void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLay
   if (layout == BvhLayout::Bvh2) return;
   auto start = std::chrono::steady_clock::now();
   if (!built.host) {  // a GPU builder's: encode on the device
-    std::optional<WideEncodePass> own;
-    if (!pass) pass = &own.emplace(context);
+    if (!pass) pass = &context.per_context<WideEncodePass>();
     try {
       WideEncodeResult r = pass->encode(built.gpu, layout_width(layout));
       built.gpu = std::move(r.gpu);

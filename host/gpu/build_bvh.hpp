@@ -42,14 +42,15 @@ struct BuiltBvh {
 
 class LbvhBuilder;
 class WideEncodePass;
-// `lbvh`: a builder whose pipelines to reuse for the GPU builders (one is
-// made, and its 13 pipelines created, for this call when null).
+// `lbvh`: a builder whose pipelines to reuse for the GPU builders; when
+// null, the Context's own (Context::per_context: its 13 pipelines are made
+// once per Context, not once per call).
 BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh = nullptr);
 
 // Re-encodes a built BVH in `layout` (nothing to do for bvh2), in place of
 // `built.gpu`: a CPU builder's on the host (encode_wide_bvh, then upload); a
-// GPU builder's on the device (WideEncodePass; `pass` to reuse, else one is
-// made), or, where the GPU encoder refuses the tree, read back and encoded
+// GPU builder's on the device (WideEncodePass; `pass`, else the Context's
+// own), or, where the GPU encoder refuses the tree, read back and encoded
 // on the host.
 void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLayout layout,
                    WideEncodePass* pass = nullptr);

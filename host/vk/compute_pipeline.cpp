@@ -1,6 +1,7 @@
 #include "vk/compute_pipeline.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <string>
 #include <utility>
 
@@ -38,10 +39,17 @@ ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spi
                                  uint32_t push_constant_bytes, std::span<const SpecializationConstant> constants)
     : ComputePipeline(context, spirv, storage_bindings(storage_buffers), push_constant_bytes, constants) {}
 
+namespace {
+std::atomic<uint64_t> pipelines_created{0};
+}  // namespace
+
+uint64_t ComputePipeline::created() { return pipelines_created.load(); }
+
 ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spirv,
                                  std::vector<VkDescriptorType> types, uint32_t push_constant_bytes,
                                  std::span<const SpecializationConstant> constants)
     : context_(context), types_(std::move(types)), push_bytes_(push_constant_bytes) {
+  pipelines_created.fetch_add(1);
   VkDevice device = context.device();
   const uint32_t count = uint32_t(types_.size());
   std::vector<VkDescriptorSetLayoutBinding> bindings(count);

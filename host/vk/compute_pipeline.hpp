@@ -50,6 +50,9 @@ class DescriptorSet {
 
 class ComputePipeline {
  public:
+  // Pipelines created so far in this process (tests: a pass reused, not remade).
+  static uint64_t created();
+
   ComputePipeline(Context& context, std::span<const uint32_t> spirv, uint32_t storage_buffers,
                   uint32_t push_constant_bytes, std::span<const SpecializationConstant> constants = {});
   // Binding i has type bindings[i]: VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,

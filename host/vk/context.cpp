@@ -166,9 +166,13 @@ void Context::create_device(const ContextOptions& options) {
 }
 
 Context::~Context() {
-  if (device_work_abandoned()) return;  // the device may still be busy: left to the process's exit
+  if (device_work_abandoned()) {  // the device may still be busy: left to the process's exit
+    for (auto& [type, object] : per_context_) new std::shared_ptr<void>(std::move(object));  // never destroyed
+    return;
+  }
   if (device_ != VK_NULL_HANDLE) {
     vkDeviceWaitIdle(device_);
+    per_context_.clear();  // their pipelines go before the device
     vkDestroyCommandPool(device_, command_pool_, nullptr);
     vkDestroyDevice(device_, nullptr);
   }

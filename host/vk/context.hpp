@@ -3,8 +3,10 @@
 // Owns everything it creates (RAII).
 #pragma once
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
+#include <typeindex>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -62,8 +64,20 @@ class Context {
   uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
                        VkMemoryPropertyFlags preferred = 0) const;
 
+  // One T per Context, made on first use as T(*this) and kept until the
+  // Context is destroyed (before its device): the passes whose pipelines
+  // every call would otherwise create again (LbvhBuilder, WideEncodePass).
+  // Main thread only.
+  template <typename T>
+  T& per_context() {
+    std::shared_ptr<void>& slot = per_context_[std::type_index(typeid(T))];
+    if (!slot) slot = std::make_shared<T>(*this);
+    return *static_cast<T*>(slot.get());
+  }
+
  private:
   void create_device(const ContextOptions& options);
+  std::map<std::type_index, std::shared_ptr<void>> per_context_;
   std::unique_ptr<Instance> instance_;
   DeviceInfo info_;
   VkDevice device_ = VK_NULL_HANDLE;

@@ -33,12 +33,7 @@ GpuBvh upload_wide_bvh(Context& context, std::span<const glm::vec3> positions, c
   out.layout = bvh.width == 8 ? BvhLayout::Bvh8 : BvhLayout::Bvh4;
   out.node_count = bvh.node_count;
   out.triangle_count = uint32_t(bvh.prim_ids.size());
-  if (bvh.words.empty()) {  // an empty scene: one zero word, never read (node_count 0)
-    const uint32_t zero[1] = {0};
-    out.nodes = make_storage_buffer(context, std::span<const uint32_t>(zero));
-  } else {
-    out.nodes = make_storage_buffer(context, std::span<const uint32_t>(bvh.words));
-  }
+  out.nodes = make_storage_buffer(context, std::span<const uint32_t>(bvh.words));
   auto triangles = triangles_in_order(positions, bvh.prim_ids);
   out.triangles = make_storage_buffer(context, std::span<const gpu::GpuTriangle>(triangles));
   return out;

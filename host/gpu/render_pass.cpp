@@ -123,14 +123,12 @@ ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bo
     SpecializationConstant constants[] = {{gpu::RENDER_SPEC_TRACK_DEPTH, track_depth ? 1u : 0u},
                                           {gpu::RENDER_SPEC_FEATURES, features},
                                           {gpu::RENDER_SPEC_INTEGRATOR, integrator}};
-    const std::span<const uint32_t> spirv =
-        addresses ? (layout == BvhLayout::Bvh8   ? std::span<const uint32_t>(render_address_wide8_spv)
-                     : layout == BvhLayout::Bvh4 ? std::span<const uint32_t>(render_address_wide4_spv)
-                                                 : std::span<const uint32_t>(render_address_spv))
-                  : (layout == BvhLayout::Bvh8   ? std::span<const uint32_t>(render_wide8_spv)
-                     : layout == BvhLayout::Bvh4 ? std::span<const uint32_t>(render_wide4_spv)
-                                                 : std::span<const uint32_t>(render_spv));
-    p = std::make_unique<ComputePipeline>(context_, spirv, std::move(types), sizeof(gpu::RenderPush),
+    // SPIR-V by [BvhLayout][through addresses].
+    static const std::span<const uint32_t> spirv[3][2] = {{render_spv, render_address_spv},
+                                                          {render_wide4_spv, render_address_wide4_spv},
+                                                          {render_wide8_spv, render_address_wide8_spv}};
+    p = std::make_unique<ComputePipeline>(context_, spirv[size_t(layout)][addresses ? 1 : 0], std::move(types),
+                                          sizeof(gpu::RenderPush),
                                           std::span<const SpecializationConstant>(constants));
   }
   return *p;
@@ -157,8 +155,8 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
   // same image: docs/traversal.md).
   b.addresses_ = context_.device_addresses_enabled();
   if (b.addresses_) {
-    b.nodes_address_ = bvh.nodes.device_address();
-    b.triangles_address_ = bvh.triangles.device_address();
+    b.nodes_address_ = bvh.nodes.address_words();
+    b.triangles_address_ = bvh.triangles.address_words();
   }
   b.target_ = &target;
   b.params_ = Buffer(context_, sizeof(gpu::RenderParams), STORAGE_USAGE, MemoryKind::DeviceLocal);
@@ -180,9 +178,8 @@ void RenderPass::record_params(VkCommandBuffer cmd, RenderBinding& binding, cons
             "render parameters for a larger image than the target");
   CHECK_MSG(!params.write_aov || binding.target().has_aovs(), "AOVs asked of a target without AOV images");
   gpu::RenderParams with_addresses = params;
-  with_addresses.nodes_address = glm::uvec2(uint32_t(binding.nodes_address_), uint32_t(binding.nodes_address_ >> 32));
-  with_addresses.triangles_address =
-      glm::uvec2(uint32_t(binding.triangles_address_), uint32_t(binding.triangles_address_ >> 32));
+  with_addresses.nodes_address = binding.nodes_address_;
+  with_addresses.triangles_address = binding.triangles_address_;
   compute_barrier(cmd);  // dispatches reading the old parameters -> the update
   vkCmdUpdateBuffer(cmd, binding.params_.get(), 0, sizeof with_addresses, &with_addresses);
   compute_barrier(cmd);  // the update -> the dispatches

@@ -107,7 +107,7 @@ class RenderBinding {
   uint32_t features_ = 0;
   BvhLayout layout_ = BvhLayout::Bvh2;
   bool addresses_ = false;  // the pipeline reads nodes and triangles through device addresses
-  uint64_t nodes_address_ = 0, triangles_address_ = 0;
+  glm::uvec2 nodes_address_{0}, triangles_address_{0};
   uint32_t integrator_ = gpu::INTEGRATOR_DIRECT;  // of the last record_params
   uint32_t view_mode_ = gpu::VIEW_SHADED;  // of the last record_params
   DescriptorSet set_;

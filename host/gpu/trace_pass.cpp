@@ -64,15 +64,12 @@ ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access, Trace
                                             5, sizeof(gpu::TracePush));
     return *p;
   }
+  // SPIR-V by [BvhLayout][TraceAccess].
+  static const std::span<const uint32_t> spirv[3][2] = {{trace_spv, trace_address_spv},
+                                                        {trace_wide4_spv, trace_address_wide4_spv},
+                                                        {trace_wide8_spv, trace_address_wide8_spv}};
   std::unique_ptr<ComputePipeline>& p = pipelines_[size_t(layout)][size_t(access)];
-  if (!p) {
-    const bool a = access == TraceAccess::Addresses;
-    const std::span<const uint32_t> spirv =
-        layout == BvhLayout::Bvh8   ? (a ? std::span<const uint32_t>(trace_address_wide8_spv) : std::span<const uint32_t>(trace_wide8_spv))
-        : layout == BvhLayout::Bvh4 ? (a ? std::span<const uint32_t>(trace_address_wide4_spv) : std::span<const uint32_t>(trace_wide4_spv))
-                                    : (a ? std::span<const uint32_t>(trace_address_spv) : std::span<const uint32_t>(trace_spv));
-    p = std::make_unique<ComputePipeline>(context_, spirv, 5, sizeof(gpu::TracePush));
-  }
+  if (!p) p = std::make_unique<ComputePipeline>(context_, spirv[size_t(layout)][size_t(access)], 5, sizeof(gpu::TracePush));
   return *p;
 }
 
@@ -84,14 +81,10 @@ void TracePass::record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& ray
   sets_.clear();
   ComputePipeline& p = pipeline(bvh.layout, access, kernel);
   sets_.push_back(p.bind({&bvh.nodes, &bvh.triangles, &rays, &hits, &stats}));
-  auto address = [](const Buffer& b) {
-    const uint64_t a = b.device_address();
-    return glm::uvec2(uint32_t(a), uint32_t(a >> 32));
-  };
   gpu::TracePush push{ray_count, bvh.node_count, any_hit ? gpu::TRACE_FLAG_ANY_HIT : 0u, 0u, glm::uvec2(0), glm::uvec2(0)};
   if (access == TraceAccess::Addresses) {
-    push.nodes_address = address(bvh.nodes);
-    push.triangles_address = address(bvh.triangles);
+    push.nodes_address = bvh.nodes.address_words();
+    push.triangles_address = bvh.triangles.address_words();
   }
   p.dispatch(cmd, sets_.back(), &push, ray_count, gpu::TRACE_WORKGROUP_SIZE);
 }

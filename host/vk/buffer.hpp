@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
 #include "vk/context.hpp"
@@ -32,6 +33,8 @@ class Buffer {
   VkDeviceSize size() const { return size_; }
   void* mapped() const { return mapped_; }  // HostVisible only
   VkDeviceAddress device_address() const { return address_; }  // SHADER_DEVICE_ADDRESS usage only
+  // The address as shaders take it (GL_EXT_buffer_reference_uvec2): lo, hi.
+  glm::uvec2 address_words() const { return glm::uvec2(uint32_t(address_), uint32_t(address_ >> 32)); }
 
  private:
   void release();

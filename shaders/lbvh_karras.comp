@@ -3,7 +3,9 @@
 // BVHs, Octrees, and k-d Trees", fig. 4): internal node i of n - 1 finds the
 // range of sorted codes it covers and its split, in parallel, and records the
 // parent of each child. Equal codes are told apart by their index:
-// delta(i, j) = key_bits + clz(i ^ j) (HARD_CASES.md).
+// delta(i, j) = key_bits + clz(i ^ j) (HARD_CASES.md, lib/lbvh_keys.glsl).
+// Builder `lbvh-karras`; lbvh_single_pass.comp builds the same tree in one
+// pass with the boxes.
 #extension GL_GOOGLE_include_directive : require
 #include "lbvh.h"
 #include "bvh_node.h"
@@ -17,23 +19,7 @@ layout(push_constant, std430) uniform Push { LbvhPush push; };
 
 #include "common.glsl"
 
-int clz32(uint x) { return 31 - findMSB(x); }  // findMSB(0) = -1 -> 32
-
-// The key of sorted position i as (lo, hi); hi = 0 for 30-bit codes.
-uvec2 key_at(int i) {
-  return push.morton_bits == 30u ? uvec2(keys[i], 0u) : uvec2(keys[2 * i], keys[2 * i + 1]);
-}
-
-// Common prefix length of the codes at i (key_i, already loaded) and j;
-// -1 when j is outside [0, n-1]. key_bits: 32 for 30-bit codes, 64 for 63-bit.
-int delta(int i, uvec2 key_i, int j) {
-  if (j < 0 || j >= int(push.count)) return -1;
-  uvec2 x = key_i ^ key_at(j);
-  int key_bits = push.morton_bits == 30u ? 32 : 64;
-  if (x.y != 0u) return clz32(x.y);                          // only with 64-bit keys
-  if (x.x != 0u) return key_bits - 32 + clz32(x.x);
-  return key_bits + clz32(uint(i ^ j));
-}
+#include "lbvh_keys.glsl"
 
 ChildBox child_ref(uint ref, bool leaf) { return ChildBox(vec3(0.0), ref, vec3(0.0), leaf ? 1u : 0u); }
 

@@ -275,10 +275,14 @@ TEST(Cli, BuildStatsJsonHasEveryField) {
     std::string builder = rec["builder"];
     uint32_t triangles = rec["triangles"];
     if (builder == "sah-sweep") EXPECT_DOUBLE_EQ(rec["sah_ratio"].get<double>(), 1.0);
-    if (builder == "lbvh" || builder == "lbvh63") {
+    const BuilderInfo& info = builder_info(parse_builder(builder));
+    if (info.gpu) {
       EXPECT_EQ(rec["nodes"].get<uint32_t>(), triangles - 1);
       EXPECT_GT(rec["gpu_ms"].get<double>(), 0.0);
-      for (const char* pass : {"bounds", "morton", "karras", "fit_boxes"}) EXPECT_TRUE(rec["passes"].contains(pass)) << pass;
+      std::vector<const char*> passes = {"bounds", "morton"};
+      if (info.hierarchy == LbvhHierarchy::SinglePass) passes.push_back("single_pass");
+      else passes.insert(passes.end(), {"karras", "fit_boxes"});
+      for (const char* pass : passes) EXPECT_TRUE(rec["passes"].contains(pass)) << builder << ": " << pass;
     }
     EXPECT_GE(rec["sah_ratio"].get<double>(), builder == "sah-sweep" ? 1.0 : 0.5);
   }

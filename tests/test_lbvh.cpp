@@ -1,6 +1,7 @@
 // The GPU LBVH builder, pass by pass, bit for bit against its CPU reference
 // (host/bvh/lbvh_reference.cpp), which is itself checked against the golden
 // values of ../shared/HARD_CASES.md first.
+#include <algorithm>
 #include <cstring>
 #include <numeric>
 #include <random>
@@ -50,6 +51,30 @@ TEST(LbvhReference, KarrasExampleTopology) {
   EXPECT_EQ(preorder(lbvh::karras_topology(KARRAS_KEYS, 32).nodes), KARRAS_PREORDER);
 }
 
+// The agglomerative walk (Apetrei 2014) builds Karras's tree with Karras's
+// numbering: on the paper's example, on random codes with many duplicates
+// (the index tie-break), and on all-equal codes.
+TEST(LbvhReference, AgglomerativeWalkEqualsKarras) {
+  EXPECT_EQ(preorder(lbvh::agglomerative_topology(KARRAS_KEYS, 32).nodes), KARRAS_PREORDER);
+  std::mt19937_64 rng(3);
+  for (uint32_t n : {1u, 2u, 3u, 4u, 5u, 17u, 1000u, 4097u}) {
+    for (uint64_t range : {uint64_t(3), uint64_t(1) << 30, ~uint64_t(0) >> 1}) {
+      std::vector<uint64_t> codes(n);
+      for (auto& c : codes) c = rng() % range;
+      std::sort(codes.begin(), codes.end());
+      for (uint32_t key_bits : {32u, 64u}) {
+        if (key_bits == 32 && range > (uint64_t(1) << 30)) continue;
+        lbvh::Topology karras = lbvh::karras_topology(codes, key_bits);
+        lbvh::Topology walk = lbvh::agglomerative_topology(codes, key_bits);
+        EXPECT_EQ(walk.parents, karras.parents) << n << " codes below " << range;
+        ASSERT_EQ(walk.nodes.size(), karras.nodes.size());
+        EXPECT_EQ(std::memcmp(walk.nodes.data(), karras.nodes.data(), walk.nodes.size() * sizeof(BvhNode)), 0)
+            << n << " codes below " << range;
+      }
+    }
+  }
+}
+
 TEST(LbvhReference, GoldenMortonCodes) {
   EXPECT_EQ(lbvh::interleave(0, 0, 0, 10), 0u);
   EXPECT_EQ(lbvh::interleave(1023, 1023, 1023, 10), 0x3fffffffu);
@@ -92,12 +117,12 @@ void expect_passes_match_reference(const std::vector<vec3>& input, uint32_t bits
   uint32_t n = uint32_t(p.size() / 3);
   SCOPED_TRACE(std::to_string(n) + " triangles, " + std::to_string(bits) + "-bit codes");
   Buffer in = upload_lbvh_input(ctx, p);
-  LbvhBuilder builder(ctx);
+  LbvhBuilder& builder = ctx.per_context<LbvhBuilder>();
 
   lbvh::SceneBounds bounds = lbvh::compute_bounds(p, bits);
   std::vector<uint64_t> codes = lbvh::morton_codes(p, bounds, bits);
   {
-    LbvhBuffers b = builder.build(in, n, bits, nullptr, LbvhStage::Morton);
+    LbvhBuffers b = builder.build(in, n, bits, LbvhHierarchy::SinglePass, nullptr, LbvhStage::Morton);
     if (n > 0) {
       auto gb = read<gpu::LbvhBounds>(b.bounds, 1)[0];
       EXPECT_TRUE(same_bytes(&gb.centroid_lo, &bounds.centroids.lo, 12)) << "centroid bounds";
@@ -111,23 +136,34 @@ void expect_passes_match_reference(const std::vector<vec3>& input, uint32_t bits
   std::iota(prims.begin(), prims.end(), 0u);
   lbvh::sort_pairs(codes, prims);
   {
-    LbvhBuffers b = builder.build(in, n, bits, nullptr, LbvhStage::Sort);
+    LbvhBuffers b = builder.build(in, n, bits, LbvhHierarchy::SinglePass, nullptr, LbvhStage::Sort);
     EXPECT_EQ(read_keys(b.keys, n, bits), codes) << "sorted codes";
     EXPECT_EQ(read<uint32_t>(b.values, n), prims) << "sorted primitives";
   }
   lbvh::Topology topo = lbvh::karras_topology(codes, bits == 30 ? 32 : 64);
-  LbvhBuffers b = builder.build(in, n, bits);
-  EXPECT_EQ(read<uint32_t>(b.parents, topo.parents.size()), topo.parents) << "parents";
   lbvh::fit_boxes(topo, p, prims);
-  auto nodes = read<BvhNode>(b.bvh.nodes, b.bvh.node_count);
-  ASSERT_EQ(nodes.size(), topo.nodes.size());
-  size_t differing = 0;
-  for (size_t i = 0; i < nodes.size(); ++i) differing += !same_bytes(&nodes[i], &topo.nodes[i], sizeof(BvhNode));
-  EXPECT_EQ(differing, 0u) << "nodes (topology and boxes) differing from the reference";
-  Bvh downloaded = download_bvh(ctx, b.bvh);
-  EXPECT_EQ(downloaded.prim_ids, prims);
-  auto problems = validate_bvh(downloaded, make_build_input(p));
-  EXPECT_TRUE(problems.empty()) << problems.front();
+  // Both hierarchies give the reference's nodes and parent links, bit for bit.
+  for (LbvhHierarchy hierarchy : {LbvhHierarchy::SinglePass, LbvhHierarchy::Karras}) {
+    SCOPED_TRACE(hierarchy == LbvhHierarchy::SinglePass ? "single pass" : "Karras + fit boxes");
+    LbvhBuffers b = builder.build(in, n, bits, hierarchy);
+    EXPECT_EQ(read<uint32_t>(b.parents, topo.parents.size()), topo.parents) << "parents";
+    auto nodes = read<BvhNode>(b.bvh.nodes, b.bvh.node_count);
+    ASSERT_EQ(nodes.size(), topo.nodes.size());
+    size_t differing = 0;
+    for (size_t i = 0; i < nodes.size(); ++i) differing += !same_bytes(&nodes[i], &topo.nodes[i], sizeof(BvhNode));
+    EXPECT_EQ(differing, 0u) << "nodes (topology and boxes) differing from the reference";
+    Bvh downloaded = download_bvh(ctx, b.bvh);
+    EXPECT_EQ(downloaded.prim_ids, prims);
+    auto triangles = download<gpu::GpuTriangle>(ctx, b.bvh.triangles, n);
+    size_t misplaced = 0;  // leaf k holds the triangle of sorted primitive k
+    for (uint32_t k = 0; k < n; ++k) {
+      const vec3* v = &p[3 * size_t(prims[k])];
+      misplaced += !(vec3(triangles[k].v0) == v[0] && vec3(triangles[k].v1) == v[1] && vec3(triangles[k].v2) == v[2]);
+    }
+    EXPECT_EQ(misplaced, 0u) << "leaf-ordered triangles";
+    auto problems = validate_bvh(downloaded, make_build_input(p));
+    EXPECT_TRUE(problems.empty()) << problems.front();
+  }
 }
 
 class LbvhPasses : public testing::TestWithParam<uint32_t> {};
@@ -176,7 +212,8 @@ TEST_P(LbvhPasses, GoldenMortonCodesOnTheGpu) {
   std::vector<vec3> p;
   for (vec3 c : {vec3(0, 0, 0), vec3(1, 1, 1), vec3(0, 0, 1), vec3(1, 1, 0)}) p.insert(p.end(), {c, c, c});
   Buffer in = upload_lbvh_input(test::context(), p);
-  LbvhBuffers b = LbvhBuilder(test::context()).build(in, 4, GetParam(), nullptr, LbvhStage::Morton);
+  LbvhBuffers b =
+      LbvhBuilder(test::context()).build(in, 4, GetParam(), LbvhHierarchy::SinglePass, nullptr, LbvhStage::Morton);
   auto keys = read_keys(b.keys, 4, GetParam());
   if (GetParam() == 30) {
     EXPECT_EQ(keys, (std::vector<uint64_t>{0, 0x3fffffff, 0x9249249, 0x36db6db6}));
@@ -186,15 +223,18 @@ TEST_P(LbvhPasses, GoldenMortonCodesOnTheGpu) {
 }
 
 TEST_P(LbvhPasses, DeterministicOverHundredBuilds) {
+  // The single pass's walkers meet in an order the schedule decides; the
+  // nodes may not depend on it. 100 builds, each equal to the Karras build.
   auto p = test::random_triangles(20000, 5);
   Buffer in = upload_lbvh_input(test::context(), p);
   LbvhBuilder builder(test::context());
-  std::vector<BvhNode> first;
+  LbvhBuffers karras = builder.build(in, 20000, GetParam(), LbvhHierarchy::Karras);
+  const std::vector<BvhNode> expected = read<BvhNode>(karras.bvh.nodes, karras.bvh.node_count);
   for (int i = 0; i < 100; ++i) {
-    LbvhBuffers b = builder.build(in, 20000, GetParam());
+    LbvhBuffers b = builder.build(in, 20000, GetParam(), LbvhHierarchy::SinglePass);
     auto nodes = read<BvhNode>(b.bvh.nodes, b.bvh.node_count);
-    if (i == 0) first = nodes;
-    ASSERT_TRUE(same_bytes(nodes.data(), first.data(), nodes.size() * sizeof(BvhNode))) << "build " << i;
+    ASSERT_EQ(nodes.size(), expected.size());
+    ASSERT_TRUE(same_bytes(nodes.data(), expected.data(), nodes.size() * sizeof(BvhNode))) << "build " << i;
   }
 }
 

@@ -148,6 +148,45 @@ Topology karras_topology(std::span<const uint64_t> codes, uint32_t key_bits) {
   return t;
 }
 
+// ---- Agglomerative hierarchy (Apetrei 2014) ---------------------------------
+Topology agglomerative_topology(std::span<const uint64_t> codes, uint32_t key_bits) {
+  int64_t n = int64_t(codes.size());
+  if (n <= 1) return karras_topology(codes, key_bits);
+  Topology t;
+  t.nodes.resize(size_t(n - 1));
+  t.parents.assign(size_t(2 * n - 1), BVH_EMPTY);
+  auto adjacent = [&](int64_t i) { return i < 0 ? -1 : delta(codes, i, i + 1, key_bits); };
+  // far_end[p]: the range end left by the first child to reach split p.
+  std::vector<int64_t> far_end(size_t(n - 1), -1);
+  for (int64_t k = 0; k < n; ++k) {  // the walks in leaf order; any order gives the same tree
+    int64_t l = k, r = k;
+    while (!(l == 0 && r == n - 1)) {
+      bool left_child = l == 0 || (r != n - 1 && adjacent(r) > adjacent(l - 1));
+      int64_t split = left_child ? r : l - 1;
+      int64_t& other = far_end[size_t(split)];
+      if (other < 0) {  // first arrival
+        other = left_child ? l : r;
+        break;
+      }
+      int64_t pl = left_child ? l : other, pr = left_child ? other : r;
+      // Its index: Karras's numbering, r for a left child, l for a right
+      // child or the root (decided from its own neighbours).
+      bool root = pl == 0 && pr == n - 1;
+      bool parent_left = !root && (pl == 0 || (pr != n - 1 && adjacent(pr) > adjacent(pl - 1)));
+      int64_t index = root ? 0 : parent_left ? pr : pl;
+      bool left_leaf = pl == split, right_leaf = pr == split + 1;
+      BvhNode& node = t.nodes[size_t(index)];
+      node.child[0] = {glm::vec3(0.0f), uint32_t(split), glm::vec3(0.0f), left_leaf ? 1u : 0u};
+      node.child[1] = {glm::vec3(0.0f), uint32_t(split + 1), glm::vec3(0.0f), right_leaf ? 1u : 0u};
+      t.parents[left_leaf ? size_t(n - 1 + split) : size_t(split)] = uint32_t(index) << 1;
+      t.parents[right_leaf ? size_t(n + split) : size_t(split + 1)] = (uint32_t(index) << 1) | 1u;
+      l = pl;
+      r = pr;
+    }
+  }
+  return t;
+}
+
 // ---- Bottom-up boxes -------------------------------------------------------
 void fit_boxes(Topology& t, std::span<const glm::vec3> positions, std::span<const uint32_t> sorted_prims) {
   // Children before parents: post-order over an explicit stack.

@@ -53,6 +53,13 @@ struct Topology {
 };
 Topology karras_topology(std::span<const uint64_t> sorted_codes, uint32_t key_bits);
 
+// The same hierarchy by Apetrei's agglomerative walk (2014; the GPU's
+// lbvh_single_pass.comp): from every leaf upwards, each node joins the
+// neighbour split with the longer common prefix, and the second child to
+// reach a split goes on. Nodes numbered as Karras numbers them, so the
+// result equals karras_topology exactly (tested).
+Topology agglomerative_topology(std::span<const uint64_t> sorted_codes, uint32_t key_bits);
+
 // Bottom-up boxes: every child box = union of its triangles' boxes.
 void fit_boxes(Topology& topology, std::span<const glm::vec3> positions, std::span<const uint32_t> sorted_prims);
 

@@ -11,78 +11,84 @@
 namespace vkrt {
 namespace {
 
-struct BuilderName {
-  BuilderKind kind;
-  const char* name;
-};
-
-constexpr BuilderName BUILDER_NAMES[] = {
-    {BuilderKind::Lbvh30, "lbvh"},
-    {BuilderKind::Lbvh63, "lbvh63"},
-    {BuilderKind::SahSweep, "sah-sweep"},
-    {BuilderKind::SahBinned, "sah-binned"},
-    {BuilderKind::MedianObject, "median-object"},
-    {BuilderKind::MedianSpatial, "median-spatial"},
+constexpr BuilderInfo REGISTRY[] = {
+    {BuilderKind::Lbvh30, "lbvh", true, "GPU LBVH, 30-bit Morton codes, hierarchy and boxes in one pass (Apetrei 2014)",
+     30, LbvhHierarchy::SinglePass},
+    {BuilderKind::Lbvh63, "lbvh63", true, "GPU LBVH, 63-bit Morton codes, one pass", 63, LbvhHierarchy::SinglePass},
+    {BuilderKind::LbvhKarras, "lbvh-karras", true,
+     "GPU LBVH, 30-bit codes, Karras 2012 hierarchy then a bottom-up box pass (the same tree as lbvh)", 30,
+     LbvhHierarchy::Karras},
+    {BuilderKind::SahSweep, "sah-sweep", false, "CPU full-sweep SAH (the reference)", 0, {}, CpuBuilder::SahSweep},
+    {BuilderKind::SahBinned, "sah-binned", false, "CPU binned SAH, 2 threads", 0, {}, CpuBuilder::SahBinned},
+    {BuilderKind::MedianObject, "median-object", false, "CPU object median on the longest axis", 0, {},
+     CpuBuilder::MedianObject},
+    {BuilderKind::MedianSpatial, "median-spatial", false, "CPU spatial median on the longest axis", 0, {},
+     CpuBuilder::MedianSpatial},
 };
 
 }  // namespace
 
+std::span<const BuilderInfo> builder_registry() { return REGISTRY; }
+
+const BuilderInfo& builder_info(BuilderKind kind) {
+  for (const BuilderInfo& b : REGISTRY)
+    if (b.kind == kind) return b;
+  CHECK_MSG(false, "a BuilderKind without a registry entry");
+  return REGISTRY[0];
+}
+
 CpuBuilder cpu_builder(BuilderKind kind) {
-  switch (kind) {
-    case BuilderKind::SahSweep: return CpuBuilder::SahSweep;
-    case BuilderKind::SahBinned: return CpuBuilder::SahBinned;
-    case BuilderKind::MedianObject: return CpuBuilder::MedianObject;
-    case BuilderKind::MedianSpatial: return CpuBuilder::MedianSpatial;
-    default: CHECK_MSG(false, "not a CPU builder");
-  }
+  const BuilderInfo& b = builder_info(kind);
+  CHECK_MSG(!b.gpu, "not a CPU builder");
+  return b.cpu;
 }
 
 BuilderKind parse_builder(const std::string& name) {
   if (name == "sah") return BuilderKind::SahSweep;  // the name before sah-binned existed
-  std::string known;
-  for (const auto& b : BUILDER_NAMES) {
+  for (const BuilderInfo& b : REGISTRY)
     if (name == b.name) return b.kind;
-    known += std::string(known.empty() ? "" : ", ") + b.name;
-  }
+  std::string known;
+  for (const BuilderInfo& b : REGISTRY) known += std::string(known.empty() ? "" : ", ") + b.name;
   throw Error("unknown builder '" + name + "' (known: " + known + ")");
 }
 
-std::string builder_name(BuilderKind kind) {
-  for (const auto& b : BUILDER_NAMES)
-    if (b.kind == kind) return b.name;
-  return "?";
-}
+std::string builder_name(BuilderKind kind) { return builder_info(kind).name; }
 
 std::vector<BuilderKind> all_builders() {
   std::vector<BuilderKind> out;
-  for (const auto& b : BUILDER_NAMES) out.push_back(b.kind);
+  for (const BuilderInfo& b : REGISTRY) out.push_back(b.kind);
   return out;
 }
 
 std::string all_builder_names() {
   std::string out;
-  for (const auto& b : BUILDER_NAMES) out += std::string(out.empty() ? "" : ",") + b.name;
+  for (const BuilderInfo& b : REGISTRY) out += std::string(out.empty() ? "" : ",") + b.name;
   return out;
 }
 
-bool is_gpu_builder(BuilderKind kind) { return kind == BuilderKind::Lbvh30 || kind == BuilderKind::Lbvh63; }
+bool is_gpu_builder(BuilderKind kind) { return builder_info(kind).gpu; }
 
-BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh) {
+BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh,
+                   bool keep_refit_topology) {
   BuiltBvh out;
-  if (is_gpu_builder(kind)) {
+  const BuilderInfo& info = builder_info(kind);
+  if (info.gpu) {
     Buffer input = upload_lbvh_input(context, scene.positions);
     LbvhTiming timing;
     if (!lbvh) lbvh = &context.per_context<LbvhBuilder>();
-    LbvhBuffers buffers = lbvh->build(input, scene.triangle_count(), kind == BuilderKind::Lbvh30 ? 30 : 63, &timing);
+    LbvhBuffers buffers = lbvh->build(input, scene.triangle_count(), info.morton_bits, info.hierarchy, &timing);
     out.gpu = std::move(buffers.bvh);
     out.host_ms = timing.host_ms;
     out.gpu_ms = timing.gpu_ms;
     out.passes = std::move(timing.passes);
+    if (keep_refit_topology)
+      out.refit_topology =
+          RefitTopology{std::move(buffers.values), std::move(buffers.parents), std::move(buffers.counters)};
     return out;
   }
   auto start = std::chrono::steady_clock::now();
   BuildInput input = make_build_input(scene.positions);
-  Bvh bvh = build_cpu_bvh(input, cpu_builder(kind));
+  Bvh bvh = build_cpu_bvh(input, info.cpu);
   out.host_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out.gpu = upload_bvh(context, scene.positions, bvh);
   out.host = std::move(bvh);

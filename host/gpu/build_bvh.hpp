@@ -3,25 +3,46 @@
 // reads, so every builder's BVH is traced by the same kernel.
 #pragma once
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "bvh/bvh.hpp"
 #include "gpu/gpu_bvh.hpp"
+#include "gpu/lbvh_hierarchy.hpp"
+#include "gpu/refit_pass.hpp"
 #include "scene/scene.hpp"
 
 namespace vkrt {
 
-enum class BuilderKind { Lbvh30, Lbvh63, SahSweep, SahBinned, MedianObject, MedianSpatial };
+enum class BuilderKind { Lbvh30, Lbvh63, LbvhKarras, SahSweep, SahBinned, MedianObject, MedianSpatial };
 
 inline constexpr BuilderKind DEFAULT_BUILDER = BuilderKind::Lbvh30;
 
-// "lbvh", "lbvh63", "sah-sweep" (alias "sah"), "sah-binned", "median-object",
-// "median-spatial"; throws listing them.
+// The one list of builders (builder_registry()): every command, the bench,
+// the help texts and the tests read it, so a new builder is one entry here
+// plus its implementation. build_bvh() runs an entry: a GPU entry through
+// LbvhBuilder with its options, a CPU entry through build_cpu_bvh.
+struct BuilderInfo {
+  BuilderKind kind;
+  const char* name;      // as --builder takes it
+  bool gpu;              // built on the device (else on the host, then uploaded)
+  const char* summary;   // one line, for docs and listings
+  // Options of a GPU entry (LbvhBuilder::build).
+  uint32_t morton_bits = 0;  // 30 or 63
+  LbvhHierarchy hierarchy = LbvhHierarchy::SinglePass;
+  // Option of a CPU entry (build_cpu_bvh).
+  CpuBuilder cpu = CpuBuilder::SahSweep;
+};
+std::span<const BuilderInfo> builder_registry();
+const BuilderInfo& builder_info(BuilderKind kind);
+
+// A registry name, or "sah" (sah-sweep's name before sah-binned existed);
+// throws listing the names.
 BuilderKind parse_builder(const std::string& name);
 std::string builder_name(BuilderKind kind);
-std::vector<BuilderKind> all_builders();
+std::vector<BuilderKind> all_builders();  // registry order
 std::string all_builder_names();  // comma-separated, in all_builders() order
 bool is_gpu_builder(BuilderKind kind);
 CpuBuilder cpu_builder(BuilderKind kind);  // for a CPU builder (CHECK fails for a GPU one)
@@ -38,14 +59,19 @@ struct BuiltBvh {
   uint32_t wide_depth = 0;
   double encode_ms = 0;
   std::string encoder;  // "host" or "gpu" (wide layouts)
+  // A GPU builder's parent links and leaf order, kept when build_bvh was
+  // asked to (keep_refit_topology), for RefitPass.
+  std::optional<RefitTopology> refit_topology;
 };
 
 class LbvhBuilder;
 class WideEncodePass;
 // `lbvh`: a builder whose pipelines to reuse for the GPU builders; when
-// null, the Context's own (Context::per_context: its 13 pipelines are made
-// once per Context, not once per call).
-BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh = nullptr);
+// null, the Context's own (Context::per_context: its pipelines are made
+// once per Context, not once per call). keep_refit_topology (GPU builders):
+// keep what a refit needs (16 bytes per triangle) in `refit_topology`.
+BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh = nullptr,
+                   bool keep_refit_topology = false);
 
 // Re-encodes a built BVH in `layout` (nothing to do for bvh2), in place of
 // `built.gpu`: a CPU builder's on the host (encode_wide_bvh, then upload); a

@@ -18,11 +18,14 @@ Buffer upload_lbvh_input(Context& context, std::span<const glm::vec3> positions)
 }
 
 LbvhBuilder::LbvhBuilder(Context& context)
-    : context_(context), bounds_(context), morton_(context), sort_(context), karras_(context), fit_(context) {}
+    : context_(context), bounds_(context), morton_(context), sort_(context), karras_(context), fit_(context),
+      single_pass_(context) {}
 
-LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhTiming* timing,
-                               LbvhStage stop_after) {
+LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy,
+                               LbvhTiming* timing, LbvhStage stop_after) {
   CHECK(morton_bits == 30 || morton_bits == 63);
+  CHECK_MSG(stop_after != LbvhStage::Karras || hierarchy == LbvhHierarchy::Karras,
+            "LbvhStage::Karras: only the Karras hierarchy has that stage");
   bool keys64 = morton_bits == 63;
   uint32_t internal = n > 1 ? n - 1 : n;  // node 0 exists for n = 1 (one leaf, one empty child)
   auto storage = [&](uint64_t bytes) { return Buffer(context_, bytes, STORAGE_USAGE, MemoryKind::DeviceLocal); };
@@ -57,6 +60,13 @@ LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_
     sort_.record(cmd, b.keys, b.values, b.sort, n, morton_bits, &timer);
     if (stop_after == LbvhStage::Sort) return;
     compute_barrier(cmd);
+    if (hierarchy == LbvhHierarchy::SinglePass) {
+      single_pass_.record(cmd, b.keys, input, b.values, b.bvh.nodes, b.parents, b.counters, b.bvh.triangles, n,
+                          morton_bits, sets);
+      timer.mark(cmd, "single_pass");
+      compute_barrier(cmd);
+      return;
+    }
     karras_.record(cmd, b.keys, b.bvh.nodes, b.parents, n, morton_bits, sets);
     timer.mark(cmd, "karras");
     if (stop_after == LbvhStage::Karras) return;

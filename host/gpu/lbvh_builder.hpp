@@ -1,6 +1,8 @@
-// The GPU LBVH builder: bounds -> Morton codes -> radix sort -> Karras
-// hierarchy -> bottom-up boxes, recorded into one command buffer with no
-// host round trip. Output in the traversal's node layout (bvh_node.h):
+// The GPU LBVH builder: bounds -> Morton codes -> radix sort -> hierarchy
+// and boxes, recorded into one command buffer with no host round trip. The
+// hierarchy is built either in one bottom-up pass (Apetrei 2014) or by
+// Karras's 2012 parallel pass followed by a bottom-up box pass; both give
+// the same nodes bit for bit. Output in the traversal's node layout (bvh_node.h):
 // n - 1 nodes (one for n = 1), leaves of one triangle each, triangles in
 // Morton order with their primitive ids.
 #pragma once
@@ -9,14 +11,17 @@
 #include <vector>
 
 #include "gpu/gpu_bvh.hpp"
+#include "gpu/lbvh_hierarchy.hpp"
 #include "gpu/lbvh_passes.hpp"
 #include "gpu/radix_sort.hpp"
 #include "vk/gpu_timer.hpp"
 
 namespace vkrt {
 
-// Where to stop (tests compare each stage with its CPU reference).
+// Where to stop (tests compare each stage with its CPU reference). Karras:
+// after the Karras hierarchy, before its boxes (LbvhHierarchy::Karras only).
 enum class LbvhStage { Morton, Sort, Karras, Complete };
+
 
 // Every buffer of a build, so that tests can read each stage's output.
 struct LbvhBuffers {
@@ -25,7 +30,7 @@ struct LbvhBuffers {
   Buffer values;          // primitive ids (sorted with the keys)
   RadixSortScratch sort;
   Buffer parents;         // 2n - 1: internal nodes, then leaves
-  Buffer counters;        // n - 1 arrival counters of the box pass
+  Buffer counters;        // n - 1: arrival counters of the box pass, or the single pass's far ends
   GpuBvh bvh;             // nodes and leaf-ordered triangles
 };
 
@@ -40,8 +45,8 @@ class LbvhBuilder {
   explicit LbvhBuilder(Context& context);
 
   // `input` holds n GpuTriangles in scene order (primitive id in v0.w, no -0).
-  LbvhBuffers build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhTiming* timing = nullptr,
-                    LbvhStage stop_after = LbvhStage::Complete);
+  LbvhBuffers build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy,
+                    LbvhTiming* timing = nullptr, LbvhStage stop_after = LbvhStage::Complete);
 
  private:
   Context& context_;
@@ -50,6 +55,7 @@ class LbvhBuilder {
   RadixSort sort_;
   KarrasPass karras_;
   FitBoxesPass fit_;
+  SinglePassLbvhPass single_pass_;
 };
 
 // Scene-order input triangles for the builder: canonical (-0 -> +0) positions, id in v0.w.

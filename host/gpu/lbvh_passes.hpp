@@ -58,4 +58,19 @@ class FitBoxesPass {
   ComputePipeline pipeline_;
 };
 
+// Hierarchy and boxes in one bottom-up pass (Apetrei 2014): the nodes,
+// parent links and leaf-ordered triangles of KarrasPass + FitBoxesPass, bit
+// for bit, without their binary searches or second walk.
+class SinglePassLbvhPass {
+ public:
+  explicit SinglePassLbvhPass(Context& context);
+  // `far_ends` (one uint per split, n - 1) is set to BVH_EMPTY here.
+  void record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& input_triangles,
+              const Buffer& sorted_prims, const Buffer& nodes, const Buffer& parents, const Buffer& far_ends,
+              const Buffer& leaf_triangles, uint32_t count, uint32_t morton_bits, std::vector<DescriptorSet>& sets);
+
+ private:
+  ComputePipeline pipeline_;
+};
+
 }  // namespace vkrt

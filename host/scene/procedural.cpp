@@ -65,7 +65,10 @@ std::vector<glm::vec3> spheres(uint64_t wanted, uint64_t seed, uint32_t& instanc
 // over [0, 100]^2 in x-y, z = a sum of 8 random sine waves (wavelengths 6 to
 // 60, amplitudes proportional to the wavelength, about +-10 in all), two
 // triangles per quad, row by row.
-std::vector<glm::vec3> terrain(uint64_t wanted, uint64_t seed) {
+// `time` in [0, 1] moves the waves: wave i's phase advances by 2 pi c_i t,
+// c_i from 1 to 3 cycles over the sequence (a separate generator, so time 0
+// is the still terrain).
+std::vector<glm::vec3> terrain(uint64_t wanted, uint64_t seed, float time) {
   const uint64_t g = std::max<uint64_t>(1, uint64_t(std::ceil(std::sqrt(double(wanted) / 2.0))));
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
@@ -74,10 +77,13 @@ std::vector<glm::vec3> terrain(uint64_t wanted, uint64_t seed) {
     float amplitude, phase;
   };
   std::vector<Wave> waves;
+  std::mt19937_64 motion(seed ^ 0x9e3779b97f4a7c15ull);
   for (int i = 0; i < 8; ++i) {
     const float wavelength = 6.0f * std::pow(10.0f, unit(rng)), angle = 2.0f * float(M_PI) * unit(rng);
     waves.push_back({glm::vec2(std::cos(angle), std::sin(angle)) * (2.0f * float(M_PI) / wavelength),
                      0.06f * wavelength, 2.0f * float(M_PI) * unit(rng)});
+    const float cycles = 1.0f + 2.0f * unit(motion);
+    if (time != 0.0f) waves.back().phase += 2.0f * float(M_PI) * cycles * time;
   }
   auto point = [&](uint64_t i, uint64_t j) {
     const glm::vec2 xy(100.0f * float(i) / float(g), 100.0f * float(j) / float(g));
@@ -100,7 +106,7 @@ std::vector<glm::vec3> terrain(uint64_t wanted, uint64_t seed) {
 
 bool is_procedural_spec(const std::string& spec) { return spec.rfind("procedural:", 0) == 0; }
 
-Scene make_procedural_scene(const std::string& spec) {
+Scene make_procedural_scene(const std::string& spec, float time) {
   auto parts = split(spec, ':');
   if (parts.size() < 3 || parts.size() > 4 || (parts[1] != "spheres" && parts[1] != "terrain"))
     throw Error(spec + ": unknown procedural scene (expected procedural:spheres:N[:SEED] or procedural:terrain:N[:SEED])");
@@ -109,10 +115,12 @@ Scene make_procedural_scene(const std::string& spec) {
   if (wanted == 0 || wanted > MAX_TRIANGLES)
     throw Error(spec + ": triangle count must be in [1, " + std::to_string(MAX_TRIANGLES) + "]");
 
+  if (time != 0.0f && parts[1] != "terrain")
+    throw Error(spec + ": only procedural:terrain deforms over time (waves that move)");
   Scene scene;
   scene.source = spec;
   scene.mesh_instances = 1;
-  scene.positions = parts[1] == "spheres" ? spheres(wanted, seed, scene.mesh_instances) : terrain(wanted, seed);
+  scene.positions = parts[1] == "spheres" ? spheres(wanted, seed, scene.mesh_instances) : terrain(wanted, seed, time);
   scene.positions.resize(std::min<uint64_t>(scene.positions.size(), 3 * wanted));  // exactly N triangles
   scene.material_ids.assign(scene.positions.size() / 3, 0);
   scene.materials.push_back(Material{});

@@ -15,7 +15,8 @@ namespace vkrt {
 
 bool is_procedural_spec(const std::string& spec);
 // Throws vkrt::Error naming the spec when it is malformed or asks for more
-// than 2^28 triangles.
-Scene make_procedural_scene(const std::string& spec);
+// than 2^28 triangles. `time` in [0, 1] deforms a terrain (its waves move;
+// the triangles and their order stay): the frames of `bench --refit`.
+Scene make_procedural_scene(const std::string& spec, float time = 0.0f);
 
 }  // namespace vkrt

@@ -94,7 +94,8 @@ void main() {
   int l = k, r = k;       // the range of the node held
   // Its neighbour deltas, delta(l - 1, l) and delta(r, r + 1); one of the
   // two ends moves per level, so only one is computed after the first.
-  int delta_left = adjacent_delta(l - 1), delta_right = adjacent_delta(r);
+  uvec2 key_k = key_at(k);  // delta is symmetric: delta(k - 1, k) = delta(k, k - 1)
+  int delta_left = delta(k, key_k, k - 1), delta_right = delta(k, key_k, k + 1);
   bool leaf = true;
   BvhNode held;           // its children, when it is internal
   while (true) {

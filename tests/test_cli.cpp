@@ -281,6 +281,7 @@ TEST(Cli, BuildStatsJsonHasEveryField) {
       EXPECT_GT(rec["gpu_ms"].get<double>(), 0.0);
       std::vector<const char*> passes = {"bounds", "morton"};
       if (info.hierarchy == LbvhHierarchy::SinglePass) passes.push_back("single_pass");
+      else if (info.hierarchy == LbvhHierarchy::Hploc) passes.push_back("hploc");
       else passes.insert(passes.end(), {"karras", "fit_boxes"});
       for (const char* pass : passes) EXPECT_TRUE(rec["passes"].contains(pass)) << builder << ": " << pass;
     }

@@ -2,10 +2,13 @@
 // terrain and refitted to later frames holds exactly the boxes the CPU
 // reference fits to the moved triangles over the frame-0 topology, is a
 // valid BVH of the moved scene, and traces it exactly, ray by ray.
+#include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <numeric>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bvh/lbvh_reference.hpp"
 #include "bvh/metrics.hpp"
@@ -21,16 +24,12 @@ namespace {
 
 using glm::vec3;
 
-// The CPU reference: frame 0's Morton order and Karras topology, boxes fitted to `moved`.
-std::vector<BvhNode> reference_refit(const std::vector<vec3>& frame0, const std::vector<vec3>& moved) {
-  std::vector<vec3> p = lbvh::canonical_positions(frame0);
-  lbvh::SceneBounds bounds = lbvh::compute_bounds(p, 30);
-  std::vector<uint64_t> codes = lbvh::morton_codes(p, bounds, 30);
-  std::vector<uint32_t> prims(codes.size());
-  std::iota(prims.begin(), prims.end(), 0u);
-  lbvh::sort_pairs(codes, prims);
-  lbvh::Topology topo = lbvh::karras_topology(codes, 32);
-  lbvh::fit_boxes(topo, lbvh::canonical_positions(moved), prims);
+// The CPU reference: the tree's own topology (its nodes and leaf order as
+// built on frame 0), boxes fitted to `moved` by lbvh::fit_boxes.
+std::vector<BvhNode> reference_refit(const Bvh& frame0_tree, const std::vector<vec3>& moved) {
+  lbvh::Topology topo;
+  topo.nodes = frame0_tree.nodes;
+  lbvh::fit_boxes(topo, lbvh::canonical_positions(moved), frame0_tree.prim_ids);
   return topo.nodes;
 }
 
@@ -41,6 +40,7 @@ TEST_P(Refit, MovedTerrainGetsExactBoxesAndTracesExactly) {
   Scene frame0 = make_procedural_scene(spec);
   BuiltBvh built = build_bvh(test::context(), frame0, GetParam(), nullptr, true);
   ASSERT_TRUE(built.refit_topology.has_value());
+  const Bvh frame0_tree = download_bvh(test::context(), built.gpu);
   RefitPass& refit = test::context().per_context<RefitPass>();
   for (float time : {0.5f, 1.0f, 0.0f}) {
     SCOPED_TRACE("time " + std::to_string(time));
@@ -50,7 +50,7 @@ TEST_P(Refit, MovedTerrainGetsExactBoxesAndTracesExactly) {
     Buffer input = upload_lbvh_input(test::context(), moved.positions);
     refit.refit(built.gpu, *built.refit_topology, input);
 
-    std::vector<BvhNode> expected = reference_refit(frame0.positions, moved.positions);
+    std::vector<BvhNode> expected = reference_refit(frame0_tree, moved.positions);
     Bvh downloaded = download_bvh(test::context(), built.gpu);
     ASSERT_EQ(downloaded.nodes.size(), expected.size());
     size_t differing = 0;
@@ -64,7 +64,7 @@ TEST_P(Refit, MovedTerrainGetsExactBoxesAndTracesExactly) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Builders, Refit, testing::Values(BuilderKind::Lbvh30, BuilderKind::LbvhKarras),
+INSTANTIATE_TEST_SUITE_P(Builders, Refit, testing::Values(BuilderKind::Lbvh30, BuilderKind::LbvhKarras, BuilderKind::Hploc),
                          [](const testing::TestParamInfo<BuilderKind>& info) {
                            std::string name = builder_name(info.param);
                            name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
@@ -88,6 +88,56 @@ TEST(ProceduralTerrain, OnlyTheTerrainDeforms) {
   EXPECT_THROW(make_procedural_scene("procedural:spheres:3000", 0.5f), Error);
   Scene still = make_procedural_scene("procedural:terrain:200"), zero = make_procedural_scene("procedural:terrain:200", 0.0f);
   EXPECT_EQ(still.positions, zero.positions);
+}
+
+}  // namespace
+}  // namespace vkrt
+
+namespace vkrt {
+namespace {
+
+// vkrt bench --refit: a record per GPU builder with per-frame figures, and
+// the rule run live: until its first rebuild the ruled tree is the
+// refit-only tree (the same SAH), a rebuild frame has the fresh tree's SAH,
+// and a refit frame stays within the rule's bound of the fresh SAH growth.
+TEST(BenchRefit, RecordsFollowTheRule) {
+  const std::string json_path = test::temp_path("refit.json");
+  test::RunResult r = test::run_vkrt("bench procedural:terrain:5000 --refit --frames 12 --rebuild-at 1.05 "
+                                     "--builders lbvh,sah-binned --json " + json_path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("sah-binned: skipped (refit is for the GPU builders' trees)"), std::string::npos) << r.output;
+  std::ifstream in(json_path);
+  const nlohmann::json records = nlohmann::json::parse(in);
+  ASSERT_EQ(records.size(), 1u);
+  const nlohmann::json& rec = records[0];
+  EXPECT_EQ(rec["mode"], "refit");
+  EXPECT_EQ(rec["builder"], "lbvh");
+  ASSERT_EQ(rec["per_frame"].size(), 12u);
+  EXPECT_GT(rec["refit_ms"].get<double>(), 0.0);
+  EXPECT_GT(rec["rebuild_ms"].get<double>(), 0.0);
+  bool rebuilt = false;
+  uint32_t rebuilds = 0;
+  for (const auto& f : rec["per_frame"]) {
+    SCOPED_TRACE(f.dump());
+    EXPECT_GT(f["refit_sah"].get<double>(), 0.0);
+    if (f["ruled"] == "rebuild") {
+      ++rebuilds;
+      rebuilt = true;
+      EXPECT_EQ(f["ruled_sah"].get<double>(), f["rebuild_sah"].get<double>());
+      EXPECT_EQ(f["ruled_ms"].get<double>(), f["rebuild_ms"].get<double>());
+    } else if (!rebuilt) {
+      EXPECT_EQ(f["ruled_sah"].get<double>(), f["refit_sah"].get<double>());
+    }
+  }
+  EXPECT_EQ(rec["rule"]["rebuilds"].get<uint32_t>(), rebuilds);
+  EXPECT_GT(rebuilds, 0u) << "the terrain moves: a 5% bound is crossed within 12 frames";
+  EXPECT_GT(rec["final_sah_growth"].get<double>(), 1.0);
+}
+
+TEST(BenchRefit, RefusesASceneThatDoesNotMove) {
+  test::RunResult r = test::run_vkrt("bench procedural:spheres:3000 --refit --frames 2");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--refit needs a deforming scene"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "bvh/metrics.hpp"
 #include "cli/bench_records.hpp"
+#include "cli/bench_refit.hpp"
 #include "cli/bench_references.hpp"
 #include "cli/build_measure.hpp"
 #include "cli/commands.hpp"
@@ -300,7 +301,13 @@ Command bench_command() {
               {"--size", "W[xH]", "camera resolution of the ray sets, 1 to 8192 each", "1024"},
               {"--json", "FILE", "also write every record as JSON (docs/formats.md)", "none"},
               {"--slow-references", "", "also trace with the driver's ray query on a CPU device (lavapipe) where "
-               "that takes more than about 20 s (skipped by default, with the reason in the record)", ""}} +
+               "that takes more than about 20 s (skipped by default, with the reason in the record)", ""},
+              {"--refit", "", "instead: refit against rebuild for the GPU builders of --builders on a deforming "
+               "SCENE (procedural:terrain:N, whose waves move): per frame the refit and rebuild times and SAH "
+               "costs, and the rebuild rule run live", ""},
+              {"--frames", "N", "--refit: frames after frame 0, spanning the terrain's motion, 1 to 1000", "60"},
+              {"--rebuild-at", "X", "--refit: the rule rebuilds when the refitted tree's SAH cost exceeds X times "
+               "its cost when built, 1 to 100", "1.2"}} +
               quiet_option() + load_option_group() + device_option_group(),
           ""};
 }
@@ -326,6 +333,14 @@ int run_bench(int argc, char** argv) {
   if (o.embree) std::printf("embree: skipped (not built with Embree)\n");
 #endif
   std::vector<json> records;
+  if (args.flag("--refit")) {
+    const uint32_t frames = args.uint_or("--frames", 60, 1, 1000);
+    const double rebuild_at = args.float_or("--rebuild-at", 1.2f, 1.0f, 100.0f);
+    for (const std::string& spec : args.positional())
+      for (json& r : bench_refit(context, spec, o.builders, frames, rebuild_at)) records.push_back(std::move(r));
+    if (auto path = args.value("--json")) write_text_file(*path, json(records).dump(1) + "\n");
+    return 0;
+  }
   for (const std::string& path : args.positional()) {
     Scene scene = load_scene_logged(path, args);
     Stopwatch watch;

@@ -16,7 +16,7 @@
 
 namespace vkrt {
 
-enum class BuilderKind { Lbvh30, Lbvh63, LbvhKarras, SahSweep, SahBinned, MedianObject, MedianSpatial };
+enum class BuilderKind { Lbvh30, Lbvh63, LbvhKarras, Hploc, SahSweep, SahBinned, MedianObject, MedianSpatial };
 
 inline constexpr BuilderKind DEFAULT_BUILDER = BuilderKind::Lbvh30;
 

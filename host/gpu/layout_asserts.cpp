@@ -73,3 +73,11 @@ static_assert(sizeof(LbvhBounds) == 96);
 static_assert(offsetof(LbvhBounds, centroid_lo) == 64 && offsetof(LbvhBounds, scale) == 80);
 static_assert(sizeof(LbvhPush) == 16);
 }  // namespace vkrt::gpu
+
+#include "hploc.h"
+namespace vkrt::gpu {
+static_assert(sizeof(HplocCluster) == 32 && offsetof(HplocCluster, id) == 12 && offsetof(HplocCluster, hi) == 16);
+static_assert(sizeof(HplocSplit) == 16 && offsetof(HplocSplit, left_clusters) == 4 &&
+              offsetof(HplocSplit, right_clusters) == 8);
+static_assert(HPLOC_GROUP_SIZE == 2 * HPLOC_MERGE_THRESHOLD, "a merge window holds two children's clusters");
+}  // namespace vkrt::gpu

@@ -5,6 +5,7 @@
 
 #include "bvh/lbvh_reference.hpp"
 #include "check.hpp"
+#include "hploc.h"
 
 namespace vkrt {
 
@@ -19,7 +20,7 @@ Buffer upload_lbvh_input(Context& context, std::span<const glm::vec3> positions)
 
 LbvhBuilder::LbvhBuilder(Context& context)
     : context_(context), bounds_(context), morton_(context), sort_(context), karras_(context), fit_(context),
-      single_pass_(context) {}
+      single_pass_(context), hploc_(context) {}
 
 LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy,
                                LbvhTiming* timing, LbvhStage stop_after) {
@@ -40,6 +41,11 @@ LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_
   b.bvh.nodes = storage(uint64_t(internal) * sizeof(BvhNode));
   b.bvh.triangles = storage(uint64_t(n) * sizeof(gpu::GpuTriangle));
   b.bvh.node_count = internal;
+  if (hierarchy == LbvhHierarchy::Hploc && n > 1) {
+    b.hploc_splits = storage(uint64_t(n - 1) * sizeof(gpu::HplocSplit));
+    b.hploc_clusters = storage(uint64_t(n) * sizeof(gpu::HplocCluster));
+    b.hploc_node_counter = storage(4);
+  }
   b.bvh.triangle_count = n;
   if (n == 0) return b;
 
@@ -60,6 +66,18 @@ LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_
     sort_.record(cmd, b.keys, b.values, b.sort, n, morton_bits, &timer);
     if (stop_after == LbvhStage::Sort) return;
     compute_barrier(cmd);
+    if (hierarchy == LbvhHierarchy::Hploc) {
+      if (n == 1) {  // nothing to merge: the single pass writes the one-leaf root
+        single_pass_.record(cmd, b.keys, input, b.values, b.bvh.nodes, b.parents, b.counters, b.bvh.triangles, n,
+                            morton_bits, sets);
+      } else {
+        hploc_.record(cmd, b.keys, input, b.values, b.bvh.nodes, b.parents, b.hploc_splits, b.hploc_clusters,
+                      b.bvh.triangles, b.hploc_node_counter, n, morton_bits, sets);
+      }
+      timer.mark(cmd, "hploc");
+      compute_barrier(cmd);
+      return;
+    }
     if (hierarchy == LbvhHierarchy::SinglePass) {
       single_pass_.record(cmd, b.keys, input, b.values, b.bvh.nodes, b.parents, b.counters, b.bvh.triangles, n,
                           morton_bits, sets);

@@ -32,6 +32,8 @@ struct LbvhBuffers {
   Buffer parents;         // 2n - 1: internal nodes, then leaves
   Buffer counters;        // n - 1: arrival counters of the box pass, or the single pass's far ends
   GpuBvh bvh;             // nodes and leaf-ordered triangles
+  // H-PLOC only: n - 1 HplocSplit, n HplocCluster, and the node counter.
+  Buffer hploc_splits, hploc_clusters, hploc_node_counter;
 };
 
 struct LbvhTiming {
@@ -56,6 +58,7 @@ class LbvhBuilder {
   KarrasPass karras_;
   FitBoxesPass fit_;
   SinglePassLbvhPass single_pass_;
+  HplocPass hploc_;
 };
 
 // Scene-order input triangles for the builder: canonical (-0 -> +0) positions, id in v0.w.

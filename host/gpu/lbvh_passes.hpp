@@ -73,4 +73,20 @@ class SinglePassLbvhPass {
   ComputePipeline pipeline_;
 };
 
+// H-PLOC (shaders/lbvh_hploc.comp): the single pass's walk with PLOC
+// merging of each subtree's clusters in workgroups of HPLOC_GROUP_SIZE.
+class HplocPass {
+ public:
+  explicit HplocPass(Context& context);
+  // `splits` (n - 1 HplocSplit) and `node_counter` (one uint) are reset
+  // here; `clusters` holds n HplocCluster.
+  void record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& input_triangles,
+              const Buffer& sorted_prims, const Buffer& nodes, const Buffer& parents, const Buffer& splits,
+              const Buffer& clusters, const Buffer& leaf_triangles, const Buffer& node_counter, uint32_t count,
+              uint32_t morton_bits, std::vector<DescriptorSet>& sets);
+
+ private:
+  ComputePipeline pipeline_;
+};
+
 }  // namespace vkrt

@@ -66,7 +66,7 @@ std::vector<glm::vec3> spheres(uint64_t wanted, uint64_t seed, uint32_t& instanc
 // 60, amplitudes proportional to the wavelength, about +-10 in all), two
 // triangles per quad, row by row.
 // `time` in [0, 1] moves the waves: wave i's phase advances by 2 pi c_i t,
-// c_i from 1 to 3 cycles over the sequence (a separate generator, so time 0
+// c_i from 0.25 to 0.75 cycles over the sequence (a separate generator, so time 0
 // is the still terrain).
 std::vector<glm::vec3> terrain(uint64_t wanted, uint64_t seed, float time) {
   const uint64_t g = std::max<uint64_t>(1, uint64_t(std::ceil(std::sqrt(double(wanted) / 2.0))));
@@ -82,7 +82,7 @@ std::vector<glm::vec3> terrain(uint64_t wanted, uint64_t seed, float time) {
     const float wavelength = 6.0f * std::pow(10.0f, unit(rng)), angle = 2.0f * float(M_PI) * unit(rng);
     waves.push_back({glm::vec2(std::cos(angle), std::sin(angle)) * (2.0f * float(M_PI) / wavelength),
                      0.06f * wavelength, 2.0f * float(M_PI) * unit(rng)});
-    const float cycles = 1.0f + 2.0f * unit(motion);
+    const float cycles = 0.25f + 0.5f * unit(motion);
     if (time != 0.0f) waves.back().phase += 2.0f * float(M_PI) * cycles * time;
   }
   auto point = [&](uint64_t i, uint64_t j) {

@@ -7,6 +7,9 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The host references equal the GPU passes bit for bit: no fused
+# multiply-add contraction, whatever -march a build adds (docs/bvh.md).
+add_compile_options(-ffp-contract=off)
 
 find_package(Vulkan REQUIRED)
 find_package(Threads REQUIRED)

@@ -59,16 +59,21 @@ layout(push_constant, std430) uniform Push { LbvhPush push; };
 #include "common.glsl"
 #include "lbvh_keys.glsl"
 
-shared uint s_task_l[HPLOC_GROUP_SIZE];      // per invocation: its subtree to merge this round,
-shared uint s_task_split[HPLOC_GROUP_SIZE];  // or s_task_counts = 0 for none
-shared uint s_task_counts[HPLOC_GROUP_SIZE]; // cl | cr << 8 | root << 16
-shared uint s_merged_count;
-shared uint s_walking;
-shared uint s_id[HPLOC_GROUP_SIZE];
-shared vec3 s_lo[HPLOC_GROUP_SIZE];
-shared vec3 s_hi[HPLOC_GROUP_SIZE];
+// Per invocation, the subtree it asks the workgroup to merge in round r, in
+// slot r % 2 (cl | cr << 8 | root << 16 in s_task_counts; 0 for none): a
+// fast invocation may write round r + 1's while a slow one still reads
+// round r's, with no barrier between.
+shared uint s_task_l[2][HPLOC_GROUP_SIZE];
+shared uint s_task_split[2][HPLOC_GROUP_SIZE];
+shared uint s_task_counts[2][HPLOC_GROUP_SIZE];
+// Invocations still walking after round r, counted in slot r % 3: a slot is
+// reset two rounds after its last read, so one barrier per round suffices.
+shared uint s_walking[3];
+// The merge window, double-buffered (compaction writes the other half).
+shared uint s_id[2][HPLOC_GROUP_SIZE];
+shared vec3 s_lo[2][HPLOC_GROUP_SIZE];
+shared vec3 s_hi[2][HPLOC_GROUP_SIZE];
 shared uint s_nn[HPLOC_GROUP_SIZE];
-shared uint s_keep[HPLOC_GROUP_SIZE];
 
 float merge_cost(vec3 alo, vec3 ahi, vec3 blo, vec3 bhi) {
   vec3 e = max(ahi, bhi) - min(alo, blo);
@@ -91,15 +96,17 @@ uint parent_slot(uint id) { return id < push.count ? push.count - 1u + id : id -
 // Returns the number of clusters left (the same in every invocation).
 uint merge_subtree(uint l, uint split, uint cl, uint cr, bool root) {
   uint j = gl_LocalInvocationID.x;
-  uint m = cl + cr;
+  uint m = cl + cr, b = 0u;  // clusters, and the window half that holds them
   if (j < m) {
     uint src = j < cl ? l + j : split + 1u + (j - cl);
-    s_id[j] = clusters[src].id;
-    s_lo[j] = clusters[src].lo;
-    s_hi[j] = clusters[src].hi;
+    s_id[0][j] = clusters[src].id;
+    s_lo[0][j] = clusters[src].lo;
+    s_hi[0][j] = clusters[src].hi;
   }
   barrier();
   uint target = root ? 1u : HPLOC_MERGE_THRESHOLD;
+  // Two barriers per iteration: after the nearest neighbours, and after the
+  // compaction (each invocation finds every survivor's rank from s_nn alone).
   while (m > target) {
     // Nearest neighbour by the strict order (cost, distance, lower index
     // even first, lower index): see hploc::nearest_neighbour.
@@ -111,7 +118,7 @@ uint merge_subtree(uint l, uint split, uint cl, uint cr, bool root) {
       uint last = min(m - 1u, j + HPLOC_SEARCH_RADIUS);
       for (uint q = first; q <= last; ++q) {
         if (q == j) continue;
-        float c = merge_cost(s_lo[j], s_hi[j], s_lo[q], s_hi[q]);
+        float c = merge_cost(s_lo[b][j], s_hi[b][j], s_lo[b][q], s_hi[b][q]);
         uint dist = q > j ? q - j : j - q, lower = min(j, q), parity = lower & 1u;
         bool better = nn == j || c < best_cost ||
                       (c == best_cost && (dist < best_dist || (dist == best_dist &&
@@ -127,46 +134,42 @@ uint merge_subtree(uint l, uint split, uint cl, uint cr, bool root) {
     }
     s_nn[j] = nn;
     barrier();
-    // Mutual pairs merge: the lower invocation makes the node.
-    bool keep = j < m;
-    uint id = 0u;
-    vec3 lo = vec3(0.0), hi = vec3(0.0);
+    // Cluster i survives unless it is the upper one of a mutual pair; the
+    // lower one of a pair becomes the new node. Survivors keep their order.
+    uint rank = 0u, kept = 0u;
+    for (uint i = 0u; i < m; ++i) {
+      uint pi = s_nn[i];
+      bool survives = !(s_nn[pi] == i && i > pi);
+      if (survives && i < j) ++rank;
+      if (survives) ++kept;
+    }
     if (j < m) {
       uint p = s_nn[j];
       bool mutual = s_nn[p] == j;
-      id = s_id[j];
-      lo = s_lo[j];
-      hi = s_hi[j];
-      if (mutual && j > p) {
-        keep = false;
-      } else if (mutual) {
+      uint id = s_id[b][j];
+      vec3 lo = s_lo[b][j], hi = s_hi[b][j];
+      if (mutual && j < p) {
+        uint pid = s_id[b][p];
         uint index = root && m == 2u ? 0u : atomicAdd(allocated_nodes, 1u) + 1u;
-        nodes[index] = BvhNode(ChildBox[2](cluster_child(id, lo, hi), cluster_child(s_id[p], s_lo[p], s_hi[p])));
+        nodes[index] = BvhNode(ChildBox[2](cluster_child(id, lo, hi), cluster_child(pid, s_lo[b][p], s_hi[b][p])));
         parents[parent_slot(id)] = index << 1;
-        parents[parent_slot(s_id[p])] = (index << 1) | 1u;
+        parents[parent_slot(pid)] = (index << 1) | 1u;
         if (index == 0u) parents[0] = BVH_EMPTY;
         id = push.count + index;
-        lo = min(lo, s_lo[p]);
-        hi = max(hi, s_hi[p]);
+        lo = min(lo, s_lo[b][p]);
+        hi = max(hi, s_hi[b][p]);
       }
-    }
-    s_keep[j] = keep ? 1u : 0u;
-    barrier();
-    uint rank = 0u, kept = 0u;
-    for (uint i = 0u; i < HPLOC_GROUP_SIZE; ++i) {
-      if (i < j) rank += s_keep[i];
-      kept += s_keep[i];
-    }
-    barrier();  // every read of the old list before the compacted one is written
-    if (keep) {
-      s_id[rank] = id;
-      s_lo[rank] = lo;
-      s_hi[rank] = hi;
+      if (!(mutual && j > p)) {  // compaction into the other half of the window
+        s_id[1u - b][rank] = id;
+        s_lo[1u - b][rank] = lo;
+        s_hi[1u - b][rank] = hi;
+      }
     }
     barrier();
     m = kept;
+    b = 1u - b;
   }
-  if (j < m) clusters[l + j] = HplocCluster(s_lo[j], s_id[j], s_hi[j], 0u);
+  if (j < m) clusters[l + j] = HplocCluster(s_lo[b][j], s_id[b][j], s_hi[b][j], 0u);
   memoryBarrierBuffer();  // release this invocation's clusters before the owner's next exchange
   barrier();
   return m;
@@ -202,7 +205,9 @@ void main() {
     delta_left = delta(int(k), key_k, int(k) - 1);
     delta_right = delta(int(k), key_k, int(k) + 1);
   }
-  while (true) {
+  if (lane == 0u) s_walking[0] = s_walking[1] = s_walking[2] = 0u;
+  barrier();
+  for (uint round = 0u;; ++round) {
     // ---- one step of the walk per invocation still walking ----
     uint task_counts = 0u, task_split = 0u;
     if (walking) {
@@ -233,30 +238,25 @@ void main() {
         } else {
           count = cl + cr;  // [l, r] unmerged: its leaves, in order
         }
+        if (root) walking = false;  // done once the workgroup has merged it below
       }
     }
-    s_task_l[lane] = uint(l);
-    s_task_split[lane] = task_split;
-    s_task_counts[lane] = task_counts;
+    uint slot = round % 2u;
+    s_task_l[slot][lane] = uint(l);
+    s_task_split[slot][lane] = task_split;
+    s_task_counts[slot][lane] = task_counts;
+    if (walking) atomicAdd(s_walking[round % 3u], 1u);
+    if (lane == 0u) s_walking[(round + 1u) % 3u] = 0u;  // last read two rounds ago
     barrier();
     // ---- the workgroup merges each subtree reached this round ----
     for (uint t = 0u; t < HPLOC_GROUP_SIZE; ++t) {
-      uint counts = s_task_counts[t];
+      uint counts = s_task_counts[slot][t];
       if (counts == 0u) continue;  // uniform: a shared value after a barrier
-      uint m = merge_subtree(s_task_l[t], s_task_split[t], counts & 0xFFu, (counts >> 8) & 0xFFu,
+      uint m = merge_subtree(s_task_l[slot][t], s_task_split[slot][t], counts & 0xFFu, (counts >> 8) & 0xFFu,
                              (counts >> 16) != 0u);
-      if (lane == t) {
-        count = m;
-        if ((counts >> 16) != 0u) walking = false;  // the root is done
-      }
+      if (lane == t) count = m;
     }
     // ---- go on while any invocation of the workgroup walks ----
-    if (lane == 0u) s_walking = 0u;
-    barrier();
-    if (walking) atomicAdd(s_walking, 1u);
-    barrier();
-    bool done = s_walking == 0u;
-    barrier();  // everyone has read s_walking before it is reset
-    if (done) break;
+    if (s_walking[round % 3u] == 0u) break;  // uniform: counted before this round's barrier
   }
 }

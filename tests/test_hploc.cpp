@@ -59,8 +59,8 @@ TEST(HplocReference, SahBetweenLbvhAndSweep) {
 
 // The GPU build against the reference: the same tree in preorder, the
 // LBVH's leaf order, a valid BVH, and parent links that match the nodes.
-void expect_matches_reference(const std::vector<vec3>& input) {
-  Context& ctx = test::context();
+void expect_matches_reference_on(Context& ctx, const std::vector<vec3>& input) {
+  SCOPED_TRACE(ctx.device_addresses_enabled() ? "large arrays by address" : "large arrays bound");
   std::vector<vec3> p = lbvh::canonical_positions(input);
   const uint32_t n = uint32_t(p.size() / 3);
   SCOPED_TRACE(std::to_string(n) + " triangles");
@@ -86,6 +86,11 @@ void expect_matches_reference(const std::vector<vec3>& input) {
       }
     EXPECT_EQ(wrong, 0u) << "parent links";
   }
+}
+
+void expect_matches_reference(const std::vector<vec3>& input) {
+  expect_matches_reference_on(test::context(), input);
+  if (test::context().device_addresses_enabled()) expect_matches_reference_on(test::context_without_addresses(), input);
 }
 
 TEST(Hploc, RandomTrianglesAllSizes) {

@@ -102,17 +102,19 @@ TEST(LbvhReference, ReferenceBvhIsValid) {
 template <typename T>
 std::vector<T> read(const Buffer& b, size_t count) { return download<T>(test::context(), b, count); }
 
-std::vector<uint64_t> read_keys(const Buffer& b, uint32_t n, uint32_t bits) {
-  if (bits == 63) return read<uint64_t>(b, n);
-  auto k = read<uint32_t>(b, n);
+std::vector<uint64_t> read_keys(Context& ctx, const Buffer& b, uint32_t n, uint32_t bits) {
+  if (bits == 63) return download<uint64_t>(ctx, b, n);
+  auto k = download<uint32_t>(ctx, b, n);
   return {k.begin(), k.end()};
 }
 
 bool same_bytes(const void* a, const void* b, size_t bytes) { return std::memcmp(a, b, bytes) == 0; }
 
-// Builds on the GPU and compares every stage with the reference.
-void expect_passes_match_reference(const std::vector<vec3>& input, uint32_t bits) {
-  Context& ctx = test::context();
+// Builds on the GPU and compares every stage with the reference, on a
+// context with buffer device addresses (the passes read their large arrays
+// by address) and on one without (through bindings).
+void expect_passes_match_reference_on(Context& ctx, const std::vector<vec3>& input, uint32_t bits) {
+  SCOPED_TRACE(ctx.device_addresses_enabled() ? "large arrays by address" : "large arrays bound");
   std::vector<vec3> p = lbvh::canonical_positions(input);
   uint32_t n = uint32_t(p.size() / 3);
   SCOPED_TRACE(std::to_string(n) + " triangles, " + std::to_string(bits) + "-bit codes");
@@ -124,21 +126,21 @@ void expect_passes_match_reference(const std::vector<vec3>& input, uint32_t bits
   {
     LbvhBuffers b = builder.build(in, n, bits, LbvhHierarchy::SinglePass, nullptr, LbvhStage::Morton);
     if (n > 0) {
-      auto gb = read<gpu::LbvhBounds>(b.bounds, 1)[0];
+      auto gb = download<gpu::LbvhBounds>(ctx, b.bounds, 1)[0];
       EXPECT_TRUE(same_bytes(&gb.centroid_lo, &bounds.centroids.lo, 12)) << "centroid bounds";
       EXPECT_TRUE(same_bytes(&gb.scale, &bounds.scale, 12))
           << "scale " << gb.scale.x << " " << gb.scale.y << " " << gb.scale.z << " vs " << bounds.scale.x << " "
           << bounds.scale.y << " " << bounds.scale.z;
     }
-    EXPECT_EQ(read_keys(b.keys, n, bits), codes) << "Morton codes";
+    EXPECT_EQ(read_keys(ctx, b.keys, n, bits), codes) << "Morton codes";
   }
   std::vector<uint32_t> prims(n);
   std::iota(prims.begin(), prims.end(), 0u);
   lbvh::sort_pairs(codes, prims);
   {
     LbvhBuffers b = builder.build(in, n, bits, LbvhHierarchy::SinglePass, nullptr, LbvhStage::Sort);
-    EXPECT_EQ(read_keys(b.keys, n, bits), codes) << "sorted codes";
-    EXPECT_EQ(read<uint32_t>(b.values, n), prims) << "sorted primitives";
+    EXPECT_EQ(read_keys(ctx, b.keys, n, bits), codes) << "sorted codes";
+    EXPECT_EQ(download<uint32_t>(ctx, b.values, n), prims) << "sorted primitives";
   }
   lbvh::Topology topo = lbvh::karras_topology(codes, bits == 30 ? 32 : 64);
   lbvh::fit_boxes(topo, p, prims);
@@ -146,8 +148,8 @@ void expect_passes_match_reference(const std::vector<vec3>& input, uint32_t bits
   for (LbvhHierarchy hierarchy : {LbvhHierarchy::SinglePass, LbvhHierarchy::Karras}) {
     SCOPED_TRACE(hierarchy == LbvhHierarchy::SinglePass ? "single pass" : "Karras + fit boxes");
     LbvhBuffers b = builder.build(in, n, bits, hierarchy);
-    EXPECT_EQ(read<uint32_t>(b.parents, topo.parents.size()), topo.parents) << "parents";
-    auto nodes = read<BvhNode>(b.bvh.nodes, b.bvh.node_count);
+    EXPECT_EQ(download<uint32_t>(ctx, b.parents, topo.parents.size()), topo.parents) << "parents";
+    auto nodes = download<BvhNode>(ctx, b.bvh.nodes, b.bvh.node_count);
     ASSERT_EQ(nodes.size(), topo.nodes.size());
     size_t differing = 0;
     for (size_t i = 0; i < nodes.size(); ++i) differing += !same_bytes(&nodes[i], &topo.nodes[i], sizeof(BvhNode));
@@ -164,6 +166,11 @@ void expect_passes_match_reference(const std::vector<vec3>& input, uint32_t bits
     auto problems = validate_bvh(downloaded, make_build_input(p));
     EXPECT_TRUE(problems.empty()) << problems.front();
   }
+}
+
+void expect_passes_match_reference(const std::vector<vec3>& input, uint32_t bits) {
+  expect_passes_match_reference_on(test::context(), input, bits);
+  if (test::context().device_addresses_enabled()) expect_passes_match_reference_on(test::context_without_addresses(), input, bits);
 }
 
 class LbvhPasses : public testing::TestWithParam<uint32_t> {};
@@ -214,7 +221,7 @@ TEST_P(LbvhPasses, GoldenMortonCodesOnTheGpu) {
   Buffer in = upload_lbvh_input(test::context(), p);
   LbvhBuffers b =
       LbvhBuilder(test::context()).build(in, 4, GetParam(), LbvhHierarchy::SinglePass, nullptr, LbvhStage::Morton);
-  auto keys = read_keys(b.keys, 4, GetParam());
+  auto keys = read_keys(test::context(), b.keys, 4, GetParam());
   if (GetParam() == 30) {
     EXPECT_EQ(keys, (std::vector<uint64_t>{0, 0x3fffffff, 0x9249249, 0x36db6db6}));
   } else {

@@ -9,13 +9,12 @@
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   int result = RUN_ALL_TESTS();
-  if (vkrt::test::context_created()) {
-    auto messages = vkrt::test::context().instance().take_validation_messages();
-    if (!messages.empty()) {
-      std::fprintf(stderr, "FAILED: %zu Vulkan validation message(s):\n", messages.size());
-      for (const auto& m : messages) std::fprintf(stderr, "  %s\n", m.c_str());
-      return 1;
-    }
+  auto messages = vkrt::test::take_all_validation_messages();
+  vkrt::test::destroy_contexts();
+  if (!messages.empty()) {
+    std::fprintf(stderr, "FAILED: %zu Vulkan validation message(s):\n", messages.size());
+    for (const auto& m : messages) std::fprintf(stderr, "  %s\n", m.c_str());
+    return 1;
   }
   return result;
 }

@@ -28,7 +28,34 @@ Context& context() {
   return *g_context;
 }
 
+std::unique_ptr<Context> g_context_without_addresses;
+
+Context& context_without_addresses() {
+  if (!g_context_without_addresses) {
+    ContextOptions options;
+    options.validation = true;
+    options.device_addresses = false;
+    g_context_without_addresses = std::make_unique<Context>(options);
+  }
+  return *g_context_without_addresses;
+}
+
 bool context_created() { return g_context != nullptr; }
+
+void destroy_contexts() {
+  g_context_without_addresses.reset();
+  g_context.reset();
+}
+
+std::vector<std::string> take_all_validation_messages() {
+  std::vector<std::string> out;
+  for (Context* c : {g_context.get(), g_context_without_addresses.get()}) {
+    if (!c) continue;
+    auto m = c->instance().take_validation_messages();
+    out.insert(out.end(), m.begin(), m.end());
+  }
+  return out;
+}
 
 std::string shared_scenes_dir() { return std::filesystem::weakly_canonical(VKRT_SHARED_SCENES).string(); }
 bool shared_scenes_present() { return std::filesystem::exists(shared_scenes_dir() + "/manifest.json"); }

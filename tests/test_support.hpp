@@ -29,6 +29,14 @@ void expect_error(F f, std::initializer_list<std::string> parts) {
 }
 
 Context& context();
+// A second context with bufferDeviceAddress left off, as on a device
+// without it: the binding paths of the passes that otherwise use addresses.
+Context& context_without_addresses();
+// The validation messages of both contexts so far (test_main fails on any).
+std::vector<std::string> take_all_validation_messages();
+// Destroys both contexts (test_main, before the exit handlers: the
+// validation layer's own statics may be gone by then).
+void destroy_contexts();
 bool context_created();
 
 std::string shared_scenes_dir();       // ../shared/scenes (absolute)

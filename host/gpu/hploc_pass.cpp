@@ -2,10 +2,12 @@
 #include "gpu/lbvh_passes.hpp"
 #include "hploc.h"
 #include "lbvh_hploc.spv.h"
+#include "lbvh_hploc_address.spv.h"
 
 namespace vkrt {
 
-HplocPass::HplocPass(Context& context) : pipeline_(context, lbvh_hploc_spv, 9, sizeof(gpu::LbvhPush)) {}
+HplocPass::HplocPass(Context& context)
+    : pipeline_(context, lbvh_hploc_spv, lbvh_hploc_address_spv, 4, 5, LBVH_PREFER_ADDRESSES.hploc) {}
 
 void HplocPass::record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& input_triangles,
                        const Buffer& sorted_prims, const Buffer& nodes, const Buffer& parents, const Buffer& splits,
@@ -14,10 +16,14 @@ void HplocPass::record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buf
   vkCmdFillBuffer(cmd, splits.get(), 0, VK_WHOLE_SIZE, gpu::BVH_EMPTY);
   vkCmdFillBuffer(cmd, node_counter.get(), 0, VK_WHOLE_SIZE, 0);
   compute_barrier(cmd);
-  gpu::LbvhPush push{count, morton_bits, 0, 0};
-  sets.push_back(pipeline_.bind({&sorted_keys, &input_triangles, &sorted_prims, &nodes, &parents, &splits, &clusters,
-                                 &leaf_triangles, &node_counter}));
-  pipeline_.dispatch(cmd, sets.back(), &push, count, gpu::HPLOC_GROUP_SIZE);
+  LbvhLargeArrays large;
+  large.input_triangles = &input_triangles;
+  large.nodes = &nodes;
+  large.leaf_triangles = &leaf_triangles;
+  large.splits = &splits;
+  large.clusters = &clusters;
+  pipeline_.dispatch(cmd, sets, {&sorted_keys, &sorted_prims, &parents, &node_counter}, large, count, morton_bits,
+                     count, gpu::HPLOC_GROUP_SIZE);
 }
 
 }  // namespace vkrt

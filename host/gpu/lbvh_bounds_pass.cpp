@@ -1,11 +1,12 @@
 #include "gpu/lbvh_passes.hpp"
 #include "lbvh_bounds.spv.h"
+#include "lbvh_bounds_address.spv.h"
 #include "lbvh_bounds_finalize.spv.h"
 
 namespace vkrt {
 
 LbvhBoundsPass::LbvhBoundsPass(Context& context)
-    : reduce_(context, lbvh_bounds_spv, 2, sizeof(gpu::LbvhPush)),
+    : reduce_(context, lbvh_bounds_spv, lbvh_bounds_address_spv, 1, 1, LBVH_PREFER_ADDRESSES.bounds),
       finalize_(context, lbvh_bounds_finalize_spv, 1, sizeof(gpu::LbvhPush)) {}
 
 void LbvhBoundsPass::record(VkCommandBuffer cmd, const Buffer& triangles, const Buffer& bounds, uint32_t count,
@@ -15,11 +16,12 @@ void LbvhBoundsPass::record(VkCommandBuffer cmd, const Buffer& triangles, const 
   init.lo_bits = init.centroid_lo_bits = glm::uvec4(0xFFFFFFFFu);
   vkCmdUpdateBuffer(cmd, bounds.get(), 0, sizeof(init), &init);
   compute_barrier(cmd);
-  gpu::LbvhPush push{count, morton_bits, 0, 0};
-  sets.push_back(reduce_.bind({&triangles, &bounds}));
-  reduce_.dispatch(cmd, sets.back(), &push, (uint64_t(count) + gpu::LBVH_BOUNDS_ITEMS - 1) / gpu::LBVH_BOUNDS_ITEMS,
-                   gpu::LBVH_WORKGROUP_SIZE);
+  LbvhLargeArrays large;
+  large.input_triangles = &triangles;
+  reduce_.dispatch(cmd, sets, {&bounds}, large, count, morton_bits,
+                   (uint64_t(count) + gpu::LBVH_BOUNDS_ITEMS - 1) / gpu::LBVH_BOUNDS_ITEMS, gpu::LBVH_WORKGROUP_SIZE);
   compute_barrier(cmd);
+  gpu::LbvhPush push{count, morton_bits, 0, 0};
   sets.push_back(finalize_.bind({&bounds}));
   finalize_.dispatch_groups(cmd, sets.back(), &push, 1);
 }

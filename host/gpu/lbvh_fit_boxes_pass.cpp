@@ -1,18 +1,22 @@
 #include "gpu/lbvh_passes.hpp"
 #include "lbvh_fit_boxes.spv.h"
+#include "lbvh_fit_boxes_address.spv.h"
 
 namespace vkrt {
 
-FitBoxesPass::FitBoxesPass(Context& context) : pipeline_(context, lbvh_fit_boxes_spv, 6, sizeof(gpu::LbvhPush)) {}
+FitBoxesPass::FitBoxesPass(Context& context)
+    : pipeline_(context, lbvh_fit_boxes_spv, lbvh_fit_boxes_address_spv, 3, 3, LBVH_PREFER_ADDRESSES.fit_boxes) {}
 
 void FitBoxesPass::record(VkCommandBuffer cmd, const Buffer& input_triangles, const Buffer& sorted_prims,
                           const Buffer& parents, const Buffer& nodes, const Buffer& counters,
                           const Buffer& leaf_triangles, uint32_t count, std::vector<DescriptorSet>& sets) {
   vkCmdFillBuffer(cmd, counters.get(), 0, VK_WHOLE_SIZE, 0);
   compute_barrier(cmd);
-  gpu::LbvhPush push{count, 0, 0, 0};
-  sets.push_back(pipeline_.bind({&input_triangles, &sorted_prims, &parents, &nodes, &counters, &leaf_triangles}));
-  pipeline_.dispatch(cmd, sets.back(), &push, count, gpu::LBVH_WORKGROUP_SIZE);
+  LbvhLargeArrays large;
+  large.input_triangles = &input_triangles;
+  large.nodes = &nodes;
+  large.leaf_triangles = &leaf_triangles;
+  pipeline_.dispatch(cmd, sets, {&sorted_prims, &parents, &counters}, large, count, 0, count, gpu::LBVH_WORKGROUP_SIZE);
 }
 
 }  // namespace vkrt

@@ -1,15 +1,18 @@
 #include "gpu/lbvh_passes.hpp"
 #include "lbvh_karras.spv.h"
+#include "lbvh_karras_address.spv.h"
 
 namespace vkrt {
 
-KarrasPass::KarrasPass(Context& context) : pipeline_(context, lbvh_karras_spv, 3, sizeof(gpu::LbvhPush)) {}
+KarrasPass::KarrasPass(Context& context)
+    : pipeline_(context, lbvh_karras_spv, lbvh_karras_address_spv, 2, 1, LBVH_PREFER_ADDRESSES.karras) {}
 
 void KarrasPass::record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& nodes, const Buffer& parents,
                         uint32_t count, uint32_t morton_bits, std::vector<DescriptorSet>& sets) {
-  gpu::LbvhPush push{count, morton_bits, 0, 0};
-  sets.push_back(pipeline_.bind({&sorted_keys, &nodes, &parents}));
-  pipeline_.dispatch(cmd, sets.back(), &push, count > 1 ? count - 1 : count, gpu::LBVH_WORKGROUP_SIZE);
+  LbvhLargeArrays large;
+  large.nodes = &nodes;
+  pipeline_.dispatch(cmd, sets, {&sorted_keys, &parents}, large, count, morton_bits, count > 1 ? count - 1 : count,
+                     gpu::LBVH_WORKGROUP_SIZE);
 }
 
 }  // namespace vkrt

@@ -1,16 +1,18 @@
 #include "gpu/lbvh_passes.hpp"
 #include "lbvh_morton.spv.h"
+#include "lbvh_morton_address.spv.h"
 
 namespace vkrt {
 
-MortonPass::MortonPass(Context& context) : pipeline_(context, lbvh_morton_spv, 4, sizeof(gpu::LbvhPush)) {}
+MortonPass::MortonPass(Context& context)
+    : pipeline_(context, lbvh_morton_spv, lbvh_morton_address_spv, 3, 1, LBVH_PREFER_ADDRESSES.morton) {}
 
 void MortonPass::record(VkCommandBuffer cmd, const Buffer& triangles, const Buffer& bounds, const Buffer& keys,
                         const Buffer& values, uint32_t count, uint32_t morton_bits,
                         std::vector<DescriptorSet>& sets) {
-  gpu::LbvhPush push{count, morton_bits, 0, 0};
-  sets.push_back(pipeline_.bind({&triangles, &bounds, &keys, &values}));
-  pipeline_.dispatch(cmd, sets.back(), &push, count, gpu::LBVH_WORKGROUP_SIZE);
+  LbvhLargeArrays large;
+  large.input_triangles = &triangles;
+  pipeline_.dispatch(cmd, sets, {&bounds, &keys, &values}, large, count, morton_bits, count, gpu::LBVH_WORKGROUP_SIZE);
 }
 
 }  // namespace vkrt

@@ -1,14 +1,28 @@
-// The GPU LBVH passes, one class and one shader each (shaders/lbvh_*.comp).
-// Each records its dispatch into the caller's command buffer; the caller
-// keeps the returned descriptor sets alive until the submission finished.
+// The GPU LBVH passes, one class and one shader each (shaders/lib/lbvh_*.glsl,
+// compiled with the large arrays bound and through device addresses:
+// LbvhPipeline). Each records its dispatch into the caller's command
+// buffer; the caller keeps the returned descriptor sets alive until the
+// submission finished.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "lbvh.h"
+#include "gpu/lbvh_pipeline.hpp"
 #include "vk/compute_pipeline.hpp"
 
 namespace vkrt {
+
+// Per pass, whether its large arrays are read by address even where they
+// fit a binding: the faster way on lavapipe (2 cores, 2026-12-15, medians of
+// 6 alternating runs; address time / binding time): bounds 0.56-0.80,
+// morton 0.77-0.99, karras 1.04, fit_boxes 1.01, single_pass 1.16, hploc
+// 0.95 (docs/bvh.md). Past maxStorageBufferRange every pass uses addresses.
+struct LbvhAddressPreference {
+  bool bounds, morton, karras, fit_boxes, single_pass, hploc;
+};
+inline constexpr LbvhAddressPreference LBVH_PREFER_ADDRESSES{
+    .bounds = true, .morton = true, .karras = false, .fit_boxes = false, .single_pass = false, .hploc = true};
 
 // Bounds of triangle boxes and centres, and the quantisation scale.
 class LbvhBoundsPass {
@@ -19,7 +33,7 @@ class LbvhBoundsPass {
               uint32_t morton_bits, std::vector<DescriptorSet>& sets);
 
  private:
-  ComputePipeline reduce_;
+  LbvhPipeline reduce_;
   ComputePipeline finalize_;
 };
 
@@ -31,7 +45,7 @@ class MortonPass {
               const Buffer& values, uint32_t count, uint32_t morton_bits, std::vector<DescriptorSet>& sets);
 
  private:
-  ComputePipeline pipeline_;
+  LbvhPipeline pipeline_;
 };
 
 // Karras hierarchy: node children and parent pointers from the sorted keys.
@@ -42,7 +56,7 @@ class KarrasPass {
               uint32_t count, uint32_t morton_bits, std::vector<DescriptorSet>& sets);
 
  private:
-  ComputePipeline pipeline_;
+  LbvhPipeline pipeline_;
 };
 
 // Bottom-up boxes and the leaf-ordered triangle array.
@@ -55,7 +69,7 @@ class FitBoxesPass {
               uint32_t count, std::vector<DescriptorSet>& sets);
 
  private:
-  ComputePipeline pipeline_;
+  LbvhPipeline pipeline_;
 };
 
 // Hierarchy and boxes in one bottom-up pass (Apetrei 2014): the nodes,
@@ -70,7 +84,7 @@ class SinglePassLbvhPass {
               const Buffer& leaf_triangles, uint32_t count, uint32_t morton_bits, std::vector<DescriptorSet>& sets);
 
  private:
-  ComputePipeline pipeline_;
+  LbvhPipeline pipeline_;
 };
 
 // H-PLOC (shaders/lbvh_hploc.comp): the single pass's walk with PLOC
@@ -86,7 +100,7 @@ class HplocPass {
               uint32_t morton_bits, std::vector<DescriptorSet>& sets);
 
  private:
-  ComputePipeline pipeline_;
+  LbvhPipeline pipeline_;
 };
 
 }  // namespace vkrt

@@ -1,11 +1,12 @@
 #include "bvh_node.h"
 #include "gpu/lbvh_passes.hpp"
 #include "lbvh_single_pass.spv.h"
+#include "lbvh_single_pass_address.spv.h"
 
 namespace vkrt {
 
 SinglePassLbvhPass::SinglePassLbvhPass(Context& context)
-    : pipeline_(context, lbvh_single_pass_spv, 7, sizeof(gpu::LbvhPush)) {}
+    : pipeline_(context, lbvh_single_pass_spv, lbvh_single_pass_address_spv, 4, 3, LBVH_PREFER_ADDRESSES.single_pass) {}
 
 void SinglePassLbvhPass::record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& input_triangles,
                                 const Buffer& sorted_prims, const Buffer& nodes, const Buffer& parents,
@@ -13,10 +14,12 @@ void SinglePassLbvhPass::record(VkCommandBuffer cmd, const Buffer& sorted_keys, 
                                 uint32_t morton_bits, std::vector<DescriptorSet>& sets) {
   vkCmdFillBuffer(cmd, far_ends.get(), 0, VK_WHOLE_SIZE, gpu::BVH_EMPTY);
   compute_barrier(cmd);
-  gpu::LbvhPush push{count, morton_bits, 0, 0};
-  sets.push_back(pipeline_.bind(
-      {&sorted_keys, &input_triangles, &sorted_prims, &nodes, &parents, &far_ends, &leaf_triangles}));
-  pipeline_.dispatch(cmd, sets.back(), &push, count, gpu::LBVH_WORKGROUP_SIZE);
+  LbvhLargeArrays large;
+  large.input_triangles = &input_triangles;
+  large.nodes = &nodes;
+  large.leaf_triangles = &leaf_triangles;
+  pipeline_.dispatch(cmd, sets, {&sorted_keys, &sorted_prims, &parents, &far_ends}, large, count, morton_bits, count,
+                     gpu::LBVH_WORKGROUP_SIZE);
 }
 
 }  // namespace vkrt

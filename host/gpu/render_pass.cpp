@@ -161,7 +161,11 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
   b.target_ = &target;
   b.params_ = Buffer(context_, sizeof(gpu::RenderParams), STORAGE_USAGE, MemoryKind::DeviceLocal);
   context_.name_object(uint64_t(b.params_.get()), VK_OBJECT_TYPE_BUFFER, "render params");
-  std::vector<Binding> bindings = {&bvh.nodes,        &bvh.triangles,        &shading.material_ids, &shading.materials,
+  // Through addresses the node and triangle bindings are unused: a
+  // placeholder takes them (the BVH may exceed maxStorageBufferRange).
+  const Buffer& nodes = b.addresses_ ? placeholder_buffer(context_) : bvh.nodes;
+  const Buffer& triangles = b.addresses_ ? placeholder_buffer(context_) : bvh.triangles;
+  std::vector<Binding> bindings = {&nodes,        &triangles,        &shading.material_ids, &shading.materials,
                                    &target.accum(),    &target.aov_hit(),     &target.aov_normal(),  &target.stats(),
                                    &b.params_,         &shading.normals,      &shading.tangents,     &shading.texcoords,
                                    &shading.colors,    &shading.textures,     &shading.texels,       &shading.lights,

@@ -80,7 +80,12 @@ void TracePass::record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& ray
     throw Error("trace through device addresses: the device has no bufferDeviceAddress");
   sets_.clear();
   ComputePipeline& p = pipeline(bvh.layout, access, kernel);
-  sets_.push_back(p.bind({&bvh.nodes, &bvh.triangles, &rays, &hits, &stats}));
+  // Through addresses the node and triangle bindings are unused: a
+  // placeholder takes them (the BVH may exceed maxStorageBufferRange).
+  const bool addressed = access == TraceAccess::Addresses;
+  const Buffer& nodes = addressed ? placeholder_buffer(context_) : bvh.nodes;
+  const Buffer& triangles = addressed ? placeholder_buffer(context_) : bvh.triangles;
+  sets_.push_back(p.bind({&nodes, &triangles, &rays, &hits, &stats}));
   gpu::TracePush push{ray_count, bvh.node_count, any_hit ? gpu::TRACE_FLAG_ANY_HIT : 0u, 0u, glm::uvec2(0), glm::uvec2(0)};
   if (access == TraceAccess::Addresses) {
     push.nodes_address = bvh.nodes.address_words();

@@ -46,7 +46,10 @@ using RefHitFilter = std::function<bool(uint32_t prim, double u, double v)>;
 
 class ReferenceBvh {
  public:
-  explicit ReferenceBvh(std::span<const glm::vec3> positions);
+  // `culling`: the CPU builder of the culling BVH. The hits do not depend on
+  // it (every box a ray touches is visited); the sweep SAH traces fastest,
+  // sah-binned builds several times faster on scenes of millions.
+  explicit ReferenceBvh(std::span<const glm::vec3> positions, CpuBuilder culling = CpuBuilder::SahSweep);
   RefHit trace(const Ray& ray) const;
   // The closest hit among those `accepts` lets count.
   RefHit trace(const Ray& ray, const RefHitFilter& accepts) const;

@@ -44,9 +44,8 @@ bool is_empty_child(const ChildBox& c) { return c.count == 0 && c.ref == gpu::BV
 
 }  // namespace
 
-ReferenceBvh::ReferenceBvh(std::span<const glm::vec3> positions)
-    : positions_(positions.begin(), positions.end()),
-      bvh_(build_cpu_bvh(make_build_input(positions_), CpuBuilder::SahSweep)) {}
+ReferenceBvh::ReferenceBvh(std::span<const glm::vec3> positions, CpuBuilder culling)
+    : positions_(positions.begin(), positions.end()), bvh_(build_cpu_bvh(make_build_input(positions_), culling)) {}
 
 RefHit ReferenceBvh::trace(const Ray& ray) const { return trace(ray, RefHitFilter()); }
 

@@ -8,15 +8,18 @@ namespace vkrt {
 
 Buffer::Buffer(Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryKind kind)
     : device_(context.device()), size_(bytes) {
+  // Every storage buffer gets a device address where the device has them
+  // (the traversal's and the LBVH passes' address loads), and may then be
+  // larger than maxStorageBufferRange: ComputePipeline::bind refuses to bind
+  // such a buffer, with the sizes. Without addresses it could never be
+  // used, so it is refused here.
+  if ((usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && context.device_addresses_enabled())
+    usage |= VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
   const bool addressed = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
   if (bytes > context.info().max_storage_buffer_range && (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && !addressed)
     throw Error("buffer of " + std::to_string(bytes) + " bytes exceeds the device's maxStorageBufferRange of " +
-                std::to_string(context.info().max_storage_buffer_range));
-  // Every storage buffer gets a device address where the device has them
-  // (the traversal's address loads); the range check above still applies
-  // to buffers bound as descriptors.
-  if ((usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && context.device_addresses_enabled())
-    usage |= VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+                std::to_string(context.info().max_storage_buffer_range) + " and the device has no buffer device "
+                "addresses to reach it otherwise");
   const bool has_address = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = bytes == 0 ? 16 : bytes;

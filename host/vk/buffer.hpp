@@ -50,6 +50,16 @@ inline constexpr VkBufferUsageFlags STORAGE_USAGE = VK_BUFFER_USAGE_STORAGE_BUFF
                                                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
+// A 16-byte storage buffer for a binding that a shader variant leaves
+// unused (the address variants' node and triangle slots): the real buffer,
+// reached by address, may exceed maxStorageBufferRange and so cannot be
+// bound. One per Context.
+struct PlaceholderBuffer {
+  explicit PlaceholderBuffer(Context& context) : buffer(context, 16, STORAGE_USAGE, MemoryKind::DeviceLocal) {}
+  Buffer buffer;
+};
+inline const Buffer& placeholder_buffer(Context& context) { return context.per_context<PlaceholderBuffer>().buffer; }
+
 // Copies bytes into a device-local buffer through a staging buffer (waits).
 void upload_bytes(Context& context, const Buffer& dst, const void* data, VkDeviceSize bytes);
 // Copies the first `bytes` of a device buffer back to the host (waits).

@@ -166,6 +166,11 @@ DescriptorSet ComputePipeline::bind(std::span<const Binding> bindings) {
     switch (types_[i]) {
       case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER:
         CHECK_MSG(b.buffer != nullptr, "binding " + std::to_string(i) + " needs a buffer");
+        if (b.buffer->size() > context_.info().max_storage_buffer_range)  // reachable by address only
+          throw Error("binding " + std::to_string(i) + ": a buffer of " + std::to_string(b.buffer->size()) +
+                      " bytes exceeds the device's maxStorageBufferRange of " +
+                      std::to_string(context_.info().max_storage_buffer_range) +
+                      " (this pass reads it through a binding; the scene is too large for it)");
         buffer_infos.push_back({b.buffer->get(), 0, VK_WHOLE_SIZE});
         w.pBufferInfo = &buffer_infos.back();
         break;

@@ -108,7 +108,8 @@ void Context::create_device(const ContextOptions& options) {
   VkPhysicalDeviceAccelerationStructureFeaturesKHR as_features{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR};
   VkPhysicalDeviceRayQueryFeaturesKHR ray_query_features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR};
-  if (options.ray_query && info_.ray_query && info_.api_version_raw >= VK_API_VERSION_1_2) {
+  if (options.ray_query && options.device_addresses && info_.ray_query &&
+      info_.api_version_raw >= VK_API_VERSION_1_2) {
     features12.pNext = &as_features;
     as_features.pNext = &ray_query_features;
     VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
@@ -132,7 +133,7 @@ void Context::create_device(const ContextOptions& options) {
   }
   // bufferDeviceAddress (core in Vulkan 1.2) on its own, for the traversal's
   // loads through device addresses (docs/traversal.md), when supported.
-  if (!ray_query_enabled_ && info_.api_version_raw >= VK_API_VERSION_1_2) {
+  if (!ray_query_enabled_ && options.device_addresses && info_.api_version_raw >= VK_API_VERSION_1_2) {
     VkPhysicalDeviceVulkan12Features supported12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     supported.pNext = &supported12;

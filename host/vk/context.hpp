@@ -23,6 +23,10 @@ struct ContextOptions {
   // operations, bufferDeviceAddress) when the device supports them; see
   // Context::ray_query_enabled().
   bool ray_query = false;
+  // false: leave bufferDeviceAddress off even where the device has it (and
+  // so ray query), as on a device without it: the tests run the binding
+  // paths (the LBVH passes', the traversal's) this way.
+  bool device_addresses = true;
   // Windowed use (vkrt view): the instance extensions the window system needs
   // (glfwGetRequiredInstanceExtensions) and a function that makes the
   // window's surface once the instance exists. The context then picks a

@@ -31,5 +31,21 @@ struct LbvhPush {
   uint pad1;
 };
 
+// The same, with the device addresses (uvec2: lo, hi words) of the large
+// arrays for the passes' LBVH_DEVICE_ADDRESSES variants (lib/lbvh_arrays.glsl);
+// an address a pass does not use is 0.
+struct LbvhAddressPush {
+  uint count;
+  uint morton_bits;
+  uint pad0;
+  uint pad1;
+  uvec2 input_triangles_address;
+  uvec2 nodes_address;
+  uvec2 leaf_triangles_address;
+  uvec2 splits_address;
+  uvec2 clusters_address;
+  uvec2 pad2;
+};
+
 VKRT_NAMESPACE_END
 #endif

@@ -1,0 +1,50 @@
+// One LBVH pass's two pipelines (lib/lbvh_arrays.glsl): its large arrays
+// (triangles, nodes, H-PLOC's splits and clusters) bound after its small
+// ones, or reached through buffer device addresses in the push constants.
+// Addresses are used where the device has them and either the pass is
+// faster with them (`prefer_addresses`, measured per pass: docs/bvh.md) or
+// a large array exceeds maxStorageBufferRange (a scene of millions of
+// triangles), so that no binding limit caps the scene.
+#pragma once
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "vk/compute_pipeline.hpp"
+
+namespace vkrt {
+
+// The large arrays a pass uses, in binding order; null where unused.
+struct LbvhLargeArrays {
+  const Buffer* input_triangles = nullptr;
+  const Buffer* nodes = nullptr;
+  const Buffer* leaf_triangles = nullptr;
+  const Buffer* splits = nullptr;
+  const Buffer* clusters = nullptr;
+};
+
+class LbvhPipeline {
+ public:
+  LbvhPipeline(Context& context, std::span<const uint32_t> bound_spirv, std::span<const uint32_t> address_spirv,
+               uint32_t small_buffers, uint32_t large_buffers, bool prefer_addresses);
+
+  // Whether a dispatch over these arrays reads them by address.
+  bool uses_addresses(const LbvhLargeArrays& large) const;
+  // Binds `small` (bindings 0..), and the large arrays after them or by
+  // address; dispatches `invocations` in workgroups of `workgroup_size`
+  // (0 invocations: exactly one workgroup).
+  void dispatch(VkCommandBuffer cmd, std::vector<DescriptorSet>& sets, std::initializer_list<const Buffer*> small,
+                const LbvhLargeArrays& large, uint32_t count, uint32_t morton_bits, uint64_t invocations,
+                uint32_t workgroup_size);
+
+ private:
+  Context& context_;
+  ComputePipeline bound_;
+  std::optional<ComputePipeline> addressed_;  // where the device has buffer device addresses
+  uint32_t large_buffers_;
+  bool prefer_addresses_;
+};
+
+}  // namespace vkrt

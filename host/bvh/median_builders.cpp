@@ -18,6 +18,7 @@
 #include <numeric>
 
 #include "bvh/bvh.hpp"
+#include "bvh/top_down_build.hpp"
 
 namespace vkrt::detail {
 namespace {
@@ -25,7 +26,7 @@ namespace {
 enum class Median { Object, Spatial };
 
 struct Task {
-  uint32_t node, first, count, depth;
+  uint32_t first, count, depth;
 };
 
 class MedianBuilder {
@@ -39,48 +40,34 @@ class MedianBuilder {
     tree_.prim_ids.resize(n);
     std::iota(tree_.prim_ids.begin(), tree_.prim_ids.end(), 0u);
     tree_.nodes.emplace_back();
-    std::vector<Task> stack{{0, 0, n, 1}};
-    while (!stack.empty()) {
-      const Task t = stack.back();
-      stack.pop_back();
-      const uint32_t left = split(t);
-      if (left == 0) {
-        tree_.nodes[t.node].first = t.first;
-        tree_.nodes[t.node].count = t.count;
-        continue;
-      }
-      const uint32_t child = static_cast<uint32_t>(tree_.nodes.size());
-      tree_.nodes.resize(child + 2);
-      tree_.nodes[t.node].left = child;
-      tree_.nodes[t.node].right = child + 1;
-      stack.push_back({child + 1, t.first + left, t.count - left, t.depth + 1});
-      stack.push_back({child, t.first, left, t.depth + 1});
-    }
+    build_top_down(tree_.nodes, 0, Task{0, n, 1}, 
+                   [this](const Task& t, BuildNode& node, uint32_t) { return try_split(t, node); });
     return std::move(tree_);
   }
 
  private:
-  // Sets the node's box; partitions its range and returns the left count,
-  // or 0 for a leaf.
-  uint32_t split(const Task& t) {
+  // Sets the node's box; partitions its range into the two children, or
+  // leaves it a leaf.
+  ChildTasks<Task> try_split(const Task& t, BuildNode& node) {
     uint32_t* ids = tree_.prim_ids.data() + t.first;
     Bounds box, cbox;
     for (uint32_t i = 0; i < t.count; ++i) {
       box.grow(in_.boxes[ids[i]]);
       cbox.grow(in_.centroids[ids[i]]);
     }
-    tree_.nodes[t.node].box = box;
-    if (t.count == 1 || (t.depth > 1 && t.count <= max_leaf_)) return 0;
+    node.box = box;
+    if (t.count == 1 || (t.depth > 1 && t.count <= max_leaf_)) return std::nullopt;
     const glm::vec3 e = cbox.extent();
     const int axis = (e.x >= e.y && e.x >= e.z) ? 0 : (e.y >= e.z ? 1 : 2);
+    uint32_t left = 0;
     if (kind_ == Median::Spatial && t.depth < MEDIAN_GUARD_DEPTH) {
       const float mid = 0.5f * (cbox.lo[axis] + cbox.hi[axis]);
       uint32_t* m = std::partition(ids, ids + t.count,
                                    [&](uint32_t id) { return in_.centroids[id][axis] < mid; });
-      const uint32_t left = static_cast<uint32_t>(m - ids);
-      if (left > 0 && left < t.count) return left;
+      left = static_cast<uint32_t>(m - ids);
     }
-    return object_median(ids, t.count, axis);
+    if (left == 0 || left == t.count) left = object_median(ids, t.count, axis);
+    return std::make_pair(Task{t.first, left, t.depth + 1}, Task{t.first + left, t.count - left, t.depth + 1});
   }
 
   uint32_t object_median(uint32_t* ids, uint32_t n, int axis) const {

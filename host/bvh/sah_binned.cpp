@@ -34,6 +34,7 @@
 #include <thread>
 
 #include "bvh/bvh.hpp"
+#include "bvh/top_down_build.hpp"
 
 namespace vkrt::detail {
 namespace {
@@ -126,30 +127,21 @@ class BinnedBuilder {
       uint32_t node;
       Range range;
     };
-    std::vector<Job> jobs, stack{{0, bounds_of(refs_, 0, n, 1)}};
+    // A node left for a job is a leaf placeholder until its subtree is grafted.
+    std::vector<Job> jobs;
     tree.nodes.emplace_back();
     const uint32_t top = std::max(n / TOP_SPLIT, 4096u);
     auto scratch = std::make_unique<Bins>();
-    while (!stack.empty()) {
-      const Job j = stack.back();
-      stack.pop_back();
-      if (j.range.count <= top) {
-        jobs.push_back(j);
-        continue;
-      }
-      Range left, right;
-      if (!split(j.range, TOP_SLICES, *scratch, left, right)) {  // cannot happen above max_leaf_size
-        jobs.push_back(j);
-        continue;
-      }
-      tree.nodes[j.node].box = j.range.box;
-      const uint32_t child = static_cast<uint32_t>(tree.nodes.size());
-      tree.nodes.resize(child + 2);
-      tree.nodes[j.node].left = child;
-      tree.nodes[j.node].right = child + 1;
-      stack.push_back({child + 1, right});
-      stack.push_back({child, left});
-    }
+    build_top_down(tree.nodes, 0, bounds_of(refs_, 0, n, 1),
+                   [&](const Range& r, BuildNode& node, uint32_t index) -> ChildTasks<Range> {
+                     Range left, right;
+                     if (r.count <= top || !split(r, TOP_SLICES, *scratch, left, right)) {
+                       jobs.push_back({index, r});  // (a leaf above max_leaf_size cannot happen)
+                       return std::nullopt;
+                     }
+                     node.box = r.box;
+                     return std::make_pair(left, right);
+                   });
 
     // --- Subtrees: jobs largest first over the threads, grafted in job order -
     std::stable_sort(jobs.begin(), jobs.end(),
@@ -307,31 +299,15 @@ class BinnedBuilder {
 
   // Builds the subtree of `root` into `nodes`, its root at nodes[0].
   void build_subtree(const Range& root, std::vector<BuildNode>& nodes) {
-    struct Task {
-      uint32_t node;
-      Range range;
-    };
     nodes.reserve(2 * size_t(root.count) / std::max(max_leaf_ / 2, 1u) + 1);
     nodes.emplace_back();
     auto scratch = std::make_unique<Bins>();
-    std::vector<Task> stack{{0, root}};
-    while (!stack.empty()) {
-      const Task t = stack.back();
-      stack.pop_back();
-      nodes[t.node].box = t.range.box;
+    build_top_down(nodes, 0, root, [&](const Range& r, BuildNode& node, uint32_t) -> ChildTasks<Range> {
+      node.box = r.box;
       Range left, right;
-      if (!split(t.range, 1, *scratch, left, right)) {
-        nodes[t.node].first = t.range.first;
-        nodes[t.node].count = t.range.count;
-        continue;
-      }
-      const uint32_t child = static_cast<uint32_t>(nodes.size());
-      nodes.resize(child + 2);
-      nodes[t.node].left = child;
-      nodes[t.node].right = child + 1;
-      stack.push_back({child + 1, right});
-      stack.push_back({child, left});
-    }
+      if (!split(r, 1, *scratch, left, right)) return std::nullopt;
+      return std::make_pair(left, right);
+    });
   }
 
   // Copies a subtree built with its root at part[0] into `nodes` at `at`.

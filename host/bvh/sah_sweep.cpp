@@ -28,6 +28,7 @@
 #include <limits>
 
 #include "bvh/bvh.hpp"
+#include "bvh/top_down_build.hpp"
 
 namespace vkrt::detail {
 namespace {
@@ -58,34 +59,25 @@ class SweepBuilder {
     is_left_.resize(n);
     scratch_.resize(n);
     tree_.nodes.emplace_back();
-    std::vector<Task> stack{{0, 0, n, 1}};
-    while (!stack.empty()) {
-      const Task t = stack.back();
-      stack.pop_back();
-      Bounds box;
-      const Split s = choose(t, box);
-      tree_.nodes[t.node].box = box;
-      if (s.axis < 0) {
-        tree_.nodes[t.node].first = t.first;
-        tree_.nodes[t.node].count = t.count;
-        continue;
-      }
-      partition(s.axis, t.first, t.count, s.left);
-      const uint32_t left = static_cast<uint32_t>(tree_.nodes.size());
-      tree_.nodes.resize(left + 2);
-      tree_.nodes[t.node].left = left;
-      tree_.nodes[t.node].right = left + 1;
-      stack.push_back({left + 1, t.first + s.left, t.count - s.left, t.depth + 1});
-      stack.push_back({left, t.first, s.left, t.depth + 1});
-    }
+    build_top_down(tree_.nodes, 0, Task{0, n, 1}, 
+                   [this](const Task& t, BuildNode& node, uint32_t) { return try_split(t, node); });
     tree_.prim_ids = std::move(order_[0]);
     return std::move(tree_);
   }
 
  private:
   struct Task {
-    uint32_t node, first, count, depth;
+    uint32_t first, count, depth;
   };
+
+  // The best split of t (the chosen axis' order kept, the others
+  // partitioned), or a leaf.
+  ChildTasks<Task> try_split(const Task& t, BuildNode& node) {
+    const Split s = choose(t, node.box);
+    if (s.axis < 0) return std::nullopt;
+    partition(s.axis, t.first, t.count, s.left);
+    return std::make_pair(Task{t.first, s.left, t.depth + 1}, Task{t.first + s.left, t.count - s.left, t.depth + 1});
+  }
 
   // --- Sort once per axis by (centroid, id) ---------------------------------
   void sort_axes() {

@@ -106,6 +106,22 @@ int delta(std::span<const uint64_t> codes, int64_t i, int64_t j, uint32_t key_bi
   return std::countl_zero(x) - (64 - int(key_bits));
 }
 
+namespace {
+
+// Node `index` splits between sorted positions `split` and split + 1: its
+// children are split and split + 1 (leaves or internal nodes), their
+// parent links (index << 1) | slot. Boxes are left for fit_boxes.
+void set_split_node(Topology& t, int64_t index, int64_t split, bool left_leaf, bool right_leaf) {
+  const size_t n = t.parents.size() / 2 + 1;
+  BvhNode& node = t.nodes[size_t(index)];
+  node.child[0] = {glm::vec3(0.0f), uint32_t(split), glm::vec3(0.0f), left_leaf ? 1u : 0u};
+  node.child[1] = {glm::vec3(0.0f), uint32_t(split + 1), glm::vec3(0.0f), right_leaf ? 1u : 0u};
+  t.parents[left_leaf ? n - 1 + size_t(split) : size_t(split)] = uint32_t(index) << 1;
+  t.parents[right_leaf ? n + size_t(split) : size_t(split + 1)] = (uint32_t(index) << 1) | 1u;
+}
+
+}  // namespace
+
 Topology karras_topology(std::span<const uint64_t> codes, uint32_t key_bits) {
   Topology t;
   int64_t n = int64_t(codes.size());
@@ -138,12 +154,7 @@ Topology karras_topology(std::span<const uint64_t> codes, uint32_t key_bits) {
     } while (step > 1);
     int64_t gamma = i + s * dir + std::min(dir, 0);
     int64_t first = std::min(i, j), last = std::max(i, j);
-    bool left_leaf = first == gamma, right_leaf = last == gamma + 1;
-    BvhNode& node = t.nodes[size_t(i)];
-    node.child[0] = {glm::vec3(0.0f), uint32_t(gamma), glm::vec3(0.0f), left_leaf ? 1u : 0u};
-    node.child[1] = {glm::vec3(0.0f), uint32_t(gamma + 1), glm::vec3(0.0f), right_leaf ? 1u : 0u};
-    t.parents[left_leaf ? size_t(n - 1 + gamma) : size_t(gamma)] = uint32_t(i) << 1;
-    t.parents[right_leaf ? size_t(n + gamma) : size_t(gamma + 1)] = (uint32_t(i) << 1) | 1u;
+    set_split_node(t, i, gamma, first == gamma, last == gamma + 1);
   }
   return t;
 }
@@ -174,12 +185,7 @@ Topology agglomerative_topology(std::span<const uint64_t> codes, uint32_t key_bi
       bool root = pl == 0 && pr == n - 1;
       bool parent_left = !root && (pl == 0 || (pr != n - 1 && adjacent(pr) > adjacent(pl - 1)));
       int64_t index = root ? 0 : parent_left ? pr : pl;
-      bool left_leaf = pl == split, right_leaf = pr == split + 1;
-      BvhNode& node = t.nodes[size_t(index)];
-      node.child[0] = {glm::vec3(0.0f), uint32_t(split), glm::vec3(0.0f), left_leaf ? 1u : 0u};
-      node.child[1] = {glm::vec3(0.0f), uint32_t(split + 1), glm::vec3(0.0f), right_leaf ? 1u : 0u};
-      t.parents[left_leaf ? size_t(n - 1 + split) : size_t(split)] = uint32_t(index) << 1;
-      t.parents[right_leaf ? size_t(n + split) : size_t(split + 1)] = (uint32_t(index) << 1) | 1u;
+      set_split_node(t, index, split, pl == split, pr == split + 1);
       l = pl;
       r = pr;
     }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "bvh/hploc_reference.hpp"
+#include "bvh/leaf_collapse.hpp"
 #include "bvh/lbvh_reference.hpp"
 #include "bvh/metrics.hpp"
 #include "gpu/build_bvh.hpp"
@@ -118,6 +119,65 @@ TEST(Hploc, SharedScenes) {
     const std::string path = test::shared_scenes_dir() + "/" + scene;
     ASSERT_TRUE(std::filesystem::exists(path)) << path << " missing from ../shared/scenes";
     expect_matches_reference(load_scene(path).positions);
+  }
+}
+
+// The leaf collapse on the host: valid, leaves of at most 8, a lower SAH,
+// and nothing collapsed when leaves may hold one triangle.
+TEST(HplocReference, CollapseLowersTheSahCost) {
+  const std::vector<vec3> p = make_procedural_scene("procedural:spheres:20000").positions;
+  const Bvh tree = hploc::build_reference(p);
+  const Bvh collapsed = collapse_leaves(tree, 8);
+  auto problems = validate_bvh(collapsed, make_build_input(p));
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  const BvhMetrics before = compute_metrics(tree), after = compute_metrics(collapsed);
+  EXPECT_LT(after.sah_cost, before.sah_cost);
+  EXPECT_LT(after.nodes, before.nodes);
+  EXPECT_LE(after.leaf_size_histogram.size(), 9u);
+  EXPECT_GT(after.leaf_size_histogram.size(), 2u) << "some leaves hold several triangles";
+  const Bvh none = collapse_leaves(tree, 1);
+  EXPECT_EQ(none.nodes.size(), tree.nodes.size());
+  EXPECT_EQ(compute_metrics(none).sah_cost, before.sah_cost);
+}
+
+// The GPU collapse against the host's: the same nodes (both in preorder)
+// and the same triangle order, the triangles where the ids say.
+void expect_collapse_matches_reference_on(Context& ctx, const std::vector<vec3>& input) {
+  SCOPED_TRACE(ctx.device_addresses_enabled() ? "large arrays by address" : "large arrays bound");
+  std::vector<vec3> p = lbvh::canonical_positions(input);
+  const uint32_t n = uint32_t(p.size() / 3);
+  SCOPED_TRACE(std::to_string(n) + " triangles");
+  Buffer in = upload_lbvh_input(ctx, p);
+  LbvhBuffers b =
+      ctx.per_context<LbvhBuilder>().build(in, n, 30, LbvhHierarchy::Hploc, nullptr, LbvhStage::Complete, 8);
+  const Bvh expected = collapse_leaves(hploc::build_reference(p), 8);
+  const Bvh got = download_bvh(ctx, b.bvh);
+  EXPECT_EQ(got.prim_ids, expected.prim_ids);
+  ASSERT_EQ(got.nodes.size(), expected.nodes.size());
+  size_t differing = 0;
+  for (size_t i = 0; i < got.nodes.size(); ++i) differing += std::memcmp(&got.nodes[i], &expected.nodes[i], sizeof(BvhNode)) != 0;
+  EXPECT_EQ(differing, 0u) << "collapsed nodes differing from the reference";
+  auto problems = validate_bvh(got, make_build_input(p));
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  auto triangles = download<gpu::GpuTriangle>(ctx, b.bvh.triangles, n);
+  size_t misplaced = 0;
+  for (uint32_t k = 0; k < n; ++k) misplaced += vec3(triangles[k].v1) != p[3 * size_t(got.prim_ids[k]) + 1];
+  EXPECT_EQ(misplaced, 0u) << "triangles not where their ids say";
+}
+
+TEST(Hploc, LeafCollapseMatchesReference) {
+  std::vector<std::vector<vec3>> inputs;
+  for (uint32_t n : {2u, 3u, 9u, 17u, 33u, 2001u, 65537u}) inputs.push_back(test::random_triangles(n, n + 5));
+  std::vector<vec3> same;
+  for (int i = 0; i < 100000; ++i) same.insert(same.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  inputs.push_back(same);
+  inputs.push_back(make_procedural_scene("procedural:spheres:20000").positions);
+  auto flat = test::random_triangles(5000, 3);
+  for (auto& v : flat) v.y = 0.0f;
+  inputs.push_back(flat);
+  for (const auto& p : inputs) {
+    expect_collapse_matches_reference_on(test::context(), p);
+    if (test::context().device_addresses_enabled()) expect_collapse_matches_reference_on(test::context_without_addresses(), p);
   }
 }
 

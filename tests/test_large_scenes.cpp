@@ -40,7 +40,7 @@ TEST(LargeScene, ThreeMillionTrianglesBuildAndTraceExactly) {
     SCOPED_TRACE(builder_name(builder));
     BuiltBvh built = build_bvh(ctx, scene, builder);
     ASSERT_EQ(built.gpu.triangle_count, scene.triangle_count());
-    if (builder == BuilderKind::Lbvh30) {
+    {
       const Bvh downloaded = download_bvh(ctx, built.gpu);
       auto problems = validate_bvh(downloaded, make_build_input(scene.positions));
       EXPECT_TRUE(problems.empty()) << problems.size() << " problems, first: " << problems.front();

@@ -12,6 +12,7 @@
 #include "bvh/metrics.hpp"
 #include "gpu/build_bvh.hpp"
 #include "gpu/lbvh_builder.hpp"
+#include "gpu/lbvh_pipeline.hpp"
 #include "vk/compute_pipeline.hpp"
 #include "test_support.hpp"
 #include "trace_helpers.hpp"
@@ -114,7 +115,6 @@ bool same_bytes(const void* a, const void* b, size_t bytes) { return std::memcmp
 // context with buffer device addresses (the passes read their large arrays
 // by address) and on one without (through bindings).
 void expect_passes_match_reference_on(Context& ctx, const std::vector<vec3>& input, uint32_t bits) {
-  SCOPED_TRACE(ctx.device_addresses_enabled() ? "large arrays by address" : "large arrays bound");
   std::vector<vec3> p = lbvh::canonical_positions(input);
   uint32_t n = uint32_t(p.size() / 3);
   SCOPED_TRACE(std::to_string(n) + " triangles, " + std::to_string(bits) + "-bit codes");
@@ -169,8 +169,18 @@ void expect_passes_match_reference_on(Context& ctx, const std::vector<vec3>& inp
 }
 
 void expect_passes_match_reference(const std::vector<vec3>& input, uint32_t bits) {
-  expect_passes_match_reference_on(test::context(), input, bits);
-  if (test::context().device_addresses_enabled()) expect_passes_match_reference_on(test::context_without_addresses(), input, bits);
+  expect_passes_match_reference_on(test::context(), input, bits);  // each pass as measured
+  if (!test::context().device_addresses_enabled()) return;
+  {
+    SCOPED_TRACE("every pass by address");
+    struct Forced {  // restored however the comparison ends
+      Forced() { set_lbvh_array_access(LbvhArrayAccess::AlwaysAddresses); }
+      ~Forced() { set_lbvh_array_access(LbvhArrayAccess::Measured); }
+    } forced;
+    expect_passes_match_reference_on(test::context(), input, bits);
+  }
+  SCOPED_TRACE("every pass through bindings");
+  expect_passes_match_reference_on(test::context_without_addresses(), input, bits);
 }
 
 class LbvhPasses : public testing::TestWithParam<uint32_t> {};

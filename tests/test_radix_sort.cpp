@@ -20,10 +20,8 @@ namespace {
 const std::vector<uint32_t> SIZES = {0, 1, 2, 3, 19, 2001, 32767, 32769, 65537, 1u << 20};
 const std::vector<uint32_t> SIZES_NARROW = {0, 1, 2, 3, 19, 2001, 32768, 65537, 300007};
 
-RadixSort& shared_sort() {
-  static std::unique_ptr<RadixSort> sort = std::make_unique<RadixSort>(test::context());
-  return *sort;
-}
+// One per Context, destroyed with it (before its device).
+RadixSort& shared_sort() { return test::context().per_context<RadixSort>(); }
 
 uint64_t low_mask(uint32_t key_bits) { return key_bits >= 64 ? ~0ull : (1ull << key_bits) - 1; }
 

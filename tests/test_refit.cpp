@@ -117,16 +117,20 @@ TEST(BenchRefit, RecordsFollowTheRule) {
   EXPECT_GT(rec["rebuild_ms"].get<double>(), 0.0);
   bool rebuilt = false;
   uint32_t rebuilds = 0;
+  double built_sah = 0;  // the ruled tree's SAH when last rebuilt
   for (const auto& f : rec["per_frame"]) {
     SCOPED_TRACE(f.dump());
     EXPECT_GT(f["refit_sah"].get<double>(), 0.0);
     if (f["ruled"] == "rebuild") {
       ++rebuilds;
       rebuilt = true;
+      built_sah = f["ruled_sah"].get<double>();
       EXPECT_EQ(f["ruled_sah"].get<double>(), f["rebuild_sah"].get<double>());
-      EXPECT_EQ(f["ruled_ms"].get<double>(), f["rebuild_ms"].get<double>());
+      EXPECT_GT(f["ruled_ms"].get<double>(), f["rebuild_ms"].get<double>()) << "the deciding refit counts too";
     } else if (!rebuilt) {
       EXPECT_EQ(f["ruled_sah"].get<double>(), f["refit_sah"].get<double>());
+    } else {  // a refit frame after a rebuild stays within the rule's bound
+      EXPECT_LE(f["ruled_sah"].get<double>(), 1.05 * built_sah * (1 + 1e-6));
     }
   }
   EXPECT_EQ(rec["rule"]["rebuilds"].get<uint32_t>(), rebuilds);

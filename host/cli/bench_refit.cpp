@@ -54,10 +54,10 @@ json bench_builder(Context& context, const std::string& spec, BuilderKind kind, 
     const RefitTiming ruled_timing = refit.refit(ruled.built.gpu, *ruled.built.refit_topology, input);
     double ruled_sah = sah_cost(context, ruled.built.gpu);
     const bool rebuild = ruled_sah > rebuild_at * ruled.built_sah;
-    double ruled_frame_ms = ruled_timing.gpu_ms;
+    double ruled_frame_ms = ruled_timing.gpu_ms;  // a rebuild frame pays the refit that decided it too
     if (rebuild) {
       ++rebuilds;
-      ruled_frame_ms = fresh.built.gpu_ms;
+      ruled_frame_ms += fresh.built.gpu_ms;
       ruled = std::move(fresh);
       ruled_sah = ruled.built_sah;
     }

@@ -19,13 +19,14 @@ constexpr BuilderInfo REGISTRY[] = {
      "GPU LBVH, 30-bit codes, Karras 2012 hierarchy then a bottom-up box pass (the same tree as lbvh)", 30,
      LbvhHierarchy::Karras},
     {BuilderKind::Hploc, "hploc", true,
-     "GPU H-PLOC (Benthin et al. 2024): the LBVH walk with PLOC merging of 32-cluster windows, 30-bit codes", 30,
-     LbvhHierarchy::Hploc},
-    {BuilderKind::SahSweep, "sah-sweep", false, "CPU full-sweep SAH (the reference)", 0, {}, CpuBuilder::SahSweep},
-    {BuilderKind::SahBinned, "sah-binned", false, "CPU binned SAH, 2 threads", 0, {}, CpuBuilder::SahBinned},
-    {BuilderKind::MedianObject, "median-object", false, "CPU object median on the longest axis", 0, {},
+     "GPU H-PLOC (Benthin et al. 2024): the LBVH walk with PLOC merging of 32-cluster windows, 30-bit codes, "
+     "leaves of up to 8 triangles where the SAH says so",
+     30, LbvhHierarchy::Hploc, 8},
+    {BuilderKind::SahSweep, "sah-sweep", false, "CPU full-sweep SAH (the reference)", 0, {}, 1, CpuBuilder::SahSweep},
+    {BuilderKind::SahBinned, "sah-binned", false, "CPU binned SAH, 2 threads", 0, {}, 1, CpuBuilder::SahBinned},
+    {BuilderKind::MedianObject, "median-object", false, "CPU object median on the longest axis", 0, {}, 1,
      CpuBuilder::MedianObject},
-    {BuilderKind::MedianSpatial, "median-spatial", false, "CPU spatial median on the longest axis", 0, {},
+    {BuilderKind::MedianSpatial, "median-spatial", false, "CPU spatial median on the longest axis", 0, {}, 1,
      CpuBuilder::MedianSpatial},
 };
 
@@ -79,7 +80,11 @@ BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhB
     Buffer input = upload_lbvh_input(context, scene.positions);
     LbvhTiming timing;
     if (!lbvh) lbvh = &context.per_context<LbvhBuilder>();
-    LbvhBuffers buffers = lbvh->build(input, scene.triangle_count(), info.morton_bits, info.hierarchy, &timing);
+    // A tree kept for refits keeps one triangle per leaf (the refit is the
+    // box pass of such trees).
+    const uint32_t max_leaf = keep_refit_topology ? 1 : info.max_leaf_size;
+    LbvhBuffers buffers = lbvh->build(input, scene.triangle_count(), info.morton_bits, info.hierarchy, &timing,
+                                      LbvhStage::Complete, max_leaf);
     out.gpu = std::move(buffers.bvh);
     out.host_ms = timing.host_ms;
     out.gpu_ms = timing.gpu_ms;

@@ -32,6 +32,7 @@ struct BuilderInfo {
   // Options of a GPU entry (LbvhBuilder::build).
   uint32_t morton_bits = 0;  // 30 or 63
   LbvhHierarchy hierarchy = LbvhHierarchy::SinglePass;
+  uint32_t max_leaf_size = 1;  // > 1: the GPU leaf collapse (H-PLOC), unless the tree is kept for refits
   // Option of a CPU entry (build_cpu_bvh).
   CpuBuilder cpu = CpuBuilder::SahSweep;
 };

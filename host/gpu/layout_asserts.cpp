@@ -72,7 +72,9 @@ namespace vkrt::gpu {
 static_assert(sizeof(LbvhBounds) == 96);
 static_assert(offsetof(LbvhBounds, centroid_lo) == 64 && offsetof(LbvhBounds, scale) == 80);
 static_assert(sizeof(LbvhPush) == 16);
-static_assert(sizeof(LbvhAddressPush) == 64 && offsetof(LbvhAddressPush, input_triangles_address) == 16 &&
+static_assert(sizeof(LbvhCollapseNode) == 64 && offsetof(LbvhCollapseNode, result) == 32);
+static_assert(sizeof(LbvhAddressPush) == 80 && offsetof(LbvhAddressPush, collapse_nodes_address) == 56 &&
+              offsetof(LbvhAddressPush, out_nodes_address) == 64 && offsetof(LbvhAddressPush, input_triangles_address) == 16 &&
               offsetof(LbvhAddressPush, nodes_address) == 24 &&
               offsetof(LbvhAddressPush, leaf_triangles_address) == 32 &&
               offsetof(LbvhAddressPush, splits_address) == 40 && offsetof(LbvhAddressPush, clusters_address) == 48);

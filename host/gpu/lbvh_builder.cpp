@@ -20,10 +20,12 @@ Buffer upload_lbvh_input(Context& context, std::span<const glm::vec3> positions)
 
 LbvhBuilder::LbvhBuilder(Context& context)
     : context_(context), bounds_(context), morton_(context), sort_(context), karras_(context), fit_(context),
-      single_pass_(context), hploc_(context) {}
+      single_pass_(context), hploc_(context), collapse_(context) {}
 
 LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy,
-                               LbvhTiming* timing, LbvhStage stop_after) {
+                               LbvhTiming* timing, LbvhStage stop_after, uint32_t max_leaf_size) {
+  CHECK_MSG(max_leaf_size >= 1 && (max_leaf_size == 1 || hierarchy == LbvhHierarchy::Hploc),
+            "leaf collapse: H-PLOC trees only");
   CHECK(morton_bits == 30 || morton_bits == 63);
   CHECK_MSG(stop_after != LbvhStage::Karras || hierarchy == LbvhHierarchy::Karras,
             "LbvhStage::Karras: only the Karras hierarchy has that stage");
@@ -45,6 +47,13 @@ LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_
     b.hploc_splits = storage(uint64_t(n - 1) * sizeof(gpu::HplocSplit));
     b.hploc_clusters = storage(uint64_t(n) * sizeof(gpu::HplocCluster));
     b.hploc_node_counter = storage(4);
+  }
+  const bool collapse = max_leaf_size > 1 && n > 2 && stop_after == LbvhStage::Complete;
+  GpuBvh collapsed;
+  if (collapse) {
+    b.collapse_nodes = storage(uint64_t(n - 1) * sizeof(gpu::LbvhCollapseNode));
+    collapsed.nodes = storage(uint64_t(n - 1) * sizeof(BvhNode));
+    collapsed.triangles = storage(uint64_t(n) * sizeof(gpu::GpuTriangle));
   }
   b.bvh.triangle_count = n;
   if (n == 0) return b;
@@ -76,6 +85,11 @@ LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_
       }
       timer.mark(cmd, "hploc");
       compute_barrier(cmd);
+      if (collapse) {
+        collapse_.record(cmd, b.bvh.nodes, b.bvh.triangles, b.parents, b.counters, b.collapse_nodes,
+                         collapsed.nodes, collapsed.triangles, n, max_leaf_size, sets);
+        timer.mark(cmd, "collapse");
+      }
       return;
     }
     if (hierarchy == LbvhHierarchy::SinglePass) {
@@ -97,6 +111,14 @@ LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_
     timing->host_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     timing->passes = timer.pass_ms();
     timing->gpu_ms = timer.total_ms();
+  }
+  if (collapse) {  // the collapsed tree replaces the binary one; its node count is kept(root)
+    gpu::LbvhCollapseNode root;
+    download_bytes(context_, b.collapse_nodes, &root, sizeof(root));
+    collapsed.node_count = root.result.y;
+    collapsed.triangle_count = n;
+    b.uncollapsed = std::move(b.bvh);
+    b.bvh = std::move(collapsed);
   }
   return b;
 }

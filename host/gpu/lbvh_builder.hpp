@@ -34,6 +34,10 @@ struct LbvhBuffers {
   GpuBvh bvh;             // nodes and leaf-ordered triangles
   // H-PLOC only: n - 1 HplocSplit, n HplocCluster, and the node counter.
   Buffer hploc_splits, hploc_clusters, hploc_node_counter;
+  // With a leaf collapse: its n - 1 records, and the tree before it (one
+  // triangle per leaf; `parents` and `values` describe that one).
+  Buffer collapse_nodes;
+  GpuBvh uncollapsed;
 };
 
 struct LbvhTiming {
@@ -47,8 +51,12 @@ class LbvhBuilder {
   explicit LbvhBuilder(Context& context);
 
   // `input` holds n GpuTriangles in scene order (primitive id in v0.w, no -0).
+  // max_leaf_size > 1 (H-PLOC only): the leaf collapse after the build
+  // (LeafCollapsePass; bvh then holds the collapsed tree, triangles in its
+  // depth-first order).
   LbvhBuffers build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy,
-                    LbvhTiming* timing = nullptr, LbvhStage stop_after = LbvhStage::Complete);
+                    LbvhTiming* timing = nullptr, LbvhStage stop_after = LbvhStage::Complete,
+                    uint32_t max_leaf_size = 1);
 
  private:
   Context& context_;
@@ -59,6 +67,7 @@ class LbvhBuilder {
   FitBoxesPass fit_;
   SinglePassLbvhPass single_pass_;
   HplocPass hploc_;
+  LeafCollapsePass collapse_;
 };
 
 // Scene-order input triangles for the builder: canonical (-0 -> +0) positions, id in v0.w.

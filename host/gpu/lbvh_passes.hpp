@@ -19,10 +19,15 @@ namespace vkrt {
 // morton 0.77-0.99, karras 1.04, fit_boxes 1.01, single_pass 1.16, hploc
 // 0.95 (docs/bvh.md). Past maxStorageBufferRange every pass uses addresses.
 struct LbvhAddressPreference {
-  bool bounds, morton, karras, fit_boxes, single_pass, hploc;
+  bool bounds, morton, karras, fit_boxes, single_pass, hploc, collapse;
 };
-inline constexpr LbvhAddressPreference LBVH_PREFER_ADDRESSES{
-    .bounds = true, .morton = true, .karras = false, .fit_boxes = false, .single_pass = false, .hploc = true};
+inline constexpr LbvhAddressPreference LBVH_PREFER_ADDRESSES{.bounds = true,
+                                                             .morton = true,
+                                                             .karras = false,
+                                                             .fit_boxes = false,
+                                                             .single_pass = false,
+                                                             .hploc = true,
+                                                             .collapse = true};
 
 // Bounds of triangle boxes and centres, and the quantisation scale.
 class LbvhBoundsPass {
@@ -98,6 +103,23 @@ class HplocPass {
               const Buffer& sorted_prims, const Buffer& nodes, const Buffer& parents, const Buffer& splits,
               const Buffer& clusters, const Buffer& leaf_triangles, const Buffer& node_counter, uint32_t count,
               uint32_t morton_bits, std::vector<DescriptorSet>& sets);
+
+ private:
+  LbvhPipeline pipeline_;
+};
+
+// Leaf collapse (shaders/lib/lbvh_collapse.glsl) of a tree of one triangle
+// per leaf: subtrees of at most max_leaf triangles become leaves where the
+// SAH says so, the triangles laid out depth first, the kept nodes in
+// preorder into `out_nodes`; their count is collapse_nodes[0].result.y.
+class LeafCollapsePass {
+ public:
+  explicit LeafCollapsePass(Context& context);
+  // `counters` (n - 1 uints) is zeroed here; collapse_nodes holds n - 1
+  // LbvhCollapseNode; out_nodes n - 1 nodes, out_triangles n. n >= 2.
+  void record(VkCommandBuffer cmd, const Buffer& nodes, const Buffer& leaf_triangles, const Buffer& parents,
+              const Buffer& counters, const Buffer& collapse_nodes, const Buffer& out_nodes,
+              const Buffer& out_triangles, uint32_t count, uint32_t max_leaf, std::vector<DescriptorSet>& sets);
 
  private:
   LbvhPipeline pipeline_;

@@ -23,7 +23,15 @@ struct LbvhLargeArrays {
   const Buffer* leaf_triangles = nullptr;
   const Buffer* splits = nullptr;
   const Buffer* clusters = nullptr;
+  const Buffer* collapse_nodes = nullptr;
+  const Buffer* out_nodes = nullptr;
 };
+
+// Where the device has addresses: each pass as measured (the default), or
+// every pass by address (tests: the address variants of the passes that
+// prefer bindings, compared bit for bit). Process-wide; main thread only.
+enum class LbvhArrayAccess { Measured, AlwaysAddresses };
+void set_lbvh_array_access(LbvhArrayAccess access);
 
 class LbvhPipeline {
  public:
@@ -35,9 +43,10 @@ class LbvhPipeline {
   // Binds `small` (bindings 0..), and the large arrays after them or by
   // address; dispatches `invocations` in workgroups of `workgroup_size`
   // (0 invocations: exactly one workgroup).
+  // arg0, arg1: LbvhPush's per-pass arguments.
   void dispatch(VkCommandBuffer cmd, std::vector<DescriptorSet>& sets, std::initializer_list<const Buffer*> small,
                 const LbvhLargeArrays& large, uint32_t count, uint32_t morton_bits, uint64_t invocations,
-                uint32_t workgroup_size);
+                uint32_t workgroup_size, uint32_t arg0 = 0, uint32_t arg1 = 0);
 
  private:
   Context& context_;

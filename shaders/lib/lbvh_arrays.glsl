@@ -8,6 +8,8 @@
 //   LBVH_LEAF_TRIANGLES_BINDING  leaf_triangles[]   (writeonly GpuTriangle)
 //   LBVH_SPLITS_BINDING          splits[]           (coherent HplocSplit)
 //   LBVH_CLUSTERS_BINDING        clusters[]         (coherent HplocCluster)
+//   LBVH_COLLAPSE_BINDING        collapse_nodes[]   (coherent LbvhCollapseNode)
+//   LBVH_OUT_NODES_BINDING       out_nodes[]        (writeonly BvhNode)
 // Bound at those bindings (after the pass's small arrays), or, with
 // LBVH_DEVICE_ADDRESSES, reached through buffer device addresses that the
 // push constants carry (LbvhAddressPush), so that no binding limit caps
@@ -31,11 +33,15 @@ layout(buffer_reference, std430, buffer_reference_align = 16) LBVH_NODES_QUALIFI
 layout(buffer_reference, std430, buffer_reference_align = 16) writeonly buffer LbvhLeafRef { GpuTriangle v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) coherent buffer LbvhSplitsRef { HplocSplit v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) coherent buffer LbvhClustersRef { HplocCluster v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) coherent buffer LbvhCollapseRef { LbvhCollapseNode v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) writeonly buffer LbvhOutNodesRef { BvhNode v[]; };
 #define input_triangles (LbvhInputRef(push.input_triangles_address).v)
 #define nodes (LbvhNodesRef(push.nodes_address).v)
 #define leaf_triangles (LbvhLeafRef(push.leaf_triangles_address).v)
 #define splits (LbvhSplitsRef(push.splits_address).v)
 #define clusters (LbvhClustersRef(push.clusters_address).v)
+#define collapse_nodes (LbvhCollapseRef(push.collapse_nodes_address).v)
+#define out_nodes (LbvhOutNodesRef(push.out_nodes_address).v)
 #else
 layout(push_constant, std430) uniform Push { LbvhPush push; };
 #ifdef LBVH_INPUT_BINDING
@@ -52,6 +58,12 @@ layout(std430, binding = LBVH_SPLITS_BINDING) coherent buffer Splits { HplocSpli
 #endif
 #ifdef LBVH_CLUSTERS_BINDING
 layout(std430, binding = LBVH_CLUSTERS_BINDING) coherent buffer Clusters { HplocCluster clusters[]; };
+#endif
+#ifdef LBVH_COLLAPSE_BINDING
+layout(std430, binding = LBVH_COLLAPSE_BINDING) coherent buffer CollapseNodes { LbvhCollapseNode collapse_nodes[]; };
+#endif
+#ifdef LBVH_OUT_NODES_BINDING
+layout(std430, binding = LBVH_OUT_NODES_BINDING) writeonly buffer OutNodes { BvhNode out_nodes[]; };
 #endif
 #endif
 

@@ -32,7 +32,8 @@
 // its clusters are written before its atomicExchange on the split, with
 // memoryBarrierBuffer() between (release); the second walker's
 // memoryBarrierBuffer() after the exchange (acquire) comes before it reads
-// them. A merge's clusters are written by all 32 invocations: each issues
+// them, and every invocation issues one after the round's barrier, before a
+// merge loads them. A merge's clusters are written by all 32 invocations: each issues
 // memoryBarrierBuffer() after its writes, then barrier(), and only then
 // does the owner exchange on the next split, so its release covers them.
 // All shared buffers are coherent. No invocation waits for another
@@ -246,6 +247,10 @@ void main() {
     if (walking) atomicAdd(s_walking[round % 3u], 1u);
     if (lane == 0u) s_walking[(round + 1u) % 3u] = 0u;  // last read two rounds ago
     barrier();
+    // Acquire for every invocation: the merges below load clusters that
+    // other workgroups wrote (only the owners acquired, after their exchange;
+    // barrier() orders shared memory only).
+    memoryBarrierBuffer();
     // ---- the workgroup merges each subtree reached this round ----
     for (uint t = 0u; t < HPLOC_GROUP_SIZE; ++t) {
       uint counts = s_task_counts[slot][t];

@@ -27,8 +27,8 @@ struct LbvhBounds {
 struct LbvhPush {
   uint count;       // triangles
   uint morton_bits; // 30 or 63
-  uint pad0;
-  uint pad1;
+  uint arg0;        // per pass: the leaf collapse's phase (0, 1, 2); else 0
+  uint arg1;        // per pass: the leaf collapse's largest leaf; else 0
 };
 
 // The same, with the device addresses (uvec2: lo, hi words) of the large
@@ -37,14 +37,28 @@ struct LbvhPush {
 struct LbvhAddressPush {
   uint count;
   uint morton_bits;
-  uint pad0;
-  uint pad1;
+  uint arg0;
+  uint arg1;
   uvec2 input_triangles_address;
   uvec2 nodes_address;
   uvec2 leaf_triangles_address;
   uvec2 splits_address;
   uvec2 clusters_address;
-  uvec2 pad2;
+  uvec2 collapse_nodes_address;
+  uvec2 out_nodes_address;
+  uvec2 pad;
+};
+
+// The leaf collapse's record per internal node (shaders/lib/lbvh_collapse.glsl):
+// (size, kept, cost bits) of each child's subtree as its walker leaves it,
+// the node's own (size, kept, cost bits, collapsed), and where it goes
+// (first triangle in depth-first order, preorder index, hidden: inside a
+// collapsed subtree).
+struct LbvhCollapseNode {
+  uvec4 child0;
+  uvec4 child1;
+  uvec4 result;
+  uvec4 place;
 };
 
 VKRT_NAMESPACE_END

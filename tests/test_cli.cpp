@@ -277,7 +277,8 @@ TEST(Cli, BuildStatsJsonHasEveryField) {
     if (builder == "sah-sweep") EXPECT_DOUBLE_EQ(rec["sah_ratio"].get<double>(), 1.0);
     const BuilderInfo& info = builder_info(parse_builder(builder));
     if (info.gpu) {
-      EXPECT_EQ(rec["nodes"].get<uint32_t>(), triangles - 1);
+      if (info.max_leaf_size == 1) EXPECT_EQ(rec["nodes"].get<uint32_t>(), triangles - 1);
+      else EXPECT_LE(rec["nodes"].get<uint32_t>(), triangles - 1);  // collapsed leaves
       EXPECT_GT(rec["gpu_ms"].get<double>(), 0.0);
       std::vector<const char*> passes = {"bounds", "morton"};
       if (info.hierarchy == LbvhHierarchy::SinglePass) passes.push_back("single_pass");

@@ -96,7 +96,10 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span
       SCOPED_TRACE("GPU encoder");
       BuiltBvh rebuilt = build_bvh(context(), scene, builder);
       encode_layout(context(), scene, rebuilt, layout);
-      EXPECT_EQ(rebuilt.encoder, "gpu");
+      // The GPU encoder, except where collapsed leaves need the host's
+      // grouping (hploc): then encode_layout fell back to the host.
+      if (builder_info(builder).max_leaf_size == 1) EXPECT_EQ(rebuilt.encoder, "gpu");
+      if (rebuilt.encoder != "gpu") continue;
       const WideBvh gpu_wide = download_wide_bvh(context(), rebuilt.gpu, rebuilt.wide_depth);
       const auto gpu_problems = validate_wide_bvh(gpu_wide, positions);
       EXPECT_TRUE(gpu_problems.empty()) << gpu_problems.front();

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <tuple>
 
+#include "bvh/leaf_collapse.hpp"
 #include "bvh/lbvh_reference.hpp"
 #include "check.hpp"
 #include "hploc.h"
@@ -69,10 +70,7 @@ class Builder {
 }  // namespace
 
 float merge_cost(const Bounds& a, const Bounds& b) {
-  const glm::vec3 e = glm::max(a.hi, b.hi) - glm::min(a.lo, b.lo);
-  const float xy = e.x * e.y, yz = e.y * e.z, zx = e.z * e.x;
-  const float sum = xy + yz;
-  return sum + zx;
+  return collapse_area(glm::min(a.lo, b.lo), glm::max(a.hi, b.hi));
 }
 
 uint32_t nearest_neighbour(std::span<const Bounds> boxes, uint32_t j, uint32_t radius) {

@@ -35,16 +35,7 @@ layout(std430, binding = 0) readonly buffer Parents { uint parents[]; };
 layout(std430, binding = 1) coherent buffer Counters { uint counters[]; };
 
 #include "common.glsl"
-
-float collapse_area(vec3 lo, vec3 hi) {
-  vec3 e = hi - lo;
-  precise float xy = e.x * e.y;
-  precise float yz = e.y * e.z;
-  precise float zx = e.z * e.x;
-  precise float sum = xy + yz;
-  precise float area = sum + zx;
-  return area;
-}
+#include "lbvh_common.glsl"
 
 // The cost of a node kept as a node (A + the children's costs) and made a
 // leaf (A · N), without fused operations. Plain parameters: `precise`
@@ -68,7 +59,7 @@ void decide_nodes() {
   if (k >= n) return;
   uint link = parents[n - 1u + k];
   uint size = 1u, kept = 0u;
-  float cost = collapse_area(nodes[link >> 1].child[link & 1u].lo, nodes[link >> 1].child[link & 1u].hi);
+  float cost = precise_half_area(nodes[link >> 1].child[link & 1u].lo, nodes[link >> 1].child[link & 1u].hi);
   while (true) {
     uint parent = link >> 1, slot = link & 1u;
     uvec4 mine = uvec4(size, kept, floatBitsToUint(cost), 0u);
@@ -81,7 +72,7 @@ void decide_nodes() {
     uvec4 c1 = slot == 1u ? mine : collapse_nodes[parent].child1;
     vec3 lo = min(nodes[parent].child[0].lo, nodes[parent].child[1].lo);
     vec3 hi = max(nodes[parent].child[0].hi, nodes[parent].child[1].hi);
-    float area = collapse_area(lo, hi);
+    float area = precise_half_area(lo, hi);
     size = c0.x + c1.x;
     vec2 costs = node_and_leaf_cost(area, uintBitsToFloat(c0.z), uintBitsToFloat(c1.z), size);
     bool collapse = parent != 0u && size <= push.arg1 && costs.y <= costs.x;

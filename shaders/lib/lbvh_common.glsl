@@ -40,4 +40,17 @@ float exact_pow2_div(int k, float x) {
   return ldexp(float(mant), scale + 1);
 }
 
+// Half the surface area of a box, (xy + yz) + zx, without fused operations:
+// the SAH costs of H-PLOC and the leaf collapse, equal to the host's
+// (host/bvh/leaf_collapse.cpp collapse_area).
+float precise_half_area(vec3 lo, vec3 hi) {
+  vec3 e = hi - lo;
+  precise float xy = e.x * e.y;
+  precise float yz = e.y * e.z;
+  precise float zx = e.z * e.x;
+  precise float sum = xy + yz;
+  precise float area = sum + zx;
+  return area;
+}
+
 #endif

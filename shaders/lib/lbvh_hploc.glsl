@@ -57,6 +57,7 @@ layout(std430, binding = 3) coherent buffer NodeCounter { uint allocated_nodes; 
 
 #include "common.glsl"
 #include "lbvh_keys.glsl"
+#include "lbvh_common.glsl"
 
 // Per invocation, the subtree it asks the workgroup to merge in round r, in
 // slot r % 2 (cl | cr << 8 | root << 16 in s_task_counts; 0 for none): a
@@ -74,15 +75,7 @@ shared vec3 s_lo[2][HPLOC_GROUP_SIZE];
 shared vec3 s_hi[2][HPLOC_GROUP_SIZE];
 shared uint s_nn[HPLOC_GROUP_SIZE];
 
-float merge_cost(vec3 alo, vec3 ahi, vec3 blo, vec3 bhi) {
-  vec3 e = max(ahi, bhi) - min(alo, blo);
-  precise float xy = e.x * e.y;
-  precise float yz = e.y * e.z;
-  precise float zx = e.z * e.x;
-  precise float sum = xy + yz;
-  precise float cost = sum + zx;
-  return cost;
-}
+float merge_cost(vec3 alo, vec3 ahi, vec3 blo, vec3 bhi) { return precise_half_area(min(alo, blo), max(ahi, bhi)); }
 
 ChildBox cluster_child(uint id, vec3 lo, vec3 hi) {
   uint n = push.count;

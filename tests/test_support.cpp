@@ -159,6 +159,11 @@ RunResult run_vkrt_with_env(const std::string& env, const std::string& args) {
   return run_command("env " + env + " " + std::string(VKRT_BINARY) + " " + args);
 }
 
+RunResult run_vkrt_signalled(const std::string& signal, double seconds, const std::string& args) {
+  return run_command("timeout --preserve-status -s " + signal + " " + std::to_string(seconds) + " " +
+                     std::string(VKRT_BINARY) + " " + args);
+}
+
 const DisplayRunner& display_runner() {
   static const DisplayRunner runner = [] {
     DisplayRunner r;

@@ -82,6 +82,9 @@ struct RunResult {
 RunResult run_vkrt(const std::string& args);
 // The same with env(1) arguments before it (e.g. "-u DISPLAY").
 RunResult run_vkrt_with_env(const std::string& env, const std::string& args);
+// vkrt sent `signal` (INT, TERM) after `seconds` (coreutils timeout); the
+// exit code is vkrt's own.
+RunResult run_vkrt_signalled(const std::string& signal, double seconds, const std::string& args);
 
 // Windowed commands (vkrt view): run directly when DISPLAY or
 // WAYLAND_DISPLAY is set, else under xvfb-run (a private X server, its

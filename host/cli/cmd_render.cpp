@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/camera_options.hpp"
 #include "cli/common.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/render_options.hpp"
 #include "gpu/build_bvh.hpp"
@@ -90,6 +91,7 @@ nlohmann::json camera_json(const CameraChoice& c) {
 int run_render(int argc, char** argv) {
   Args args(argc, argv, 2, render_command());
   if (args.help()) return print_help(render_command());
+  InterruptGuard interrupt;  // SIGINT/SIGTERM: the image so far is written, exit 128 + signal
   apply_quiet(args);
   if (args.positional().size() > 1) throw Error("render takes at most one scene");
   std::string scene_path = args.positional().empty() ? "" : args.positional()[0];
@@ -142,8 +144,13 @@ int run_render(int argc, char** argv) {
     ProgressBar bar(settings.spp, !quiet());
     Stopwatch render_time;
     RenderOutput out = pass.render(bvh.gpu, shading, params, settings.dispatch_ray_budget,
-                                   [&](const RenderProgress& p) { bar.update(p); }, png ? &display : nullptr);
+                                   [&](const RenderProgress& p) { bar.update(p); }, png ? &display : nullptr,
+                                   &interrupt.flag());
     bar.finish();
+    if (out.interrupted)
+      std::printf("%s: interrupted by %s after %llu dispatches: the image holds %u to %u of %u samples per pixel\n",
+                  path.c_str(), interrupt.signal_name(), (unsigned long long)out.dispatches, out.spp_min, out.spp_max,
+                  settings.spp);
     double render_ms = render_time.ms();
     if (out.stats.stack_overflows)
       throw Error(std::to_string(out.stats.stack_overflows) + " rays overflowed the traversal stack");
@@ -171,6 +178,10 @@ int run_render(int argc, char** argv) {
                        {"width", settings.width},
                        {"height", settings.height},
                        {"spp", settings.spp},
+                       {"samples_done", out.samples_done},
+                       {"spp_min", out.spp_min},
+                       {"spp_max", out.spp_max},
+                       {"interrupted", out.interrupted},
                        {"sampler", sampler_name(settings.sampler)},
                        {"filter", filter_name(settings.filter)},
                        {"seed", settings.seed},
@@ -189,19 +200,25 @@ int run_render(int argc, char** argv) {
                        {"nodes_per_ray", nodes_per_ray},
                        {"tris_per_ray", tris_per_ray},
                        {"build_ms", bvh.host_ms}});
-    std::printf("%s: %ux%u, %u spp (%s, %s filter), %.0f ms render (%.1f ms GPU, %llu dispatches), "
+    const std::string spp_text = !out.interrupted ? std::to_string(settings.spp) + " spp"
+                                 : (out.spp_min == out.spp_max ? std::to_string(out.spp_min)
+                                                               : std::to_string(out.spp_min) + "-" +
+                                                                     std::to_string(out.spp_max)) +
+                                       " of " + std::to_string(settings.spp) + " spp (interrupted)";
+    std::printf("%s: %ux%u, %s (%s, %s filter), %.0f ms render (%.1f ms GPU, %llu dispatches), "
                 "%.2f Mrays/s (%.2f M primary, %.2f M bounce, %.2f M shadow, %.2f M AO rays), %.1f nodes and %.1f "
                 "triangles per ray, total %.1f ms\n",
-                path.c_str(), settings.width, settings.height, settings.spp, sampler_name(settings.sampler).c_str(),
+                path.c_str(), settings.width, settings.height, spp_text.c_str(), sampler_name(settings.sampler).c_str(),
                 filter_name(settings.filter).c_str(), render_ms, out.gpu_ms, (unsigned long long)out.dispatches,
                 mrays, out.primary_rays() / 1e6, out.bounce_rays() / 1e6, out.shadow_rays() / 1e6,
                 out.ao_rays() / 1e6, nodes_per_ray, tris_per_ray, total.ms());
+    if (interrupt.signal() != 0) break;  // no further frames after a signal
   }
   if (auto json_path = args.value("--json")) {
     // One render: its object; a turntable: an array of one object per frame.
-    write_text_file(*json_path, (frames == 1 ? records[0] : records).dump(2) + "\n");
+    write_text_file(*json_path, (records.size() == 1 && frames == 1 ? records[0] : records).dump(2) + "\n");
   }
-  return 0;
+  return interrupt.signal() != 0 ? 128 + interrupt.signal() : 0;
 }
 
 }  // namespace vkrt::cli

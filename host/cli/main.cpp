@@ -57,7 +57,7 @@ void print_usage(std::FILE* to) {
   std::fprintf(to, "  %-17s %s\n", "--version", "Version, git revision and the Vulkan device vkrt would use.");
   std::fprintf(to, "exit codes: 0 ok, 1 error (a bad option included), 2 no or unknown command, 3 Vulkan validation\n"
                   "messages, 4 GPU fault (device lost, or work not done within VKRT_FENCE_TIMEOUT_S), 5 no display (view),\n"
-                  "6 out of memory (host or device)\n");
+                  "6 out of memory (host or device), 130/143 render stopped by SIGINT/SIGTERM (the image so far written)\n");
 }
 
 // The version, the revision and the device a command would pick (or why none).

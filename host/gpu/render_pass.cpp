@@ -203,7 +203,7 @@ void RenderPass::record(VkCommandBuffer cmd, const RenderBinding& binding, const
 
 RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, const gpu::RenderParams& params,
                                 uint64_t budget, const std::function<void(const RenderProgress&)>& progress,
-                                const gpu::DisplayPush* display) {
+                                const gpu::DisplayPush* display, const std::atomic<bool>* stop) {
   check_render_params(params);
   RenderPlan plan = plan_render(params, budget);
   size_t tile_pixels = plan.tile_pixels;
@@ -217,10 +217,14 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
   state.samples_total = uint64_t(pixels) * params.spp;
   auto start = std::chrono::steady_clock::now();
   GpuTimer timer(context_, 1);
-  for (size_t first = 0; first < pixels; first += tile_pixels) {
-    uint32_t invocations = uint32_t(std::min(tile_pixels, pixels - first));
-    for (uint32_t s0 = 0; s0 < params.spp; s0 += plan.samples_per_pass) {
-      gpu::RenderPush push{uint32_t(first), invocations, s0, std::min(plan.samples_per_pass, params.spp - s0)};
+  // Sample-major: pass k over every tile, then pass k + 1. Each pixel still
+  // accumulates its samples in the same order (the same image bit for bit).
+  out.spp_min = out.spp_max = params.spp;
+  for (uint32_t s0 = 0; s0 < params.spp && !out.interrupted; s0 += plan.samples_per_pass) {
+    const uint32_t count = std::min(plan.samples_per_pass, params.spp - s0);
+    for (size_t first = 0; first < pixels; first += tile_pixels) {
+      uint32_t invocations = uint32_t(std::min(tile_pixels, pixels - first));
+      gpu::RenderPush push{uint32_t(first), invocations, s0, count};
       context_.submit_and_wait([&](VkCommandBuffer cmd) {
         timer.reset(cmd);
         record(cmd, binding, push);
@@ -240,8 +244,16 @@ RenderOutput RenderPass::render(const GpuBvh& bvh, const GpuShading& shading, co
         state.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         progress(state);
       }
+      const bool last = s0 + count >= params.spp && first + invocations >= pixels;
+      if (stop && stop->load() && !last) {  // stopped: tiles before this one hold one more pass
+        out.interrupted = true;
+        out.spp_min = first + invocations >= pixels ? s0 + count : s0;
+        out.spp_max = s0 + count;
+        break;
+      }
     }
   }
+  out.samples_done = state.samples_done;
   if (display) {
     if (!display_) display_ = std::make_unique<DisplayPass>(context_);
     DescriptorSet set = display_->bind(target);

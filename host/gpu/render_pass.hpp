@@ -6,6 +6,7 @@
 // record() into any command buffer (the viewer's frames); render() is the
 // headless loop over the same calls (vkrt render, the tests).
 #pragma once
+#include <atomic>
 #include <functional>
 #include <map>
 #include <optional>
@@ -86,6 +87,11 @@ struct RenderOutput {
   gpu::RenderStats stats{};
   double gpu_ms = 0;                 // sum of the dispatches' timestamps
   uint64_t dispatches = 0;
+  // Camera samples taken (pixels x samples), and the fewest and most of any
+  // pixel: spp and spp unless the render was stopped (`interrupted`).
+  uint64_t samples_done = 0;
+  uint32_t spp_min = 0, spp_max = 0;
+  bool interrupted = false;
   uint64_t primary_rays() const;
   uint64_t shadow_rays() const;
   uint64_t ao_rays() const;
@@ -137,10 +143,15 @@ class RenderPass {
   // is called after every dispatch. With `display`, the display pass runs
   // at the end and its RGBA8 image is read back too (RenderOutput::display).
   // Throws vkrt::Error on invalid parameters.
+  // The sample passes run over the whole image in turn (every tile gets
+  // pass k before any gets pass k + 1), so a render stopped by `stop`
+  // (checked after each dispatch: vkrt render's SIGINT/SIGTERM) is a whole
+  // image whose pixels hold spp_min or spp_max samples, each the weighted
+  // mean of its own.
   RenderOutput render(const GpuBvh& bvh, const GpuShading& shading, const gpu::RenderParams& params,
                       uint64_t dispatch_ray_budget = uint64_t(1) << 21,
                       const std::function<void(const RenderProgress&)>& progress = {},
-                      const gpu::DisplayPush* display = nullptr);
+                      const gpu::DisplayPush* display = nullptr, const std::atomic<bool>* stop = nullptr);
 
  private:
   ComputePipeline& pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout,

@@ -2,6 +2,7 @@
 // (host/bvh/lbvh_reference.cpp), which is itself checked against the golden
 // values of ../shared/HARD_CASES.md first.
 #include <algorithm>
+#include <filesystem>
 #include <cstring>
 #include <numeric>
 #include <random>
@@ -307,6 +308,59 @@ TEST(LbvhBuilderReuse, BuildsAfterTheFirstCreateNoPipelines) {
     encode_layout(test::context(), scene, again, BvhLayout::Bvh8);
   }
   EXPECT_EQ(ComputePipeline::created(), before);
+}
+
+}  // namespace
+}  // namespace vkrt
+
+namespace vkrt {
+namespace {
+
+// Issue 14, item 3: the memory a GPU build will need is known before it
+// starts (build_bvh refuses a scene that does not fit): the estimate is the
+// sum of the buffers the build allocates, for every hierarchy.
+TEST(LbvhBuilderMemory, EstimateIsTheBuffersAllocated) {
+  LbvhBuilder& builder = test::context().per_context<LbvhBuilder>();
+  struct Case {
+    LbvhHierarchy hierarchy;
+    uint32_t bits, max_leaf;
+  };
+  for (const Case c : {Case{LbvhHierarchy::SinglePass, 30, 1}, Case{LbvhHierarchy::SinglePass, 63, 1},
+                       Case{LbvhHierarchy::Karras, 30, 1}, Case{LbvhHierarchy::Hploc, 30, 1},
+                       Case{LbvhHierarchy::Hploc, 30, 8}}) {
+    for (uint32_t n : {3u, 1000u}) {
+      SCOPED_TRACE(std::to_string(n) + " triangles, hierarchy " + std::to_string(int(c.hierarchy)) + ", bits " +
+                   std::to_string(c.bits) + ", leaves of " + std::to_string(c.max_leaf));
+      auto p = test::random_triangles(n, n);
+      Buffer in = upload_lbvh_input(test::context(), p);
+      LbvhBuffers b = builder.build(in, n, c.bits, c.hierarchy, nullptr, LbvhStage::Complete, c.max_leaf);
+      uint64_t allocated = 0;
+      for (const Buffer* buf : {&b.bounds, &b.keys, &b.values, &b.sort.temp0, &b.sort.temp1, &b.sort.scratch,
+                                &b.parents, &b.counters, &b.bvh.nodes, &b.bvh.triangles, &b.hploc_splits,
+                                &b.hploc_clusters, &b.hploc_node_counter, &b.collapse_nodes, &b.uncollapsed.nodes,
+                                &b.uncollapsed.triangles})
+        allocated += buf->size();
+      EXPECT_EQ(builder.device_bytes(n, c.bits, c.hierarchy, c.max_leaf), allocated);
+    }
+  }
+}
+
+TEST(LbvhBuilderMemory, BuildBeyondTheBudgetIsRefusedBeforeAnyGpuWork) {
+  const std::string out = test::temp_path("over_budget.png");
+  std::filesystem::remove(out);
+  test::RunResult r = test::run_vkrt_with_env("VKRT_DEVICE_MEMORY_BUDGET=1000000",
+                                              "render procedural:terrain:100000 --builder lbvh -o " + out);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("procedural:terrain:100000: the lbvh build of 100000 triangles needs"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("MiB of device memory"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(VKRT_DEVICE_MEMORY_BUDGET)"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  test::RunResult bad = test::run_vkrt_with_env("VKRT_DEVICE_MEMORY_BUDGET=lots", "render procedural:terrain:100 -o " + out);
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("VKRT_DEVICE_MEMORY_BUDGET must be a positive number of bytes, not 'lots'"),
+            std::string::npos)
+      << bad.output;
 }
 
 }  // namespace

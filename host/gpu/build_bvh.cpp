@@ -77,12 +77,21 @@ BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhB
   BuiltBvh out;
   const BuilderInfo& info = builder_info(kind);
   if (info.gpu) {
-    Buffer input = upload_lbvh_input(context, scene.positions);
-    LbvhTiming timing;
     if (!lbvh) lbvh = &context.per_context<LbvhBuilder>();
     // A tree kept for refits keeps one triangle per leaf (the refit is the
     // box pass of such trees).
     const uint32_t max_leaf = keep_refit_topology ? 1 : info.max_leaf_size;
+    // Refused before any GPU work when it cannot fit: the build's buffers and its input.
+    const uint64_t needed = lbvh->device_bytes(scene.triangle_count(), info.morton_bits, info.hierarchy, max_leaf) +
+                            uint64_t(scene.triangle_count()) * sizeof(gpu::GpuTriangle);
+    const uint64_t available = device_memory_budget(context);
+    if (needed > available)
+      throw Error(scene.source + ": the " + info.name + " build of " + std::to_string(scene.triangle_count()) +
+                  " triangles needs " + std::to_string(needed >> 20) + " MiB of device memory; " +
+                  context.info().name + " has " + std::to_string(available >> 20) + " MiB" +
+                  (available < context.info().device_local_bytes ? " (VKRT_DEVICE_MEMORY_BUDGET)" : ""));
+    Buffer input = upload_lbvh_input(context, scene.positions);
+    LbvhTiming timing;
     LbvhBuffers buffers = lbvh->build(input, scene.triangle_count(), info.morton_bits, info.hierarchy, &timing,
                                       LbvhStage::Complete, max_leaf);
     out.gpu = std::move(buffers.bvh);

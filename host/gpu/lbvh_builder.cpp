@@ -22,6 +22,21 @@ LbvhBuilder::LbvhBuilder(Context& context)
     : context_(context), bounds_(context), morton_(context), sort_(context), karras_(context), fit_(context),
       single_pass_(context), hploc_(context), collapse_(context) {}
 
+uint64_t LbvhBuilder::device_bytes(uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy,
+                                   uint32_t max_leaf_size) const {
+  const bool keys64 = morton_bits == 63;
+  const uint64_t internal = n > 1 ? n - 1 : n, N = n;
+  uint64_t bytes = sizeof(gpu::LbvhBounds) + N * (keys64 ? 8 : 4) + N * 4;           // bounds, keys, values
+  bytes += 2 * N * RadixSort::pair_bytes(keys64) + sort_.scratch_bytes(n);           // the sort's scratch
+  bytes += (n > 0 ? 2 * N - 1 : 0) * 4 + internal * 4;                               // parents, counters
+  bytes += internal * sizeof(BvhNode) + N * sizeof(gpu::GpuTriangle);                // the BVH
+  if (hierarchy == LbvhHierarchy::Hploc && n > 1)
+    bytes += (N - 1) * sizeof(gpu::HplocSplit) + N * sizeof(gpu::HplocCluster) + 4;  // splits, clusters, counter
+  if (max_leaf_size > 1 && n > 2)  // the collapse's records and the collapsed tree
+    bytes += (N - 1) * sizeof(gpu::LbvhCollapseNode) + (N - 1) * sizeof(BvhNode) + N * sizeof(gpu::GpuTriangle);
+  return bytes;
+}
+
 LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy,
                                LbvhTiming* timing, LbvhStage stop_after, uint32_t max_leaf_size) {
   CHECK_MSG(max_leaf_size >= 1 && (max_leaf_size == 1 || hierarchy == LbvhHierarchy::Hploc),

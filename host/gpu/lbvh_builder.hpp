@@ -58,6 +58,12 @@ class LbvhBuilder {
                     LbvhTiming* timing = nullptr, LbvhStage stop_after = LbvhStage::Complete,
                     uint32_t max_leaf_size = 1);
 
+  // Device bytes that build() allocates for these arguments (every buffer
+  // of LbvhBuffers, as requested), not counting the input: build_bvh refuses
+  // a scene whose build would not fit the device's memory before any GPU
+  // work (tested equal to the buffers' sizes).
+  uint64_t device_bytes(uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy, uint32_t max_leaf_size = 1) const;
+
  private:
   Context& context_;
   LbvhBoundsPass bounds_;

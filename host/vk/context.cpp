@@ -1,6 +1,7 @@
 #include "vk/context.hpp"
 
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -235,6 +236,17 @@ uint32_t Context::memory_type(uint32_t type_bits, VkMemoryPropertyFlags required
       if ((type_bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
   }
   throw Error("no Vulkan memory type with the required properties");
+}
+
+uint64_t device_memory_budget(const Context& context) {
+  const uint64_t heaps = context.info().device_local_bytes;
+  const char* value = std::getenv("VKRT_DEVICE_MEMORY_BUDGET");
+  if (!value || !*value) return heaps;
+  char* end = nullptr;
+  const unsigned long long budget = std::strtoull(value, &end, 10);
+  if (*end != '\0' || budget == 0 || value[0] == '-')
+    throw Error(std::string("VKRT_DEVICE_MEMORY_BUDGET must be a positive number of bytes, not '") + value + "'");
+  return std::min<uint64_t>(heaps, budget);
 }
 
 }  // namespace vkrt

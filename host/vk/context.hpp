@@ -96,4 +96,10 @@ class Context {
   bool device_addresses_enabled_ = false;
 };
 
+// The device memory vkrt plans with: the device-local heaps, or
+// VKRT_DEVICE_MEMORY_BUDGET bytes when that is set and smaller (a GPU
+// shared with other work; the tests). Throws naming the variable when it is
+// not a positive integer.
+uint64_t device_memory_budget(const Context& context);
+
 }  // namespace vkrt

@@ -64,12 +64,41 @@ TEST_P(Refit, MovedTerrainGetsExactBoxesAndTracesExactly) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Builders, Refit, testing::Values(BuilderKind::Lbvh30, BuilderKind::LbvhKarras, BuilderKind::Hploc),
+INSTANTIATE_TEST_SUITE_P(Builders, Refit, testing::Values(BuilderKind::Lbvh30, BuilderKind::Lbvh63, BuilderKind::LbvhKarras,
+                                                         BuilderKind::Hploc),
                          [](const testing::TestParamInfo<BuilderKind>& info) {
                            std::string name = builder_name(info.param);
                            name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
                            return name;
                          });
+
+// The smallest trees: 1, 2 and 3 triangles moved by a translation and a
+// stretch; the refit equals the host's fit and the moved triangles trace.
+TEST(Refit, TinyScenes) {
+  for (uint32_t n : {1u, 2u, 3u}) {
+    for (BuilderKind kind : {BuilderKind::Lbvh30, BuilderKind::Hploc}) {
+      SCOPED_TRACE(std::to_string(n) + " triangles, " + builder_name(kind));
+      Scene scene;
+      scene.positions = test::random_triangles(n, 40 + n);
+      scene.material_ids.assign(n, 0);
+      BuiltBvh built = build_bvh(test::context(), scene, kind, nullptr, true);
+      const Bvh frame0_tree = download_bvh(test::context(), built.gpu);
+      std::vector<vec3> moved = scene.positions;
+      for (vec3& v : moved) v = vec3(2.0f * v.x + 0.5f, v.y - 0.25f, 0.5f * v.z);
+      Buffer input = upload_lbvh_input(test::context(), moved);
+      test::context().per_context<RefitPass>().refit(built.gpu, *built.refit_topology, input);
+      const std::vector<BvhNode> expected = reference_refit(frame0_tree, moved);
+      const Bvh got = download_bvh(test::context(), built.gpu);
+      ASSERT_EQ(got.nodes.size(), expected.size());
+      size_t differing = 0;
+      for (size_t i = 0; i < expected.size(); ++i)
+        differing += std::memcmp(&got.nodes[i], &expected[i], sizeof(BvhNode)) != 0;
+      EXPECT_EQ(differing, 0u);
+      auto problems = validate_bvh(got, make_build_input(moved));
+      EXPECT_TRUE(problems.empty()) << problems.front();
+    }
+  }
+}
 
 TEST(Refit, KeepsNothingUnlessAsked) {
   Scene scene = make_procedural_scene("procedural:terrain:100");

@@ -12,22 +12,21 @@ namespace vkrt {
 namespace {
 
 constexpr BuilderInfo REGISTRY[] = {
-    {BuilderKind::Lbvh30, "lbvh", true, "GPU LBVH, 30-bit Morton codes, hierarchy and boxes in one pass (Apetrei 2014)",
-     30, LbvhHierarchy::SinglePass},
-    {BuilderKind::Lbvh63, "lbvh63", true, "GPU LBVH, 63-bit Morton codes, one pass", 63, LbvhHierarchy::SinglePass},
-    {BuilderKind::LbvhKarras, "lbvh-karras", true,
-     "GPU LBVH, 30-bit codes, Karras 2012 hierarchy then a bottom-up box pass (the same tree as lbvh)", 30,
-     LbvhHierarchy::Karras},
-    {BuilderKind::Hploc, "hploc", true,
-     "GPU H-PLOC (Benthin et al. 2024): the LBVH walk with PLOC merging of 32-cluster windows, 30-bit codes, "
-     "leaves of up to 8 triangles where the SAH says so",
-     30, LbvhHierarchy::Hploc, 8},
-    {BuilderKind::SahSweep, "sah-sweep", false, "CPU full-sweep SAH (the reference)", 0, {}, 1, CpuBuilder::SahSweep},
-    {BuilderKind::SahBinned, "sah-binned", false, "CPU binned SAH, 2 threads", 0, {}, 1, CpuBuilder::SahBinned},
-    {BuilderKind::MedianObject, "median-object", false, "CPU object median on the longest axis", 0, {}, 1,
-     CpuBuilder::MedianObject},
-    {BuilderKind::MedianSpatial, "median-spatial", false, "CPU spatial median on the longest axis", 0, {}, 1,
-     CpuBuilder::MedianSpatial},
+    // GPU LBVH, 30-bit Morton codes, hierarchy and boxes in one pass (Apetrei 2014).
+    {BuilderKind::Lbvh30, "lbvh", true, 30, LbvhHierarchy::SinglePass},
+    // The same with 63-bit codes.
+    {BuilderKind::Lbvh63, "lbvh63", true, 63, LbvhHierarchy::SinglePass},
+    // Karras 2012's hierarchy, then a bottom-up box pass: the same tree as lbvh.
+    {BuilderKind::LbvhKarras, "lbvh-karras", true, 30, LbvhHierarchy::Karras},
+    // H-PLOC (Benthin et al. 2024): the LBVH walk with PLOC merges of
+    // 32-cluster windows, then leaves of up to 8 triangles where the SAH says so.
+    {BuilderKind::Hploc, "hploc", true, 30, LbvhHierarchy::Hploc, 8},
+    // CPU builders: the full-sweep SAH (the reference), binned SAH on 2
+    // threads, object and spatial medians of the longest axis.
+    {BuilderKind::SahSweep, "sah-sweep", false, 0, {}, 1, CpuBuilder::SahSweep},
+    {BuilderKind::SahBinned, "sah-binned", false, 0, {}, 1, CpuBuilder::SahBinned},
+    {BuilderKind::MedianObject, "median-object", false, 0, {}, 1, CpuBuilder::MedianObject},
+    {BuilderKind::MedianSpatial, "median-spatial", false, 0, {}, 1, CpuBuilder::MedianSpatial},
 };
 
 }  // namespace

@@ -28,7 +28,6 @@ struct BuilderInfo {
   BuilderKind kind;
   const char* name;      // as --builder takes it
   bool gpu;              // built on the device (else on the host, then uploaded)
-  const char* summary;   // one line, for docs and listings
   // Options of a GPU entry (LbvhBuilder::build).
   uint32_t morton_bits = 0;  // 30 or 63
   LbvhHierarchy hierarchy = LbvhHierarchy::SinglePass;

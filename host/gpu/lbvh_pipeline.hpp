@@ -38,8 +38,6 @@ class LbvhPipeline {
   LbvhPipeline(Context& context, std::span<const uint32_t> bound_spirv, std::span<const uint32_t> address_spirv,
                uint32_t small_buffers, uint32_t large_buffers, bool prefer_addresses);
 
-  // Whether a dispatch over these arrays reads them by address.
-  bool uses_addresses(const LbvhLargeArrays& large) const;
   // Binds `small` (bindings 0..), and the large arrays after them or by
   // address; dispatches `invocations` in workgroups of `workgroup_size`
   // (0 invocations: exactly one workgroup).
@@ -49,6 +47,9 @@ class LbvhPipeline {
                 uint32_t workgroup_size, uint32_t arg0 = 0, uint32_t arg1 = 0);
 
  private:
+  // Whether a dispatch over these arrays reads them by address.
+  bool uses_addresses(const LbvhLargeArrays& large) const;
+
   Context& context_;
   ComputePipeline bound_;
   std::optional<ComputePipeline> addressed_;  // where the device has buffer device addresses

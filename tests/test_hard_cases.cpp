@@ -8,6 +8,7 @@
 
 #include "gpu/build_bvh.hpp"
 #include "gpu/trace_pass.hpp"
+#include "ref/numerics_cases.hpp"
 #include "shading.h"
 #include "test_support.hpp"
 #include "trace_helpers.hpp"
@@ -63,26 +64,9 @@ TEST(HardCases, WatertightSplitSquareHasNoLeaks) {
   }
 }
 
-// A closed tessellated sphere (shared vertices) centred at `centre`.
-std::vector<vec3> sphere(vec3 centre, float radius, int rings, int segments) {
-  auto point = [&](int r, int s) {
-    float theta = float(M_PI) * r / rings, phi = 2.0f * float(M_PI) * (s % segments) / segments;
-    if (r == 0 || r == rings) phi = 0;  // the poles are one vertex
-    return centre + radius * vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
-  };
-  std::vector<vec3> out;
-  for (int r = 0; r < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      vec3 a = point(r, s), b = point(r + 1, s), c = point(r + 1, s + 1), d = point(r, s + 1);
-      if (r != rings - 1) out.insert(out.end(), {a, b, c});
-      if (r != 0) out.insert(out.end(), {a, c, d});
-    }
-  return out;
-}
-
 TEST(HardCases, FarSphereFromInsideHasNoLeaks) {
   vec3 centre(148376.0f, 1234.0f, -223423.0f);
-  Scene scene = scene_of(sphere(centre, 100.0f, 64, 128));
+  Scene scene = scene_of(closed_sphere(centre, 100.0f, 64, 128));
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   std::vector<Ray> rays;
@@ -149,24 +133,9 @@ TEST(HardCases, NanInfAndZeroRaysMissInBoundedTime) {
   }
 }
 
-// Axis-aligned boxes whose faces lie exactly on BVH node planes, hit by
-// rays grazing the faces and by random rays (Ize 2013's failure case).
-std::vector<vec3> box_grid(vec3 offset) {
-  std::vector<vec3> out;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      vec3 lo = offset + vec3(i * 1.0f, j * 1.0f, 0.0f), hi = lo + vec3(1.0f);
-      vec3 c[8];
-      for (int k = 0; k < 8; ++k) c[k] = vec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
-      int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
-      for (auto& f : faces) out.insert(out.end(), {c[f[0]], c[f[1]], c[f[2]], c[f[0]], c[f[2]], c[f[3]]});
-    }
-  return out;
-}
-
 TEST(HardCases, GrazingRaysOnNodePlanesDoNotSkipSubtrees) {
   for (float offset : {0.0f, 1e4f, 1e5f}) {
-    std::vector<vec3> p = box_grid(vec3(offset));
+    std::vector<vec3> p = cube_grid(vec3(offset));  // faces on node planes
     Bounds b;
     for (vec3 v : p) b.grow(v);
     std::vector<Ray> rays = test::random_rays(b, 8192, 11);

@@ -124,23 +124,6 @@ Bounds bounds_of(const std::vector<glm::vec3>& positions) {
   return b;
 }
 
-std::vector<glm::vec3> split_square(uint32_t points, uint32_t seed, glm::vec3 offset) {
-  std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.05f, 0.95f);
-  for (uint32_t i = 0; i < points; ++i) {
-    const size_t t = rng() % (p.size() / 3);
-    const glm::vec3 a = p[3 * t], b = p[3 * t + 1], c = p[3 * t + 2];
-    float s = u(rng), r = u(rng);
-    if (s + r > 1) s = 1 - s, r = 1 - r;
-    const glm::vec3 m = a + s * (b - a) + r * (c - a);
-    p[3 * t + 2] = m;  // (a, b, m), then (b, c, m) and (c, a, m)
-    p.insert(p.end(), {b, c, m, c, a, m});
-  }
-  for (auto& v : p) v += offset;
-  return p;
-}
-
 namespace {
 RunResult run_command(const std::string& command) {
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");

@@ -12,6 +12,7 @@
 
 #include "check.hpp"
 #include "ray.h"
+#include "ref/numerics_cases.hpp"
 #include "scene/scene.hpp"
 #include "vk/context.hpp"
 
@@ -68,11 +69,8 @@ void PrintTo(const SharedScene& scene, std::ostream* os);
 
 Bounds bounds_of(const std::vector<glm::vec3>& positions);
 
-// The unit square at z = 0 (plus offset) as two triangles, then `points`
-// random interior points, each splitting the triangle it falls in into 3 (as
-// in the Vulkan CTS watertightness tests): 2 + 2 * points triangles with many
-// shared edges and vertices.
-std::vector<glm::vec3> split_square(uint32_t points, uint32_t seed, glm::vec3 offset = glm::vec3(0));
+// The CTS-style split unit square (ref/numerics_cases.hpp).
+using vkrt::split_square;
 
 // The vkrt binary of this build run as a separate process.
 struct RunResult {

@@ -15,6 +15,7 @@
 
 #include "bvh/metrics.hpp"
 #include "cli/bench_records.hpp"
+#include "cli/bench_numerics.hpp"
 #include "cli/bench_refit.hpp"
 #include "cli/bench_references.hpp"
 #include "cli/build_measure.hpp"
@@ -307,8 +308,14 @@ Command bench_command() {
                "costs, and the rebuild rule run live", ""},
               {"--frames", "N", "--refit: frames after frame 0, spanning the terrain's motion, 1 to 1000", "60"},
               {"--rebuild-at", "X", "--refit: the rule rebuilds when the refitted tree's SAH cost exceeds X times "
-               "its cost when built, 1 to 100", "1.2"}} +
-              quiet_option() + load_option_group() + device_option_group(),
+               "its cost when built, 1 to 100", "1.2"},
+              {"--numerics", "", "instead: speed against error of the traversal tests, every --tri-test x "
+               "--box-test on each builder of --builders (default here: lbvh,lbvh63), on the hard cases of "
+               "HARD_CASES.md and each SCENE given (optional; its primary and diffuse rays at --size, default "
+               "here 512): Mrays/s and leaks per million rays (docs/robustness.md)", ""},
+              {"--cases", "LIST", "--numerics: the hard cases to run, of split-square, split-square-1e4, far-sphere, "
+               "cube-planes, cube-planes-1e5, face-plane; none for only the SCENEs", "all of them"}} +
+              intersect_option_group() + quiet_option() + load_option_group() + device_option_group(),
           ""};
 }
 
@@ -316,15 +323,38 @@ int run_bench(int argc, char** argv) {
   Args args(argc, argv, 2, bench_command());
   if (args.help()) return print_help(bench_command());
   apply_quiet(args);
-  if (args.positional().empty()) throw Error("bench needs at least one SCENE");
+  const bool numerics = args.flag("--numerics");
+  if (args.positional().empty() && !numerics) throw Error("bench needs at least one SCENE");
   if (auto json_path = args.value("--json")) prepare_output_file(*json_path);
+  if (numerics) {
+    if (args.value("--tri-test") || args.value("--box-test"))
+      throw Error("--numerics measures every --tri-test and --box-test: leave them out");
+    NumericsOptions n;
+    n.scenes = args.positional();
+    if (auto cases = args.value("--cases")) {
+      n.cases = split_list(*cases);
+      if (n.cases.empty()) throw Error("--cases needs at least one case, or none");
+    }
+    n.builders = parse_builder_list(args.value_or("--builders", "lbvh,lbvh63"));
+    n.reps = args.uint_or("--reps", 5, 1, 1000);
+    parse_bench_size(args.value_or("--size", "512"), n.width, n.height);
+    n.load = load_options(args);
+    Context context(context_options(args));
+    std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
+                context.info().driver_info.c_str());
+    std::vector<json> records = bench_numerics(context, n);
+    for (json& r : records) r["reps"] = n.reps;
+    if (auto path = args.value("--json")) write_text_file(*path, json(records).dump(1) + "\n");
+    return 0;
+  }
+  const IntersectTests tests = intersect_tests(args);
   const Options o = parse_options(args);
   ContextOptions copts = context_options(args);
   copts.ray_query = o.driver;
   Context context(copts);
-  TracePass tracer(context);
+  TracePass tracer(context, tests);
   WideEncodePass wide_pass(context);
-  RenderPass render_pass(context);
+  RenderPass render_pass(context, tests);
   std::vector<TraceAccess> accesses;
   for (const std::string& a : o.accesses) accesses.push_back(parse_access(a, context));
   std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
@@ -382,6 +412,10 @@ int run_bench(int argc, char** argv) {
     if (o.driver) bench_driver(records, context, scene, sets, o.reps, args.flag("--slow-references"));
   }
   for (json& r : records) {
+    if (r["kind"] != "reference") {  // vkrt's kernels; the references test with their own
+      r["tri_test"] = triangle_test_name(tests.triangle);
+      r["box_test"] = box_test_name(tests.box);
+    }
     r["reps"] = o.reps;
     r["ray_size"] = std::to_string(o.width) + "x" + std::to_string(o.height);
   }

@@ -13,6 +13,7 @@
 #include "cli/progress_bar.hpp"
 #include "cli/render_options.hpp"
 #include "gpu/build_bvh.hpp"
+#include "gpu/device_budget.hpp"
 #include "gpu/render_pass.hpp"
 #include "io/output_path.hpp"
 #include "render/aov_images.hpp"
@@ -57,7 +58,8 @@ Command render_command() {
                "none"},
               {"--turntable", "N", "render N frames turning the camera about the vertical through its look-at point, "
                "to STEM-0000.EXT, STEM-0001.EXT, ...; 1 to 100000", "1"}} +
-              camera_option_group() + quiet_option() + render_option_group() + load_option_group() + device_option_group(),
+              camera_option_group() + quiet_option() + render_option_group() + intersect_option_group() +
+                  load_option_group() + device_option_group(),
           ""};
 }
 
@@ -108,6 +110,7 @@ int run_render(int argc, char** argv) {
     throw Error("--view " + view_mode_name(settings.view_mode) + " is for vkrt view and float outputs (.exr, .pfm)");
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
   const BvhLayout layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
+  const IntersectTests tests = intersect_tests(args);
   check_camera_options(args);
   // Every output file is checked (its folder made) before any work.
   for (uint32_t f = 0; f < frames; f += std::max(1u, frames - 1)) {  // the first and the last frame's names
@@ -120,6 +123,7 @@ int run_render(int argc, char** argv) {
   Scene scene = load_scene_logged(scene_path, args);
   const CameraChoice start = choose_camera(args, scene, settings.width, settings.height);
   Context context(context_options(args));
+  check_render_fits(context, scene.source, settings.width, settings.height, settings.aovs, scene);  // before GPU work
   BuiltBvh bvh = build_bvh(context, scene, builder);
   say("built %s BVH on %s: %u nodes in %.1f ms", builder_name(builder).c_str(), context.info().name.c_str(),
       bvh.gpu.node_count, bvh.host_ms);
@@ -131,7 +135,10 @@ int run_render(int argc, char** argv) {
   }
   GpuShading shading = upload_shading(context, scene, settings);
   say("%s", shading.lighting.summary.c_str());
-  RenderPass pass(context);
+  if (!tests.exact())
+    say("traversal tests: %s triangles, %s boxes (not the exact ones: rays may leak)",
+        triangle_test_name(tests.triangle).c_str(), box_test_name(tests.box).c_str());
+  RenderPass pass(context, tests);
   gpu::DisplayPush display = tone_map_push(tone);
   nlohmann::json records = nlohmann::json::array();
   for (uint32_t frame = 0; frame < frames; ++frame) {
@@ -175,6 +182,8 @@ int run_render(int argc, char** argv) {
                        {"triangles", scene.triangle_count()},
                        {"builder", builder_name(builder)},
                        {"layout", layout_name(layout)},
+                       {"tri_test", triangle_test_name(tests.triangle)},
+                       {"box_test", box_test_name(tests.box)},
                        {"width", settings.width},
                        {"height", settings.height},
                        {"spp", settings.spp},

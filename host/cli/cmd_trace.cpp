@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "gpu/build_bvh.hpp"
+#include "gpu/device_budget.hpp"
 #include "gpu/trace_pass.hpp"
 #include "io/binary_files.hpp"
 #include "io/output_path.hpp"
@@ -27,7 +28,7 @@ Command trace_command() {
                               {"--kernel", "K", "the traversal: ray (one path per ray) or packet (the lanes of a "
                                "subgroup walk one path; coherent rays; bvh2 only)", "ray"},
                               {"--any-hit", "", "stop at the first hit within each ray's range (shadow rays)", ""}} +
-              quiet_option() + load_option_group() + device_option_group(),
+              intersect_option_group() + quiet_option() + load_option_group() + device_option_group(),
           ""};
 }
 
@@ -49,13 +50,18 @@ int run_trace(int argc, char** argv) {
   prepare_output_file(*hits_path);
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
   const BvhLayout layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
+  const IntersectTests tests = intersect_tests(args);
 
   std::vector<Ray> rays = read_rays(*rays_path);
   Scene scene = load_scene_logged(args.positional()[0], args);
   Context context(context_options(args));
+  check_trace_fits(context, scene.source, rays.size(), scene);  // before GPU work
   BuiltBvh bvh = build_bvh(context, scene, builder);
   encode_layout(context, scene, bvh, layout);
-  TracePass pass(context);
+  if (!tests.exact())
+    say("traversal tests: %s triangles, %s boxes (not the exact ones: rays may leak)",
+        triangle_test_name(tests.triangle).c_str(), box_test_name(tests.box).c_str());
+  TracePass pass(context, tests);
   const TraceAccess access = parse_access(args.value_or("--access", "auto"), context);
   const TraceKernel kernel = parse_kernel(args.value_or("--kernel", "ray"));
   TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"), access, kernel);

@@ -83,4 +83,11 @@ Scene load_scene_logged(const std::string& path, const Args& args) {
   return scene;
 }
 
+IntersectTests intersect_tests(const Args& args) {
+  IntersectTests tests;
+  tests.triangle = parse_triangle_test(args.value_or("--tri-test", triangle_test_name(tests.triangle)));
+  tests.box = parse_box_test(args.value_or("--box-test", box_test_name(tests.box)));
+  return tests;
+}
+
 }  // namespace vkrt::cli

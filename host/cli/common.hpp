@@ -7,6 +7,7 @@
 
 #include "check.hpp"
 #include "cli/args.hpp"
+#include "gpu/intersect_tests.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/scene.hpp"
 #include "vk/context.hpp"
@@ -36,6 +37,8 @@ ContextOptions context_options(const Args& args);
 // (a texture that cannot be read or decoded is an error).
 Scene load_scene_logged(const std::string& path, const Args& args);
 GltfLoadOptions load_options(const Args& args);
+// --tri-test and --box-test (intersect_option_group()).
+IntersectTests intersect_tests(const Args& args);
 
 class Stopwatch {
  public:

@@ -63,6 +63,17 @@ std::vector<Option> load_option_group() {
           {"--strict", "", "a texture that cannot be read or decoded is an error, not a warning", ""}};
 }
 
+std::vector<Option> intersect_option_group() {
+  return {{"--tri-test", "T",
+           "ray/triangle test: watertight (Woop et al.: no ray leaks through a shared edge) or moller "
+           "(Moller-Trumbore: faster, leaks; for measuring, docs/robustness.md)",
+           "watertight"},
+          {"--box-test", "T",
+           "ray/box test: robust (Ize: rounding cannot cull a box the ray touches) or fast (the plain slab "
+           "test: NaN on slab planes, no margin; for measuring)",
+           "robust"}};
+}
+
 std::vector<Option> render_option_group() {
   const RenderSettings d;
   return {{"--spp", "N", "samples per pixel, 1 to 1048576", std::to_string(d.spp)},

@@ -27,6 +27,8 @@ struct Command {
 // that applies them, so help cannot drift from behaviour.
 std::vector<Option> device_option_group();  // --device, --validation
 std::vector<Option> load_option_group();    // --allow-external-paths, --strict
+// --tri-test, --box-test: the traversal's ray/triangle and ray/box tests (trace, render, bench).
+std::vector<Option> intersect_option_group();
 std::vector<Option> render_option_group();  // render_options.hpp's options
 std::vector<Option> quiet_option();         // --quiet (common.hpp apply_quiet)
 // `a` followed by `b`.

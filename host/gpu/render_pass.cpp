@@ -106,7 +106,7 @@ uint64_t RenderOutput::bounce_rays() const { return uint64_t(stats.bounce_hi) <<
 uint64_t RenderOutput::nodes_visited() const { return uint64_t(stats.nodes_hi) << 32 | stats.nodes_lo; }
 uint64_t RenderOutput::tris_tested() const { return uint64_t(stats.tris_hi) << 32 | stats.tris_lo; }
 
-RenderPass::RenderPass(Context& context) : context_(context) {}
+RenderPass::RenderPass(Context& context, IntersectTests tests) : context_(context), tests_(tests) {}
 RenderPass::~RenderPass() = default;
 
 // One pipeline per (features, integrator, depth tracking, layout, access), made on first use.
@@ -120,9 +120,12 @@ ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bo
     for (uint32_t b : {gpu::RENDER_BINDING_ACCUM, gpu::RENDER_BINDING_AOV_HIT, gpu::RENDER_BINDING_AOV_NORMAL,
                        gpu::RENDER_BINDING_AOV_ALBEDO})
       types[b] = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    const auto tests = tests_.constants();
     SpecializationConstant constants[] = {{gpu::RENDER_SPEC_TRACK_DEPTH, track_depth ? 1u : 0u},
                                           {gpu::RENDER_SPEC_FEATURES, features},
-                                          {gpu::RENDER_SPEC_INTEGRATOR, integrator}};
+                                          {gpu::RENDER_SPEC_INTEGRATOR, integrator},
+                                          tests[0],
+                                          tests[1]};
     // SPIR-V by [BvhLayout][through addresses].
     static const std::span<const uint32_t> spirv[3][2] = {{render_spv, render_address_spv},
                                                           {render_wide4_spv, render_address_wide4_spv},

@@ -15,6 +15,7 @@
 #include "display_push.h"
 #include "gpu/display_pass.hpp"
 #include "gpu/gpu_bvh.hpp"
+#include "gpu/intersect_tests.hpp"
 #include "gpu/render_target.hpp"
 #include "image/image.hpp"
 #include "render/shading_data.hpp"
@@ -124,7 +125,8 @@ class RenderBinding {
 class RenderPass {
  public:
   // Pipelines are created for the variant the shading needs, on first use.
-  explicit RenderPass(Context& context);
+  // `tests`: the ray/triangle and ray/box tests of its traversals.
+  explicit RenderPass(Context& context, IntersectTests tests = {});
   ~RenderPass();
 
   RenderBinding bind(const GpuBvh& bvh, const GpuShading& shading, const RenderTarget& target);
@@ -157,6 +159,7 @@ class RenderPass {
   ComputePipeline& pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout,
                             bool addresses);
   Context& context_;
+  IntersectTests tests_;
   std::map<uint64_t, std::unique_ptr<ComputePipeline>> pipelines_;  // key: features, integrator, track_depth, layout, access
   std::unique_ptr<DisplayPass> display_;  // for render(), on first use
 };

@@ -48,10 +48,11 @@ double TraceResult::nodes_per_ray() const { return hits.empty() ? 0 : double(nod
 
 double TraceResult::tris_per_ray() const { return hits.empty() ? 0 : double(tris_tested(stats)) / hits.size(); }
 
-TracePass::TracePass(Context& context) : context_(context) {}
+TracePass::TracePass(Context& context, IntersectTests tests) : context_(context), tests_(tests) {}
 TracePass::~TracePass() = default;
 
 ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access, TraceKernel kernel) {
+  const auto constants = tests_.constants();
   if (kernel == TraceKernel::Packet) {
     if (layout != BvhLayout::Bvh2) throw Error("the packet kernel traces the bvh2 layout only, not " + layout_name(layout));
     if (!context_.info().subgroup_vote)
@@ -61,7 +62,7 @@ ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access, Trace
       p = std::make_unique<ComputePipeline>(context_, access == TraceAccess::Addresses
                                                           ? std::span<const uint32_t>(trace_address_packet_spv)
                                                           : std::span<const uint32_t>(trace_packet_spv),
-                                            5, sizeof(gpu::TracePush));
+                                            5, sizeof(gpu::TracePush), constants);
     return *p;
   }
   // SPIR-V by [BvhLayout][TraceAccess].
@@ -69,7 +70,9 @@ ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access, Trace
                                                         {trace_wide4_spv, trace_address_wide4_spv},
                                                         {trace_wide8_spv, trace_address_wide8_spv}};
   std::unique_ptr<ComputePipeline>& p = pipelines_[size_t(layout)][size_t(access)];
-  if (!p) p = std::make_unique<ComputePipeline>(context_, spirv[size_t(layout)][size_t(access)], 5, sizeof(gpu::TracePush));
+  if (!p)
+    p = std::make_unique<ComputePipeline>(context_, spirv[size_t(layout)][size_t(access)], 5, sizeof(gpu::TracePush),
+                                          constants);
   return *p;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gpu/gpu_bvh.hpp"
+#include "gpu/intersect_tests.hpp"
 #include "ray.h"
 #include "trace_push.h"
 #include "vk/compute_pipeline.hpp"
@@ -49,8 +50,10 @@ struct TraceResult {
 
 class TracePass {
  public:
-  explicit TracePass(Context& context);
+  // `tests`: the ray/triangle and ray/box tests of every kernel it runs.
+  explicit TracePass(Context& context, IntersectTests tests = {});
   ~TracePass();
+  IntersectTests tests() const { return tests_; }
 
   // Records the dispatch; `stats` must be zeroed before (see trace()).
   void record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
@@ -65,6 +68,7 @@ class TracePass {
  private:
   ComputePipeline& pipeline(BvhLayout layout, TraceAccess access, TraceKernel kernel);
   Context& context_;
+  IntersectTests tests_;
   std::unique_ptr<ComputePipeline> pipelines_[3][2];  // per-ray kernels by BvhLayout and TraceAccess, on first use
   std::unique_ptr<ComputePipeline> packet_pipelines_[2];  // the packet kernel by TraceAccess
   std::vector<DescriptorSet> sets_;  // kept alive until the next record()

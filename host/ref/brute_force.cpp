@@ -96,7 +96,8 @@ std::vector<RefHit> trace_reference_all(std::span<const glm::vec3> positions,
 //     is within the edge tolerance of its edges at (within tolerance) our t
 //     and range, else false_hit.
 //   different primitives: ties if |t - t_ref| <= tolerance and our triangle,
-//     solved in double, contains the hit up to kNear (barycentric) at our t;
+//     solved in double, contains the hit up to max(kNear, its edge tolerance)
+//     (barycentric) at our t;
 //     a wrong_prim if not (our t with another triangle's id); otherwise
 //     edge_ambiguous if the disagreement is an edge graze (we went past a
 //     reference hit on an edge, or hit our own triangle on its edge, and our
@@ -196,8 +197,11 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
       (ok ? out.edge_ambiguous : out.false_hit)++;
     } else if (std::fabs(double(ours.t) - ref.t) <= t_tolerance(ref.t) + origin_t_tolerance(ray)) {
       // Same t: a tie where our triangle's plane passes through the hit and
-      // the hit lies on it up to rounding (kNear); a wrong primitive else.
-      const bool on_own = !own.degenerate && own.min_bary() >= -kNear &&
+      // the hit lies on it up to rounding; a wrong primitive else.
+      // The slack is the larger of kNear and the edge tolerance of our
+      // triangle: a sliver's rounding reaches further in barycentrics (a ray
+      // through the float midpoint of a sliver's long edge).
+      const bool on_own = !own.degenerate && own.min_bary() >= -std::max(kNear, own_edge) &&
                           std::fabs(own.t - double(ours.t)) <= t_tolerance(own.t) + origin_t_tolerance(ray);
       (on_own ? out.ties : out.wrong_prim)++;
     } else {

@@ -23,7 +23,7 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed
   result.hit.t = ray.dir_tmax.w;  // the current upper bound; reset to inf on a miss
   SlabRay sr = make_slab_ray(origin, dir);
   bool has_parallel = any(sr.parallel);
-  WatertightRay wr = make_watertight_ray(origin, dir);
+  TriangleRay wr = make_triangle_ray(origin, dir);
 
   uint stack[TRAVERSAL_STACK_SIZE];
   uint depth_stack[TRAVERSAL_STACK_SIZE];  // TRAVERSE_TRACK_DEPTH only

@@ -45,13 +45,13 @@ bool traceable(Ray ray, uint node_count) {
          !isnan(ray.dir_tmax.w) && dir != vec3(0.0);
 }
 
-void test_leaf(WatertightRay wr, uint first, uint count, float tmin, bool any_hit, uint alpha_seed, inout Hit best,
+void test_leaf(TriangleRay wr, uint first, uint count, float tmin, bool any_hit, uint alpha_seed, inout Hit best,
                inout uint best_slot, inout uint tris_tested) {
   for (uint i = first; i < first + count; ++i) {
     GpuTriangle tri = triangles[i];
     float t, u, v;
     tris_tested++;
-    if (!intersect_triangle_watertight(wr, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, tmin, best.t, t, u, v)) continue;
+    if (!intersect_triangle(wr, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, tmin, best.t, t, u, v)) continue;
     uint prim = floatBitsToUint(tri.v0.w);
 #ifdef TRAVERSE_ALPHA_TEST
     if (TRAVERSE_ALPHA_TEST && !traversal_accepts(i, prim, u, v, alpha_seed)) continue;

@@ -34,7 +34,7 @@ TraversalResult traverse_packet(Ray ray, uint node_count, bool any_hit, bool lan
   result.hit.t = lane_active ? ray.dir_tmax.w : 0.0;
   SlabRay sr = make_slab_ray(lane_active ? origin : vec3(0.0), lane_active ? dir : vec3(1.0));
   bool has_parallel = any(sr.parallel);
-  WatertightRay wr = make_watertight_ray(lane_active ? origin : vec3(0.0), lane_active ? dir : vec3(1.0));
+  TriangleRay wr = make_triangle_ray(lane_active ? origin : vec3(0.0), lane_active ? dir : vec3(1.0));
 
   uint stack[TRAVERSAL_STACK_SIZE];  // the same in every lane
   uint sp = 0u;

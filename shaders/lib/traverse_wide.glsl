@@ -51,7 +51,7 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed
   result.hit.t = ray.dir_tmax.w;  // the current upper bound; reset to inf on a miss
   SlabRay sr = make_slab_ray(origin, dir);
   bool has_parallel = any(sr.parallel);
-  WatertightRay wr = make_watertight_ray(origin, dir);
+  TriangleRay wr = make_triangle_ray(origin, dir);
   // Sign bits of the direction (-0 counts as negative: either order is exact).
   uvec3 sign_bits = floatBitsToUint(dir) >> 31u;
   uint octant = sign_bits.x | sign_bits.y << 1u | (BVH_WIDTH == 8 ? sign_bits.z << 2u : 0u);

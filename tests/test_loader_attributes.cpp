@@ -54,7 +54,7 @@ TEST_F(LoaderSparse, ZerosAreBounded) {
   const int pos = d.push("accessors", {{"componentType", kFloat}, {"count", 1u << 30}, {"type", "VEC3"}});
   d.triangle_mesh(pos);
   expect_error(d, "accessor 0 (POSITION of mesh 0 primitive 0) has no buffer view and 1073741824 elements; vkrt "
-                  "reads at most 67108864 elements without a buffer view");
+                  "reads at most 1048576 elements without a buffer view");
 }
 
 TEST_F(LoaderSparse, IndicesTexcoordsNormalsAndColorsToo) {

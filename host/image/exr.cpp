@@ -8,6 +8,7 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "image/image_limits.hpp"
 #include "io/output_path.hpp"
 
 namespace vkrt {
@@ -19,27 +20,54 @@ namespace {
   throw Error(message);
 }
 
-}  // namespace
-
-void write_exr(const std::string& path, const Image& image) {
-  CHECK(image.pixels.size() == size_t(image.width) * image.height);
-  if (image.pixels.empty()) throw Error(path + ": cannot write an empty image as EXR");
-  const char* err = nullptr;
-  // SaveEXR takes interleaved RGBA, writes the channels in EXR order (A, B,
-  // G, R), 32-bit float (save_as_fp16 = 0), ZIP compressed (none below 16x16).
-  write_atomically(path, [&](const std::string& temporary) {
-    int code = SaveEXR(&image.pixels[0].x, int(image.width), int(image.height), 4, 0, temporary.c_str(), &err);
-    if (code != TINYEXR_SUCCESS) fail(path, "cannot write EXR", code, err);
-  });
+// The header's data window and channels against image_limits.hpp, before
+// tinyexr allocates the pixels: at most as many floats as the largest RGBA
+// image has.
+void check_size(const std::string& path, const EXRHeader& header) {
+  const EXRBox2i& w = header.data_window;
+  const int64_t width = int64_t(w.max_x) - w.min_x + 1, height = int64_t(w.max_y) - w.min_y + 1;
+  if (width < 1 || height < 1)
+    throw Error(path + ": bad EXR data window " + std::to_string(width) + "x" + std::to_string(height));
+  if (std::string problem = image_size_problem(uint64_t(width), uint64_t(height)); !problem.empty())
+    throw Error(path + ": EXR " + problem);
+  if (header.num_channels < 1 || uint64_t(header.num_channels) * uint64_t(width * height) > 4 * kMaxImagePixels)
+    throw Error(path + ": EXR of " + std::to_string(width) + "x" + std::to_string(height) + " pixels has " +
+                std::to_string(header.num_channels) + " channels, more values than vkrt's image limit (" +
+                std::to_string(4 * kMaxImagePixels) + " values: 4 channels of " + std::to_string(kMaxImagePixels) +
+                " pixels)");
 }
 
-void write_exr_channels(const std::string& path, uint32_t width, uint32_t height, std::vector<ExrChannel> channels) {
-  const size_t pixels = size_t(width) * height;
-  if (pixels == 0 || channels.empty()) throw Error(path + ": cannot write an empty image as EXR");
-  for (const ExrChannel& c : channels) {
-    CHECK_MSG(c.values.size() == pixels, "EXR channel " + c.name + " has the wrong size");
-    if (c.name.empty() || c.name.size() > 255) throw Error(path + ": bad EXR channel name '" + c.name + "'");
+// Parses the version and header and checks its size (check_size); the
+// caller frees the header once this returns.
+void parse_checked_header(const std::string& path, EXRVersion& version, EXRHeader& header) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+  if (ParseEXRVersionFromFile(&version, path.c_str()) != TINYEXR_SUCCESS)
+    throw Error(path + ": cannot read EXR: not an OpenEXR file (no EXR magic and version)");
+  InitEXRHeader(&header);
+  const char* err = nullptr;
+  int code = ParseEXRHeaderFromFile(&header, &version, path.c_str(), &err);
+  if (code != TINYEXR_SUCCESS) {
+    FreeEXRHeader(&header);  // tinyexr may have filled part of it (its channels) before it failed
+    fail(path, "cannot read EXR", code, err);
   }
+  try {
+    check_size(path, header);
+  } catch (...) {
+    FreeEXRHeader(&header);
+    throw;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Encodes in memory, then writes the bytes with every write checked
+// (write_file: atomically, the temporary removed on failure); tinyexr's
+// own file writer does not check its fclose, so a full disk could leave a
+// short file reported as written.
+void save_exr(const std::string& path, uint32_t width, uint32_t height, std::vector<ExrChannel> channels,
+              int compression) {
   // EXR lists channels sorted by name (readers expect it).
   std::sort(channels.begin(), channels.end(), [](const ExrChannel& a, const ExrChannel& b) { return a.name < b.name; });
   EXRHeader header;
@@ -57,31 +85,65 @@ void write_exr_channels(const std::string& path, uint32_t width, uint32_t height
   header.channels = infos.data();
   header.pixel_types = types.data();
   header.requested_pixel_types = types.data();
-  header.compression_type = width >= 16 && height >= 16 ? TINYEXR_COMPRESSIONTYPE_ZIP : TINYEXR_COMPRESSIONTYPE_NONE;
+  header.compression_type = compression;
   image.num_channels = int(channels.size());
   image.images = planes.data();
   image.width = int(width);
   image.height = int(height);
   const char* err = nullptr;
-  write_atomically(path, [&](const std::string& temporary) {
-    int code = SaveEXRImageToFile(&image, &header, temporary.c_str(), &err);
-    if (code != TINYEXR_SUCCESS) fail(path, "cannot write EXR", code, err);
-  });
+  unsigned char* bytes = nullptr;
+  const size_t size = SaveEXRImageToMemory(&image, &header, &bytes, &err);
+  if (size == 0 || bytes == nullptr) fail(path, "cannot write EXR", TINYEXR_ERROR_SERIALZATION_FAILED, err);
+  try {
+    write_file(path, bytes, size);
+  } catch (...) {
+    std::free(bytes);
+    throw;
+  }
+  std::free(bytes);
+}
+
+}  // namespace
+
+// The channels in EXR order (A, B, G, R), 32-bit float, ZIP compressed
+// unless both sides are below 16 (as tinyexr's SaveEXR writes them).
+void write_exr(const std::string& path, const Image& image) {
+  CHECK(image.pixels.size() == size_t(image.width) * image.height);
+  if (image.pixels.empty()) throw Error(path + ": cannot write an empty image as EXR");
+  std::vector<ExrChannel> channels = {{"R", {}}, {"G", {}}, {"B", {}}, {"A", {}}};
+  for (ExrChannel& c : channels) c.values.reserve(image.pixels.size());
+  for (const glm::vec4& p : image.pixels)
+    for (int k = 0; k < 4; ++k) channels[size_t(k)].values.push_back(p[k]);
+  const bool small = image.width < 16 && image.height < 16;
+  save_exr(path, image.width, image.height, std::move(channels),
+           small ? TINYEXR_COMPRESSIONTYPE_NONE : TINYEXR_COMPRESSIONTYPE_ZIP);
+}
+
+void write_exr_channels(const std::string& path, uint32_t width, uint32_t height, std::vector<ExrChannel> channels) {
+  const size_t pixels = size_t(width) * height;
+  if (pixels == 0 || channels.empty()) throw Error(path + ": cannot write an empty image as EXR");
+  for (const ExrChannel& c : channels) {
+    CHECK_MSG(c.values.size() == pixels, "EXR channel " + c.name + " has the wrong size");
+    if (c.name.empty() || c.name.size() > 255) throw Error(path + ": bad EXR channel name '" + c.name + "'");
+  }
+  save_exr(path, width, height, std::move(channels),
+           width >= 16 && height >= 16 ? TINYEXR_COMPRESSIONTYPE_ZIP : TINYEXR_COMPRESSIONTYPE_NONE);
 }
 
 std::map<std::string, std::vector<float>> read_exr_channels(const std::string& path, uint32_t& width,
                                                             uint32_t& height) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
   EXRVersion version;
-  if (ParseEXRVersionFromFile(&version, path.c_str()) != TINYEXR_SUCCESS) throw Error(path + ": not an EXR file");
   EXRHeader header;
-  InitEXRHeader(&header);
+  parse_checked_header(path, version, header);
   const char* err = nullptr;
-  int code = ParseEXRHeaderFromFile(&header, &version, path.c_str(), &err);
-  if (code != TINYEXR_SUCCESS) fail(path, "cannot read EXR", code, err);
+  int code = TINYEXR_SUCCESS;
   for (int i = 0; i < header.num_channels; ++i) header.requested_pixel_types[i] = TINYEXR_PIXELTYPE_FLOAT;
   EXRImage image;
   InitEXRImage(&image);
+  // tinyexr (1.0.1) allocates the channel planes before it decodes the
+  // chunks, and sets num_channels only once all decoded: when one fails,
+  // its own FreeEXRImage frees no plane. Set beforehand, it frees them all.
+  image.num_channels = header.num_channels;
   code = LoadEXRImageFromFile(&image, &header, path.c_str(), &err);
   if (code != TINYEXR_SUCCESS) {
     FreeEXRHeader(&header);
@@ -101,7 +163,12 @@ std::map<std::string, std::vector<float>> read_exr_channels(const std::string& p
 }
 
 Image read_exr(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+  {
+    EXRVersion version;
+    EXRHeader header;
+    parse_checked_header(path, version, header);
+    FreeEXRHeader(&header);
+  }
   float* rgba = nullptr;
   int w = 0, h = 0;
   const char* err = nullptr;

@@ -17,6 +17,7 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "image/image_limits.hpp"
 
 namespace vkrt {
 namespace {
@@ -56,9 +57,11 @@ HdrHeader parse_header(const std::string& bytes, const std::string& path) {
     throw Error(path + ": bad Radiance HDR resolution line '" + line + "' (expected '-Y <height> +X <width>')");
   if (y_sign != '-' || y_axis != 'Y' || x_sign != '+' || x_axis != 'X')
     throw Error(path + ": Radiance HDR orientation '" + line + "' is not supported (only '-Y <height> +X <width>')");
-  if (h.width < 1 || h.height < 1 || h.width > 65536 || h.height > 65536)
+  if (h.width < 1 || h.height < 1)
     throw Error(path + ": bad Radiance HDR size " + std::to_string(h.width) + "x" + std::to_string(h.height) +
-                " (width and height must be 1..65536)");
+                " (width and height must be at least 1)");
+  if (std::string problem = image_size_problem(uint64_t(h.width), uint64_t(h.height)); !problem.empty())
+    throw Error(path + ": Radiance HDR " + problem);
   h.data_offset = pos;
   return h;
 }
@@ -122,6 +125,7 @@ Image read_hdr(const std::string& path) {
   check_scanlines(bytes, h, path);
 
   int w = 0, ht = 0, channels = 0;
+  const StbAllocationLimit limit{uint64_t(h.width), uint64_t(h.height)};
   float* rgba = stbi_loadf_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &ht,
                                        &channels, 4);
   if (rgba == nullptr) throw Error(path + ": cannot read Radiance HDR: " + stbi_failure_reason());

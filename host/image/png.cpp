@@ -1,10 +1,13 @@
 // PNG files (stb_image_write / stb_image) and the sRGB transfer function.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "image/image_limits.hpp"
+#include "image/stb_guard.hpp"
 #include "io/output_path.hpp"
 #include "shading.h"
 
@@ -42,6 +45,19 @@ std::array<float, 255> make_srgb8_thresholds() {
   return t;
 }
 
+// Encodes in memory, then writes with every write checked (write_file:
+// atomically, the temporary removed on failure): stbi_write_png ignores
+// what fwrite returns, so a full disk would leave a short PNG reported as written.
+void save_png(const std::string& path, uint32_t width, uint32_t height, const uint8_t* rgba) {
+  std::string file;
+  auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+  };
+  if (!stbi_write_png_to_func(append, &file, int(width), int(height), 4, rgba, int(width * 4)))
+    throw Error(path + ": cannot write PNG: encoding failed");
+  write_file(path, file.data(), file.size());
+}
+
 }  // namespace
 
 const std::array<float, 255>& srgb8_thresholds() {
@@ -66,10 +82,7 @@ void write_png(const std::string& path, const Image& image) {
     float a = std::isnan(p.w) ? 0.0f : std::clamp(p.w, 0.0f, 1.0f);
     bytes[4 * i + 3] = uint8_t(std::lround(a * 255.0f));
   }
-  write_atomically(path, [&](const std::string& temporary) {
-    if (!stbi_write_png(temporary.c_str(), int(image.width), int(image.height), 4, bytes.data(), int(image.width * 4)))
-      throw Error(path + ": cannot write PNG");
-  });
+  save_png(path, image.width, image.height, bytes.data());
 }
 
 void write_png_rgba8(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint32_t>& rgba8) {
@@ -77,15 +90,25 @@ void write_png_rgba8(const std::string& path, uint32_t width, uint32_t height, c
   std::vector<uint8_t> bytes(rgba8.size() * 4);
   for (size_t i = 0; i < rgba8.size(); ++i)
     for (int c = 0; c < 4; ++c) bytes[4 * i + size_t(c)] = uint8_t(rgba8[i] >> (8 * c));
-  write_atomically(path, [&](const std::string& temporary) {
-    if (!stbi_write_png(temporary.c_str(), int(width), int(height), 4, bytes.data(), int(width * 4)))
-      throw Error(path + ": cannot write PNG");
-  });
+  save_png(path, width, height, bytes.data());
 }
 
 Image read_png(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+  if (std::string problem = stb_file_problem(path); !problem.empty()) throw Error(path + ": cannot read PNG: " + problem);
+  {
+    uint8_t header[24] = {};
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    const size_t got = f ? std::fread(header, 1, sizeof header, f) : 0;
+    if (f) std::fclose(f);
+    if (uint64_t pw = 0, ph = 0; png_declared_size(header, got, pw, ph))
+      if (std::string problem = image_size_problem(pw, ph); !problem.empty()) throw Error(path + ": " + problem);
+  }
   int w = 0, h = 0, channels = 0;
+  if (!stbi_info(path.c_str(), &w, &h, &channels)) throw Error(path + ": cannot read PNG: " + stbi_failure_reason());
+  if (std::string problem = image_size_problem(uint64_t(w), uint64_t(h)); !problem.empty())
+    throw Error(path + ": " + problem);
+  const StbAllocationLimit limit{uint64_t(w), uint64_t(h)};
   uint8_t* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
   if (!data) throw Error(path + ": cannot read PNG: " + stbi_failure_reason());
   // One table for the 256 codes: the same float arithmetic as per pixel.

@@ -26,15 +26,8 @@ std::vector<T> read_records(const std::string& path, size_t record_bytes, const 
   return out;
 }
 
-void write_bytes(const std::string& path, const void* data, size_t bytes) {
-  write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot create file");
-    out.write(static_cast<const char*>(data), std::streamsize(bytes));
-    out.close();
-    if (!out) throw Error(path + ": write error");
-  });
-}
+// Atomically, every write checked (output_path.hpp).
+void write_bytes(const std::string& path, const void* data, size_t bytes) { write_file(path, data, bytes); }
 
 }  // namespace
 

@@ -69,15 +69,19 @@ void write_atomically(const std::string& path, const std::function<void(const st
   }
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
+void write_file(const std::string& path, const void* data, size_t bytes) {
   write_atomically(path, [&](const std::string& temporary) {
     std::FILE* f = std::fopen(temporary.c_str(), "wb");
     if (!f) throw Error("cannot write " + path + ": " + std::strerror(errno));
-    size_t written = std::fwrite(text.data(), 1, text.size(), f);
-    int closed = std::fclose(f);
-    if (written != text.size() || closed != 0) throw Error("cannot write " + path + ": " + std::strerror(errno));
+    const size_t written = std::fwrite(data, 1, bytes, f);
+    const int write_error = errno;
+    const int closed = std::fclose(f);  // flushes: a full disk may show only here
+    if (written != bytes || closed != 0)
+      throw Error("cannot write " + path + ": " + std::strerror(written != bytes ? write_error : errno));
   });
 }
+
+void write_text_file(const std::string& path, const std::string& text) { write_file(path, text.data(), text.size()); }
 
 void remove_empty_output_folders() {
   std::error_code ec;

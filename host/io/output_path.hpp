@@ -1,6 +1,7 @@
 // File names as every command treats them: extensions compared without
 // case, and output files checked (their folder made) before any work.
 #pragma once
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -24,7 +25,13 @@ void prepare_output_file(const std::string& path);
 // and the system's reason when the rename fails.
 void write_atomically(const std::string& path, const std::function<void(const std::string& temporary)>& write);
 
-// `text` as the whole of PATH, written atomically.
+// `bytes` bytes at `data` as the whole of PATH, written atomically, with
+// every write and the close checked: a full disk (ENOSPC, or EFBIG past
+// RLIMIT_FSIZE) is an Error "cannot write PATH: No space left on device"
+// and leaves nothing. The image and binary writers encode in memory and
+// write through this.
+void write_file(const std::string& path, const void* data, size_t bytes);
+// `text` as the whole of PATH, the same way.
 void write_text_file(const std::string& path, const std::string& text);
 
 // Removes the folders prepare_output_file made that are still empty

@@ -146,8 +146,9 @@ void check_format(const Source& src, const tinygltf::Accessor& acc, int index,
 // ---- locating bytes ----------------------------------------------------------
 
 // An accessor without a buffer view has count zeros (then its sparse
-// values): at most this many (64M elements, 1 GiB of positions).
-constexpr size_t kMaxZeroElements = size_t(1) << 26;
+// values): no byte of the file backs them, so at most this many (1M
+// elements, 16 MiB as VEC4 floats).
+constexpr size_t kMaxZeroElements = size_t(1) << 20;
 
 size_t element_size(const tinygltf::Accessor& acc) {
   return size_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType))) *
@@ -162,7 +163,7 @@ Elements locate(const Source& src, const tinygltf::Accessor& acc, const std::str
     // Its zeros cost memory that no byte of the file bounds: cap them.
     if (acc.count > kMaxZeroElements)
       src.fail(what + " has no buffer view and " + std::to_string(acc.count) + " elements; vkrt reads at most " +
-               std::to_string(kMaxZeroElements) + " elements without a buffer view");
+               std::to_string(kMaxZeroElements) + " elements without a buffer view (no byte of the file backs them)");
     return e;
   }
   const ByteRange view = buffer_view_bytes(src, acc.bufferView, what);
@@ -330,6 +331,16 @@ ByteRange buffer_view_bytes(const Source& src, int view, const std::string& what
              ") beyond buffer " + std::to_string(bv.buffer) + (data_uri ? "" : quoted(buffer.uri)) +
              " of " + std::to_string(buffer.data.size()) + " bytes");
   return {buffer.data.data() + bv.byteOffset, bv.byteLength};
+}
+
+size_t readable_count(const Source& src, int index) {
+  try {
+    const auto& acc = find(src, index, "");
+    locate(src, acc, "");
+    return acc.count;
+  } catch (const Error&) {
+    return 0;  // reading it will say why
+  }
 }
 
 std::vector<glm::vec3> read_vec3(const Source& src, int index, Semantic semantic, const std::string& role) {

@@ -48,6 +48,11 @@ std::vector<glm::vec2> read_texcoords(const Source& src, int accessor, const std
 // SCALAR of UNSIGNED_BYTE/UNSIGNED_SHORT/UNSIGNED_INT (primitive indices).
 std::vector<uint32_t> read_indices(const Source& src, int accessor, const std::string& role);
 
+// The accessor's element count when its elements lie inside its buffer
+// view (or are at most the zeros vkrt reads without one), else 0: what a
+// read can return, for estimates made before reading (its read throws).
+size_t readable_count(const Source& src, int accessor);
+
 // The bytes [offset, offset + length) of a buffer view, checked against its
 // buffer. `what` names the user, e.g. "image 2".
 struct ByteRange {

@@ -89,6 +89,11 @@ std::vector<Light> load_lights(const Source& src);
 void instance_light(const Source& src, int node, const glm::dmat4& world,
                     const std::vector<Light>& lights, Scene& scene);
 
+// The triangles one instance of the mesh gives at most (before dropping
+// non-finite ones), from its drawn primitives' accessor counts; primitives
+// whose accessors cannot be read count 0 (reading them fails).
+uint64_t mesh_triangles(const Source& src, int mesh);
+
 // Appends the triangles of one mesh instance with world transform `world`
 // and its morph target weights (gltf_primitive.cpp).
 void append_mesh(const Source& src, int mesh, const glm::dmat4& world, const MorphWeights& weights,

@@ -3,16 +3,24 @@
 // documents the order). glTF 2.0 §3.5 "Scenes" (nodes, hierarchy,
 // transformations), §3.10 "Cameras".
 //
-// The tinygltf and stb_image implementations are compiled here, once.
+// The tinygltf and stb_image implementations are compiled here, once (stb_image's
+// allocations bounded: image/image_limits.hpp).
 // stb_image_write is not: host/image/png.cpp owns it.
 #define TINYGLTF_IMPLEMENTATION
 #define STB_IMAGE_IMPLEMENTATION
 #define TINYGLTF_NO_STB_IMAGE_WRITE
+// stb_image allocates through the limit of image/image_limits.hpp.
+#include "image/image_limits.hpp"
+#define STBI_MALLOC(bytes) ::vkrt::stbi_limited_malloc(bytes)
+#define STBI_REALLOC(p, bytes) ::vkrt::stbi_limited_realloc(p, bytes)
+#define STBI_FREE(p) ::vkrt::stbi_limited_free(p)
 #include "scene/gltf_loader.hpp"
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -72,6 +80,118 @@ bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*,
   return true;
 }
 
+uint32_t u32_at(const std::string& bytes, uint64_t at) {
+  uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + at, 4);
+  return v;  // glTF is little-endian, as is every host vkrt builds on (gltf_accessor.cpp)
+}
+
+// A chunk type for messages: its four characters when printable, else hex.
+std::string chunk_type(uint32_t type) {
+  std::string s;
+  for (int i = 0; i < 4; ++i) {
+    const char c = char(type >> (8 * i));
+    if (!std::isprint(static_cast<unsigned char>(c))) {
+      char hex[16];
+      std::snprintf(hex, sizeof hex, "0x%08X", type);
+      return hex;
+    }
+    s += c;
+  }
+  return "'" + s + "'";
+}
+
+// glTF 2.0 §4.4 "Binary glTF Layout", checked before tinygltf reads it (it
+// takes a BIN chunk that runs up to 8 bytes past the end, and no version):
+// a 12-byte header (magic, version 2, the file's length), then chunks of
+// (length, type, data), each inside the file: the first JSON, the second,
+// if any, BIN.
+void check_glb(const std::string& bytes, const std::string& name) {
+  const uint64_t size = bytes.size();
+  if (size < 12)
+    fail(name, "truncated binary glTF: " + std::to_string(size) + " bytes, less than its 12-byte header");
+  if (const uint32_t version = u32_at(bytes, 4); version != 2)
+    fail(name, "binary glTF version " + std::to_string(version) + ", expected 2");
+  const uint64_t length = u32_at(bytes, 8);
+  if (length > size)
+    fail(name, "truncated binary glTF: its header says " + std::to_string(length) + " bytes, the file has " +
+                   std::to_string(size));
+  if (length < size)
+    fail(name, "binary glTF: its header says " + std::to_string(length) + " bytes, but the file has " +
+                   std::to_string(size));
+  if (length == 12) fail(name, "truncated binary glTF: no JSON chunk after its 12-byte header");
+  uint64_t at = 12;
+  for (int index = 0; at < length; ++index) {
+    if (length - at < 8)
+      fail(name, "truncated binary glTF: chunk " + std::to_string(index) + "'s 8-byte header at byte " +
+                     std::to_string(at) + " is cut off by the end at byte " + std::to_string(length));
+    const uint64_t chunk = u32_at(bytes, at);
+    const uint32_t type = u32_at(bytes, at + 4);
+    const char* kind = index == 0 ? "JSON" : "BIN";
+    if (index == 0 && type != 0x4E4F534Au)
+      fail(name, "binary glTF: its first chunk is of type " + chunk_type(type) + ", expected 'JSON'");
+    if (index == 1 && type != 0x004E4942u)
+      fail(name, "binary glTF: its second chunk is of type " + chunk_type(type) + ", expected 'BIN'");
+    if (index == 0 && chunk == 0) fail(name, "binary glTF: its JSON chunk is empty");
+    if (index >= 2) break;  // further chunks: not read
+    if (chunk > length - at - 8)
+      fail(name, std::string("truncated binary glTF: its ") + kind + " chunk of " + std::to_string(chunk) +
+                     " bytes at byte " + std::to_string(at + 8) + " ends at byte " + std::to_string(at + 8 + chunk) +
+                     ", beyond the file's " + std::to_string(length) + " bytes");
+    if (index == 1 && chunk % 4 != 0)
+      fail(name, "binary glTF: its BIN chunk's length " + std::to_string(chunk) + " is not a multiple of 4");
+    at += 8 + chunk;
+  }
+}
+
+// glTF 2.0 §3.2 "Asset": asset.version's major version must be 2 (a glTF
+// 1.0 file would be misread).
+void check_asset(const nlohmann::json& doc, const std::string& name) {
+  if (doc.is_null() || doc.is_discarded()) return;  // not JSON: tinygltf's parse error says where
+  if (!doc.is_object()) fail(name, "its JSON is not an object (a glTF file is one JSON object)");
+  if (!doc.contains("asset") || !doc["asset"].is_object() || !doc["asset"].contains("version") ||
+      !doc["asset"]["version"].is_string())
+    fail(name, "no asset.version: not a glTF 2.0 file (glTF 2.0 §3.2: asset.version is required)");
+  const std::string version = doc["asset"]["version"].get<std::string>();
+  if (version.rfind("2.", 0) != 0)
+    fail(name, "glTF version '" + version.substr(0, 40) + "': vkrt reads glTF 2.x");
+}
+
+// tinygltf converts JSON values (extras, extensions) recursively: a file
+// nested deeper than this is refused before, so that it cannot overflow the
+// stack. The walk here keeps its own stack.
+constexpr size_t kMaxJsonDepth = 256;
+
+void check_depth(const nlohmann::json& doc, const std::string& name) {
+  std::vector<std::pair<const nlohmann::json*, size_t>> stack = {{&doc, 1}};
+  while (!stack.empty()) {
+    const auto [value, depth] = stack.back();
+    stack.pop_back();
+    if (!value->is_structured()) continue;
+    if (depth > kMaxJsonDepth)
+      fail(name, "its JSON is nested more than " + std::to_string(kMaxJsonDepth) +
+                     " levels deep (vkrt reads at most " + std::to_string(kMaxJsonDepth) + ")");
+    for (const auto& child : *value) stack.push_back({&child, depth + 1});
+  }
+}
+
+// tinygltf keeps a sparse count in an int: one beyond it would be reported
+// wrapped (-2147483648), so the file's own number is checked here.
+void check_sparse_counts(const nlohmann::json& doc, const std::string& name) {
+  if (!doc.is_object() || !doc.contains("accessors") || !doc["accessors"].is_array()) return;
+  const nlohmann::json& accessors = doc["accessors"];
+  for (size_t i = 0; i < accessors.size(); ++i) {
+    const nlohmann::json& a = accessors[i];
+    if (!a.is_object() || !a.contains("sparse") || !a["sparse"].is_object() || !a["sparse"].contains("count")) continue;
+    const nlohmann::json& sparse = a["sparse"]["count"];
+    if (!sparse.is_number_unsigned() || !a.contains("count") || !a["count"].is_number_unsigned()) continue;
+    const uint64_t n = sparse.get<uint64_t>(), count = a["count"].get<uint64_t>();
+    if (n > count || n > uint64_t(INT32_MAX))
+      fail(name, "accessor " + std::to_string(i) + " has a sparse count of " + std::to_string(n) +
+                     ", expected 1 to its " + std::to_string(count) + " elements");
+  }
+}
+
 // .glb is recognised by its magic (glTF 2.0 §4.4 "Binary glTF Layout"), so
 // binary bytes load whatever the name; the policy's folder is where external
 // URIs must stay. Before tinygltf reads anything, the URIs and the required
@@ -80,7 +200,11 @@ tinygltf::Model parse(const std::string& bytes, const std::string& name, const U
   if (bytes.empty()) fail(name, "the file is empty");
   if (bytes.size() > UINT32_MAX) fail(name, "the file is larger than 4 GiB");
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  if (binary) check_glb(bytes, name);
   const nlohmann::json doc = document_json(bytes);
+  check_depth(doc, name);
+  check_asset(doc, name);
+  check_sparse_counts(doc, name);
   scene.ignored_extensions = check_extensions(doc, name);
   check_uris(doc, name, policy);
   tinygltf::TinyGLTF loader;
@@ -186,6 +310,8 @@ struct Instance {
   glm::dmat4 world;
 };
 
+void check_unreached(const Source& src, const std::vector<bool>& seen);
+
 // Depth first over the node trees, a node before its children, with an
 // explicit stack (deep hierarchies must not overflow the call stack). The
 // hierarchy must be disjoint trees (§3.5.2), so a node reached twice (a
@@ -229,7 +355,57 @@ std::vector<Instance> walk(const Source& src, const std::vector<Light>& lights, 
     const std::string from = "node " + std::to_string(v.node);
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) push(*it, world, from);
   }
+  check_unreached(src, seen);
   return instances;
+}
+
+// The nodes the walk did not reach must be trees too (§3.5.2: "the node
+// hierarchy MUST be a set of disjoint strict trees"): a cycle that no root
+// leads into (a file without scenes whose nodes are all children) or a
+// node with two parents among them is refused. Parent links are followed
+// iteratively, each node once.
+void check_unreached(const Source& src, const std::vector<bool>& seen) {
+  const auto& m = src.model;
+  const size_t n = m.nodes.size();
+  std::vector<int> parent(n, -1);
+  for (size_t i = 0; i < n; ++i) {
+    if (seen[i]) continue;
+    for (int c : m.nodes[i].children) {
+      if (c < 0 || size_t(c) >= n)
+        src.fail("node " + std::to_string(i) + " refers to missing node " + std::to_string(c) + ": the file has " +
+                 std::to_string(n) + " nodes");
+      if (seen[size_t(c)])
+        src.fail("node " + std::to_string(c) + " of the scene is also the child of node " + std::to_string(i) +
+                 ", which is not in it: the node hierarchy must be disjoint trees");
+      if (parent[size_t(c)] >= 0)
+        src.fail("node " + std::to_string(c) + " is the child of node " + std::to_string(parent[size_t(c)]) +
+                 " and of node " + std::to_string(i) + ": the node hierarchy must be disjoint trees");
+      parent[size_t(c)] = int(i);
+    }
+  }
+  std::vector<uint8_t> state(n, 0);  // 0: not yet, 1: on the chain being followed, 2: done
+  for (size_t start = 0; start < n; ++start) {
+    if (seen[start] || state[start] != 0) continue;
+    std::vector<size_t> chain;
+    for (size_t v = start;;) {
+      if (state[v] == 1) {  // back on the chain: the nodes from v on are a cycle
+        std::vector<size_t> cycle(std::find(chain.begin(), chain.end(), v), chain.end());
+        cycle.push_back(v);
+        std::reverse(cycle.begin(), cycle.end());  // parent links reversed: parent -> child
+        std::string path;
+        for (size_t k = 0; k < cycle.size() && k < 9; ++k) path += (k ? " -> node " : "node ") + std::to_string(cycle[k]);
+        if (cycle.size() > 9) path += " -> ...";
+        src.fail("node " + std::to_string(cycle.front()) + " is in a cycle (" + path +
+                 "): the node hierarchy must be disjoint trees");
+      }
+      if (state[v] == 2) break;
+      state[v] = 1;
+      chain.push_back(v);
+      if (parent[v] < 0) break;
+      v = size_t(parent[v]);
+    }
+    for (size_t v : chain) state[v] = 2;
+  }
 }
 
 // The materials the drawn primitives use: the file's by index, then the
@@ -304,6 +480,23 @@ void ignored_features(const Source& src, const Builder& out, Scene& scene) {
                                      ": not used (vkrt takes the first perspective camera)");
 }
 
+// Instances multiply a mesh's triangles beyond what the file's bytes hold
+// (a 2^17-triangle mesh on 4096 nodes is 2^29 triangles from 400 KB): the
+// total is checked against kMaxSceneTriangles before any is made.
+void check_triangle_count(const Source& src, const std::vector<Instance>& instances) {
+  std::vector<uint64_t> per_mesh(src.model.meshes.size(), UINT64_MAX);
+  unsigned __int128 total = 0;
+  for (const Instance& in : instances) {
+    uint64_t& n = per_mesh[size_t(in.mesh)];
+    if (n == UINT64_MAX) n = mesh_triangles(src, in.mesh);
+    total += n;
+  }
+  if (total > kMaxSceneTriangles)
+    src.fail("the scene would have " + std::to_string(uint64_t(std::min<unsigned __int128>(total, UINT64_MAX))) +
+             " triangles (" + std::to_string(instances.size()) + " mesh instances), more than vkrt's limit of " +
+             std::to_string(kMaxSceneTriangles) + " (2^28)");
+}
+
 // The default material when nothing else gave one; invariants.
 void finish(Scene& s) {
   if (s.materials.empty()) s.materials.push_back(Material{});
@@ -330,6 +523,7 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
     const Source src{model, name, options, uses_extension(model, "KHR_mesh_quantization")};
     const std::vector<Light> lights = load_lights(src);
     const std::vector<Instance> instances = walk(src, lights, scene);
+    check_triangle_count(src, instances);
     Builder out{scene};
     const std::vector<bool> used = used_materials(src, instances, out);
     load_materials(src, used, scene);

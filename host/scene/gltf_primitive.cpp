@@ -93,7 +93,11 @@ void apply_targets(const Source& src, const tinygltf::Primitive& p, const std::s
     const float w = float(weights.values[t]);
     if (w == 0.0f) continue;
     const std::string target = "morph target " + std::to_string(t) + " of " + where;
-    for (const auto& [name, accessor] : p.targets[t]) {
+    for (const auto& entry : p.targets[t]) {
+      // Not a structured binding: the lambda below captures these, which
+      // clang before 16 refuses (the sanitizer build uses clang 14).
+      const std::string& name = entry.first;
+      const int accessor = entry.second;
       const std::string role = name + " of " + target;
       auto add = [&](Semantic semantic, bool present, auto apply) {
         if (!present) src.fail(target + " has " + name + ", but the primitive has none");
@@ -317,6 +321,16 @@ void append_primitive(const Source& src, int mesh, int index, const Transform& x
 bool drawn(const tinygltf::Primitive& p) {
   return p.mode >= TINYGLTF_MODE_TRIANGLES && p.mode <= TINYGLTF_MODE_TRIANGLE_FAN &&
          attribute(p.attributes, "POSITION") >= 0;
+}
+
+uint64_t mesh_triangles(const Source& src, int mesh) {
+  uint64_t triangles = 0;
+  for (const auto& p : src.model.meshes[size_t(mesh)].primitives) {
+    if (!drawn(p)) continue;
+    const uint64_t n = readable_count(src, p.indices >= 0 ? p.indices : attribute(p.attributes, "POSITION"));
+    triangles += p.mode == TINYGLTF_MODE_TRIANGLES ? n / 3 : n >= 3 ? n - 2 : 0;
+  }
+  return triangles;
 }
 
 void append_mesh(const Source& src, int mesh, const glm::dmat4& world, const MorphWeights& weights,

@@ -8,6 +8,9 @@
 
 #include <stb_image.h>
 
+#include "image/image_limits.hpp"
+#include "image/stb_guard.hpp"
+
 #include "scene/gltf_accessor.hpp"
 
 namespace vkrt::gltf {
@@ -16,9 +19,18 @@ namespace {
 // Decodes to RGBA8 (stb_image expands 1 to 3 channels to RGBA, grey to RGB
 // with opaque alpha, and converts 16-bit channels to 8-bit), or says why not.
 // Thread-safe: stb_image keeps its failure reason per thread.
+// The size its header declares is checked first (image/image_limits.hpp),
+// and stb_image's allocations are bounded by it.
 std::string decode(const uint8_t* bytes, size_t size, Texture& t) {
   if (size > size_t(INT_MAX)) return "is larger than 2 GiB";
+  if (std::string problem = stb_input_problem(bytes, size); !problem.empty()) return problem;
+  if (uint64_t pw = 0, ph = 0; png_declared_size(bytes, size, pw, ph))
+    if (std::string problem = image_size_problem(pw, ph); !problem.empty()) return problem;
   int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(bytes, int(size), &w, &h, &channels))
+    return std::string("cannot be decoded (PNG and JPEG are supported): ") + stbi_failure_reason();
+  if (std::string problem = image_size_problem(uint64_t(w), uint64_t(h)); !problem.empty()) return problem;
+  const StbAllocationLimit limit{uint64_t(w), uint64_t(h)};
   stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
   if (pixels == nullptr)
     return std::string("cannot be decoded (PNG and JPEG are supported): ") + stbi_failure_reason();

@@ -66,6 +66,14 @@ void check_data_uri(const std::string& uri, const nlohmann::json& buffer, const 
   uint64_t n = uri.size() - comma - 1;
   int padding = n >= 1 && uri[uri.size() - 1] == '=' ? (n >= 2 && uri[uri.size() - 2] == '=' ? 2 : 1) : 0;
   if (n % 4 != 0) throw Error(what + " holds base64 of " + std::to_string(n) + " characters, not a multiple of 4");
+  // RFC 4648 §4: the alphabet, with '=' only as the last one or two
+  // characters (tinygltf's decoder stops at anything else, silently short).
+  for (uint64_t i = 0; i < n - uint64_t(padding); ++i) {
+    const unsigned char c = static_cast<unsigned char>(uri[comma + 1 + i]);
+    if (!(std::isalnum(c) || c == '+' || c == '/'))
+      throw Error(what + " holds a character that is not base64 (code " + std::to_string(int(c)) +
+                  ") at position " + std::to_string(i) + " of its data");
+  }
   if (!buffer.contains("byteLength") || !buffer["byteLength"].is_number_unsigned()) return;  // tinygltf reports it
   uint64_t expected = buffer["byteLength"].get<uint64_t>(), holds = base64_bytes(n, padding);
   // glTF: the data may be padded at the end, never shorter than byteLength.

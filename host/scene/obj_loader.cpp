@@ -17,6 +17,7 @@
 #include <tiny_obj_loader.h>
 
 #include "check.hpp"
+#include "image/stb_guard.hpp"
 #include "scene/gltf_uris.hpp"
 #include "scene/mesh_append.hpp"
 #include "scene/mesh_files.hpp"
@@ -140,10 +141,11 @@ int32_t load_texture(const std::string& obj_path, const std::string& name, const
                      const fs::path& base, const GltfLoadOptions& options, Scene& scene) {
   std::string path = folder.resolve(obj_path, "texture", name, base);
   int w = 0, h = 0, channels = 0;
-  stbi_uc* pixels = stbi_load(path.c_str(), &w, &h, &channels, 4);
+  const std::string unsafe = stb_file_problem(path);
+  stbi_uc* pixels = unsafe.empty() ? stbi_load(path.c_str(), &w, &h, &channels, 4) : nullptr;
   if (!pixels) {
     std::string problem = "texture '" + name + "' cannot be read or decoded (" +
-                          (stbi_failure_reason() ? stbi_failure_reason() : "unknown") + ")";
+                          (!unsafe.empty() ? unsafe : stbi_failure_reason() ? stbi_failure_reason() : "unknown") + ")";
     if (options.strict) fail(obj_path, problem);
     scene.warnings.push_back(obj_path + ": " + problem + ": its materials keep their Kd");
     return -1;

@@ -10,7 +10,7 @@
 namespace vkrt {
 namespace {
 
-constexpr uint64_t MAX_TRIANGLES = 1ull << 28;
+constexpr uint64_t MAX_TRIANGLES = kMaxSceneTriangles;  // scene.hpp
 
 // A closed UV sphere of radius 1: 2 * rings * segments - 2 * segments triangles.
 std::vector<glm::vec3> unit_sphere(int rings, int segments) {

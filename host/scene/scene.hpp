@@ -15,6 +15,11 @@
 
 namespace vkrt {
 
+// The most triangles a loaded scene may have (glTF instances and
+// procedural specs are refused beyond it, before any is made): 2^28, 9 GiB
+// of positions on the host and 12 GiB on the device.
+constexpr uint64_t kMaxSceneTriangles = uint64_t(1) << 28;
+
 struct Bounds {
   glm::vec3 lo{std::numeric_limits<float>::infinity()};
   glm::vec3 hi{-std::numeric_limits<float>::infinity()};

@@ -88,6 +88,7 @@ DeviceInfo describe_device(VkPhysicalDevice device, uint32_t index) {
   info.timestamp_period_ns = p.limits.timestampPeriod;
   info.max_workgroup_count_x = p.limits.maxComputeWorkGroupCount[0];
   info.max_storage_buffer_range = p.limits.maxStorageBufferRange;
+  info.max_image_dimension_2d = p.limits.maxImageDimension2D;
   info.subgroup_size = subgroup.subgroupSize;
   bool compute = subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT;
   info.subgroup_basic = compute && (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BASIC_BIT);

@@ -31,6 +31,7 @@ struct DeviceInfo {
   bool signed_zero_inf_nan_preserve_f32 = false;
   uint32_t max_workgroup_count_x = 0;
   uint64_t max_storage_buffer_range = 0;
+  uint32_t max_image_dimension_2d = 0;  // the widest and tallest 2D image (a render target)
   uint64_t device_local_bytes = 0;
   // Windowed contexts only: a queue family that computes, draws and presents
   // to the window's surface, or why the device cannot (then it is unusable).

@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # The host references equal the GPU passes bit for bit: no fused
 # multiply-add contraction, whatever -march a build adds (docs/bvh.md).
 add_compile_options(-ffp-contract=off)
+include(cmake/Sanitize.cmake)  # VKRT_SANITIZE, VKRT_FUZZ: build-sanitize/ (docs/testing.md)
 
 find_package(Vulkan REQUIRED)
 find_package(Threads REQUIRED)
@@ -107,4 +108,7 @@ option(VKRT_BUILD_TESTS "Build the ctest suite" ON)
 if(VKRT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VKRT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

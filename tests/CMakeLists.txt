@@ -1,14 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# A test program over SOURCES: the libraries, and where the tests find the
+# sources, the shared scenes and the vkrt command.
+function(vkrt_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE vkrt_cli vkrt_core GTest::gtest)
+  target_compile_definitions(${name} PRIVATE
+    VKRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    VKRT_SHARED_SCENES="${CMAKE_SOURCE_DIR}/../shared/scenes"
+    VKRT_BINARY="$<TARGET_FILE:vkrt>")
+  add_dependencies(${name} vkrt)
+endfunction()
+
+if(VKRT_SANITIZE)  # the CPU-side tests only, under ASan + UBSan (sanitize/CMakeLists.txt)
+  add_subdirectory(sanitize)
+  return()
+endif()
 
 file(GLOB VKRT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(vkrt_tests ${VKRT_TEST_SOURCES})
-target_link_libraries(vkrt_tests PRIVATE vkrt_cli vkrt_core GTest::gtest)
-target_compile_definitions(vkrt_tests PRIVATE
-  VKRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  VKRT_SHARED_SCENES="${CMAKE_SOURCE_DIR}/../shared/scenes"
-  VKRT_BINARY="$<TARGET_FILE:vkrt>")
-add_dependencies(vkrt_tests vkrt)
+vkrt_test_executable(vkrt_tests ${VKRT_TEST_SOURCES})
 # Tests run with the validation layers on; any validation message fails them.
 # A test that calls GTEST_SKIP (no shared scenes, no display, no ray query)
 # is reported by ctest as skipped, with its reason in the output.

@@ -297,7 +297,8 @@ TEST(CliOutput, AFailedRenderLeavesNoFolders) {
 // a scene keep every border pixel's centre off the scene (primitive AOV),
 // and the scene reaches near two opposite borders.
 TEST(Framing, RendersKeepTheSceneInsideTheImage) {
-  for (auto [w, h] : {std::pair{24u, 60u}, std::pair{40u, 40u}, std::pair{80u, 30u}}) {
+  for (auto size : {std::pair{24u, 60u}, std::pair{40u, 40u}, std::pair{80u, 30u}}) {
+    const uint32_t w = size.first, h = size.second;  // not a structured binding: clang 14 cannot capture those
     SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
     std::string out = temp_path("frame.exr");
     RunResult r = run_vkrt("render procedural:terrain:2000 --spp 1 --aov primid -o " + out + " --width " +

@@ -44,8 +44,9 @@ void expect_valid(const Bvh& bvh, const BuildInput& in, const std::string& what)
 }
 
 bool identical(const Bvh& a, const Bvh& b) {
+  // memcmp of two empty vectors would pass it null pointers (undefined, even for 0 bytes).
   return a.nodes.size() == b.nodes.size() && a.prim_ids == b.prim_ids &&
-         std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(BvhNode)) == 0;
+         (a.nodes.empty() || std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(BvhNode)) == 0);
 }
 
 // The union of a child's primitive boxes (explicit stack).

@@ -102,14 +102,68 @@ std::vector<glm::vec3> terrain(uint64_t wanted, uint64_t seed, float time) {
   return out;
 }
 
+// A closed torus (major radius 1, minor r) around the y axis: 2 * rings * segments triangles.
+std::vector<glm::vec3> torus(int rings, int segments, float r) {
+  auto point = [&](int i, int j) {
+    const float u = 2.0f * float(M_PI) * float(i % rings) / rings, v = 2.0f * float(M_PI) * float(j % segments) / segments;
+    return glm::vec3((1.0f + r * std::cos(v)) * std::cos(u), r * std::sin(v), (1.0f + r * std::cos(v)) * std::sin(u));
+  };
+  std::vector<glm::vec3> out;
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const glm::vec3 a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
+      out.insert(out.end(), {a, b, c, a, c, d});
+    }
+  return out;
+}
+
+// The teapot in a stadium (the lecture's case against the regular grid): a
+// small dense object of about N triangles (a squashed sphere for the body
+// and a torus for the handle, 2 units across) at the centre of a stadium
+// 2000 units across made of 1,026 large triangles (a field and 8 tiers of
+// 64 sloped quads). `seed` turns the object about y.
+std::vector<glm::vec3> stadium(uint64_t wanted, uint64_t seed) {
+  std::vector<glm::vec3> out;
+  // The stadium: the field at y = 0 and tiers rising outwards.
+  const float field = 600.0f;
+  out.insert(out.end(), {{-field, 0, -field}, {field, 0, -field}, {field, 0, field},
+                         {-field, 0, -field}, {field, 0, field}, {-field, 0, field}});
+  const int segments = 64, tiers = 8;
+  for (int t = 0; t < tiers; ++t)
+    for (int k = 0; k < segments; ++k) {
+      auto ring = [&](int tier, int seg) {
+        const float a = 2.0f * float(M_PI) * float(seg % segments) / segments;
+        const float radius = 700.0f + 40.0f * float(tier), height = 30.0f * float(tier);
+        return glm::vec3(radius * std::cos(a), height, radius * std::sin(a));
+      };
+      const glm::vec3 a = ring(t, k), b = ring(t, k + 1), c = ring(t + 1, k + 1), d = ring(t + 1, k);
+      out.insert(out.end(), {a, b, c, a, c, d});
+    }
+  // The object: 7/8 of the triangles for the body, 1/8 for the handle.
+  const uint64_t body_tris = std::max<uint64_t>(wanted * 7 / 8, 64), handle_tris = std::max<uint64_t>(wanted / 8, 32);
+  const int body_segments = std::max(8, int(std::sqrt(double(body_tris) / 2.0)));
+  const int body_rings = std::max(4, int(body_tris / (2 * uint64_t(body_segments))) + 1);
+  const int handle_segments = std::max(8, int(std::sqrt(double(handle_tris) / 4.0)));
+  const int handle_rings = std::max(8, int(handle_tris / (2 * uint64_t(handle_segments))) + 1);
+  const float turn = 0.7f * float(seed);
+  const glm::mat3 rot(std::cos(turn), 0, -std::sin(turn), 0, 1, 0, std::sin(turn), 0, std::cos(turn));
+  for (const glm::vec3& p : unit_sphere(body_rings, body_segments)) out.push_back(rot * (p * glm::vec3(1.0f, 0.7f, 1.0f)) + glm::vec3(0, 1, 0));
+  for (const glm::vec3& p : torus(handle_rings, handle_segments, 0.12f)) {
+    const glm::vec3 q(p.x * 0.4f + 1.0f, p.z * 0.4f, p.y);  // a ring in the x-y plane beside the body
+    out.push_back(rot * q + glm::vec3(0, 1, 0));
+  }
+  return out;
+}
+
 }  // namespace
 
 bool is_procedural_spec(const std::string& spec) { return spec.rfind("procedural:", 0) == 0; }
 
 Scene make_procedural_scene(const std::string& spec, float time) {
   auto parts = split(spec, ':');
-  if (parts.size() < 3 || parts.size() > 4 || (parts[1] != "spheres" && parts[1] != "terrain"))
-    throw Error(spec + ": unknown procedural scene (expected procedural:spheres:N[:SEED] or procedural:terrain:N[:SEED])");
+  if (parts.size() < 3 || parts.size() > 4 || (parts[1] != "spheres" && parts[1] != "terrain" && parts[1] != "stadium"))
+    throw Error(spec + ": unknown procedural scene (expected procedural:spheres:N[:SEED], procedural:terrain:N[:SEED] "
+                "or procedural:stadium:N[:SEED])");
   uint64_t wanted = parse_count(spec, parts[2]);
   uint64_t seed = parts.size() == 4 ? parse_count(spec, parts[3]) : 1;
   if (wanted == 0 || wanted > MAX_TRIANGLES)
@@ -120,8 +174,12 @@ Scene make_procedural_scene(const std::string& spec, float time) {
   Scene scene;
   scene.source = spec;
   scene.mesh_instances = 1;
-  scene.positions = parts[1] == "spheres" ? spheres(wanted, seed, scene.mesh_instances) : terrain(wanted, seed, time);
-  scene.positions.resize(std::min<uint64_t>(scene.positions.size(), 3 * wanted));  // exactly N triangles
+  if (parts[1] == "stadium") {
+    scene.positions = stadium(wanted, seed);  // the stadium and an object of about N triangles
+  } else {
+    scene.positions = parts[1] == "spheres" ? spheres(wanted, seed, scene.mesh_instances) : terrain(wanted, seed, time);
+    scene.positions.resize(std::min<uint64_t>(scene.positions.size(), 3 * wanted));  // exactly N triangles
+  }
   scene.material_ids.assign(scene.positions.size() / 3, 0);
   scene.materials.push_back(Material{});
   return scene;

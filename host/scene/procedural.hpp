@@ -5,6 +5,10 @@
 //   procedural:terrain:N[:SEED]  exactly N triangles of a displaced height field
 //                                over [0, 100]^2 in x-y facing +z (sum of random
 //                                sine waves, about +-10), row by row
+//   procedural:stadium:N[:SEED]  the teapot in a stadium: a dense object of
+//                                about N triangles, 2 units across (a body and
+//                                a handle), amid a stadium 2000 units across of
+//                                1,026 large triangles (field and tiers)
 // Deterministic for a seed (default 1).
 #pragma once
 #include <string>

@@ -37,7 +37,9 @@ TEST(Cli, TraceAgreesWithReferencePerRay) {
   for (const auto& p : positions) bounds.grow(p);
   std::vector<Ray> rays = test::random_rays(bounds, 5000, 21);
   write_rays(rays_file, rays);
-  for (std::string flags : {"", " --any-hit", " --builder median-object"}) {
+  for (std::string flags : {"", " --any-hit", " --builder median-object", " --structure none", " --structure grid",
+                            " --structure grid --grid-build cpu --grid-lambda 5", " --structure octree --octree-leaf 4",
+                            " --structure kdtree", " --structure kdtree-ropes"}) {
     RunResult traced = run_vkrt("trace " + scene + " --rays " + rays_file + " --hits " + hits_file + flags);
     ASSERT_EQ(traced.exit_code, 0) << traced.output;
     std::vector<Hit> hits = read_hits(hits_file);

@@ -61,6 +61,7 @@ json base_record(const Scene& scene, const std::string& builder, const std::stri
   for (const char* k : {"build_ms", "build_ms_min", "build_ms_max", "host_ms", "bytes", "nodes", "depth", "sah_cost",
                         "sah_ratio", "nodes_per_ray", "tris_per_ray"})
     r[k] = nullptr;
+  r["structure"] = nullptr;  // vkrt's: bvh (the builders) or the structure (bench --structures)
   r["layout"] = nullptr;  // vkrt's builders: the node layout traced (bvh2, bvh4, bvh8)
   r["access"] = nullptr;  // vkrt's builders: how the kernel read it (bindings, addresses)
   r["kernel"] = nullptr;  // vkrt's builders: the traversal kernel (ray, packet)

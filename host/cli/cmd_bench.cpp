@@ -8,6 +8,7 @@
 // ratio to the sweep SAH; then the trace of each ray set by the GPU
 // traversal kernel (Mrays/s from timestamps, nodes and triangles per ray)
 // and its agreement with the reference, ray by ray.
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 
@@ -17,6 +18,7 @@
 #include "cli/bench_records.hpp"
 #include "cli/bench_refit.hpp"
 #include "cli/bench_references.hpp"
+#include "cli/bench_structures.hpp"
 #include "cli/build_measure.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -38,6 +40,8 @@ using nlohmann::json;
 constexpr const char* BENCH_RAY_SETS = "primary,closeup,shadow,diffuse,ao,random";
 
 struct Options {
+  std::vector<StructureKind> structures;  // bvh: the builders of --builders
+  StructureOptions structure_options;
   std::vector<BuilderKind> builders;
   bool embree = true, driver = true;
   std::vector<std::string> ray_sets;
@@ -50,6 +54,8 @@ struct Options {
 
 Options parse_options(const Args& args) {
   Options o;
+  o.structures = parse_structure_list(args.value_or("--structures", "bvh"));
+  o.structure_options = structure_options(args);
   std::string builders;
   o.embree = o.driver = false;
   for (const std::string& name : split_list(args.value_or("--builders", all_builder_names() + ",embree,driver-as"))) {
@@ -187,6 +193,8 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
                                 const std::vector<std::vector<Hit>>& second) {
   std::vector<json> out;
   json r = base_record(scene, builder_name(kind), is_gpu_builder(kind) ? "gpu" : "cpu", context);
+  r["structure"] = "bvh";
+  r["built_on"] = is_gpu_builder(kind) ? "gpu" : "cpu";
   r["layout"] = layout_name(BvhLayout::Bvh2);
   try {
     BuildMeasurement m = measure_build(context, scene, kind, reps, true);
@@ -198,6 +206,9 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
     r["host_ms_max"] = m.host_ms.max;
     r["passes"] = m.passes;
     set_metrics(r, m.metrics, sweep_cost);
+    r["refs"] = scene.triangle_count();
+    r["refs_per_triangle"] = scene.triangle_count() ? 1.0 : 0.0;
+    r["bytes_per_triangle"] = scene.triangle_count() ? double(m.metrics.bytes) / scene.triangle_count() : 0.0;
     for (BvhLayout layout : layouts) {
       json lr = r;
       lr["layout"] = layout_name(layout);
@@ -284,6 +295,10 @@ Command bench_command() {
           "Per SCENE: build times, BVH quality, trace speed and agreement with the double-precision reference,\n"
           "for vkrt's builders, Embree and the driver's acceleration structures (docs/benchmarks.md).",
           std::vector<Option>{
+              {"--structures", "LIST", "comma-separated acceleration structures: " + spaced_list(all_structure_names()) +
+               " (bvh: the builders of --builders with the references; the others: a record each on the same rays, "
+               "docs/structures.md; none traces a prefix of each ray set beyond " +
+               std::to_string(uint64_t(BRUTE_FORCE_TEST_LIMIT / 1e8)) + "e8 ray-triangle tests)", "bvh"},
               {"--builders", "LIST", "comma-separated: the builders " + spaced_list(all_builder_names()) +
                " and the references embree (Embree, when built with it) and driver-as (the driver's ray query)",
                "all of them"},
@@ -308,7 +323,7 @@ Command bench_command() {
               {"--frames", "N", "--refit: frames after frame 0, spanning the terrain's motion, 1 to 1000", "60"},
               {"--rebuild-at", "X", "--refit: the rule rebuilds when the refitted tree's SAH cost exceeds X times "
                "its cost when built, 1 to 100", "1.2"}} +
-              quiet_option() + load_option_group() + device_option_group(),
+              structure_option_group(false) + quiet_option() + load_option_group() + device_option_group(),
           ""};
 }
 
@@ -323,6 +338,7 @@ int run_bench(int argc, char** argv) {
   copts.ray_query = o.driver;
   Context context(copts);
   TracePass tracer(context);
+  StructureTracePass structure_tracer(context);
   WideEncodePass wide_pass(context);
   RenderPass render_pass(context);
   std::vector<TraceAccess> accesses;
@@ -358,28 +374,40 @@ int run_bench(int argc, char** argv) {
       frame.emplace(RenderFrame{render_pass, *shading, s, scene});
     }
     const std::vector<RaySet> sets = ray_sets(rays, o);
-    const std::vector<std::vector<Hit>> second = o.embree ? second_reference(scene, sets) : decltype(second){};
+    const bool with_bvh = std::find(o.structures.begin(), o.structures.end(), StructureKind::Bvh) != o.structures.end();
+    const std::vector<std::vector<Hit>> second =
+        with_bvh && o.embree ? second_reference(scene, sets) : decltype(second){};
     const double sweep_cost =
-        compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
+        with_bvh ? compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost : 0.0;
     std::printf("%s: %u triangles\n  rays: primary %zu, closeup %zu, shadow %zu, diffuse %zu, ao %zu, random %zu\n"
                 "  (a %ux%u camera; rays and reference hits made in %.0f ms)\n",
                 scene.source.c_str(), scene.triangle_count(), rays.primary.size(), rays.closeup.size(),
                 rays.shadow.size(), rays.diffuse.size(), rays.ao.size(), rays.random.size(), o.width, o.height,
                 watch.ms());
     print_record_header();
-    for (size_t i = 0; i < o.builders.size(); ++i) {
-      const BuilderKind kind = o.builders[i];
-      say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets in %zu layout%s", i + 1,
-          o.builders.size(), builder_name(kind).c_str(), o.reps, sets.size(), o.layouts.size(),
-          o.layouts.size() == 1 ? "" : "s");
-      for (json& r : bench_builder(context, tracer, wide_pass, frame, scene, kind, o.layouts, accesses, o.kernels, sets, o.reps,
-                                   sweep_cost, second)) {
-        records.push_back(std::move(r));
+    for (StructureKind structure : o.structures) {
+      if (structure != StructureKind::Bvh) {
+        say("%s: %u timed builds after a warm-up, then %zu ray sets", structure_name(structure).c_str(), o.reps,
+            sets.size());
+        records.push_back(bench_structure(context, structure_tracer, scene, structure, o.structure_options, sets,
+                                          o.reps, accesses.front()));
         print_record(records.back());
+        continue;
       }
+      for (size_t i = 0; i < o.builders.size(); ++i) {
+        const BuilderKind kind = o.builders[i];
+        say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets in %zu layout%s", i + 1,
+            o.builders.size(), builder_name(kind).c_str(), o.reps, sets.size(), o.layouts.size(),
+            o.layouts.size() == 1 ? "" : "s");
+        for (json& r : bench_builder(context, tracer, wide_pass, frame, scene, kind, o.layouts, accesses, o.kernels,
+                                     sets, o.reps, sweep_cost, second)) {
+          records.push_back(std::move(r));
+          print_record(records.back());
+        }
+      }
+      if (o.embree) bench_embree(records, context, scene, sets, o.reps);
+      if (o.driver) bench_driver(records, context, scene, sets, o.reps, args.flag("--slow-references"));
     }
-    if (o.embree) bench_embree(records, context, scene, sets, o.reps);
-    if (o.driver) bench_driver(records, context, scene, sets, o.reps, args.flag("--slow-references"));
   }
   for (json& r : records) {
     r["reps"] = o.reps;

@@ -1,5 +1,6 @@
 // vkrt render: supersampled shading with shadows (and AO), PNG or float
 // output, optional AOVs, progress on stderr.
+#include <optional>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "cli/progress_bar.hpp"
 #include "cli/render_options.hpp"
 #include "gpu/build_bvh.hpp"
+#include "gpu/build_structure.hpp"
 #include "gpu/render_pass.hpp"
 #include "io/output_path.hpp"
 #include "render/aov_images.hpp"
@@ -48,7 +50,8 @@ Command render_command() {
               {"--height", "H", "image height, pixels, 1 to 16384", std::to_string(d.height)},
               {"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()), builder_name(DEFAULT_BUILDER)},
               {"--layout", "L", "node layout: " + spaced_list(all_layout_names()) +
-               " (binary, or 4-/8-wide with quantised boxes; the same image)", layout_name(DEFAULT_LAYOUT)},
+               " (binary, or 4-/8-wide with quantised boxes; the same image; --structure bvh only)",
+               layout_name(DEFAULT_LAYOUT)},
               {"--aov", "LIST", "also write these float images (comma-separated): depth, normal, primid, heat, albedo; each "
                "beside FILE as STEM.NAME.exr (.pfm for a .pfm FILE), and as layers of FILE when it is .exr", "none"},
               {"--tonemap", "CURVE", "PNG tone curve: clamp, reinhard", "clamp"},
@@ -57,7 +60,7 @@ Command render_command() {
                "none"},
               {"--turntable", "N", "render N frames turning the camera about the vertical through its look-at point, "
                "to STEM-0000.EXT, STEM-0001.EXT, ...; 1 to 100000", "1"}} +
-              camera_option_group() + quiet_option() + render_option_group() + load_option_group() + device_option_group(),
+              camera_option_group() + structure_option_group() + quiet_option() + render_option_group() + load_option_group() + device_option_group(),
           ""};
 }
 
@@ -108,6 +111,9 @@ int run_render(int argc, char** argv) {
     throw Error("--view " + view_mode_name(settings.view_mode) + " is for vkrt view and float outputs (.exr, .pfm)");
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
   const BvhLayout layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
+  const StructureKind structure = structure_of(args);
+  const StructureOptions structure_opts = structure_options(args);
+  if (structure != StructureKind::Bvh && args.value("--layout")) throw Error("--layout applies to --structure bvh only");
   check_camera_options(args);
   // Every output file is checked (its folder made) before any work.
   for (uint32_t f = 0; f < frames; f += std::max(1u, frames - 1)) {  // the first and the last frame's names
@@ -120,15 +126,29 @@ int run_render(int argc, char** argv) {
   Scene scene = load_scene_logged(scene_path, args);
   const CameraChoice start = choose_camera(args, scene, settings.width, settings.height);
   Context context(context_options(args));
-  BuiltBvh bvh = build_bvh(context, scene, builder);
-  say("built %s BVH on %s: %u nodes in %.1f ms", builder_name(builder).c_str(), context.info().name.c_str(),
-      bvh.gpu.node_count, bvh.host_ms);
-  if (layout != BvhLayout::Bvh2) {
-    encode_layout(context, scene, bvh, layout);
-    say("encoded it as %s on the %s: %u nodes, %.1f MiB, in %.1f ms", layout_name(layout).c_str(),
-        bvh.encoder == "gpu" ? "device" : "host", bvh.gpu.node_count, double(layout_bytes(bvh.gpu)) / (1 << 20),
-        bvh.encode_ms);
+  std::optional<BuiltBvh> bvh;
+  std::optional<BuiltStructure> other;
+  double build_ms = 0;
+  if (structure == StructureKind::Bvh) {
+    bvh.emplace(build_bvh(context, scene, builder));
+    say("built %s BVH on %s: %u nodes in %.1f ms", builder_name(builder).c_str(), context.info().name.c_str(),
+        bvh->gpu.node_count, bvh->host_ms);
+    if (layout != BvhLayout::Bvh2) {
+      encode_layout(context, scene, *bvh, layout);
+      say("encoded it as %s on the %s: %u nodes, %.1f MiB, in %.1f ms", layout_name(layout).c_str(),
+          bvh->encoder == "gpu" ? "device" : "host", bvh->gpu.node_count, double(layout_bytes(bvh->gpu)) / (1 << 20),
+          bvh->encode_ms);
+    }
+    build_ms = bvh->host_ms;
+  } else {
+    other.emplace(build_structure(context, scene, structure, builder, structure_opts));
+    say("built the %s on the host: %llu cells or nodes, %.2f references per triangle, %.1f MiB, in %.1f ms",
+        structure_name(structure).c_str(), (unsigned long long)other->stats.nodes,
+        other->stats.refs_per_triangle(scene.triangle_count()), double(other->stats.bytes) / (1 << 20),
+        other->stats.build_ms);
+    build_ms = other->stats.build_ms;
   }
+  const GpuBvh& traced = bvh ? bvh->gpu : other->gpu;
   GpuShading shading = upload_shading(context, scene, settings);
   say("%s", shading.lighting.summary.c_str());
   RenderPass pass(context);
@@ -140,10 +160,10 @@ int run_render(int argc, char** argv) {
     say("camera (%s): %s", camera.source.c_str(), describe_camera(camera).c_str());
     if (frames > 1) say("frame %u of %u: %s", frame + 1, frames, path.c_str());
     gpu::RenderParams params =
-        make_render_params(camera.camera, settings, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+        make_render_params(camera.camera, settings, scene.bounds(), traced.node_count, shading.lighting);
     ProgressBar bar(settings.spp, !quiet());
     Stopwatch render_time;
-    RenderOutput out = pass.render(bvh.gpu, shading, params, settings.dispatch_ray_budget,
+    RenderOutput out = pass.render(traced, shading, params, settings.dispatch_ray_budget,
                                    [&](const RenderProgress& p) { bar.update(p); }, png ? &display : nullptr,
                                    &interrupt.flag());
     bar.finish();
@@ -174,6 +194,7 @@ int run_render(int argc, char** argv) {
                        {"device", context.info().name},
                        {"triangles", scene.triangle_count()},
                        {"builder", builder_name(builder)},
+                       {"structure", structure_name(structure)},
                        {"layout", layout_name(layout)},
                        {"width", settings.width},
                        {"height", settings.height},
@@ -199,7 +220,7 @@ int run_render(int argc, char** argv) {
                        {"mrays", mrays},
                        {"nodes_per_ray", nodes_per_ray},
                        {"tris_per_ray", tris_per_ray},
-                       {"build_ms", bvh.host_ms}});
+                       {"build_ms", build_ms}});
     const std::string spp_text = !out.interrupted ? std::to_string(settings.spp) + " spp"
                                  : (out.spp_min == out.spp_max ? std::to_string(out.spp_min)
                                                                : std::to_string(out.spp_min) + "-" +

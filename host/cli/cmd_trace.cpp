@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "gpu/build_bvh.hpp"
+#include "gpu/structure_pass.hpp"
 #include "gpu/trace_pass.hpp"
 #include "io/binary_files.hpp"
 #include "io/output_path.hpp"
@@ -14,20 +15,21 @@ namespace vkrt::cli {
 
 Command trace_command() {
   return {"trace", "SCENE --rays FILE --hits FILE [options]",
-          "Trace a file of rays through a scene's BVH; write the hits.",
+          "Trace a file of rays through a scene's BVH (or another structure); write the hits.",
           "Rays are 32-byte records, hits 16-byte records, one per ray (docs/formats.md).",
           std::vector<Option>{{"--rays", "FILE", "the rays to trace (required)", ""},
                               {"--hits", "FILE", "where the hits go (required)", ""},
                               {"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()), builder_name(DEFAULT_BUILDER)},
                               {"--layout", "L", "node layout: " + spaced_list(all_layout_names()) +
-                               " (binary, or 4-/8-wide with quantised boxes, encoded from the builder's BVH)",
+                               " (binary, or 4-/8-wide with quantised boxes, encoded from the builder's BVH; "
+                               "--structure bvh only)",
                                layout_name(DEFAULT_LAYOUT)},
                               {"--access", "A", "how the kernel reads nodes and triangles: bindings (descriptors), "
                                "addresses (buffer device addresses) or auto (addresses where the device has them)", "auto"},
                               {"--kernel", "K", "the traversal: ray (one path per ray) or packet (the lanes of a "
                                "subgroup walk one path; coherent rays; bvh2 only)", "ray"},
                               {"--any-hit", "", "stop at the first hit within each ray's range (shadow rays)", ""}} +
-              quiet_option() + load_option_group() + device_option_group(),
+              structure_option_group() + quiet_option() + load_option_group() + device_option_group(),
           ""};
 }
 
@@ -50,23 +52,41 @@ int run_trace(int argc, char** argv) {
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
   const BvhLayout layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
 
+  const StructureKind structure = structure_of(args);
+  const StructureOptions structure_opts = structure_options(args);
+  if (structure != StructureKind::Bvh && (args.value("--layout") || args.value("--kernel")))
+    throw Error("--layout and --kernel apply to --structure bvh only");
+
   std::vector<Ray> rays = read_rays(*rays_path);
   Scene scene = load_scene_logged(args.positional()[0], args);
   Context context(context_options(args));
-  BuiltBvh bvh = build_bvh(context, scene, builder);
-  encode_layout(context, scene, bvh, layout);
-  TracePass pass(context);
   const TraceAccess access = parse_access(args.value_or("--access", "auto"), context);
   const TraceKernel kernel = parse_kernel(args.value_or("--kernel", "ray"));
-  TraceResult result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"), access, kernel);
+  TraceResult result;
+  double build_ms = 0;
+  std::string built_as;
+  if (structure == StructureKind::Bvh) {
+    BuiltBvh bvh = build_bvh(context, scene, builder);
+    encode_layout(context, scene, bvh, layout);
+    TracePass pass(context);
+    result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"), access, kernel);
+    build_ms = bvh.host_ms + bvh.gpu_ms + bvh.encode_ms;
+    built_as = builder_name(builder) + ", " + layout_name(layout);
+  } else {
+    BuiltStructure built = build_structure(context, scene, structure, builder, structure_opts);
+    StructureTracePass pass(context);
+    result = pass.trace(built, rays, args.flag("--any-hit"), access);
+    build_ms = built.stats.build_ms;
+    built_as = structure_name(structure);
+  }
   if (result.stats.stack_overflows)
     throw Error(std::to_string(result.stats.stack_overflows) + " rays overflowed the traversal stack");
   write_hits(*hits_path, result.hits);
   size_t hit_count = 0;
   for (const auto& h : result.hits) hit_count += h.prim != gpu::HIT_NONE;
-  std::printf("%s: %zu rays, %zu hits, build %.1f ms (%s, %s), trace %.2f ms GPU (%s, %.2f Mrays/s), %.1f nodes/ray\n",
-              hits_path->c_str(), rays.size(), hit_count, bvh.host_ms + bvh.gpu_ms + bvh.encode_ms,
-              builder_name(builder).c_str(), layout_name(layout).c_str(), result.gpu_ms, access_name(access).c_str(),
+  std::printf("%s: %zu rays, %zu hits, build %.1f ms (%s), trace %.2f ms GPU (%s, %.2f Mrays/s), %.1f nodes/ray\n",
+              hits_path->c_str(), rays.size(), hit_count, build_ms, built_as.c_str(), result.gpu_ms,
+              access_name(access).c_str(),
               result.gpu_ms > 0 ? rays.size() / (result.gpu_ms * 1e3) : 0.0,
               result.nodes_per_ray());
   return 0;

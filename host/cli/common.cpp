@@ -1,5 +1,7 @@
 #include "cli/common.hpp"
 
+#include "structures.h"
+
 #include <cstdarg>
 #include <cstdio>
 #include <utility>
@@ -82,5 +84,18 @@ Scene load_scene_logged(const std::string& path, const Args& args) {
   for (const std::string& f : scene.ignored_features) say("note: %s", f.c_str());
   return scene;
 }
+
+StructureOptions structure_options(const Args& args) {
+  StructureOptions o;
+  o.grid_lambda = args.float_or("--grid-lambda", o.grid_lambda, 0.01f, 64.0f);
+  const std::string where = args.value_or("--grid-build", o.grid_on_gpu ? "gpu" : "cpu");
+  if (where != "gpu" && where != "cpu") throw Error("--grid-build: '" + where + "' is neither gpu nor cpu");
+  o.grid_on_gpu = where == "gpu";
+  o.leaf_size = args.uint_or("--octree-leaf", o.leaf_size, 1, 1024);
+  o.octree_depth = args.uint_or("--octree-depth", o.octree_depth, 1, gpu::OCTREE_MAX_DEPTH);
+  return o;
+}
+
+StructureKind structure_of(const Args& args) { return parse_structure(args.value_or("--structure", "bvh")); }
 
 }  // namespace vkrt::cli

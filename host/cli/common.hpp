@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "accel/structure.hpp"
 #include "check.hpp"
 #include "cli/args.hpp"
 #include "scene/gltf_loader.hpp"
@@ -36,6 +37,12 @@ ContextOptions context_options(const Args& args);
 // (a texture that cannot be read or decoded is an error).
 Scene load_scene_logged(const std::string& path, const Args& args);
 GltfLoadOptions load_options(const Args& args);
+
+// The structures' parameters from --grid-lambda, --octree-leaf, --octree-depth
+// (structure_option_group()).
+StructureOptions structure_options(const Args& args);
+// --structure (default bvh).
+StructureKind structure_of(const Args& args);
 
 class Stopwatch {
  public:

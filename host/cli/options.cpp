@@ -1,6 +1,11 @@
 #include "cli/options.hpp"
 
 #include <cstdio>
+
+#include "accel/structure.hpp"
+#include "structures.h"
+
+#include <cstdio>
 #include <sstream>
 
 #include "render/render_settings.hpp"
@@ -53,6 +58,26 @@ std::vector<Option> device_option_group() {
 
 std::vector<Option> quiet_option() {
   return {{"--quiet", "", "print only errors: no progress, log or summary lines (the output files are written)", ""}};
+}
+
+std::vector<Option> structure_option_group(bool structure) {
+  const StructureOptions d;
+  std::vector<Option> out;
+  if (structure) {
+    std::string kinds;
+    for (const StructureInfo& s : structure_registry()) kinds += std::string(kinds.empty() ? "" : "; ") + s.name + ": " + s.what;
+    out.push_back({"--structure", "S", "acceleration structure (docs/structures.md): " + kinds, "bvh"});
+  }
+  char lambda[32];
+  std::snprintf(lambda, sizeof lambda, "%g", d.grid_lambda);
+  out.push_back({"--grid-lambda", "X", "grid: about X cells per triangle, 0.01 to 64", lambda});
+  out.push_back({"--grid-build", "WHERE", "grid: built on the gpu (count, scan, scatter passes) or the cpu (the same cells)",
+                 d.grid_on_gpu ? "gpu" : "cpu"});
+  out.push_back({"--octree-leaf", "N", "octree: cells holding more than N triangles are split, 1 to 1024",
+                 std::to_string(d.leaf_size)});
+  out.push_back({"--octree-depth", "D", "octree: the deepest level (root = 1), 1 to " +
+                 std::to_string(gpu::OCTREE_MAX_DEPTH), std::to_string(d.octree_depth)});
+  return out;
 }
 
 std::vector<Option> load_option_group() {

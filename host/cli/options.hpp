@@ -29,6 +29,9 @@ std::vector<Option> device_option_group();  // --device, --validation
 std::vector<Option> load_option_group();    // --allow-external-paths, --strict
 std::vector<Option> render_option_group();  // render_options.hpp's options
 std::vector<Option> quiet_option();         // --quiet (common.hpp apply_quiet)
+// --grid-lambda, --grid-build, --octree-leaf, --octree-depth (common.hpp structure_options);
+// with `structure`, also --structure S (the default: bvh).
+std::vector<Option> structure_option_group(bool structure = true);
 // `a` followed by `b`.
 std::vector<Option> operator+(std::vector<Option> a, const std::vector<Option>& b);
 

@@ -6,8 +6,6 @@
 
 namespace vkrt {
 
-namespace {
-
 std::vector<gpu::GpuTriangle> triangles_in_order(std::span<const glm::vec3> positions,
                                                  std::span<const uint32_t> prim_ids) {
   std::vector<gpu::GpuTriangle> out(prim_ids.size());
@@ -21,8 +19,6 @@ std::vector<gpu::GpuTriangle> triangles_in_order(std::span<const glm::vec3> posi
   }
   return out;
 }
-
-}  // namespace
 
 std::vector<gpu::GpuTriangle> leaf_ordered_triangles(std::span<const glm::vec3> positions, const Bvh& bvh) {
   return triangles_in_order(positions, bvh.prim_ids);

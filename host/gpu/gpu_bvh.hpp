@@ -8,9 +8,11 @@
 
 #include <glm/glm.hpp>
 
+#include "accel/structure.hpp"
 #include "bvh/bvh.hpp"
 #include "bvh/bvh_layout.hpp"
 #include "bvh/wide_bvh.hpp"
+#include "structures.h"
 #include "triangle.h"
 #include "vk/buffer.hpp"
 
@@ -22,7 +24,18 @@ struct GpuBvh {
   uint32_t node_count = 0;
   uint32_t triangle_count = 0;
   BvhLayout layout = BvhLayout::Bvh2;
+  // Another acceleration structure in the BVH's place (gpu/build_structure.hpp):
+  // its kind (Bvh for a BVH), nodes of its own type (structures.h), triangles
+  // in reference order (triangle_count references), and the push constants'
+  // scene part (lo, hi, cell_size, res) its kernels read.
+  StructureKind structure = StructureKind::Bvh;
+  gpu::StructurePush structure_params{};
 };
+
+// The triangles prim_ids names, in that order (a structure's references),
+// primitive id in v0.w.
+std::vector<gpu::GpuTriangle> triangles_in_order(std::span<const glm::vec3> positions,
+                                                 std::span<const uint32_t> prim_ids);
 
 // Triangles in the BVH's leaf order, primitive id in v0.w.
 std::vector<gpu::GpuTriangle> leaf_ordered_triangles(std::span<const glm::vec3> positions, const Bvh& bvh);

@@ -42,7 +42,8 @@ static_assert(sizeof(AovPixel) == 48 && offsetof(AovPixel, depth) == 16 && offse
               offsetof(AovPixel, albedo) == 32);
 static_assert(sizeof(RenderStats) == 64 && offsetof(RenderStats, stack_overflows) == 40 &&
               offsetof(RenderStats, bounce_lo) == 48);
-static_assert(sizeof(RenderParams) == 240 && offsetof(RenderParams, nodes_address) == 224);
+static_assert(sizeof(RenderParams) == 304 && offsetof(RenderParams, nodes_address) == 224);
+static_assert(offsetof(RenderParams, structure_lo) == 240 && offsetof(RenderParams, structure_res) == 288);
 static_assert(offsetof(RenderParams, cone_spread) == 144 && offsetof(RenderParams, light_count) == 160);
 static_assert(offsetof(RenderParams, env_scale) == 176 && offsetof(RenderParams, emitters) == 192 &&
               offsetof(RenderParams, environment) == 208);
@@ -86,4 +87,23 @@ static_assert(sizeof(HplocCluster) == 32 && offsetof(HplocCluster, id) == 12 && 
 static_assert(sizeof(HplocSplit) == 16 && offsetof(HplocSplit, left_clusters) == 4 &&
               offsetof(HplocSplit, right_clusters) == 8);
 static_assert(HPLOC_GROUP_SIZE == 2 * HPLOC_MERGE_THRESHOLD, "a merge window holds two children's clusters");
+}  // namespace vkrt::gpu
+
+#include "structures.h"
+namespace vkrt::gpu {
+// structures.h: the push constants and every structure's node.
+static_assert(sizeof(StructurePush) == 96 && offsetof(StructurePush, nodes_address) == 16);
+static_assert(offsetof(StructurePush, lo) == 32 && offsetof(StructurePush, hi) == 48);
+static_assert(offsetof(StructurePush, cell_size) == 64 && offsetof(StructurePush, res) == 80);
+static_assert(sizeof(GridCell) == 8 && offsetof(GridCell, count) == 4);
+static_assert(sizeof(OctNode) == 8 && offsetof(OctNode, value) == 4);
+static_assert(sizeof(KdNode) == 8 && offsetof(KdNode, value) == 4);
+static_assert(sizeof(KdRopeNode) == 64 && offsetof(KdRopeNode, hi) == 16 && offsetof(KdRopeNode, node) == 32 &&
+              offsetof(KdRopeNode, ropes) == 48);
+}  // namespace vkrt::gpu
+
+#include "grid_build.h"
+namespace vkrt::gpu {
+static_assert(sizeof(GridBuildPush) == 80 && offsetof(GridBuildPush, lo) == 16 && offsetof(GridBuildPush, res) == 48 &&
+              offsetof(GridBuildPush, margin) == 64);
 }  // namespace vkrt::gpu

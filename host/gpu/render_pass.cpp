@@ -11,6 +11,16 @@
 #include "render_address.spv.h"
 #include "render_address_wide4.spv.h"
 #include "render_address_wide8.spv.h"
+#include "render_grid.spv.h"
+#include "render_grid_address.spv.h"
+#include "render_kdropes.spv.h"
+#include "render_kdropes_address.spv.h"
+#include "render_kdtree.spv.h"
+#include "render_kdtree_address.spv.h"
+#include "render_none.spv.h"
+#include "render_none_address.spv.h"
+#include "render_octree.spv.h"
+#include "render_octree_address.spv.h"
 #include "filter.h"
 #include "sampling.h"
 #include "shading.h"
@@ -109,11 +119,11 @@ uint64_t RenderOutput::tris_tested() const { return uint64_t(stats.tris_hi) << 3
 RenderPass::RenderPass(Context& context) : context_(context) {}
 RenderPass::~RenderPass() = default;
 
-// One pipeline per (features, integrator, depth tracking, layout, access), made on first use.
+// One pipeline per (features, integrator, depth tracking, layout or structure, access), made on first use.
 ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout,
-                                      bool addresses) {
+                                      StructureKind structure, bool addresses) {
   uint64_t key = uint64_t(features) << 8 | uint64_t(integrator) << 1 | (track_depth ? 1u : 0u) |
-                 uint64_t(layout) << 40 | uint64_t(addresses ? 1 : 0) << 44;
+                 uint64_t(layout) << 40 | uint64_t(addresses ? 1 : 0) << 44 | uint64_t(structure) << 48;
   std::unique_ptr<ComputePipeline>& p = pipelines_[key];
   if (!p) {
     std::vector<VkDescriptorType> types(gpu::RENDER_BINDINGS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
@@ -127,7 +137,16 @@ ComputePipeline& RenderPass::pipeline(uint32_t features, uint32_t integrator, bo
     static const std::span<const uint32_t> spirv[3][2] = {{render_spv, render_address_spv},
                                                           {render_wide4_spv, render_address_wide4_spv},
                                                           {render_wide8_spv, render_address_wide8_spv}};
-    p = std::make_unique<ComputePipeline>(context_, spirv[size_t(layout)][addresses ? 1 : 0], std::move(types),
+    // The other structures by [StructureKind][through addresses] (structures.h).
+    static const std::span<const uint32_t> structure_spirv[5][2] = {{render_none_spv, render_none_address_spv},
+                                                                    {render_grid_spv, render_grid_address_spv},
+                                                                    {render_octree_spv, render_octree_address_spv},
+                                                                    {render_kdtree_spv, render_kdtree_address_spv},
+                                                                    {render_kdropes_spv, render_kdropes_address_spv}};
+    const std::span<const uint32_t> code = structure == StructureKind::Bvh
+                                               ? spirv[size_t(layout)][addresses ? 1 : 0]
+                                               : structure_spirv[size_t(structure)][addresses ? 1 : 0];
+    p = std::make_unique<ComputePipeline>(context_, code, std::move(types),
                                           sizeof(gpu::RenderPush),
                                           std::span<const SpecializationConstant>(constants));
   }
@@ -151,6 +170,8 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
   RenderBinding b;
   b.features_ = shading.features;
   b.layout_ = bvh.layout;
+  b.structure_ = bvh.structure;
+  b.structure_params_ = bvh.structure_params;
   // Device addresses where the device has them (faster on lavapipe, the
   // same image: docs/traversal.md).
   b.addresses_ = context_.device_addresses_enabled();
@@ -163,8 +184,8 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
   context_.name_object(uint64_t(b.params_.get()), VK_OBJECT_TYPE_BUFFER, "render params");
   // Through addresses the node and triangle bindings are unused: a
   // placeholder takes them (the BVH may exceed maxStorageBufferRange).
-  const Buffer& nodes = b.addresses_ ? placeholder_buffer(context_) : bvh.nodes;
-  const Buffer& triangles = b.addresses_ ? placeholder_buffer(context_) : bvh.triangles;
+  const Buffer& nodes = b.addresses_ || bvh.nodes.size() == 0 ? placeholder_buffer(context_) : bvh.nodes;
+  const Buffer& triangles = b.addresses_ || bvh.triangles.size() == 0 ? placeholder_buffer(context_) : bvh.triangles;
   std::vector<Binding> bindings = {&nodes,        &triangles,        &shading.material_ids, &shading.materials,
                                    &target.accum(),    &target.aov_hit(),     &target.aov_normal(),  &target.stats(),
                                    &b.params_,         &shading.normals,      &shading.tangents,     &shading.texcoords,
@@ -172,7 +193,7 @@ RenderBinding RenderPass::bind(const GpuBvh& bvh, const GpuShading& shading, con
                                    &shading.emitters,  &shading.emitter_table, &shading.env_texels,  &shading.env_marginal,
                                    &shading.env_conditional, &target.aov_albedo()};
   CHECK(bindings.size() == gpu::RENDER_BINDINGS);
-  b.set_ = pipeline(b.features_, gpu::INTEGRATOR_DIRECT, false, b.layout_, b.addresses_).bind(std::span<const Binding>(bindings));
+  b.set_ = pipeline(b.features_, gpu::INTEGRATOR_DIRECT, false, b.layout_, b.structure_, b.addresses_).bind(std::span<const Binding>(bindings));
   return b;
 }
 
@@ -184,6 +205,10 @@ void RenderPass::record_params(VkCommandBuffer cmd, RenderBinding& binding, cons
   gpu::RenderParams with_addresses = params;
   with_addresses.nodes_address = binding.nodes_address_;
   with_addresses.triangles_address = binding.triangles_address_;
+  with_addresses.structure_lo = binding.structure_params_.lo;
+  with_addresses.structure_hi = binding.structure_params_.hi;
+  with_addresses.structure_cell_size = binding.structure_params_.cell_size;
+  with_addresses.structure_res = binding.structure_params_.res;
   compute_barrier(cmd);  // dispatches reading the old parameters -> the update
   vkCmdUpdateBuffer(cmd, binding.params_.get(), 0, sizeof with_addresses, &with_addresses);
   compute_barrier(cmd);  // the update -> the dispatches
@@ -196,7 +221,7 @@ void RenderPass::record(VkCommandBuffer cmd, const RenderBinding& binding, const
   // tracking variant's layout is defined identically, hence compatible.
   const ComputePipeline& p =
       pipeline(binding.features_, binding.integrator_, binding.view_mode_ == gpu::VIEW_BVH_DEPTH, binding.layout_,
-               binding.addresses_);
+               binding.structure_, binding.addresses_);
   compute_barrier(cmd);  // the previous dispatch's sums
   p.dispatch(cmd, binding.set_, &push, push.tile_pixels, gpu::RENDER_WORKGROUP_SIZE);
 }

@@ -112,6 +112,8 @@ class RenderBinding {
   friend class RenderPass;
   uint32_t features_ = 0;
   BvhLayout layout_ = BvhLayout::Bvh2;
+  StructureKind structure_ = StructureKind::Bvh;  // another structure in the BVH's place
+  gpu::StructurePush structure_params_{};
   bool addresses_ = false;  // the pipeline reads nodes and triangles through device addresses
   glm::uvec2 nodes_address_{0}, triangles_address_{0};
   uint32_t integrator_ = gpu::INTEGRATOR_DIRECT;  // of the last record_params
@@ -155,7 +157,7 @@ class RenderPass {
 
  private:
   ComputePipeline& pipeline(uint32_t features, uint32_t integrator, bool track_depth, BvhLayout layout,
-                            bool addresses);
+                            StructureKind structure, bool addresses);
   Context& context_;
   std::map<uint64_t, std::unique_ptr<ComputePipeline>> pipelines_;  // key: features, integrator, track_depth, layout, access
   std::unique_ptr<DisplayPass> display_;  // for render(), on first use

@@ -5,13 +5,16 @@
 // descriptor's accesses may be bounds-checked per lane (lavapipe's are).
 // Otherwise through the bindings BVH_NODES_BINDING and
 // BVH_TRIANGLES_BINDING. BVH_WIDTH (4 or 8), when defined, makes the nodes
-// the wide layout's (wide_node.h); else the binary one's (bvh_node.h).
+// the wide layout's (wide_node.h); BVH_NODE_TYPE (with BVH_NODE_ALIGN) another
+// structure's (structures.h); else the binary one's (bvh_node.h).
 #ifndef VKRT_BVH_BUFFERS_GLSL
 #define VKRT_BVH_BUFFERS_GLSL
 #include "bvh_node.h"
 #include "triangle.h"
 #include "wide_node.h"
-#ifdef BVH_WIDTH
+#if defined(BVH_NODE_TYPE)
+// the including shader's node type (structures.h) and its BVH_NODE_ALIGN
+#elif defined(BVH_WIDTH)
 #define BVH_NODE_TYPE WideNode
 #define BVH_NODE_ALIGN 4
 #else

@@ -30,6 +30,7 @@ layout(local_size_x = RENDER_WORKGROUP_SIZE) in;
 #define BVH_TRIANGLES_ADDRESS params.triangles_address
 #define BVH_NODES_BINDING RENDER_BINDING_NODES
 #define BVH_TRIANGLES_BINDING RENDER_BINDING_TRIANGLES
+#include "structure_nodes.glsl"  // render_<structure>*.comp: another structure's nodes
 #include "bvh_buffers.glsl"
 layout(std430, binding = RENDER_BINDING_MATERIAL_IDS) readonly buffer MaterialIds { uint material_ids[]; };
 layout(std430, binding = RENDER_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
@@ -73,7 +74,16 @@ const bool HAS_DEFAULT_LIGHT = (FEATURES & RENDER_FEATURE_DEFAULT_LIGHT) != 0u;
 #define TRAVERSE_ALPHA_TEST HAS_ALPHA
 
 #include "common.glsl"
-#ifdef BVH_WIDTH
+#if defined(STRUCTURE_CELLS)
+#define STRUCTURE_TRIANGLE_COUNT params.node_count
+#define STRUCTURE_LO params.structure_lo.xyz
+#define STRUCTURE_HI params.structure_hi.xyz
+#define GRID_LO params.structure_lo.xyz
+#define GRID_HI params.structure_hi.xyz
+#define GRID_CELL_SIZE params.structure_cell_size.xyz
+#define GRID_RES params.structure_res.xyz
+#include "structure_traverse.glsl"
+#elif defined(BVH_WIDTH)
 #include "traverse_wide.glsl"
 #else
 #include "traverse.glsl"

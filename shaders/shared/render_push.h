@@ -158,6 +158,13 @@ struct RenderParams {
   // RenderPass::record_params fills them from the bound BVH.
   uvec2 nodes_address;
   uvec2 triangles_address;
+  // Another acceleration structure's scene part (structures.h StructurePush:
+  // lo, hi, cell_size, res), for render_<structure>*.comp; record_params
+  // fills them from the bound structure.
+  vec4 structure_lo;
+  vec4 structure_hi;
+  vec4 structure_cell_size;
+  uvec4 structure_res;
 };
 
 // What changes per dispatch (push constants).

@@ -1,0 +1,152 @@
+#include "gpu/build_structure.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+
+#include "bvh/metrics.hpp"
+#include "check.hpp"
+#include "gpu/grid_build_pass.hpp"
+
+namespace vkrt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+template <typename Node>
+void upload(Context& context, const Scene& scene, GpuStructure& g, std::span<const Node> nodes,
+            std::span<const uint32_t> refs) {
+  g.nodes = make_storage_buffer(context, nodes);
+  const std::vector<gpu::GpuTriangle> tris = triangles_in_order(scene.positions, refs);
+  g.triangles = make_storage_buffer(context, std::span<const gpu::GpuTriangle>(tris));
+  g.node_count = uint32_t(nodes.size());
+  g.triangle_count = uint32_t(refs.size());
+}
+
+void set_box(GpuStructure& g, const Bounds& box) {
+  g.structure_params.lo = glm::vec4(box.lo, 0.0f);
+  g.structure_params.hi = glm::vec4(box.hi, 0.0f);
+}
+
+}  // namespace
+
+BuiltStructure build_structure(Context& context, const Scene& scene, StructureKind kind, BuilderKind builder,
+                               const StructureOptions& options, bool keep_host) {
+  BuiltStructure out;
+  out.kind = kind;
+  out.gpu.structure = kind;
+  StructureStats& s = out.stats;
+  const uint32_t n = scene.triangle_count();
+  switch (kind) {
+    case StructureKind::Bvh: {
+      out.bvh = build_bvh(context, scene, builder);
+      s.build_ms = out.bvh->host_ms;
+      s.built_on = is_gpu_builder(builder) ? "gpu" : "cpu";
+      s.bytes = layout_bytes(out.bvh->gpu);
+      s.nodes = out.bvh->gpu.node_count;
+      s.refs = n;
+      return out;
+    }
+    case StructureKind::None: {
+      std::vector<uint32_t> ids(n);
+      for (uint32_t i = 0; i < n; ++i) ids[i] = i;
+      upload(context, scene, out.gpu, std::span<const gpu::GridCell>(), std::span<const uint32_t>(ids));
+      out.gpu.node_count = n;  // nonzero: a scene to trace
+      if (n > 0) set_box(out.gpu, scene.bounds());
+      s.refs = n;
+      s.bytes = 0;  // nothing beyond the triangles
+      break;
+    }
+    case StructureKind::Grid: {
+      if (options.grid_on_gpu) {
+        GridBuildResult r = context.per_context<GridBuildPass>().build(scene.positions, options.grid_lambda);
+        s.build_ms = r.host_ms;
+        s.built_on = "gpu";
+        out.gpu = std::move(r.gpu);
+        s.nodes = s.leaves = r.frame.cell_count();
+        s.refs = r.refs;
+        s.res = r.frame.res;
+        s.bytes = s.nodes * sizeof(gpu::GridCell) + 4 * s.refs;
+        {  // read back (untimed): the empty cells for the stats, and the host form when asked
+          Grid g = std::move(r.frame);
+          if (n > 0) {
+            g.cells = download<gpu::GridCell>(context, out.gpu.nodes, g.cell_count());
+            const auto tris = download<gpu::GpuTriangle>(context, out.gpu.triangles, s.refs);
+            g.refs.resize(tris.size());
+            for (size_t i = 0; i < tris.size(); ++i) g.refs[i] = std::bit_cast<uint32_t>(tris[i].v0.w);
+            // Increasing ids within a cell, as the host build has them (the atomics' order is not).
+            for (const gpu::GridCell& c : g.cells) std::sort(g.refs.begin() + c.first, g.refs.begin() + c.first + c.count);
+            for (const gpu::GridCell& c : g.cells) s.empty_leaves += c.count == 0;
+          }
+          if (keep_host) out.grid = std::move(g);
+        }
+        break;
+      }
+      const auto start = Clock::now();
+      Grid g = build_grid(scene.positions, options.grid_lambda);
+      s.build_ms = ms_since(start);
+      upload(context, scene, out.gpu, std::span<const gpu::GridCell>(g.cells), std::span<const uint32_t>(g.refs));
+      out.gpu.structure_params.lo = glm::vec4(g.lo, 0.0f);
+      out.gpu.structure_params.hi = glm::vec4(g.hi(), 0.0f);
+      out.gpu.structure_params.cell_size = glm::vec4(g.cell_size, 0.0f);
+      out.gpu.structure_params.res = glm::uvec4(g.res, uint32_t(g.cell_count()));
+      s.nodes = g.cells.size();
+      for (const gpu::GridCell& c : g.cells) s.empty_leaves += c.count == 0;
+      s.leaves = s.nodes;
+      s.refs = g.refs.size();
+      s.bytes = g.cells.size() * sizeof(gpu::GridCell) + 4 * s.refs;
+      s.res = g.res;
+      if (keep_host) out.grid = std::move(g);
+      break;
+    }
+    case StructureKind::Octree: {
+      const auto start = Clock::now();
+      Octree t = build_octree(scene.positions, options);
+      s.build_ms = ms_since(start);
+      upload(context, scene, out.gpu, std::span<const gpu::OctNode>(t.nodes), std::span<const uint32_t>(t.refs));
+      set_box(out.gpu, t.box);
+      s.nodes = t.nodes.size();
+      s.leaves = t.leaves;
+      s.empty_leaves = t.empty_leaves;
+      s.refs = t.refs.size();
+      s.depth = t.max_depth;
+      s.bytes = t.nodes.size() * sizeof(gpu::OctNode) + 4 * s.refs;
+      if (keep_host) out.octree = std::move(t);
+      break;
+    }
+    case StructureKind::KdTree:
+    case StructureKind::KdRopes: {
+      const auto start = Clock::now();
+      KdTree t = build_kdtree(scene.positions, options);
+      std::vector<gpu::KdRopeNode> ropes;
+      if (kind == StructureKind::KdRopes) ropes = build_kd_ropes(t);
+      s.build_ms = ms_since(start);
+      if (kind == StructureKind::KdRopes) {
+        upload(context, scene, out.gpu, std::span<const gpu::KdRopeNode>(ropes), std::span<const uint32_t>(t.refs));
+        s.bytes = ropes.size() * sizeof(gpu::KdRopeNode) + 4 * t.refs.size();
+      } else {
+        upload(context, scene, out.gpu, std::span<const gpu::KdNode>(t.nodes), std::span<const uint32_t>(t.refs));
+        s.bytes = t.nodes.size() * sizeof(gpu::KdNode) + 4 * t.refs.size();
+      }
+      set_box(out.gpu, t.box);
+      s.nodes = t.nodes.size();
+      s.leaves = t.leaves;
+      s.empty_leaves = t.empty_leaves;
+      s.refs = t.refs.size();
+      s.depth = t.max_depth;
+      if (keep_host) {
+        out.kdtree = std::move(t);
+        out.ropes = std::move(ropes);
+      }
+      break;
+    }
+  }
+  out.gpu.structure_params.triangle_count = out.gpu.triangle_count;
+  return out;
+}
+
+}  // namespace vkrt

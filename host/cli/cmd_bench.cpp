@@ -20,6 +20,7 @@
 #include "cli/bench_references.hpp"
 #include "cli/bench_structures.hpp"
 #include "cli/build_measure.hpp"
+#include "cli/camera_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "vk/vk_check.hpp"
@@ -323,7 +324,7 @@ Command bench_command() {
               {"--frames", "N", "--refit: frames after frame 0, spanning the terrain's motion, 1 to 1000", "60"},
               {"--rebuild-at", "X", "--refit: the rule rebuilds when the refitted tree's SAH cost exceeds X times "
                "its cost when built, 1 to 100", "1.2"}} +
-              structure_option_group(false) + quiet_option() + load_option_group() + device_option_group(),
+              camera_option_group() + structure_option_group(false) + quiet_option() + load_option_group() + device_option_group(),
           ""};
 }
 
@@ -358,11 +359,18 @@ int run_bench(int argc, char** argv) {
     return 0;
   }
   for (const std::string& path : args.positional()) {
+    const size_t first_record = records.size();
     Scene scene = load_scene_logged(path, args);
     Stopwatch watch;
     say("making %ux%u camera rays, their shadow, diffuse and AO rays, close-up and random rays, and the "
         "double-precision reference hits", o.width, o.height);
-    const BenchRays rays = make_bench_rays(scene, o.width, o.height);
+    // A camera given by the camera options (e.g. close to a small object),
+    // else the frontal framing of the scene's box.
+    std::optional<CameraChoice> camera;
+    for (const char* flag : {"--camera", "--eye", "--look-at", "--up", "--fov"})
+      if (args.value(flag) && !camera) camera = choose_camera(args, scene, o.width, o.height);
+    if (camera) say("camera (%s): %s", camera->source.c_str(), describe_camera(*camera).c_str());
+    const BenchRays rays = make_bench_rays(scene, o.width, o.height, 1, camera ? &camera->camera : nullptr);
     std::optional<GpuShading> shading;
     std::optional<RenderFrame> frame;
     if (o.render_frame) {
@@ -408,9 +416,12 @@ int run_bench(int argc, char** argv) {
       if (o.embree) bench_embree(records, context, scene, sets, o.reps);
       if (o.driver) bench_driver(records, context, scene, sets, o.reps, args.flag("--slow-references"));
     }
+    for (size_t k = first_record; k < records.size(); ++k)
+      records[k]["camera"] = camera ? json(describe_camera(*camera)) : json(nullptr);
   }
   for (json& r : records) {
     r["reps"] = o.reps;
+    if (!r.contains("camera")) r["camera"] = nullptr;
     r["ray_size"] = std::to_string(o.width) + "x" + std::to_string(o.height);
   }
   if (auto path = args.value("--json")) {

@@ -26,10 +26,11 @@ glm::dvec3 cosine_direction(const glm::dvec3& n, double u1, double u2) {
 
 }  // namespace
 
-BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t seed) {
+BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t seed, const Camera* camera) {
   BenchRays out;
   const Bounds bounds = scene.bounds();
-  const gpu::RenderParams push = make_render_params(frame_camera(bounds, DEFAULT_YFOV, float(width) / float(height)), width, height, LightSetup{}, 0);
+  const Camera view = camera ? *camera : frame_camera(bounds, DEFAULT_YFOV, float(width) / float(height));
+  const gpu::RenderParams push = make_render_params(view, width, height, LightSetup{}, 0);
   out.primary = camera_rays(push);
   const ReferenceBvh reference(scene.positions);
   out.primary_ref = reference.trace_all(out.primary);
@@ -59,7 +60,7 @@ BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, u
   out.diffuse_ref = reference.trace_all(out.diffuse);
   out.ao_ref = reference.trace_all(out.ao);
 
-  Camera closeup = frame_camera(bounds, DEFAULT_YFOV, float(width) / float(height));
+  Camera closeup = view;
   closeup.yfov = 2.0f * std::atan(CLOSEUP_FOV_FRACTION * std::tan(0.5f * closeup.yfov));
   out.closeup = camera_rays(make_render_params(closeup, width, height, LightSetup{}, 0));
   out.closeup_ref = reference.trace_all(out.closeup);

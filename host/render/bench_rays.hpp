@@ -39,7 +39,10 @@ struct BenchRays {
 
 inline constexpr float CLOSEUP_FOV_FRACTION = 0.35f;
 
-BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t seed = 1);
+// `camera`: instead of the frontal framing (primary, and closeup with its
+// field of view narrowed); the secondary rays follow from its hits.
+BenchRays make_bench_rays(const Scene& scene, uint32_t width, uint32_t height, uint32_t seed = 1,
+                          const Camera* camera = nullptr);
 
 // `count` rays between two points drawn uniformly (std::mt19937 of `seed`)
 // from `bounds` grown by 10% of its extent on each side: direction b - a

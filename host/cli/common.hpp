@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "accel/structure.hpp"
 #include "check.hpp"
 #include "cli/args.hpp"
 #include "gpu/intersect_tests.hpp"
@@ -39,6 +40,12 @@ Scene load_scene_logged(const std::string& path, const Args& args);
 GltfLoadOptions load_options(const Args& args);
 // --tri-test and --box-test (intersect_option_group()).
 IntersectTests intersect_tests(const Args& args);
+
+// The structures' parameters from --grid-lambda, --octree-leaf, --octree-depth
+// (structure_option_group()).
+StructureOptions structure_options(const Args& args);
+// --structure (default bvh).
+StructureKind structure_of(const Args& args);
 
 class Stopwatch {
  public:

@@ -346,17 +346,19 @@ TEST(LbvhBuilderMemory, EstimateIsTheBuffersAllocated) {
 }
 
 TEST(LbvhBuilderMemory, BuildBeyondTheBudgetIsRefusedBeforeAnyGpuWork) {
-  const std::string out = test::temp_path("over_budget.png");
+  // build-stats: only the build (a render is refused earlier, for its image
+  // and the scene together: RenderLimits).
+  const std::string out = test::temp_path("over_budget.json");
   std::filesystem::remove(out);
   test::RunResult r = test::run_vkrt_with_env("VKRT_DEVICE_MEMORY_BUDGET=1000000",
-                                              "render procedural:terrain:100000 --builder lbvh -o " + out);
+                                              "build-stats procedural:terrain:100000 --builder lbvh --json " + out);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("procedural:terrain:100000: the lbvh build of 100000 triangles needs"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("MiB of device memory"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(VKRT_DEVICE_MEMORY_BUDGET)"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out));
-  test::RunResult bad = test::run_vkrt_with_env("VKRT_DEVICE_MEMORY_BUDGET=lots", "render procedural:terrain:100 -o " + out);
+  test::RunResult bad = test::run_vkrt_with_env("VKRT_DEVICE_MEMORY_BUDGET=lots", "build-stats procedural:terrain:100");
   EXPECT_EQ(bad.exit_code, 1) << bad.output;
   EXPECT_NE(bad.output.find("VKRT_DEVICE_MEMORY_BUDGET must be a positive number of bytes, not 'lots'"),
             std::string::npos)

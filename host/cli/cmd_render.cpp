@@ -148,8 +148,9 @@ int run_render(int argc, char** argv) {
     build_ms = bvh->host_ms;
   } else {
     other.emplace(build_structure(context, scene, structure, builder, structure_opts));
-    say("built the %s on the host: %llu cells or nodes, %.2f references per triangle, %.1f MiB, in %.1f ms",
-        structure_name(structure).c_str(), (unsigned long long)other->stats.nodes,
+    say("built the %s on the %s: %llu cells or nodes, %.2f references per triangle, %.1f MiB, in %.1f ms",
+        structure_name(structure).c_str(), other->stats.built_on == "gpu" ? "device" : "host",
+        (unsigned long long)other->stats.nodes,
         other->stats.refs_per_triangle(scene.triangle_count()), double(other->stats.bytes) / (1 << 20),
         other->stats.build_ms);
     build_ms = other->stats.build_ms;

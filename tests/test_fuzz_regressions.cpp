@@ -112,7 +112,7 @@ TEST(FuzzRegressions, ExrHeaderThatFailsToParseIsAnErrorAndFreed) {
 // channel planes it had allocated (it frees them by a count it sets only on
 // success). read_exr_channels sets that count first (LeakSanitizer in
 // --sanitize); read_exr's LoadEXR cannot, so its leak is suppressed
-// (tests/sanitize/lsan.supp).
+// (tests/sanitize/sanitizer_defaults.cpp).
 TEST(FuzzRegressions, ExrChunkThatFailsToDecodeIsAnErrorAndFreed) {
   const std::string path = copy_to_temp("image/exr-chunk-fails-to-decode.exr", "chunk.exr");
   uint32_t w = 0, h = 0;

@@ -19,6 +19,8 @@ Bounds octree_child(const Bounds& cell, uint32_t octant) {
 
 namespace {
 
+constexpr size_t kMaxChildReferences = 2;
+
 struct Ref {
   uint32_t prim;
   Bounds box;  // the triangle's part in the cell
@@ -33,16 +35,28 @@ class Builder {
     tree_.max_depth = std::max(tree_.max_depth, depth);
     if (refs.size() > o_.leaf_size && depth < max_depth()) {
       std::vector<Ref> children[8];
-      bool separates = false;
+      size_t held = 0;
       for (uint32_t c = 0; c < 8; ++c) {
         const Bounds child = octree_child(cell, c);
         for (const Ref& r : refs) {
           if (!goes_to(r.box, cell, c)) continue;
           if (auto b = clip_triangle_to_box(&positions_[3 * size_t(r.prim)], child)) children[c].push_back({r.prim, *b});
         }
-        separates = separates || (!children[c].empty() && children[c].size() < refs.size());
+        held += children[c].size();
       }
-      if (separates) {
+      // Subdivide only while the children together hold fewer than
+      // kMaxChildReferences times the cell's references: at or beyond it the
+      // centre planes cut more triangles than they separate (large triangles
+      // crossing them, or lying in a plane that four children share), and
+      // going deeper would multiply the references level after level. A
+      // cluster inside one octant goes on down (it is separated deeper).
+      // Worked example, 9 triangles: 8 small ones in one octant and a large
+      // one in every child hold 8 + 8 = 16 < 18: the cell splits; 9 large
+      // ones lying in one z plane go to the 4 lower-z children, 36 >= 18, and
+      // 9 that all cross the x plane only to 2 children, 18 >= 18: leaves;
+      // 100k copies of one triangle go down until the triangle crosses a
+      // centre plane, then stop.
+      if (held < kMaxChildReferences * refs.size()) {
         std::vector<Ref>().swap(refs);
         const uint32_t base = uint32_t(tree_.nodes.size());
         CHECK_MSG(base < gpu::OCT_INTERNAL - 8, "octree: too many nodes");

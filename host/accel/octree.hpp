@@ -4,9 +4,10 @@
 // part inside the cell (split clipping, clip.hpp) enters: to the lower
 // half of an axis when its clipped box starts below the centre (or lies in
 // the centre plane), to the upper half when it ends above (on an axis where
-// the cell is flat, the lower half only). A cell whose
-// every non-empty child would hold all its triangles stays a leaf (no
-// subdivision can separate them). Traced front to back
+// the cell is flat, the lower half only). A cell whose children would
+// together hold twice its references or more stays a leaf: the split
+// duplicates more than it separates (octree.cpp; this also stops copies of
+// one triangle, which every child they reach holds in full). Traced front to back
 // (traverse_octree.glsl).
 #pragma once
 #include <cstdint>

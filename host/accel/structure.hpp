@@ -31,7 +31,7 @@ std::string all_structure_names();  // comma-separated, registry order
 struct StructureOptions {
   float grid_lambda = 2.0f;     // grid cells ~ lambda * triangles
   uint32_t leaf_size = 8;       // octree: subdivide a cell holding more
-  uint32_t octree_depth = 10;   // octree: deepest level (root = 1), at most OCTREE_MAX_DEPTH
+  uint32_t octree_depth = 16;   // octree: deepest level (root = 1), at most OCTREE_MAX_DEPTH
   float kd_traversal_cost = 1.0f;     // k-d SAH: C_t per inner node
   float kd_intersection_cost = 1.5f;  // k-d SAH: C_i per triangle
   float kd_empty_bonus = 0.2f;        // k-d SAH: cost x (1 - bonus) when a side is empty

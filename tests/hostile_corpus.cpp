@@ -579,7 +579,7 @@ Doc textured(const json& image) {
   prim["attributes"]["TEXCOORD_0"] = d.vec2s({{0, 0}, {1, 0}, {0, 1}});
   d.j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
   d.j["textures"] = {{{"source", 0}}};
-  d.j["images"] = {image};
+  d.j["images"] = json::array({image});
   return d;
 }
 

@@ -8,11 +8,13 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <span>
 
 #include <gtest/gtest.h>
 
 #include "gltf_doc.hpp"
 #include "image/image.hpp"
+#include "image/stb_guard.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/mesh_files.hpp"
 #include "test_support.hpp"
@@ -58,7 +60,7 @@ bool any_contains(const std::vector<std::string>& lines, const std::string& part
 TEST(FuzzRegressions, EveryKeptInputHasACase) {
   const std::set<std::string> covered = {
       "gltf/jpeg-huffman-table-over-256.glb", "texture/jpeg-huffman-table-over-256.jpg",
-      "image/exr-header-parse-fails.exr", "image/exr-chunk-fails-to-decode.exr"};
+      "image/exr-header-parse-fails.exr", "image/exr-chunk-fails-to-decode.exr", "image/png-empty-first-idat.png"};
   std::set<std::string> kept;
   for (const auto& e : fs::recursive_directory_iterator(kFolder))
     if (e.is_regular_file()) kept.insert(fs::relative(e.path(), kFolder).generic_string());
@@ -118,6 +120,57 @@ TEST(FuzzRegressions, ExrChunkThatFailsToDecodeIsAnErrorAndFreed) {
   uint32_t w = 0, h = 0;
   expect_error([&] { read_exr_channels(path, w, h); }, {path, "cannot read EXR"});
   expect_error([&] { read_image(path); }, {path, "cannot read EXR"});
+}
+
+// fuzz_image: a PNG whose first IDAT chunk is empty made stb_image 2.27
+// call memcpy(NULL, src, 0) (UBSan: null pointer passed as argument 1, in
+// stbi__getn); this one's next chunk then runs past the end. stb is now
+// given the file without its empty IDAT chunks (image/stb_guard.hpp), so
+// it fails on the broken chunk, in every path that decodes a PNG.
+TEST(FuzzRegressions, PngWithAnEmptyFirstIdatIsAnErrorWithoutUndefinedBehaviour) {
+  const std::string path = copy_to_temp("image/png-empty-first-idat.png", "empty-idat.png");
+  expect_error([&] { read_image(path); }, {path, "cannot read PNG"});
+  const std::string png = regression("image/png-empty-first-idat.png");
+  GltfLoadOptions strict;
+  strict.strict = true;
+  expect_error([&] { load_gltf_text(textured_gltf(png, "image/png"), "empty-idat.gltf", strict); },
+               {"empty-idat.gltf", "image 0", "cannot be decoded"});
+}
+
+// An empty IDAT chunk adds nothing to the image's zlib stream, so a valid
+// PNG with empty IDAT chunks before, between and after its data decodes to
+// the same pixels as without them, through read_png and as a glTF texture.
+TEST(FuzzRegressions, EmptyIdatChunksChangeNoPixel) {
+  const std::string plain = test::temp_path("fuzz-regressions/plain.png");
+  fs::create_directories(fs::path(plain).parent_path());
+  std::vector<uint32_t> rgba8(7 * 5);
+  for (size_t i = 0; i < rgba8.size(); ++i) rgba8[i] = uint32_t(i * 2654435761u) | 0xFF000000u;
+  write_png_rgba8(plain, 7, 5, rgba8);
+  std::ifstream in(plain, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  // An empty IDAT chunk: length 0, "IDAT", the CRC-32 of "IDAT".
+  const std::string empty_idat("\0\0\0\0IDAT\x35\xAF\x06\x1E", 12);
+  const size_t first_idat = bytes.find("IDAT") - 4, iend = bytes.find("IEND") - 4;
+  ASSERT_LT(first_idat, iend);
+  const std::string with_empty = bytes.substr(0, first_idat) + empty_idat + empty_idat +
+                                 bytes.substr(first_idat, iend - first_idat) + empty_idat + bytes.substr(iend);
+  std::vector<uint8_t> storage;
+  const std::span<const uint8_t> given =
+      stb_bytes(reinterpret_cast<const uint8_t*>(with_empty.data()), with_empty.size(), storage);
+  EXPECT_EQ(std::string(given.begin(), given.end()), bytes) << "stb is given the file without its 3 empty IDATs";
+  const std::string padded = test::temp_path("fuzz-regressions/empty-idats.png");
+  std::ofstream(padded, std::ios::binary) << with_empty;
+  const Image a = read_png(plain), b = read_png(padded);
+  ASSERT_EQ(b.width, 7u);
+  ASSERT_EQ(b.height, 5u);
+  for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << "pixel " << i;
+
+  const Scene s = load_gltf_text(textured_gltf(with_empty, "image/png"), "empty-idats.gltf");
+  ASSERT_EQ(s.textures.size(), 1u) << ::testing::PrintToString(s.warnings);
+  ASSERT_EQ(s.textures[0].rgba8.size(), rgba8.size() * 4);
+  for (size_t i = 0; i < rgba8.size(); ++i)
+    for (int c = 0; c < 4; ++c)
+      ASSERT_EQ(s.textures[0].rgba8[4 * i + size_t(c)], uint8_t(rgba8[i] >> (8 * c))) << "pixel " << i << " channel " << c;
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ using vkrt::AlphaMode;
 Doc one_material(const json& material) {
   Doc d;
   d.triangle_mesh(d.positions(kTri))["material"] = 0;
-  d.j["materials"] = {material};
+  d.j["materials"] = json::array({material});
   return d;
 }
 

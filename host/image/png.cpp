@@ -6,15 +6,13 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
-#include "image/image_limits.hpp"
+#include "image/rgba8_decode.hpp"
 #include "image/stb_guard.hpp"
 #include "io/output_path.hpp"
 #include "shading.h"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
-// stb_image's implementation is compiled in scene/gltf_loader.cpp (tinygltf).
-#include <stb_image.h>
 
 namespace vkrt {
 
@@ -95,31 +93,19 @@ void write_png_rgba8(const std::string& path, uint32_t width, uint32_t height, c
 
 Image read_png(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
-  if (std::string problem = stb_file_problem(path); !problem.empty()) throw Error(path + ": cannot read PNG: " + problem);
-  {
-    uint8_t header[24] = {};
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    const size_t got = f ? std::fread(header, 1, sizeof header, f) : 0;
-    if (f) std::fclose(f);
-    if (uint64_t pw = 0, ph = 0; png_declared_size(header, got, pw, ph))
-      if (std::string problem = image_size_problem(pw, ph); !problem.empty()) throw Error(path + ": " + problem);
-  }
-  int w = 0, h = 0, channels = 0;
-  if (!stbi_info(path.c_str(), &w, &h, &channels)) throw Error(path + ": cannot read PNG: " + stbi_failure_reason());
-  if (std::string problem = image_size_problem(uint64_t(w), uint64_t(h)); !problem.empty())
+  const std::vector<uint8_t> file = stb_file_bytes(path);
+  uint32_t w = 0, h = 0;
+  std::vector<uint8_t> rgba8;
+  if (std::string problem = decode_rgba8(file.data(), file.size(), "cannot read PNG: ", w, h, rgba8); !problem.empty())
     throw Error(path + ": " + problem);
-  const StbAllocationLimit limit{uint64_t(w), uint64_t(h)};
-  uint8_t* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
-  if (!data) throw Error(path + ": cannot read PNG: " + stbi_failure_reason());
   // One table for the 256 codes: the same float arithmetic as per pixel.
   float table[256];
   for (int i = 0; i < 256; ++i) table[i] = srgb_to_linear(float(i) / 255.0f);
-  Image image{uint32_t(w), uint32_t(h), std::vector<glm::vec4>(size_t(w) * h)};
+  Image image{w, h, std::vector<glm::vec4>(size_t(w) * h)};
   for (size_t i = 0; i < image.pixels.size(); ++i) {
-    const uint8_t* p = data + 4 * i;
+    const uint8_t* p = rgba8.data() + 4 * i;
     image.pixels[i] = {table[p[0]], table[p[1]], table[p[2]], float(p[3]) / 255.0f};
   }
-  stbi_image_free(data);
   return image;
 }
 

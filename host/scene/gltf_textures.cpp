@@ -6,40 +6,14 @@
 #include <climits>
 #include <thread>
 
-#include <stb_image.h>
-
-#include "image/image_limits.hpp"
-#include "image/stb_guard.hpp"
+#include "image/rgba8_decode.hpp"
 
 #include "scene/gltf_accessor.hpp"
 
 namespace vkrt::gltf {
 namespace {
 
-// Decodes to RGBA8 (stb_image expands 1 to 3 channels to RGBA, grey to RGB
-// with opaque alpha, and converts 16-bit channels to 8-bit), or says why not.
-// Thread-safe: stb_image keeps its failure reason per thread.
-// The size its header declares is checked first (image/image_limits.hpp),
-// and stb_image's allocations are bounded by it.
-std::string decode(const uint8_t* bytes, size_t size, Texture& t) {
-  if (size > size_t(INT_MAX)) return "is larger than 2 GiB";
-  if (std::string problem = stb_input_problem(bytes, size); !problem.empty()) return problem;
-  if (uint64_t pw = 0, ph = 0; png_declared_size(bytes, size, pw, ph))
-    if (std::string problem = image_size_problem(pw, ph); !problem.empty()) return problem;
-  int w = 0, h = 0, channels = 0;
-  if (!stbi_info_from_memory(bytes, int(size), &w, &h, &channels))
-    return std::string("cannot be decoded (PNG and JPEG are supported): ") + stbi_failure_reason();
-  if (std::string problem = image_size_problem(uint64_t(w), uint64_t(h)); !problem.empty()) return problem;
-  const StbAllocationLimit limit{uint64_t(w), uint64_t(h)};
-  stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
-  if (pixels == nullptr)
-    return std::string("cannot be decoded (PNG and JPEG are supported): ") + stbi_failure_reason();
-  t.width = uint32_t(w);
-  t.height = uint32_t(h);
-  t.rgba8.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
-  stbi_image_free(pixels);
-  return "";
-}
+const std::string kDecoderFailure = "cannot be decoded (PNG and JPEG are supported): ";
 
 void check_value(const Source& src, const std::string& what, const char* field, int value,
                  std::initializer_list<int> allowed, const char* expected) {
@@ -131,7 +105,7 @@ void TextureTable::decode_all() {
     for (size_t i; (i = next.fetch_add(1)) < pending_.size();) {
       Pending& p = pending_[i];
       try {
-        p.problem = p.size == 0 ? p.missing : decode(p.bytes, p.size, p.sampled);
+        p.problem = p.size == 0 ? p.missing : decode_rgba8(p.bytes, p.size, kDecoderFailure, p.sampled.width, p.sampled.height, p.sampled.rgba8);
       } catch (const std::bad_alloc&) {
         p.problem = "cannot be decoded: out of memory";
       }

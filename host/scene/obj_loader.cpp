@@ -13,10 +13,10 @@
 #include <optional>
 #include <sstream>
 
-#include <stb_image.h>
 #include <tiny_obj_loader.h>
 
 #include "check.hpp"
+#include "image/rgba8_decode.hpp"
 #include "image/stb_guard.hpp"
 #include "scene/gltf_uris.hpp"
 #include "scene/mesh_append.hpp"
@@ -140,21 +140,18 @@ float roughness_of(const tinyobj::material_t& m) {
 int32_t load_texture(const std::string& obj_path, const std::string& name, const Folder& folder,
                      const fs::path& base, const GltfLoadOptions& options, Scene& scene) {
   std::string path = folder.resolve(obj_path, "texture", name, base);
-  int w = 0, h = 0, channels = 0;
-  const std::string unsafe = stb_file_problem(path);
-  stbi_uc* pixels = unsafe.empty() ? stbi_load(path.c_str(), &w, &h, &channels, 4) : nullptr;
-  if (!pixels) {
-    std::string problem = "texture '" + name + "' cannot be read or decoded (" +
-                          (!unsafe.empty() ? unsafe : stbi_failure_reason() ? stbi_failure_reason() : "unknown") + ")";
+  std::error_code ec;
+  Texture t;
+  const std::vector<uint8_t> bytes = stb_file_bytes(path);
+  const std::string problem_of_bytes = !fs::is_regular_file(path, ec) ? "no such file"
+                                       : bytes.empty()                ? "cannot be read or is empty"
+                                                                      : decode_rgba8(bytes.data(), bytes.size(), "", t.width, t.height, t.rgba8);
+  if (!problem_of_bytes.empty()) {
+    std::string problem = "texture '" + name + "' cannot be read or decoded (" + problem_of_bytes + ")";
     if (options.strict) fail(obj_path, problem);
     scene.warnings.push_back(obj_path + ": " + problem + ": its materials keep their Kd");
     return -1;
   }
-  Texture t;
-  t.width = uint32_t(w);
-  t.height = uint32_t(h);
-  t.rgba8.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
-  stbi_image_free(pixels);
   t.mag_filter = 9729;  // LINEAR
   t.min_filter = 9987;  // LINEAR_MIPMAP_LINEAR
   t.name = "map_Kd '" + name + "'";

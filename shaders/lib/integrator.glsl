@@ -19,7 +19,7 @@ vec3 emission_at(uint prim, vec2 b) {
   vec3 e = m.emissive.xyz;
   if (HAS_TEXTURES && m.emissive_texture.texture >= 0) {
     vec4 uvs = corner_mix(texcoords[3u * prim], texcoords[3u * prim + 1u], texcoords[3u * prim + 2u], b.x, b.y);
-    e *= sample_texture(m.emissive_texture, uvs.xy, uvs.zw, vec2(-1e30)).rgb;
+    e *= sample_texture_level0(m.emissive_texture, uvs.xy, uvs.zw).rgb;
   }
   return e;
 }

@@ -27,6 +27,21 @@ vec4 sample_texture(GpuTextureRef ref, vec2 uv0, vec2 uv1, vec2 lod_base) {
   return t.t > 0.0 ? mix(a, fetch_bilinear(tex, t.b), t.t) : a;
 }
 
+// Texture `ref` at level 0: what sample_texture gives at lod_base -1e30,
+// where the level clamps to 0 and the next level's weight is 0, for the
+// alpha test and emission. Its own function so that the kernel holds one
+// level's taps and texel decodes at each of those places, not two: every
+// function is inlined where it is called, and the alpha test is called
+// from every traversal (lavapipe compiled a textured, alpha-tested render
+// kernel in 80 s; rendering-benchmarks.md).
+vec4 sample_texture_level0(GpuTextureRef ref, vec2 uv0, vec2 uv1) {
+  if (!HAS_TEXTURES || ref.texture < 0) return vec4(1.0);
+  GpuTexture tex = textures[uint(ref.texture)];
+  TextureTaps taps = texture_taps(mip_level(tex, 0u), transform_uv(ref, uv0, uv1));
+  if ((tex.flags & TEXTURE_NEAREST) != 0u) taps.frac = floor(taps.frac + 0.5);
+  return fetch_bilinear(tex, taps);
+}
+
 vec4 corner_mix(vec4 a, vec4 b, vec4 c, float u, float v) { return (1.0 - u - v) * a + u * b + v * c; }
 
 // The surface of primitive `prim` (triangle `tri`) at barycentrics (u, v),
@@ -72,7 +87,7 @@ bool traversal_accepts(uint slot, uint prim, float u, float v, uint seed) {
   float alpha = m.base_color.a;
   if (HAS_TEXTURES && m.base_color_texture.texture >= 0) {
     vec4 uvs = corner_mix(texcoords[3u * prim], texcoords[3u * prim + 1u], texcoords[3u * prim + 2u], u, v);
-    alpha *= sample_texture(m.base_color_texture, uvs.xy, uvs.zw, vec2(-1e30)).a;
+    alpha *= sample_texture_level0(m.base_color_texture, uvs.xy, uvs.zw).a;
   }
   if (HAS_COLORS) alpha *= corner_mix(colors[3u * prim], colors[3u * prim + 1u], colors[3u * prim + 2u], u, v).a;
   return alpha_passes(m.alpha_mode, alpha, m.emissive.w, alpha_random(seed, prim));

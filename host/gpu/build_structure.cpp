@@ -32,6 +32,17 @@ void set_box(GpuStructure& g, const Bounds& box) {
   g.structure_params.hi = glm::vec4(box.hi, 0.0f);
 }
 
+// The counts an octree and a k-d tree share, and their box.
+template <typename Tree>
+void record_tree(const Tree& t, StructureStats& s, GpuStructure& g) {
+  set_box(g, t.box);
+  s.nodes = t.nodes.size();
+  s.leaves = t.leaves;
+  s.empty_leaves = t.empty_leaves;
+  s.refs = t.refs.size();
+  s.depth = t.max_depth;
+}
+
 }  // namespace
 
 BuiltStructure build_structure(Context& context, const Scene& scene, StructureKind kind, BuilderKind builder,
@@ -108,12 +119,7 @@ BuiltStructure build_structure(Context& context, const Scene& scene, StructureKi
       Octree t = build_octree(scene.positions, options);
       s.build_ms = ms_since(start);
       upload(context, scene, out.gpu, std::span<const gpu::OctNode>(t.nodes), std::span<const uint32_t>(t.refs));
-      set_box(out.gpu, t.box);
-      s.nodes = t.nodes.size();
-      s.leaves = t.leaves;
-      s.empty_leaves = t.empty_leaves;
-      s.refs = t.refs.size();
-      s.depth = t.max_depth;
+      record_tree(t, s, out.gpu);
       s.bytes = t.nodes.size() * sizeof(gpu::OctNode) + 4 * s.refs;
       if (keep_host) out.octree = std::move(t);
       break;
@@ -132,12 +138,7 @@ BuiltStructure build_structure(Context& context, const Scene& scene, StructureKi
         upload(context, scene, out.gpu, std::span<const gpu::KdNode>(t.nodes), std::span<const uint32_t>(t.refs));
         s.bytes = t.nodes.size() * sizeof(gpu::KdNode) + 4 * t.refs.size();
       }
-      set_box(out.gpu, t.box);
-      s.nodes = t.nodes.size();
-      s.leaves = t.leaves;
-      s.empty_leaves = t.empty_leaves;
-      s.refs = t.refs.size();
-      s.depth = t.max_depth;
+      record_tree(t, s, out.gpu);
       if (keep_host) {
         out.kdtree = std::move(t);
         out.ropes = std::move(ropes);

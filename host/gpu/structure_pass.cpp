@@ -11,7 +11,6 @@
 #include "trace_none_address.spv.h"
 #include "trace_octree.spv.h"
 #include "trace_octree_address.spv.h"
-#include "vk/gpu_timer.hpp"
 
 namespace vkrt {
 
@@ -61,23 +60,9 @@ void StructureTracePass::record(VkCommandBuffer cmd, const GpuStructure& s, cons
 TraceResult StructureTracePass::trace(const BuiltStructure& s, std::span<const Ray> rays, bool any_hit,
                                       TraceAccess access) {
   if (s.kind == StructureKind::Bvh) return bvh_pass_.trace(s.bvh->gpu, rays, any_hit, access);
-  TraceResult result;
-  if (rays.empty()) return result;
-  Buffer ray_buffer = make_storage_buffer(context_, rays);
-  Buffer hit_buffer(context_, rays.size() * sizeof(Hit), STORAGE_USAGE, MemoryKind::DeviceLocal);
-  Buffer stats_buffer(context_, sizeof(TraceStats), STORAGE_USAGE, MemoryKind::DeviceLocal);
-  GpuTimer timer(context_, 1);
-  context_.submit_and_wait([&](VkCommandBuffer cmd) {
-    vkCmdFillBuffer(cmd, stats_buffer.get(), 0, VK_WHOLE_SIZE, 0);
-    compute_barrier(cmd);
-    timer.reset(cmd);
-    record(cmd, s.gpu, ray_buffer, hit_buffer, stats_buffer, uint32_t(rays.size()), any_hit, access);
-    timer.mark(cmd, "trace");
+  return run_trace(context_, rays, [&](VkCommandBuffer cmd, const Buffer& r, const Buffer& h, const Buffer& st) {
+    record(cmd, s.gpu, r, h, st, uint32_t(rays.size()), any_hit, access);
   });
-  result.gpu_ms = timer.total_ms();
-  result.hits = download<Hit>(context_, hit_buffer, rays.size());
-  result.stats = download<TraceStats>(context_, stats_buffer, 1)[0];
-  return result;
 }
 
 }  // namespace vkrt

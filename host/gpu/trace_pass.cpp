@@ -97,24 +97,31 @@ void TracePass::record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& ray
   p.dispatch(cmd, sets_.back(), &push, ray_count, gpu::TRACE_WORKGROUP_SIZE);
 }
 
-TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit, TraceAccess access,
-                             TraceKernel kernel) {
+TraceResult run_trace(Context& context, std::span<const Ray> rays, const RecordTrace& record) {
   TraceResult result;
-  Buffer ray_buffer = make_storage_buffer(context_, rays);
-  Buffer hit_buffer(context_, rays.size() * sizeof(Hit), STORAGE_USAGE, MemoryKind::DeviceLocal);
-  Buffer stats_buffer(context_, sizeof(TraceStats), STORAGE_USAGE, MemoryKind::DeviceLocal);
-  GpuTimer timer(context_, 1);
-  context_.submit_and_wait([&](VkCommandBuffer cmd) {
+  if (rays.empty()) return result;
+  Buffer ray_buffer = make_storage_buffer(context, rays);
+  Buffer hit_buffer(context, rays.size() * sizeof(Hit), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  Buffer stats_buffer(context, sizeof(TraceStats), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  GpuTimer timer(context, 1);
+  context.submit_and_wait([&](VkCommandBuffer cmd) {
     vkCmdFillBuffer(cmd, stats_buffer.get(), 0, VK_WHOLE_SIZE, 0);
     compute_barrier(cmd);
     timer.reset(cmd);
-    record(cmd, bvh, ray_buffer, hit_buffer, stats_buffer, uint32_t(rays.size()), any_hit, access, kernel);
+    record(cmd, ray_buffer, hit_buffer, stats_buffer);
     timer.mark(cmd, "trace");
   });
   result.gpu_ms = timer.total_ms();
-  result.hits = download<Hit>(context_, hit_buffer, rays.size());
-  result.stats = download<TraceStats>(context_, stats_buffer, 1)[0];
+  result.hits = download<Hit>(context, hit_buffer, rays.size());
+  result.stats = download<TraceStats>(context, stats_buffer, 1)[0];
   return result;
+}
+
+TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit, TraceAccess access,
+                             TraceKernel kernel) {
+  return run_trace(context_, rays, [&](VkCommandBuffer cmd, const Buffer& r, const Buffer& h, const Buffer& st) {
+    record(cmd, bvh, r, h, st, uint32_t(rays.size()), any_hit, access, kernel);
+  });
 }
 
 }  // namespace vkrt

@@ -1,6 +1,7 @@
 // The trace pass (shaders/trace.comp): rays in, hits out, with traversal
 // counters, for any builder's BVH.
 #pragma once
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -47,6 +48,14 @@ struct TraceResult {
   double nodes_per_ray() const;
   double tris_per_ray() const;
 };
+
+// Records one trace dispatch of the given ray, hit and counter buffers.
+using RecordTrace = std::function<void(VkCommandBuffer, const Buffer& rays, const Buffer& hits, const Buffer& stats)>;
+
+// What every trace pass does around its dispatch: uploads the rays, zeroes
+// the counters, records the dispatch, times it and reads the hits and
+// counters back. No rays: an empty result, no GPU work.
+TraceResult run_trace(Context& context, std::span<const Ray> rays, const RecordTrace& record);
 
 class TracePass {
  public:

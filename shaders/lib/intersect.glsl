@@ -157,16 +157,23 @@ const float ROBUST_FAR_SCALE = 1.0000003576278687;  // 1 + 2 * gamma(3), gamma(n
 const float ROBUST_FAR_SCALE_NEGATIVE = 0.9999996423721313;  // 1 - 2 * gamma(3): widens a negative tfar
 const float INF = 1.0 / 0.0;
 
-bool intersect_box(SlabRay r, vec3 lo, vec3 hi, float tmin, float tmax, out float tnear) {
-  vec3 t0 = (lo - r.origin) * r.inv_dir;
-  vec3 t1 = (hi - r.origin) * r.inv_dir;
+// [t0, t1]: the part of [tmin, tmax] the ray spends in the closed box, t1
+// widened outwards (tmin may be negative); flat boxes give t0 == t1.
+bool clip_ray_to_box(SlabRay r, vec3 lo, vec3 hi, float tmin, float tmax, out float t0, out float t1) {
+  vec3 a = (lo - r.origin) * r.inv_dir;
+  vec3 b = (hi - r.origin) * r.inv_dir;
   bvec3 inside = bvec3(uvec3(greaterThanEqual(r.origin, lo)) & uvec3(lessThanEqual(r.origin, hi)));
-  vec3 tn = mix(min(t0, t1), mix(vec3(INF), vec3(-INF), inside), r.parallel);
-  vec3 tf = mix(max(t0, t1), mix(vec3(-INF), vec3(INF), inside), r.parallel);
-  tnear = max(max(tn.x, tn.y), max(tn.z, tmin));
-  float tfar = min(min(tf.x, tf.y), min(tf.z, tmax));
-  tfar *= tfar >= 0.0 ? ROBUST_FAR_SCALE : ROBUST_FAR_SCALE_NEGATIVE;  // outwards (tmin may be negative)
-  return tnear <= tfar;  // flat boxes give tnear == tfar
+  vec3 tn = mix(min(a, b), mix(vec3(INF), vec3(-INF), inside), r.parallel);
+  vec3 tf = mix(max(a, b), mix(vec3(-INF), vec3(INF), inside), r.parallel);
+  t0 = max(max(tn.x, tn.y), max(tn.z, tmin));
+  t1 = min(min(tf.x, tf.y), min(tf.z, tmax));
+  t1 *= t1 >= 0.0 ? ROBUST_FAR_SCALE : ROBUST_FAR_SCALE_NEGATIVE;
+  return t0 <= t1;
+}
+
+bool intersect_box(SlabRay r, vec3 lo, vec3 hi, float tmin, float tmax, out float tnear) {
+  float tfar;
+  return clip_ray_to_box(r, lo, hi, tmin, tmax, tnear, tfar);
 }
 
 // intersect_box for a ray with no direction component below FLT_MIN (every

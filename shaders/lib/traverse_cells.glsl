@@ -1,6 +1,7 @@
 // What the cell traversals (traverse_grid.glsl, traverse_octree.glsl,
 // traverse_kdtree.glsl, traverse_kdropes.glsl) share: the ray's clip to a
-// box, the slack that widens a cell's [t_enter, t_exit], and the cell test.
+// box (clip_ray_to_box, intersect.glsl), the slack that widens a cell's
+// [t_enter, t_exit], and the cell test.
 //
 // A hit counts for a cell only when its t lies within the cell's interval
 // (no mailboxes needed: a triangle in several cells is found in the one the
@@ -14,6 +15,12 @@
 // a wide margin (2^-16).
 #ifndef VKRT_TRAVERSE_CELLS_GLSL
 #define VKRT_TRAVERSE_CELLS_GLSL
+// The cell structures trace with the watertight test whatever TRI_TEST says
+// (--tri-test is for the BVHs; robustness.md).
+#ifdef VKRT_TRAVERSE_LEAF_GLSL
+#error "traverse_cells.glsl picks the triangle test of traverse_leaf.glsl: include it first"
+#endif
+#define TRAVERSE_TRIANGLE_TEST intersect_triangle_watertight
 #include "traverse_leaf.glsl"
 
 const float CELL_SLACK = 1.52587890625e-05;  // 2^-16
@@ -27,44 +34,12 @@ float origin_scale(vec3 origin, vec3 dir, vec3 lo, vec3 hi) {
 
 float cell_slack(float t0, float t1, float oscale) { return (max(abs(t0), abs(t1)) + oscale) * CELL_SLACK; }
 
-// The robust slab test (intersect.glsl) returning both ends: [t0, t1] of the
-// ray within [tmin, tmax] inside the closed box, t1 widened as there.
-bool clip_ray_to_box(SlabRay r, vec3 lo, vec3 hi, float tmin, float tmax, out float t0, out float t1) {
-  vec3 a = (lo - r.origin) * r.inv_dir;
-  vec3 b = (hi - r.origin) * r.inv_dir;
-  bvec3 inside = bvec3(uvec3(greaterThanEqual(r.origin, lo)) & uvec3(lessThanEqual(r.origin, hi)));
-  vec3 tn = mix(min(a, b), mix(vec3(INF), vec3(-INF), inside), r.parallel);
-  vec3 tf = mix(max(a, b), mix(vec3(-INF), vec3(INF), inside), r.parallel);
-  t0 = max(max(tn.x, tn.y), max(tn.z, tmin));
-  t1 = min(min(tf.x, tf.y), min(tf.z, tmax));
-  t1 *= t1 >= 0.0 ? ROBUST_FAR_SCALE : ROBUST_FAR_SCALE_NEGATIVE;
-  return t0 <= t1;
-}
-
 // The triangles [first, first + count) with t in [t0 - slack, t1 + slack]
 // (and in [tmin, best.t]); ties at equal t to the lower primitive id.
 void test_cell(TriangleRay wr, uint first, uint count, float t0, float t1, float slack, float tmin, bool any_hit,
                uint alpha_seed, inout Hit best, inout uint best_slot, inout uint tris_tested) {
-  float lo = max(tmin, t0 - slack);
-  float hi = t1 + slack;
-  for (uint i = first; i < first + count; ++i) {
-    GpuTriangle tri = triangles[i];
-    float t, u, v;
-    tris_tested++;
-    if (!intersect_triangle_watertight(wr, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, lo, min(best.t, hi), t, u, v)) continue;
-    uint prim = floatBitsToUint(tri.v0.w);
-#ifdef TRAVERSE_ALPHA_TEST
-    if (TRAVERSE_ALPHA_TEST && !traversal_accepts(i, prim, u, v, alpha_seed)) continue;
-#endif
-    if (t < best.t || prim < best.prim) {
-      best_slot = i;
-      best.t = t;
-      best.prim = prim;
-      best.u = u;
-      best.v = v;
-      if (any_hit) return;
-    }
-  }
+  test_triangles(wr, first, count, max(tmin, t0 - slack), t1 + slack, any_hit, alpha_seed, best, best_slot,
+                 tris_tested);
 }
 
 #endif

@@ -9,6 +9,12 @@
 // ray hits counts only if traversal_accepts(slot, prim, u, v, seed) (defined
 // by the including shader after its bindings) says so: alpha-masked and
 // stochastically transparent surfaces, for closest and any hit alike.
+// Optionally TRAVERSE_TRIANGLE_TEST, the name of the ray/triangle test
+// (intersect.glsl): intersect_triangle, the one TRI_TEST selects, unless
+// the including shader names another.
+#ifndef TRAVERSE_TRIANGLE_TEST
+#define TRAVERSE_TRIANGLE_TEST intersect_triangle
+#endif
 #ifdef TRAVERSE_ALPHA_TEST
 bool traversal_accepts(uint slot, uint prim, float u, float v, uint seed);
 #endif
@@ -45,18 +51,21 @@ bool traceable(Ray ray, uint node_count) {
          !isnan(ray.dir_tmax.w) && dir != vec3(0.0);
 }
 
-void test_leaf(TriangleRay wr, uint first, uint count, float tmin, bool any_hit, uint alpha_seed, inout Hit best,
-               inout uint best_slot, inout uint tris_tested) {
+// The triangles [first, first + count) with a hit t in [lo, min(best.t, hi)];
+// ties at equal t go to the lower primitive id (HARD_CASES.md). The other
+// structures' cells (traverse_cells.glsl) bound t by their interval.
+void test_triangles(TriangleRay wr, uint first, uint count, float lo, float hi, bool any_hit, uint alpha_seed,
+                    inout Hit best, inout uint best_slot, inout uint tris_tested) {
   for (uint i = first; i < first + count; ++i) {
     GpuTriangle tri = triangles[i];
     float t, u, v;
     tris_tested++;
-    if (!intersect_triangle(wr, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, tmin, best.t, t, u, v)) continue;
+    if (!TRAVERSE_TRIANGLE_TEST(wr, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, lo, min(best.t, hi), t, u, v)) continue;
     uint prim = floatBitsToUint(tri.v0.w);
 #ifdef TRAVERSE_ALPHA_TEST
     if (TRAVERSE_ALPHA_TEST && !traversal_accepts(i, prim, u, v, alpha_seed)) continue;
 #endif
-    // t <= best.t here; ties at equal t go to the lower primitive id (HARD_CASES.md).
+    // t <= best.t here.
     if (t < best.t || prim < best.prim) {
       best_slot = i;
       best.t = t;
@@ -66,6 +75,12 @@ void test_leaf(TriangleRay wr, uint first, uint count, float tmin, bool any_hit,
       if (any_hit) return;
     }
   }
+}
+
+// A BVH leaf: its triangles with t in [tmin, best.t].
+void test_leaf(TriangleRay wr, uint first, uint count, float tmin, bool any_hit, uint alpha_seed, inout Hit best,
+               inout uint best_slot, inout uint tris_tested) {
+  test_triangles(wr, first, count, tmin, INF, any_hit, alpha_seed, best, best_slot, tris_tested);
 }
 
 #endif

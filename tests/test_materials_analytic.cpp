@@ -173,6 +173,19 @@ TEST_P(AlphaMaskMirror, GpuMatchesCpuMirrorPerPixel) {
   test::expect_matches_cpu(alpha_scene(quad, &mask), s);
 }
 
+// The alpha test samples level 0 through a function of its own
+// (sample_texture_level0): a mask under KHR_texture_transform (rotated a
+// quarter turn, scaled by 1.5, offset) matches the CPU mirror per pixel too.
+TEST_P(AlphaMaskMirror, TransformedMaskMatchesCpuMirrorPerPixel) {
+  Material quad = test::make_material(glm::vec3(0.8f), 0.0f, 0.7f);
+  quad.alpha_mode = AlphaMode::Mask;
+  quad.base_color_texture.transform = glm::mat3x2(0.0f, 1.5f, -1.5f, 0.0f, 0.25f, 0.1f);
+  Texture mask = checker_mask();
+  RenderSettings s = test::small_settings(32, 32, 4, gpu::SAMPLER_SOBOL, gpu::FILTER_TENT);
+  s.integrator = GetParam();
+  test::expect_matches_cpu(alpha_scene(quad, &mask), s);
+}
+
 INSTANTIATE_TEST_SUITE_P(Integrators, AlphaMaskMirror, testing::Values(gpu::INTEGRATOR_DIRECT, gpu::INTEGRATOR_PATH),
                          integrator_label);
 

@@ -26,16 +26,16 @@ std::string structure_name(StructureKind kind) {
   return "";
 }
 
-std::string all_structure_names() {
+std::string all_structure_names(const std::string& separator) {
   std::string out;
-  for (const StructureInfo& s : REGISTRY) out += std::string(out.empty() ? "" : ",") + s.name;
+  for (const StructureInfo& s : REGISTRY) out += (out.empty() ? "" : separator) + s.name;
   return out;
 }
 
 StructureKind parse_structure(const std::string& name) {
   for (const StructureInfo& s : REGISTRY)
     if (name == s.name) return s.kind;
-  throw Error("unknown structure '" + name + "' (known: " + all_structure_names() + ")");
+  throw Error("unknown structure '" + name + "' (known: " + all_structure_names(", ") + ")");
 }
 
 std::vector<StructureKind> parse_structure_list(const std::string& list) {

@@ -24,7 +24,7 @@ std::string structure_name(StructureKind kind);
 // A registry name; throws listing them.
 StructureKind parse_structure(const std::string& name);
 std::vector<StructureKind> parse_structure_list(const std::string& list);  // comma-separated
-std::string all_structure_names();  // comma-separated, registry order
+std::string all_structure_names(const std::string& separator = ",");  // registry order
 
 // The parameters of the structures' builders (their defaults are the ones
 // --help lists).

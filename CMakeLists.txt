@@ -36,10 +36,22 @@ add_custom_command(
   COMMENT "embed default scene")
 add_custom_target(vkrt_default_scene DEPENDS ${VKRT_DEFAULT_SCENE_HEADER})
 
-# ---- vkrt_core: everything but the command line ----------------------------
+# ---- vkrt_core: everything but the command line, the benchmarks and the references
 file(GLOB_RECURSE VKRT_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/host/*.cpp)
-list(FILTER VKRT_CORE_SOURCES EXCLUDE REGEX "/host/(cli|view)/")
+list(FILTER VKRT_CORE_SOURCES EXCLUDE REGEX "/host/(cli|view|ref)/")
+# ---- vkrt_bench: the benchmark and reference code: the double-precision
+# reference BVH, the brute force, Embree, the numerics' hard cases, the CPU
+# mirror renderer, the bench's rays, the radix sort's benchmark, and the
+# bench commands' parts (cli/bench_*, build_measure). The commands and the
+# tests link it; nothing in vkrt_core does.
+set(VKRT_BENCH_SOURCES
+  ${CMAKE_SOURCE_DIR}/host/render/bench_rays.cpp ${CMAKE_SOURCE_DIR}/host/render/cpu_render.cpp
+  ${CMAKE_SOURCE_DIR}/host/render/cpu_surface.cpp ${CMAKE_SOURCE_DIR}/host/gpu/radix_sort_bench.cpp
+  ${CMAKE_SOURCE_DIR}/host/cli/build_measure.cpp)
+file(GLOB VKRT_REF_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/ref/*.cpp ${CMAKE_SOURCE_DIR}/host/cli/bench_*.cpp)
+list(APPEND VKRT_BENCH_SOURCES ${VKRT_REF_SOURCES})
+list(REMOVE_ITEM VKRT_CORE_SOURCES ${VKRT_BENCH_SOURCES})
 # Embree 3 (Debian: libembree-dev), the CPU reference of `vkrt bench`: only
 # when found (VKRT_HAVE_EMBREE). find_path/find_library rather than
 # find_package(embree): the package's config file requires TBB's CMake files,
@@ -50,14 +62,9 @@ if(EMBREE3_INCLUDE_DIR AND EMBREE3_LIBRARY)
   message(STATUS "Embree 3: ${EMBREE3_LIBRARY}; vkrt bench compares with it")
 else()
   message(STATUS "Embree 3 not found (Debian package libembree-dev): vkrt bench skips it")
-  list(FILTER VKRT_CORE_SOURCES EXCLUDE REGEX "/host/ref/embree_reference.cpp")
+  list(FILTER VKRT_BENCH_SOURCES EXCLUDE REGEX "/host/ref/embree_reference.cpp")
 endif()
-add_library(vkrt_core STATIC ${VKRT_CORE_SOURCES})
-if(EMBREE3_INCLUDE_DIR AND EMBREE3_LIBRARY)
-  target_compile_definitions(vkrt_core PUBLIC VKRT_HAVE_EMBREE)
-  target_include_directories(vkrt_core PRIVATE ${EMBREE3_INCLUDE_DIR})
-  target_link_libraries(vkrt_core PUBLIC ${EMBREE3_LIBRARY})
-endif()
+add_library(vkrt_core STATIC ${VKRT_CORE_SOURCES} ${VKRT_KERNEL_TABLE_SOURCE})
 target_include_directories(vkrt_core PUBLIC
   ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/shaders/shared
   ${TINYGLTF_INCLUDE} ${STB_INCLUDE} ${GLM_INCLUDE})
@@ -68,6 +75,15 @@ target_include_directories(vkrt_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(vkrt_core vkrt_default_scene)
 target_compile_definitions(vkrt_core PUBLIC GLM_FORCE_XYZW_ONLY)
 target_compile_options(vkrt_core PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+
+add_library(vkrt_bench STATIC ${VKRT_BENCH_SOURCES})
+target_link_libraries(vkrt_bench PUBLIC vkrt_core)
+if(EMBREE3_INCLUDE_DIR AND EMBREE3_LIBRARY)
+  target_compile_definitions(vkrt_bench PUBLIC VKRT_HAVE_EMBREE)
+  target_include_directories(vkrt_bench PRIVATE ${EMBREE3_INCLUDE_DIR})
+  target_link_libraries(vkrt_bench PUBLIC ${EMBREE3_LIBRARY})
+endif()
+target_compile_options(vkrt_bench PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 
 # ---- vkrt_view: the windowed front end (GLFW + Dear ImGui) -----------------
 # Kept out of vkrt_core and the test binary: only the vkrt command links it.
@@ -94,10 +110,11 @@ add_custom_target(vkrt_revision
   BYPRODUCTS ${VKRT_REVISION_CPP}
   COMMENT "git revision for vkrt --version")
 file(GLOB VKRT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
-list(REMOVE_ITEM VKRT_CLI_SOURCES ${CMAKE_SOURCE_DIR}/host/cli/main.cpp ${CMAKE_SOURCE_DIR}/host/cli/cmd_view.cpp)
+list(REMOVE_ITEM VKRT_CLI_SOURCES ${CMAKE_SOURCE_DIR}/host/cli/main.cpp ${CMAKE_SOURCE_DIR}/host/cli/cmd_view.cpp
+     ${VKRT_BENCH_SOURCES})
 add_library(vkrt_cli STATIC ${VKRT_CLI_SOURCES} ${VKRT_REVISION_CPP})
 add_dependencies(vkrt_cli vkrt_revision)
-target_link_libraries(vkrt_cli PUBLIC vkrt_core)
+target_link_libraries(vkrt_cli PUBLIC vkrt_bench vkrt_core)
 target_compile_options(vkrt_cli PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 add_executable(vkrt host/cli/main.cpp host/cli/cmd_view.cpp)
 target_link_libraries(vkrt PRIVATE vkrt_cli vkrt_view)

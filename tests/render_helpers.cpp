@@ -23,7 +23,7 @@ RenderSettings small_settings(uint32_t w, uint32_t h, uint32_t spp, uint32_t sam
 }
 
 GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind builder, uint64_t budget,
-                     BvhLayout layout) {
+                     Accel layout) {
   Context& ctx = context();
   BuiltBvh bvh = build_bvh(ctx, scene, builder);
   encode_layout(ctx, scene, bvh, layout);

@@ -8,6 +8,7 @@
 
 #include "gpu/build_bvh.hpp"
 #include "gpu/render_pass.hpp"
+#include "render/gpu_shading.hpp"
 #include "render/cpu_render.hpp"
 #include "render/render_settings.hpp"
 #include "scene/scene.hpp"
@@ -24,7 +25,7 @@ struct GpuRender {
 // Builds the BVH, uploads the shading data for `s` and renders; expects no
 // traversal stack overflow.
 GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind builder = DEFAULT_BUILDER,
-                     uint64_t budget = uint64_t(1) << 21, BvhLayout layout = DEFAULT_LAYOUT);
+                     uint64_t budget = gpu::WAVEFRONT_DEFAULT_PATHS, Accel layout = DEFAULT_ACCEL);
 
 // The CPU mirror of the same render (the lighting of `s`).
 CpuRender render_cpu(const Scene& scene, const RenderSettings& s, const gpu::RenderParams& params,

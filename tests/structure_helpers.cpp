@@ -8,17 +8,17 @@
 
 namespace vkrt::test {
 
-std::vector<StructureKind> cell_structures() {
-  return {StructureKind::None, StructureKind::Grid, StructureKind::Octree, StructureKind::KdTree,
-          StructureKind::KdRopes};
+std::vector<Accel> cell_structures() {
+  return {Accel::None, Accel::Grid, Accel::Octree, Accel::KdTree,
+          Accel::KdRopes};
 }
 
 std::vector<std::string> validate_structure(const BuiltStructure& built, std::span<const glm::vec3> positions) {
   switch (built.kind) {
-    case StructureKind::Grid: return validate_grid(*built.grid, positions);
-    case StructureKind::Octree: return validate_octree(*built.octree, positions);
-    case StructureKind::KdTree: return validate_kdtree(*built.kdtree, positions);
-    case StructureKind::KdRopes: {
+    case Accel::Grid: return validate_grid(*built.grid, positions);
+    case Accel::Octree: return validate_octree(*built.octree, positions);
+    case Accel::KdTree: return validate_kdtree(*built.kdtree, positions);
+    case Accel::KdRopes: {
       auto p = validate_kdtree(*built.kdtree, positions);
       auto r = validate_kd_ropes(*built.kdtree, built.ropes);
       p.insert(p.end(), r.begin(), r.end());
@@ -29,17 +29,17 @@ std::vector<std::string> validate_structure(const BuiltStructure& built, std::sp
 }
 
 HitComparison expect_exact_structure(std::span<const glm::vec3> positions, std::span<const Ray> rays,
-                                     StructureKind kind, const StructureOptions& options, std::vector<Hit>* closest_out) {
-  SCOPED_TRACE(structure_name(kind));
+                                     Accel kind, const StructureOptions& options, std::vector<Hit>* closest_out) {
+  SCOPED_TRACE(accel_name(kind));
   Scene scene;
   scene.positions.assign(positions.begin(), positions.end());
   scene.material_ids.assign(scene.positions.size() / 3, 0);
   const BuiltStructure built = build_structure(context(), scene, kind, DEFAULT_BUILDER, options, true);
   const auto problems = validate_structure(built, positions);
   EXPECT_TRUE(problems.empty()) << problems.front();
-  StructureTracePass pass(context());
-  const TraceResult closest = pass.trace(built, rays, false);
-  const TraceResult any = pass.trace(built, rays, true);
+  TracePass pass(context());
+  const TraceResult closest = pass.trace(built.device(), rays, false);
+  const TraceResult any = pass.trace(built.device(), rays, true);
   EXPECT_EQ(closest.stats.stack_overflows, 0u);
   EXPECT_EQ(any.stats.stack_overflows, 0u);
   const std::vector<RefHit> ref = trace_reference_bvh(positions, rays);
@@ -61,7 +61,7 @@ HitComparison expect_exact_structure(std::span<const glm::vec3> positions, std::
   EXPECT_TRUE(cmp.exact()) << cmp.summary();
   EXPECT_EQ(any_disagree, 0u) << "any-hit and closest-hit disagree on whether a ray hits";
   if (context().device_addresses_enabled()) {
-    const TraceResult addressed = pass.trace(built, rays, false, TraceAccess::Addresses);
+    const TraceResult addressed = pass.trace(built.device(), rays, false, TraceAccess::Addresses);
     size_t differ = 0;
     for (size_t i = 0; i < rays.size(); ++i) differ += std::memcmp(&closest.hits[i], &addressed.hits[i], sizeof(Hit)) != 0;
     EXPECT_EQ(differ, 0u) << "hits through bindings and through device addresses differ";

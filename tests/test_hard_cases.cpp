@@ -215,7 +215,7 @@ TEST(HardCases, EmptyAndSingleTriangleScenes) {
     EXPECT_EQ(empty.gpu.node_count, 0u);
     EXPECT_EQ(count_misses(pass.trace(empty.gpu, rays, false).hits), rays.size());
     std::vector<vec3> one = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-    if (k.layout == BvhLayout::Bvh2) test::expect_exact_trace(one, rays, k.builder);  // every layout
+    if (k.layout == Accel::Bvh2) test::expect_exact_trace(one, rays, k.builder);  // every layout
   }
 }
 
@@ -275,9 +275,9 @@ TEST(HardCases, OffsetRaysLeaveTheirSurfaceAndHitACloseParallelOne) {
           vec3 dir = i % 2 ? n : glm::normalize(n + 0.7f * t);
           rays.push_back({glm::vec4(p, 0.0f), glm::vec4(dir, INFINITY)});
         }
-        EXPECT_EQ(count_misses(trace_scene(lower, {DEFAULT_BUILDER, DEFAULT_LAYOUT}, rays).hits), rays.size())
+        EXPECT_EQ(count_misses(trace_scene(lower, {DEFAULT_BUILDER, DEFAULT_ACCEL}, rays).hits), rays.size())
             << "offset rays re-hit their own plane";
-        std::vector<Hit> hits = trace_scene(both, {DEFAULT_BUILDER, DEFAULT_LAYOUT}, rays).hits;
+        std::vector<Hit> hits = trace_scene(both, {DEFAULT_BUILDER, DEFAULT_ACCEL}, rays).hits;
         for (size_t i = 0; i < hits.size(); ++i) {
           ASSERT_NE(hits[i].prim, gpu::HIT_NONE) << "ray " << i << " missed the plane " << gap << " above";
           ASSERT_GE(hits[i].prim, 2u) << "ray " << i << " hit its own plane";

@@ -69,8 +69,8 @@ TEST(IntersectTests, TheExactTestsLeakNowhereOnTheHardCases) {
   TracePass pass(test::context());
   for (const NumericsCase& c : numerics_cases()) {
     const std::vector<RefHit> ref = trace_reference_bvh(c.positions, c.rays);
-    for (test::BvhConfig config : {test::BvhConfig{BuilderKind::Lbvh30, BvhLayout::Bvh2},
-                                   test::BvhConfig{BuilderKind::Lbvh63, BvhLayout::Bvh8}}) {
+    for (test::BvhConfig config : {test::BvhConfig{BuilderKind::Lbvh30, Accel::Bvh2},
+                                   test::BvhConfig{BuilderKind::Lbvh63, Accel::Bvh8}}) {
       SCOPED_TRACE(c.name + " " + config.name());
       const BuiltBvh built = test::build_config(scene_of(c), config);
       const TraceResult t = pass.trace(built.gpu, c.rays, false);
@@ -89,7 +89,7 @@ TEST(IntersectTests, MollerLeaksThroughSharedEdgesWhereWatertightDoesNot) {
   const std::vector<NumericsCase> cases = numerics_cases();
   const NumericsCase& c = find_case(cases, "split-square");
   ASSERT_GT(std::count(c.must_hit.begin(), c.must_hit.end(), uint8_t(1)), 30000);
-  const BuiltBvh built = test::build_config(scene_of(c), {BuilderKind::Lbvh30, BvhLayout::Bvh2});
+  const BuiltBvh built = test::build_config(scene_of(c), {BuilderKind::Lbvh30, Accel::Bvh2});
   const TraceResult exact = TracePass(test::context()).trace(built.gpu, c.rays, false);
   const TraceResult moller =
       TracePass(test::context(), {TriangleTest::Moller, BoxTest::Robust}).trace(built.gpu, c.rays, false);
@@ -107,7 +107,7 @@ TEST(IntersectTests, MollerLeaksThroughSharedEdgesWhereWatertightDoesNot) {
 TEST(IntersectTests, TheFastBoxTestRunsWhenAskedFor) {
   const std::vector<NumericsCase> cases = numerics_cases();
   const NumericsCase& c = find_case(cases, "split-square");
-  const BuiltBvh built = test::build_config(scene_of(c), {BuilderKind::Lbvh30, BvhLayout::Bvh2});
+  const BuiltBvh built = test::build_config(scene_of(c), {BuilderKind::Lbvh30, Accel::Bvh2});
   const TraceResult robust = TracePass(test::context()).trace(built.gpu, c.rays, false);
   const TraceResult fast =
       TracePass(test::context(), {TriangleTest::Watertight, BoxTest::Fast}).trace(built.gpu, c.rays, false);

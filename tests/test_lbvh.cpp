@@ -301,11 +301,11 @@ TEST(LbvhBuilderReuse, BuildsAfterTheFirstCreateNoPipelines) {
   scene.positions = test::random_triangles(2000, 11);
   scene.material_ids.assign(2000, 0);
   BuiltBvh first = build_bvh(test::context(), scene, BuilderKind::Lbvh30);
-  encode_layout(test::context(), scene, first, BvhLayout::Bvh8);
+  encode_layout(test::context(), scene, first, Accel::Bvh8);
   const uint64_t before = ComputePipeline::created();
   for (int i = 0; i < 3; ++i) {
     BuiltBvh again = build_bvh(test::context(), scene, BuilderKind::Lbvh30);
-    encode_layout(test::context(), scene, again, BvhLayout::Bvh8);
+    encode_layout(test::context(), scene, again, Accel::Bvh8);
   }
   EXPECT_EQ(ComputePipeline::created(), before);
 }

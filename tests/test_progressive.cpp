@@ -10,6 +10,7 @@
 #include "check.hpp"
 #include "gpu/build_bvh.hpp"
 #include "gpu/render_pass.hpp"
+#include "render/gpu_shading.hpp"
 #include "interactive/frame_log.hpp"
 #include "interactive/view_script.hpp"
 #include "render/camera_setup.hpp"
@@ -27,8 +28,8 @@ struct Replay {
   std::vector<uint32_t> next_sample;
   uint64_t budget, rays_per_sample;
   size_t dispatches = 0;
-  void apply(const std::vector<gpu::RenderPush>& pushes) {
-    for (const gpu::RenderPush& p : pushes) {
+  void apply(const std::vector<gpu::RenderTile>& pushes) {
+    for (const gpu::RenderTile& p : pushes) {
       ++dispatches;
       ASSERT_GT(p.tile_pixels, 0u);
       ASSERT_GT(p.sample_count, 0u);
@@ -45,7 +46,7 @@ struct Replay {
 TEST(ProgressiveSchedule, TheWorkedExampleOfTheHeader) {
   ProgressiveSchedule s;
   s.reset(10, 4, 1, 1000);
-  std::vector<gpu::RenderPush> a = s.next(25);
+  std::vector<gpu::RenderTile> a = s.next(25);
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(a[0].tile_first, 0u);
   EXPECT_EQ(a[0].tile_pixels, 10u);
@@ -56,7 +57,7 @@ TEST(ProgressiveSchedule, TheWorkedExampleOfTheHeader) {
   EXPECT_EQ(a[1].sample_begin, 2u);
   EXPECT_EQ(a[1].sample_count, 1u);
   EXPECT_EQ(s.completed_spp(), 2u);
-  std::vector<gpu::RenderPush> b = s.next(25);
+  std::vector<gpu::RenderTile> b = s.next(25);
   ASSERT_EQ(b.size(), 2u);
   EXPECT_EQ(b[0].tile_first, 5u);
   EXPECT_EQ(b[0].tile_pixels, 5u);
@@ -125,9 +126,9 @@ TEST(ProgressiveSchedule, AccumulatesTheHeadlessRenderBitForBit) {
   ctx.submit_and_wait([&](VkCommandBuffer cmd) { pass.record_params(cmd, binding, params); });
   size_t frames = 0;
   while (!schedule.done()) {
-    std::vector<gpu::RenderPush> pushes = schedule.next(333 + 17 * frames++);
+    std::vector<gpu::RenderTile> pushes = schedule.next(333 + 17 * frames++);
     ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-      for (const gpu::RenderPush& p : pushes) pass.record(cmd, binding, p);
+      for (const gpu::RenderTile& p : pushes) pass.record(cmd, binding, p);
     });
   }
   EXPECT_GT(frames, 5u);

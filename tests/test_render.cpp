@@ -2,6 +2,7 @@
 // by pixel: supersampling, filters, textures, normals, shadows; exactness
 // of constant scenes; shadow acne; passes, tiles and determinism.
 #include <cmath>
+#include <cstring>
 #include <tuple>
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "check.hpp"
 #include "gpu/build_bvh.hpp"
 #include "gpu/render_pass.hpp"
+#include "render/gpu_shading.hpp"
 #include "render/camera_setup.hpp"
 #include "render/cpu_render.hpp"
 #include "scene/default_scene.hpp"
@@ -196,7 +198,7 @@ TEST(Render, ThousandSppInPassesIsBitIdentical) {
   RenderSettings s = small_settings(24, 16, 1024, gpu::SAMPLER_SOBOL, gpu::FILTER_TENT);
   GpuRender a = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 12);
   GpuRender b = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 12);
-  EXPECT_EQ(a.out.dispatches, 205u);  // 2048 samples per dispatch: 5 of each of the 384 pixels
+  EXPECT_EQ(a.out.dispatches, 103u);  // 4096 samples per call: 10 of each of the 384 pixels
   EXPECT_EQ(a.out.primary_rays(), uint64_t(24) * 16 * 1024);
   EXPECT_EQ(a.out.image.pixels, b.out.image.pixels);
   GpuRender c = render_gpu(scene, s, DEFAULT_BUILDER, 1u << 21);
@@ -208,8 +210,8 @@ TEST(Render, TilesGiveTheSameImageAsOneDispatch) {
   Scene scene = default_lit_box();
   RenderSettings s = small_settings(40, 30, 6, gpu::SAMPLER_STRATIFIED, gpu::FILTER_GAUSSIAN);
   s.aovs = true;
-  // 37 samples per dispatch: tiles of 37 pixels across row ends, the last one shorter.
-  GpuRender tiled = render_gpu(scene, s, DEFAULT_BUILDER, 74);
+  // 37 samples per call: tiles of 37 pixels across row ends, the last one shorter.
+  GpuRender tiled = render_gpu(scene, s, DEFAULT_BUILDER, 37);
   GpuRender whole = render_gpu(scene, s);
   EXPECT_EQ(whole.out.dispatches, 1u);
   EXPECT_EQ(tiled.out.dispatches, 33u * 6u);  // ceil(1200 / 37) tiles x 6 passes
@@ -232,11 +234,37 @@ TEST(Render, PathTilesGiveTheSameImageAsOneDispatch) {
   EXPECT_EQ(tiled.out.rays(), whole.out.rays());
 }
 
-// Every dispatch traces at most the budget's rays, its tile buffers hold at
-// most 2^20 pixels, and no invocation renders more than 64 samples, from a
-// 1x1 image at 2^20 spp to 16384^2 with 1024 AO rays per sample.
+// A tile larger than the paths in flight is rendered in waves
+// (RenderPass::record): the same image, AOVs and ray counts, bit for bit,
+// down to a capacity of 7 paths, where a pixel's 9 samples take two waves.
+TEST(Render, WavesGiveTheSameImageAsOneWave) {
+  Context& ctx = test::context();
+  Scene scene = load_default_scene();
+  RenderSettings s = small_settings(20, 15, 9, gpu::SAMPLER_SOBOL, gpu::FILTER_GAUSSIAN);
+  s.integrator = gpu::INTEGRATOR_PATH;
+  s.max_bounces = 4;
+  s.aovs = true;
+  BuiltBvh bvh = build_bvh(ctx, scene, DEFAULT_BUILDER);
+  GpuShading shading = upload_shading(ctx, scene, s);
+  const gpu::RenderParams params =
+      make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+  RenderPass one_wave(ctx), small(ctx, {}, 7);
+  const RenderOutput a = one_wave.render(bvh.gpu, shading, params);
+  const RenderOutput b = small.render(bvh.gpu, shading, params);
+  EXPECT_EQ(a.waves, 1u);
+  EXPECT_EQ(b.waves, 20u * 15u * 2u);
+  EXPECT_EQ(a.image.pixels, b.image.pixels);
+  EXPECT_EQ(a.rays(), b.rays());
+  EXPECT_EQ(a.nodes_visited(), b.nodes_visited());
+  ASSERT_EQ(a.aov.size(), b.aov.size());
+  for (size_t i = 0; i < a.aov.size(); ++i) ASSERT_EQ(std::memcmp(&a.aov[i], &b.aov[i], sizeof(gpu::AovPixel)), 0) << i;
+}
+
+// Every call renders at most the budget's camera samples (paths), its tile
+// holds at most 2^20 pixels and at most 64 samples of each, from a 1x1
+// image at 2^20 spp to 16384^2 with 1024 AO rays per sample.
 TEST(Render, PlanBoundsEveryDispatch) {
-  const uint64_t budget = uint64_t(1) << 21;
+  const uint64_t budget = gpu::WAVEFRONT_DEFAULT_PATHS;
   for (auto [w, h, spp, ao] : {std::tuple{16384u, 16384u, 4096u, 8u}, std::tuple{16384u, 16384u, 16u, 1024u},
                                std::tuple{1u, 1u, 1u << 20, 0u}, std::tuple{7u, 3u, 1000u, 3u}}) {
     RenderSettings s = small_settings(w, h, spp, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
@@ -244,7 +272,7 @@ TEST(Render, PlanBoundsEveryDispatch) {
     gpu::RenderParams p = make_render_params(Camera{}, s, Bounds{}, 1, LightingInfo{});
     RenderPlan plan = plan_render(p, budget);
     SCOPED_TRACE(testing::Message() << w << "x" << h << " spp " << spp << " ao " << ao);
-    EXPECT_LE(uint64_t(plan.tile_pixels) * plan.samples_per_pass * (2 + ao), budget);
+    EXPECT_LE(uint64_t(plan.tile_pixels) * plan.samples_per_pass, budget);
     EXPECT_GE(plan.tile_pixels, 1u);
     EXPECT_LE(plan.tile_pixels, MAX_TILE_PIXELS);
     EXPECT_LE(plan.samples_per_pass, MAX_SAMPLES_PER_PASS);
@@ -265,7 +293,7 @@ TEST(Render, SceneWithoutTexturesOrNormalsCompilesNeither) {
   EXPECT_FALSE(shading.has(gpu::RENDER_FEATURE_TEXTURES));
   EXPECT_EQ(shading.texcoords.size(), 16u);
   EXPECT_EQ(shading.texels.size(), 16u);
-  if (!test::shared_scenes_present()) return;
+  if (!test::shared_scenes_present()) GTEST_SKIP() << "the Duck's half needs ../shared/scenes, which is absent";
   GpuShading duck = upload_shading(ctx, load_gltf(test::shared_scenes_dir() + "/khronos-Duck/Duck.glb"));
   EXPECT_TRUE(duck.has(gpu::RENDER_FEATURE_NORMALS));
   EXPECT_TRUE(duck.has(gpu::RENDER_FEATURE_TEXTURES));

@@ -12,6 +12,7 @@
 #include "colour_scale.h"
 #include "gpu/build_bvh.hpp"
 #include "gpu/render_pass.hpp"
+#include "render/gpu_shading.hpp"
 #include "gpu/trace_pass.hpp"
 #include "render/camera_setup.hpp"
 #include "render/cpu_render.hpp"
@@ -54,7 +55,7 @@ struct DefaultSceneOnGpu {
   }
 };
 
-// The camera ray of sample 0 of `pixel`, as render_main.glsl makes it.
+// The camera ray of sample 0 of `pixel`, as wf_generate.comp makes it.
 Ray sample_ray(const gpu::RenderParams& p, glm::uvec2 pixel) {
   glm::vec2 offset = gpu::filter_offset(p.filter_kind, gpu::sample_point(p.sampler_kind, p.seed, pixel, 0, p.spp, 0));
   return camera_ray(p, glm::vec2(pixel) + 0.5f + offset);
@@ -66,7 +67,7 @@ struct RayTruth {
 };
 
 // Each ray traced alone by the trace pass, for its own counters.
-std::vector<RayTruth> trace_one_by_one(const GpuBvh& bvh, const std::vector<Ray>& rays) {
+std::vector<RayTruth> trace_one_by_one(const GpuAccel& bvh, const std::vector<Ray>& rays) {
   TracePass pass(test::context());
   std::vector<RayTruth> out;
   for (const Ray& r : rays) {

@@ -11,6 +11,7 @@
 
 #include "gpu/build_bvh.hpp"
 #include "gpu/render_pass.hpp"
+#include "render/gpu_shading.hpp"
 #include "render/camera_setup.hpp"
 #include "render_helpers.hpp"
 #include "scene/gltf_loader.hpp"

@@ -5,6 +5,7 @@
 
 #include "gpu/build_structure.hpp"
 #include "gpu/render_pass.hpp"
+#include "render/gpu_shading.hpp"
 #include "render/camera_setup.hpp"
 #include "render_helpers.hpp"
 #include "scene/default_scene.hpp"
@@ -15,10 +16,10 @@
 namespace vkrt {
 namespace {
 
-RenderOutput render_structure(const Scene& scene, const RenderSettings& s, StructureKind kind) {
+RenderOutput render_structure(const Scene& scene, const RenderSettings& s, Accel kind) {
   Context& ctx = test::context();
   const BuiltStructure built = build_structure(ctx, scene, kind, DEFAULT_BUILDER);
-  const GpuBvh& traced = built.bvh ? built.bvh->gpu : built.gpu;
+  const GpuAccel& traced = built.bvh ? built.bvh->gpu : built.gpu;
   GpuShading shading = upload_shading(ctx, scene, s);
   const gpu::RenderParams params =
       make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), traced.node_count, shading.lighting);
@@ -33,9 +34,9 @@ TEST(StructureRender, EveryStructureRendersTheBvhsImage) {
     SCOPED_TRACE(scene.source);
     RenderSettings s = test::small_settings(48, 36, 2, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
     s.aovs = true;
-    const RenderOutput bvh = render_structure(scene, s, StructureKind::Bvh);
-    for (StructureKind kind : test::cell_structures()) {
-      SCOPED_TRACE(structure_name(kind));
+    const RenderOutput bvh = render_structure(scene, s, Accel::Bvh2);
+    for (Accel kind : test::cell_structures()) {
+      SCOPED_TRACE(accel_name(kind));
       const RenderOutput other = render_structure(scene, s, kind);
       ASSERT_EQ(other.image.pixels.size(), bvh.image.pixels.size());
       size_t differ = 0;

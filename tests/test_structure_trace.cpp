@@ -29,10 +29,10 @@ std::vector<Ray> camera_and_random_rays(const std::vector<vec3>& p, uint32_t sid
   return rays;
 }
 
-class StructureTrace : public testing::TestWithParam<StructureKind> {};
+class StructureTrace : public testing::TestWithParam<Accel> {};
 
-std::string kind_test_name(const testing::TestParamInfo<StructureKind>& info) {
-  std::string n = structure_name(info.param);
+std::string kind_test_name(const testing::TestParamInfo<Accel>& info) {
+  std::string n = accel_name(info.param);
   for (char& c : n)
     if (c == '-') c = '_';
   return n;
@@ -209,7 +209,7 @@ TEST(StructureGridGpu, EqualsTheHostBuildCellForCell) {
       StructureOptions o;
       o.grid_lambda = lambda;
       o.grid_on_gpu = true;
-      const BuiltStructure built = build_structure(test::context(), scene, StructureKind::Grid, DEFAULT_BUILDER, o, true);
+      const BuiltStructure built = build_structure(test::context(), scene, Accel::Grid, DEFAULT_BUILDER, o, true);
       EXPECT_EQ(built.stats.built_on, "gpu");
       const Grid host = build_grid(scene.positions, lambda);
       const Grid& gpu = *built.grid;
@@ -233,15 +233,15 @@ INSTANTIATE_TEST_SUITE_P(Structures, StructureTrace, testing::ValuesIn(cell_stru
 // The shared scenes (up to 100k triangles; the brute force up to 20k), each structure.
 struct SceneCase {
   test::SharedScene scene;
-  StructureKind kind;
+  Accel kind;
 };
-void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.scene.name << "/" << structure_name(c.kind); }
+void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.scene.name << "/" << accel_name(c.kind); }
 
 std::vector<SceneCase> scene_cases() {
   std::vector<SceneCase> out;
   for (const test::SharedScene& s : test::shared_scenes_or_placeholder())
-    for (StructureKind k : cell_structures()) {
-      if (s.triangles > 100000 || (k == StructureKind::None && s.triangles > 20000)) continue;
+    for (Accel k : cell_structures()) {
+      if (s.triangles > 100000 || (k == Accel::None && s.triangles > 20000)) continue;
       out.push_back({s, k});
     }
   return out;
@@ -258,7 +258,7 @@ TEST_P(StructureSharedScene, AgreesWithReferencePerRay) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, StructureSharedScene, testing::ValuesIn(scene_cases()),
                          [](const testing::TestParamInfo<SceneCase>& info) {
-                           std::string k = structure_name(info.param.kind);
+                           std::string k = accel_name(info.param.kind);
                            for (char& ch : k)
                              if (ch == '-') ch = '_';
                            return info.param.scene.name + "_" + k;

@@ -49,8 +49,8 @@ TEST_P(TraceSharedScene, AgreesWithReferencePerRay) {
   rays.insert(rays.end(), random.begin(), random.end());
   test::expect_exact_trace(scene.positions, built.gpu, rays);
   // The wide layouts encoded from this BVH: valid, and the same per-ray agreement.
-  for (BvhLayout layout : {BvhLayout::Bvh4, BvhLayout::Bvh8}) {
-    SCOPED_TRACE(layout_name(layout));
+  for (Accel layout : {Accel::Bvh4, Accel::Bvh8}) {
+    SCOPED_TRACE(accel_name(layout));
     const WideBvh wide = wide_bvh_of(test::context(), scene, built, layout);
     const auto wide_problems = validate_wide_bvh(wide, scene.positions);
     ASSERT_TRUE(wide_problems.empty()) << wide_problems.front();
@@ -59,7 +59,7 @@ TEST_P(TraceSharedScene, AgreesWithReferencePerRay) {
       SCOPED_TRACE("GPU encoder");
       std::optional<WideEncodeResult> tried;
       try {
-        tried = WideEncodePass(test::context()).encode(built.gpu, layout_width(layout));
+        tried = WideEncodePass(test::context()).encode(built.gpu, bvh_width(layout));
       } catch (const Error& e) {
         // Collapsed leaves (hploc) may need the host encoder's grouping:
         // the GPU encoder refuses them, and encode_layout falls back.

@@ -255,7 +255,7 @@ TEST(WideBvh, GpuEncoderRefusesLeavesOfMoreThanEight) {
   big_leaves.max_leaf_size = 40;
   big_leaves.intersection_cost = 0.05f;
   const Bvh binary = build_cpu_bvh(make_build_input(p), CpuBuilder::SahSweep, big_leaves);
-  const GpuBvh uploaded = upload_bvh(test::context(), p, binary);
+  const GpuAccel uploaded = upload_bvh(test::context(), p, binary);
   WideEncodePass pass(test::context());
   try {
     pass.encode(uploaded, 8);
@@ -271,9 +271,9 @@ TEST(WideBvh, RenderIsTheBinaryLayoutsPixelForPixel) {
   const Scene scene = load_default_scene();
   RenderSettings s = test::small_settings(48, 36, 2, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
   s.aovs = true;
-  const test::GpuRender binary = test::render_gpu(scene, s, DEFAULT_BUILDER, uint64_t(1) << 21, BvhLayout::Bvh2);
-  for (BvhLayout layout : {BvhLayout::Bvh4, BvhLayout::Bvh8}) {
-    SCOPED_TRACE(layout_name(layout));
+  const test::GpuRender binary = test::render_gpu(scene, s, DEFAULT_BUILDER, uint64_t(1) << 21, Accel::Bvh2);
+  for (Accel layout : {Accel::Bvh4, Accel::Bvh8}) {
+    SCOPED_TRACE(accel_name(layout));
     const test::GpuRender wide = test::render_gpu(scene, s, DEFAULT_BUILDER, uint64_t(1) << 21, layout);
     ASSERT_EQ(wide.out.image.pixels.size(), binary.out.image.pixels.size());
     size_t differ = 0;

@@ -12,7 +12,7 @@ namespace vkrt::test {
 std::vector<BvhConfig> all_bvh_configs() {
   std::vector<BvhConfig> out;
   for (BuilderKind b : all_builders())
-    for (BvhLayout l : all_layouts()) out.push_back({b, l});
+    for (Accel l : bvh_layouts()) out.push_back({b, l});
   return out;
 }
 
@@ -22,7 +22,7 @@ BuiltBvh build_config(const Scene& scene, BvhConfig config) {
   return built;
 }
 
-HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuBvh& bvh,
+HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuAccel& bvh,
                                  std::span<const Ray> rays) {
   TracePass pass(context());
   TraceResult closest = pass.trace(bvh, rays, false);
@@ -64,7 +64,7 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const Gpu
   // zero false misses, false hits and wrong primitives (a lane may test a
   // leaf its own path would have culled, so a tie may go another way), and
   // any-hit rays occluded exactly where its closest-hit rays hit.
-  if (bvh.layout == BvhLayout::Bvh2) {
+  if (bvh.accel == Accel::Bvh2) {
     TraceResult packets = pass.trace(bvh, rays, false, TraceAccess::Bindings, TraceKernel::Packet);
     TraceResult packets_any = pass.trace(bvh, rays, true, TraceAccess::Bindings, TraceKernel::Packet);
     EXPECT_EQ(packets.stats.stack_overflows, 0u);
@@ -86,8 +86,8 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span
   scene.positions.assign(positions.begin(), positions.end());
   BuiltBvh built = build_bvh(context(), scene, builder);
   HitComparison binary = expect_exact_trace(positions, built.gpu, rays);
-  for (BvhLayout layout : {BvhLayout::Bvh4, BvhLayout::Bvh8}) {
-    SCOPED_TRACE(layout_name(layout));
+  for (Accel layout : {Accel::Bvh4, Accel::Bvh8}) {
+    SCOPED_TRACE(accel_name(layout));
     const WideBvh wide = wide_bvh_of(context(), scene, built, layout);
     const auto problems = validate_wide_bvh(wide, positions);
     EXPECT_TRUE(problems.empty()) << problems.front();

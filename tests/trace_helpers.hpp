@@ -16,8 +16,8 @@ namespace vkrt::test {
 // A builder and the layout its BVH is traced in.
 struct BvhConfig {
   BuilderKind builder;
-  BvhLayout layout;
-  std::string name() const { return builder_name(builder) + "/" + layout_name(layout); }
+  Accel layout;
+  std::string name() const { return builder_name(builder) + "/" + accel_name(layout); }
 };
 std::vector<BvhConfig> all_bvh_configs();  // every builder in every layout
 // build_bvh, then encode_layout.
@@ -29,7 +29,7 @@ BuiltBvh build_config(const Scene& scene, BvhConfig config);
 // the device has device addresses) the same hits through bindings and
 // through addresses, and (binary layout) the packet kernel exact against
 // the reference too.
-HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuBvh& bvh,
+HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuAccel& bvh,
                                  std::span<const Ray> rays);
 
 // Builds with `builder` and runs expect_exact_trace on its BVH in every

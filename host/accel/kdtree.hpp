@@ -15,7 +15,7 @@
 
 #include <glm/glm.hpp>
 
-#include "accel/structure.hpp"
+#include "accel/accel.hpp"
 #include "scene/scene.hpp"
 #include "structures.h"
 

@@ -16,7 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-double sah_cost(Context& context, const GpuBvh& bvh) { return compute_metrics(download_bvh(context, bvh)).sah_cost; }
+double sah_cost(Context& context, const GpuAccel& bvh) { return compute_metrics(download_bvh(context, bvh)).sah_cost; }
 
 // The builder's tree of one frame, refittable, and its SAH cost.
 struct FrameTree {

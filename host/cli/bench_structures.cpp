@@ -26,15 +26,15 @@ void set_stats(json& r, const StructureStats& s, uint32_t triangles) {
 
 }  // namespace
 
-json bench_structure(Context& context, StructureTracePass& tracer, const Scene& scene, StructureKind kind,
+json bench_structure(Context& context, TracePass& tracer, const Scene& scene, Accel kind,
                      const StructureOptions& options, const std::vector<RaySet>& sets, uint32_t reps,
                      TraceAccess access) {
-  json r = base_record(scene, structure_name(kind), "cpu", context);
-  r["structure"] = structure_name(kind);
+  json r = base_record(scene, accel_name(kind), "cpu", context);
+  r["structure"] = accel_name(kind);
   r["access"] = access_name(access);
   r["kernel"] = "ray";
-  if (kind == StructureKind::Grid) r["grid_lambda"] = options.grid_lambda;
-  if (kind == StructureKind::Octree) r["octree_leaf"] = options.leaf_size, r["octree_depth"] = options.octree_depth;
+  if (kind == Accel::Grid) r["grid_lambda"] = options.grid_lambda;
+  if (kind == Accel::Octree) r["octree_leaf"] = options.leaf_size, r["octree_depth"] = options.octree_depth;
   try {
     std::vector<double> ms;
     std::optional<BuiltStructure> built;
@@ -49,16 +49,16 @@ json bench_structure(Context& context, StructureTracePass& tracer, const Scene& 
     for (const RaySet& set : sets) {
       // The brute force: a prefix of the set where the whole would take too long.
       size_t count = set.rays->size();
-      if (kind == StructureKind::None && scene.triangle_count() > 0)
+      if (kind == Accel::None && scene.triangle_count() > 0)
         count = std::min(count, std::max<size_t>(256, size_t(BRUTE_FORCE_TEST_LIMIT / scene.triangle_count())));
       const std::vector<Ray> rays(set.rays->begin(), set.rays->begin() + count);
       const std::vector<RefHit> ref(set.ref->begin(), set.ref->begin() + count);
       const RaySet part{set.name, &rays, &ref, set.any_hit};
       std::vector<double> trace_ms;
       TraceResult t;
-      tracer.trace(*built, rays, set.any_hit, access);  // warm-up: the pipeline
+      tracer.trace(built->device(), rays, set.any_hit, access);  // warm-up: the pipeline
       for (uint32_t rep = 0; rep < reps; ++rep) {
-        t = tracer.trace(*built, rays, set.any_hit, access);
+        t = tracer.trace(built->device(), rays, set.any_hit, access);
         trace_ms.push_back(t.gpu_ms);
       }
       if (t.stats.stack_overflows)

@@ -1,5 +1,5 @@
 // `vkrt bench --structures`: the acceleration structures other than the
-// BVH (accel/structure.hpp) on the same rays as the BVH builders: build
+// BVH (accel/accel.hpp) on the same rays as the BVH builders: build
 // time (where it runs), memory, references per triangle, Mrays/s of each
 // ray set, cells or nodes and triangles visited per ray, and agreement
 // with the double-precision reference ray by ray (docs/structures.md).
@@ -9,7 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/bench_records.hpp"
-#include "gpu/structure_pass.hpp"
+#include "gpu/build_structure.hpp"
+#include "gpu/trace_pass.hpp"
 
 namespace vkrt::cli {
 
@@ -21,7 +22,7 @@ inline constexpr double BRUTE_FORCE_TEST_LIMIT = 2e8;
 // One record: `reps` timed builds after a warm-up, then each set traced
 // `reps` times. A structure whose build or trace fails (a device limit) is
 // recorded with the reason in `skipped` or `trace_skipped`.
-nlohmann::json bench_structure(Context& context, StructureTracePass& tracer, const Scene& scene, StructureKind kind,
+nlohmann::json bench_structure(Context& context, TracePass& tracer, const Scene& scene, Accel kind,
                                const StructureOptions& options, const std::vector<RaySet>& sets, uint32_t reps,
                                TraceAccess access);
 

@@ -28,6 +28,7 @@
 #include "io/output_path.hpp"
 #include "gpu/trace_pass.hpp"
 #include "gpu/render_pass.hpp"
+#include "render/gpu_shading.hpp"
 #include "gpu/wide_encode_pass.hpp"
 #include "render/camera_setup.hpp"
 #include "render/render_settings.hpp"
@@ -42,12 +43,12 @@ using nlohmann::json;
 constexpr const char* BENCH_RAY_SETS = "primary,closeup,shadow,diffuse,ao,random";
 
 struct Options {
-  std::vector<StructureKind> structures;  // bvh: the builders of --builders
+  std::vector<Accel> structures;  // Bvh2: the BVH rows (the builders of --builders in the --layouts)
   StructureOptions structure_options;
   std::vector<BuilderKind> builders;
   bool embree = true, driver = true;
   std::vector<std::string> ray_sets;
-  std::vector<BvhLayout> layouts;
+  std::vector<Accel> layouts;
   std::vector<std::string> accesses;  // parsed with the context (parse_access)
   std::vector<TraceKernel> kernels;
   bool render_frame = true;
@@ -56,7 +57,13 @@ struct Options {
 
 Options parse_options(const Args& args) {
   Options o;
-  o.structures = parse_structure_list(args.value_or("--structures", "bvh"));
+  for (const std::string& name : split_list(args.value_or("--structures", "bvh"))) {
+    const Accel a = name == "bvh" ? Accel::Bvh2 : parse_accel(name);
+    if (name != "bvh" && is_bvh(a))
+      throw Error("--structures: bvh stands for the BVH in every layout of --layouts, not '" + name + "'");
+    o.structures.push_back(a);
+  }
+  if (o.structures.empty()) throw Error("--structures needs at least one of " + all_structure_names(", "));
   o.structure_options = structure_options(args);
   std::string builders;
   o.embree = o.driver = false;
@@ -72,8 +79,8 @@ Options parse_options(const Args& args) {
       throw Error("--rays: unknown ray set '" + name + "' (known: " + BENCH_RAY_SETS + ")");
     o.ray_sets.push_back(name);
   }
-  for (const std::string& name : split_list(args.value_or("--layouts", all_layout_names())))
-    o.layouts.push_back(parse_layout(name));
+  for (const std::string& name : split_list(args.value_or("--layouts", bvh_layout_names())))
+    o.layouts.push_back(parse_bvh_layout(name));
   if (o.layouts.empty()) throw Error("--layouts needs at least one layout");
   o.accesses = split_list(args.value_or("--access", "auto"));
   if (o.accesses.empty()) throw Error("--access needs at least one of auto, bindings, addresses");
@@ -143,7 +150,7 @@ void add_cpu_build_only(json& r, const Scene& scene, BuilderKind kind, uint32_t 
 // --- vkrt builders: build timing, then the traversal kernel of each layout --
 // `reps` traces of each set (the build's warm-up compiled what they need):
 // the median and the spread; the hits of the last (all are the same).
-void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuBvh& bvh, TraceAccess access,
+void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuAccel& bvh, TraceAccess access,
                 TraceKernel kernel, const std::vector<RaySet>& sets, uint32_t reps,
                 const std::vector<std::vector<Hit>>& second) {
   for (size_t k = 0; k < sets.size(); ++k) {
@@ -171,7 +178,7 @@ struct RenderFrame {
   const Scene& scene;
 };
 
-void add_render_frame(json& r, RenderFrame& frame, const GpuBvh& bvh) {
+void add_render_frame(json& r, RenderFrame& frame, const GpuAccel& bvh) {
   const gpu::RenderParams params =
       make_render_params(scene_camera(frame.scene, frame.settings.width, frame.settings.height), frame.settings,
                          frame.scene.bounds(), bvh.node_count, frame.shading.lighting);
@@ -189,7 +196,7 @@ void add_render_frame(json& r, RenderFrame& frame, const GpuBvh& bvh) {
 // the wall time to encode it from the binary BVH.
 std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodePass& wide_pass,
                                 std::optional<RenderFrame>& frame, const Scene& scene, BuilderKind kind,
-                                const std::vector<BvhLayout>& layouts, const std::vector<TraceAccess>& accesses,
+                                const std::vector<Accel>& layouts, const std::vector<TraceAccess>& accesses,
                                 const std::vector<TraceKernel>& kernels,
                                 const std::vector<RaySet>& sets, uint32_t reps, double sweep_cost,
                                 const std::vector<std::vector<Hit>>& second) {
@@ -197,7 +204,7 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
   json r = base_record(scene, builder_name(kind), is_gpu_builder(kind) ? "gpu" : "cpu", context);
   r["structure"] = "bvh";
   r["built_on"] = is_gpu_builder(kind) ? "gpu" : "cpu";
-  r["layout"] = layout_name(BvhLayout::Bvh2);
+  r["layout"] = accel_name(Accel::Bvh2);
   try {
     BuildMeasurement m = measure_build(context, scene, kind, reps, true);
     const bool gpu = is_gpu_builder(kind);
@@ -211,18 +218,18 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
     r["refs"] = scene.triangle_count();
     r["refs_per_triangle"] = scene.triangle_count() ? 1.0 : 0.0;
     r["bytes_per_triangle"] = scene.triangle_count() ? double(m.metrics.bytes) / scene.triangle_count() : 0.0;
-    for (BvhLayout layout : layouts) {
+    for (Accel layout : layouts) {
       json lr = r;
-      lr["layout"] = layout_name(layout);
-      std::optional<GpuBvh> wide_gpu;
+      lr["layout"] = accel_name(layout);
+      std::optional<GpuAccel> wide_gpu;
       try {
-        if (layout != BvhLayout::Bvh2 && !m.last->host) {
+        if (layout != Accel::Bvh2 && !m.last->host) {
           // A GPU builder's BVH: the GPU encoder, timed after a warm-up (its
           // pipeline is made on first use).
           std::optional<WideEncodeResult> encoded;
           try {
-            wide_pass.encode(m.last->gpu, layout_width(layout));
-            encoded = wide_pass.encode(m.last->gpu, layout_width(layout));
+            wide_pass.encode(m.last->gpu, bvh_width(layout));
+            encoded = wide_pass.encode(m.last->gpu, bvh_width(layout));
           } catch (const DeviceFault&) {  // the device, not this step: the command ends (exit 4 or 6)
             throw;
           } catch (const Error& e) {
@@ -238,7 +245,7 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
             wide_gpu = std::move(encoded->gpu);
           }
         }
-        if (layout != BvhLayout::Bvh2 && !wide_gpu) {
+        if (layout != Accel::Bvh2 && !wide_gpu) {
           Stopwatch watch;
           const WideBvh wide = wide_bvh_of(context, scene, *m.last, layout);
           lr["encoder"] = "host";
@@ -257,12 +264,12 @@ std::vector<json> bench_builder(Context& context, TracePass& tracer, WideEncodeP
       }
       for (TraceAccess access : accesses)
         for (TraceKernel kernel : kernels) {
-          if (kernel == TraceKernel::Packet && layout != BvhLayout::Bvh2) continue;  // binary layout only
+          if (kernel == TraceKernel::Packet && layout != Accel::Bvh2) continue;  // binary layout only
           json ar = lr;
           ar["access"] = access_name(access);
           ar["kernel"] = kernel_name(kernel);
           try {
-            const GpuBvh& traced = wide_gpu ? *wide_gpu : m.last->gpu;
+            const GpuAccel& traced = wide_gpu ? *wide_gpu : m.last->gpu;
             trace_sets(ar, tracer, scene, traced, access, kernel, sets, reps, second);
             // The render pass reads as `auto` would: its frame goes with that record.
             if (frame && kernel == TraceKernel::PerRay && access == default_access(context))
@@ -297,8 +304,8 @@ Command bench_command() {
           "Per SCENE: build times, BVH quality, trace speed and agreement with the double-precision reference,\n"
           "for vkrt's builders, Embree and the driver's acceleration structures (docs/benchmarks.md).",
           std::vector<Option>{
-              {"--structures", "LIST", "comma-separated acceleration structures: " + spaced_list(all_structure_names()) +
-               " (bvh: the builders of --builders with the references; the others: a record each on the same rays, "
+              {"--structures", "LIST", std::string("comma-separated acceleration structures: bvh, none, grid, octree, ") +
+               "kdtree, kdtree-ropes (bvh: the builders of --builders with the references; the others: a record each on the same rays, "
                "docs/structures.md; none traces a prefix of each ray set beyond " +
                std::to_string(uint64_t(BRUTE_FORCE_TEST_LIMIT / 1e8)) + "e8 ray-triangle tests)", "bvh"},
               {"--builders", "LIST", "comma-separated: the builders " + spaced_list(all_builder_names()) +
@@ -307,7 +314,7 @@ Command bench_command() {
               {"--rays", "LIST", "ray sets: primary (frontal camera), closeup (its centre: most rays hit), shadow, "
                "diffuse, ao (bounded any-hit), random (docs/benchmarks.md)", BENCH_RAY_SETS},
               {"--layouts", "LIST", "node layouts each vkrt builder's BVH is traced in: " +
-               spaced_list(all_layout_names()) + " (a record per layout)", all_layout_names()},
+               spaced_list(bvh_layout_names()) + " (a record per layout)", bvh_layout_names()},
               {"--access", "LIST", "how the trace kernel reads nodes and triangles: auto, bindings, addresses "
                "(a record per entry; auto = addresses where the device has them)", "auto"},
               {"--no-render-frame", "", "leave out the frame of vkrt render (1 spp at --size, direct lighting) "
@@ -369,7 +376,6 @@ int run_bench(int argc, char** argv) {
   copts.ray_query = o.driver;
   Context context(copts);
   TracePass tracer(context, tests);
-  StructureTracePass structure_tracer(context);
   WideEncodePass wide_pass(context);
   RenderPass render_pass(context, tests);
   std::vector<TraceAccess> accesses;
@@ -412,7 +418,7 @@ int run_bench(int argc, char** argv) {
       frame.emplace(RenderFrame{render_pass, *shading, s, scene});
     }
     const std::vector<RaySet> sets = ray_sets(rays, o);
-    const bool with_bvh = std::find(o.structures.begin(), o.structures.end(), StructureKind::Bvh) != o.structures.end();
+    const bool with_bvh = std::find(o.structures.begin(), o.structures.end(), Accel::Bvh2) != o.structures.end();
     const std::vector<std::vector<Hit>> second =
         with_bvh && o.embree ? second_reference(scene, sets) : decltype(second){};
     const double sweep_cost =
@@ -423,12 +429,12 @@ int run_bench(int argc, char** argv) {
                 rays.shadow.size(), rays.diffuse.size(), rays.ao.size(), rays.random.size(), o.width, o.height,
                 watch.ms());
     print_record_header();
-    for (StructureKind structure : o.structures) {
-      if (structure != StructureKind::Bvh) {
-        say("%s: %u timed builds after a warm-up, then %zu ray sets", structure_name(structure).c_str(), o.reps,
+    for (Accel structure : o.structures) {
+      if (!is_bvh(structure)) {
+        say("%s: %u timed builds after a warm-up, then %zu ray sets", accel_name(structure).c_str(), o.reps,
             sets.size());
-        records.push_back(bench_structure(context, structure_tracer, scene, structure, o.structure_options, sets,
-                                          o.reps, accesses.front()));
+        records.push_back(bench_structure(context, tracer, scene, structure, o.structure_options, sets, o.reps,
+                                          accesses.front()));
         print_record(records.back());
         continue;
       }

@@ -17,6 +17,7 @@
 #include "gpu/device_budget.hpp"
 #include "gpu/build_structure.hpp"
 #include "gpu/render_pass.hpp"
+#include "render/gpu_shading.hpp"
 #include "io/output_path.hpp"
 #include "render/aov_images.hpp"
 #include "render/camera_setup.hpp"
@@ -50,9 +51,10 @@ Command render_command() {
               {"--width", "W", "image width, pixels, 1 to 16384", std::to_string(d.width)},
               {"--height", "H", "image height, pixels, 1 to 16384", std::to_string(d.height)},
               {"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()), builder_name(DEFAULT_BUILDER)},
-              {"--layout", "L", "node layout: " + spaced_list(all_layout_names()) +
+              {"--profile", "", "time every stage of the renderer and print each one's share of the GPU time", ""},
+              {"--layout", "L", "node layout: " + spaced_list(bvh_layout_names()) +
                " (binary, or 4-/8-wide with quantised boxes; the same image; --structure bvh only)",
-               layout_name(DEFAULT_LAYOUT)},
+               accel_name(DEFAULT_ACCEL)},
               {"--aov", "LIST", "also write these float images (comma-separated): depth, normal, primid, heat, albedo; each "
                "beside FILE as STEM.NAME.exr (.pfm for a .pfm FILE), and as layers of FILE when it is .exr", "none"},
               {"--tonemap", "CURVE", "PNG tone curve: clamp, reinhard", "clamp"},
@@ -93,163 +95,228 @@ nlohmann::json camera_json(const CameraChoice& c) {
 
 }  // namespace
 
+namespace {
+
+// What run_render reads from its options, checked before any work.
+struct RenderJob {
+  std::string scene_path, output;
+  RenderSettings settings;
+  std::vector<Aov> aovs;
+  ToneMap tone;
+  uint32_t frames = 1;
+  bool png = false;
+  BuilderKind builder = DEFAULT_BUILDER;
+  Accel accel = DEFAULT_ACCEL;
+  IntersectTests tests;
+  StructureOptions structure_options;
+  bool profile = false;
+};
+
+RenderJob parse_job(const Args& args) {
+  RenderJob j;
+  if (args.positional().size() > 1) throw Error("render takes at most one scene");
+  j.scene_path = args.positional().empty() ? "" : args.positional()[0];
+  j.output = args.value_or("-o", DEFAULT_OUTPUT);
+  j.settings = parse_settings(args);
+  j.aovs = parse_aovs(args.value_or("--aov", ""));
+  j.settings.aovs = !j.aovs.empty();
+  j.tone = {parse_tone_curve(args.value_or("--tonemap", "clamp")), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
+  j.frames = args.uint_or("--turntable", 1, 1, 100000);
+  check_image_path(j.output);
+  // A PNG is the display pass's 8-bit output, as the viewer shows it.
+  j.png = is_png_path(j.output);
+  if (j.png && j.settings.view_mode != gpu::VIEW_SHADED)
+    throw Error("--view " + view_mode_name(j.settings.view_mode) + " is for vkrt view and float outputs (.exr, .pfm)");
+  j.builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
+  j.tests = intersect_tests(args);
+  j.accel = accel_of(args);
+  j.structure_options = structure_options(args);
+  j.profile = args.flag("--profile");
+  if (!is_bvh(j.accel) && (args.value("--tri-test") || args.value("--box-test")))
+    throw Error("--tri-test and --box-test apply to --structure bvh only (the other structures trace with the exact tests)");
+  check_camera_options(args);
+  // Every output file is checked (its folder made) before any work.
+  for (uint32_t f = 0; f < j.frames; f += std::max(1u, j.frames - 1)) {  // the first and the last frame's names
+    prepare_output_file(frame_path(j.output, f, j.frames));
+    for (Aov aov : j.aovs) prepare_output_file(aov_output_path(frame_path(j.output, f, j.frames), aov));
+  }
+  if (auto json_path = args.value("--json")) prepare_output_file(*json_path);
+  return j;
+}
+
+// Builds the job's structure (any kind, one path) and says what it built.
+BuiltStructure build_logged(Context& context, const Scene& scene, const RenderJob& j) {
+  BuiltStructure built = build_structure(context, scene, j.accel, j.builder, j.structure_options);
+  if (built.bvh) {
+    const BuiltBvh& b = *built.bvh;
+    say("built %s BVH on %s: %u nodes in %.1f ms", builder_name(j.builder).c_str(), context.info().name.c_str(),
+        b.gpu.node_count, b.host_ms);
+    if (j.accel != Accel::Bvh2)
+      say("encoded it as %s on the %s: %u nodes, %.1f MiB, in %.1f ms", accel_name(j.accel).c_str(),
+          b.encoder == "gpu" ? "device" : "host", b.gpu.node_count, double(layout_bytes(b.gpu)) / (1 << 20), b.encode_ms);
+  } else {
+    say("built the %s on the %s: %llu cells or nodes, %.2f references per triangle, %.1f MiB, in %.1f ms",
+        accel_name(j.accel).c_str(), built.stats.built_on == "gpu" ? "device" : "host",
+        (unsigned long long)built.stats.nodes, built.stats.refs_per_triangle(scene.triangle_count()),
+        double(built.stats.bytes) / (1 << 20), built.stats.build_ms);
+  }
+  return built;
+}
+
+// The shares of the stages' GPU time (--profile), largest first.
+std::string stage_shares(const RenderOutput& out) {
+  double total = 0;
+  for (const auto& [name, ms] : out.stage_ms) total += ms;
+  std::vector<std::pair<double, std::string>> order;
+  for (const auto& [name, ms] : out.stage_ms) order.push_back({ms, name});
+  std::sort(order.rbegin(), order.rend());
+  std::string text;
+  char part[96];
+  for (const auto& [ms, name] : order) {
+    std::snprintf(part, sizeof part, "%s%s %.1f%% (%.1f ms)", text.empty() ? "" : ", ", name.c_str(),
+                  total > 0 ? 100.0 * ms / total : 0.0, ms);
+    text += part;
+  }
+  return text;
+}
+
+nlohmann::json frame_record(const RenderJob& j, const Scene& scene, const Context& context, const std::string& path,
+                            const CameraChoice& camera, const RenderOutput& out, double render_ms, double build_ms,
+                            double compile_ms) {
+  const RenderSettings& settings = j.settings;
+  // Mrays/s: rays traced (as the shader counts them) per second of GPU
+  // time, or of wall time without timestamps; the progress line's figure.
+  const double rays = double(out.rays());
+  nlohmann::json r = {{"scene", scene.source},
+                      {"output", path},
+                      {"device", context.info().name},
+                      {"triangles", scene.triangle_count()},
+                      {"builder", builder_name(j.builder)},
+                      {"structure", is_bvh(j.accel) ? "bvh" : accel_name(j.accel)},
+                      {"layout", is_bvh(j.accel) ? accel_name(j.accel) : "-"},
+                      {"tri_test", triangle_test_name(j.tests.triangle)},
+                      {"box_test", box_test_name(j.tests.box)},
+                      {"width", settings.width},
+                      {"height", settings.height},
+                      {"spp", settings.spp},
+                      {"samples_done", out.samples_done},
+                      {"spp_min", out.spp_min},
+                      {"spp_max", out.spp_max},
+                      {"interrupted", out.interrupted},
+                      {"sampler", sampler_name(settings.sampler)},
+                      {"filter", filter_name(settings.filter)},
+                      {"seed", settings.seed},
+                      {"ao", settings.ao_samples},
+                      {"shadows", settings.shadows},
+                      {"camera", camera_json(camera)},
+                      {"render_ms", render_ms},
+                      {"gpu_ms", out.gpu_ms},
+                      {"compile_ms", compile_ms},
+                      {"dispatches", out.dispatches},
+                      {"waves", out.waves},
+                      {"primary_rays", out.primary_rays()},
+                      {"shadow_rays", out.shadow_rays()},
+                      {"ao_rays", out.ao_rays()},
+                      {"bounce_rays", out.bounce_rays()},
+                      {"integrator", integrator_name(settings.integrator)},
+                      {"mrays", out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : rays / (render_ms * 1e3)},
+                      {"nodes_per_ray", rays > 0 ? double(out.nodes_visited()) / rays : 0.0},
+                      {"tris_per_ray", rays > 0 ? double(out.tris_tested()) / rays : 0.0},
+                      {"build_ms", build_ms}};
+  if (!out.stage_ms.empty()) r["stage_ms"] = out.stage_ms;
+  return r;
+}
+
+void write_outputs(const RenderJob& j, const std::string& path, const RenderOutput& out) {
+  if (j.png) write_png_rgba8(path, out.image.width, out.image.height, out.display);
+  else if (!j.aovs.empty() && is_exr_path(path)) write_layered_exr(path, out, j.aovs);
+  else write_image(path, out.image);
+  for (Aov aov : j.aovs) {
+    std::string aov_path = aov_output_path(path, aov);
+    write_aov_image(aov_path, aov_image(out, aov));
+    say("wrote %s", aov_path.c_str());
+  }
+}
+
+void print_summary(const RenderJob& j, const std::string& path, const RenderOutput& out, const nlohmann::json& r,
+                   double total_ms) {
+  const RenderSettings& settings = j.settings;
+  const std::string spp_text = !out.interrupted ? std::to_string(settings.spp) + " spp"
+                               : (out.spp_min == out.spp_max ? std::to_string(out.spp_min)
+                                                             : std::to_string(out.spp_min) + "-" +
+                                                                   std::to_string(out.spp_max)) +
+                                     " of " + std::to_string(settings.spp) + " spp (interrupted)";
+  std::printf("%s: %ux%u, %s (%s, %s filter), %.0f ms render (%.1f ms GPU, %llu waves), "
+              "%.2f Mrays/s (%.2f M primary, %.2f M bounce, %.2f M shadow, %.2f M AO rays), %.1f nodes and %.1f "
+              "triangles per ray, total %.1f ms\n",
+              path.c_str(), settings.width, settings.height, spp_text.c_str(), sampler_name(settings.sampler).c_str(),
+              filter_name(settings.filter).c_str(), r["render_ms"].get<double>(), out.gpu_ms,
+              (unsigned long long)out.waves, r["mrays"].get<double>(), out.primary_rays() / 1e6,
+              out.bounce_rays() / 1e6, out.shadow_rays() / 1e6, out.ao_rays() / 1e6, r["nodes_per_ray"].get<double>(),
+              r["tris_per_ray"].get<double>(), total_ms);
+}
+
+}  // namespace
+
 int run_render(int argc, char** argv) {
   Args args(argc, argv, 2, render_command());
   if (args.help()) return print_help(render_command());
   InterruptGuard interrupt;  // SIGINT/SIGTERM: the image so far is written, exit 128 + signal
   apply_quiet(args);
-  if (args.positional().size() > 1) throw Error("render takes at most one scene");
-  std::string scene_path = args.positional().empty() ? "" : args.positional()[0];
-  std::string output = args.value_or("-o", DEFAULT_OUTPUT);
-  RenderSettings settings = parse_settings(args);
-  std::vector<Aov> aovs = parse_aovs(args.value_or("--aov", ""));
-  settings.aovs = !aovs.empty();
-  ToneMap tone{parse_tone_curve(args.value_or("--tonemap", "clamp")), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
-  const uint32_t frames = args.uint_or("--turntable", 1, 1, 100000);
-  check_image_path(output);
-  // A PNG is the display pass's 8-bit output, as the viewer shows it.
-  const bool png = is_png_path(output);
-  if (png && settings.view_mode != gpu::VIEW_SHADED)
-    throw Error("--view " + view_mode_name(settings.view_mode) + " is for vkrt view and float outputs (.exr, .pfm)");
-  BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
-  const BvhLayout layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
-  const IntersectTests tests = intersect_tests(args);
-  const StructureKind structure = structure_of(args);
-  const StructureOptions structure_opts = structure_options(args);
-  if (structure != StructureKind::Bvh && args.value("--layout")) throw Error("--layout applies to --structure bvh only");
-  if (structure != StructureKind::Bvh && (args.value("--tri-test") || args.value("--box-test")))
-    throw Error("--tri-test and --box-test apply to --structure bvh only (the other structures trace with the exact tests)");
-  check_camera_options(args);
-  // Every output file is checked (its folder made) before any work.
-  for (uint32_t f = 0; f < frames; f += std::max(1u, frames - 1)) {  // the first and the last frame's names
-    prepare_output_file(frame_path(output, f, frames));
-    for (Aov aov : aovs) prepare_output_file(aov_output_path(frame_path(output, f, frames), aov));
-  }
-  if (auto json_path = args.value("--json")) prepare_output_file(*json_path);
+  const RenderJob job = parse_job(args);
+  const RenderSettings& settings = job.settings;
 
   Stopwatch total;
-  Scene scene = load_scene_logged(scene_path, args);
+  Scene scene = load_scene_logged(job.scene_path, args);
   const CameraChoice start = choose_camera(args, scene, settings.width, settings.height);
   Context context(context_options(args));
   check_render_fits(context, scene.source, settings.width, settings.height, settings.aovs, scene);  // before GPU work
-  std::optional<BuiltBvh> bvh;
-  std::optional<BuiltStructure> other;
-  double build_ms = 0;
-  if (structure == StructureKind::Bvh) {
-    bvh.emplace(build_bvh(context, scene, builder));
-    say("built %s BVH on %s: %u nodes in %.1f ms", builder_name(builder).c_str(), context.info().name.c_str(),
-        bvh->gpu.node_count, bvh->host_ms);
-    if (layout != BvhLayout::Bvh2) {
-      encode_layout(context, scene, *bvh, layout);
-      say("encoded it as %s on the %s: %u nodes, %.1f MiB, in %.1f ms", layout_name(layout).c_str(),
-          bvh->encoder == "gpu" ? "device" : "host", bvh->gpu.node_count, double(layout_bytes(bvh->gpu)) / (1 << 20),
-          bvh->encode_ms);
-    }
-    build_ms = bvh->host_ms;
-  } else {
-    other.emplace(build_structure(context, scene, structure, builder, structure_opts));
-    say("built the %s on the %s: %llu cells or nodes, %.2f references per triangle, %.1f MiB, in %.1f ms",
-        structure_name(structure).c_str(), other->stats.built_on == "gpu" ? "device" : "host",
-        (unsigned long long)other->stats.nodes,
-        other->stats.refs_per_triangle(scene.triangle_count()), double(other->stats.bytes) / (1 << 20),
-        other->stats.build_ms);
-    build_ms = other->stats.build_ms;
-  }
-  const GpuBvh& traced = bvh ? bvh->gpu : other->gpu;
+  const BuiltStructure built = build_logged(context, scene, job);
+  const GpuAccel& traced = built.device();
   GpuShading shading = upload_shading(context, scene, settings);
   say("%s", shading.lighting.summary.c_str());
-  if (!tests.exact())
+  if (!job.tests.exact())
     say("traversal tests: %s triangles, %s boxes (not the exact ones: rays may leak)",
-        triangle_test_name(tests.triangle).c_str(), box_test_name(tests.box).c_str());
-  RenderPass pass(context, tests);
-  gpu::DisplayPush display = tone_map_push(tone);
+        triangle_test_name(job.tests.triangle).c_str(), box_test_name(job.tests.box).c_str());
+  RenderPass pass(context, job.tests, settings.paths_in_flight);
+  pass.set_stage_timing(job.profile);
+  gpu::DisplayPush display = tone_map_push(job.tone);
   nlohmann::json records = nlohmann::json::array();
-  for (uint32_t frame = 0; frame < frames; ++frame) {
-    const std::string path = frame_path(output, frame, frames);
-    const CameraChoice camera = turntable_frame(start, frame, frames);
+  for (uint32_t frame = 0; frame < job.frames; ++frame) {
+    const std::string path = frame_path(job.output, frame, job.frames);
+    const CameraChoice camera = turntable_frame(start, frame, job.frames);
     say("camera (%s): %s", camera.source.c_str(), describe_camera(camera).c_str());
-    if (frames > 1) say("frame %u of %u: %s", frame + 1, frames, path.c_str());
+    if (job.frames > 1) say("frame %u of %u: %s", frame + 1, job.frames, path.c_str());
     gpu::RenderParams params =
         make_render_params(camera.camera, settings, scene.bounds(), traced.node_count, shading.lighting);
+    // The kernels first, compiled in parallel, their time apart from the render's.
+    Stopwatch compile_time;
+    pass.prepare(traced, shading, params, [&](const std::string& label, double ms) {
+      say("kernel %s ready in %.1f s", label.c_str(), ms / 1e3);
+    });
+    const double compile_ms = compile_time.ms();
     ProgressBar bar(settings.spp, !quiet());
     Stopwatch render_time;
-    RenderOutput out = pass.render(traced, shading, params, settings.dispatch_ray_budget,
-                                   [&](const RenderProgress& p) { bar.update(p); }, png ? &display : nullptr,
+    RenderOutput out = pass.render(traced, shading, params, settings.paths_in_flight,
+                                   [&](const RenderProgress& p) { bar.update(p); }, job.png ? &display : nullptr,
                                    &interrupt.flag());
     bar.finish();
     if (out.interrupted)
-      std::printf("%s: interrupted by %s after %llu dispatches: the image holds %u to %u of %u samples per pixel\n",
-                  path.c_str(), interrupt.signal_name(), (unsigned long long)out.dispatches, out.spp_min, out.spp_max,
+      std::printf("%s: interrupted by %s after %llu waves: the image holds %u to %u of %u samples per pixel\n",
+                  path.c_str(), interrupt.signal_name(), (unsigned long long)out.waves, out.spp_min, out.spp_max,
                   settings.spp);
-    double render_ms = render_time.ms();
+    const double render_ms = render_time.ms();
     if (out.stats.stack_overflows)
       throw Error(std::to_string(out.stats.stack_overflows) + " rays overflowed the traversal stack");
-
-    if (png) write_png_rgba8(path, out.image.width, out.image.height, out.display);
-    else if (!aovs.empty() && is_exr_path(path)) write_layered_exr(path, out, aovs);
-    else write_image(path, out.image);
-    for (Aov aov : aovs) {
-      std::string aov_path = aov_output_path(path, aov);
-      write_aov_image(aov_path, aov_image(out, aov));
-      say("wrote %s", aov_path.c_str());
-    }
-    // Mrays/s: rays traced (as the shader counts them) per second of GPU
-    // time, or of wall time without timestamps; the progress line's figure.
-    double rays = double(out.rays());
-    double mrays = out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : rays / (render_ms * 1e3);
-    double nodes_per_ray = rays > 0 ? double(out.nodes_visited()) / rays : 0.0;
-    double tris_per_ray = rays > 0 ? double(out.tris_tested()) / rays : 0.0;
-    records.push_back({{"scene", scene.source},
-                       {"output", path},
-                       {"device", context.info().name},
-                       {"triangles", scene.triangle_count()},
-                       {"builder", builder_name(builder)},
-                       {"structure", structure_name(structure)},
-                       {"layout", layout_name(layout)},
-                       {"tri_test", triangle_test_name(tests.triangle)},
-                       {"box_test", box_test_name(tests.box)},
-                       {"width", settings.width},
-                       {"height", settings.height},
-                       {"spp", settings.spp},
-                       {"samples_done", out.samples_done},
-                       {"spp_min", out.spp_min},
-                       {"spp_max", out.spp_max},
-                       {"interrupted", out.interrupted},
-                       {"sampler", sampler_name(settings.sampler)},
-                       {"filter", filter_name(settings.filter)},
-                       {"seed", settings.seed},
-                       {"ao", settings.ao_samples},
-                       {"shadows", settings.shadows},
-                       {"camera", camera_json(camera)},
-                       {"render_ms", render_ms},
-                       {"gpu_ms", out.gpu_ms},
-                       {"dispatches", out.dispatches},
-                       {"primary_rays", out.primary_rays()},
-                       {"shadow_rays", out.shadow_rays()},
-                       {"ao_rays", out.ao_rays()},
-                       {"bounce_rays", out.bounce_rays()},
-                       {"integrator", integrator_name(settings.integrator)},
-                       {"mrays", mrays},
-                       {"nodes_per_ray", nodes_per_ray},
-                       {"tris_per_ray", tris_per_ray},
-                       {"build_ms", build_ms}});
-    const std::string spp_text = !out.interrupted ? std::to_string(settings.spp) + " spp"
-                                 : (out.spp_min == out.spp_max ? std::to_string(out.spp_min)
-                                                               : std::to_string(out.spp_min) + "-" +
-                                                                     std::to_string(out.spp_max)) +
-                                       " of " + std::to_string(settings.spp) + " spp (interrupted)";
-    std::printf("%s: %ux%u, %s (%s, %s filter), %.0f ms render (%.1f ms GPU, %llu dispatches), "
-                "%.2f Mrays/s (%.2f M primary, %.2f M bounce, %.2f M shadow, %.2f M AO rays), %.1f nodes and %.1f "
-                "triangles per ray, total %.1f ms\n",
-                path.c_str(), settings.width, settings.height, spp_text.c_str(), sampler_name(settings.sampler).c_str(),
-                filter_name(settings.filter).c_str(), render_ms, out.gpu_ms, (unsigned long long)out.dispatches,
-                mrays, out.primary_rays() / 1e6, out.bounce_rays() / 1e6, out.shadow_rays() / 1e6,
-                out.ao_rays() / 1e6, nodes_per_ray, tris_per_ray, total.ms());
+    write_outputs(job, path, out);
+    if (job.profile) say("stages (GPU time): %s", stage_shares(out).c_str());
+    records.push_back(frame_record(job, scene, context, path, camera, out, render_ms, built.stats.build_ms, compile_ms));
+    print_summary(job, path, out, records.back(), total.ms());
     if (interrupt.signal() != 0) break;  // no further frames after a signal
   }
   if (auto json_path = args.value("--json")) {
     // One render: its object; a turntable: an array of one object per frame.
-    write_text_file(*json_path, (records.size() == 1 && frames == 1 ? records[0] : records).dump(2) + "\n");
+    write_text_file(*json_path, (records.size() == 1 && job.frames == 1 ? records[0] : records).dump(2) + "\n");
   }
   return interrupt.signal() != 0 ? 128 + interrupt.signal() : 0;
 }

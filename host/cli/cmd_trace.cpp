@@ -7,7 +7,7 @@
 #include "cli/common.hpp"
 #include "gpu/build_bvh.hpp"
 #include "gpu/device_budget.hpp"
-#include "gpu/structure_pass.hpp"
+#include "gpu/build_structure.hpp"
 #include "gpu/trace_pass.hpp"
 #include "io/binary_files.hpp"
 #include "io/output_path.hpp"
@@ -21,10 +21,10 @@ Command trace_command() {
           std::vector<Option>{{"--rays", "FILE", "the rays to trace (required)", ""},
                               {"--hits", "FILE", "where the hits go (required)", ""},
                               {"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()), builder_name(DEFAULT_BUILDER)},
-                              {"--layout", "L", "node layout: " + spaced_list(all_layout_names()) +
+                              {"--layout", "L", "node layout: " + spaced_list(bvh_layout_names()) +
                                " (binary, or 4-/8-wide with quantised boxes, encoded from the builder's BVH; "
                                "--structure bvh only)",
-                               layout_name(DEFAULT_LAYOUT)},
+                               accel_name(DEFAULT_ACCEL)},
                               {"--access", "A", "how the kernel reads nodes and triangles: bindings (descriptors), "
                                "addresses (buffer device addresses) or auto (addresses where the device has them)", "auto"},
                               {"--kernel", "K", "the traversal: ray (one path per ray) or packet (the lanes of a "
@@ -52,14 +52,11 @@ int run_trace(int argc, char** argv) {
   if (!rays_path || !hits_path) throw Error("trace needs --rays FILE and --hits FILE");
   prepare_output_file(*hits_path);
   BuilderKind builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
-  const BvhLayout layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
   const IntersectTests tests = intersect_tests(args);
-
-  const StructureKind structure = structure_of(args);
+  const Accel accel = accel_of(args);
   const StructureOptions structure_opts = structure_options(args);
-  if (structure != StructureKind::Bvh && (args.value("--layout") || args.value("--kernel")))
-    throw Error("--layout and --kernel apply to --structure bvh only");
-  if (structure != StructureKind::Bvh && (args.value("--tri-test") || args.value("--box-test")))
+  if (!is_bvh(accel) && args.value("--kernel")) throw Error("--kernel applies to --structure bvh only");
+  if (!is_bvh(accel) && (args.value("--tri-test") || args.value("--box-test")))
     throw Error("--tri-test and --box-test apply to --structure bvh only (the other structures trace with the exact tests)");
 
   std::vector<Ray> rays = read_rays(*rays_path);
@@ -71,23 +68,11 @@ int run_trace(int argc, char** argv) {
         triangle_test_name(tests.triangle).c_str(), box_test_name(tests.box).c_str());
   const TraceAccess access = parse_access(args.value_or("--access", "auto"), context);
   const TraceKernel kernel = parse_kernel(args.value_or("--kernel", "ray"));
-  TraceResult result;
-  double build_ms = 0;
-  std::string built_as;
-  if (structure == StructureKind::Bvh) {
-    BuiltBvh bvh = build_bvh(context, scene, builder);
-    encode_layout(context, scene, bvh, layout);
-    TracePass pass(context, tests);
-    result = pass.trace(bvh.gpu, rays, args.flag("--any-hit"), access, kernel);
-    build_ms = bvh.host_ms + bvh.gpu_ms + bvh.encode_ms;
-    built_as = builder_name(builder) + ", " + layout_name(layout);
-  } else {
-    BuiltStructure built = build_structure(context, scene, structure, builder, structure_opts);
-    StructureTracePass pass(context);
-    result = pass.trace(built, rays, args.flag("--any-hit"), access);
-    build_ms = built.stats.build_ms;
-    built_as = structure_name(structure);
-  }
+  const BuiltStructure built = build_structure(context, scene, accel, builder, structure_opts);
+  TracePass pass(context, tests);
+  const TraceResult result = pass.trace(built.device(), rays, args.flag("--any-hit"), access, kernel);
+  const double build_ms = built.bvh ? built.bvh->host_ms + built.bvh->gpu_ms + built.bvh->encode_ms : built.stats.build_ms;
+  const std::string built_as = built.bvh ? builder_name(builder) + ", " + accel_name(accel) : accel_name(accel);
   if (result.stats.stack_overflows)
     throw Error(std::to_string(result.stats.stack_overflows) + " rays overflowed the traversal stack");
   write_hits(*hits_path, result.hits);

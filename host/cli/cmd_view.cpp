@@ -43,12 +43,16 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
   o.height = o.settings.height;
   if (auto size = args.value("--size")) parse_size(*size, o.width, o.height);
   o.builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
-  o.layout = parse_layout(args.value_or("--layout", layout_name(DEFAULT_LAYOUT)));
+  o.layout = parse_bvh_layout(args.value_or("--layout", accel_name(DEFAULT_ACCEL)));  // the viewer builds BVHs
   std::string spf = args.value_or("--spp-per-frame", "auto");
   o.spp_per_frame = spf == "auto" ? 0 : args.uint_or("--spp-per-frame", 0, 1, 1024);
   o.target_frame_ms = args.float_or("--frame-ms", 33.0f, 1.0f, 10000.0f);
   o.present_mode = view::parse_present_mode(args.value_or("--present", "fifo"));
   o.frames = args.uint_or("--frames", 0, 1, UINT32_MAX);
+  const std::string compile = args.value_or("--compile", o.frames ? "wait" : "background");
+  if (compile != "background" && compile != "wait")
+    throw Error("--compile: unknown '" + compile + "' (known: background, wait)");
+  o.wait_for_kernels = compile == "wait";
   o.warmup_frames = args.uint_or("--warmup", 10, 0, UINT32_MAX);
   o.screenshot = args.value_or("--screenshot", "");
   o.json = args.value_or("--json", "");

@@ -103,6 +103,6 @@ StructureOptions structure_options(const Args& args) {
   return o;
 }
 
-StructureKind structure_of(const Args& args) { return parse_structure(args.value_or("--structure", "bvh")); }
+Accel accel_of(const Args& args) { return parse_structure(args.value_or("--structure", "bvh"), args.value("--layout")); }
 
 }  // namespace vkrt::cli

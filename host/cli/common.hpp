@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "accel/structure.hpp"
+#include "accel/accel.hpp"
 #include "check.hpp"
 #include "cli/args.hpp"
 #include "gpu/intersect_tests.hpp"
@@ -44,8 +44,9 @@ IntersectTests intersect_tests(const Args& args);
 // The structures' parameters from --grid-lambda, --octree-leaf, --octree-depth
 // (structure_option_group()).
 StructureOptions structure_options(const Args& args);
-// --structure (default bvh).
-StructureKind structure_of(const Args& args);
+// The acceleration structure --structure (default bvh) and --layout (its
+// alias for the BVH's layout, default bvh2) name together.
+Accel accel_of(const Args& args);
 
 class Stopwatch {
  public:

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "accel/structure.hpp"
+#include "accel/accel.hpp"
 #include "structures.h"
 
 #include <cstdio>
@@ -64,8 +64,8 @@ std::vector<Option> structure_option_group(bool structure) {
   const StructureOptions d;
   std::vector<Option> out;
   if (structure) {
-    std::string kinds;
-    for (const StructureInfo& s : structure_registry()) kinds += std::string(kinds.empty() ? "" : "; ") + s.name + ": " + s.what;
+    std::string kinds = "bvh: the BVH of --builder in the layout --layout names";
+    for (const AccelInfo& a : accel_registry()) kinds += std::string("; ") + a.name + ": " + a.what;
     out.push_back({"--structure", "S", "acceleration structure (docs/structures.md): " + kinds, "bvh"});
   }
   char lambda[32];

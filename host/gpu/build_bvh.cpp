@@ -111,22 +111,22 @@ BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhB
   return out;
 }
 
-WideBvh wide_bvh_of(Context& context, const Scene& scene, const BuiltBvh& built, BvhLayout layout) {
-  CHECK_MSG(built.gpu.layout == BvhLayout::Bvh2 && layout != BvhLayout::Bvh2, "wide_bvh_of: binary to wide only");
+WideBvh wide_bvh_of(Context& context, const Scene& scene, const BuiltBvh& built, Accel layout) {
+  CHECK_MSG(built.gpu.accel == Accel::Bvh2 && layout != Accel::Bvh2, "wide_bvh_of: binary to wide only");
   std::optional<Bvh> downloaded;
   const Bvh& binary = built.host ? *built.host : downloaded.emplace(download_bvh(context, built.gpu));
-  return encode_wide_bvh(binary, scene.positions, layout_width(layout));
+  return encode_wide_bvh(binary, scene.positions, bvh_width(layout));
 }
 
-void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLayout layout, WideEncodePass* pass) {
-  if (layout == built.gpu.layout) return;
-  CHECK_MSG(built.gpu.layout == BvhLayout::Bvh2, "encode_layout: the BVH is already wide");
-  if (layout == BvhLayout::Bvh2) return;
+void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, Accel layout, WideEncodePass* pass) {
+  if (layout == built.gpu.accel) return;
+  CHECK_MSG(built.gpu.accel == Accel::Bvh2, "encode_layout: the BVH is already wide");
+  if (layout == Accel::Bvh2) return;
   auto start = std::chrono::steady_clock::now();
   if (!built.host) {  // a GPU builder's: encode on the device
     if (!pass) pass = &context.per_context<WideEncodePass>();
     try {
-      WideEncodeResult r = pass->encode(built.gpu, layout_width(layout));
+      WideEncodeResult r = pass->encode(built.gpu, bvh_width(layout));
       built.gpu = std::move(r.gpu);
       built.wide_depth = r.depth;
       built.encoder = "gpu";
@@ -145,8 +145,8 @@ void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLay
   built.encode_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-uint64_t layout_bytes(const GpuBvh& bvh) {
-  const uint64_t node_bytes = bvh.layout == BvhLayout::Bvh2 ? sizeof(BvhNode) : 4ull * wide_node_words(layout_width(bvh.layout));
+uint64_t layout_bytes(const GpuAccel& bvh) {
+  const uint64_t node_bytes = bvh.accel == Accel::Bvh2 ? sizeof(BvhNode) : 4ull * wide_node_words(bvh_width(bvh.accel));
   return uint64_t(bvh.node_count) * node_bytes + 4ull * bvh.triangle_count;
 }
 

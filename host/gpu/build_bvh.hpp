@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "bvh/bvh.hpp"
-#include "gpu/gpu_bvh.hpp"
+#include "gpu/gpu_accel.hpp"
 #include "gpu/lbvh_hierarchy.hpp"
 #include "gpu/refit_pass.hpp"
 #include "scene/scene.hpp"
@@ -48,7 +48,7 @@ bool is_gpu_builder(BuilderKind kind);
 CpuBuilder cpu_builder(BuilderKind kind);  // for a CPU builder (CHECK fails for a GPU one)
 
 struct BuiltBvh {
-  GpuBvh gpu;
+  GpuAccel gpu;
   std::optional<Bvh> host;  // kept for CPU builders
   double host_ms = 0;       // wall time of the build (CPU build, or GPU submit to finish)
   double gpu_ms = 0;        // timestamp time of the GPU passes (GPU builders)
@@ -78,13 +78,13 @@ BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhB
 // GPU builder's on the device (WideEncodePass; `pass`, else the Context's
 // own), or, where the GPU encoder refuses the tree, read back and encoded
 // on the host.
-void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, BvhLayout layout,
+void encode_layout(Context& context, const Scene& scene, BuiltBvh& built, Accel layout,
                    WideEncodePass* pass = nullptr);
 
 // Bytes of the layout on the device as BvhMetrics counts them: nodes (64,
 // 52 or 80 bytes each) and one 4-byte reference per triangle.
-uint64_t layout_bytes(const GpuBvh& bvh);
+uint64_t layout_bytes(const GpuAccel& bvh);
 // The wide BVH of a binary one (layout bvh4 or bvh8), `built` unchanged.
-WideBvh wide_bvh_of(Context& context, const Scene& scene, const BuiltBvh& built, BvhLayout layout);
+WideBvh wide_bvh_of(Context& context, const Scene& scene, const BuiltBvh& built, Accel layout);
 
 }  // namespace vkrt

@@ -18,7 +18,7 @@ double ms_since(Clock::time_point start) {
 }
 
 template <typename Node>
-void upload(Context& context, const Scene& scene, GpuStructure& g, std::span<const Node> nodes,
+void upload(Context& context, const Scene& scene, GpuAccel& g, std::span<const Node> nodes,
             std::span<const uint32_t> refs) {
   g.nodes = make_storage_buffer(context, nodes);
   const std::vector<gpu::GpuTriangle> tris = triangles_in_order(scene.positions, refs);
@@ -27,14 +27,14 @@ void upload(Context& context, const Scene& scene, GpuStructure& g, std::span<con
   g.triangle_count = uint32_t(refs.size());
 }
 
-void set_box(GpuStructure& g, const Bounds& box) {
-  g.structure_params.lo = glm::vec4(box.lo, 0.0f);
-  g.structure_params.hi = glm::vec4(box.hi, 0.0f);
+void set_box(GpuAccel& g, const Bounds& box) {
+  g.cells.lo = glm::vec4(box.lo, 0.0f);
+  g.cells.hi = glm::vec4(box.hi, 0.0f);
 }
 
 // The counts an octree and a k-d tree share, and their box.
 template <typename Tree>
-void record_tree(const Tree& t, StructureStats& s, GpuStructure& g) {
+void record_tree(const Tree& t, StructureStats& s, GpuAccel& g) {
   set_box(g, t.box);
   s.nodes = t.nodes.size();
   s.leaves = t.leaves;
@@ -45,24 +45,27 @@ void record_tree(const Tree& t, StructureStats& s, GpuStructure& g) {
 
 }  // namespace
 
-BuiltStructure build_structure(Context& context, const Scene& scene, StructureKind kind, BuilderKind builder,
+BuiltStructure build_structure(Context& context, const Scene& scene, Accel kind, BuilderKind builder,
                                const StructureOptions& options, bool keep_host) {
   BuiltStructure out;
   out.kind = kind;
-  out.gpu.structure = kind;
+  out.gpu.accel = kind;
   StructureStats& s = out.stats;
   const uint32_t n = scene.triangle_count();
   switch (kind) {
-    case StructureKind::Bvh: {
+    case Accel::Bvh2:
+    case Accel::Bvh4:
+    case Accel::Bvh8: {
       out.bvh = build_bvh(context, scene, builder);
       s.build_ms = out.bvh->host_ms;
       s.built_on = is_gpu_builder(builder) ? "gpu" : "cpu";
+      encode_layout(context, scene, *out.bvh, kind);
       s.bytes = layout_bytes(out.bvh->gpu);
       s.nodes = out.bvh->gpu.node_count;
       s.refs = n;
       return out;
     }
-    case StructureKind::None: {
+    case Accel::None: {
       std::vector<uint32_t> ids(n);
       for (uint32_t i = 0; i < n; ++i) ids[i] = i;
       upload(context, scene, out.gpu, std::span<const gpu::GridCell>(), std::span<const uint32_t>(ids));
@@ -72,7 +75,7 @@ BuiltStructure build_structure(Context& context, const Scene& scene, StructureKi
       s.bytes = 0;  // nothing beyond the triangles
       break;
     }
-    case StructureKind::Grid: {
+    case Accel::Grid: {
       if (options.grid_on_gpu) {
         GridBuildResult r = context.per_context<GridBuildPass>().build(scene.positions, options.grid_lambda);
         s.build_ms = r.host_ms;
@@ -101,10 +104,10 @@ BuiltStructure build_structure(Context& context, const Scene& scene, StructureKi
       Grid g = build_grid(scene.positions, options.grid_lambda);
       s.build_ms = ms_since(start);
       upload(context, scene, out.gpu, std::span<const gpu::GridCell>(g.cells), std::span<const uint32_t>(g.refs));
-      out.gpu.structure_params.lo = glm::vec4(g.lo, 0.0f);
-      out.gpu.structure_params.hi = glm::vec4(g.hi(), 0.0f);
-      out.gpu.structure_params.cell_size = glm::vec4(g.cell_size, 0.0f);
-      out.gpu.structure_params.res = glm::uvec4(g.res, uint32_t(g.cell_count()));
+      out.gpu.cells.lo = glm::vec4(g.lo, 0.0f);
+      out.gpu.cells.hi = glm::vec4(g.hi(), 0.0f);
+      out.gpu.cells.cell_size = glm::vec4(g.cell_size, 0.0f);
+      out.gpu.cells.res = glm::uvec4(g.res, uint32_t(g.cell_count()));
       s.nodes = g.cells.size();
       for (const gpu::GridCell& c : g.cells) s.empty_leaves += c.count == 0;
       s.leaves = s.nodes;
@@ -114,7 +117,7 @@ BuiltStructure build_structure(Context& context, const Scene& scene, StructureKi
       if (keep_host) out.grid = std::move(g);
       break;
     }
-    case StructureKind::Octree: {
+    case Accel::Octree: {
       const auto start = Clock::now();
       Octree t = build_octree(scene.positions, options);
       s.build_ms = ms_since(start);
@@ -124,14 +127,14 @@ BuiltStructure build_structure(Context& context, const Scene& scene, StructureKi
       if (keep_host) out.octree = std::move(t);
       break;
     }
-    case StructureKind::KdTree:
-    case StructureKind::KdRopes: {
+    case Accel::KdTree:
+    case Accel::KdRopes: {
       const auto start = Clock::now();
       KdTree t = build_kdtree(scene.positions, options);
       std::vector<gpu::KdRopeNode> ropes;
-      if (kind == StructureKind::KdRopes) ropes = build_kd_ropes(t);
+      if (kind == Accel::KdRopes) ropes = build_kd_ropes(t);
       s.build_ms = ms_since(start);
-      if (kind == StructureKind::KdRopes) {
+      if (kind == Accel::KdRopes) {
         upload(context, scene, out.gpu, std::span<const gpu::KdRopeNode>(ropes), std::span<const uint32_t>(t.refs));
         s.bytes = ropes.size() * sizeof(gpu::KdRopeNode) + 4 * t.refs.size();
       } else {
@@ -146,7 +149,6 @@ BuiltStructure build_structure(Context& context, const Scene& scene, StructureKi
       break;
     }
   }
-  out.gpu.structure_params.triangle_count = out.gpu.triangle_count;
   return out;
 }
 

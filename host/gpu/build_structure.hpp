@@ -1,8 +1,8 @@
-// One entry point for every acceleration structure (accel/structure.hpp):
-// the BVH through build_bvh(), the others built on the host (grid, octree,
-// k-d tree, k-d tree with ropes) and uploaded in the layout their kernels
-// read (shaders/shared/structures.h). The result is what
-// StructureTracePass traces.
+// One entry point for every acceleration structure (accel/accel.hpp): the
+// BVHs through build_bvh() and encode_layout(), the others built on the
+// host (octree, k-d tree, k-d tree with ropes) or the device (grid) and
+// uploaded in the layout their kernels read (shaders/shared/structures.h).
+// The result's device() is what TracePass traces and RenderPass renders.
 #pragma once
 #include <optional>
 #include <string>
@@ -11,16 +11,11 @@
 #include "accel/grid.hpp"
 #include "accel/kdtree.hpp"
 #include "accel/octree.hpp"
-#include "accel/structure.hpp"
+#include "accel/accel.hpp"
 #include "gpu/build_bvh.hpp"
 #include "structures.h"
 
 namespace vkrt {
-
-// A non-BVH structure on the device: a GpuBvh whose `structure` says which,
-// its nodes (GridCell, OctNode, KdNode or KdRopeNode), triangles in
-// reference order, and structure_params (lo, hi, cell_size, res).
-using GpuStructure = GpuBvh;
 
 // What a structure's build measured and how big it is.
 struct StructureStats {
@@ -36,9 +31,11 @@ struct StructureStats {
 };
 
 struct BuiltStructure {
-  StructureKind kind = StructureKind::None;
-  GpuStructure gpu;            // every kind but Bvh
-  std::optional<BuiltBvh> bvh;  // Bvh
+  Accel kind = Accel::None;
+  GpuAccel gpu;                 // the cell structures
+  std::optional<BuiltBvh> bvh;  // the BVHs: the build, its layout encoded (bvh->gpu)
+  // The structure on the device, whichever kind.
+  const GpuAccel& device() const { return bvh ? bvh->gpu : gpu; }
   StructureStats stats;
   // The host forms, kept when build_structure was asked to (tests, validators).
   std::optional<Grid> grid;
@@ -47,9 +44,10 @@ struct BuiltStructure {
   std::vector<gpu::KdRopeNode> ropes;
 };
 
-// Builds `kind` over the scene (the BVH with `builder`), uploads it, and
-// fills its stats; keep_host keeps the host form of a non-BVH structure.
-BuiltStructure build_structure(Context& context, const Scene& scene, StructureKind kind, BuilderKind builder,
+// Builds `kind` over the scene (a BVH with `builder`, in the layout `kind`
+// names), uploads it, and fills its stats; keep_host keeps the host form of
+// a cell structure.
+BuiltStructure build_structure(Context& context, const Scene& scene, Accel kind, BuilderKind builder,
                                const StructureOptions& options = {}, bool keep_host = false);
 
 }  // namespace vkrt

@@ -1,7 +1,6 @@
 #include "gpu/display_pass.hpp"
 
 #include "check.hpp"
-#include "display.spv.h"
 
 namespace vkrt {
 
@@ -16,7 +15,7 @@ std::vector<VkDescriptorType> display_bindings() {
 DisplayPass::DisplayPass(Context& context)
     : context_(context),
       thresholds_(make_storage_buffer(context, std::span<const float>(srgb8_thresholds()))),
-      pipeline_(context, display_spv, display_bindings(), sizeof(gpu::DisplayPush)) {
+      pipeline_(context, Kernel::display, display_bindings(), sizeof(gpu::DisplayPush)) {
   static_assert(gpu::SRGB8_THRESHOLDS == 255);
   context.name_object(uint64_t(thresholds_.get()), VK_OBJECT_TYPE_BUFFER, "sRGB8 thresholds");
 }

@@ -9,7 +9,6 @@
 
 #include "check.hpp"
 #include "trace_push.h"
-#include "trace_ray_query.spv.h"
 #include "vk/compute_pipeline.hpp"
 #include "vk/buffer.hpp"
 #include "vk/gpu_timer.hpp"
@@ -252,7 +251,7 @@ TraceResult DriverAccelerationStructure::trace(std::span<const Ray> rays, bool a
   }
   if (!s.pipeline)
     s.pipeline = std::make_unique<ComputePipeline>(
-        context, trace_ray_query_spv,
+        context, Kernel::trace_ray_query,
         std::vector<VkDescriptorType>{VK_DESCRIPTOR_TYPE_ACCELERATION_STRUCTURE_KHR, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                       VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
         uint32_t(sizeof(gpu::TracePush)));

@@ -5,22 +5,17 @@
 
 #include "check.hpp"
 #include "grid_build.h"
-#include "grid_count.spv.h"
-#include "grid_scan_add.spv.h"
-#include "grid_scan_blocks.spv.h"
-#include "grid_scan_sums.spv.h"
-#include "grid_scatter.spv.h"
 #include "vk/gpu_timer.hpp"
 
 namespace vkrt {
 
 GridBuildPass::GridBuildPass(Context& context) : context_(context) {
   const uint32_t push = sizeof(gpu::GridBuildPush);
-  count_ = std::make_unique<ComputePipeline>(context, grid_count_spv, 4, push);
-  scan_blocks_ = std::make_unique<ComputePipeline>(context, grid_scan_blocks_spv, 4, push);
-  scan_sums_ = std::make_unique<ComputePipeline>(context, grid_scan_sums_spv, 4, push);
-  scan_add_ = std::make_unique<ComputePipeline>(context, grid_scan_add_spv, 4, push);
-  scatter_ = std::make_unique<ComputePipeline>(context, grid_scatter_spv, 4, push);
+  count_ = std::make_unique<ComputePipeline>(context, Kernel::grid_count, 4, push);
+  scan_blocks_ = std::make_unique<ComputePipeline>(context, Kernel::grid_scan_blocks, 4, push);
+  scan_sums_ = std::make_unique<ComputePipeline>(context, Kernel::grid_scan_sums, 4, push);
+  scan_add_ = std::make_unique<ComputePipeline>(context, Kernel::grid_scan_add, 4, push);
+  scatter_ = std::make_unique<ComputePipeline>(context, Kernel::grid_scatter, 4, push);
 }
 
 GridBuildPass::~GridBuildPass() = default;
@@ -28,14 +23,14 @@ GridBuildPass::~GridBuildPass() = default;
 GridBuildResult GridBuildPass::build(std::span<const glm::vec3> positions, float lambda) {
   const auto start = std::chrono::steady_clock::now();
   GridBuildResult out;
-  out.gpu.structure = StructureKind::Grid;
+  out.gpu.accel = Accel::Grid;
   out.frame = grid_frame(positions, lambda);
   const uint32_t n = uint32_t(positions.size() / 3);
   const Grid& g = out.frame;
-  out.gpu.structure_params.lo = glm::vec4(g.lo, 0.0f);
-  out.gpu.structure_params.hi = glm::vec4(g.hi(), 0.0f);
-  out.gpu.structure_params.cell_size = glm::vec4(g.cell_size, 0.0f);
-  out.gpu.structure_params.res = glm::uvec4(g.res, uint32_t(g.cell_count()));
+  out.gpu.cells.lo = glm::vec4(g.lo, 0.0f);
+  out.gpu.cells.hi = glm::vec4(g.hi(), 0.0f);
+  out.gpu.cells.cell_size = glm::vec4(g.cell_size, 0.0f);
+  out.gpu.cells.res = glm::uvec4(g.res, uint32_t(g.cell_count()));
   if (n == 0) {
     out.gpu.nodes = Buffer(context_, 0, STORAGE_USAGE, MemoryKind::DeviceLocal);
     out.gpu.triangles = Buffer(context_, 0, STORAGE_USAGE, MemoryKind::DeviceLocal);
@@ -105,7 +100,6 @@ GridBuildResult GridBuildPass::build(std::span<const glm::vec3> positions, float
   out.gpu.triangles = std::move(output);
   out.gpu.node_count = cells;
   out.gpu.triangle_count = total;
-  out.gpu.structure_params.triangle_count = total;
   out.host_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

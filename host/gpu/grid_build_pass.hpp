@@ -11,13 +11,13 @@
 #include <span>
 
 #include "accel/grid.hpp"
-#include "gpu/gpu_bvh.hpp"
+#include "gpu/gpu_accel.hpp"
 #include "vk/compute_pipeline.hpp"
 
 namespace vkrt {
 
 struct GridBuildResult {
-  GpuBvh gpu;            // structure Grid: cells, triangles in cell order, structure_params
+  GpuAccel gpu;            // structure Grid: cells, triangles in cell order, structure_params
   Grid frame;            // lo, cell_size, res (no cells)
   uint64_t refs = 0;
   double host_ms = 0;    // wall time, upload of the triangles included

@@ -1,13 +1,11 @@
 #include "bvh_node.h"
 #include "gpu/lbvh_passes.hpp"
 #include "hploc.h"
-#include "lbvh_hploc.spv.h"
-#include "lbvh_hploc_address.spv.h"
 
 namespace vkrt {
 
 HplocPass::HplocPass(Context& context)
-    : pipeline_(context, lbvh_hploc_spv, lbvh_hploc_address_spv, 4, 5, LBVH_PREFER_ADDRESSES.hploc) {}
+    : pipeline_(context, Kernel::lbvh_hploc, Kernel::lbvh_hploc_address, 4, 5, LBVH_PREFER_ADDRESSES.hploc) {}
 
 void HplocPass::record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& input_triangles,
                        const Buffer& sorted_prims, const Buffer& nodes, const Buffer& parents, const Buffer& splits,

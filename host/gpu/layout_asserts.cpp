@@ -30,8 +30,13 @@ static_assert(sizeof(Ray) == 32 && offsetof(Ray, dir_tmax) == 16);
 static_assert(sizeof(Hit) == 16);
 static_assert(offsetof(Hit, prim) == 4 && offsetof(Hit, u) == 8 && offsetof(Hit, v) == 12);
 
-static_assert(sizeof(TracePush) == 32 && offsetof(TracePush, nodes_address) == 16);
-static_assert(sizeof(TraceStats) == 32);
+static_assert(sizeof(TracePush) == 112 && offsetof(TracePush, nodes_address) == 16 &&
+              offsetof(TracePush, triangles_address) == 24 && offsetof(TracePush, ray_base) == 32 &&
+              offsetof(TracePush, count_index) == 36);
+static_assert(offsetof(TracePush, lo) == 48 && offsetof(TracePush, hi) == 64 && offsetof(TracePush, cell_size) == 80 &&
+              offsetof(TracePush, res) == 96);
+static_assert(sizeof(TracePush) <= 128, "the push constants every device has");
+static_assert(sizeof(TraceStats) == 32 && sizeof(TraceHitInfo) == 16 && offsetof(TraceHitInfo, depth) == 12);
 
 }  // namespace vkrt::gpu
 
@@ -40,16 +45,29 @@ namespace vkrt::gpu {
 static_assert(sizeof(AccumPixel) == 16);
 static_assert(sizeof(AovPixel) == 48 && offsetof(AovPixel, depth) == 16 && offsetof(AovPixel, v) == 28 &&
               offsetof(AovPixel, albedo) == 32);
-static_assert(sizeof(RenderStats) == 64 && offsetof(RenderStats, stack_overflows) == 40 &&
-              offsetof(RenderStats, bounce_lo) == 48);
-static_assert(sizeof(RenderParams) == 304 && offsetof(RenderParams, nodes_address) == 224);
-static_assert(offsetof(RenderParams, structure_lo) == 240 && offsetof(RenderParams, structure_res) == 288);
+// RenderStats begins with a TraceStats: the trace stages count into it.
+static_assert(sizeof(RenderStats) == 80 && offsetof(RenderStats, stack_overflows) == offsetof(TraceStats, stack_overflows) &&
+              offsetof(RenderStats, nodes_lo) == offsetof(TraceStats, nodes_visited_lo) &&
+              offsetof(RenderStats, tris_hi) == offsetof(TraceStats, tris_tested_hi));
+static_assert(offsetof(RenderStats, primary_lo) == 32 && offsetof(RenderStats, bounce_lo) == 56 &&
+              offsetof(RenderStats, max_count) == 64);
+static_assert(sizeof(RenderParams) == 240 && offsetof(RenderParams, triangles_address) == 224);
 static_assert(offsetof(RenderParams, cone_spread) == 144 && offsetof(RenderParams, light_count) == 160);
 static_assert(offsetof(RenderParams, env_scale) == 176 && offsetof(RenderParams, emitters) == 192 &&
               offsetof(RenderParams, environment) == 208);
 static_assert(offsetof(RenderParams, light_dir) == 64 && offsetof(RenderParams, width) == 96);
 static_assert(offsetof(RenderParams, ao_distance) == 128 && offsetof(RenderParams, shadows) == 132);
-static_assert(sizeof(RenderPush) == 16);
+static_assert(sizeof(RenderTile) == 16);
+}  // namespace vkrt::gpu
+
+#include "wavefront.h"
+namespace vkrt::gpu {
+static_assert(sizeof(PathState) == 64 && offsetof(PathState, beta) == 16 && offsetof(PathState, pixel) == 32 &&
+              offsetof(PathState, cone) == 44 && offsetof(PathState, shadow_count) == 52);
+static_assert(sizeof(WavefrontQueues) == 64 && offsetof(WavefrontQueues, shadow_count) == 8 &&
+              offsetof(WavefrontQueues, groups) == 16);
+static_assert(sizeof(WavefrontPush) == 48 && offsetof(WavefrontPush, mode) == 32 && offsetof(WavefrontPush, aov) == 40);
+static_assert(WF_QUEUE_SHADOW == 2 && WAVEFRONT_SHADOW_SLOTS >= 1);
 }  // namespace vkrt::gpu
 
 #include "shading.h"
@@ -91,10 +109,7 @@ static_assert(HPLOC_GROUP_SIZE == 2 * HPLOC_MERGE_THRESHOLD, "a merge window hol
 
 #include "structures.h"
 namespace vkrt::gpu {
-// structures.h: the push constants and every structure's node.
-static_assert(sizeof(StructurePush) == 96 && offsetof(StructurePush, nodes_address) == 16);
-static_assert(offsetof(StructurePush, lo) == 32 && offsetof(StructurePush, hi) == 48);
-static_assert(offsetof(StructurePush, cell_size) == 64 && offsetof(StructurePush, res) == 80);
+// structures.h: every structure's node.
 static_assert(sizeof(GridCell) == 8 && offsetof(GridCell, count) == 4);
 static_assert(sizeof(OctNode) == 8 && offsetof(OctNode, value) == 4);
 static_assert(sizeof(KdNode) == 8 && offsetof(KdNode, value) == 4);

@@ -1,13 +1,10 @@
 #include "gpu/lbvh_passes.hpp"
-#include "lbvh_bounds.spv.h"
-#include "lbvh_bounds_address.spv.h"
-#include "lbvh_bounds_finalize.spv.h"
 
 namespace vkrt {
 
 LbvhBoundsPass::LbvhBoundsPass(Context& context)
-    : reduce_(context, lbvh_bounds_spv, lbvh_bounds_address_spv, 1, 1, LBVH_PREFER_ADDRESSES.bounds),
-      finalize_(context, lbvh_bounds_finalize_spv, 1, sizeof(gpu::LbvhPush)) {}
+    : reduce_(context, Kernel::lbvh_bounds, Kernel::lbvh_bounds_address, 1, 1, LBVH_PREFER_ADDRESSES.bounds),
+      finalize_(context, Kernel::lbvh_bounds_finalize, 1, sizeof(gpu::LbvhPush)) {}
 
 void LbvhBoundsPass::record(VkCommandBuffer cmd, const Buffer& triangles, const Buffer& bounds, uint32_t count,
                             uint32_t morton_bits, std::vector<DescriptorSet>& sets) {

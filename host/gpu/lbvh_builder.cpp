@@ -64,7 +64,7 @@ LbvhBuffers LbvhBuilder::build(const Buffer& input, uint32_t n, uint32_t morton_
     b.hploc_node_counter = storage(4);
   }
   const bool collapse = max_leaf_size > 1 && n > 2 && stop_after == LbvhStage::Complete;
-  GpuBvh collapsed;
+  GpuAccel collapsed;
   if (collapse) {
     b.collapse_nodes = storage(uint64_t(n - 1) * sizeof(gpu::LbvhCollapseNode));
     collapsed.nodes = storage(uint64_t(n - 1) * sizeof(BvhNode));

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "gpu/gpu_bvh.hpp"
+#include "gpu/gpu_accel.hpp"
 #include "gpu/lbvh_hierarchy.hpp"
 #include "gpu/lbvh_passes.hpp"
 #include "gpu/radix_sort.hpp"
@@ -31,13 +31,13 @@ struct LbvhBuffers {
   RadixSortScratch sort;
   Buffer parents;         // 2n - 1: internal nodes, then leaves
   Buffer counters;        // n - 1: arrival counters of the box pass, or the single pass's far ends
-  GpuBvh bvh;             // nodes and leaf-ordered triangles
+  GpuAccel bvh;             // nodes and leaf-ordered triangles
   // H-PLOC only: n - 1 HplocSplit, n HplocCluster, and the node counter.
   Buffer hploc_splits, hploc_clusters, hploc_node_counter;
   // With a leaf collapse: its n - 1 records, and the tree before it (one
   // triangle per leaf; `parents` and `values` describe that one).
   Buffer collapse_nodes;
-  GpuBvh uncollapsed;
+  GpuAccel uncollapsed;
 };
 
 struct LbvhTiming {

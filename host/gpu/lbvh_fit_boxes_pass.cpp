@@ -1,11 +1,9 @@
 #include "gpu/lbvh_passes.hpp"
-#include "lbvh_fit_boxes.spv.h"
-#include "lbvh_fit_boxes_address.spv.h"
 
 namespace vkrt {
 
 FitBoxesPass::FitBoxesPass(Context& context)
-    : pipeline_(context, lbvh_fit_boxes_spv, lbvh_fit_boxes_address_spv, 3, 3, LBVH_PREFER_ADDRESSES.fit_boxes) {}
+    : pipeline_(context, Kernel::lbvh_fit_boxes, Kernel::lbvh_fit_boxes_address, 3, 3, LBVH_PREFER_ADDRESSES.fit_boxes) {}
 
 void FitBoxesPass::record(VkCommandBuffer cmd, const Buffer& input_triangles, const Buffer& sorted_prims,
                           const Buffer& parents, const Buffer& nodes, const Buffer& counters,

@@ -1,11 +1,9 @@
 #include "gpu/lbvh_passes.hpp"
-#include "lbvh_karras.spv.h"
-#include "lbvh_karras_address.spv.h"
 
 namespace vkrt {
 
 KarrasPass::KarrasPass(Context& context)
-    : pipeline_(context, lbvh_karras_spv, lbvh_karras_address_spv, 2, 1, LBVH_PREFER_ADDRESSES.karras) {}
+    : pipeline_(context, Kernel::lbvh_karras, Kernel::lbvh_karras_address, 2, 1, LBVH_PREFER_ADDRESSES.karras) {}
 
 void KarrasPass::record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& nodes, const Buffer& parents,
                         uint32_t count, uint32_t morton_bits, std::vector<DescriptorSet>& sets) {

@@ -1,11 +1,9 @@
 #include "gpu/lbvh_passes.hpp"
-#include "lbvh_morton.spv.h"
-#include "lbvh_morton_address.spv.h"
 
 namespace vkrt {
 
 MortonPass::MortonPass(Context& context)
-    : pipeline_(context, lbvh_morton_spv, lbvh_morton_address_spv, 3, 1, LBVH_PREFER_ADDRESSES.morton) {}
+    : pipeline_(context, Kernel::lbvh_morton, Kernel::lbvh_morton_address, 3, 1, LBVH_PREFER_ADDRESSES.morton) {}
 
 void MortonPass::record(VkCommandBuffer cmd, const Buffer& triangles, const Buffer& bounds, const Buffer& keys,
                         const Buffer& values, uint32_t count, uint32_t morton_bits,

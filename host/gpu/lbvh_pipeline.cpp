@@ -22,15 +22,15 @@ LbvhArrayAccess g_access = LbvhArrayAccess::Measured;
 
 void set_lbvh_array_access(LbvhArrayAccess access) { g_access = access; }
 
-LbvhPipeline::LbvhPipeline(Context& context, std::span<const uint32_t> bound_spirv,
-                           std::span<const uint32_t> address_spirv, uint32_t small_buffers, uint32_t large_buffers,
+LbvhPipeline::LbvhPipeline(Context& context, Kernel bound_kernel, Kernel address_kernel, uint32_t small_buffers,
+                           uint32_t large_buffers,
                            bool prefer_addresses)
     : context_(context),
-      bound_(context, bound_spirv, small_buffers + large_buffers, sizeof(gpu::LbvhPush)),
+      bound_(context, bound_kernel, small_buffers + large_buffers, sizeof(gpu::LbvhPush)),
       large_buffers_(large_buffers),
       prefer_addresses_(prefer_addresses) {
   if (context.device_addresses_enabled())
-    addressed_.emplace(context, address_spirv, small_buffers, sizeof(gpu::LbvhAddressPush));
+    addressed_.emplace(context, address_kernel, small_buffers, sizeof(gpu::LbvhAddressPush));
 }
 
 bool LbvhPipeline::uses_addresses(const LbvhLargeArrays& large) const {

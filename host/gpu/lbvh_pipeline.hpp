@@ -35,7 +35,7 @@ void set_lbvh_array_access(LbvhArrayAccess access);
 
 class LbvhPipeline {
  public:
-  LbvhPipeline(Context& context, std::span<const uint32_t> bound_spirv, std::span<const uint32_t> address_spirv,
+  LbvhPipeline(Context& context, Kernel bound_kernel, Kernel address_kernel,
                uint32_t small_buffers, uint32_t large_buffers, bool prefer_addresses);
 
   // Binds `small` (bindings 0..), and the large arrays after them or by

@@ -1,12 +1,10 @@
 #include "bvh_node.h"
 #include "gpu/lbvh_passes.hpp"
-#include "lbvh_single_pass.spv.h"
-#include "lbvh_single_pass_address.spv.h"
 
 namespace vkrt {
 
 SinglePassLbvhPass::SinglePassLbvhPass(Context& context)
-    : pipeline_(context, lbvh_single_pass_spv, lbvh_single_pass_address_spv, 4, 3, LBVH_PREFER_ADDRESSES.single_pass) {}
+    : pipeline_(context, Kernel::lbvh_single_pass, Kernel::lbvh_single_pass_address, 4, 3, LBVH_PREFER_ADDRESSES.single_pass) {}
 
 void SinglePassLbvhPass::record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& input_triangles,
                                 const Buffer& sorted_prims, const Buffer& nodes, const Buffer& parents,

@@ -1,12 +1,10 @@
 #include "check.hpp"
 #include "gpu/lbvh_passes.hpp"
-#include "lbvh_collapse.spv.h"
-#include "lbvh_collapse_address.spv.h"
 
 namespace vkrt {
 
 LeafCollapsePass::LeafCollapsePass(Context& context)
-    : pipeline_(context, lbvh_collapse_spv, lbvh_collapse_address_spv, 2, 5, LBVH_PREFER_ADDRESSES.collapse) {}
+    : pipeline_(context, Kernel::lbvh_collapse, Kernel::lbvh_collapse_address, 2, 5, LBVH_PREFER_ADDRESSES.collapse) {}
 
 void LeafCollapsePass::record(VkCommandBuffer cmd, const Buffer& nodes, const Buffer& leaf_triangles,
                               const Buffer& parents, const Buffer& counters, const Buffer& collapse_nodes,

@@ -3,12 +3,6 @@
 #include <string>
 
 #include "check.hpp"
-#include "radix_hist.spv.h"
-#include "radix_scan.spv.h"
-#include "radix_scatter32.spv.h"
-#include "radix_scatter32_int64.spv.h"
-#include "radix_scatter64.spv.h"
-#include "radix_scatter64_int64.spv.h"
 
 namespace vkrt {
 
@@ -45,9 +39,9 @@ uint32_t pick_workgroup_size(const Context& context, uint32_t requested) {
   return wg;
 }
 
-std::unique_ptr<ComputePipeline> pipeline(Context& context, std::span<const uint32_t> spirv, uint32_t bindings,
+std::unique_ptr<ComputePipeline> pipeline(Context& context, Kernel kernel, uint32_t bindings,
                                           std::vector<SpecializationConstant> constants) {
-  return std::make_unique<ComputePipeline>(context, spirv, bindings, uint32_t(sizeof(gpu::RadixPush)), constants);
+  return std::make_unique<ComputePipeline>(context, kernel, bindings, uint32_t(sizeof(gpu::RadixPush)), constants);
 }
 
 }  // namespace
@@ -58,19 +52,18 @@ RadixSort::RadixSort(Context& context, const RadixSortOptions& options)
       int64_(options.use_int64 && context.int64_enabled()) {
   using namespace gpu;
   const uint32_t wg = workgroup_size_;
-  hist_ = pipeline(context, radix_hist_spv, 2, {{RADIX_SPEC_WG, wg}});
-  scan_ = pipeline(context, radix_scan_spv, 1, {});
-  std::span<const uint32_t> spirv[2] = {
-      int64_ ? std::span<const uint32_t>(radix_scatter32_int64_spv) : std::span<const uint32_t>(radix_scatter32_spv),
-      int64_ ? std::span<const uint32_t>(radix_scatter64_int64_spv) : std::span<const uint32_t>(radix_scatter64_spv)};
+  hist_ = pipeline(context, Kernel::radix_hist, 2, {{RADIX_SPEC_WG, wg}});
+  scan_ = pipeline(context, Kernel::radix_scan, 1, {});
+  const Kernel scatter[2] = {int64_ ? Kernel::radix_scatter32_int64 : Kernel::radix_scatter32,
+                             int64_ ? Kernel::radix_scatter64_int64 : Kernel::radix_scatter64};
   auto variant = [&](uint32_t src_pairs, uint32_t dst_pairs) {
     return std::vector<SpecializationConstant>{
         {RADIX_SPEC_WG, wg}, {RADIX_SPEC_SRC_PAIRS, src_pairs}, {RADIX_SPEC_DST_PAIRS, dst_pairs}};
   };
   for (int w = 0; w < 2; ++w) {
-    to_pairs_[w] = pipeline(context, spirv[w], RADIX_SCATTER_BINDINGS, variant(0, 1));
-    pairs_[w] = pipeline(context, spirv[w], RADIX_SCATTER_BINDINGS, variant(1, 1));
-    from_pairs_[w] = pipeline(context, spirv[w], RADIX_SCATTER_BINDINGS, variant(1, 0));
+    to_pairs_[w] = pipeline(context, scatter[w], RADIX_SCATTER_BINDINGS, variant(0, 1));
+    pairs_[w] = pipeline(context, scatter[w], RADIX_SCATTER_BINDINGS, variant(1, 1));
+    from_pairs_[w] = pipeline(context, scatter[w], RADIX_SCATTER_BINDINGS, variant(1, 0));
   }
 }
 

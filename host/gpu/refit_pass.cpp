@@ -9,8 +9,8 @@ namespace vkrt {
 
 RefitPass::RefitPass(Context& context) : context_(context), fit_(context) {}
 
-RefitTiming RefitPass::refit(GpuBvh& bvh, const RefitTopology& topology, const Buffer& input) {
-  CHECK_MSG(bvh.layout == BvhLayout::Bvh2, "refit: binary BVHs only (encode the wide layouts after refitting)");
+RefitTiming RefitPass::refit(GpuAccel& bvh, const RefitTopology& topology, const Buffer& input) {
+  CHECK_MSG(bvh.accel == Accel::Bvh2, "refit: binary BVHs only (encode the wide layouts after refitting)");
   CHECK_MSG(input.size() == uint64_t(bvh.triangle_count) * sizeof(gpu::GpuTriangle),
             "refit: the moved triangles must be as many as the tree's");
   RefitTiming timing;

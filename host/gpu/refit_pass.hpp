@@ -8,7 +8,7 @@
 #pragma once
 #include <cstdint>
 
-#include "gpu/gpu_bvh.hpp"
+#include "gpu/gpu_accel.hpp"
 #include "gpu/lbvh_passes.hpp"
 
 namespace vkrt {
@@ -30,7 +30,7 @@ class RefitPass {
   explicit RefitPass(Context& context);
   // `input`: the moved triangles in scene order (upload_lbvh_input), as many
   // as `bvh` holds. Rewrites the node boxes and the leaf-ordered triangles.
-  RefitTiming refit(GpuBvh& bvh, const RefitTopology& topology, const Buffer& input);
+  RefitTiming refit(GpuAccel& bvh, const RefitTopology& topology, const Buffer& input);
 
  private:
   Context& context_;

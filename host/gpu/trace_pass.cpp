@@ -1,14 +1,6 @@
 #include "gpu/trace_pass.hpp"
 
 #include "check.hpp"
-#include "trace.spv.h"
-#include "trace_wide4.spv.h"
-#include "trace_wide8.spv.h"
-#include "trace_address.spv.h"
-#include "trace_address_wide4.spv.h"
-#include "trace_address_wide8.spv.h"
-#include "trace_packet.spv.h"
-#include "trace_address_packet.spv.h"
 #include "vk/gpu_timer.hpp"
 
 namespace vkrt {
@@ -48,53 +40,105 @@ double TraceResult::nodes_per_ray() const { return hits.empty() ? 0 : double(nod
 
 double TraceResult::tris_per_ray() const { return hits.empty() ? 0 : double(tris_tested(stats)) / hits.size(); }
 
-TracePass::TracePass(Context& context, IntersectTests tests) : context_(context), tests_(tests) {}
-TracePass::~TracePass() = default;
-
-ComputePipeline& TracePass::pipeline(BvhLayout layout, TraceAccess access, TraceKernel kernel) {
-  const auto constants = tests_.constants();
+Kernel trace_kernel(Accel accel, TraceAccess access, TraceKernel kernel) {
+  const bool a = access == TraceAccess::Addresses;
   if (kernel == TraceKernel::Packet) {
-    if (layout != BvhLayout::Bvh2) throw Error("the packet kernel traces the bvh2 layout only, not " + layout_name(layout));
-    if (!context_.info().subgroup_vote)
-      throw Error("the packet kernel needs subgroup vote operations, which " + context_.info().name + " lacks");
-    std::unique_ptr<ComputePipeline>& p = packet_pipelines_[size_t(access)];
-    if (!p)
-      p = std::make_unique<ComputePipeline>(context_, access == TraceAccess::Addresses
-                                                          ? std::span<const uint32_t>(trace_address_packet_spv)
-                                                          : std::span<const uint32_t>(trace_packet_spv),
-                                            5, sizeof(gpu::TracePush), constants);
-    return *p;
+    if (accel != Accel::Bvh2) throw Error("the packet kernel traces the bvh2 layout only, not " + accel_name(accel));
+    return a ? Kernel::trace_bvh2_packet_address : Kernel::trace_bvh2_packet;
   }
-  // SPIR-V by [BvhLayout][TraceAccess].
-  static const std::span<const uint32_t> spirv[3][2] = {{trace_spv, trace_address_spv},
-                                                        {trace_wide4_spv, trace_address_wide4_spv},
-                                                        {trace_wide8_spv, trace_address_wide8_spv}};
-  std::unique_ptr<ComputePipeline>& p = pipelines_[size_t(layout)][size_t(access)];
-  if (!p)
-    p = std::make_unique<ComputePipeline>(context_, spirv[size_t(layout)][size_t(access)], 5, sizeof(gpu::TracePush),
-                                          constants);
-  return *p;
+  switch (accel) {
+    case Accel::None: return a ? Kernel::trace_none_address : Kernel::trace_none;
+    case Accel::Grid: return a ? Kernel::trace_grid_address : Kernel::trace_grid;
+    case Accel::Octree: return a ? Kernel::trace_octree_address : Kernel::trace_octree;
+    case Accel::KdTree: return a ? Kernel::trace_kdtree_address : Kernel::trace_kdtree;
+    case Accel::KdRopes: return a ? Kernel::trace_kdropes_address : Kernel::trace_kdropes;
+    case Accel::Bvh2: return a ? Kernel::trace_bvh2_address : Kernel::trace_bvh2;
+    case Accel::Bvh4: return a ? Kernel::trace_bvh4_address : Kernel::trace_bvh4;
+    case Accel::Bvh8: return a ? Kernel::trace_bvh8_address : Kernel::trace_bvh8;
+  }
+  throw Error("an acceleration structure without a trace kernel");
 }
 
-void TracePass::record(VkCommandBuffer cmd, const GpuBvh& bvh, const Buffer& rays, const Buffer& hits,
-                       const Buffer& stats, uint32_t ray_count, bool any_hit, TraceAccess access,
-                       TraceKernel kernel) {
+LayoutDesc TracePass::layout_desc() {
+  return {"trace", std::vector<VkDescriptorType>(gpu::TRACE_BINDINGS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER), {},
+          uint32_t(sizeof(gpu::TracePush))};
+}
+
+TracePass::TracePass(Context& context, IntersectTests tests)
+    : context_(context), tests_(tests), layout_(kernel_cache(context).layout(layout_desc())) {}
+
+KernelRequest TracePass::request(Accel accel, const TraceVariant& variant) const {
+  // The cell structures trace with the exact tests whatever tests_ says
+  // (traverse_cells.glsl); every request names all four constants, so
+  // that a pipeline is one cache entry whichever way it is asked for.
+  const IntersectTests tests = is_bvh(accel) ? tests_ : IntersectTests{};
+  const auto t = tests.constants();
+  return {&layout_,
+          trace_kernel(accel, variant.access, variant.kernel),
+          {t[0], t[1], {gpu::TRACE_SPEC_ALPHA_TEST, variant.alpha_test ? 1u : 0u},
+           {gpu::TRACE_SPEC_TRACK_DEPTH, variant.track_depth ? 1u : 0u}}};
+}
+
+DescriptorSet TracePass::bind(const GpuAccel& accel, const TraceBuffers& b, TraceAccess access) {
   if (access == TraceAccess::Addresses && !context_.device_addresses_enabled())
     throw Error("trace through device addresses: the device has no bufferDeviceAddress");
-  sets_.clear();
-  ComputePipeline& p = pipeline(bvh.layout, access, kernel);
+  const Buffer& placeholder = placeholder_buffer(context_);
+  auto or_placeholder = [&](const Buffer* buffer) { return buffer && buffer->size() ? buffer : &placeholder; };
   // Through addresses the node and triangle bindings are unused: a
-  // placeholder takes them (the BVH may exceed maxStorageBufferRange).
+  // placeholder takes them (the structure may exceed maxStorageBufferRange).
   const bool addressed = access == TraceAccess::Addresses;
-  const Buffer& nodes = addressed ? placeholder_buffer(context_) : bvh.nodes;
-  const Buffer& triangles = addressed ? placeholder_buffer(context_) : bvh.triangles;
-  sets_.push_back(p.bind({&nodes, &triangles, &rays, &hits, &stats}));
-  gpu::TracePush push{ray_count, bvh.node_count, any_hit ? gpu::TRACE_FLAG_ANY_HIT : 0u, 0u, glm::uvec2(0), glm::uvec2(0)};
+  const AlphaTestBuffers none;
+  const AlphaTestBuffers& alpha = b.alpha ? *b.alpha : none;
+  CHECK_MSG(b.rays && b.hits && b.stats, "a trace needs rays, hits and counters");
+  Binding bindings[] = {addressed ? &placeholder : or_placeholder(&accel.nodes),
+                        addressed ? &placeholder : or_placeholder(&accel.triangles),
+                        b.rays,
+                        b.hits,
+                        b.stats,
+                        or_placeholder(b.hit_info),
+                        or_placeholder(b.queue_counts),
+                        or_placeholder(b.ray_seeds),
+                        or_placeholder(alpha.material_ids),
+                        or_placeholder(alpha.materials),
+                        or_placeholder(alpha.texcoords),
+                        or_placeholder(alpha.colors),
+                        or_placeholder(alpha.textures),
+                        or_placeholder(alpha.texels)};
+  static_assert(std::size(bindings) == gpu::TRACE_BINDINGS);
+  return layout_.allocate(std::span<const Binding>(bindings));
+}
+
+gpu::TracePush TracePass::push(const GpuAccel& accel, TraceAccess access, uint32_t ray_count, uint32_t flags) const {
+  gpu::TracePush p{};
+  p.ray_count = ray_count;
+  p.node_count = accel.node_count;
+  p.flags = flags;
+  p.triangle_count = accel.triangle_count;
   if (access == TraceAccess::Addresses) {
-    push.nodes_address = bvh.nodes.address_words();
-    push.triangles_address = bvh.triangles.address_words();
+    if (accel.nodes.size()) p.nodes_address = accel.nodes.address_words();
+    if (accel.triangles.size()) p.triangles_address = accel.triangles.address_words();
   }
-  p.dispatch(cmd, sets_.back(), &push, ray_count, gpu::TRACE_WORKGROUP_SIZE);
+  p.lo = accel.cells.lo;
+  p.hi = accel.cells.hi;
+  p.cell_size = accel.cells.cell_size;
+  p.res = accel.cells.res;
+  return p;
+}
+
+void TracePass::record(VkCommandBuffer cmd, const GpuAccel& accel, const Buffer& rays, const Buffer& hits,
+                       const Buffer& stats, uint32_t ray_count, bool any_hit, TraceAccess access,
+                       TraceKernel kernel) {
+  if (kernel == TraceKernel::Packet && !context_.info().subgroup_vote)
+    throw Error("the packet kernel needs subgroup vote operations, which " + context_.info().name + " lacks");
+  ComputePipeline& p = kernel_cache(context_).get(request(accel.accel, {access, kernel}));
+  sets_.clear();
+  TraceBuffers buffers;
+  buffers.rays = &rays;
+  buffers.hits = &hits;
+  buffers.stats = &stats;
+  sets_.push_back(bind(accel, buffers, access));
+  const gpu::TracePush push_constants = push(accel, access, ray_count, any_hit ? gpu::TRACE_FLAG_ANY_HIT : 0u);
+  p.dispatch(cmd, sets_.back(), &push_constants, ray_count, gpu::TRACE_WORKGROUP_SIZE);
 }
 
 TraceResult run_trace(Context& context, std::span<const Ray> rays, const RecordTrace& record) {
@@ -117,10 +161,10 @@ TraceResult run_trace(Context& context, std::span<const Ray> rays, const RecordT
   return result;
 }
 
-TraceResult TracePass::trace(const GpuBvh& bvh, std::span<const Ray> rays, bool any_hit, TraceAccess access,
+TraceResult TracePass::trace(const GpuAccel& accel, std::span<const Ray> rays, bool any_hit, TraceAccess access,
                              TraceKernel kernel) {
   return run_trace(context_, rays, [&](VkCommandBuffer cmd, const Buffer& r, const Buffer& h, const Buffer& st) {
-    record(cmd, bvh, r, h, st, uint32_t(rays.size()), any_hit, access, kernel);
+    record(cmd, accel, r, h, st, uint32_t(rays.size()), any_hit, access, kernel);
   });
 }
 

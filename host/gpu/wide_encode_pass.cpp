@@ -8,25 +8,23 @@
 #include "check.hpp"
 #include "vk/gpu_timer.hpp"
 #include "wide_encode.h"
-#include "wide_encode4.spv.h"
-#include "wide_encode8.spv.h"
 
 namespace vkrt {
 
 WideEncodePass::WideEncodePass(Context& context) : context_(context) {}
 WideEncodePass::~WideEncodePass() = default;
 
-WideEncodeResult WideEncodePass::encode(const GpuBvh& binary, uint32_t width) {
-  CHECK_MSG(binary.layout == BvhLayout::Bvh2, "WideEncodePass: the input must be the binary layout");
+WideEncodeResult WideEncodePass::encode(const GpuAccel& binary, uint32_t width) {
+  CHECK_MSG(binary.accel == Accel::Bvh2, "WideEncodePass: the input must be the binary layout");
   CHECK_MSG(width == 4 || width == 8, "WideEncodePass: width must be 4 or 8");
   const auto start = std::chrono::steady_clock::now();
   std::unique_ptr<ComputePipeline>& pipeline = pipelines_[width == 8 ? 1 : 0];
   if (!pipeline)
     pipeline = std::make_unique<ComputePipeline>(
-        context_, width == 8 ? std::span<const uint32_t>(wide_encode8_spv) : std::span<const uint32_t>(wide_encode4_spv),
+        context_, width == 8 ? Kernel::wide_encode8 : Kernel::wide_encode4,
         7, sizeof(gpu::WideEncodePush));
   WideEncodeResult out;
-  out.gpu.layout = width == 8 ? BvhLayout::Bvh8 : BvhLayout::Bvh4;
+  out.gpu.accel = width == 8 ? Accel::Bvh8 : Accel::Bvh4;
   out.gpu.triangle_count = binary.triangle_count;
   const size_t words = wide_node_words(width);
   // A wide node takes at least one binary node (the root takes node 0, each
@@ -90,10 +88,10 @@ WideEncodeResult WideEncodePass::encode(const GpuBvh& binary, uint32_t width) {
   return out;
 }
 
-WideBvh download_wide_bvh(Context& context, const GpuBvh& gpu, uint32_t depth) {
-  CHECK_MSG(gpu.layout != BvhLayout::Bvh2, "download_wide_bvh reads a wide layout");
+WideBvh download_wide_bvh(Context& context, const GpuAccel& gpu, uint32_t depth) {
+  CHECK_MSG(gpu.accel != Accel::Bvh2, "download_wide_bvh reads a wide layout");
   WideBvh w;
-  w.width = layout_width(gpu.layout);
+  w.width = bvh_width(gpu.accel);
   w.node_count = gpu.node_count;
   w.max_depth = depth;
   w.words = download<uint32_t>(context, gpu.nodes, size_t(gpu.node_count) * wide_node_words(w.width));

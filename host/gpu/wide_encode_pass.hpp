@@ -8,13 +8,13 @@
 #include <cstdint>
 #include <memory>
 
-#include "gpu/gpu_bvh.hpp"
+#include "gpu/gpu_accel.hpp"
 #include "vk/compute_pipeline.hpp"
 
 namespace vkrt {
 
 struct WideEncodeResult {
-  GpuBvh gpu;           // layout Bvh4 or Bvh8
+  GpuAccel gpu;           // layout Bvh4 or Bvh8
   uint32_t depth = 0;   // levels of the wide tree (root = 1)
   double gpu_ms = 0;    // timestamps of the dispatches, summed
   double host_ms = 0;   // wall time, submits and counter reads included
@@ -27,7 +27,7 @@ class WideEncodePass {
 
   // Throws vkrt::Error when the binary BVH needs the host encoder's leaf
   // cutting or grouping (say which), or the tree would be too deep.
-  WideEncodeResult encode(const GpuBvh& binary, uint32_t width);
+  WideEncodeResult encode(const GpuAccel& binary, uint32_t width);
 
  private:
   Context& context_;
@@ -36,6 +36,6 @@ class WideEncodePass {
 
 // A device wide BVH read back into host form (its words and the prim ids of
 // its triangles), e.g. to validate it.
-WideBvh download_wide_bvh(Context& context, const GpuBvh& gpu, uint32_t depth);
+WideBvh download_wide_bvh(Context& context, const GpuAccel& gpu, uint32_t depth);
 
 }  // namespace vkrt

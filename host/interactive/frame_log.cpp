@@ -37,7 +37,8 @@ nlohmann::json frame_json(const FrameRecord& r) {
           {"copy_ms", r.copy_ms},       {"overlay_ms", r.overlay_ms},     {"overlay_cpu_ms", r.overlay_cpu_ms},
           {"present_ms", r.present_ms}, {"pixel_samples", r.pixel_samples}, {"rays", r.rays},
           {"mrays", r.mrays()},         {"spp", r.spp},                   {"width", r.width},
-          {"height", r.height},         {"view_mode", r.view_mode},       {"max_count", r.max_count}};
+          {"height", r.height},         {"view_mode", r.view_mode},       {"max_count", r.max_count},
+          {"compiling", r.compiling},   {"fast_kernels", r.fast_kernels}};
 }
 
 nlohmann::json summary_json(const FrameSummary& s) {

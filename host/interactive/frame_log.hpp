@@ -29,6 +29,8 @@ struct FrameRecord {
   uint32_t max_count = 0;   // heat views: the most nodes or triangles a camera ray needed
   uint32_t spp = 0;         // samples every pixel has after this frame
   uint32_t width = 0, height = 0;  // the rendered size (the preview's when moving)
+  bool compiling = false;   // nothing rendered: the kernels compile in the background (the last image shown)
+  bool fast_kernels = false;  // rendered with the fast kernels while the scene's compile
   double mrays() const { return render_ms > 0 ? double(rays) / (render_ms * 1e3) : 0.0; }
 };
 

@@ -31,8 +31,9 @@ std::vector<Ray> camera_rays(const gpu::RenderParams& p) {
 
 namespace {
 
-// Shades one camera sample as integrator.glsl's integrate does, step for
-// step, with the same shared functions; visibility from the
+// Shades one camera sample as the wavefront stages do (wf_shade.comp, then
+// wf_resolve.comp for the shadow rays), step for step, with the same shared
+// functions and the same order of sums; visibility from the
 // double-precision reference.
 class SampleShader {
  public:
@@ -108,13 +109,26 @@ class SampleShader {
       BsdfInput bsdf{glm::vec3(s.base), s.metallic, s.roughness};
       uint32_t d0 = 1u + depth * dims;
 
+      // Light samples, as wf_shade.comp makes them: each shadowed one a
+      // shadow ray whose light wf_resolve adds after the shading, in the
+      // order made (with shadows off, added at once, but the AO rays).
+      std::vector<std::pair<glm::vec3, bool>> shadowed;  // light, unoccluded
+      auto add_light = [&](glm::vec3 o, glm::vec3 wi, float distance, glm::vec3 light, uint32_t s) {
+        if (p_.shadows == 0u) {
+          radiance += light;
+          return true;
+        }
+        bool open = visibility(o, wi, distance, s) > 0.0f;
+        shadowed.push_back({light, open});
+        return open;
+      };
       if (has(RENDER_FEATURE_PUNCTUAL)) {
         for (uint32_t i = 0; i < p_.light_count; ++i) {
           LightIncidence li = light_incidence(data_.lighting.lights[i], p);
           if (glm::dot(ng, li.wi) <= 0.0f) continue;
           glm::vec3 f = bsdf_eval(bsdf, wo, to_local(frame, li.wi));
           if (f == glm::vec3(0.0f) || li.irradiance == glm::vec3(0.0f)) continue;
-          radiance += beta * f * li.irradiance * visibility(p, li.wi, li.distance, ray_seed(seed, depth, 16u + i));
+          add_light(p, li.wi, li.distance, beta * f * li.irradiance, ray_seed(seed, depth, 16u + i));
         }
       }
       if (has(RENDER_FEATURE_DEFAULT_LIGHT)) {
@@ -122,24 +136,25 @@ class SampleShader {
         if (glm::dot(ng, l) > 0.0f) {
           glm::vec3 f = bsdf_eval(bsdf, wo, to_local(frame, l));
           if (f != glm::vec3(0.0f)) {
-            float vis = visibility(p, l, INFINITY, ray_seed(seed, depth, 1u));
-            if (depth == 0) lit_sum += vis;
-            radiance += beta * f * (BSDF_PI * (1.0f - p_.light_dir.w)) * vis;
+            bool open = add_light(p, l, INFINITY, beta * f * (BSDF_PI * (1.0f - p_.light_dir.w)), ray_seed(seed, depth, 1u));
+            if (depth == 0) lit_sum += open ? 1.0f : 0.0f;
           }
         }
       }
       if (ambient_sky) {
-        float ao = 1.0f;
-        if (p_.ao_samples > 0u) {
-          uint32_t open = 0;
+        // ao = (open rays) / n: each AO ray that escapes adds 1 / n of the term.
+        glm::vec3 ambient = beta * glm::vec3(s.base) * p_.light_dir.w * s.occlusion;
+        if (p_.ao_samples == 0u) {
+          radiance += ambient;
+        } else {
+          glm::vec3 share = ambient / float(p_.ao_samples);
           for (uint32_t j = 0; j < p_.ao_samples; ++j) {
             glm::vec3 d = cosine_direction(ng, point(d0 + 5u + j));
-            if (trace(Ray{glm::vec4(p, 0.0f), glm::vec4(d, p_.ao_distance)}, ray_seed(seed, depth, 8u + j)).prim == HIT_NONE)
-              open++;
+            bool open =
+                trace(Ray{glm::vec4(p, 0.0f), glm::vec4(d, p_.ao_distance)}, ray_seed(seed, depth, 8u + j)).prim == HIT_NONE;
+            shadowed.push_back({share, open});
           }
-          ao = float(open) / float(p_.ao_samples);
         }
-        radiance += beta * glm::vec3(s.base) * p_.light_dir.w * ao * s.occlusion;
       }
       if (has(RENDER_FEATURE_AREA_LIGHTS) && p_.emitters.count > 0u) {
         LightSlot slot = light_slot(p_.emitters.count, point(d0 + 2u));
@@ -163,8 +178,8 @@ class SampleShader {
             glm::vec3 q_off = offset_ray(q, glm::dot(lw, wi) < 0.0f ? glm::normalize(lw) : -glm::normalize(lw));
             glm::vec3 to_q = q_off - p;
             float w = power_heuristic(light_pdf, bsdf_pdf(bsdf, wo, to_local(frame, wi)));
-            radiance += beta * f * surfaces_.emission_at(prim, b) * (w / light_pdf) *
-                        visibility(p, glm::normalize(to_q), glm::length(to_q), ray_seed(seed, depth, 2u));
+            add_light(p, glm::normalize(to_q), glm::length(to_q),
+                      beta * f * surfaces_.emission_at(prim, b) * (w / light_pdf), ray_seed(seed, depth, 2u));
           }
         }
       }
@@ -174,11 +189,14 @@ class SampleShader {
           glm::vec3 f = bsdf_eval(bsdf, wo, to_local(frame, es.dir));
           if (f != glm::vec3(0.0f)) {
             float w = power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, to_local(frame, es.dir)));
-            radiance += beta * f * glm::vec3(env.texels[es.texel]) * glm::vec3(p_.env_scale) * (w / es.pdf) *
-                        visibility(p, es.dir, INFINITY, ray_seed(seed, depth, 4u));
+            add_light(p, es.dir, INFINITY,
+                      beta * f * glm::vec3(env.texels[es.texel]) * glm::vec3(p_.env_scale) * (w / es.pdf),
+                      ray_seed(seed, depth, 4u));
           }
         }
       }
+      for (const auto& [light, open] : shadowed)
+        if (open) radiance += light;
       if (depth + 1u == bounces && !has(RENDER_FEATURE_EMISSION) && !env_lights) break;
       glm::vec2 u_dir = point(d0), u_misc = point(d0 + 1u);
       BsdfSample bs = bsdf_sample(bsdf, wo, u_dir, u_misc.x);
@@ -261,7 +279,7 @@ CpuRender render_reference(const Scene& scene, const ShadingData& data, const gp
       sums += glm::vec4(w * c, w);
     }
     out.image.pixels[i] = glm::vec4(glm::vec3(sums) / sums.w, 1.0f);
-    // The AOVs' pixel-centre ray, with the alpha test of its own seed (render_main.glsl write_centre_aov).
+    // The AOVs' pixel-centre ray, with the alpha test of its own seed (wf_generate.comp WF_GENERATE_AOV).
     const uint32_t centre_seed = sample_seed(pixel, 0xFFFFFFFFu);
     out.centre_hits[i] = bvh.trace(camera_ray(p, pixel.x, pixel.y), [&](uint32_t prim, double u, double v) {
       return surfaces.accepts(prim, float(u), float(v), centre_seed);

@@ -1,5 +1,6 @@
-// CPU reference of the render pass: the same camera samples, filter and
-// shading as shaders/lib/render_main.glsl (the shared headers camera.h,
+// CPU reference of the renderer: the same camera samples, filter and
+// shading as the wavefront stages (wf_generate.comp, wf_shade.comp,
+// wf_resolve.comp, wf_accumulate.comp; the shared headers camera.h,
 // sampling.h, filter.h, shading.h), with every ray's visibility from the
 // double-precision reference (ref/brute_force.hpp). Used by the image tests.
 #pragma once
@@ -14,7 +15,7 @@
 namespace vkrt {
 
 // The primary ray through image position `pos` (pixels from the top left),
-// as render_main.glsl computes it.
+// as wf_generate.comp computes it.
 Ray camera_ray(const gpu::RenderParams& params, glm::vec2 pos);
 // The ray through the centre of pixel (x, y).
 Ray camera_ray(const gpu::RenderParams& params, uint32_t x, uint32_t y);

@@ -18,9 +18,9 @@ class CpuSurfaces {
   // surface_at: primitive `prim` at barycentrics (u, v), ray direction
   // `dir`, cone width `cone_width`; ng the facing geometric normal.
   gpu::Surface at(uint32_t prim, float u, float v, glm::vec3 ng, glm::vec3 dir, float cone_width) const;
-  // traversal_accepts: the alpha test of a hit.
+  // alpha_test.glsl traversal_accepts: the alpha test of a hit.
   bool accepts(uint32_t prim, float u, float v, uint32_t seed) const;
-  // integrator.glsl emission_at: the emission at barycentrics b, level 0.
+  // wf_shade.comp emission_at: the emission at barycentrics b, level 0.
   glm::vec3 emission_at(uint32_t prim, glm::vec2 b) const;
 
  private:
@@ -31,7 +31,7 @@ class CpuSurfaces {
   const ShadingData& data_;
 };
 
-// surface.glsl sample_seed.
+// wavefront.glsl sample_seed.
 uint32_t sample_seed(glm::uvec2 pixel, uint32_t k);
 
 }  // namespace vkrt

@@ -94,7 +94,7 @@ LightingData make_lighting_data(const Scene& scene, const RenderSettings& settin
     info.env_scale = glm::vec3(o.env_strength);
   } else if (info.default_light) {
     // The default light's sky: real light for the path tracer; the direct
-    // integrator shades it as an ambient term instead (integrator.glsl).
+    // integrator shades it as an ambient term instead (wf_shade.comp).
     out.environment = make_environment(constant_sky(glm::vec3(settings.light.ambient)), "the default sky");
   } else {
     out.environment = make_environment(constant_sky(glm::vec3(0.0f)), "no environment");

@@ -8,19 +8,19 @@
 namespace vkrt {
 
 void ProgressiveSchedule::reset(uint32_t pixels, uint32_t target_spp, uint64_t rays_per_sample,
-                                uint64_t dispatch_ray_budget) {
+                                uint64_t paths_in_flight) {
   CHECK(rays_per_sample > 0);
   pixels_ = pixels;
   target_ = pixels == 0 ? 0 : target_spp;
   rays_per_sample_ = rays_per_sample;
-  ray_budget_ = std::max<uint64_t>(dispatch_ray_budget, 1);
+  ray_budget_ = std::max<uint64_t>(paths_in_flight, 1);
   sample_ = 0;
   pixel_ = 0;
 }
 
 // Pixels [first, first + count) get `samples` samples from sample_, in
 // dispatches of at most the ray budget (and MAX_TILE_PIXELS pixels).
-void ProgressiveSchedule::emit(std::vector<gpu::RenderPush>& out, uint32_t first, uint32_t count,
+void ProgressiveSchedule::emit(std::vector<gpu::RenderTile>& out, uint32_t first, uint32_t count,
                                uint32_t samples) const {
   uint64_t per_dispatch = std::clamp<uint64_t>(ray_budget_ / (rays_per_sample_ * samples), 1, MAX_TILE_PIXELS);
   for (uint64_t p = first; p < uint64_t(first) + count; p += per_dispatch) {
@@ -29,8 +29,8 @@ void ProgressiveSchedule::emit(std::vector<gpu::RenderPush>& out, uint32_t first
   }
 }
 
-std::vector<gpu::RenderPush> ProgressiveSchedule::next(uint64_t pixel_samples) {
-  std::vector<gpu::RenderPush> out;
+std::vector<gpu::RenderTile> ProgressiveSchedule::next(uint64_t pixel_samples) {
+  std::vector<gpu::RenderTile> out;
   uint64_t budget = std::max<uint64_t>(pixel_samples, 1);
   while (budget > 0 && !done()) {
     if (pixel_ == 0 && budget >= pixels_) {

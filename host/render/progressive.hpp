@@ -20,15 +20,15 @@ namespace vkrt {
 class ProgressiveSchedule {
  public:
   // Starts over: `pixels` pixels, `target_spp` samples each, at most
-  // `dispatch_ray_budget` rays per dispatch with `rays_per_sample` rays a
+  // `paths_in_flight` rays per dispatch with `rays_per_sample` rays a
   // sample (as plan_render counts them).
-  void reset(uint32_t pixels, uint32_t target_spp, uint64_t rays_per_sample, uint64_t dispatch_ray_budget);
+  void reset(uint32_t pixels, uint32_t target_spp, uint64_t rays_per_sample, uint64_t paths_in_flight);
 
   // The dispatches of the next `pixel_samples` pixel-samples (at least one
   // pixel-sample unless done()): whole sample passes over every pixel
   // while the budget allows (at most MAX_SAMPLES_PER_PASS per dispatch),
   // then part of the next pass, continued by the following call.
-  std::vector<gpu::RenderPush> next(uint64_t pixel_samples);
+  std::vector<gpu::RenderTile> next(uint64_t pixel_samples);
 
   uint32_t completed_spp() const { return sample_; }  // samples that every pixel has
   uint32_t target_spp() const { return target_; }
@@ -37,7 +37,7 @@ class ProgressiveSchedule {
   uint64_t pixel_samples_done() const { return uint64_t(sample_) * pixels_ + pixel_; }
 
  private:
-  void emit(std::vector<gpu::RenderPush>& out, uint32_t first, uint32_t count, uint32_t samples) const;
+  void emit(std::vector<gpu::RenderTile>& out, uint32_t first, uint32_t count, uint32_t samples) const;
   uint32_t pixels_ = 0;
   uint32_t target_ = 0;
   uint64_t rays_per_sample_ = 1;

@@ -4,72 +4,52 @@
 
 namespace vkrt {
 
-uint32_t parse_sampler(const std::string& name) {
-  if (name == "random") return gpu::SAMPLER_RANDOM;
-  if (name == "stratified") return gpu::SAMPLER_STRATIFIED;
-  if (name == "r2") return gpu::SAMPLER_R2;
-  if (name == "sobol") return gpu::SAMPLER_SOBOL;
-  throw Error("unknown sampler '" + name + "' (random, stratified, r2, sobol)");
-}
-
-std::string sampler_name(uint32_t sampler) {
-  switch (sampler) {
-    case gpu::SAMPLER_RANDOM: return "random";
-    case gpu::SAMPLER_STRATIFIED: return "stratified";
-    case gpu::SAMPLER_R2: return "r2";
-    case gpu::SAMPLER_SOBOL: return "sobol";
-  }
-  throw Error("sampler id " + std::to_string(sampler) + " is not a sampler");
-}
-
-uint32_t parse_filter(const std::string& name) {
-  if (name == "box") return gpu::FILTER_BOX;
-  if (name == "tent") return gpu::FILTER_TENT;
-  if (name == "gaussian") return gpu::FILTER_GAUSSIAN;
-  throw Error("unknown filter '" + name + "' (box, tent, gaussian)");
-}
-
-std::string filter_name(uint32_t filter) {
-  switch (filter) {
-    case gpu::FILTER_BOX: return "box";
-    case gpu::FILTER_TENT: return "tent";
-    case gpu::FILTER_GAUSSIAN: return "gaussian";
-  }
-  throw Error("filter id " + std::to_string(filter) + " is not a filter");
-}
-
-uint32_t parse_integrator(const std::string& name) {
-  if (name == "direct") return gpu::INTEGRATOR_DIRECT;
-  if (name == "path") return gpu::INTEGRATOR_PATH;
-  throw Error("unknown integrator '" + name + "' (direct, path)");
-}
-
-std::string integrator_name(uint32_t integrator) {
-  if (integrator == gpu::INTEGRATOR_DIRECT) return "direct";
-  if (integrator == gpu::INTEGRATOR_PATH) return "path";
-  throw Error("integrator id " + std::to_string(integrator) + " is not an integrator");
-}
-
 namespace {
-constexpr const char* VIEW_MODE_NAMES[gpu::VIEW_MODE_COUNT] = {
-    "shaded", "base-colour", "normals", "primitive", "depth", "heat-nodes", "heat-triangles", "bvh-depth"};
-}  // namespace
 
-uint32_t parse_view_mode(const std::string& name) {
-  for (uint32_t i = 0; i < gpu::VIEW_MODE_COUNT; ++i)
-    if (name == VIEW_MODE_NAMES[i]) return i;
-  throw Error("unknown view mode '" + name + "' (" + all_view_mode_names() + ")");
-}
+// Every enumeration the settings name, as one table each: the id is the
+// index of its name (the GPU constants are 0, 1, ... in this order).
+constexpr const char* SAMPLER_NAMES[] = {"random", "stratified", "r2", "sobol"};
+constexpr const char* FILTER_NAMES[] = {"box", "tent", "gaussian"};
+constexpr const char* INTEGRATOR_NAMES[] = {"direct", "path"};
+constexpr const char* VIEW_MODE_NAMES[] = {"shaded",     "base-colour",    "normals",  "primitive",
+                                           "depth",      "heat-nodes",     "heat-triangles", "bvh-depth"};
+static_assert(gpu::SAMPLER_RANDOM == 0 && gpu::SAMPLER_STRATIFIED == 1 && gpu::SAMPLER_R2 == 2 &&
+              gpu::SAMPLER_SOBOL == 3 && std::size(SAMPLER_NAMES) == 4);
+static_assert(gpu::FILTER_BOX == 0 && gpu::FILTER_TENT == 1 && gpu::FILTER_GAUSSIAN == 2 && std::size(FILTER_NAMES) == 3);
+static_assert(gpu::INTEGRATOR_DIRECT == 0 && gpu::INTEGRATOR_PATH == 1 && std::size(INTEGRATOR_NAMES) == 2);
+static_assert(std::size(VIEW_MODE_NAMES) == gpu::VIEW_MODE_COUNT && gpu::VIEW_BVH_DEPTH == 7);
 
-std::string view_mode_name(uint32_t mode) {
-  if (mode >= gpu::VIEW_MODE_COUNT) throw Error("view mode id " + std::to_string(mode) + " is not a view mode");
-  return VIEW_MODE_NAMES[mode];
-}
-
-std::string all_view_mode_names() {
+template <size_t N>
+std::string joined(const char* const (&names)[N]) {
   std::string out;
-  for (const char* name : VIEW_MODE_NAMES) out += std::string(out.empty() ? "" : ", ") + name;
+  for (const char* name : names) out += std::string(out.empty() ? "" : ", ") + name;
   return out;
 }
+
+// `name`'s id; throws "unknown WHAT 'name' (the names)".
+template <size_t N>
+uint32_t parse_name(const char* const (&names)[N], const char* what, const std::string& name) {
+  for (uint32_t i = 0; i < N; ++i)
+    if (name == names[i]) return i;
+  throw Error(std::string("unknown ") + what + " '" + name + "' (" + joined(names) + ")");
+}
+
+template <size_t N>
+std::string name_of(const char* const (&names)[N], const char* what, uint32_t id) {
+  if (id >= N) throw Error("no " + std::string(what) + " has id " + std::to_string(id) + " (" + joined(names) + ")");
+  return names[id];
+}
+
+}  // namespace
+
+uint32_t parse_sampler(const std::string& name) { return parse_name(SAMPLER_NAMES, "sampler", name); }
+std::string sampler_name(uint32_t sampler) { return name_of(SAMPLER_NAMES, "sampler", sampler); }
+uint32_t parse_filter(const std::string& name) { return parse_name(FILTER_NAMES, "filter", name); }
+std::string filter_name(uint32_t filter) { return name_of(FILTER_NAMES, "filter", filter); }
+uint32_t parse_integrator(const std::string& name) { return parse_name(INTEGRATOR_NAMES, "integrator", name); }
+std::string integrator_name(uint32_t integrator) { return name_of(INTEGRATOR_NAMES, "integrator", integrator); }
+uint32_t parse_view_mode(const std::string& name) { return parse_name(VIEW_MODE_NAMES, "view mode", name); }
+std::string view_mode_name(uint32_t mode) { return name_of(VIEW_MODE_NAMES, "view mode", mode); }
+std::string all_view_mode_names() { return joined(VIEW_MODE_NAMES); }
 
 }  // namespace vkrt

@@ -8,6 +8,7 @@
 
 #include "filter.h"
 #include "render_push.h"
+#include "wavefront.h"
 #include "sampling.h"
 #include "scene/scene.hpp"
 
@@ -61,9 +62,10 @@ struct RenderSettings {
   uint32_t rr_depth = 3;         // path: Russian roulette from this bounce on
   LightingOptions lighting;
   LightSetup light;
-  // Work per dispatch: at most this many rays (camera samples x rays per
-  // sample); the render is split into row tiles and sample passes to fit.
-  uint64_t dispatch_ray_budget = uint64_t(1) << 21;
+  // The renderer's paths in flight (its queues' capacity, wavefront.h):
+  // the headless render's tiles and the viewer's frames are split into
+  // calls of at most this many camera samples.
+  uint32_t paths_in_flight = gpu::WAVEFRONT_DEFAULT_PATHS;
   bool operator==(const RenderSettings&) const = default;
 };
 

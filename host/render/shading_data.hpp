@@ -1,7 +1,7 @@
 // What shading reads, made once from the scene on the host: the GPU
 // materials, mip-mapped texture records and texels, the per-corner vertex
 // attributes the scene has, the lights (render/lighting_data.hpp), and the
-// features the render pipeline must compile in. The GPU gets copies (gpu/render_pass.hpp upload_shading); the
+// features the shading kernel must compile in. The GPU gets copies (render/gpu_shading.hpp upload_shading); the
 // CPU mirror renderer reads these very vectors, so both shade from the same
 // numbers (the same mip levels, the same packed texels).
 #pragma once

@@ -53,6 +53,10 @@ void stats_section(const ViewerReadout& r) {
   ImGui::Text("frame %.1f ms (%.1f fps)", r.frame_ms, r.fps);
   ImGui::Text("%.2f Mrays/s", r.mrays);
   ImGui::Text("%u / %u spp at %ux%u%s", r.spp, r.target_spp, r.width, r.height, r.preview ? " (preview)" : "");
+  // Kernels compiling in the background: the window shows the last image,
+  // or the fast kernels' (no textures, normal maps or alpha) meanwhile.
+  for (const std::string& k : r.compiling) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "compiling %s", k.c_str());
+  if (r.fast_kernels) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "fast kernels: no textures until compiled");
 }
 
 void bvh_section(const BvhReadout& b) {

@@ -51,6 +51,8 @@ struct ViewerReadout {
   bool preview = false;                     // a moving camera's reduced-size preview
   BvhReadout bvh;
   std::string busy;                         // a build or load running in the background
+  std::vector<std::string> compiling;       // kernels compiling in the background (KernelCache)
+  bool fast_kernels = false;                // the image is the fast kernels' while the scene's compile
   std::string message;                      // the last error, or where a screenshot went
   // The colour scale of the scalar view modes.
   float scalar_range = 0;

@@ -40,6 +40,7 @@ Viewer::Viewer(const ViewerOptions& options)
     : options_(options),
       window_(options.width, options.height, "vkrt view"),
       context_(windowed(options.context, window_)),
+      kernel_cache_(kernel_cache(context_)),
       swapchain_(context_, options.present_mode),
       overlay_(context_, window_, made(swapchain_, window_.framebuffer_extent())),
       render_pass_(context_),
@@ -233,7 +234,7 @@ void Viewer::submit_and_present(FrameSlot& slot, uint32_t image, VkResult acquir
   else
     VK_CHECK(presented);
   if (!window_shot_path_.empty()) write_window_screenshot();
-  if (first_image_ms_ < 0) {
+  if (first_image_ms_ < 0 && !slot.record().compiling) {
     VK_CHECK(vkQueueWaitIdle(context_.queue()));
     first_image_ms_ = ms_between(options_.start, Clock::now());
     say("first image after " + std::to_string(int(first_image_ms_)) + " ms");

@@ -25,7 +25,7 @@ struct ViewerOptions {
   std::string scene;                  // "" = the built-in scene
   uint32_t width = 1280, height = 720;  // the window's initial size; the render follows the window
   BuilderKind builder = DEFAULT_BUILDER;
-  BvhLayout layout = DEFAULT_LAYOUT;  // every BVH the viewer builds is traced in it
+  Accel layout = DEFAULT_ACCEL;  // every BVH the viewer builds is traced in it
   RenderSettings settings;            // spp = the accumulation target; width/height unused
   ToneMap tone;
   uint32_t spp_per_frame = 0;         // 0: as many as the frame-time budget allows
@@ -44,6 +44,10 @@ struct ViewerOptions {
   std::vector<ViewAction> script_actions;  // load_view_script(script): parsed before the window opens
   bool overlay = true;
   bool quiet = false;
+  // A kernel that is not compiled yet: compiled in the background while
+  // the window keeps presenting (false), or waited for by the frame that
+  // needs it (true: scripted runs, so that their frames are deterministic).
+  bool wait_for_kernels = false;
   ContextOptions context;
   GltfLoadOptions load;               // --allow-external-paths
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();  // for time to first image

@@ -82,6 +82,12 @@ class Viewer {
   const Camera& camera() const { return path_ ? path_camera_ : rig_.camera(); }
   gpu::RenderParams params_for(uint32_t width, uint32_t height) const;
   gpu::DisplayPush display_push() const;
+  // Which kernels this frame renders with: the scene's when compiled; while
+  // they compile in the background the fast ones (FAST_FEATURES) when
+  // those are; else none (the window shows the last image).
+  enum class KernelSet { Scene, Fast, None };
+  KernelSet choose_kernels();
+  RenderBinding& binding_for(bool preview);
   void record_frame(FrameSlot& slot, uint32_t image, bool moving);
   void record_preview(VkCommandBuffer cmd, FrameRecord& rec);
   void record_refinement(VkCommandBuffer cmd, FrameRecord& rec);
@@ -113,6 +119,7 @@ class Viewer {
   ViewerOptions options_;
   Window window_;
   Context context_;
+  KernelCache& kernel_cache_;  // the context's: what compiles in the background
   Swapchain swapchain_;
   Overlay overlay_;
   RenderPass render_pass_;
@@ -131,6 +138,8 @@ class Viewer {
 
   std::optional<RenderTarget> full_, preview_;
   std::optional<RenderBinding> full_binding_, preview_binding_;
+  std::optional<RenderBinding> fast_full_binding_, fast_preview_binding_;  // FAST_FEATURES
+  KernelSet kernels_ = KernelSet::Scene;  // the set the accumulation was rendered with
   DescriptorSet full_display_, preview_display_;
 
   CameraRig rig_;

@@ -118,6 +118,8 @@ ViewerReadout Viewer::readout() const {
   r.preview = shown_.target && shown_.target == &*preview_;
   r.bvh = scene_.readout;
   if (job_.busy()) r.busy = job_.what() + " (" + std::to_string(int(job_.elapsed_ms() / 1000)) + " s)";
+  r.compiling = kernel_cache_.compiling();
+  r.fast_kernels = kernels_ == KernelSet::Fast;
   r.message = message_;
   r.scalar_range = display_push().range_max;
   r.scalar_unit = scalar_unit(controls_.render.view_mode);
@@ -132,7 +134,7 @@ void Viewer::write_json() const {
       {"triangles", scene_.scene->triangle_count()},
       {"device", context_.info().name},
       {"builder", builder_name(scene_.builder)},
-      {"layout", layout_name(scene_.bvh.gpu.layout)},
+      {"layout", accel_name(scene_.bvh.gpu.accel)},
       {"bvh_nodes", scene_.bvh.gpu.node_count},
       {"window", {options_.width, options_.height}},
       {"present_mode", present_mode_name(swapchain_.present_mode())},

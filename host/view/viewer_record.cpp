@@ -41,6 +41,8 @@ void Viewer::recreate_targets(VkExtent2D extent) {
   VK_CHECK(vkDeviceWaitIdle(context_.device()));
   full_binding_.reset();
   preview_binding_.reset();
+  fast_full_binding_.reset();
+  fast_preview_binding_.reset();
   full_display_ = {};
   preview_display_ = {};
   full_.emplace(context_, extent.width, extent.height, false, "view");
@@ -55,6 +57,24 @@ void Viewer::recreate_targets(VkExtent2D extent) {
 void Viewer::rebind() {
   full_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *full_);
   preview_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *preview_);
+  fast_full_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *full_, FAST_FEATURES);
+  fast_preview_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *preview_, FAST_FEATURES);
+}
+
+Viewer::KernelSet Viewer::choose_kernels() {
+  if (options_.wait_for_kernels) return KernelSet::Scene;  // record() waits for them
+  const gpu::RenderParams p = params_for(full_->width(), full_->height());
+  const GpuAccel& accel = scene_.bvh.gpu;
+  if (render_pass_.ready(accel, *scene_.shading, p)) return KernelSet::Scene;
+  if ((scene_.shading->features & FAST_FEATURES) != scene_.shading->features &&
+      render_pass_.ready(accel, *scene_.shading, p, FAST_FEATURES))
+    return KernelSet::Fast;
+  return KernelSet::None;
+}
+
+RenderBinding& Viewer::binding_for(bool preview) {
+  if (kernels_ == KernelSet::Fast) return preview ? *fast_preview_binding_ : *fast_full_binding_;
+  return preview ? *preview_binding_ : *full_binding_;
 }
 
 gpu::RenderParams Viewer::params_for(uint32_t width, uint32_t height) const {
@@ -92,7 +112,17 @@ void Viewer::record_frame(FrameSlot& slot, uint32_t image, bool moving) {
   slot.timer().reset(cmd);
   bool auto_budget = controls_.spp_per_frame == 0;
   const RenderTarget* rendered = nullptr;
-  if (moving || (restart_ && !preview_valid_ && auto_budget)) {
+  const KernelSet kernels = choose_kernels();
+  if (kernels != KernelSet::None && kernels != kernels_) {  // another set renders another image: start over
+    kernels_ = kernels;
+    reconfigure();
+  }
+  rec.fast_kernels = kernels == KernelSet::Fast;
+  if (kernels == KernelSet::None) {  // compiling: the last image stays up
+    rec.compiling = true;
+    if (!shown_.target) shown_ = {&*full_, full_->width(), full_->height(), 0};
+    rendered = shown_.target;
+  } else if (moving || (restart_ && !preview_valid_ && auto_budget)) {
     record_preview(cmd, rec);
     rendered = &*preview_;
     shown_ = {&*preview_, preview_w_, preview_h_, 1};
@@ -146,11 +176,11 @@ void Viewer::record_preview(VkCommandBuffer cmd, FrameRecord& rec) {
   preview_h_ = std::max(1u, uint32_t(std::lround(full_->height() * scale)));
   gpu::RenderParams params = params_for(preview_w_, preview_h_);
   preview_->record_clear_stats(cmd);
-  render_pass_.record_params(cmd, *preview_binding_, params);
+  RenderBinding& binding = binding_for(true);
+  render_pass_.record_params(cmd, binding, params);
   ProgressiveSchedule one;
-  one.reset(preview_w_ * preview_h_, 1, rays_per_sample(params), controls_.render.dispatch_ray_budget);
-  for (const gpu::RenderPush& push : one.next(uint64_t(preview_w_) * preview_h_))
-    render_pass_.record(cmd, *preview_binding_, push);
+  one.reset(preview_w_ * preview_h_, 1, 1, controls_.render.paths_in_flight);
+  for (const gpu::RenderTile& push : one.next(uint64_t(preview_w_) * preview_h_)) render_pass_.record(cmd, binding, push);
   rec.moving = true;
   rec.pixel_samples = uint64_t(preview_w_) * preview_h_;
   rec.width = preview_w_;
@@ -163,15 +193,16 @@ void Viewer::record_refinement(VkCommandBuffer cmd, FrameRecord& rec) {
   uint32_t pixels = full_->width() * full_->height();
   gpu::RenderParams params = params_for(full_->width(), full_->height());
   if (restart_) {
-    schedule_.reset(pixels, params.spp, rays_per_sample(params), controls_.render.dispatch_ray_budget);
+    schedule_.reset(pixels, params.spp, 1, controls_.render.paths_in_flight);
     restart_ = false;
   }
   full_->record_clear_stats(cmd);
-  render_pass_.record_params(cmd, *full_binding_, params);
+  RenderBinding& binding = binding_for(false);
+  render_pass_.record_params(cmd, binding, params);
   uint64_t budget = controls_.spp_per_frame ? uint64_t(controls_.spp_per_frame) * pixels : budget_.still_pixel_samples();
   uint64_t before = schedule_.pixel_samples_done();
   if (!schedule_.done())
-    for (const gpu::RenderPush& push : schedule_.next(budget)) render_pass_.record(cmd, *full_binding_, push);
+    for (const gpu::RenderTile& push : schedule_.next(budget)) render_pass_.record(cmd, binding, push);
   rec.pixel_samples = schedule_.pixel_samples_done() - before;
   rec.width = full_->width();
   rec.height = full_->height();

@@ -32,7 +32,7 @@ PreparedScene prepare_scene(const std::string& path, BuilderKind builder, const 
 }
 
 ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prepared, const ViewerScene& current,
-                         const RenderSettings& settings, uint64_t generation, BvhLayout layout) {
+                         const RenderSettings& settings, uint64_t generation, Accel layout) {
   ViewerScene out;
   out.scene = prepared.scene;
   out.bounds = out.scene->bounds();
@@ -45,7 +45,7 @@ ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prep
   } else {
     out.bvh = build_bvh(context, *out.scene, prepared.builder, &lbvh);
   }
-  if (layout != BvhLayout::Bvh2) {
+  if (layout != Accel::Bvh2) {
     // The metrics job reads the binary tree: keep it on the host first.
     if (!out.host_bvh) out.host_bvh = std::make_shared<const Bvh>(download_bvh(context, out.bvh.gpu));
     encode_layout(context, *out.scene, out.bvh, layout);
@@ -54,7 +54,7 @@ ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prep
                     ? current.shading
                     : std::make_shared<const GpuShading>(upload_shading(context, *out.scene, settings));
   BvhReadout& r = out.readout;
-  r.builder = builder_name(out.builder) + (layout == BvhLayout::Bvh2 ? "" : "/" + layout_name(layout));
+  r.builder = builder_name(out.builder) + (layout == Accel::Bvh2 ? "" : "/" + accel_name(layout));
   r.build_ms = out.bvh.host_ms;
   r.gpu_ms = out.bvh.gpu_ms;
   r.passes = out.bvh.passes;

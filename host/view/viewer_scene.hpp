@@ -14,6 +14,7 @@
 #include "gpu/build_bvh.hpp"
 #include "gpu/lbvh_builder.hpp"
 #include "gpu/render_pass.hpp"
+#include "render/gpu_shading.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/scene.hpp"
 #include "view/overlay_panel.hpp"
@@ -46,7 +47,7 @@ PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind buil
 // Uploads or builds on the device: the main thread. `current`: the scene
 // shown now, whose shading data a rebuild of the same scene reuses.
 ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prepared, const ViewerScene& current,
-                         const RenderSettings& settings, uint64_t generation, BvhLayout layout = DEFAULT_LAYOUT);
+                         const RenderSettings& settings, uint64_t generation, Accel layout = DEFAULT_ACCEL);
 
 // One background job at a time: a load or a build.
 class SceneJob {

@@ -76,7 +76,6 @@ VkExtent2D Window::framebuffer_extent() const {
 
 bool Window::minimised() const { return simulated_minimised_ || glfwGetWindowAttrib(window_, GLFW_ICONIFIED); }
 bool Window::should_close() const { return glfwWindowShouldClose(window_); }
-void Window::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void Window::poll_events() { glfwPollEvents(); }
 void Window::wait_events(double timeout_s) { glfwWaitEventsTimeout(timeout_s); }
 bool Window::key_down(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }

@@ -47,7 +47,6 @@ class Window {
   VkExtent2D framebuffer_extent() const;
   bool minimised() const;
   bool should_close() const;
-  void request_close();
 
   void poll_events();
   void wait_events(double timeout_s);  // while minimised: no busy loop

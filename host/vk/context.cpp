@@ -90,6 +90,10 @@ void Context::create_device(const ContextOptions& options) {
   }
   info_ = select_device(devices, options.device);
   queue_family_ = surface_ ? info_.present_queue_family : info_.compute_queue_family;
+  device_options_.validation = instance_->validation();
+  device_options_.device = std::to_string(info_.index);
+  device_options_.ray_query = options.ray_query;
+  device_options_.device_addresses = options.device_addresses;
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -51,6 +51,10 @@ class Context {
   const DeviceInfo& info() const { return info_; }
   Instance& instance() { return *instance_; }
   bool int64_enabled() const { return int64_enabled_; }
+  // The options that make another headless Context on the same physical
+  // device with the same features (no window; the device by its index):
+  // the kernel cache's warm-up compiles (gpu/kernel_cache.hpp).
+  const ContextOptions& device_options() const { return device_options_; }
   // True when options.ray_query was set and the device has everything it needs.
   bool ray_query_enabled() const { return ray_query_enabled_; }
   // bufferDeviceAddress is on (Vulkan 1.2 devices that support it): storage
@@ -82,6 +86,7 @@ class Context {
  private:
   void create_device(const ContextOptions& options);
   std::map<std::type_index, std::shared_ptr<void>> per_context_;
+  ContextOptions device_options_;
   std::unique_ptr<Instance> instance_;
   DeviceInfo info_;
   VkDevice device_ = VK_NULL_HANDLE;

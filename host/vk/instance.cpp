@@ -137,9 +137,4 @@ std::vector<std::string> Instance::take_validation_messages() {
   return std::exchange(messages_, {});
 }
 
-size_t Instance::validation_message_count() const {
-  std::lock_guard lock(mutex_);
-  return messages_.size();
-}
-
 }  // namespace vkrt

@@ -24,7 +24,6 @@ class Instance {
 
   // Validation messages recorded since the last call.
   std::vector<std::string> take_validation_messages();
-  size_t validation_message_count() const;
 
   void record_message(std::string message);
 

@@ -24,14 +24,18 @@
 #ifdef BVH_DEVICE_ADDRESSES
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
+#ifndef BVH_TRIANGLES_ONLY
 layout(buffer_reference, std430, buffer_reference_align = BVH_NODE_ALIGN) readonly buffer NodeArray {
   BVH_NODE_TYPE v[];
 };
-layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer TriangleArray { GpuTriangle v[]; };
 #define nodes (NodeArray(BVH_NODES_ADDRESS).v)
+#endif
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer TriangleArray { GpuTriangle v[]; };
 #define triangles (TriangleArray(BVH_TRIANGLES_ADDRESS).v)
 #else
+#ifndef BVH_TRIANGLES_ONLY
 layout(std430, binding = BVH_NODES_BINDING) readonly buffer Nodes { BVH_NODE_TYPE nodes[]; };
+#endif
 layout(std430, binding = BVH_TRIANGLES_BINDING) readonly buffer Triangles { GpuTriangle triangles[]; };
 #endif
 #endif

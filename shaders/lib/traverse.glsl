@@ -2,7 +2,7 @@
 // child first, closest hit or any hit. Requires, before inclusion:
 //   buffer arrays `nodes` (BvhNode[]) and `triangles` (GpuTriangle[]).
 // Optionally TRAVERSE_TRACK_DEPTH, a bool constant (a specialization
-// constant in render.comp): when true, hit_depth is the depth of the node
+// constant in trace.comp): when true, hit_depth is the depth of the node
 // whose leaf child gave the closest hit (root = 1; BvhMetrics::max_depth
 // also counts the leaf level, so the largest value is max_depth - 1); any-hit
 // traversals leave it 0. When false (the default) that bookkeeping compiles away.

@@ -1,4 +1,4 @@
-// Pixel reconstruction filters, shared by render.comp and the CPU reference.
+// Pixel reconstruction filters, shared by the renderer (wf_generate.comp) and the CPU reference.
 // Weighted accumulation: sample offsets are uniform over the filter's square
 // support [-r, r]^2 around the pixel centre, and a pixel's value is
 // sum(w_i * L_i) / sum(w_i) with w_i = f(dx) * f(dy). Each 1D f integrates to

@@ -1,5 +1,5 @@
 // Constants, bindings and push constants of the LSD radix sort
-// (radix_hist.comp, radix_scan.comp, radix_scatter*.comp). std430.
+// (radix_hist.comp, radix_scan.comp, radix_scatter.comp). std430.
 //
 // Keys are 32-bit (uint[]) or 64-bit stored as uvec2 {lo, hi} (the bytes of
 // a little-endian uint64_t array); values are 32-bit (uint[]). The sort

@@ -1,59 +1,34 @@
-// Parameters, push constants, bindings and records of the render pass
-// (render.comp and its variants). std430 buffers; the accumulation and AOV
+// Parameters, features and records of the renderer (the wavefront stages:
+// wavefront.h, docs/architecture.md). std430; the accumulation and AOV
 // targets are storage images (RenderTarget, host/gpu/render_target.hpp). The
-// camera is a pinhole: the ray through image
-// position (px, py) (pixels, from the top left corner) is
+// camera is a pinhole: the ray through image position (px, py) (pixels,
+// from the top left corner) is
 //   origin + t * (forward + sx * right + sy * up),
 //   sx = 2 px / width - 1, sy = 1 - 2 py / height.
-// One dispatch renders samples [sample_begin, sample_begin + sample_count) of
-// every pixel of the tile (image pixels tile_first .. tile_first +
-// tile_pixels - 1, row-major) and adds them to the pixels' sums in the
-// accumulation image; see docs/rendering.md.
+// A RenderTile (what RenderPass::record renders: samples [sample_begin,
+// sample_begin + sample_count) of every pixel of the tile, image pixels
+// tile_first .. tile_first + tile_pixels - 1, row-major) adds them to the
+// pixels' sums in the accumulation image; see docs/rendering.md.
 #ifndef VKRT_RENDER_PUSH_H
 #define VKRT_RENDER_PUSH_H
 #include "glsl_cpp.h"
 #include "environment.h"
 #include "light_sampling.h"
+#include "trace_push.h"
 VKRT_NAMESPACE_BEGIN
 
-// Bindings (every one always bound: buffers a scene does not need are
-// 16-byte placeholders, and the features below compile their use away).
-VKRT_CONST(uint, RENDER_BINDING_NODES, 0u);
-VKRT_CONST(uint, RENDER_BINDING_TRIANGLES, 1u);
-VKRT_CONST(uint, RENDER_BINDING_MATERIAL_IDS, 2u);
-VKRT_CONST(uint, RENDER_BINDING_MATERIALS, 3u);
-VKRT_CONST(uint, RENDER_BINDING_ACCUM, 4u);       // image rgba32f: rgb = sum of w * value, a = sum of w
-VKRT_CONST(uint, RENDER_BINDING_AOV_HIT, 5u);     // image rgba32ui: depth bits, prim, u bits, v bits
-VKRT_CONST(uint, RENDER_BINDING_AOV_NORMAL, 6u);  // image rgba32ui: normal xyz bits, nodes visited
-VKRT_CONST(uint, RENDER_BINDING_STATS, 7u);
-VKRT_CONST(uint, RENDER_BINDING_PARAMS, 8u);
-VKRT_CONST(uint, RENDER_BINDING_NORMALS, 9u);     // vec4 x 3 per primitive
-VKRT_CONST(uint, RENDER_BINDING_TANGENTS, 10u);   // vec4 x 3 per primitive
-VKRT_CONST(uint, RENDER_BINDING_TEXCOORDS, 11u);  // vec4 (uv0, uv1) x 3 per primitive
-VKRT_CONST(uint, RENDER_BINDING_COLORS, 12u);     // vec4 x 3 per primitive
-VKRT_CONST(uint, RENDER_BINDING_TEXTURES, 13u);   // GpuTexture[]
-VKRT_CONST(uint, RENDER_BINDING_TEXELS, 14u);     // uint[] packed RGBA8
-VKRT_CONST(uint, RENDER_BINDING_LIGHTS, 15u);     // GpuLight[] (lights.h)
-VKRT_CONST(uint, RENDER_BINDING_EMITTERS, 16u);   // uint[]: the primitive of each emissive triangle
-VKRT_CONST(uint, RENDER_BINDING_EMITTER_TABLE, 17u);  // LightAliasEntry[] (light_sampling.h)
-VKRT_CONST(uint, RENDER_BINDING_ENV_TEXELS, 18u);     // vec4[] (environment.h)
-VKRT_CONST(uint, RENDER_BINDING_ENV_MARGINAL, 19u);   // float[]
-VKRT_CONST(uint, RENDER_BINDING_ENV_CONDITIONAL, 20u);  // float[]
-VKRT_CONST(uint, RENDER_BINDING_AOV_ALBEDO, 21u);  // image rgba32f: base colour of the centre hit
-VKRT_CONST(uint, RENDER_BINDINGS, 22u);
-
-// Specialization constants: ids, and the feature bits of
-// RENDER_SPEC_FEATURES. A scene compiles in only what it has
+// The shading kernel's specialization constant (wf_shade.comp), and its
+// feature bits. A scene compiles in only what it has
 // (render/shading_data.hpp decides), so that a scene without textures,
 // normal maps, vertex colours, alpha or emission pays nothing for them.
-VKRT_CONST(uint, RENDER_SPEC_TRACK_DEPTH, 0u);  // 1: the traversal tracks the hit's BVH depth (VIEW_BVH_DEPTH)
+// The integrator and the view mode are parameters (RenderParams): changing
+// them compiles nothing.
 VKRT_CONST(uint, RENDER_SPEC_FEATURES, 1u);
-VKRT_CONST(uint, RENDER_SPEC_INTEGRATOR, 2u);  // INTEGRATOR_*
 VKRT_CONST(uint, RENDER_FEATURE_NORMALS, 1u);      // vertex normals
 VKRT_CONST(uint, RENDER_FEATURE_TEXTURES, 2u);     // textures and texture coordinates
 VKRT_CONST(uint, RENDER_FEATURE_NORMAL_MAPS, 4u);  // tangents and normal maps
 VKRT_CONST(uint, RENDER_FEATURE_COLORS, 8u);       // COLOR_0
-VKRT_CONST(uint, RENDER_FEATURE_ALPHA, 16u);       // MASK or BLEND materials: alpha tests in the traversal
+VKRT_CONST(uint, RENDER_FEATURE_ALPHA, 16u);       // MASK or BLEND materials: the trace kernels' alpha test
 VKRT_CONST(uint, RENDER_FEATURE_EMISSION, 32u);    // emissive materials
 VKRT_CONST(uint, RENDER_FEATURE_PUNCTUAL, 64u);    // punctual lights (the file's, or the default light)
 VKRT_CONST(uint, RENDER_FEATURE_AREA_LIGHTS, 128u);  // emissive triangles sampled by next-event estimation
@@ -73,8 +48,6 @@ VKRT_CONST(uint, INTEGRATOR_PATH, 1u);
 // emissive triangle's slot, 3 the point on it, 4 the environment direction,
 // 5 + i the i-th ambient-occlusion ray of the default light's ambient term.
 VKRT_CONST(uint, RENDER_DIMS_PER_BOUNCE, 5u);
-
-VKRT_CONST(uint, RENDER_WORKGROUP_SIZE, 64u);
 
 // What a sample's value is (RenderParams::view_mode). The colour modes
 // accumulate a linear colour; the scalar modes accumulate (value, 1 if the
@@ -97,8 +70,8 @@ struct AccumPixel {
 };
 
 // Per pixel: what the ray through the pixel centre saw (written by the
-// dispatch with sample_begin == 0 into the two AOV images; this is the
-// host's view of the pair).
+// wave with sample_begin == 0 into the AOV images; this is the host's view
+// of them, and the record wf_shade leaves for wf_accumulate).
 struct AovPixel {
   vec4 normal;  // xyz = facing shading normal (0 on a miss), w = uintBitsToFloat(nodes visited)
   float depth;  // t of the hit: distance along `forward` (+inf on a miss)
@@ -108,17 +81,20 @@ struct AovPixel {
   vec4 albedo;  // rgb = the surface's base colour (factor x texture x COLOR_0; 0 on a miss), a = 1
 };
 
-// Counters over the whole render, 64-bit as lo/hi pairs.
+// Counters over the whole render, 64-bit as lo/hi pairs. The first eight
+// words are a TraceStats (trace_push.h): the trace stages add the rays'
+// traversal counters there.
 struct RenderStats {
+  uint stack_overflows;  // TraceStats
+  uint nodes_lo, nodes_hi;
+  uint tris_lo, tris_hi;
+  uint trace_pad0, trace_pad1, trace_pad2;
   uint primary_lo, primary_hi;
   uint shadow_lo, shadow_hi;
   uint ao_lo, ao_hi;
-  uint nodes_lo, nodes_hi;
-  uint tris_lo, tris_hi;
-  uint stack_overflows;
-  uint max_count;  // heat views: the most nodes (or triangles) a camera ray needed
   uint bounce_lo, bounce_hi;  // continuation rays after the camera ray (BSDF samples)
-  uint pad0, pad1;
+  uint max_count;  // heat views: the most nodes (or triangles) a camera ray needed
+  uint pad0, pad1, pad2;
 };
 
 // What stays fixed during a render (a one-element storage buffer).
@@ -139,7 +115,7 @@ struct RenderParams {
   uint ao_samples;    // ambient occlusion rays per sample (0: ao = 1)
   float ao_distance;  // their length
   uint shadows;       // 0: no shadow rays (lit = 1)
-  uint write_aov;     // 1: the dispatch with sample_begin == 0 writes the AOV images
+  uint write_aov;     // 1: the wave with sample_begin == 0 writes the AOV images
   uint view_mode;     // VIEW_*
   float cone_spread;  // texture level of detail: the camera cone's width per unit distance (one pixel's angle)
   uint integrator;    // INTEGRATOR_* (also the pipeline's specialization)
@@ -153,26 +129,20 @@ struct RenderParams {
   vec4 env_scale;     // rgb: the environment's radiance multiplier; w unused
   GpuLightDistribution emitters;  // emissive triangles (light_sampling.h)
   GpuEnvironment environment;     // environment.h
-  // The address variants (render_address*.comp) read the BVH's nodes and
-  // triangles through these device addresses (lo, hi), not the bindings;
-  // RenderPass::record_params fills them from the bound BVH.
-  uvec2 nodes_address;
+  // The shading kernel's address variant (wf_shade_address) reads the
+  // structure's triangles through this device address (lo, hi), as its
+  // trace kernel does; RenderPass::record_params fills it.
   uvec2 triangles_address;
-  // Another acceleration structure's scene part (structures.h StructurePush:
-  // lo, hi, cell_size, res), for render_<structure>*.comp; record_params
-  // fills them from the bound structure.
-  vec4 structure_lo;
-  vec4 structure_hi;
-  vec4 structure_cell_size;
-  uvec4 structure_res;
+  uvec2 pad1;
 };
 
-// What changes per dispatch (push constants).
-struct RenderPush {
+// What RenderPass::record renders: samples [sample_begin, + sample_count)
+// of the pixels [tile_first, + tile_pixels) (row-major image indices).
+struct RenderTile {
   uint tile_first;    // first pixel (row-major image index) of the tile
   uint tile_pixels;   // pixels in the tile
-  uint sample_begin;  // first sample index of this dispatch
-  uint sample_count;  // samples per pixel of this dispatch
+  uint sample_begin;  // first sample index
+  uint sample_count;  // samples per pixel
 };
 
 VKRT_NAMESPACE_END

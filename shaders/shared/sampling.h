@@ -1,4 +1,4 @@
-// Sample points in [0,1)^2 for supersampling, shared by render.comp and the
+// Sample points in [0,1)^2 for supersampling, shared by the renderer (wf_generate.comp, wf_shade.comp) and the
 // CPU reference renderer (host/render/cpu_render.cpp), so that both use the
 // same points bit for bit. A point is named by its pixel, its sample index
 // k in [0, spp) and a dimension pair d (d = 0: the position in the pixel's

@@ -1,4 +1,4 @@
-// Shading pieces shared by render.comp and the CPU reference renderer, so
+// Shading pieces shared by the shading kernel (wf_shade.comp) and the CPU reference renderer, so
 // both compute the same colour from the same hit.
 //
 // A hit's colour: base * (ambient * ao + (1 - ambient) * max(ns . l, 0) * lit)

@@ -1,8 +1,8 @@
 // The acceleration structures other than the BVH (docs/structures.md): the
 // nodes of a regular grid, an octree, a k-d tree and a k-d tree with ropes,
-// and the push constants of their trace kernels (trace_none.comp,
-// trace_grid.comp, trace_octree.comp, trace_kdtree.comp,
-// trace_kdropes.comp). Every structure's triangles are a GpuTriangle array
+// which their trace kernels (trace.comp with ACCEL_NONE, ACCEL_GRID,
+// ACCEL_OCTREE, ACCEL_KDTREE, ACCEL_KDROPES) read; TracePush
+// (trace_push.h) carries their box, cell size and resolution. Every structure's triangles are a GpuTriangle array
 // in reference order (a triangle in several cells or leaves is stored once
 // per reference), so a cell or leaf is a range [first, first + count).
 // Layout: std430.
@@ -10,21 +10,6 @@
 #define VKRT_STRUCTURES_H
 #include "glsl_cpp.h"
 VKRT_NAMESPACE_BEGIN
-
-// Push constants of every structure kernel. The grid reads lo, cell_size
-// and res; the trees read lo and hi (the root cell, the scene's box).
-struct StructurePush {
-  uint ray_count;
-  uint node_count;  // cells or nodes; 0 for an empty scene: every ray misses
-  uint flags;       // TRACE_FLAG_* (trace_push.h)
-  uint triangle_count;  // references (the brute force: triangles)
-  uvec2 nodes_address;  // the address variants read nodes and triangles here
-  uvec2 triangles_address;
-  vec4 lo;         // xyz: the lower corner of the grid or of the root cell
-  vec4 hi;         // xyz: the upper corner (grid: lo + res * cell_size)
-  vec4 cell_size;  // grid: the cell size per axis
-  uvec4 res;       // grid: cells per axis, w = their product
-};
 
 // --- Regular grid: cells in x-fastest order --------------------------------
 // Cell (i, j, k) is [lo + (i, j, k) * cell_size, lo + (i + 1, j + 1, k + 1) *

@@ -1,4 +1,4 @@
-// The GPU wide encoder (shaders/wide_encode4.comp, wide_encode8.comp;
+// The GPU wide encoder (shaders/wide_encode.comp, kernels wide_encode4 and wide_encode8;
 // host/gpu/wide_encode_pass.cpp): push constants, bindings and counters.
 // std430.
 #ifndef VKRT_WIDE_ENCODE_H

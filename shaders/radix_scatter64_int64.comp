@@ -1,6 +1,0 @@
-#version 460
-// Radix sort downsweep (see lib/radix_scatter.glsl): 64_int64
-#extension GL_GOOGLE_include_directive : require
-#define RADIX_KEY64
-#define RADIX_INT64
-#include "radix_scatter.glsl"

@@ -1,6 +1,0 @@
-#version 460
-// The render pass over the none structure; its features are specialization
-// constants (render_main.glsl).
-#extension GL_GOOGLE_include_directive : require
-#define STRUCTURE_NONE
-#include "render_main.glsl"

@@ -1,7 +1,0 @@
-#version 460
-// The trace pass over the 8-wide BVH, nodes and triangles read through
-// device addresses (lib/trace_main.glsl).
-#extension GL_GOOGLE_include_directive : require
-#define BVH_WIDTH 8
-#define BVH_DEVICE_ADDRESSES
-#include "trace_main.glsl"

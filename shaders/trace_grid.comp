@@ -1,5 +1,0 @@
-#version 460
-// The trace pass over the grid structure (lib/trace_structure_main.glsl).
-#extension GL_GOOGLE_include_directive : require
-#define STRUCTURE_GRID
-#include "trace_structure_main.glsl"

@@ -1,7 +1,0 @@
-#version 460
-// The trace pass over the kdropes structure, nodes and triangles read through
-// device addresses (lib/trace_structure_main.glsl).
-#extension GL_GOOGLE_include_directive : require
-#define STRUCTURE_KDROPES
-#define BVH_DEVICE_ADDRESSES
-#include "trace_structure_main.glsl"

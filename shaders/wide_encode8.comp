@@ -1,5 +1,0 @@
-#version 460
-// The GPU wide encoder for the 8-wide layout (lib/wide_encode.glsl).
-#extension GL_GOOGLE_include_directive : require
-#define BVH_WIDTH 8
-#include "wide_encode.glsl"

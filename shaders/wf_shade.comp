@@ -18,6 +18,7 @@
 // BVH_DEVICE_ADDRESSES reads the structure's triangles by address, as its
 // trace kernel does.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #include "wavefront.glsl"
 #include "shading.h"
 #include "material.h"
@@ -148,6 +149,83 @@ vec3 inspection_value(Hit h, TraceHitInfo info, Surface s) {
   return s.base.rgb;  // VIEW_BASE_COLOUR
 }
 
+// A light sample for next-event estimation at p: i < punctual the i-th
+// punctual light, then the default light, one emissive triangle picked by
+// power (a uniform point on it: u[2], u[3]) and one environment direction
+// drawn by its radiance (u[4]). `radiance` is the light's irradiance for a
+// delta light (pdf 0), its radiance for the others (pdf per solid angle).
+struct LightSample {
+  bool valid;
+  vec3 wi;        // towards the light, for the BSDF
+  vec3 ray_dir;   // the shadow ray's direction and length (the emitter's: short of its triangle)
+  float distance;
+  vec3 radiance;
+  float pdf;
+  uint role;      // ray_seed's role of the shadow ray
+};
+
+LightSample light_sample(uint i, uint punctual, vec3 p, vec3 ng, vec2 u[RENDER_DIMS_PER_BOUNCE], bool env_lights) {
+  LightSample ls;
+  ls.valid = false;
+  ls.pdf = 0.0;
+  ls.distance = 1.0 / 0.0;
+  if (i < punctual) {
+    LightIncidence li = light_incidence(lights[i], p);
+    ls.valid = dot(ng, li.wi) > 0.0 && li.irradiance != vec3(0.0);
+    ls.wi = li.wi;
+    ls.distance = li.distance;
+    ls.radiance = li.irradiance;
+    ls.role = 16u + i;
+  } else if (i == punctual) {
+    // The default light (a file without lights): a directional light of
+    // irradiance pi (1 - ambient) towards light_dir, so that a white
+    // Lambertian surface facing it reflects 1 - ambient as in vkrt's first
+    // renderer.
+    if (!HAS_DEFAULT_LIGHT) return ls;
+    ls.wi = params.light_dir.xyz;
+    ls.valid = dot(ng, ls.wi) > 0.0;
+    ls.radiance = vec3(BSDF_PI * (1.0 - params.light_dir.w));
+    ls.role = 1u;
+  } else if (i == punctual + 1u) {
+    if (!HAS_AREA_LIGHTS || params.emitters.count == 0u) return ls;
+    LightSlot slot = light_slot(params.emitters.count, u[2]);
+    LightPick pick = light_pick(emitter_table[slot.slot], slot);
+    GpuTriangle et = emitters[pick.index];
+    uint prim = floatBitsToUint(et.v0.w);
+    vec3 v0 = et.v0.xyz, v1 = et.v1.xyz, v2 = et.v2.xyz;
+    vec2 b = triangle_sample_barycentrics(u[3]);
+    vec3 lw = cross(v1 - v0, v2 - v0);
+    float area = 0.5 * length(lw);
+    vec3 q = triangle_point(v0, v1, v2, b);
+    vec3 to_light = q - p;
+    float d2 = dot(to_light, to_light);
+    ls.wi = to_light / sqrt(d2);
+    GpuMaterial lm = materials[material_ids[prim]];
+    float cos_light = dot(lw, -ls.wi) / (2.0 * area);
+    ls.pdf = pdf_area_to_solid_angle(pick.probability / area, d2, cos_light);
+    ls.valid = ls.pdf > 0.0 && dot(ng, ls.wi) > 0.0 && emits_towards(lm, lw, -ls.wi);
+    if (!ls.valid) return ls;
+    // Stop short of the light: its own triangle must not shadow it.
+    vec3 q_off = offset_ray(q, dot(lw, ls.wi) < 0.0 ? normalize(lw) : -normalize(lw));
+    vec3 to_q = q_off - p;
+    ls.ray_dir = normalize(to_q);
+    ls.distance = length(to_q);
+    ls.radiance = emission_at(prim, b);
+    ls.role = 2u;
+    return ls;
+  } else {
+    if (!env_lights || !(params.environment.power > 0.0)) return ls;
+    EnvSample es = env_sample(params.environment, u[4]);
+    ls.valid = es.pdf > 0.0 && dot(ng, es.dir) > 0.0;
+    ls.wi = es.dir;
+    ls.pdf = es.pdf;
+    ls.radiance = env_texels[es.texel].rgb * params.env_scale.rgb;
+    ls.role = 4u;
+  }
+  ls.ray_dir = ls.wi;
+  return ls;
+}
+
 // One bounce of a shaded path: what the hit (or miss) of its ray at
 // `depth` adds, its light samples, and its next ray.
 void shade_path(inout PathState st, Ray ray, Hit h, GpuTriangle tri, vec3 ng, float dist, float cone, Surface s) {
@@ -201,84 +279,40 @@ void shade_path(inout PathState st, Ray ray, Hit h, GpuTriangle tri, vec3 ng, fl
   BsdfInput bsdf = BsdfInput(s.base.rgb, s.metallic, s.roughness);
   uint d0 = 1u + depth * dims;
 
-  // Punctual lights (the file's): every one, shadowed.
-  if (HAS_PUNCTUAL) {
-    for (uint i = 0u; i < params.light_count; ++i) {
-      LightIncidence li = light_incidence(lights[i], p);
-      if (dot(ng, li.wi) <= 0.0) continue;
-      vec3 f = bsdf_eval(bsdf, wo, to_local(frame, li.wi));
-      if (f == vec3(0.0) || li.irradiance == vec3(0.0)) continue;
-      add_light(radiance, p, li.wi, li.distance, beta * f * li.irradiance, ray_seed(seed, depth, 16u + i));
-    }
+  // The sample points of this bounce (RENDER_DIMS_PER_BOUNCE pairs), in
+  // one rolled loop: one copy of the samplers' code, not five.
+  vec2 u[RENDER_DIMS_PER_BOUNCE];
+  [[dont_unroll]] for (uint j = 0u; j < RENDER_DIMS_PER_BOUNCE; ++j)
+    u[j] = sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, d0 + j);
+
+  // Next-event estimation: every punctual light (the file's), the default
+  // light, one emissive triangle and one environment direction, each a
+  // light sample evaluated by one BSDF evaluation in one loop (one copy of
+  // bsdf_eval), MIS-weighted against the BSDF where the light has a pdf.
+  const uint punctual = HAS_PUNCTUAL ? params.light_count : 0u;
+  [[dont_unroll]] for (uint i = 0u; i < punctual + 3u; ++i) {
+    LightSample ls = light_sample(i, punctual, p, ng, u, env_lights);
+    if (!ls.valid) continue;
+    vec3 f = bsdf_eval(bsdf, wo, to_local(frame, ls.wi));
+    if (f == vec3(0.0)) continue;
+    vec3 light = beta * f * ls.radiance;
+    if (ls.pdf > 0.0) light *= power_heuristic(ls.pdf, bsdf_pdf(bsdf, wo, to_local(frame, ls.wi))) / ls.pdf;
+    add_light(radiance, p, ls.ray_dir, ls.distance, light, ray_seed(seed, depth, ls.role));
   }
-  // The default light (a file without lights): a directional light of
-  // irradiance pi (1 - ambient) towards light_dir, so that a white
-  // Lambertian surface facing it reflects 1 - ambient as in vkrt's first
-  // renderer; and, for the direct integrator, the ambient term of its sky
-  // on the base colour, with AO rays when asked for (the path integrator
-  // has the sky as a constant environment instead).
-  if (HAS_DEFAULT_LIGHT) {
-    vec3 l = params.light_dir.xyz;
-    if (dot(ng, l) > 0.0) {
-      vec3 f = bsdf_eval(bsdf, wo, to_local(frame, l));
-      if (f != vec3(0.0))
-        add_light(radiance, p, l, 1.0 / 0.0, beta * f * (BSDF_PI * (1.0 - params.light_dir.w)), ray_seed(seed, depth, 1u));
-    }
-  }
+  // The direct integrator's ambient term of the default light's sky on the
+  // base colour, with AO rays when asked for (the path integrator has the
+  // sky as a constant environment instead): ao = (open rays) / n, each AO
+  // ray that escapes adds 1 / n of the term.
   if (ambient_sky) {
-    // ao = (open rays) / n: each AO ray that escapes adds 1 / n of the term.
     vec3 ambient = beta * s.base.rgb * params.light_dir.w * s.occlusion;
     if (params.ao_samples == 0u) {
       radiance += ambient;
     } else {
       vec3 share = ambient / float(params.ao_samples);
-      for (uint j = 0u; j < params.ao_samples; ++j) {
+      [[dont_unroll]] for (uint j = 0u; j < params.ao_samples; ++j) {
         vec3 d = cosine_direction(ng, sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, d0 + 5u + j));
         g_ao++;
         add_shadow_ray(p, d, params.ao_distance, share, ray_seed(seed, depth, 8u + j));
-      }
-    }
-  }
-  // One emissive triangle, picked by power, a uniform point on it.
-  if (HAS_AREA_LIGHTS && params.emitters.count > 0u) {
-    vec2 us = sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, d0 + 2u);
-    vec2 up = sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, d0 + 3u);
-    LightSlot slot = light_slot(params.emitters.count, us);
-    LightPick pick = light_pick(emitter_table[slot.slot], slot);
-    GpuTriangle et = emitters[pick.index];
-    uint prim = floatBitsToUint(et.v0.w);
-    vec3 v0 = et.v0.xyz, v1 = et.v1.xyz, v2 = et.v2.xyz;
-    vec2 b = triangle_sample_barycentrics(up);
-    vec3 lw = cross(v1 - v0, v2 - v0);
-    float area = 0.5 * length(lw);
-    vec3 q = triangle_point(v0, v1, v2, b);
-    vec3 to_light = q - p;
-    float d2 = dot(to_light, to_light);
-    vec3 wi = to_light / sqrt(d2);
-    GpuMaterial lm = materials[material_ids[prim]];
-    float cos_light = dot(lw, -wi) / (2.0 * area);
-    float light_pdf = pdf_area_to_solid_angle(pick.probability / area, d2, cos_light);
-    if (light_pdf > 0.0 && dot(ng, wi) > 0.0 && emits_towards(lm, lw, -wi)) {
-      vec3 f = bsdf_eval(bsdf, wo, to_local(frame, wi));
-      if (f != vec3(0.0)) {
-        // Stop short of the light: its own triangle must not shadow it.
-        vec3 q_off = offset_ray(q, dot(lw, wi) < 0.0 ? normalize(lw) : -normalize(lw));
-        vec3 to_q = q_off - p;
-        float w = power_heuristic(light_pdf, bsdf_pdf(bsdf, wo, to_local(frame, wi)));
-        add_light(radiance, p, normalize(to_q), length(to_q), beta * f * emission_at(prim, b) * (w / light_pdf),
-                  ray_seed(seed, depth, 2u));
-      }
-    }
-  }
-  // One environment direction, drawn by its radiance.
-  if (env_lights && params.environment.power > 0.0) {
-    EnvSample es = env_sample(params.environment, sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, d0 + 4u));
-    if (es.pdf > 0.0 && dot(ng, es.dir) > 0.0) {
-      vec3 f = bsdf_eval(bsdf, wo, to_local(frame, es.dir));
-      if (f != vec3(0.0)) {
-        float w = power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, to_local(frame, es.dir)));
-        add_light(radiance, p, es.dir, 1.0 / 0.0, beta * f * env_texels[es.texel].rgb * params.env_scale.rgb * (w / es.pdf),
-                  ray_seed(seed, depth, 4u));
       }
     }
   }
@@ -286,9 +320,8 @@ void shade_path(inout PathState st, Ray ray, Hit h, GpuTriangle tri, vec3 ng, fl
   // The BSDF sample: the next ray. On the last bounce it only looks for
   // emitters and the environment: without either it is not traced.
   if (depth + 1u == bounces && !HAS_EMISSION && !env_lights) return;
-  vec2 u_dir = sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, d0);
-  vec2 u_misc = sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, d0 + 1u);
-  BsdfSample bs = bsdf_sample(bsdf, wo, u_dir, u_misc.x);
+  const vec2 u_misc = u[1];
+  BsdfSample bs = bsdf_sample(bsdf, wo, u[0], u_misc.x);
   if (!(bs.pdf > 0.0) || bs.weight == vec3(0.0)) return;
   vec3 wi_world = to_world(frame, bs.wi);
   if (dot(ng, wi_world) <= 0.0) return;  // into the surface by its geometry: the path ends

@@ -146,7 +146,9 @@ TEST(FrameBudget, UnmeasuredDefaultsThenFitsTheTarget) {
   EXPECT_FLOAT_EQ(b.preview_scale(1000000), 0.25f);
   b.record(100000, 5.0, 10.0);  // 5e-5 ms per pixel-sample, 10 ms besides
   EXPECT_DOUBLE_EQ(b.cost_ms_per_pixel_sample(), 5e-5);
-  EXPECT_EQ(b.still_pixel_samples(), 400000u);  // (30 - 10) / 5e-5
+  EXPECT_EQ(b.still_pixel_samples(), 200000u);  // (30 - 10) / 5e-5 = 400000, at most twice the last frame's
+  b.record(200000, 10.0, 10.0);
+  EXPECT_EQ(b.still_pixel_samples(), 400000u);  // now within twice the last
   // s^2 * 1e6 * 5e-5 <= 20  ->  s <= 0.632, stepped down to 5/8.
   EXPECT_FLOAT_EQ(b.preview_scale(1000000), 0.625f);
   EXPECT_FLOAT_EQ(b.preview_scale(10), 1.0f);

@@ -271,14 +271,16 @@ int run_render(int argc, char** argv) {
   const CameraChoice start = choose_camera(args, scene, settings.width, settings.height);
   Context context(context_options(args));
   check_render_fits(context, scene.source, settings.width, settings.height, settings.aovs, scene);  // before GPU work
+  GpuShading shading = upload_shading(context, scene, settings);
+  RenderPass pass(context, job.tests, settings.paths_in_flight);
+  // The render's kernels compile in the background while the structure is built.
+  pass.ready(job.accel, shading.features, make_render_params(start.camera, settings, scene.bounds(), 0, shading.lighting));
   const BuiltStructure built = build_logged(context, scene, job);
   const GpuAccel& traced = built.device();
-  GpuShading shading = upload_shading(context, scene, settings);
   say("%s", shading.lighting.summary.c_str());
   if (!job.tests.exact())
     say("traversal tests: %s triangles, %s boxes (not the exact ones: rays may leak)",
         triangle_test_name(job.tests.triangle).c_str(), box_test_name(job.tests.box).c_str());
-  RenderPass pass(context, job.tests, settings.paths_in_flight);
   pass.set_stage_timing(job.profile);
   gpu::DisplayPush display = tone_map_push(job.tone);
   nlohmann::json records = nlohmann::json::array();

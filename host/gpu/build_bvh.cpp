@@ -1,5 +1,7 @@
 #include "gpu/build_bvh.hpp"
 
+#include "gpu/kernel_cache.hpp"
+
 #include <chrono>
 #include <optional>
 
@@ -89,6 +91,9 @@ BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhB
                   " triangles needs " + std::to_string(needed >> 20) + " MiB of device memory; " +
                   context.info().name + " has " + std::to_string(available >> 20) + " MiB" +
                   (available < context.info().device_local_bytes ? " (VKRT_DEVICE_MEMORY_BUDGET)" : ""));
+    // Lavapipe compiles each pass at its first dispatch, one after another:
+    // compiled ahead here, in parallel (nothing once Mesa's cache has them).
+    warm_up_pipelines(context, lbvh->pipelines(info.morton_bits, info.hierarchy, max_leaf));
     Buffer input = upload_lbvh_input(context, scene.positions);
     LbvhTiming timing;
     LbvhBuffers buffers = lbvh->build(input, scene.triangle_count(), info.morton_bits, info.hierarchy, &timing,

@@ -1,9 +1,17 @@
 #include "gpu/kernel_cache.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include "check.hpp"
 #include "vk/vk_check.hpp"
@@ -16,6 +24,7 @@ struct KernelCache::Entry {
   std::unique_ptr<ComputePipeline> pipeline;
   bool claimed = false;  // queued, or being created by get()
   bool done = false;
+  bool warmed = false;  // compiled ahead of its first dispatch
   std::exception_ptr error;
   double ms = 0;
 };
@@ -31,63 +40,159 @@ bool KernelCache::Key::operator<(const Key& o) const {
 
 namespace {
 
-bool mesa_cache_disabled() {
-  const char* v = std::getenv("MESA_SHADER_CACHE_DISABLE");
-  return v && (std::strcmp(v, "1") == 0 || std::strcmp(v, "true") == 0);
+bool env_set(const char* name, std::initializer_list<const char*> values) {
+  const char* v = std::getenv(name);
+  if (!v) return false;
+  for (const char* x : values)
+    if (std::strcmp(v, x) == 0) return true;
+  return false;
 }
+
+// A background compile's thread yields the cores to the work in the
+// foreground (the viewer's frames): a lower scheduling priority, which the
+// threads it starts (lavapipe's, for the warm-up Context) inherit. Linux;
+// a failure leaves the priority as it was.
+void lower_thread_priority() { setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 5); }
 
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Compiles `request` on lavapipe ahead of its first dispatch on the real
-// device: the same kernel, specialization and layout on a Context of its
-// own, dispatched once with zero push constants over zeroed placeholders
+// Where Mesa keeps its shader cache (MESA_SHADER_CACHE_DIR, else
+// $XDG_CACHE_HOME/mesa_shader_cache, else ~/.cache/mesa_shader_cache): the
+// warm-up markers live beside what they mark, and go when it is cleared.
+std::filesystem::path marker_dir() {
+  if (const char* d = std::getenv("MESA_SHADER_CACHE_DIR"); d && *d) return std::filesystem::path(d) / "vkrt-warmed";
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+    return std::filesystem::path(x) / "mesa_shader_cache" / "vkrt-warmed";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::filesystem::path(h) / ".cache" / "mesa_shader_cache" / "vkrt-warmed";
+  return {};
+}
+
+// FNV-1a over what makes a compiled pipeline: the driver build, the
+// SPIR-V, the layout and the constants.
+std::string marker_name(const Context& context, const PipelineDesc& d) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, size_t bytes) {
+    for (size_t i = 0; i < bytes; ++i) h = (h ^ static_cast<const uint8_t*>(data)[i]) * 1099511628211ull;
+  };
+  const std::string& uuid = context.info().pipeline_cache_uuid;
+  mix(uuid.data(), uuid.size());
+  const std::span<const uint32_t> spirv = kernel_info(d.kernel).spirv;
+  mix(spirv.data(), spirv.size_bytes());
+  mix(d.layout.types.data(), d.layout.types.size() * sizeof(VkDescriptorType));
+  mix(d.layout.image_formats.data(), d.layout.image_formats.size() * sizeof(VkFormat));
+  mix(&d.layout.push_constant_bytes, sizeof d.layout.push_constant_bytes);
+  for (const SpecializationConstant& c : d.constants) mix(&c, sizeof c);
+  char name[40];
+  std::snprintf(name, sizeof name, "%016llx", static_cast<unsigned long long>(h));
+  return std::string(kernel_info(d.kernel).name) + "-" + name;
+}
+
+bool marked(const std::filesystem::path& marker) {
+  std::error_code ec;
+  return !marker.empty() && std::filesystem::exists(marker, ec);
+}
+
+void mark(const std::filesystem::path& marker) {
+  if (marker.empty()) return;
+  std::error_code ec;  // a cache folder that cannot be written: the warm-up is only redone next time
+  std::filesystem::create_directories(marker.parent_path(), ec);
+  std::ofstream(marker) << "compiled ahead of its first dispatch by vkrt (gpu/kernel_cache.hpp)\n";
+}
+
+// Compiles `d` on lavapipe ahead of its first dispatch on the real device:
+// the same kernel, specialization and layout on a Context of its own,
+// dispatched once with zero push constants over zeroed placeholders
 // (every kernel does nothing for zero counts); closing that Context
-// flushes Mesa's shader cache, where the real device finds the code.
-void warm_up(const ContextOptions& options, const LayoutDesc& desc, const KernelRequest& request) {
-  Context warm(options);
-  DescriptorLayout layout(warm, desc.types, desc.push_constant_bytes, desc.name + " (warm-up)");
-  ComputePipeline pipeline(layout, request.kernel, request.constants);
-  std::vector<Buffer> buffers;
-  std::vector<Image2D> images;
-  buffers.reserve(desc.types.size());
-  images.reserve(desc.types.size());
-  std::vector<Binding> bindings;
-  for (size_t i = 0; i < desc.types.size(); ++i) {
-    if (desc.types[i] == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE) {
-      CHECK_MSG(i < desc.image_formats.size() && desc.image_formats[i] != VK_FORMAT_UNDEFINED,
-                desc.name + ": a storage image binding without its format");
-      images.emplace_back(warm, 1, 1, desc.image_formats[i], VK_IMAGE_USAGE_STORAGE_BIT, "warm-up image");
-      bindings.emplace_back(&images.back());
-    } else {
-      CHECK_MSG(desc.types[i] == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, desc.name + ": no warm-up for this binding type");
-      buffers.emplace_back(warm, 1u << 16, STORAGE_USAGE, MemoryKind::DeviceLocal);
-      bindings.emplace_back(&buffers.back());
+// flushes Mesa's shader cache, where the real device finds the code. False
+// when a marker says it is there already.
+bool warm_up(const Context& context, const PipelineDesc& d) {
+  const std::filesystem::path dir = marker_dir();
+  const std::filesystem::path marker = dir.empty() ? dir : dir / marker_name(context, d);
+  if (marked(marker)) return false;
+  const LayoutDesc& desc = d.layout;
+  {
+    Context warm(context.device_options());
+    DescriptorLayout layout(warm, desc.types, desc.push_constant_bytes, desc.name + " (warm-up)");
+    ComputePipeline pipeline(layout, d.kernel, d.constants);
+    std::vector<Buffer> buffers;
+    std::vector<Image2D> images;
+    buffers.reserve(desc.types.size());
+    images.reserve(desc.types.size());
+    std::vector<Binding> bindings;
+    for (size_t i = 0; i < desc.types.size(); ++i) {
+      if (desc.types[i] == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE) {
+        CHECK_MSG(i < desc.image_formats.size() && desc.image_formats[i] != VK_FORMAT_UNDEFINED,
+                  desc.name + ": a storage image binding without its format");
+        images.emplace_back(warm, 1, 1, desc.image_formats[i], VK_IMAGE_USAGE_STORAGE_BIT, "warm-up image");
+        bindings.emplace_back(&images.back());
+      } else {
+        CHECK_MSG(desc.types[i] == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, desc.name + ": no warm-up for this binding type");
+        buffers.emplace_back(warm, 1u << 16, STORAGE_USAGE, MemoryKind::DeviceLocal);
+        bindings.emplace_back(&buffers.back());
+      }
     }
-  }
-  DescriptorSet set = layout.allocate(std::span<const Binding>(bindings));
-  std::vector<uint8_t> push(desc.push_constant_bytes, 0);
-  warm.submit_and_wait([&](VkCommandBuffer cmd) {
-    for (const Buffer& b : buffers) vkCmdFillBuffer(cmd, b.get(), 0, VK_WHOLE_SIZE, 0);
-    for (const Image2D& image : images)
-      image_barrier(cmd, image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                    VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                    VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-    compute_barrier(cmd);
-    pipeline.dispatch_groups(cmd, set, push.data(), 1);
-  });
-  // The validation layers' verdict on the warm-up counts as the kernel's.
-  if (std::vector<std::string> messages = warm.instance().take_validation_messages(); !messages.empty())
-    throw Error("validation message in the warm-up compile of " + request.label() + ": " + messages.front());
+    DescriptorSet set = layout.allocate(std::span<const Binding>(bindings));
+    std::vector<uint8_t> push(desc.push_constant_bytes, 0);
+    warm.submit_and_wait([&](VkCommandBuffer cmd) {
+      for (const Buffer& b : buffers) vkCmdFillBuffer(cmd, b.get(), 0, VK_WHOLE_SIZE, 0);
+      for (const Image2D& image : images)
+        image_barrier(cmd, image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                      VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+      compute_barrier(cmd);
+      pipeline.dispatch_groups(cmd, set, push.data(), 1);
+    });
+    // The validation layers' verdict on the warm-up counts as the kernel's.
+    if (std::vector<std::string> messages = warm.instance().take_validation_messages(); !messages.empty())
+      throw Error("validation message in the warm-up compile of " + d.label() + ": " + messages.front());
+  }  // the Context closed: Mesa's cache written
+  mark(marker);
+  return true;
 }
 
 }  // namespace
 
-KernelCache::KernelCache(Context& context) : context_(context) {
-  warm_up_ = context.info().driver_name == "llvmpipe" && !mesa_cache_disabled() &&
-             std::getenv("VKRT_NO_WARM_UP") == nullptr;
+PipelineDesc describe(const ComputePipeline& pipeline) {
+  const DescriptorLayout& l = pipeline.layout();
+  return {{l.name(), l.types(), {}, l.push_constant_bytes()}, pipeline.kernel(), pipeline.constants()};
 }
+
+bool compiles_at_first_dispatch(const Context& context) {
+  return context.info().driver_name == "llvmpipe" && !env_set("MESA_SHADER_CACHE_DISABLE", {"1", "true"}) &&
+         std::getenv("VKRT_NO_WARM_UP") == nullptr;
+}
+
+uint32_t warm_up_pipelines(const Context& context, std::span<const PipelineDesc> pipelines, uint32_t threads,
+                           bool background) {
+  if (!compiles_at_first_dispatch(context) || pipelines.empty()) return 0;
+  const size_t n = std::min<size_t>(pipelines.size(), threads ? threads : std::max(1u, std::thread::hardware_concurrency()));
+  std::atomic<size_t> next{0};
+  std::atomic<uint32_t> compiled{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto work = [&] {
+    if (background) lower_thread_priority();
+    for (size_t i = next++; i < pipelines.size(); i = next++) {
+      try {
+        if (warm_up(context, pipelines[i])) compiled++;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < n; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return compiled;
+}
+
+KernelCache::KernelCache(Context& context) : context_(context), warm_up_(compiles_at_first_dispatch(context)) {}
 
 KernelCache::~KernelCache() {
   {
@@ -129,7 +234,7 @@ void KernelCache::compile(Entry& e) {
   try {
     e.pipeline = std::make_unique<ComputePipeline>(*e.request.layout, e.request.kernel,
                                                    e.request.constants);
-    if (warm_up_) warm_up(context_.device_options(), *e.desc, e.request);
+    e.warmed = warm_up_ && warm_up(context_, {*e.desc, e.request.kernel, e.request.constants});
   } catch (...) {
     e.error = std::current_exception();
   }
@@ -183,6 +288,7 @@ bool KernelCache::ready(const KernelRequest& request) {
 }
 
 void KernelCache::worker() {
+  lower_thread_priority();
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     work_ready_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
@@ -196,7 +302,7 @@ void KernelCache::worker() {
     busy_--;
     e->done = true;
     stats_.pipelines++;
-    if (warm_up_ && !e->error) stats_.warmed++;
+    if (e->warmed) stats_.warmed++;
     stats_.compile_ms += e->ms;
     work_done_.notify_all();
   }

@@ -5,7 +5,8 @@
 //   get()      blocking: created now (the headless commands);
 //   try_get()  not blocking: the pipeline when it is ready, else nullptr
 //              after starting its compile on a background thread (the
-//              viewer, which keeps presenting meanwhile);
+//              viewer, which keeps presenting meanwhile), which runs at a
+//              lower priority than the process's other threads;
 //   prepare()  several at once, compiled in parallel threads, blocking
 //              until all are ready, with a callback per finished one (the
 //              start of vkrt render: compile time apart from render time).
@@ -17,9 +18,12 @@
 // zero work, on a Context of its own (a second VkDevice of the same
 // physical device, same features) and closes that Context, which leaves
 // the compiled code in Mesa's shader cache; the first dispatch on the
-// real device then loads it from there (milliseconds). With Mesa's cache
-// off (MESA_SHADER_CACHE_DISABLE) that step is skipped and the first
-// dispatch compiles, as without this class.
+// real device then loads it from there (milliseconds). A marker file
+// beside Mesa's cache (vkrt-warmed/, named by a hash of the driver build,
+// the SPIR-V, the layout and the constants) lets later runs skip the
+// warm-up of what is already there. With Mesa's cache off
+// (MESA_SHADER_CACHE_DISABLE) or VKRT_NO_WARM_UP set, that step is skipped
+// and the first dispatch compiles, as without this class.
 #pragma once
 #include <condition_variable>
 #include <cstdint>
@@ -46,6 +50,28 @@ struct LayoutDesc {
   std::vector<VkFormat> image_formats;  // per binding; VK_FORMAT_UNDEFINED for buffers (empty: no images)
   uint32_t push_constant_bytes = 0;
 };
+
+// What a pipeline is made of, apart from any device: its layout's
+// description, kernel and specialization (what a warm-up recreates).
+struct PipelineDesc {
+  LayoutDesc layout;
+  Kernel kernel{};
+  std::vector<SpecializationConstant> constants;
+  std::string label() const { return pipeline_label(kernel, constants); }
+};
+PipelineDesc describe(const ComputePipeline& pipeline);  // a pipeline with a layout of only buffers
+
+// Whether `context`'s driver compiles a pipeline at its first dispatch and
+// a warm-up moves that compile ahead (lavapipe with Mesa's shader cache on).
+bool compiles_at_first_dispatch(const Context& context);
+// Compiles each pipeline ahead of its first dispatch, up to `threads` at a
+// time (0: the machine's cores), where compiles_at_first_dispatch (else
+// nothing: the driver compiled at creation); skips those a marker says are
+// in Mesa's cache. Blocking; thread-safe (it uses Contexts of its own);
+// rethrows the first error. Returns how many it compiled. `background`:
+// at a lower priority (a window's frames go first).
+uint32_t warm_up_pipelines(const Context& context, std::span<const PipelineDesc> pipelines, uint32_t threads = 0,
+                           bool background = false);
 
 // One pipeline asked for: a kernel, its specialization, and the layout.
 struct KernelRequest {
@@ -85,7 +111,7 @@ class KernelCache {
   std::vector<std::string> compiling() const;
   KernelCompileStats stats() const;
   // Whether a pipeline is compiled ahead of its first dispatch by a
-  // dispatch on a Context of its own (lavapipe with Mesa's shader cache).
+  // dispatch on a Context of its own (compiles_at_first_dispatch).
   bool warms_up() const { return warm_up_; }
 
  private:

@@ -22,6 +22,26 @@ LbvhBuilder::LbvhBuilder(Context& context)
     : context_(context), bounds_(context), morton_(context), sort_(context), karras_(context), fit_(context),
       single_pass_(context), hploc_(context), collapse_(context) {}
 
+std::vector<PipelineDesc> LbvhBuilder::pipelines(uint32_t morton_bits, LbvhHierarchy hierarchy,
+                                                 uint32_t max_leaf_size) const {
+  std::vector<const ComputePipeline*> used = {&bounds_.reduce().usual(), &bounds_.finalize(), &morton_.pipeline().usual()};
+  for (const ComputePipeline* p : sort_.pipelines(morton_bits > 32)) used.push_back(p);
+  switch (hierarchy) {
+    case LbvhHierarchy::SinglePass: used.push_back(&single_pass_.pipeline().usual()); break;
+    case LbvhHierarchy::Karras:
+      used.push_back(&karras_.pipeline().usual());
+      used.push_back(&fit_.pipeline().usual());
+      break;
+    case LbvhHierarchy::Hploc:
+      used.push_back(&hploc_.pipeline().usual());
+      if (max_leaf_size > 1) used.push_back(&collapse_.pipeline().usual());
+      break;
+  }
+  std::vector<PipelineDesc> out;
+  for (const ComputePipeline* p : used) out.push_back(describe(*p));
+  return out;
+}
+
 uint64_t LbvhBuilder::device_bytes(uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy,
                                    uint32_t max_leaf_size) const {
   const bool keys64 = morton_bits == 63;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gpu/gpu_accel.hpp"
+#include "gpu/kernel_cache.hpp"
 #include "gpu/lbvh_hierarchy.hpp"
 #include "gpu/lbvh_passes.hpp"
 #include "gpu/radix_sort.hpp"
@@ -63,6 +64,10 @@ class LbvhBuilder {
   // a scene whose build would not fit the device's memory before any GPU
   // work (tested equal to the buffers' sizes).
   uint64_t device_bytes(uint32_t n, uint32_t morton_bits, LbvhHierarchy hierarchy, uint32_t max_leaf_size = 1) const;
+
+  // The pipelines a build with these arguments dispatches, described (for
+  // warm_up_pipelines: lavapipe compiles them in parallel ahead of the build).
+  std::vector<PipelineDesc> pipelines(uint32_t morton_bits, LbvhHierarchy hierarchy, uint32_t max_leaf_size = 1) const;
 
  private:
   Context& context_;

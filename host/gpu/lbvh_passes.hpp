@@ -37,6 +37,9 @@ class LbvhBoundsPass {
   void record(VkCommandBuffer cmd, const Buffer& triangles, const Buffer& bounds, uint32_t count,
               uint32_t morton_bits, std::vector<DescriptorSet>& sets);
 
+  const LbvhPipeline& reduce() const { return reduce_; }
+  const ComputePipeline& finalize() const { return finalize_; }
+
  private:
   LbvhPipeline reduce_;
   ComputePipeline finalize_;
@@ -49,6 +52,8 @@ class MortonPass {
   void record(VkCommandBuffer cmd, const Buffer& triangles, const Buffer& bounds, const Buffer& keys,
               const Buffer& values, uint32_t count, uint32_t morton_bits, std::vector<DescriptorSet>& sets);
 
+  const LbvhPipeline& pipeline() const { return pipeline_; }
+
  private:
   LbvhPipeline pipeline_;
 };
@@ -59,6 +64,8 @@ class KarrasPass {
   explicit KarrasPass(Context& context);
   void record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& nodes, const Buffer& parents,
               uint32_t count, uint32_t morton_bits, std::vector<DescriptorSet>& sets);
+
+  const LbvhPipeline& pipeline() const { return pipeline_; }
 
  private:
   LbvhPipeline pipeline_;
@@ -72,6 +79,8 @@ class FitBoxesPass {
   void record(VkCommandBuffer cmd, const Buffer& input_triangles, const Buffer& sorted_prims,
               const Buffer& parents, const Buffer& nodes, const Buffer& counters, const Buffer& leaf_triangles,
               uint32_t count, std::vector<DescriptorSet>& sets);
+
+  const LbvhPipeline& pipeline() const { return pipeline_; }
 
  private:
   LbvhPipeline pipeline_;
@@ -87,6 +96,8 @@ class SinglePassLbvhPass {
   void record(VkCommandBuffer cmd, const Buffer& sorted_keys, const Buffer& input_triangles,
               const Buffer& sorted_prims, const Buffer& nodes, const Buffer& parents, const Buffer& far_ends,
               const Buffer& leaf_triangles, uint32_t count, uint32_t morton_bits, std::vector<DescriptorSet>& sets);
+
+  const LbvhPipeline& pipeline() const { return pipeline_; }
 
  private:
   LbvhPipeline pipeline_;
@@ -104,6 +115,8 @@ class HplocPass {
               const Buffer& clusters, const Buffer& leaf_triangles, const Buffer& node_counter, uint32_t count,
               uint32_t morton_bits, std::vector<DescriptorSet>& sets);
 
+  const LbvhPipeline& pipeline() const { return pipeline_; }
+
  private:
   LbvhPipeline pipeline_;
 };
@@ -120,6 +133,8 @@ class LeafCollapsePass {
   void record(VkCommandBuffer cmd, const Buffer& nodes, const Buffer& leaf_triangles, const Buffer& parents,
               const Buffer& counters, const Buffer& collapse_nodes, const Buffer& out_nodes,
               const Buffer& out_triangles, uint32_t count, uint32_t max_leaf, std::vector<DescriptorSet>& sets);
+
+  const LbvhPipeline& pipeline() const { return pipeline_; }
 
  private:
   LbvhPipeline pipeline_;

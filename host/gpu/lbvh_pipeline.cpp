@@ -41,6 +41,11 @@ bool LbvhPipeline::uses_addresses(const LbvhLargeArrays& large) const {
   return false;
 }
 
+const ComputePipeline& LbvhPipeline::usual() const {
+  if (addressed_ && (prefer_addresses_ || g_access == LbvhArrayAccess::AlwaysAddresses)) return *addressed_;
+  return bound_;
+}
+
 void LbvhPipeline::dispatch(VkCommandBuffer cmd, std::vector<DescriptorSet>& sets,
                             std::initializer_list<const Buffer*> small, const LbvhLargeArrays& large, uint32_t count,
                             uint32_t morton_bits, uint64_t invocations, uint32_t workgroup_size, uint32_t arg0,

@@ -46,6 +46,10 @@ class LbvhPipeline {
                 const LbvhLargeArrays& large, uint32_t count, uint32_t morton_bits, uint64_t invocations,
                 uint32_t workgroup_size, uint32_t arg0 = 0, uint32_t arg1 = 0);
 
+  // The pipeline a dispatch over arrays within maxStorageBufferRange uses
+  // (what a warm-up compiles ahead: gpu/kernel_cache.hpp).
+  const ComputePipeline& usual() const;
+
  private:
   // Whether a dispatch over these arrays reads them by address.
   bool uses_addresses(const LbvhLargeArrays& large) const;

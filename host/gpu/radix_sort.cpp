@@ -69,6 +69,11 @@ RadixSort::RadixSort(Context& context, const RadixSortOptions& options)
 
 RadixSort::~RadixSort() = default;
 
+std::vector<const ComputePipeline*> RadixSort::pipelines(bool keys64) const {
+  const int w = keys64 ? 1 : 0;
+  return {hist_.get(), scan_.get(), to_pairs_[w].get(), pairs_[w].get(), from_pairs_[w].get()};
+}
+
 uint32_t RadixSort::pass_count(uint32_t key_bits) {
   return (key_bits + gpu::RADIX_DIGIT_BITS - 1) / gpu::RADIX_DIGIT_BITS;
 }

@@ -52,6 +52,8 @@ class RadixSort {
 
   // Digit passes for key_bits (1..64): ceil(key_bits / 8).
   static uint32_t pass_count(uint32_t key_bits);
+  // The pipelines a sort of 32- or 64-bit keys dispatches (warm-ups).
+  std::vector<const ComputePipeline*> pipelines(bool keys64) const;
   // Bytes of one pair {key, value} in temp0/temp1.
   static uint32_t pair_bytes(bool keys64) { return keys64 ? 16 : 8; }
   Context& context() const { return context_; }

@@ -204,9 +204,12 @@ std::vector<KernelRequest> RenderPass::kernels(const GpuAccel& accel, const Shad
 
 bool RenderPass::ready(const GpuAccel& accel, const ShadingBuffers& shading, const gpu::RenderParams& params,
                        uint32_t feature_mask) {
+  return ready(accel.accel, shading.features & feature_mask, params);
+}
+
+bool RenderPass::ready(Accel accel, uint32_t features, const gpu::RenderParams& params) {
   bool all = true;
-  for (const KernelRequest& r : kernels(accel.accel, shading.features & feature_mask, params))
-    all = kernel_cache(context_).try_get(r) != nullptr && all;
+  for (const KernelRequest& r : kernels(accel, features, params)) all = kernel_cache(context_).try_get(r) != nullptr && all;
   return all;
 }
 

@@ -176,6 +176,9 @@ class RenderPass {
   // not, in the background (KernelCache::try_get). Never waits.
   bool ready(const GpuAccel& accel, const ShadingBuffers& shading, const gpu::RenderParams& params,
              uint32_t feature_mask = ~0u);
+  // The same before the structure exists (vkrt render starts the compiles,
+  // then builds the structure meanwhile).
+  bool ready(Accel accel, uint32_t features, const gpu::RenderParams& params);
   // Compiles them, in parallel, and waits; `done(label, ms)` per kernel compiled.
   void prepare(const GpuAccel& accel, const ShadingBuffers& shading, const gpu::RenderParams& params,
                const std::function<void(const std::string&, double)>& done = {});

@@ -109,9 +109,11 @@ class SampleShader {
       BsdfInput bsdf{glm::vec3(s.base), s.metallic, s.roughness};
       uint32_t d0 = 1u + depth * dims;
 
-      // Light samples, as wf_shade.comp makes them: each shadowed one a
-      // shadow ray whose light wf_resolve adds after the shading, in the
-      // order made (with shadows off, added at once, but the AO rays).
+      // Light samples, as wf_shade.comp makes them: the punctual lights, the
+      // default light, an emissive triangle, the environment, then the
+      // ambient term's AO rays; each shadowed one a shadow ray whose light
+      // wf_resolve adds after the shading, in the order made (with shadows
+      // off, added at once, but the AO rays).
       std::vector<std::pair<glm::vec3, bool>> shadowed;  // light, unoccluded
       auto add_light = [&](glm::vec3 o, glm::vec3 wi, float distance, glm::vec3 light, uint32_t s) {
         if (p_.shadows == 0u) {
@@ -138,21 +140,6 @@ class SampleShader {
           if (f != glm::vec3(0.0f)) {
             bool open = add_light(p, l, INFINITY, beta * f * (BSDF_PI * (1.0f - p_.light_dir.w)), ray_seed(seed, depth, 1u));
             if (depth == 0) lit_sum += open ? 1.0f : 0.0f;
-          }
-        }
-      }
-      if (ambient_sky) {
-        // ao = (open rays) / n: each AO ray that escapes adds 1 / n of the term.
-        glm::vec3 ambient = beta * glm::vec3(s.base) * p_.light_dir.w * s.occlusion;
-        if (p_.ao_samples == 0u) {
-          radiance += ambient;
-        } else {
-          glm::vec3 share = ambient / float(p_.ao_samples);
-          for (uint32_t j = 0; j < p_.ao_samples; ++j) {
-            glm::vec3 d = cosine_direction(ng, point(d0 + 5u + j));
-            bool open =
-                trace(Ray{glm::vec4(p, 0.0f), glm::vec4(d, p_.ao_distance)}, ray_seed(seed, depth, 8u + j)).prim == HIT_NONE;
-            shadowed.push_back({share, open});
           }
         }
       }
@@ -190,8 +177,23 @@ class SampleShader {
           if (f != glm::vec3(0.0f)) {
             float w = power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, to_local(frame, es.dir)));
             add_light(p, es.dir, INFINITY,
-                      beta * f * glm::vec3(env.texels[es.texel]) * glm::vec3(p_.env_scale) * (w / es.pdf),
+                      beta * f * (glm::vec3(env.texels[es.texel]) * glm::vec3(p_.env_scale)) * (w / es.pdf),
                       ray_seed(seed, depth, 4u));
+          }
+        }
+      }
+      if (ambient_sky) {
+        // ao = (open rays) / n: each AO ray that escapes adds 1 / n of the term.
+        glm::vec3 ambient = beta * glm::vec3(s.base) * p_.light_dir.w * s.occlusion;
+        if (p_.ao_samples == 0u) {
+          radiance += ambient;
+        } else {
+          glm::vec3 share = ambient / float(p_.ao_samples);
+          for (uint32_t j = 0; j < p_.ao_samples; ++j) {
+            glm::vec3 d = cosine_direction(ng, point(d0 + 5u + j));
+            bool open =
+                trace(Ray{glm::vec4(p, 0.0f), glm::vec4(d, p_.ao_distance)}, ray_seed(seed, depth, 8u + j)).prim == HIT_NONE;
+            shadowed.push_back({share, open});
           }
         }
       }

@@ -27,7 +27,10 @@ constexpr float PREVIEW_STEP = 1.0f / 8.0f;
 FrameBudget::FrameBudget(double target_ms) : target_ms_(target_ms > 0 ? target_ms : 33.0) {}
 
 void FrameBudget::record(uint64_t pixel_samples, double render_ms, double other_ms) {
-  if (pixel_samples > 0 && render_ms > 0 && std::isfinite(render_ms)) keep(costs_, render_ms / double(pixel_samples));
+  if (pixel_samples > 0 && render_ms > 0 && std::isfinite(render_ms)) {
+    keep(costs_, render_ms / double(pixel_samples));
+    last_pixel_samples_ = pixel_samples;
+  }
   if (other_ms >= 0 && std::isfinite(other_ms)) keep(others_, other_ms);
 }
 
@@ -40,7 +43,8 @@ double FrameBudget::render_budget_ms() const { return std::max(target_ms_ - othe
 uint64_t FrameBudget::still_pixel_samples() const {
   double cost = cost_ms_per_pixel_sample();
   if (cost == 0.0) return UNMEASURED_PIXEL_SAMPLES;
-  return std::max<uint64_t>(1, uint64_t(render_budget_ms() / cost));
+  const uint64_t fits = std::max<uint64_t>(1, uint64_t(render_budget_ms() / cost));
+  return std::min(fits, std::max<uint64_t>(2 * last_pixel_samples_, UNMEASURED_PIXEL_SAMPLES));
 }
 
 float FrameBudget::preview_scale(uint64_t pixels) const {

@@ -12,7 +12,12 @@
 // frames. Until a frame has been measured (at the start, and after reset(),
 // which the viewer calls when the scene, BVH or render settings change) the
 // cost is unknown: a still frame then renders 2^14 pixel-samples and a
-// preview uses scale 1/4 (small: a new setting may be far slower).
+// preview uses scale 1/4 (small: a new setting may be far slower). A still
+// frame renders at most twice the pixel-samples of the last measured one:
+// the cost was measured on the pixels that frame rendered, and the next ones
+// may cost several times more (the top rows are often sky, the model below;
+// kernels compiling in the background take cores), so the frame grows
+// towards the budget in steps rather than jumping past it.
 #pragma once
 #include <cstdint>
 #include <deque>
@@ -27,7 +32,10 @@ class FrameBudget {
   // spent `other_ms` on everything else.
   void record(uint64_t pixel_samples, double render_ms, double other_ms);
   // Forgets the measured cost (not the rest of the frame's).
-  void reset() { costs_.clear(); }
+  void reset() {
+    costs_.clear();
+    last_pixel_samples_ = 0;
+  }
 
   uint64_t still_pixel_samples() const;
   // The preview scale for an image of `pixels` pixels (see above).
@@ -41,6 +49,7 @@ class FrameBudget {
   double render_budget_ms() const;
   double target_ms_;
   std::deque<double> costs_, others_;  // the last five frames'
+  uint64_t last_pixel_samples_ = 0;    // of the last measured frame
 };
 
 }  // namespace vkrt

@@ -59,12 +59,23 @@ Viewer::Viewer(const ViewerOptions& options)
 
   // The first scene loads here, in the foreground: there is nothing to show before it.
   Clock::time_point t = Clock::now();
-  install_scene(prepare_scene(options.scene, options.builder, options.load));
+  PreparedScene first = prepare_scene(options.scene, options.builder, options.load);
+  // Its render kernels compile in the background while its BVH is built.
+  first.shading = std::make_shared<const GpuShading>(upload_shading(context_, *first.scene, options.settings));
+  if (!options.wait_for_kernels) start_kernel_compiles(*first.shading);
+  install_scene(std::move(first));
   say("loaded " + scene_.scene->source + ": " + std::to_string(scene_.scene->triangle_count()) + " triangles, " +
       builder_name(scene_.builder) + " BVH in " + std::to_string(int(scene_.bvh.host_ms)) + " ms (" +
       std::to_string(int(ms_between(t, Clock::now()))) + " ms with loading) on " + context_.info().name);
   say_scene_notes();
   window_.set_title("vkrt view - " + scene_stem(scene_.scene->source));
+}
+
+void Viewer::start_kernel_compiles(const GpuShading& shading) {
+  const gpu::RenderParams p = make_render_params(Camera{}, controls_.render, Bounds{}, 0, shading.lighting);
+  if ((shading.features & FAST_FEATURES) != shading.features)
+    render_pass_.ready(options_.layout, shading.features & FAST_FEATURES, p);
+  render_pass_.ready(options_.layout, shading.features, p);
 }
 
 Viewer::~Viewer() {
@@ -200,7 +211,11 @@ bool Viewer::frame() {
   slot.begin(rec);
   record_frame(slot, image, moving);
   VK_CHECK(vkEndCommandBuffer(slot.cmd()));
+  const bool compiling = slot.record().compiling;
   submit_and_present(slot, image, acquired, acquire_ms);
+  // Nothing rendered while the kernels compile: no busy loop that takes the
+  // compiles' cores; input still wakes the window at once.
+  if (compiling) window_.wait_events(0.02);
   return true;
 }
 

@@ -97,6 +97,11 @@ class Viewer {
   void request_build(BuilderKind builder);
   void request_load(const std::string& path);
   void start_or_queue(std::function<void()> start);
+  // The pipelines a GPU build with `builder` runs (none for a CPU builder).
+  std::vector<PipelineDesc> gpu_build_pipelines(BuilderKind builder) const;
+  // Starts the render kernels' compiles for a scene of this shading: the
+  // fast ones first (the first image), then the scene's own.
+  void start_kernel_compiles(const GpuShading& shading);
   void install_scene(PreparedScene prepared);
   // viewer_input.cpp
   void handle_keys(const FrameInput& input);

@@ -15,10 +15,12 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
-PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind builder) {
+PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind builder, const Context* context,
+                            std::vector<PipelineDesc> gpu_pipelines) {
   PreparedScene out;
   out.scene = std::move(scene);
   out.builder = builder;
+  if (context && !gpu_pipelines.empty()) warm_up_pipelines(*context, gpu_pipelines, 0, true);
   if (!is_gpu_builder(builder)) {
     auto start = std::chrono::steady_clock::now();
     out.cpu_bvh = build_cpu_bvh(make_build_input(out.scene->positions), cpu_builder(builder));
@@ -50,9 +52,10 @@ ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prep
     if (!out.host_bvh) out.host_bvh = std::make_shared<const Bvh>(download_bvh(context, out.bvh.gpu));
     encode_layout(context, *out.scene, out.bvh, layout);
   }
-  out.shading = current.scene == out.scene && current.shading
-                    ? current.shading
-                    : std::make_shared<const GpuShading>(upload_shading(context, *out.scene, settings));
+  out.shading = prepared.shading                                   ? prepared.shading
+                 : current.scene == out.scene && current.shading ? current.shading
+                                                                 : std::make_shared<const GpuShading>(
+                                                                       upload_shading(context, *out.scene, settings));
   BvhReadout& r = out.readout;
   r.builder = builder_name(out.builder) + (layout == Accel::Bvh2 ? "" : "/" + accel_name(layout));
   r.build_ms = out.bvh.host_ms;

@@ -39,11 +39,16 @@ struct PreparedScene {
   BuilderKind builder = DEFAULT_BUILDER;
   std::optional<Bvh> cpu_bvh;
   double cpu_build_ms = 0;
+  std::shared_ptr<const GpuShading> shading;  // uploaded already (the first scene: its kernels compile meanwhile)
 };
 
 // Loads `path` ("" = the built-in scene) and runs a CPU builder: any thread.
 PreparedScene prepare_scene(const std::string& path, BuilderKind builder, const GltfLoadOptions& options);
-PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind builder);
+// `gpu_pipelines` (GPU builders): the builder's pipelines, compiled ahead
+// here (warm_up_pipelines), so that the main thread's build does not wait
+// for lavapipe's compiles.
+PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind builder, const Context* context = nullptr,
+                            std::vector<PipelineDesc> gpu_pipelines = {});
 // Uploads or builds on the device: the main thread. `current`: the scene
 // shown now, whose shading data a rebuild of the same scene reuses.
 ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prepared, const ViewerScene& current,

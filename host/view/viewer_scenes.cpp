@@ -18,6 +18,8 @@ void Viewer::install_scene(PreparedScene prepared) {
   VK_CHECK(vkDeviceWaitIdle(context_.device()));  // frames in flight read the old buffers
   full_binding_.reset();
   preview_binding_.reset();
+  fast_full_binding_.reset();
+  fast_preview_binding_.reset();
   scene_ = std::move(next);
   if (new_scene) {
     // Framed for the window as it is now (a later resize keeps the camera).
@@ -40,6 +42,12 @@ void Viewer::install_scene(PreparedScene prepared) {
   reconfigure();
 }
 
+std::vector<PipelineDesc> Viewer::gpu_build_pipelines(BuilderKind builder) const {
+  if (!is_gpu_builder(builder)) return {};
+  const BuilderInfo& info = builder_info(builder);
+  return lbvh_.pipelines(info.morton_bits, info.hierarchy, info.max_leaf_size);
+}
+
 void Viewer::start_or_queue(std::function<void()> start) {
   if (job_.busy()) queued_job_ = std::move(start);
   else start();
@@ -53,7 +61,12 @@ void Viewer::request_build(BuilderKind builder) {
     std::shared_ptr<const Scene> scene = scene_.scene;
     job_kind_ = "builder";
     job_requested_ = requested;
-    job_.start("building " + builder_name(builder) + " BVH", [scene, builder] { return prepare_build(scene, builder); });
+    // A GPU builder's kernels compile in the job, the window meanwhile showing the old BVH's image.
+    std::vector<PipelineDesc> pipelines = gpu_build_pipelines(builder);
+    const Context* context = &context_;
+    job_.start("building " + builder_name(builder) + " BVH", [scene, builder, context, pipelines] {
+      return prepare_build(scene, builder, context, pipelines);
+    });
   });
 }
 
@@ -64,7 +77,13 @@ void Viewer::request_load(const std::string& path) {
     job_kind_ = "load";
     job_requested_ = requested;
     GltfLoadOptions load = options_.load;
-    job_.start("loading " + path, [path, builder, load] { return prepare_scene(path, builder, load); });
+    std::vector<PipelineDesc> pipelines = gpu_build_pipelines(builder);
+    const Context* context = &context_;
+    job_.start("loading " + path, [path, builder, load, context, pipelines] {
+      PreparedScene p = prepare_scene(path, builder, load);
+      warm_up_pipelines(*context, pipelines, 0, true);
+      return p;
+    });
   });
 }
 

@@ -194,6 +194,7 @@ ComputePipeline::ComputePipeline(DescriptorLayout& layout, Kernel kernel,
 
 void ComputePipeline::create(std::span<const SpecializationConstant> constants) {
   pipelines_created.fetch_add(1);
+  constants_.assign(constants.begin(), constants.end());
   VkDevice device = context_.device();
   const std::span<const uint32_t> spirv = kernel_info(kernel_).spirv;
   VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};

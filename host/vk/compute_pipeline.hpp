@@ -111,6 +111,7 @@ class ComputePipeline {
 
   Kernel kernel() const { return kernel_; }
   const DescriptorLayout& layout() const { return *layout_; }
+  const std::vector<SpecializationConstant>& constants() const { return constants_; }
   double create_ms() const { return create_ms_; }  // vkCreateComputePipelines' wall time
 
   // A set of the pipeline's layout: buffers[i] at binding i (whole buffer);
@@ -139,6 +140,7 @@ class ComputePipeline {
   void record_bind(VkCommandBuffer cmd, const DescriptorSet& set, const void* push) const;
   Context& context_;
   Kernel kernel_;
+  std::vector<SpecializationConstant> constants_;
   std::unique_ptr<DescriptorLayout> own_layout_;  // the single-kernel constructors'
   DescriptorLayout* layout_ = nullptr;
   VkPipeline pipeline_ = VK_NULL_HANDLE;

@@ -85,6 +85,11 @@ DeviceInfo describe_device(VkPhysicalDevice device, uint32_t index) {
   info.api_version = version_string(p.apiVersion);
   info.driver_name = driver.driverName;
   info.driver_info = driver.driverInfo;
+  for (uint8_t byte : p.pipelineCacheUUID) {
+    const char* hex = "0123456789abcdef";
+    info.pipeline_cache_uuid += hex[byte >> 4];
+    info.pipeline_cache_uuid += hex[byte & 15];
+  }
   info.timestamp_period_ns = p.limits.timestampPeriod;
   info.max_workgroup_count_x = p.limits.maxComputeWorkGroupCount[0];
   info.max_storage_buffer_range = p.limits.maxStorageBufferRange;

@@ -17,6 +17,7 @@ struct DeviceInfo {
   bool discrete = false;
   std::string driver_name;     // e.g. "llvmpipe"
   std::string driver_info;     // e.g. "Mesa 25.0.7"
+  std::string pipeline_cache_uuid;  // hex: the driver build's (compiled code is valid for it only)
   std::string api_version;     // "1.4.305"
   uint32_t api_version_raw = 0;
   uint32_t compute_queue_family = UINT32_MAX;  // UINT32_MAX: no compute queue

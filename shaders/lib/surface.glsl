@@ -24,13 +24,25 @@ Surface surface_at(uint prim, GpuTriangle tri, float u, float v, vec3 ng, vec3 d
     float cos_incidence = dot(ng, dir) / length(dir);
     vec2 lod = vec2(cone_lod_base(uv_area(c0.xy, c1.xy, c2.xy), world_area, cone_width, cos_incidence),
                     cone_lod_base(uv_area(c0.zw, c1.zw, c2.zw), world_area, cone_width, cos_incidence));
-    base_tex = sample_texture(m.base_color_texture, uvs.xy, uvs.zw, lod);
-    mr_tex = sample_texture(m.metallic_roughness_texture, uvs.xy, uvs.zw, lod);
-    occ_tex = sample_texture(m.occlusion_texture, uvs.xy, uvs.zw, lod);
-    if (HAS_EMISSION) emissive_tex = sample_texture(m.emissive_texture, uvs.xy, uvs.zw, lod);
+    // The slots in one rolled loop: one copy of sample_texture, not five.
+    const uint slots = HAS_NORMAL_MAPS ? 5u : HAS_EMISSION ? 4u : 3u;
+    vec4 tex[5] = vec4[5](vec4(1.0), vec4(1.0), vec4(1.0), vec4(1.0), vec4(1.0));
+    [[dont_unroll]] for (uint i = 0u; i < slots; ++i) {
+      GpuTextureRef ref = i == 0u   ? m.base_color_texture
+                          : i == 1u ? m.metallic_roughness_texture
+                          : i == 2u ? m.occlusion_texture
+                          : i == 3u ? m.emissive_texture
+                                    : m.normal_texture;
+      if (i == 3u && !HAS_EMISSION) continue;
+      tex[i] = sample_texture(ref, uvs.xy, uvs.zw, lod);
+    }
+    base_tex = tex[0];
+    mr_tex = tex[1];
+    occ_tex = tex[2];
+    if (HAS_EMISSION) emissive_tex = tex[3];
     if (HAS_NORMAL_MAPS && m.normal_texture.texture >= 0) {
       vec4 tangent = corner_mix(tangents[3u * prim], tangents[3u * prim + 1u], tangents[3u * prim + 2u], u, v);
-      ns = normal_mapped(ns, tangent, sample_texture(m.normal_texture, uvs.xy, uvs.zw, lod).xyz, m.factors.z);
+      ns = normal_mapped(ns, tangent, tex[4].xyz, m.factors.z);
     }
   }
   if (HAS_COLORS) colour = corner_mix(colors[3u * prim], colors[3u * prim + 1u], colors[3u * prim + 2u], u, v);

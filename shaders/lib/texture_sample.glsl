@@ -6,14 +6,22 @@
 // constant in the shading kernel, a push-constant flag in the trace
 // kernels' alpha test). The CPU mirror (render/cpu_surface.cpp) does the
 // same in C++ with the same shared functions.
+//
+// The loops over the taps and levels stay rolled ([[dont_unroll]]): every
+// function is inlined where it is called, and lavapipe compiles each texel
+// decode (three pow for sRGB) as a long polynomial, so one copy of the
+// decode instead of eight keeps the shading kernel's compile short
+// (docs/rendering-benchmarks.md); the values are the same.
 #ifndef VKRT_TEXTURE_SAMPLE_GLSL
 #define VKRT_TEXTURE_SAMPLE_GLSL
+#extension GL_EXT_control_flow_attributes : require
 
 vec4 fetch_texel(GpuTexture tex, uint index) { return unpack_texel(tex.flags, texels[index]); }
 
 vec4 fetch_bilinear(GpuTexture tex, TextureTaps taps) {
-  return blend_taps(fetch_texel(tex, taps.texels.x), fetch_texel(tex, taps.texels.y), fetch_texel(tex, taps.texels.z),
-                    fetch_texel(tex, taps.texels.w), taps.frac);
+  vec4 t[4];
+  [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) t[i] = fetch_texel(tex, taps.texels[i]);
+  return blend_taps(t[0], t[1], t[2], t[3], taps.frac);
 }
 
 // Texture `ref` at the corner-interpolated coordinates, at the level the
@@ -25,8 +33,9 @@ vec4 sample_texture(GpuTextureRef ref, vec2 uv0, vec2 uv1, vec2 lod_base) {
   vec2 uv = transform_uv(ref, uv0, uv1);
   float lod = texture_lod_of(tex.width, tex.height, tex.levels, ref.texcoord == 1u ? lod_base.y : lod_base.x);
   TrilinearTaps t = trilinear_taps(tex, uv, lod);
-  vec4 a = fetch_bilinear(tex, t.a);
-  return t.t > 0.0 ? mix(a, fetch_bilinear(tex, t.b), t.t) : a;
+  vec4 level[2];
+  [[dont_unroll]] for (uint l = 0u; l < (t.t > 0.0 ? 2u : 1u); ++l) level[l] = fetch_bilinear(tex, l == 0u ? t.a : t.b);
+  return t.t > 0.0 ? mix(level[0], level[1], t.t) : level[0];
 }
 
 // Texture `ref` at level 0: what sample_texture gives at lod_base -1e30,

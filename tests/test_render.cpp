@@ -260,6 +260,34 @@ TEST(Render, WavesGiveTheSameImageAsOneWave) {
   for (size_t i = 0; i < a.aov.size(); ++i) ASSERT_EQ(std::memcmp(&a.aov[i], &b.aov[i], sizeof(gpu::AovPixel)), 0) << i;
 }
 
+// With stage timing (vkrt render --profile) a render reports every stage's
+// GPU time; they add up to the render's, and the image is the same.
+TEST(Render, StageTimesCoverEveryStageAndAddUpToTheGpuTime) {
+  Context& ctx = test::context();
+  Scene scene = load_default_scene();
+  RenderSettings s = small_settings(16, 12, 4, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
+  s.integrator = gpu::INTEGRATOR_PATH;
+  s.max_bounces = 3;
+  s.aovs = true;
+  BuiltBvh bvh = build_bvh(ctx, scene, DEFAULT_BUILDER);
+  GpuShading shading = upload_shading(ctx, scene, s);
+  const gpu::RenderParams params =
+      make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+  RenderPass timed(ctx), plain(ctx);
+  timed.set_stage_timing(true);
+  const RenderOutput a = timed.render(bvh.gpu, shading, params), b = plain.render(bvh.gpu, shading, params);
+  EXPECT_EQ(a.image.pixels, b.image.pixels);
+  EXPECT_TRUE(b.stage_ms.empty());
+  if (ctx.info().timestamp_valid_bits == 0) GTEST_SKIP() << "the device has no timestamps";
+  double sum = 0;
+  for (const char* stage : {"aov", "generate", "trace", "shade", "queue", "shadow", "resolve", "accumulate"}) {
+    ASSERT_TRUE(a.stage_ms.count(stage)) << stage;
+    EXPECT_GE(a.stage_ms.at(stage), 0.0) << stage;
+  }
+  for (const auto& [name, ms] : a.stage_ms) sum += ms;
+  EXPECT_NEAR(sum, a.gpu_ms, 1e-6 * a.gpu_ms + 1e-9);
+}
+
 // Every call renders at most the budget's camera samples (paths), its tile
 // holds at most 2^20 pixels and at most 64 samples of each, from a 1x1
 // image at 2^20 spp to 16384^2 with 1024 AO rays per sample.

@@ -124,7 +124,6 @@ Bounds bounds_of(const std::vector<glm::vec3>& positions) {
   return b;
 }
 
-namespace {
 RunResult run_command(const std::string& command) {
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return {-1, "popen failed"};
@@ -134,7 +133,6 @@ RunResult run_command(const std::string& command) {
   int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
-}  // namespace
 
 RunResult run_vkrt(const std::string& args) { return run_command(std::string(VKRT_BINARY) + " " + args); }
 

@@ -78,6 +78,8 @@ struct RunResult {
   std::string output;  // stdout and stderr
 };
 RunResult run_vkrt(const std::string& args);
+// A shell command line, its output and exit code.
+RunResult run_command(const std::string& command);
 // The same with env(1) arguments before it (e.g. "-u DISPLAY").
 RunResult run_vkrt_with_env(const std::string& env, const std::string& args);
 // vkrt sent `signal` (INT, TERM) after `seconds` (coreutils timeout); the

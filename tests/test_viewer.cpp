@@ -177,6 +177,36 @@ TEST(Viewer, ScriptedSessionSurvivesResizeMinimiseBuilderSwitchAndABadFile) {
   expect_same_png(shot, ref);
 }
 
+// On a cold shader cache (a Mesa cache folder of its own, empty) the window
+// keeps presenting while the kernels compile in the background (--compile
+// background, the interactive default): the first frames render nothing,
+// and once the kernels are ready the frames render and never wait again;
+// the final image is the headless render's.
+TEST(Viewer, KernelsCompileInTheBackgroundOnAColdCache) {
+  REQUIRE_DISPLAY();
+  const std::filesystem::path cache = test::temp_path("cold-view-cache");
+  std::filesystem::remove_all(cache);
+  std::string json = test::temp_path("cold.json"), shot = test::temp_path("cold.png");
+  auto v = test::run_command("MESA_SHADER_CACHE_DIR='" + cache.string() + "' " + test::display_runner().prefix +
+                             std::string(VKRT_BINARY) + " view --size 64x48 --frames 600 --spp 6 --spp-per-frame 1 "
+                             "--compile background --json " + json + " --screenshot " + shot);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  nlohmann::json j = read_json(json);
+  const auto& frames = j["frames"];
+  ASSERT_EQ(frames.size(), 600u);
+  EXPECT_TRUE(frames[0]["compiling"].get<bool>()) << "a cold cache: the first frame cannot have its kernels";
+  size_t first = 0;
+  while (first < frames.size() && frames[first]["compiling"].get<bool>()) ++first;
+  ASSERT_LT(first, frames.size()) << "the kernels never became ready";
+  for (size_t i = first; i < frames.size(); ++i) ASSERT_FALSE(frames[i]["compiling"].get<bool>()) << i;
+  EXPECT_GT(j["first_image_ms"].get<double>(), 0.0);
+  EXPECT_EQ(frames.back()["spp"], 6);
+  std::string ref = test::temp_path("cold-ref.png");
+  auto r = test::run_vkrt("render --width 64 --height 48 --spp 6 --quiet -o " + ref);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_png(shot, ref);
+}
+
 // Windows of 1 x 1 and odd sizes render, and equal the headless render.
 TEST(Viewer, TinyAndOddWindowSizes) {
   REQUIRE_DISPLAY();

@@ -113,6 +113,10 @@ bool warm_up(const Context& context, const PipelineDesc& d) {
   const std::filesystem::path marker = dir.empty() ? dir : dir / marker_name(context, d);
   if (marked(marker)) return false;
   const LayoutDesc& desc = d.layout;
+  struct Uncounted {  // the warm-up's pipeline is a copy on a device of its own
+    Uncounted() { ComputePipeline::count_on_this_thread(false); }
+    ~Uncounted() { ComputePipeline::count_on_this_thread(true); }
+  } uncounted;
   {
     Context warm(context.device_options());
     DescriptorLayout layout(warm, desc.types, desc.push_constant_bytes, desc.name + " (warm-up)");

@@ -38,6 +38,7 @@ std::vector<VkDescriptorType> storage_bindings(uint32_t count) {
 }
 
 std::atomic<uint64_t> pipelines_created{0};
+thread_local bool counted_on_thread = true;
 
 }  // namespace
 
@@ -166,6 +167,8 @@ DescriptorSet DescriptorLayout::allocate(std::span<const Binding> bindings) {
 
 uint64_t ComputePipeline::created() { return pipelines_created.load(); }
 
+void ComputePipeline::count_on_this_thread(bool counted) { counted_on_thread = counted; }
+
 std::string pipeline_label(Kernel kernel, std::span<const SpecializationConstant> constants) {
   std::string label = kernel_info(kernel).name;
   for (size_t i = 0; i < constants.size(); ++i)
@@ -193,7 +196,7 @@ ComputePipeline::ComputePipeline(DescriptorLayout& layout, Kernel kernel,
 }
 
 void ComputePipeline::create(std::span<const SpecializationConstant> constants) {
-  pipelines_created.fetch_add(1);
+  if (counted_on_thread) pipelines_created.fetch_add(1);
   constants_.assign(constants.begin(), constants.end());
   VkDevice device = context_.device();
   const std::span<const uint32_t> spirv = kernel_info(kernel_).spirv;

@@ -93,8 +93,11 @@ class DescriptorLayout {
 
 class ComputePipeline {
  public:
-  // Pipelines created so far in this process (tests: a pass reused, not remade).
+  // Pipelines created so far in this process (tests: a pass reused, not
+  // remade), the kernel cache's warm-up copies on their own devices aside.
   static uint64_t created();
+  // While set on a thread, the pipelines it creates are not counted (the warm-ups).
+  static void count_on_this_thread(bool counted);
 
   // `kernel` over a layout of its own: `storage_buffers` storage buffers,
   // or bindings[i] of type bindings[i].

@@ -237,20 +237,32 @@ TEST(Render, PathTilesGiveTheSameImageAsOneDispatch) {
 // A tile larger than the paths in flight is rendered in waves
 // (RenderPass::record): the same image, AOVs and ray counts, bit for bit,
 // down to a capacity of 7 paths, where a pixel's 9 samples take two waves.
-TEST(Render, WavesGiveTheSameImageAsOneWave) {
+// The Cornell box, path traced with AOVs: its BVH, shading and parameters.
+struct PathTracedBox {
+  BuiltBvh bvh;
+  GpuShading shading;
+  gpu::RenderParams params;
+};
+
+PathTracedBox path_traced_box(uint32_t width, uint32_t height, uint32_t spp, uint32_t bounces, uint32_t filter) {
   Context& ctx = test::context();
   Scene scene = load_default_scene();
-  RenderSettings s = small_settings(20, 15, 9, gpu::SAMPLER_SOBOL, gpu::FILTER_GAUSSIAN);
+  RenderSettings s = small_settings(width, height, spp, gpu::SAMPLER_SOBOL, filter);
   s.integrator = gpu::INTEGRATOR_PATH;
-  s.max_bounces = 4;
+  s.max_bounces = bounces;
   s.aovs = true;
-  BuiltBvh bvh = build_bvh(ctx, scene, DEFAULT_BUILDER);
-  GpuShading shading = upload_shading(ctx, scene, s);
-  const gpu::RenderParams params =
-      make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+  PathTracedBox box{build_bvh(ctx, scene, DEFAULT_BUILDER), upload_shading(ctx, scene, s), {}};
+  box.params = make_render_params(scene_camera(scene, width, height), s, scene.bounds(), box.bvh.gpu.node_count,
+                                  box.shading.lighting);
+  return box;
+}
+
+TEST(Render, WavesGiveTheSameImageAsOneWave) {
+  Context& ctx = test::context();
+  const PathTracedBox box = path_traced_box(20, 15, 9, 4, gpu::FILTER_GAUSSIAN);
   RenderPass one_wave(ctx), small(ctx, {}, 7);
-  const RenderOutput a = one_wave.render(bvh.gpu, shading, params);
-  const RenderOutput b = small.render(bvh.gpu, shading, params);
+  const RenderOutput a = one_wave.render(box.bvh.gpu, box.shading, box.params);
+  const RenderOutput b = small.render(box.bvh.gpu, box.shading, box.params);
   EXPECT_EQ(a.waves, 1u);
   EXPECT_EQ(b.waves, 20u * 15u * 2u);
   EXPECT_EQ(a.image.pixels, b.image.pixels);
@@ -264,18 +276,11 @@ TEST(Render, WavesGiveTheSameImageAsOneWave) {
 // GPU time; they add up to the render's, and the image is the same.
 TEST(Render, StageTimesCoverEveryStageAndAddUpToTheGpuTime) {
   Context& ctx = test::context();
-  Scene scene = load_default_scene();
-  RenderSettings s = small_settings(16, 12, 4, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
-  s.integrator = gpu::INTEGRATOR_PATH;
-  s.max_bounces = 3;
-  s.aovs = true;
-  BuiltBvh bvh = build_bvh(ctx, scene, DEFAULT_BUILDER);
-  GpuShading shading = upload_shading(ctx, scene, s);
-  const gpu::RenderParams params =
-      make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+  const PathTracedBox box = path_traced_box(16, 12, 4, 3, gpu::FILTER_BOX);
   RenderPass timed(ctx), plain(ctx);
   timed.set_stage_timing(true);
-  const RenderOutput a = timed.render(bvh.gpu, shading, params), b = plain.render(bvh.gpu, shading, params);
+  const RenderOutput a = timed.render(box.bvh.gpu, box.shading, box.params);
+  const RenderOutput b = plain.render(box.bvh.gpu, box.shading, box.params);
   EXPECT_EQ(a.image.pixels, b.image.pixels);
   EXPECT_TRUE(b.stage_ms.empty());
   if (ctx.info().timestamp_valid_bits == 0) GTEST_SKIP() << "the device has no timestamps";

@@ -1,4 +1,4 @@
-// CPU reference of the GPU leaf collapse (shaders/lib/lbvh_collapse.glsl),
+// CPU reference of the GPU leaf collapse (shaders/lbvh_collapse.comp),
 // applied to H-PLOC's trees of one triangle per leaf: bottom-up, a subtree
 // of at most max_leaf triangles becomes one leaf where the SAH says it pays
 // (C_i · N · A(node) <= its subtree's cost, C_t = C_i = 1 as in metrics.hpp;

@@ -182,7 +182,7 @@ std::string stage_shares(const RenderOutput& out) {
 
 nlohmann::json frame_record(const RenderJob& j, const Scene& scene, const Context& context, const std::string& path,
                             const CameraChoice& camera, const RenderOutput& out, double render_ms, double build_ms,
-                            double compile_ms) {
+                            double compile_ms, uint64_t queue_bytes) {
   const RenderSettings& settings = j.settings;
   // Mrays/s: rays traced (as the shader counts them) per second of GPU
   // time, or of wall time without timestamps; the progress line's figure.
@@ -222,7 +222,8 @@ nlohmann::json frame_record(const RenderJob& j, const Scene& scene, const Contex
                       {"mrays", out.gpu_ms > 0 ? rays / (out.gpu_ms * 1e3) : rays / (render_ms * 1e3)},
                       {"nodes_per_ray", rays > 0 ? double(out.nodes_visited()) / rays : 0.0},
                       {"tris_per_ray", rays > 0 ? double(out.tris_tested()) / rays : 0.0},
-                      {"build_ms", build_ms}};
+                      {"build_ms", build_ms},
+                      {"queue_bytes", queue_bytes}};
   if (!out.stage_ms.empty()) r["stage_ms"] = out.stage_ms;
   return r;
 }
@@ -312,7 +313,8 @@ int run_render(int argc, char** argv) {
       throw Error(std::to_string(out.stats.stack_overflows) + " rays overflowed the traversal stack");
     write_outputs(job, path, out);
     if (job.profile) say("stages (GPU time): %s", stage_shares(out).c_str());
-    records.push_back(frame_record(job, scene, context, path, camera, out, render_ms, built.stats.build_ms, compile_ms));
+    records.push_back(frame_record(job, scene, context, path, camera, out, render_ms, built.stats.build_ms, compile_ms,
+                                   pass.state_bytes()));
     print_summary(job, path, out, records.back(), total.ms());
     if (interrupt.signal() != 0) break;  // no further frames after a signal
   }

@@ -1,4 +1,4 @@
-// The GPU LBVH passes, one class and one shader each (shaders/lib/lbvh_*.glsl,
+// The GPU LBVH passes, one class and one shader each (shaders/lbvh_*.comp,
 // compiled with the large arrays bound and through device addresses:
 // LbvhPipeline). Each records its dispatch into the caller's command
 // buffer; the caller keeps the returned descriptor sets alive until the
@@ -121,7 +121,7 @@ class HplocPass {
   LbvhPipeline pipeline_;
 };
 
-// Leaf collapse (shaders/lib/lbvh_collapse.glsl) of a tree of one triangle
+// Leaf collapse (shaders/lbvh_collapse.comp) of a tree of one triangle
 // per leaf: subtrees of at most max_leaf triangles become leaves where the
 // SAH says so, the triangles laid out depth first, the kept nodes in
 // preorder into `out_nodes`; their count is collapse_nodes[0].result.y.

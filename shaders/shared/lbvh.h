@@ -49,7 +49,7 @@ struct LbvhAddressPush {
   uvec2 pad;
 };
 
-// The leaf collapse's record per internal node (shaders/lib/lbvh_collapse.glsl):
+// The leaf collapse's record per internal node (shaders/lbvh_collapse.comp):
 // (size, kept, cost bits) of each child's subtree as its walker leaves it,
 // the node's own (size, kept, cost bits, collapsed), and where it goes
 // (first triangle in depth-first order, preorder index, hidden: inside a

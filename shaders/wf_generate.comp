@@ -1,10 +1,11 @@
 #version 460
 // Wavefront stage 1: camera rays. One invocation per path of the wave
 // (wavefront.h): its sample point, reconstruction-filter offset and
-// weight, the pinhole ray through it into ray queue 0, and the path's
-// state. WF_GENERATE_AOV instead makes the tile's pixel-centre rays (the
-// AOVs: depth, normal, primitive, albedo, nodes). Invocation 0 also sets
-// queue 0's count and dispatch size and empties the others.
+// weight (the one part of its state not implicit at bounce 0), the
+// pinhole ray through it into ray queue 0. WF_GENERATE_AOV instead makes
+// the tile's pixel-centre rays (the AOVs: depth, normal, primitive,
+// albedo, nodes). Invocation 0 also sets queue 0's count and dispatch size
+// and empties the others.
 #extension GL_GOOGLE_include_directive : require
 #include "wavefront.glsl"
 #include "filter.h"
@@ -20,38 +21,24 @@ void main() {
     queues.groups[0] = dispatch_groups(n);
   }
   if (i >= n) return;
-  PathState st;
-  st.beta = vec4(1.0, 1.0, 1.0, 0.0);
-  st.depth = 0u;
-  st.cone = 0.0;
-  st.shadow_count = 0u;
-  st.pad0 = 0u;
-  st.pad1 = 0u;
   Ray ray;
   uint seed;
   if (aov) {
-    st.pixel = push.tile_first + i;
-    st.sample_index = 0xFFFFFFFFu;
-    st.kind = PATH_AOV;
-    st.radiance = vec4(0.0);
-    uvec2 pixel = pixel_of(st.pixel);
+    uvec2 pixel = pixel_of(push.tile_first + i);
     ray = camera_ray(vec2(pixel) + 0.5);
     seed = sample_seed(pixel, 0xFFFFFFFFu);
   } else {
-    st.pixel = push.tile_first + i / push.sample_count;
-    st.sample_index = push.sample_begin + i % push.sample_count;
-    st.kind = PATH_CAMERA;
-    uvec2 pixel = pixel_of(st.pixel);
-    vec2 offset = filter_offset(params.filter_kind, sample_point(params.sampler_kind, params.seed, pixel, st.sample_index, params.spp, 0u));
-    st.radiance = vec4(0.0, 0.0, 0.0, filter_weight(params.filter_kind, offset));
+    uvec2 pixel = pixel_of(push.tile_first + i / push.sample_count);
+    uint k = push.sample_begin + i % push.sample_count;
+    vec2 offset = filter_offset(params.filter_kind, sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, 0u));
+    // The rest of the state is implicit at bounce 0 (wavefront.h PathState).
+    paths[i].radiance = vec4(0.0, 0.0, 0.0, filter_weight(params.filter_kind, offset));
     ray = camera_ray(vec2(pixel) + 0.5 + offset);
     // The shaded view's camera ray is bounce 0's BSDF ray; the inspection
     // views trace the camera ray with the sample's own seed.
-    seed = sample_seed(pixel, st.sample_index);
+    seed = sample_seed(pixel, k);
     if (params.view_mode == VIEW_SHADED) seed = ray_seed(seed, 0u, 0u);
   }
-  paths[i] = st;
-  rays[queue_base(0u) + i] = ray;
-  ray_seeds[queue_base(0u) + i] = seed;
-  ray_paths[queue_base(0u) + i] = i;
+  rays[queue_base(0u) + i] = ray;  // at bounce 0 a ray's path is its index: no ray_paths entry
+  if (push.seeds != 0u) ray_seeds[queue_base(0u) + i] = seed;
 }

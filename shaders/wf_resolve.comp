@@ -10,7 +10,7 @@
 void main() {
   uint i = linear_invocation_id();
   if (i >= queues.ray_count[push.queue]) return;
-  uint path = ray_paths[queue_base(push.queue) + i];
+  uint path = push.depth == 0u ? i : ray_paths[queue_base(push.queue) + i];
   uint count = paths[path].shadow_count;
   if (count == 0u) return;
   vec3 radiance = paths[path].radiance.rgb;

@@ -109,7 +109,7 @@ void add_shadow_ray(vec3 p, vec3 wi, float distance, vec3 light, uint seed) {
     return;
   }
   rays[queue_base(WF_QUEUE_SHADOW) + r] = Ray(vec4(p, 0.0), vec4(wi, distance));
-  ray_seeds[queue_base(WF_QUEUE_SHADOW) + r] = seed;
+  if (push.seeds != 0u) ray_seeds[queue_base(WF_QUEUE_SHADOW) + r] = seed;
   shadow_light[r] = vec4(light, 0.0);
   shadow_index[g_path * push.shadow_stride + g_shadow_rays] = r;
   g_shadow_rays++;
@@ -228,10 +228,9 @@ LightSample light_sample(uint i, uint punctual, vec3 p, vec3 ng, vec2 u[RENDER_D
 
 // One bounce of a shaded path: what the hit (or miss) of its ray at
 // `depth` adds, its light samples, and its next ray.
-void shade_path(inout PathState st, Ray ray, Hit h, GpuTriangle tri, vec3 ng, float dist, float cone, Surface s) {
-  const uint depth = st.depth;
-  const uvec2 pixel = pixel_of(st.pixel);
-  const uint k = st.sample_index;
+void shade_path(inout PathState st, uvec2 pixel, uint k, Ray ray, Hit h, GpuTriangle tri, vec3 ng, float dist,
+                float cone, Surface s) {
+  const uint depth = push.depth;
   const uint seed = sample_seed(pixel, k);
   const bool path = params.integrator == INTEGRATOR_PATH;
   const uint bounces = path ? params.max_bounces : 1u;
@@ -332,7 +331,6 @@ void shade_path(inout PathState st, Ray ray, Hit h, GpuTriangle tri, vec3 ng, fl
     beta /= q;
   }
   st.beta = vec4(beta, bs.pdf);
-  st.depth = depth + 1u;
   st.cone = cone;
   g_continues = true;
   g_next_ray = Ray(vec4(p, 0.0), vec4(wi_world, 1.0 / 0.0));
@@ -351,7 +349,7 @@ void append_next_rays() {
   if (g_continues) {
     uint slot = queue_base(1u - push.queue) + base + offset;
     rays[slot] = g_next_ray;
-    ray_seeds[slot] = g_next_seed;
+    if (push.seeds != 0u) ray_seeds[slot] = g_next_seed;
     ray_paths[slot] = g_path;
   }
 }
@@ -372,13 +370,24 @@ void main() {
   uint i = linear_invocation_id();
   if (i < queues.ray_count[push.queue]) {
     uint slot = queue_base(push.queue) + i;
-    g_path = ray_paths[slot];
-    PathState st = paths[g_path];
+    g_path = push.depth == 0u ? i : ray_paths[slot];
+    const bool camera = push.mode == WF_GENERATE_CAMERA;
+    // The path's pixel and sample follow from its index (wavefront.h).
+    const uvec2 pixel = pixel_of(push.tile_first + (camera ? g_path / push.sample_count : g_path));
+    const uint k = push.sample_begin + g_path % push.sample_count;
+    // Its state: implicit at bounce 0 but for the filter weight.
+    PathState st;
+    if (push.depth == 0u) {
+      st.radiance = vec4(0.0, 0.0, 0.0, camera ? paths[g_path].radiance.w : 0.0);
+      st.beta = vec4(1.0, 1.0, 1.0, 0.0);
+      st.cone = 0.0;
+    } else {
+      st = paths[g_path];
+    }
     Ray ray = rays[slot];
     Hit h = hits[i];
     TraceHitInfo info = hit_info[i];
     const uint mode = params.view_mode;
-    const bool camera = st.kind == PATH_CAMERA;
     // The surface, evaluated at one place for every kind of path that needs it.
     Surface s;
     GpuTriangle tri;
@@ -402,15 +411,23 @@ void main() {
       a.u = h.u;
       a.v = h.v;
       a.albedo = vec4(needs_surface ? s.base.rgb : vec3(0.0), 1.0);
-      aov_records[st.pixel - push.tile_first] = a;
-    } else if (mode != VIEW_SHADED) {
-      g_primary++;
-      st.radiance.rgb = inspection_value(h, info, s);
+      aov_records[g_path] = a;
     } else {
-      shade_path(st, ray, h, tri, ng, dist, cone, s);
+      if (mode != VIEW_SHADED) {
+        g_primary++;
+        st.radiance.rgb = inspection_value(h, info, s);
+      } else {
+        shade_path(st, pixel, k, ray, h, tri, ng, dist, cone, s);
+      }
+      // What the later stages read: the radiance (and the weight) always,
+      // the throughput and cone of a path that goes on.
+      paths[g_path].radiance = st.radiance;
+      paths[g_path].shadow_count = g_shadow_rays;
+      if (g_continues) {
+        paths[g_path].beta = st.beta;
+        paths[g_path].cone = st.cone;
+      }
     }
-    st.shadow_count = g_shadow_rays;
-    paths[g_path] = st;
   }
   append_next_rays();
   record_stats();

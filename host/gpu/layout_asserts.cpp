@@ -62,11 +62,12 @@ static_assert(sizeof(RenderTile) == 16);
 
 #include "wavefront.h"
 namespace vkrt::gpu {
-static_assert(sizeof(PathState) == 64 && offsetof(PathState, beta) == 16 && offsetof(PathState, pixel) == 32 &&
-              offsetof(PathState, cone) == 44 && offsetof(PathState, shadow_count) == 52);
+static_assert(sizeof(PathState) == 48 && offsetof(PathState, beta) == 16 && offsetof(PathState, cone) == 32 &&
+              offsetof(PathState, shadow_count) == 36);
 static_assert(sizeof(WavefrontQueues) == 64 && offsetof(WavefrontQueues, shadow_count) == 8 &&
               offsetof(WavefrontQueues, groups) == 16);
-static_assert(sizeof(WavefrontPush) == 48 && offsetof(WavefrontPush, mode) == 32 && offsetof(WavefrontPush, aov) == 40);
+static_assert(sizeof(WavefrontPush) == 64 && offsetof(WavefrontPush, mode) == 32 && offsetof(WavefrontPush, aov) == 40 &&
+              offsetof(WavefrontPush, depth) == 44 && offsetof(WavefrontPush, seeds) == 48);
 static_assert(WF_QUEUE_SHADOW == 2 && WAVEFRONT_SHADOW_SLOTS >= 1);
 }  // namespace vkrt::gpu
 

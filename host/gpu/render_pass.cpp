@@ -43,6 +43,17 @@ uint32_t shadow_rays_per_bounce(const gpu::RenderParams& p) {
   return uint32_t(std::min<uint64_t>(shadow + ao, UINT32_MAX));
 }
 
+uint32_t last_bounce(const gpu::RenderParams& p, uint32_t features) {
+  if (p.view_mode != gpu::VIEW_SHADED) return 0;
+  const bool path = p.integrator == gpu::INTEGRATOR_PATH;
+  const uint32_t bounces = path ? p.max_bounces : 1;
+  const bool env_lights = p.environment.power > 0.0f && !(!path && p.default_light);
+  // wf_shade traces no continuation after bounce `bounces - 1` when there is
+  // nothing for it to find (no emission, no environment).
+  const bool last_traced = (features & gpu::RENDER_FEATURE_EMISSION) != 0 || env_lights;
+  return bounces == 0 || last_traced ? bounces : bounces - 1;
+}
+
 RenderPlan plan_render(const gpu::RenderParams& p, uint64_t paths_per_call) {
   uint64_t samples_budget = std::max<uint64_t>(paths_per_call, 1);
   uint64_t pixels = uint64_t(p.width) * p.height;
@@ -337,6 +348,7 @@ void RenderPass::record_wave(VkCommandBuffer cmd, const RenderBinding& b, const 
     return t;
   };
 
+  push.seeds = b.alpha_flags_ != 0 || (b.features_ & gpu::RENDER_FEATURE_ALPHA) ? 1u : 0u;
   stage_barrier(cmd);  // the previous wave (or frame) is done with the queues
   if (w.aov) {  // the tile's pixel-centre rays first: their records for the film
     push.mode = gpu::WF_GENERATE_AOV;
@@ -346,6 +358,7 @@ void RenderPass::record_wave(VkCommandBuffer cmd, const RenderBinding& b, const 
     trace.dispatch_indirect(cmd, b.aov_trace_set_, &t, queues, groups_offset(0));
     stage_barrier(cmd);
     push.queue = 0;
+    push.depth = 0;
     shade.dispatch_indirect(cmd, b.wavefront_set_, &push, queues, groups_offset(0));
     stage_barrier(cmd);
     mark(cmd, "aov");
@@ -354,20 +367,22 @@ void RenderPass::record_wave(VkCommandBuffer cmd, const RenderBinding& b, const 
   generate.dispatch(cmd, b.wavefront_set_, &push, uint64_t(w.pixels) * w.sample_count, gpu::WAVEFRONT_WORKGROUP_SIZE);
   stage_barrier(cmd);
   mark(cmd, "generate");
-  const uint32_t bounces = !shaded ? 0 : p.integrator == gpu::INTEGRATOR_PATH ? p.max_bounces : 1;
+  const uint32_t last = last_bounce(p, b.features_);
   uint32_t q = 0;
-  for (uint32_t depth = 0; depth <= bounces; ++depth) {
+  for (uint32_t depth = 0; depth <= last; ++depth) {
     const gpu::TracePush closest = trace_push(q, trace_flags | gpu::TRACE_FLAG_HIT_INFO);
     trace.dispatch_indirect(cmd, b.trace_set_, &closest, queues, groups_offset(q));
     stage_barrier(cmd);
     mark(cmd, "trace");
     push.queue = q;
+    push.depth = depth;
     shade.dispatch_indirect(cmd, b.wavefront_set_, &push, queues, groups_offset(q));
     stage_barrier(cmd);
     mark(cmd, "shade");
     if (!shaded) break;
-    push.mode = gpu::WF_QUEUE_PREPARE;
-    queue->dispatch_groups(cmd, b.wavefront_set_, &push, 1);
+    gpu::WavefrontPush bookkeeping = push;
+    bookkeeping.mode = gpu::WF_QUEUE_PREPARE;
+    queue->dispatch_groups(cmd, b.wavefront_set_, &bookkeeping, 1);
     stage_barrier(cmd);
     mark(cmd, "queue");
     if (shadows) {
@@ -379,8 +394,8 @@ void RenderPass::record_wave(VkCommandBuffer cmd, const RenderBinding& b, const 
       stage_barrier(cmd);
       mark(cmd, "resolve");
     }
-    push.mode = gpu::WF_QUEUE_RESET;
-    queue->dispatch_groups(cmd, b.wavefront_set_, &push, 1);
+    bookkeeping.mode = gpu::WF_QUEUE_RESET;
+    queue->dispatch_groups(cmd, b.wavefront_set_, &bookkeeping, 1);
     stage_barrier(cmd);
     mark(cmd, "queue");
     q = 1 - q;
@@ -407,8 +422,7 @@ RenderOutput RenderPass::render(const GpuAccel& accel, const ShadingBuffers& sha
   state.samples_total = uint64_t(pixels) * params.spp;
   auto start = std::chrono::steady_clock::now();
   // One mark per stage of every wave of a submission when timing stages.
-  const uint32_t bounces = params.integrator == gpu::INTEGRATOR_PATH ? params.max_bounces : 1;
-  const uint64_t marks_per_wave = 3 + 6 * uint64_t(bounces + 1);
+  const uint64_t marks_per_wave = 3 + 6 * uint64_t(last_bounce(params, shading.features) + 1);
   const uint32_t max_marks = time_stages_ ? uint32_t(std::min<uint64_t>(marks_per_wave * 64, 1u << 16)) : 1;
   GpuTimer timer(context_, max_marks);
   // Sample-major: pass k over every tile, then pass k + 1. Each pixel still

@@ -88,6 +88,10 @@ uint64_t rays_per_sample(const gpu::RenderParams& params);
 // default light, the AO rays, an emissive triangle, the environment): the
 // stride of the shadow index, and what limits a wave's paths.
 uint32_t shadow_rays_per_bounce(const gpu::RenderParams& params);
+// The last bounce whose rays a wave traces: --bounces for path, 1 for
+// direct, 0 for the inspection views, one less where the last bounce's
+// continuation is never traced (no emission, no environment).
+uint32_t last_bounce(const gpu::RenderParams& params, uint32_t features);
 // Throws vkrt::Error naming the parameter that is out of range.
 void check_render_params(const gpu::RenderParams& params);
 

@@ -54,7 +54,7 @@ VKRT_CONST(uint, WF_BINDING_ENV_CONDITIONAL, 15u);  // float[]
 VKRT_CONST(uint, WF_BINDING_PATHS, 16u);       // PathState[capacity]
 VKRT_CONST(uint, WF_BINDING_RAYS, 17u);        // Ray[2 capacity + shadow capacity]: queue 0, queue 1, shadow queue
 VKRT_CONST(uint, WF_BINDING_RAY_SEEDS, 18u);   // uint[] beside the rays: each ray's alpha seed
-VKRT_CONST(uint, WF_BINDING_RAY_PATHS, 19u);   // uint[2 capacity]: the path of each queued ray
+VKRT_CONST(uint, WF_BINDING_RAY_PATHS, 19u);   // uint[2 capacity]: the path of each queued ray (after bounce 0)
 VKRT_CONST(uint, WF_BINDING_HITS, 20u);        // Hit[max(capacity, shadow capacity)]: the last trace's
 VKRT_CONST(uint, WF_BINDING_HIT_INFO, 21u);    // TraceHitInfo[capacity]: the closest hits' slots and counters
 VKRT_CONST(uint, WF_BINDING_SHADOW_LIGHT, 22u);   // vec4[shadow capacity]: rgb what an unoccluded shadow ray adds
@@ -74,23 +74,22 @@ VKRT_CONST(uint, WF_BINDINGS, 31u);
 VKRT_CONST(uint, WF_QUEUE_SHADOW, 2u);
 
 // wf_generate's and wf_queue's modes (WavefrontPush::mode).
-VKRT_CONST(uint, WF_GENERATE_CAMERA, 0u);  // the wave's camera samples into queue 0
-VKRT_CONST(uint, WF_GENERATE_AOV, 1u);     // the tile's pixel-centre rays (AOVs) into queue 0
+VKRT_CONST(uint, WF_GENERATE_CAMERA, 0u);  // the wave's camera samples into queue 0 (wf_shade: camera paths)
+VKRT_CONST(uint, WF_GENERATE_AOV, 1u);     // the tile's pixel-centre rays (AOVs) into queue 0 (wf_shade: their records)
 VKRT_CONST(uint, WF_QUEUE_PREPARE, 0u);    // after shading: dispatch sizes of queue 1 - q and the shadow queue
 VKRT_CONST(uint, WF_QUEUE_RESET, 1u);      // after resolving: queue q and the shadow queue emptied
 
-// Path kinds (PathState::kind).
-VKRT_CONST(uint, PATH_CAMERA, 0u);  // a camera sample: shaded or an inspection view's value
-VKRT_CONST(uint, PATH_AOV, 1u);     // a pixel-centre ray whose hit fills the AOVs
-
+// A path's state between its bounces. Its pixel and sample follow from its
+// index (a wave's path p: sample sample_begin + p % sample_count of pixel
+// tile_first + p / sample_count), its bounce from the dispatch
+// (WavefrontPush::depth): neither is stored. wf_generate writes only the
+// camera sample's filter weight; a path at bounce 0 has no radiance yet,
+// throughput 1, no BSDF pdf and a cone of width 0, so wf_shade reads no
+// more than that weight there.
 struct PathState {
   vec4 radiance;  // rgb: gathered so far (the inspection views: their value); w: the camera sample's filter weight
-  vec4 beta;      // rgb: the path throughput; w: the pdf of the BSDF sample that made the current ray (0: camera ray)
-  uint pixel;     // image pixel (row-major index)
-  uint sample_index;  // its sample index k
-  uint depth;     // the bounce of the current ray (0: the camera ray)
+  vec4 beta;      // rgb: the path throughput; w: the pdf of the BSDF sample that made the current ray
   float cone;     // the ray cone's width at the current ray's origin
-  uint kind;      // PATH_*
   uint shadow_count;  // shadow rays the last shading added (WF_BINDING_SHADOW_INDEX)
   uint pad0;
   uint pad1;
@@ -116,7 +115,11 @@ struct WavefrontPush {
   uint mode;           // WF_GENERATE_* or WF_QUEUE_*
   uint max_groups_x;   // wf_queue: maxComputeWorkGroupCount[0]
   uint aov;            // wf_accumulate: 1 to write the AOV images of the tile
+  uint depth;          // wf_shade, wf_resolve: the bounce of queue q's rays (at 0 a ray's path is its index)
+  uint seeds;          // 1: the rays' alpha seeds are written (the trace kernels' alpha test reads them)
   uint pad0;
+  uint pad1;
+  uint pad2;
 };
 
 VKRT_NAMESPACE_END

@@ -278,11 +278,19 @@ void shade_path(inout PathState st, uvec2 pixel, uint k, Ray ray, Hit h, GpuTria
   BsdfInput bsdf = BsdfInput(s.base.rgb, s.metallic, s.roughness);
   uint d0 = 1u + depth * dims;
 
-  // The sample points of this bounce (RENDER_DIMS_PER_BOUNCE pairs), in
-  // one rolled loop: one copy of the samplers' code, not five.
+  // The sample points of this bounce (RENDER_DIMS_PER_BOUNCE pairs) that
+  // it uses, in one rolled loop: one copy of the samplers' code, not five.
+  // The BSDF's pair only when the next ray is traced (on the last bounce it
+  // only looks for emitters and the environment), the emitter's with
+  // emissive triangles, the environment's with an environment to sample:
+  // the direct integrator under the default light draws none.
+  const bool traces_next = !(depth + 1u == bounces && !HAS_EMISSION && !env_lights);
+  const uint used = (traces_next ? 0x3u : 0u) | (HAS_AREA_LIGHTS && params.emitters.count != 0u ? 0xCu : 0u) |
+                    (env_lights && params.environment.power > 0.0 ? 0x10u : 0u);
   vec2 u[RENDER_DIMS_PER_BOUNCE];
   [[dont_unroll]] for (uint j = 0u; j < RENDER_DIMS_PER_BOUNCE; ++j)
-    u[j] = sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, d0 + j);
+    u[j] = (used & (1u << j)) != 0u ? sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, d0 + j)
+                                    : vec2(0.0);
 
   // Next-event estimation: every punctual light (the file's), the default
   // light, one emissive triangle and one environment direction, each a
@@ -318,7 +326,7 @@ void shade_path(inout PathState st, uvec2 pixel, uint k, Ray ray, Hit h, GpuTria
   st.radiance.rgb = radiance;
   // The BSDF sample: the next ray. On the last bounce it only looks for
   // emitters and the environment: without either it is not traced.
-  if (depth + 1u == bounces && !HAS_EMISSION && !env_lights) return;
+  if (!traces_next) return;
   const vec2 u_misc = u[1];
   BsdfSample bs = bsdf_sample(bsdf, wo, u[0], u_misc.x);
   if (!(bs.pdf > 0.0) || bs.weight == vec3(0.0)) return;

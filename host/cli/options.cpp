@@ -117,7 +117,11 @@ std::vector<Option> render_option_group() {
           {"--ao", "N", "the default light's ambient-occlusion rays per sample, 0 to 1024",
            std::to_string(d.ao_samples)},
           {"--ao-distance", "D", "length of the AO rays, scene units", "0.2 x the scene's bounding-box diagonal"},
-          {"--view", "MODE", "what a pixel shows: " + all_view_mode_names(), view_mode_name(d.view_mode)}};
+          {"--view", "MODE", "what a pixel shows: " + all_view_mode_names(), view_mode_name(d.view_mode)},
+          {"--paths", "N",
+           "paths in flight, 1024 to 524288: the size of the wavefront's queues in device memory "
+           "(docs/rendering.md)",
+           std::to_string(d.paths_in_flight)}};
 }
 
 std::string help_text(const Command& c) {

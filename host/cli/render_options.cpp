@@ -32,6 +32,7 @@ RenderSettings parse_render_settings(const Args& args) {
   s.integrator = parse_integrator(args.value_or("--integrator", integrator_name(s.integrator)));
   s.max_bounces = args.uint_or("--bounces", s.max_bounces, 0, 1024);
   s.rr_depth = args.uint_or("--rr-depth", s.rr_depth, 0, 1024);
+  s.paths_in_flight = args.uint_or("--paths", s.paths_in_flight, 1024, 1u << 19);
   s.lighting.environment = args.value_or("--env", "");
   if (auto sky = args.value("--sky")) s.lighting.sky = parse_colour("--sky", *sky);
   if (!s.lighting.environment.empty() && s.lighting.sky.x >= 0.0f) throw Error("--env and --sky exclude each other");

@@ -7,11 +7,14 @@
 // kernels' alpha test). The CPU mirror (render/cpu_surface.cpp) does the
 // same in C++ with the same shared functions.
 //
-// The loops over the taps and levels stay rolled ([[dont_unroll]]): every
+// The loop over the two levels stays rolled ([[dont_unroll]]): every
 // function is inlined where it is called, and lavapipe compiles each texel
-// decode (three pow for sRGB) as a long polynomial, so one copy of the
-// decode instead of eight keeps the shading kernel's compile short
-// (docs/rendering-benchmarks.md); the values are the same.
+// decode (three pow for sRGB) as a long polynomial, so one level's four
+// decodes instead of eight keep the shading kernel's compile short
+// (docs/rendering-benchmarks.md); the values are the same. The four taps
+// are unrolled: rolled too, their array lives in memory and the shading
+// stage of a textured scene takes about a tenth longer, for no measurable
+// compile time saved.
 #ifndef VKRT_TEXTURE_SAMPLE_GLSL
 #define VKRT_TEXTURE_SAMPLE_GLSL
 #extension GL_EXT_control_flow_attributes : require
@@ -20,7 +23,7 @@ vec4 fetch_texel(GpuTexture tex, uint index) { return unpack_texel(tex.flags, te
 
 vec4 fetch_bilinear(GpuTexture tex, TextureTaps taps) {
   vec4 t[4];
-  [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) t[i] = fetch_texel(tex, taps.texels[i]);
+  [[unroll]] for (uint i = 0u; i < 4u; ++i) t[i] = fetch_texel(tex, taps.texels[i]);
   return blend_taps(t[0], t[1], t[2], t[3], taps.frac);
 }
 

@@ -120,6 +120,14 @@ add_executable(vkrt host/cli/main.cpp host/cli/cmd_view.cpp)
 target_link_libraries(vkrt PRIVATE vkrt_cli vkrt_view)
 target_compile_options(vkrt PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 
+# ---- install: `cmake --install build --prefix P` puts the command in
+# P/bin and the README and user and development pages (with their images)
+# in P/share/doc/vkrt; tools/package makes a Debian package of that.
+include(GNUInstallDirs)
+install(TARGETS vkrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+
 # ---- tests -----------------------------------------------------------------
 option(VKRT_BUILD_TESTS "Build the ctest suite" ON)
 if(VKRT_BUILD_TESTS)

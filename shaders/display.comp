@@ -35,8 +35,7 @@ void main() {
   if (s.w > 0.0) {
     if (push.mode == DISPLAY_TONE_MAPPED) {
       precise vec3 c = s.rgb / s.w * push.exposure_scale;
-      if (push.curve == TONE_REINHARD) c = c / (1.0 + c);
-      out_codes = encode(c);
+      out_codes = encode(vec3(tone_curve(c.r, push.curve), tone_curve(c.g, push.curve), tone_curve(c.b, push.curve)));
     } else if (push.mode == DISPLAY_COLOUR) {
       precise vec3 c = s.rgb / s.w;
       out_codes = encode(c);

@@ -2,7 +2,8 @@
 // Wavefront stage 1: camera rays. One invocation per path of the wave
 // (wavefront.h): its sample point, reconstruction-filter offset and
 // weight (the one part of its state not implicit at bounce 0), the
-// pinhole ray through it into ray queue 0. WF_GENERATE_AOV instead makes
+// camera ray through it (pinhole, or from a point of the thin lens) into
+// ray queue 0. WF_GENERATE_AOV instead makes
 // the tile's pixel-centre rays (the AOVs: depth, normal, primitive,
 // albedo, nodes). Invocation 0 also sets queue 0's count and dispatch size
 // and empties the others.
@@ -33,7 +34,9 @@ void main() {
     vec2 offset = filter_offset(params.filter_kind, sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, 0u));
     // The rest of the state is implicit at bounce 0 (wavefront.h PathState).
     paths[i].radiance = vec4(0.0, 0.0, 0.0, filter_weight(params.filter_kind, offset));
-    ray = camera_ray(vec2(pixel) + 0.5 + offset);
+    vec2 lens = params.right.w > 0.0 ? sample_point(params.sampler_kind, params.seed, pixel, k, params.spp, RENDER_DIM_LENS)
+                                     : vec2(0.0);
+    ray = camera_ray_lens(vec2(pixel) + 0.5 + offset, lens);
     // The shaded view's camera ray is bounce 0's BSDF ray; the inspection
     // views trace the camera ray with the sample's own seed.
     seed = sample_seed(pixel, k);

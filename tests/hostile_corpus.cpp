@@ -488,10 +488,12 @@ void add_node_cases(std::vector<HostileCase>& out) {
   d.j["nodes"] = nodes;
   d.j["scenes"] = {{{"nodes", {0}}}};
   out.push_back(valid("hierarchy_20000_deep", {{"scene.glb", glb_of(d)}}));
-  // Transforms beyond float: the triangles are dropped, the scene is empty but loads.
+  // Transforms beyond float: the triangles are dropped, and a scene with
+  // nothing left to render is refused (--allow-empty renders it).
   Doc far = base_doc();
   far.j["nodes"][0]["scale"] = {1e300, 1e300, 1e300};
-  out.push_back(valid("scale_1e300", {{"scene.gltf", far.text()}}));
+  out.push_back(invalid("scale_1e300", {{"scene.gltf", far.text()}},
+                        "nothing to render: its only triangle has NaN, infinite or huge coordinates (dropped)"));
 }
 
 // ---- external files, URIs, links ------------------------------------------------

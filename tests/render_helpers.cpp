@@ -19,6 +19,7 @@ RenderSettings small_settings(uint32_t w, uint32_t h, uint32_t spp, uint32_t sam
   s.sampler = sampler;
   s.filter = filter;
   s.seed = 11;
+  s.integrator = gpu::INTEGRATOR_DIRECT;  // the tests choose the path tracer where they mean it
   return s;
 }
 

@@ -76,7 +76,7 @@ TEST(Cli, RenderWritesFloatImageAndAovs) {
   std::string opts = " --width 48 --height 32 --spp 4 --sampler r2 --filter tent --ao 2";
   RunResult r = run_vkrt("render -o " + exr + opts + " --aov depth,normal,primid,heat --json " + json);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  ASSERT_EQ(run_vkrt("render -o " + png + opts).exit_code, 0);
+  ASSERT_EQ(run_vkrt("render -o " + png + opts + " --tonemap clamp").exit_code, 0);  // the PNG: the EXR encoded
   Image colour = read_image(exr), encoded = read_image(png);
   ASSERT_EQ(colour.pixels.size(), size_t(48 * 32));
   for (size_t i = 0; i < colour.pixels.size(); ++i)

@@ -21,8 +21,11 @@
 #include "ref/brute_force.hpp"
 #include "render/bench_rays.hpp"
 #include "render/camera_setup.hpp"
+#include "render/render_settings.hpp"
+#include "render/view_mode_image.hpp"
 #include "scene/load_scene.hpp"
 #include "test_support.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt {
 namespace {
@@ -70,13 +73,23 @@ TEST(CliHelp, EveryCommandListsExactlyWhatItsParserAccepts) {
     EXPECT_EQ(help.output, cli::help_text(c));
     EXPECT_EQ(run_vkrt(c.name + " -h").output, help.output);
     EXPECT_EQ(run_vkrt("help " + c.name).output, help.output);
-    std::set<std::string> listed = listed_options(help.output);
+    // --help lists the everyday options (and --help-all when there are
+    // advanced ones); --help-all lists every option.
+    RunResult all = run_vkrt(c.name + " --help-all");
+    ASSERT_EQ(all.exit_code, 0) << all.output;
+    EXPECT_EQ(all.output, cli::help_text(c, true));
+    std::set<std::string> everyday = {"-h"};
+    for (const cli::Option& o : c.options)
+      if (!o.advanced) everyday.insert(o.name);
+    if (everyday.size() < c.options.size() + 1) everyday.insert("--help-all");
+    EXPECT_EQ(listed_options(help.output), everyday);
+    std::set<std::string> listed = listed_options(all.output);
     std::set<std::string> declared = {"-h"};
     // The text with its line wraps undone, to find the defaults in.
-    const std::string flat = std::regex_replace(help.output, std::regex(R"(\s+)"), " ");
+    const std::string flat = std::regex_replace(all.output, std::regex(R"(\s+)"), " ");
     for (const cli::Option& o : c.options) {
       declared.insert(o.name);
-      EXPECT_NE(help.output.find("  " + o.name + (o.value.empty() ? "" : " " + o.value)), std::string::npos)
+      EXPECT_NE(all.output.find("  " + o.name + (o.value.empty() ? "" : " " + o.value)), std::string::npos)
           << o.name;
       if (!o.fallback.empty()) EXPECT_NE(flat.find("(default: " + o.fallback + ")"), std::string::npos) << o.name;
       // The parser takes it, in both forms, and gives the value back.
@@ -97,6 +110,126 @@ TEST(CliHelp, EveryCommandListsExactlyWhatItsParserAccepts) {
   RunResult unknown = run_vkrt("help no-such-command");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.output.find("unknown command 'no-such-command'"), std::string::npos) << unknown.output;
+}
+
+// render's --help puts the everyday options first and keeps the developer
+// knobs for --help-all, under their heading.
+TEST(CliHelp, AdvancedOptionsAreUnderTheirHeading) {
+  const std::string help = cli::help_text(cli::render_command());
+  const std::string all = cli::help_text(cli::render_command(), true);
+  for (const char* knob : {"--tri-test", "--box-test", "--grid-lambda", "--paths", "--profile", "--builder"}) {
+    EXPECT_EQ(help.find(std::string("  ") + knob), std::string::npos) << knob;
+    const size_t heading = all.find("advanced options (for measuring and development):");
+    ASSERT_NE(heading, std::string::npos);
+    EXPECT_GT(all.find(std::string("  ") + knob), heading) << knob;
+  }
+  for (const char* everyday : {"--size", "--spp", "--integrator", "--env", "-o", "--exposure"})
+    EXPECT_NE(help.find(std::string("  ") + everyday), std::string::npos) << everyday;
+  EXPECT_NE(help.find("  --help-all"), std::string::npos);
+  EXPECT_LT(std::count(help.begin(), help.end(), '\n'), std::count(all.begin(), all.end(), '\n') - 10);
+}
+
+// A misspelt option, value or command names the one that was meant.
+TEST(CliHelp, UnknownNamesSuggestTheNearestKnownOne) {
+  auto message = [](const cli::Command& c, std::vector<std::string> words) -> std::string {
+    try {
+      cli::Args a = parse(c, words);
+      (void)a;
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message(cli::render_command(), {"--sizes", "64"}).find("unknown option --sizes (did you mean --size?"),
+            std::string::npos);
+  EXPECT_NE(message(cli::render_command(), {"--widht", "64"}).find("did you mean --width?"), std::string::npos);
+  EXPECT_NE(message(cli::bench_command(), {"--builder", "lbvh"}).find("did you mean --builders?"), std::string::npos);
+  EXPECT_NE(message(cli::render_command(), {"-help"}).find("did you mean --help?"), std::string::npos);
+  // Far from every name: no guess, the pointer to --help.
+  const std::string far = message(cli::render_command(), {"--zzzzzz"});
+  EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+  EXPECT_NE(far.find("vkrt render --help lists the options"), std::string::npos) << far;
+
+  struct Case {
+    std::string args, expected;
+  } cases[] = {
+      {"render --integrator pth", "unknown integrator 'pth' (did you mean path? known: direct, path)"},
+      {"render --view base-color", "unknown view mode 'base-color' (did you mean base-colour?"},
+      {"render --sampler sobel", "did you mean sobol?"},
+      {"render --builder lvbh", "unknown builder 'lvbh' (did you mean lbvh?"},
+      {"render --layout bhv4", "did you mean bvh4?"},
+      {"render --structure octre", "unknown structure 'octre' (did you mean octree?"},
+      {"render --tonemap reinhardt", "did you mean reinhard?"},
+      {"rendr", "unknown command 'rendr' (did you mean render?"},
+  };
+  for (const Case& c : cases) {
+    RunResult r = run_vkrt(c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.args << ": " << r.output;
+  }
+  EXPECT_EQ(nearest_name("--siz", {"--size", "--spp", "--seed"}), "--size");
+  EXPECT_EQ(nearest_name("qqq", {"--size", "--spp"}), "");
+  EXPECT_EQ(nearest_name("bvh", {"bvh2", "bvh4", "bvh8"}), "bvh2");  // one edit: the first of the nearest
+  EXPECT_EQ(edit_distance("ab", "ba"), 1u);
+  EXPECT_EQ(edit_distance("", "abc"), 3u);
+}
+
+// --size WxH (or W: square) works for render as for view, bench and rays,
+// beside --width/--height; both at once is an error.
+TEST(CliHelp, SizeIsOneOptionEverywhere) {
+  for (const cli::Command& c : {cli::render_command(), cli::view_command(), cli::bench_command(), cli::rays_command()}) {
+    bool has = false;
+    for (const cli::Option& o : c.options) has = has || o.name == "--size";
+    EXPECT_TRUE(has) << c.name;
+  }
+  const std::string image = temp_path("size/render.png");
+  RunResult r = run_vkrt("render --size 24x16 --spp 1 -o " + image);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Image out = read_png(image);
+  EXPECT_EQ(out.width, 24u);
+  EXPECT_EQ(out.height, 16u);
+  r = run_vkrt("render --size 20 --spp 1 -o " + image);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  out = read_png(image);
+  EXPECT_EQ(out.width, 20u);
+  EXPECT_EQ(out.height, 20u);
+  r = run_vkrt("render --size 24x16 --width 8 -o " + image);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("--size and --width/--height both set the image size: use one"), std::string::npos)
+      << r.output;
+  r = run_vkrt("render --size 24x -o " + image);
+  EXPECT_NE(r.output.find("option --size must be W or WxH (pixels), got '24x'"), std::string::npos) << r.output;
+  r = run_vkrt("render --size 16385x2 -o " + image);
+  EXPECT_NE(r.output.find("option --size: W and H must be in [1, 16384], got '16385x2'"), std::string::npos)
+      << r.output;
+}
+
+// Inspection views write PNG files through the display pass's mapping
+// (render/view_mode_image.hpp): the PNG is the float image of the same
+// render mapped by it, code for code.
+TEST(CliOutput, InspectionViewsWritePng) {
+  for (const char* view : {"normals", "base-colour", "depth", "heat-nodes"}) {
+    const std::string png = temp_path(std::string("views/") + view + ".png");
+    const std::string pfm = temp_path(std::string("views/") + view + ".pfm");
+    const std::string common = std::string(" --size 24x16 --spp 2 --view ") + view;
+    RunResult r = run_vkrt("render" + common + " -o " + png);
+    ASSERT_EQ(r.exit_code, 0) << view << ": " << r.output;
+    ASSERT_EQ(run_vkrt("render" + common + " -o " + pfm).exit_code, 0) << view;
+    const Image linear = read_image(pfm);
+    const uint32_t mode = parse_view_mode(view);
+    const std::vector<uint32_t> want =
+        view_mode_rgba8(linear, mode, view_mode_range(linear, mode), RenderSettings{}.light.background);
+    const Image got = read_png(png);
+    ASSERT_EQ(got.pixels.size(), want.size());
+    size_t differ = 0;
+    for (size_t i = 0; i < want.size(); ++i) {
+      const glm::uvec4 w(want[i] & 255u, want[i] >> 8 & 255u, want[i] >> 16 & 255u, 255u);
+      for (int c = 0; c < 3; ++c) differ += uint32_t(linear_to_srgb8(got.pixels[i][c])) != w[c];  // decode, re-encode
+    }
+    EXPECT_EQ(differ, 0u) << view;
+    if (std::string(view) == "heat-nodes")
+      EXPECT_NE(r.output.find("--view heat-nodes: the colour scale runs from 0 to "), std::string::npos) << r.output;
+  }
 }
 
 TEST(CliHelp, DoubleDashEndsTheOptions) {
@@ -204,15 +337,19 @@ TEST(CliOutput, BenchIsATableAndSkipsSlowReferences) {
   std::string json = temp_path("bench_table.json");
   RunResult r = run_vkrt("bench procedural:terrain:300000 --builders lbvh,driver-as --reps 1 --size 256 --json " + json);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("\n  builder               build ms spread     MiB  SAH x  primary   shadow  diffuse"),
+  EXPECT_NE(r.output.find("\n  builder/layout     build ms   +-    MiB  SAH x  primary   shadow  diffuse   +-  wrong\n"),
             std::string::npos)
       << r.output;
+  // One line per builder and layout, then the verdict.
+  EXPECT_NE(r.output.find("\n  lbvh/bvh4 "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\nfastest build: lbvh"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\nfastest trace: lbvh"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("vkrt: [1/1] lbvh: 1 timed builds after a warm-up, then 6 ray sets in 3 layouts"),
             std::string::npos)
       << r.output;
   std::istringstream lines(r.output);
   for (std::string l; std::getline(lines, l);)
-    if (l.rfind("vkrt: ", 0) != 0) EXPECT_LE(l.size(), 120u) << l;
+    if (l.rfind("vkrt: ", 0) != 0 && l.rfind("device: ", 0) != 0) EXPECT_LE(l.size(), 100u) << l;
   std::ifstream in(json);
   nlohmann::json records = nlohmann::json::parse(in);
   bool driver = false;
@@ -224,6 +361,14 @@ TEST(CliOutput, BenchIsATableAndSkipsSlowReferences) {
       ASSERT_TRUE(rec.contains("trace_skipped")) << rec.dump();
       EXPECT_NE(rec["trace_skipped"].get<std::string>().find("--slow-references traces it"), std::string::npos);
       EXPECT_TRUE(rec["mrays"].empty()) << rec.dump();
+      // Each empty column says why; the CPU behind a CPU driver is named.
+      EXPECT_NE(r.output.find("note: driver-as: no trace columns: ray query on a CPU device"), std::string::npos)
+          << r.output;
+      EXPECT_NE(r.output.find("note: driver-as-fast-build: no trace columns: built for its build time only"),
+                std::string::npos)
+          << r.output;
+      EXPECT_FALSE(rec["host_cpu"].get<std::string>().empty());
+      EXPECT_NE(r.output.find(" on " + rec["host_cpu"].get<std::string>()), std::string::npos) << r.output;
     }
   }
   EXPECT_TRUE(driver);
@@ -262,6 +407,83 @@ TEST(Framing, BoxFitsBothFieldsOfViewWithTheMargin) {
         double e = largest_extent(c, b, aspect) * FRAME_MARGIN;
         EXPECT_LE(e, 1.0 + 1e-4) << "aspect " << aspect << " box " << k << " fov " << yfov;
         EXPECT_GE(e, 1.0 - 1e-3) << "aspect " << aspect << " box " << k << " fov " << yfov << ": farther than needed";
+      }
+    }
+  }
+}
+
+// The largest projected offset of `points` from the image centre, in units
+// of the half-width / half-height (1: on the border; infinity: behind).
+double largest_point_extent(const Camera& c, const std::vector<glm::vec3>& points, double aspect) {
+  glm::dvec3 f(c.forward), u(c.up), r = glm::normalize(glm::cross(f, u));
+  double ty = std::tan(0.5 * double(c.yfov)), tx = aspect * ty, worst = 0;
+  for (const glm::vec3& p : points) {
+    glm::dvec3 v = glm::dvec3(p) - glm::dvec3(c.position);
+    double z = glm::dot(v, f);
+    if (!(z > 0)) return INFINITY;
+    worst = std::max({worst, std::abs(glm::dot(v, r)) / (z * tx), std::abs(glm::dot(v, u)) / (z * ty)});
+  }
+  return worst;
+}
+
+Bounds box_of(glm::vec3 lo, glm::vec3 hi) {
+  Bounds b;
+  b.grow(lo);
+  b.grow(hi);
+  return b;
+}
+
+// Issue 22: the automatic view follows the model's shape. The front is the
+// horizontal axis of least extent, seen at three-quarters from above;
+// flat models are seen from higher up.
+TEST(Framing, AutoViewFollowsTheModelsShape) {
+  const float degree = 3.14159265f / 180.0f;
+  const glm::vec3 thin_x = auto_view_direction(box_of({-0.1f, -1, -1}, {0.1f, 1, 1}));
+  EXPECT_GT(thin_x.x, std::abs(thin_x.z)) << "a model thin along x is seen from +x";
+  const glm::vec3 thin_z = auto_view_direction(box_of({-1, -1, -0.1f}, {1, 1, 0.1f}));
+  EXPECT_GT(thin_z.z, std::abs(thin_z.x)) << "a model thin along z is seen from +z";
+  const glm::vec3 cube = auto_view_direction(box_of({-1, -1, -1}, {1, 1, 1}));
+  EXPECT_GT(cube.z, cube.x) << "a tie keeps glTF's front, +z";
+  const glm::vec3 nearly = auto_view_direction(box_of({-0.9f, -1, -1}, {0.9f, 1, 1}));
+  EXPECT_GT(nearly.z, nearly.x) << "as deep as wide, nearly: still +z";
+  for (glm::vec3 d : {thin_x, thin_z, cube}) {
+    EXPECT_NEAR(glm::length(d), 1.0f, 1e-6f);
+    EXPECT_NEAR(std::asin(d.y), 20.0f * degree, 1e-4f) << "looks down 20 degrees";
+    const float off_front = std::atan2(std::min(std::abs(d.x), std::abs(d.z)), std::max(std::abs(d.x), std::abs(d.z)));
+    EXPECT_NEAR(off_front, 35.0f * degree, 1e-4f) << "a three-quarter view";
+  }
+  const glm::vec3 flat = auto_view_direction(box_of({-10, 0, -8}, {10, 1, 8}));
+  EXPECT_NEAR(std::asin(flat.y), 55.0f * degree, 1e-4f) << "a flat model is seen from higher up";
+  const glm::vec3 tall = auto_view_direction(box_of({-1, 0, -1}, {1, 30, 1}));
+  EXPECT_NEAR(std::asin(tall.y), 20.0f * degree, 1e-4f);
+}
+
+// It fits the model's own outline: every vertex inside both fields of view
+// with the margin, one of them on it, and no farther than the box's fit
+// (for a sphere, nearer: the box's corners stick out of its outline).
+TEST(Framing, AutoCameraFitsTheVerticesWithTheMargin) {
+  std::mt19937 rng(9);
+  std::normal_distribution<float> n(0.0f, 1.0f);
+  std::uniform_real_distribution<float> pos(-40.0f, 40.0f), radius(0.05f, 20.0f);
+  for (float aspect : {0.5f, 1.0f, 16.0f / 9.0f, 3.0f}) {
+    for (int k = 0; k < 20; ++k) {
+      const glm::vec3 centre(pos(rng), pos(rng), pos(rng));
+      const glm::vec3 stretch(radius(rng), radius(rng) * (k % 4 == 0 ? 0.1f : 1.0f), radius(rng));
+      std::vector<glm::vec3> points;
+      Bounds b;
+      for (int i = 0; i < 400; ++i) {
+        glm::vec3 d = glm::normalize(glm::vec3(n(rng), n(rng), n(rng)));
+        points.push_back(centre + d * stretch);
+        b.grow(points.back());
+      }
+      for (float yfov : {0.4f, DEFAULT_YFOV, 1.4f}) {
+        const Camera c = auto_camera(b, points, yfov, aspect);
+        const double e = largest_point_extent(c, points, aspect) * FRAME_MARGIN;
+        EXPECT_LE(e, 1.0 + 1e-4) << "aspect " << aspect << " model " << k;
+        EXPECT_GE(e, 1.0 - 1e-3) << "aspect " << aspect << " model " << k << ": farther than needed";
+        const Camera boxed = auto_camera(b, {}, yfov, aspect);
+        EXPECT_LE(glm::length(c.position - b.centre()), glm::length(boxed.position - b.centre()) * (1 + 1e-5f));
+        EXPECT_GT(glm::dot(c.forward, boxed.forward), 1.0f - 1e-5f) << "the same direction, from nearer";
       }
     }
   }

@@ -57,10 +57,10 @@ TEST(IntersectTests, NamesParseAndUnknownOnesAreRefused) {
   EXPECT_TRUE(IntersectTests{}.exact());
   test::RunResult r = test::run_vkrt("trace procedural:spheres:2000 --rays x --hits y --tri-test plucker");
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("--tri-test: unknown 'plucker' (known: watertight, moller)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--tri-test: unknown triangle test 'plucker' (known: watertight, moller)"), std::string::npos) << r.output;
   r = test::run_vkrt("render --box-test kay -o /tmp/vkrt-box-test-refused.png");
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("--box-test: unknown 'kay' (known: robust, fast)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--box-test: unknown box test 'kay' (known: robust, fast)"), std::string::npos) << r.output;
 }
 
 // Every hard case, every layout: the default tests are exact (zero leaks,

@@ -75,7 +75,7 @@ TEST_F(LoaderCli, RenderWithoutLightsUsesTheDefaultLight) {
   d.triangle_mesh(d.positions(kTri));
   const std::string json_path = (dir_ / "r.json").string();
   const auto r = vkrt::test::run_vkrt("render " + write("plain.gltf", d.text()) + " -o " + (dir_ / "r.exr").string() +
-                                      " --width 16 --height 16 --spp 2 --ao 3 --json " + json_path);
+                                      " --width 16 --height 16 --spp 2 --integrator direct --ao 3 --json " + json_path);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("\nvkrt: no light in the file: lit by the default light (a directional light and a constant "
                           "sky), 3 AO rays per sample\n"),

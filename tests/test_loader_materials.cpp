@@ -284,7 +284,7 @@ TEST_F(LoaderTextures, UndecodableImageWarnsOnceAndMaterialsKeepTheirFactors) {
   ASSERT_EQ(s.warnings.size(), 1u) << s.warnings[1];
   const std::string& w = s.warnings[0];
   EXPECT_EQ(w.rfind("image 0 'rust' (texture 0) cannot be decoded (PNG and JPEG are supported): ", 0), 0u) << w;
-  EXPECT_NE(w.find("not used by material 0 'hull' base colour texture, material 1 'deck' emissive texture, which "
+  EXPECT_NE(w.find(": material 0 'hull' base colour texture, material 1 'deck' emissive texture go without it and "
                    "keep their factors"),
             std::string::npos)
       << w;
@@ -297,9 +297,12 @@ TEST_F(LoaderTextures, MissingImageFileWarns) {
   EXPECT_FALSE(s.materials[0].normal_texture.used());
   EXPECT_TRUE(s.tangents.empty());  // no normal map is used after all
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_EQ(s.warnings[0],
-            "image 0 (texture 0) could not be read from 'missing.png': not used by material 0 'm' normal "
-            "texture, which keeps its factor");
+  // The reason names the file it looked for.
+  EXPECT_EQ(s.warnings[0].rfind("image 0 (texture 0) could not be read from 'missing.png' (no such file: ", 0), 0u)
+      << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("missing.png): material 0 'm' normal texture goes without it and keeps its factor"),
+            std::string::npos)
+      << s.warnings[0];
 }
 
 TEST_F(LoaderTextures, StrictMakesTextureProblemsErrors) {

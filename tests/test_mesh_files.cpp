@@ -298,4 +298,52 @@ TEST(MeshFiles, RenderAPlyAndRefuseAnStl) {
 }
 
 }  // namespace
+// Junk that used to "succeed" with an empty image (issue 22): bytes of
+// another format under .obj or .ply, text that is no OBJ, an OBJ without
+// faces, every vertex non-finite. Each is refused naming the file and why;
+// --allow-empty renders a scene without triangles as before.
+TEST(MeshFiles, NothingToRenderIsAnError) {
+  const std::string png_bytes = std::string("\x89PNG\r\n\x1a\n", 8) + std::string(64, '\0');
+  expect_error(write_file("junk/image.obj", png_bytes), "not an OBJ file (its first bytes are a PNG image)");
+  expect_error(write_file("junk/image.ply", png_bytes), "not a PLY file: it does not start with 'ply' (its first bytes are a PNG image)");
+  expect_error(write_file("junk/bytes.obj", std::string("v 0 0 0\n\0\0\x01\x02", 12)), "not an OBJ file (binary data)");
+  expect_error(write_file("junk/readme.obj", "# vkrt\n\nvkrt renders glTF scenes.\n"),
+               "not an OBJ file: line 3 starts with 'vkrt', which no OBJ statement does, and no line is a face ('f')");
+  // A statement OBJ does not know beside faces is skipped, as readers do.
+  EXPECT_EQ(load_scene(write_file("junk/extra.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nfoo bar\nf 1 2 3\n")).triangle_count(), 1u);
+
+  // Loaded, but nothing to render: the loader gives the scene, the commands refuse it.
+  const Scene truncated = load_scene(write_file("junk/truncated.obj", "v 0 0 0\nv 1 0 0\nv 0 1"));
+  EXPECT_EQ(nothing_to_render(truncated), temp_path("junk/truncated.obj") + ": nothing to render: it has no faces ('f' lines)");
+  const Scene nan = load_scene(write_file("junk/nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 inf\nf 1 2 3\nf 2 3 4\n"));
+  EXPECT_EQ(nothing_to_render(nan), temp_path("junk/nan.obj") +
+                                        ": nothing to render: every one of its 2 triangles has NaN, infinite or huge "
+                                        "coordinates (dropped)");
+  const Scene lines = load_scene(write_file("junk/lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n"));
+  EXPECT_NE(nothing_to_render(lines).find("it has only points and lines (1 primitive), no triangles"), std::string::npos)
+      << nothing_to_render(lines);
+  EXPECT_EQ(nothing_to_render(load_default_scene()), "");
+
+  const std::string truncated_path = temp_path("junk/truncated.obj");
+  auto r = test::run_vkrt("render " + truncated_path + " --size 8 --spp 1 -o " + temp_path("junk/t.png"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("vkrt render: error: " + truncated_path +
+                          ": nothing to render: it has no faces ('f' lines) (--allow-empty renders it anyway)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(temp_path("junk/t.png")));
+  r = test::run_vkrt("render " + truncated_path + " --allow-empty --size 8 --spp 1 -o " + temp_path("junk/t.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: " + truncated_path + ": nothing to render"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(temp_path("junk/t.png")));
+  r = test::run_vkrt("export-triangles " + truncated_path + " " + temp_path("junk/t.tris"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("nothing to render"), std::string::npos) << r.output;
+  // A folder, and a file without an extension.
+  r = test::run_vkrt("render " + temp_path("junk") + " -o " + temp_path("junk/f.png"));
+  EXPECT_NE(r.output.find(temp_path("junk") + ": is a folder, not a scene file (vkrt reads"), std::string::npos) << r.output;
+  r = test::run_vkrt("render " + write_file("junk/noext", "v 0 0 0\n") + " -o " + temp_path("junk/f.png"));
+  EXPECT_NE(r.output.find("noext: has no file extension to tell its format"), std::string::npos) << r.output;
+}
+
 }  // namespace vkrt

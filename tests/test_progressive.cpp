@@ -114,6 +114,7 @@ TEST(ProgressiveSchedule, AccumulatesTheHeadlessRenderBitForBit) {
   settings.spp = 9;
   settings.sampler = gpu::SAMPLER_STRATIFIED;
   settings.ao_samples = 2;
+  settings.integrator = gpu::INTEGRATOR_DIRECT;
   gpu::RenderParams params =
       make_render_params(scene_camera(scene, settings.width, settings.height), settings, scene.bounds(), bvh.gpu.node_count, shading.lighting);
   RenderPass pass(ctx);

@@ -50,6 +50,46 @@ TEST(Render, AmbientOcclusionMatchesCpuReferencePerPixel) {
   expect_matches_cpu(default_lit_box(), s);
 }
 
+// Issue 22, item 6: depth of field. The thin lens's rays (camera.h) match
+// the CPU mirror pixel by pixel, in both integrators, and the lens blurs:
+// against the pinhole image of the same samples, pixels change away from
+// the focus plane.
+TEST(Render, ThinLensMatchesCpuReferencePerPixel) {
+  const Scene box = load_default_scene();
+  RenderSettings s = small_settings(40, 30, 6, gpu::SAMPLER_SOBOL, gpu::FILTER_GAUSSIAN);
+  s.aperture = 0.03f;
+  s.focus_distance = 0.9f;  // the back wall of the 0.56-unit box, seen from its file camera
+  GpuRender lens = expect_matches_cpu(box, s);
+  s.integrator = gpu::INTEGRATOR_PATH;
+  s.max_bounces = 2;
+  expect_matches_cpu(box, s);
+  RenderSettings pinhole = small_settings(40, 30, 6, gpu::SAMPLER_SOBOL, gpu::FILTER_GAUSSIAN);
+  GpuRender sharp = render_gpu(box, pinhole);
+  EXPECT_GT(rmse(lens.out.image, sharp.out.image), 1e-3) << "the lens changes the image";
+}
+
+// The focus distance defaults to the scene centre's depth, and a focus
+// distance of zero never reaches the kernel.
+TEST(Render, ThinLensFocusDefaultsToTheSceneCentre) {
+  const Scene box = load_default_scene();
+  RenderSettings s = small_settings(8, 8, 1, gpu::SAMPLER_SOBOL, gpu::FILTER_BOX);
+  s.aperture = 0.05f;
+  const Camera camera = scene_camera(box, 8, 8);
+  const gpu::RenderParams p = make_render_params(camera, s, box.bounds(), 0, LightingInfo{});
+  EXPECT_NEAR(p.focus_distance, glm::dot(box.bounds().centre() - camera.position, camera.forward), 1e-5f);
+  EXPECT_NEAR(p.right.w * glm::length(glm::vec3(p.right)), 0.05f, 1e-6f);
+  EXPECT_NEAR(p.up.w * glm::length(glm::vec3(p.up)), 0.05f, 1e-6f);
+  s.aperture = 0.0f;
+  const gpu::RenderParams pin = make_render_params(camera, s, box.bounds(), 0, LightingInfo{});
+  EXPECT_EQ(pin.right.w, 0.0f);
+  // The pixel's ray finds the depth of what it hits: the box's back wall at the image centre.
+  std::optional<float> d = focus_distance_at(box, camera, 64, 64, {32.0f, 32.0f});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_GT(*d, 0.5f);
+  EXPECT_LT(*d, 1.2f);
+  EXPECT_FALSE(focus_distance_at(box, look_at_camera({0, 0, 5}, {0, 0, 10}, {0, 1, 0}, 0.5f), 8, 8, {4, 4}));
+}
+
 TEST(Render, TexturedSceneMatchesCpuReferencePerPixel) {
   if (!test::shared_scenes_present()) GTEST_SKIP() << "../shared/scenes absent: " << test::shared_scenes_dir();
   Scene scene = load_gltf(test::shared_scenes_dir() + "/khronos-BoxTextured/BoxTextured.glb");

@@ -35,6 +35,7 @@ RenderSettings one_sample(uint32_t w, uint32_t h, uint32_t view_mode) {
   s.filter = gpu::FILTER_BOX;
   s.seed = 5;
   s.view_mode = view_mode;
+  s.integrator = gpu::INTEGRATOR_DIRECT;
   return s;
 }
 
@@ -192,7 +193,7 @@ TEST(DisplayPass, ToneMapEqualsTheCpuToneMapCodeForCode) {
   s.light.ambient = 0.35f;
   gpu::RenderParams p = gpu_scene.params(s);
   for (ToneMap tone : {ToneMap{ToneMap::Clamp, 0.0f}, ToneMap{ToneMap::Clamp, 1.5f}, ToneMap{ToneMap::Reinhard, 2.0f},
-                       ToneMap{ToneMap::Reinhard, -1.0f}}) {
+                       ToneMap{ToneMap::Reinhard, -1.0f}, ToneMap{ToneMap::Aces, 0.0f}, ToneMap{ToneMap::Aces, 3.0f}}) {
     gpu::DisplayPush push = tone_map_push(tone);
     RenderOutput out = gpu_scene.render(p, &push);
     std::vector<uint32_t> want = tone_map_rgba8(out.image, tone);
@@ -262,7 +263,7 @@ TEST(DisplayPass, EveryThresholdAndTheFloatBelowItEncodeExactly) {
   DisplayPass pass(ctx);
   DescriptorSet set = pass.bind(target);
   for (uint32_t mode : {gpu::DISPLAY_TONE_MAPPED, gpu::DISPLAY_COLOUR}) {
-    gpu::DisplayPush push = tone_map_push(ToneMap{});
+    gpu::DisplayPush push = tone_map_push(ToneMap{ToneMap::Clamp, 0.0f});  // the identity below 1
     push.mode = mode;
     ctx.submit_and_wait([&](VkCommandBuffer cmd) { pass.record(cmd, target, set, push); });
     std::vector<uint32_t> codes = target.download_display(ctx);

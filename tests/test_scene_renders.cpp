@@ -88,6 +88,13 @@ TEST(MetalRoughSpheres, GridShowsMetalnessAndRoughness) {
                           "/khronos-MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb");
   RenderSettings s = test::small_settings(160, 160, 8, gpu::SAMPLER_SOBOL, gpu::FILTER_GAUSSIAN);
   s.aovs = true;
+  // The light from behind the camera, upper left (the default light before
+  // issue 22), which the figures above were measured with: a light along
+  // the view shows every sphere's highlight. (With the key light from the
+  // side the metallic rank correlation is -0.60.)
+  const Camera view = scene_camera(scene, 160, 160);
+  const glm::vec3 right = glm::normalize(glm::cross(view.forward, view.up));
+  s.light.towards_light = glm::normalize(-view.forward + 0.6f * view.up - 0.4f * right);
   test::GpuRender r = test::render_gpu(scene, s);
   ASSERT_TRUE(test::all_finite(r.out.image));
   std::vector<Sphere> grid = grey_spheres(scene, r);

@@ -318,7 +318,8 @@ TEST(Viewer, BadOptionsAreRefusedBeforeAWindowOpens) {
   struct Case {
     std::string args, message;
   } cases[] = {{"view --present sometimes", "unknown present mode 'sometimes'"},
-               {"view --size 0x10", "--size must be WxH"},
+               {"view --size 0x10", "option --size: W and H must be in [1, 16384], got '0x10'"},
+               {"view --size 640x", "option --size must be W or WxH (pixels), got '640x'"},
                {"view --screenshot x.exr", "--screenshot writes PNG files"},
                {"view --spp-per-frame many", "--spp-per-frame"},
                {"view --script /nonexistent/script.txt", "/nonexistent/script.txt: cannot read the view script"},

@@ -1,6 +1,8 @@
 #include "accel/accel.hpp"
 
 #include "check.hpp"
+#include "util/nearest_name.hpp"
+#include "util/split_list.hpp"
 
 namespace vkrt {
 namespace {
@@ -37,7 +39,9 @@ std::string all_accel_names(const std::string& separator) {
 Accel parse_accel(const std::string& name) {
   for (const AccelInfo& a : REGISTRY)
     if (name == a.name) return a.accel;
-  throw Error("unknown structure '" + name + "' (known: " + all_accel_names(", ") + ")");
+  std::vector<std::string> names;
+  for (const AccelInfo& a : REGISTRY) names.push_back(a.name);
+  throw Error(unknown_name_message("structure", name, names));
 }
 
 bool is_bvh(Accel accel) { return accel == Accel::Bvh2 || accel == Accel::Bvh4 || accel == Accel::Bvh8; }
@@ -67,7 +71,9 @@ std::string bvh_layout_names(const std::string& separator) {
 Accel parse_bvh_layout(const std::string& name) {
   for (Accel a : bvh_layouts())
     if (name == accel_name(a)) return a;
-  throw Error("unknown layout '" + name + "' (known: " + bvh_layout_names(", ") + ")");
+  std::vector<std::string> names;
+  for (Accel a : bvh_layouts()) names.push_back(accel_name(a));
+  throw Error(unknown_name_message("layout", name, names));
 }
 
 std::string all_structure_names(const std::string& separator) {
@@ -85,7 +91,7 @@ Accel parse_structure(const std::string& structure, const std::optional<std::str
   try {
     accel = parse_accel(structure);
   } catch (const Error&) {
-    throw Error("unknown structure '" + structure + "' (known: " + all_structure_names(", ") + ")");
+    throw Error(unknown_name_message("structure", structure, split_list(all_structure_names(","))));
   }
   if (layout) {
     if (!is_bvh(accel)) throw Error("--layout applies to --structure bvh only");

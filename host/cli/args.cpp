@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "check.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt::cli {
 
@@ -22,8 +23,9 @@ Args::Args(int argc, char** argv, int first, const Command& command)
       options_ended = true;
       continue;
     }
-    if (a == "-h" || a == "--help") {
+    if (a == "-h" || a == "--help" || a == "--help-all") {
       help_ = true;
+      help_all_ = help_all_ || a == "--help-all";
       continue;
     }
     std::string name = a, inline_value;
@@ -36,7 +38,12 @@ Args::Args(int argc, char** argv, int first, const Command& command)
     const Option* option = nullptr;
     for (const Option& o : options_)
       if (o.name == name) option = &o;
-    if (!option) throw Error("unknown option " + name + " (vkrt " + command_ + " --help lists the options)");
+    if (!option) {
+      std::vector<std::string> names{"--help", "--help-all"};
+      for (const Option& o : options_) names.push_back(o.name);
+      std::string hint = did_you_mean(name, names);
+      throw Error("unknown option " + name + " (" + hint + "vkrt " + command_ + " --help lists the options)");
+    }
     if (option->value.empty()) {
       if (has_inline) throw Error("option " + name + " takes no value, got '" + a + "'");
       flags_.insert(name);

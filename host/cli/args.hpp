@@ -1,7 +1,8 @@
 // The command-line parser: positional arguments, `--name VALUE`,
 // `--name=VALUE` and `--flag`, for exactly the options a Command declares
 // (options.hpp); `--` ends the options. Unknown options are errors naming
-// them; `-h` and `--help` ask for the command's help.
+// them; `-h` and `--help` ask for the command's help, `--help-all` for
+// all of it (the advanced options too).
 #pragma once
 #include <map>
 #include <optional>
@@ -19,6 +20,7 @@ class Args {
   Args(int argc, char** argv, int first, const Command& command);
 
   bool help() const { return help_; }
+  bool help_all() const { return help_all_; }  // --help-all: help with the advanced options
   const std::vector<std::string>& positional() const { return positional_; }
   // Reading an option the command does not declare is a programming
   // error (std::logic_error), so every option read is one --help lists.
@@ -34,7 +36,7 @@ class Args {
 
   std::string command_;
   std::vector<Option> options_;
-  bool help_ = false;
+  bool help_ = false, help_all_ = false;
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
   std::set<std::string> flags_;

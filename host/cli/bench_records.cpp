@@ -1,7 +1,12 @@
 #include "cli/bench_records.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
+#include <map>
+#include <sstream>
 
 namespace vkrt::cli {
 namespace {
@@ -57,7 +62,7 @@ json base_record(const Scene& scene, const std::string& builder, const std::stri
   const DeviceInfo& d = context.info();
   json r = {{"scene", scene.source}, {"triangles", scene.triangle_count()}, {"builder", builder}, {"kind", kind},
             {"device", d.name + " (" + d.driver_name + " " + d.driver_info + ")"}, {"date", date},
-            {"load", load}};
+            {"load", load}, {"host_cpu", host_cpu_model()}};
   for (const char* k : {"build_ms", "build_ms_min", "build_ms_max", "host_ms", "bytes", "nodes", "depth", "sah_cost",
                         "sah_ratio", "nodes_per_ray", "tris_per_ray"})
     r[k] = nullptr;
@@ -84,65 +89,202 @@ static std::string fmt(const json& v, const char* f = "%.2f") {
   return b;
 }
 
-void print_record_header() {
-  std::printf("  %-20s %9s %6s %7s %6s %8s %8s %8s %6s %6s %6s %14s\n", "builder", "build ms", "spread", "MiB",
-              "SAH x", "primary", "shadow", "diffuse", "spread", "nodes", "tris", "miss/hit/prim");
-  std::printf("  %-20s %9s %6s %7s %6s %26s %6s %6s %6s %14s\n", "", "(median)", "", "", "", "Mrays/s of each set",
-              "", "/ray", "/ray", "vs reference");
-  std::fflush(stdout);
-}
+namespace {
 
-void print_record(const json& r) {
-  char name[64];
+constexpr double NOISY_SPREAD = 0.10;  // (slowest - fastest) / median beyond this: the ranking may be noise
+constexpr const char* TRACE_SETS[] = {"primary", "shadow", "diffuse"};  // the table's columns
+
+std::string row_name(const json& r) {
   const std::string layout = r.contains("layout") && r["layout"].is_string() ? r["layout"].get<std::string>() : "bvh2";
   const bool bindings = r.contains("access") && r["access"] == "bindings";
   const bool packets = r.contains("kernel") && r["kernel"] == "packet";
-  std::snprintf(name, sizeof(name), "%s%s%s%s%s", r["builder"].get<std::string>().c_str(),
-                layout == "bvh2" ? "" : ("/" + layout).c_str(), packets ? " p" : "", bindings ? " b" : "",
-                r.contains("threads") ? (r["threads"].get<int>() == 1 ? " 1t" : " 2t") : "");
-  if (r.contains("skipped")) {
-    std::printf("  %-20s skipped: %s\n", name, r["skipped"].get<std::string>().c_str());
-    return;
-  }
-  std::string spread = "-";
-  if (r["build_ms"].is_number() && r["build_ms"].get<double>() > 0 && r["build_ms_min"].is_number()) {
-    char b[16];
-    std::snprintf(b, sizeof b, "%.0f%%",
-                  100.0 * (r["build_ms_max"].get<double>() - r["build_ms_min"].get<double>()) / r["build_ms"].get<double>());
-    spread = b;
-  }
-  auto set_mrays = [&](const char* set) { return r["mrays"].contains(set) ? fmt(r["mrays"][set]) : std::string("-"); };
-  // The trace spread: the largest (slowest - fastest) / median over the sets.
-  double trace_spread = -1;
+  std::string name = r["builder"].get<std::string>() + (layout == "bvh2" ? "" : "/" + layout) + (packets ? " p" : "") +
+                     (bindings ? " b" : "");
+  if (r.contains("threads")) name += r["threads"].get<int>() == 1 ? " 1t" : " 2t";
+  return name;
+}
+
+// (slowest - fastest) / median of the builds; -1 without repetitions.
+double build_spread(const json& r) {
+  if (!r["build_ms"].is_number() || !(r["build_ms"].get<double>() > 0) || !r["build_ms_min"].is_number()) return -1;
+  return (r["build_ms_max"].get<double>() - r["build_ms_min"].get<double>()) / r["build_ms"].get<double>();
+}
+
+// The largest such spread over the ray sets' traces; -1 without.
+double trace_spread(const json& r) {
+  double worst = -1;
   for (const auto& [set, p] : r["per_rays"].items())
     if (p.contains("ms_min") && p["ms"].get<double>() > 0)
-      trace_spread = std::max(trace_spread, (p["ms_max"].get<double>() - p["ms_min"].get<double>()) / p["ms"].get<double>());
-  char trace_spread_text[16] = "-";
-  if (trace_spread >= 0) std::snprintf(trace_spread_text, sizeof trace_spread_text, "%.0f%%", 100.0 * trace_spread);
-  char errors[48];
-  std::snprintf(errors, sizeof errors, "%llu/%llu/%llu", (unsigned long long)r["false_miss"].get<uint64_t>(),
-                (unsigned long long)r["false_hit"].get<uint64_t>(), (unsigned long long)r["wrong_prim"].get<uint64_t>());
-  std::printf("  %-20s %9s %6s %7s %6s %8s %8s %8s %6s %6s %6s %14s\n", name, fmt(r["build_ms"]).c_str(),
-              spread.c_str(), r["bytes"].is_null() ? "-" : fmt(json(r["bytes"].get<double>() / (1 << 20))).c_str(),
-              fmt(r["sah_ratio"], "%.3f").c_str(), set_mrays("primary").c_str(), set_mrays("shadow").c_str(),
-              set_mrays("diffuse").c_str(), trace_spread_text, fmt(r["nodes_per_ray"], "%.1f").c_str(),
-              fmt(r["tris_per_ray"], "%.1f").c_str(), errors);
+      worst = std::max(worst, (p["ms_max"].get<double>() - p["ms_min"].get<double>()) / p["ms"].get<double>());
+  return worst;
+}
+
+std::string percent(double x) {
+  if (x < 0) return "-";
+  char b[16];
+  std::snprintf(b, sizeof b, "%.0f%%", 100.0 * x);
+  return b;
+}
+
+// The geometric mean of the table's ray sets' Mrays/s (every one present), or 0.
+double trace_score(const json& r) {
+  double log_sum = 0;
+  int n = 0;
+  for (const char* set : TRACE_SETS) {
+    if (!r["mrays"].contains(set) || !r["mrays"][set].is_number() || !(r["mrays"][set].get<double>() > 0)) return 0;
+    log_sum += std::log(r["mrays"][set].get<double>());
+    ++n;
+  }
+  return n ? std::exp(log_sum / n) : 0;
+}
+
+uint64_t wrong_rays(const json& r) {
+  return r["false_miss"].get<uint64_t>() + r["false_hit"].get<uint64_t>() + r["wrong_prim"].get<uint64_t>();
+}
+
+std::pair<uint64_t, uint64_t> embree_disagreement(const json& r) {
   uint64_t differ = 0, ours_right = 0;
   for (const auto& [set, p] : r["per_rays"].items()) {
     differ += p.value("embree_differs", uint64_t(0));
     ours_right += p.value("embree_differs_ours_right", uint64_t(0));
   }
-  if (differ)
-    std::printf("  %-20s vs Embree: %llu rays differ, the reference sides with us on %llu\n", "",
-                (unsigned long long)differ, (unsigned long long)ours_right);
-  // The sets beyond the table's three columns, on a line of their own.
-  std::string more;
-  for (const char* set : {"closeup", "ao", "random"})
-    if (r["mrays"].contains(set)) more += std::string(more.empty() ? "" : ", ") + set + " " + set_mrays(set);
-  if (r.contains("render_frame"))
-    more += std::string(more.empty() ? "" : ", ") + "a render frame " + fmt(r["render_frame"]["mrays"]);
-  if (!more.empty()) std::printf("  %-20s Mrays/s: %s\n", "", more.c_str());
-  if (r.contains("trace_skipped")) std::printf("  %-20s trace skipped: %s\n", "", r["trace_skipped"].get<std::string>().c_str());
+  return {differ, ours_right};
+}
+
+// `text` in lines of at most 100 characters, the later ones indented.
+void print_wrapped(const std::string& text) {
+  constexpr size_t WIDTH = 100;
+  std::string line, word;
+  std::istringstream words(text);
+  while (words >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > WIDTH) {
+      std::printf("%s\n", line.c_str());
+      line = "   ";
+    }
+    line += (line.empty() || line == "   " ? "" : " ") + word;
+  }
+  if (!line.empty()) std::printf("%s\n", line.c_str());
+}
+
+}  // namespace
+
+std::string host_cpu_model() {
+  std::FILE* f = std::fopen("/proc/cpuinfo", "r");
+  if (!f) return "";
+  char line[512];
+  std::string model;
+  while (std::fgets(line, sizeof line, f)) {
+    if (std::strncmp(line, "model name", 10) != 0) continue;
+    const char* colon = std::strchr(line, ':');
+    if (!colon) continue;
+    model = colon + 1;
+    while (!model.empty() && (model.front() == ' ' || model.front() == '\t')) model.erase(model.begin());
+    while (!model.empty() && (model.back() == '\n' || model.back() == ' ')) model.pop_back();
+    break;
+  }
+  std::fclose(f);
+  return model;
+}
+
+void print_record_header() {
+  std::printf("  %-18s %8s %4s %6s %6s %8s %8s %8s %4s %6s\n", "builder/layout", "build ms", "+-", "MiB", "SAH x",
+              "primary", "shadow", "diffuse", "+-", "wrong");
+  std::fflush(stdout);
+}
+
+void print_record(const json& r) {
+  const std::string name = row_name(r);
+  if (r.contains("skipped")) {
+    std::printf("  %-18s skipped: %s\n", name.c_str(), r["skipped"].get<std::string>().c_str());
+    std::fflush(stdout);
+    return;
+  }
+  auto set_mrays = [&](const char* set) { return r["mrays"].contains(set) ? fmt(r["mrays"][set]) : std::string("-"); };
+  const bool traced = !r["per_rays"].empty();
+  std::printf("  %-18s %8s %4s %6s %6s %8s %8s %8s %4s %6s\n", name.c_str(), fmt(r["build_ms"]).c_str(),
+              percent(build_spread(r)).c_str(),
+              r["bytes"].is_null() ? "-" : fmt(json(r["bytes"].get<double>() / (1 << 20))).c_str(),
+              fmt(r["sah_ratio"], "%.3f").c_str(), set_mrays("primary").c_str(), set_mrays("shadow").c_str(),
+              set_mrays("diffuse").c_str(), percent(trace_spread(r)).c_str(),
+              traced ? std::to_string(wrong_rays(r)).c_str() : "-");
+  std::fflush(stdout);
+}
+
+void print_bench_summary(const std::vector<json>& records, size_t first, uint32_t cores) {
+  const json* fastest_build = nullptr;
+  const json* fastest_trace = nullptr;
+  const json* embree = nullptr;
+  std::vector<std::string> notes;
+  std::map<std::pair<uint64_t, uint64_t>, std::vector<std::string>> disagreements;
+  double worst_spread = -1, load = 0;
+  std::string worst_row;
+  size_t noisy = 0;
+  for (size_t i = first; i < records.size(); ++i) {
+    const json& r = records[i];
+    load = std::max(load, r.value("load", 0.0));
+    if (r.contains("skipped")) continue;
+    const bool ours = r["kind"] != "reference";
+    if (r.contains("trace_skipped"))
+      notes.push_back(row_name(r) + ": no trace columns: " + r["trace_skipped"].get<std::string>());
+    if (ours && r["build_ms"].is_number() &&
+        (!fastest_build || r["build_ms"].get<double>() < (*fastest_build)["build_ms"].get<double>()))
+      fastest_build = &r;
+    const double score = trace_score(r);
+    if (ours && score > 0 && (!fastest_trace || score > trace_score(*fastest_trace))) fastest_trace = &r;
+    if (!ours && r["builder"].get<std::string>().rfind("embree", 0) == 0 && score > 0 &&
+        (!embree || score > trace_score(*embree)))
+      embree = &r;  // Embree's fastest row
+    if (ours && !r["per_rays"].empty()) disagreements[embree_disagreement(r)].push_back(row_name(r));
+    const double spread = std::max(build_spread(r), trace_spread(r));
+    if (spread > NOISY_SPREAD) {
+      ++noisy;
+      if (spread > worst_spread) {
+        worst_spread = spread;
+        worst_row = row_name(r);
+      }
+    }
+  }
+  char text[512];
+  if (fastest_build) {
+    std::snprintf(text, sizeof text, "fastest build: %s, %.2f ms", row_name(*fastest_build).c_str(),
+                  (*fastest_build)["build_ms"].get<double>());
+    print_wrapped(text);
+  }
+  if (fastest_trace) {
+    std::snprintf(text, sizeof text, "fastest trace: %s, %.2f Mrays/s (geometric mean of primary, shadow, diffuse)",
+                  row_name(*fastest_trace).c_str(), trace_score(*fastest_trace));
+    std::string line = text;
+    if (embree) {
+      std::snprintf(text, sizeof text, "; vkrt best / Embree (%s): %.2fx", row_name(*embree).c_str(),
+                    trace_score(*fastest_trace) / trace_score(*embree));
+      line += text;
+    }
+    print_wrapped(line);
+  }
+  // Embree's disagreement with the reference is Embree's: said once, unless rows differ.
+  for (const auto& [d, rows] : disagreements) {
+    if (d.first == 0) continue;
+    std::snprintf(text, sizeof text, "vs Embree: %llu rays differ, the reference sides with vkrt on %llu",
+                  (unsigned long long)d.first, (unsigned long long)d.second);
+    std::string which = disagreements.size() == 1 ? " (every row)" : " (" + std::to_string(rows.size()) + " rows: ";
+    if (disagreements.size() > 1)
+      for (size_t k = 0; k < rows.size(); ++k) which += (k ? ", " : "") + rows[k] + (k + 1 == rows.size() ? ")" : "");
+    print_wrapped(text + which);
+  }
+  for (const std::string& n : notes) print_wrapped("note: " + n);
+  if (noisy > 0) {
+    std::snprintf(text, sizeof text,
+                  "warning: %zu rows spread more than %.0f%% over their repetitions (worst %s, %.0f%%): the ranking may "
+                  "be noise; rerun with more --reps on an idle machine",
+                  noisy, 100 * NOISY_SPREAD, worst_row.c_str(), 100 * worst_spread);
+    print_wrapped(text);
+  }
+  if (cores > 0 && load > 0.5 * double(cores)) {
+    std::snprintf(text, sizeof text,
+                  "warning: the load average was %.2f on %u cores while measuring: other work shares the machine",
+                  load, cores);
+    print_wrapped(text);
+  }
   std::fflush(stdout);
 }
 

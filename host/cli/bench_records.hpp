@@ -34,9 +34,21 @@ void set_build(nlohmann::json& r, const Summary& ms);
 void add_trace(nlohmann::json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits,
                const std::vector<double>& trace_ms,
                std::optional<double> nodes_per_ray, std::optional<double> tris_per_ray);
-// The table's two header lines, then one row per record (within 120 columns;
-// "-" where a figure does not apply; the JSON holds every figure).
+// The table's header line, then one row per record (within 100 columns:
+// build time and its spread, size, SAH ratio, Mrays/s of the primary,
+// shadow and diffuse sets and their largest spread, rays whose hit differs
+// from the CPU reference; "-" where a figure does not apply, with the
+// reason in the summary; the JSON holds every figure).
 void print_record_header();
 void print_record(const nlohmann::json& r);
+// After a scene's rows: the fastest build, the fastest trace (the geometric
+// mean of the three sets' Mrays/s) and its ratio to Embree's, Embree's
+// disagreement with the reference once (per group of rows when they
+// differ), why columns are empty, and warnings when a row's repetitions
+// spread more than 10% or the load average exceeded half the cores.
+void print_bench_summary(const std::vector<nlohmann::json>& records, size_t first, uint32_t cores);
+// The host's CPU ("model name" of /proc/cpuinfo), "" when unknown: a CPU
+// driver's figures are the CPU's.
+std::string host_cpu_model();
 
 }  // namespace vkrt::cli

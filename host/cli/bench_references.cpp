@@ -160,13 +160,15 @@ void bench_driver(std::vector<json>& out, Context& context, const Scene& scene, 
       r["host_ms"] = t.host_ms;
       r["bytes"] = t.as_bytes;
       r["scratch_bytes"] = t.scratch_bytes;
-      if (v.traced && too_slow) {
+      if (!v.traced) {
+        r["trace_skipped"] = "built for its build time only (its trace would take the fast-trace build's time or more)";
+      } else if (too_slow) {
         char why[256];
         std::snprintf(why, sizeof why,
                       "ray query on a CPU device: about %.0f s (limit %.0f s); --slow-references traces it",
                       estimate, SLOW_REFERENCE_LIMIT_SECONDS);
         r["trace_skipped"] = why;
-      } else if (v.traced) {
+      } else {
         // The driver's ray query can be slow (lavapipe): a line per set, with
         // the time left from the rate so far.
         size_t total = 0, done = 0;

@@ -87,9 +87,10 @@ CameraChoice choose_camera(const Args& args, const Scene& scene, uint32_t width,
   CameraChoice c;
   glm::vec3 up_given;
   if (which == "auto" || (which.empty() && scene.cameras.empty())) {
-    c.camera = frame_camera(bounds, yfov.value_or(DEFAULT_YFOV), float(width) / float(std::max(height, 1u)));
+    c.camera = auto_camera(bounds, scene.positions, yfov.value_or(DEFAULT_YFOV),
+                           float(width) / float(std::max(height, 1u)));
     c.look_at = centre;
-    up_given = glm::vec3(0.0f, 1.0f, 0.0f);  // what frame_camera gives look_at_camera
+    up_given = glm::vec3(0.0f, 1.0f, 0.0f);  // what auto_camera gives look_at_camera
     c.source = "automatic framing";
   } else {
     size_t i = which.empty() ? 0 : find_camera(scene, which);
@@ -122,12 +123,36 @@ CameraChoice choose_camera(const Args& args, const Scene& scene, uint32_t width,
   return c;
 }
 
-std::string describe_camera(const CameraChoice& c) {
-  char text[512];
-  const glm::vec3 &e = c.camera.position, &l = c.look_at, &u = c.up;
-  std::snprintf(text, sizeof text, "eye %.9g,%.9g,%.9g look-at %.9g,%.9g,%.9g up %.9g,%.9g,%.9g fov %.17g", e.x, e.y,
-                e.z, l.x, l.y, l.z, u.x, u.y, u.z, degrees_of(c.camera.yfov));
+namespace {
+
+// The shortest decimal that reads back (strtof) as x, and 0 for -0.
+std::string shortest(float x) {
+  if (x == 0.0f) return "0";
+  char text[32];
+  for (int digits = 1; digits <= 9; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, double(x));
+    if (std::strtof(text, nullptr) == x) break;
+  }
   return text;
+}
+
+// The shortest degrees that --fov turns back into these radians.
+std::string shortest_degrees(float radians) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, degrees_of(radians));
+    if (radians_of(std::strtod(text, nullptr)) == radians) break;
+  }
+  return text;
+}
+
+std::string triple(const glm::vec3& v) { return shortest(v.x) + "," + shortest(v.y) + "," + shortest(v.z); }
+
+}  // namespace
+
+std::string describe_camera(const CameraChoice& c) {
+  return "eye " + triple(c.camera.position) + " look-at " + triple(c.look_at) + " up " + triple(c.up) + " fov " +
+         shortest_degrees(c.camera.yfov);
 }
 
 CameraChoice turntable_frame(const CameraChoice& start, uint32_t index, uint32_t count) {
@@ -139,7 +164,7 @@ CameraChoice turntable_frame(const CameraChoice& start, uint32_t index, uint32_t
   glm::vec3 eye = start.look_at + turn(start.camera.position - start.look_at);
   c.up = turn(start.up);
   c.camera = look_at_camera(eye, start.look_at, c.up, start.camera.yfov);
-  c.source = start.source + ", turntable frame " + std::to_string(index) + " of " + std::to_string(count);
+  c.source = start.source + ", turntable frame " + std::to_string(index + 1) + " of " + std::to_string(count);
   return c;
 }
 

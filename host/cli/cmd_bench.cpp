@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <optional>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -34,6 +35,7 @@
 #include "render/render_settings.hpp"
 #include "render/bench_rays.hpp"
 #include "util/split_list.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt::cli {
 namespace {
@@ -76,7 +78,7 @@ Options parse_options(const Args& args) {
   for (const std::string& name : split_list(args.value_or("--rays", BENCH_RAY_SETS))) {
     if (name != "primary" && name != "closeup" && name != "shadow" && name != "diffuse" && name != "ao" &&
         name != "random")
-      throw Error("--rays: unknown ray set '" + name + "' (known: " + BENCH_RAY_SETS + ")");
+      throw Error("--rays: " + unknown_name_message("ray set", name, split_list(BENCH_RAY_SETS)));
     o.ray_sets.push_back(name);
   }
   for (const std::string& name : split_list(args.value_or("--layouts", bvh_layout_names())))
@@ -88,7 +90,7 @@ Options parse_options(const Args& args) {
   if (o.kernels.empty()) throw Error("--kernels needs at least one of ray, packet");
   o.reps = args.uint_or("--reps", 5, 1, 1000);
   o.render_frame = !args.flag("--no-render-frame");
-  parse_bench_size(args.value_or("--size", "1024"), o.width, o.height);
+  parse_size(args.value_or("--size", "1024"), 8192, o.width, o.height);
   return o;
 }
 
@@ -344,7 +346,7 @@ Command bench_command() {
 
 int run_bench(int argc, char** argv) {
   Args args(argc, argv, 2, bench_command());
-  if (args.help()) return print_help(bench_command());
+  if (args.help()) return print_help(bench_command(), args.help_all());
   apply_quiet(args);
   const bool numerics = args.flag("--numerics");
   if (args.positional().empty() && !numerics) throw Error("bench needs at least one SCENE");
@@ -360,7 +362,7 @@ int run_bench(int argc, char** argv) {
     }
     n.builders = parse_builder_list(args.value_or("--builders", "lbvh,lbvh63"));
     n.reps = args.uint_or("--reps", 5, 1, 1000);
-    parse_bench_size(args.value_or("--size", "512"), n.width, n.height);
+    parse_size(args.value_or("--size", "512"), 8192, n.width, n.height);
     n.load = load_options(args);
     Context context(context_options(args));
     std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
@@ -380,8 +382,12 @@ int run_bench(int argc, char** argv) {
   RenderPass render_pass(context, tests);
   std::vector<TraceAccess> accesses;
   for (const std::string& a : o.accesses) accesses.push_back(parse_access(a, context));
-  std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
-              context.info().driver_info.c_str());
+  std::printf("device: %s (%s %s)%s\n", context.info().name.c_str(), context.info().driver_name.c_str(),
+              context.info().driver_info.c_str(),
+              context.info().type == "cpu" ? (" on " + host_cpu_model() + ", " +
+                                              std::to_string(std::thread::hardware_concurrency()) + " threads")
+                                                 .c_str()
+                                           : "");
 #ifndef VKRT_HAVE_EMBREE
   if (o.embree) std::printf("embree: skipped (not built with Embree)\n");
 #endif
@@ -414,6 +420,7 @@ int run_bench(int argc, char** argv) {
       s.width = o.width;
       s.height = o.height;
       s.spp = 1;
+      s.integrator = gpu::INTEGRATOR_DIRECT;  // a frame of camera, shadow and AO rays
       shading.emplace(upload_shading(context, scene, s));
       frame.emplace(RenderFrame{render_pass, *shading, s, scene});
     }
@@ -452,6 +459,7 @@ int run_bench(int argc, char** argv) {
       if (o.embree) bench_embree(records, context, scene, sets, o.reps);
       if (o.driver) bench_driver(records, context, scene, sets, o.reps, args.flag("--slow-references"));
     }
+    print_bench_summary(records, first_record, std::thread::hardware_concurrency());
     for (size_t k = first_record; k < records.size(); ++k)
       records[k]["camera"] = camera ? json(describe_camera(*camera)) : json(nullptr);
   }

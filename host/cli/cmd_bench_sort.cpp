@@ -46,7 +46,7 @@ Command bench_sort_command() {
 
 int run_bench_sort(int argc, char** argv) {
   Args args(argc, argv, 2, bench_sort_command());
-  if (args.help()) return print_help(bench_sort_command());
+  if (args.help()) return print_help(bench_sort_command(), args.help_all());
   apply_quiet(args);
   uint32_t reps = args.uint_or("--reps", DEFAULT_REPS, 1, 1000);
   std::vector<uint32_t> sizes;

@@ -92,7 +92,7 @@ Command build_stats_command() {
 
 int run_build_stats(int argc, char** argv) {
   Args args(argc, argv, 2, build_stats_command());
-  if (args.help()) return print_help(build_stats_command());
+  if (args.help()) return print_help(build_stats_command(), args.help_all());
   apply_quiet(args);
   if (args.positional().empty()) throw Error("build-stats needs at least one SCENE");
   if (auto json_path = args.value("--json")) prepare_output_file(*json_path);

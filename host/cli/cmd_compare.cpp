@@ -25,7 +25,7 @@ Command compare_command() {
 
 int run_compare(int argc, char** argv) {
   Args args(argc, argv, 2, compare_command());
-  if (args.help()) return print_help(compare_command());
+  if (args.help()) return print_help(compare_command(), args.help_all());
   apply_quiet(args);
   if (args.positional().size() != 2) throw Error("compare needs two images: REFERENCE TEST");
   if (auto json_path = args.value("--json")) prepare_output_file(*json_path);

@@ -43,7 +43,7 @@ Command info_command() {
 
 int run_info(int argc, char** argv) {
   Args args(argc, argv, 2, info_command());
-  if (args.help()) return print_help(info_command());
+  if (args.help()) return print_help(info_command(), args.help_all());
   Instance instance(args.flag("--validation"));
   std::vector<DeviceInfo> devices;
   auto handles = instance.physical_devices();

@@ -1,6 +1,7 @@
 // vkrt rays: the ray sets of `vkrt bench` (and random rays) for a scene as
 // ray files for `vkrt trace` (docs/formats.md), so that nobody writes the
 // 32-byte records by hand.
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "io/output_path.hpp"
 #include "render/bench_rays.hpp"
 #include "util/split_list.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt::cli {
 
@@ -42,20 +44,21 @@ Command rays_command() {
 
 int run_rays(int argc, char** argv) {
   Args args(argc, argv, 2, rays_command());
-  if (args.help()) return print_help(rays_command());
+  if (args.help()) return print_help(rays_command(), args.help_all());
   apply_quiet(args);
   if (args.positional().size() != 1) throw Error("rays needs exactly one SCENE");
   auto prefix = args.value("-o");
   if (!prefix) throw Error("rays needs -o PREFIX");
   uint32_t w = 1024, h = 1024;
-  if (auto size = args.value("--size")) parse_bench_size(*size, w, h);
+  if (auto size = args.value("--size")) parse_size(*size, 8192, w, h);
   const uint32_t count = args.uint_or("--count", DEFAULT_COUNT, 1, 1u << 26);
   const uint32_t seed = args.uint_or("--seed", 1, 0, UINT32_MAX);
   std::vector<std::string> sets = split_list(args.value_or("--sets", DEFAULT_SETS));
+  const std::vector<std::string> known_sets{"primary", "closeup", "shadow", "diffuse",
+                                            "ao",      "random",  "edges",  "nonfinite"};
   for (const std::string& s : sets)
-    if (s != "primary" && s != "closeup" && s != "shadow" && s != "diffuse" && s != "ao" && s != "random" &&
-        s != "edges" && s != "nonfinite")
-      throw Error("--sets: unknown ray set '" + s + "' (primary, closeup, shadow, diffuse, ao, random, edges, nonfinite)");
+    if (std::find(known_sets.begin(), known_sets.end(), s) == known_sets.end())
+      throw Error("--sets: " + unknown_name_message("ray set", s, known_sets));
   for (const std::string& s : sets) prepare_output_file(*prefix + "." + s + ".rays");
 
   Scene scene = load_scene_logged(args.positional()[0], args);

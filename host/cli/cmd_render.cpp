@@ -1,9 +1,10 @@
 // vkrt render: supersampled shading with shadows (and AO), PNG or float
 // output, optional AOVs, progress on stderr.
-#include <optional>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,7 @@
 #include "render/aov_images.hpp"
 #include "render/camera_setup.hpp"
 #include "render/tone_map.hpp"
+#include "render/view_mode_image.hpp"
 
 namespace vkrt::cli {
 
@@ -30,6 +32,11 @@ namespace {
 // Every default is RenderSettings' (render_settings.hpp), shared with vkrt view.
 RenderSettings parse_settings(const Args& args) {
   RenderSettings s = parse_render_settings(args);
+  if (auto size = args.value("--size")) {
+    if (args.value("--width") || args.value("--height"))
+      throw Error("--size and --width/--height both set the image size: use one");
+    parse_size(*size, 16384, s.width, s.height);
+  }
   s.width = args.uint_or("--width", s.width, 1, 16384);
   s.height = args.uint_or("--height", s.height, 1, 16384);
   return s;
@@ -48,23 +55,33 @@ Command render_command() {
           std::vector<Option>{
               {"-o", "FILE", "the image: .png (8-bit sRGB, tone-mapped), .exr or .pfm (linear float); folders are made",
                DEFAULT_OUTPUT},
-              {"--width", "W", "image width, pixels, 1 to 16384", std::to_string(d.width)},
-              {"--height", "H", "image height, pixels, 1 to 16384", std::to_string(d.height)},
-              {"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()), builder_name(DEFAULT_BUILDER)},
-              {"--profile", "", "time every stage of the renderer and print each one's share of the GPU time", ""},
-              {"--layout", "L", "node layout: " + spaced_list(bvh_layout_names()) +
-               " (binary, or 4-/8-wide with quantised boxes; the same image; --structure bvh only)",
-               accel_name(DEFAULT_ACCEL)},
+              {"--size", "WxH", "image size, pixels, 1 to 16384 each (W alone: square)",
+               std::to_string(d.width) + "x" + std::to_string(d.height)},
+              {"--width", "W", "image width, pixels, 1 to 16384 (--size's W)", std::to_string(d.width)},
+              {"--height", "H", "image height, pixels, 1 to 16384 (--size's H)", std::to_string(d.height)},
               {"--aov", "LIST", "also write these float images (comma-separated): depth, normal, primid, heat, albedo; each "
                "beside FILE as STEM.NAME.exr (.pfm for a .pfm FILE), and as layers of FILE when it is .exr", "none"},
-              {"--tonemap", "CURVE", "PNG tone curve: clamp, reinhard", "clamp"},
+              {"--tonemap", "CURVE", "PNG tone curve: aces (filmic: highlights roll off), reinhard, clamp (exact below 1)",
+               tone_curve_name(ToneMap{}.curve)},
               {"--exposure", "STOPS", "PNG exposure, stops, -64 to 64", "0"},
               {"--json", "FILE", "write the render's figures as JSON (docs/formats.md; an array for --turntable)",
                "none"},
+              {"--time-limit", "SECONDS",
+               "stop each image after the sample pass that crosses this much render time (after the kernels are "
+               "compiled) and write it with the samples it has (exit 0; the JSON says stopped: time-limit)",
+               "none"},
               {"--turntable", "N", "render N frames turning the camera about the vertical through its look-at point, "
                "to STEM-0000.EXT, STEM-0001.EXT, ...; 1 to 100000", "1"}} +
-              camera_option_group() + structure_option_group() + quiet_option() + render_option_group() +
-                  intersect_option_group() + load_option_group() + device_option_group(),
+              camera_option_group() + quiet_option() + render_option_group() + load_option_group() +
+                  device_option_group() +
+                  advanced({{"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()),
+                             builder_name(DEFAULT_BUILDER)},
+                            {"--layout", "L", "node layout: " + spaced_list(bvh_layout_names()) +
+                             " (binary, or 4-/8-wide with quantised boxes; the same image; --structure bvh only)",
+                             accel_name(DEFAULT_ACCEL)},
+                            {"--profile", "", "time every stage of the renderer and print each one's share of the GPU time",
+                             ""}}) +
+                  advanced(structure_option_group()) + advanced(intersect_option_group()),
           ""};
 }
 
@@ -110,6 +127,7 @@ struct RenderJob {
   IntersectTests tests;
   StructureOptions structure_options;
   bool profile = false;
+  double time_limit_s = 0;  // --time-limit: 0 for none
 };
 
 RenderJob parse_job(const Args& args) {
@@ -120,18 +138,18 @@ RenderJob parse_job(const Args& args) {
   j.settings = parse_settings(args);
   j.aovs = parse_aovs(args.value_or("--aov", ""));
   j.settings.aovs = !j.aovs.empty();
-  j.tone = {parse_tone_curve(args.value_or("--tonemap", "clamp")), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
+  j.tone = {parse_tone_curve(args.value_or("--tonemap", tone_curve_name(ToneMap{}.curve))), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
   j.frames = args.uint_or("--turntable", 1, 1, 100000);
   check_image_path(j.output);
-  // A PNG is the display pass's 8-bit output, as the viewer shows it.
+  // A PNG is the display pass's 8-bit output, as the viewer shows it; an
+  // inspection view's, its colour mapping (render/view_mode_image.hpp).
   j.png = is_png_path(j.output);
-  if (j.png && j.settings.view_mode != gpu::VIEW_SHADED)
-    throw Error("--view " + view_mode_name(j.settings.view_mode) + " is for vkrt view and float outputs (.exr, .pfm)");
   j.builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
   j.tests = intersect_tests(args);
   j.accel = accel_of(args);
   j.structure_options = structure_options(args);
   j.profile = args.flag("--profile");
+  j.time_limit_s = args.float_or("--time-limit", 0.0f, 0.001f, 1e7f);
   if (!is_bvh(j.accel) && (args.value("--tri-test") || args.value("--box-test")))
     throw Error("--tri-test and --box-test apply to --structure bvh only (the other structures trace with the exact tests)");
   check_camera_options(args);
@@ -182,7 +200,7 @@ std::string stage_shares(const RenderOutput& out) {
 
 nlohmann::json frame_record(const RenderJob& j, const Scene& scene, const Context& context, const std::string& path,
                             const CameraChoice& camera, const RenderOutput& out, double render_ms, double build_ms,
-                            double compile_ms, uint64_t queue_bytes) {
+                            double compile_ms, uint64_t queue_bytes, const std::string& stopped_by) {
   const RenderSettings& settings = j.settings;
   // Mrays/s: rays traced (as the shader counts them) per second of GPU
   // time, or of wall time without timestamps; the progress line's figure.
@@ -203,6 +221,7 @@ nlohmann::json frame_record(const RenderJob& j, const Scene& scene, const Contex
                       {"spp_min", out.spp_min},
                       {"spp_max", out.spp_max},
                       {"interrupted", out.interrupted},
+                      {"stopped", stopped_by},
                       {"sampler", sampler_name(settings.sampler)},
                       {"filter", filter_name(settings.filter)},
                       {"seed", settings.seed},
@@ -246,7 +265,7 @@ void print_summary(const RenderJob& j, const std::string& path, const RenderOutp
                                : (out.spp_min == out.spp_max ? std::to_string(out.spp_min)
                                                              : std::to_string(out.spp_min) + "-" +
                                                                    std::to_string(out.spp_max)) +
-                                     " of " + std::to_string(settings.spp) + " spp (interrupted)";
+                                     " of " + std::to_string(settings.spp) + " spp (stopped)";
   std::printf("%s: %ux%u, %s (%s, %s filter), %.0f ms render (%.1f ms GPU, %llu waves), "
               "%.2f Mrays/s (%.2f M primary, %.2f M bounce, %.2f M shadow, %.2f M AO rays), %.1f nodes and %.1f "
               "triangles per ray, total %.1f ms\n",
@@ -255,27 +274,39 @@ void print_summary(const RenderJob& j, const std::string& path, const RenderOutp
               (unsigned long long)out.waves, r["mrays"].get<double>(), out.primary_rays() / 1e6,
               out.bounce_rays() / 1e6, out.shadow_rays() / 1e6, out.ao_rays() / 1e6, r["nodes_per_ray"].get<double>(),
               r["tris_per_ray"].get<double>(), total_ms);
+  std::fflush(stdout);  // before the next frame's log lines on stderr, also when stdout is a pipe
 }
 
 }  // namespace
 
 int run_render(int argc, char** argv) {
   Args args(argc, argv, 2, render_command());
-  if (args.help()) return print_help(render_command());
+  if (args.help()) return print_help(render_command(), args.help_all());
   InterruptGuard interrupt;  // SIGINT/SIGTERM: the image so far is written, exit 128 + signal
   apply_quiet(args);
-  const RenderJob job = parse_job(args);
+  RenderJob job = parse_job(args);
   const RenderSettings& settings = job.settings;
 
   Stopwatch total;
   Scene scene = load_scene_logged(job.scene_path, args);
   const CameraChoice start = choose_camera(args, scene, settings.width, settings.height);
+  apply_focus_on(args, scene, start.camera, job.settings);
   Context context(context_options(args));
   check_render_fits(context, scene.source, settings.width, settings.height, settings.aovs, scene);  // before GPU work
   GpuShading shading = upload_shading(context, scene, settings);
   RenderPass pass(context, job.tests, settings.paths_in_flight);
-  // The render's kernels compile in the background while the structure is built.
-  pass.ready(job.accel, shading.features, make_render_params(start.camera, settings, scene.bounds(), 0, shading.lighting));
+  // The render's kernels compile in the background while the structure is
+  // built; the first run on a machine says so (a cold compile takes seconds).
+  const gpu::RenderParams first = make_render_params(start.camera, settings, scene.bounds(), 0, shading.lighting);
+  pass.ready(job.accel, shading.features, first);
+  const std::vector<std::string> compiling = pass.uncached_kernels(job.accel, shading.features, first);
+  if (!compiling.empty()) {
+    std::string names;
+    for (const std::string& n : compiling) names += (names.empty() ? "" : ", ") + n;
+    say("compiling %zu kernel%s for this scene (%s): the first run on this machine compiles them, later runs load "
+        "them from the shader cache",
+        compiling.size(), compiling.size() == 1 ? "" : "s", names.c_str());
+  }
   const BuiltStructure built = build_logged(context, scene, job);
   const GpuAccel& traced = built.device();
   say("%s", shading.lighting.summary.c_str());
@@ -292,29 +323,52 @@ int run_render(int argc, char** argv) {
     if (job.frames > 1) say("frame %u of %u: %s", frame + 1, job.frames, path.c_str());
     gpu::RenderParams params =
         make_render_params(camera.camera, settings, scene.bounds(), traced.node_count, shading.lighting);
-    // The kernels first, compiled in parallel, their time apart from the render's.
+    // The kernels first, compiled in parallel, their time apart from the
+    // render's (GPU time, Mrays/s and the ETA start after them).
     Stopwatch compile_time;
     pass.prepare(traced, shading, params, [&](const std::string& label, double ms) {
-      say("kernel %s ready in %.1f s", label.c_str(), ms / 1e3);
+      if (!compiling.empty() && ms >= 50.0) say("kernel %s compiled in %.1f s", label.c_str(), ms / 1e3);
     });
     const double compile_ms = compile_time.ms();
+    if (!compiling.empty() && frame == 0)
+      say("kernels ready after %.1f s more of compiling (not counted in the render's time, Mrays/s or ETA)",
+          compile_ms / 1e3);
     ProgressBar bar(settings.spp, !quiet());
     Stopwatch render_time;
-    RenderOutput out = pass.render(traced, shading, params, settings.paths_in_flight,
-                                   [&](const RenderProgress& p) { bar.update(p); }, job.png ? &display : nullptr,
-                                   &interrupt.flag());
+    // A signal or the time limit stops the render after the pass in flight.
+    std::atomic<bool> stop = false;
+    bool over_time = false;
+    RenderOutput out = pass.render(
+        traced, shading, params, settings.paths_in_flight,
+        [&](const RenderProgress& p) {
+          bar.update(p);
+          over_time = over_time || (job.time_limit_s > 0 && p.elapsed_ms >= job.time_limit_s * 1e3);
+          if (interrupt.flag().load() || over_time) stop = true;
+        },
+        job.png && settings.view_mode == gpu::VIEW_SHADED ? &display : nullptr, &stop);
+    if (job.png && settings.view_mode != gpu::VIEW_SHADED) {
+      const float range = view_mode_range(out.image, settings.view_mode);
+      out.display = view_mode_rgba8(out.image, settings.view_mode, range, settings.light.background);
+      if (display_mode(settings.view_mode) != gpu::DISPLAY_COLOUR)
+        say("--view %s: the colour scale runs from 0 to %.6g (the image's largest value)",
+            view_mode_name(settings.view_mode).c_str(), double(range));
+    }
     bar.finish();
+    const std::string stopped_by = !out.interrupted           ? ""
+                                   : interrupt.signal() != 0 ? interrupt.signal_name()
+                                                             : "time-limit";
     if (out.interrupted)
-      std::printf("%s: interrupted by %s after %llu waves: the image holds %u to %u of %u samples per pixel\n",
-                  path.c_str(), interrupt.signal_name(), (unsigned long long)out.waves, out.spp_min, out.spp_max,
-                  settings.spp);
+      std::printf("%s: %s %s after %.1f s, %llu waves: the image holds %u to %u of %u samples per pixel\n", path.c_str(),
+                  stopped_by == "time-limit" ? "stopped by" : "interrupted by",
+                  stopped_by == "time-limit" ? "--time-limit" : stopped_by.c_str(), render_time.ms() / 1e3,
+                  (unsigned long long)out.waves, out.spp_min, out.spp_max, settings.spp);
     const double render_ms = render_time.ms();
     if (out.stats.stack_overflows)
       throw Error(std::to_string(out.stats.stack_overflows) + " rays overflowed the traversal stack");
     write_outputs(job, path, out);
     if (job.profile) say("stages (GPU time): %s", stage_shares(out).c_str());
     records.push_back(frame_record(job, scene, context, path, camera, out, render_ms, built.stats.build_ms, compile_ms,
-                                   pass.state_bytes()));
+                                   pass.state_bytes(), stopped_by));
     print_summary(job, path, out, records.back(), total.ms());
     if (interrupt.signal() != 0) break;  // no further frames after a signal
   }

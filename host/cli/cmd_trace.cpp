@@ -44,7 +44,7 @@ Command export_triangles_command() {
 
 int run_trace(int argc, char** argv) {
   Args args(argc, argv, 2, trace_command());
-  if (args.help()) return print_help(trace_command());
+  if (args.help()) return print_help(trace_command(), args.help_all());
   apply_quiet(args);
   if (args.positional().size() != 1) throw Error("trace needs exactly one SCENE");
   auto rays_path = args.value("--rays");
@@ -88,7 +88,7 @@ int run_trace(int argc, char** argv) {
 
 int run_export_triangles(int argc, char** argv) {
   Args args(argc, argv, 2, export_triangles_command());
-  if (args.help()) return print_help(export_triangles_command());
+  if (args.help()) return print_help(export_triangles_command(), args.help_all());
   apply_quiet(args);
   if (args.positional().size() != 2) throw Error("export-triangles needs SCENE FILE");
   prepare_output_file(args.positional()[1]);

@@ -14,26 +14,13 @@
 #include "view/swapchain.hpp"
 #include "view/viewer.hpp"
 #include "view/window.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt::cli {
 
-namespace {
-
-void parse_size(const std::string& size, uint32_t& w, uint32_t& h) {
-  char x = 0, rest = 0;
-  unsigned a = 0, b = 0;
-  if (std::sscanf(size.c_str(), "%u%c%u%c", &a, &x, &b, &rest) != 3 || x != 'x' || a < 1 || b < 1 || a > 16384 ||
-      b > 16384)
-    throw Error("--size must be WxH with W and H in [1, 16384], got '" + size + "'");
-  w = a;
-  h = b;
-}
-
-}  // namespace
-
 int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start) {
   Args args(argc, argv, 2, view_command());
-  if (args.help()) return print_help(view_command());
+  if (args.help()) return print_help(view_command(), args.help_all());
   if (args.positional().size() > 1) throw Error("view takes at most one scene");
   view::ViewerOptions o;
   o.start = start;
@@ -41,7 +28,7 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
   o.settings = parse_render_settings(args);
   o.width = o.settings.width;
   o.height = o.settings.height;
-  if (auto size = args.value("--size")) parse_size(*size, o.width, o.height);
+  if (auto size = args.value("--size")) parse_size(*size, 16384, o.width, o.height);
   o.builder = parse_builder(args.value_or("--builder", builder_name(DEFAULT_BUILDER)));
   o.layout = parse_bvh_layout(args.value_or("--layout", accel_name(DEFAULT_ACCEL)));  // the viewer builds BVHs
   std::string spf = args.value_or("--spp-per-frame", "auto");
@@ -51,7 +38,7 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
   o.frames = args.uint_or("--frames", 0, 1, UINT32_MAX);
   const std::string compile = args.value_or("--compile", o.frames ? "wait" : "background");
   if (compile != "background" && compile != "wait")
-    throw Error("--compile: unknown '" + compile + "' (known: background, wait)");
+    throw Error("--compile: " + unknown_name_message("compile mode", compile, {"background", "wait"}));
   o.wait_for_kernels = compile == "wait";
   o.warmup_frames = args.uint_or("--warmup", 10, 0, UINT32_MAX);
   o.screenshot = args.value_or("--screenshot", "");
@@ -59,7 +46,7 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
   o.camera_path = args.value_or("--camera-path", "");
   o.script = args.value_or("--script", "");
   if (!o.script.empty()) o.script_actions = load_view_script(o.script);  // errors before a window opens
-  o.tone = ToneMap{parse_tone_curve(args.value_or("--tonemap", "clamp")), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
+  o.tone = ToneMap{parse_tone_curve(args.value_or("--tonemap", tone_curve_name(ToneMap{}.curve))), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
   o.overlay = !args.flag("--no-overlay");
   o.quiet = args.flag("--quiet");
   o.context = context_options(args);
@@ -72,6 +59,14 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
       };
       break;
     }
+  if (args.value("--focus-on"))  // the focus of the first scene's start camera, for the window's size
+    o.start_focus = [&args](const Scene& scene, const Camera& camera, uint32_t w, uint32_t h) {
+      RenderSettings s;
+      s.width = w;
+      s.height = h;
+      apply_focus_on(args, scene, camera, s);
+      return s.focus_distance;
+    };
   o.load = load_options(args);
   check_camera_options(args);
   if (!o.screenshot.empty()) check_image_path(o.screenshot);

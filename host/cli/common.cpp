@@ -38,15 +38,18 @@ void apply_quiet(const Args& args) {
 
 bool quiet() { return g_quiet; }
 
-void parse_bench_size(const std::string& size, uint32_t& width, uint32_t& height) {
-  unsigned w = 0, h = 0;
+void parse_size(const std::string& size, uint32_t max, uint32_t& width, uint32_t& height) {
+  unsigned long long w = 0, h = 0;
   char x = 0, rest = 0;
-  int n = std::sscanf(size.c_str(), "%u%c%u%c", &w, &x, &h, &rest);
+  int n = std::sscanf(size.c_str(), "%llu%c%llu%c", &w, &x, &h, &rest);
   if (n == 1) h = w;
-  else if (n != 3 || x != 'x') throw Error("--size must be W or WxH, got '" + size + "'");
-  if (w < 1 || h < 1 || w > 8192 || h > 8192) throw Error("--size: W and H must be in [1, 8192]");
-  width = w;
-  height = h;
+  const bool digits = !size.empty() && size.find_first_not_of("0123456789x") == std::string::npos;
+  if (!digits || (n != 1 && (n != 3 || x != 'x')))
+    throw Error("option --size must be W or WxH (pixels), got '" + size + "'");
+  if (w < 1 || h < 1 || w > max || h > max)
+    throw Error("option --size: W and H must be in [1, " + std::to_string(max) + "], got '" + size + "'");
+  width = uint32_t(w);
+  height = uint32_t(h);
 }
 
 void say(const char* format, ...) {
@@ -82,6 +85,10 @@ Scene load_scene_logged(const std::string& path, const Args& args) {
   // Then what went wrong and what vkrt did not apply (the loader says each once).
   for (const std::string& w : scene.warnings) say("warning: %s", w.c_str());
   for (const std::string& f : scene.ignored_features) say("note: %s", f.c_str());
+  if (std::string why = nothing_to_render(scene); !why.empty()) {
+    if (!args.flag("--allow-empty")) throw Error(why + " (--allow-empty renders it anyway)");
+    say("warning: %s", why.c_str());
+  }
   return scene;
 }
 

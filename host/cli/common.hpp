@@ -22,9 +22,9 @@ bool quiet();
 // A log line on stderr ("vkrt: " + text + newline) unless --quiet.
 void say(const char* format, ...) __attribute__((format(printf, 1, 2)));
 
-// The --size of vkrt bench and vkrt rays: "W" (square) or "WxH", each in
-// [1, 8192]; throws vkrt::Error naming the option otherwise.
-void parse_bench_size(const std::string& size, uint32_t& width, uint32_t& height);
+// The --size of every command (render, view, bench, rays): "W" (square) or
+// "WxH", each in [1, max]; throws vkrt::Error naming the option otherwise.
+void parse_size(const std::string& size, uint32_t max, uint32_t& width, uint32_t& height);
 
 // --device, --validation (device_option_group()) as ContextOptions.
 ContextOptions context_options(const Args& args);

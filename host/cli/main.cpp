@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/version.hpp"
+#include "util/nearest_name.hpp"
 #include "io/output_path.hpp"
 #include "vk/device_info.hpp"
 #include "vk/instance.hpp"
@@ -39,6 +40,13 @@ const Entry COMMANDS[] = {
     {bench_command, run_bench},
     {bench_sort_command, run_bench_sort},
 };
+
+// "vkrt: unknown command 'x' (did you mean y? …)".
+void print_unknown_command(const std::string& name) {
+  std::vector<std::string> names;
+  for (const Entry& e : COMMANDS) names.push_back(e.spec().name);
+  std::fprintf(stderr, "vkrt: %s\n", vkrt::unknown_name_message("command", name, names).c_str());
+}
 
 const Entry* find(const std::string& name) {
   for (const Entry& e : COMMANDS)
@@ -115,7 +123,7 @@ int main(int argc, char** argv) {
   if (command == "help") {
     const Entry* e = find(argv[2]);
     if (!e) {
-      std::fprintf(stderr, "vkrt: unknown command '%s'\n", argv[2]);
+      print_unknown_command(argv[2]);
       print_usage(stderr);
       return 2;
     }
@@ -123,7 +131,7 @@ int main(int argc, char** argv) {
   }
   const Entry* entry = find(command);
   if (!entry) {
-    std::fprintf(stderr, "vkrt: unknown command '%s'\n", command.c_str());
+    print_unknown_command(command);
     print_usage(stderr);
     return 2;
   }

@@ -53,7 +53,7 @@ std::vector<Option> device_option_group() {
   return {{"--device", "NAME|INDEX", "the Vulkan device: an index of `vkrt info` or part of its name",
            "a discrete GPU, then an integrated one, then any usable device"},
           {"--validation", "", "enable the Vulkan validation layers; any message they print fails the command (exit 3)",
-           ""}};
+           "", true}};
 }
 
 std::vector<Option> quiet_option() {
@@ -85,7 +85,9 @@ std::vector<Option> load_option_group() {
            "let a scene's references (glTF URIs, OBJ mtllib and map_Kd) name files outside its folder (refused by "
            "default: a scene cannot read other files)",
            ""},
-          {"--strict", "", "a texture that cannot be read or decoded is an error, not a warning", ""}};
+          {"--strict", "", "a texture that cannot be read or decoded is an error, not a warning", ""},
+          {"--allow-empty", "",
+           "accept a scene from which no triangle loads (an image of the background) instead of exit 1", ""}};
 }
 
 std::vector<Option> intersect_option_group() {
@@ -118,21 +120,29 @@ std::vector<Option> render_option_group() {
            std::to_string(d.ao_samples)},
           {"--ao-distance", "D", "length of the AO rays, scene units", "0.2 x the scene's bounding-box diagonal"},
           {"--view", "MODE", "what a pixel shows: " + all_view_mode_names(), view_mode_name(d.view_mode)},
+          {"--aperture", "R", "depth of field: the thin lens's radius, scene units (0: a pinhole, all sharp)", "0"},
+          {"--focus-distance", "D", "depth of field: the distance along the view that is sharp, scene units",
+           "the scene centre's"},
+          {"--focus-on", "X,Y", "depth of field: focus where the ray through pixel X,Y (from the top left) hits",
+           "none"},
           {"--paths", "N",
            "paths in flight, 1024 to 524288: the size of the wavefront's queues in device memory "
            "(docs/rendering.md)",
-           std::to_string(d.paths_in_flight)}};
+           std::to_string(d.paths_in_flight), true}};
 }
 
-std::string help_text(const Command& c) {
+std::vector<Option> advanced(std::vector<Option> options) {
+  for (Option& o : options) o.advanced = true;
+  return options;
+}
+
+std::string help_text(const Command& c, bool all) {
   constexpr size_t NAME_COLUMN = 28, WIDTH = 100;
   std::string out = "usage: vkrt " + c.name + (c.operands.empty() ? "" : " " + c.operands) + "\n";
   for (const std::string& line : wrap(c.summary, WIDTH)) out += line + "\n";
   if (!c.details.empty()) out += c.details + (c.details.back() == '\n' ? "" : "\n");
-  out += "options:\n";
-  for (const Option& o : c.options) {
-    std::string head = "  " + o.name + (o.value.empty() ? "" : " " + o.value);
-    std::string text = o.help + (o.fallback.empty() ? "" : " (default: " + o.fallback + ")");
+  auto option_line = [&](const std::string& head_text, const std::string& text) {
+    std::string head = head_text;
     std::vector<std::string> lines = wrap(text, WIDTH - NAME_COLUMN);
     if (head.size() + 1 > NAME_COLUMN) {
       out += head + "\n";
@@ -142,14 +152,31 @@ std::string help_text(const Command& c) {
       std::string left = i == 0 ? head : "";
       out += left + std::string(NAME_COLUMN - left.size(), ' ') + lines[i] + "\n";
     }
+  };
+  auto list = [&](bool advanced_ones) {
+    for (const Option& o : c.options)
+      if (o.advanced == advanced_ones)
+        option_line("  " + o.name + (o.value.empty() ? "" : " " + o.value),
+                    o.help + (o.fallback.empty() ? "" : " (default: " + o.fallback + ")"));
+  };
+  out += "options:\n";
+  list(false);
+  size_t advanced_count = 0;
+  for (const Option& o : c.options) advanced_count += o.advanced ? 1 : 0;
+  option_line("  -h, --help", "this text");
+  if (advanced_count > 0 && !all)
+    option_line("  --help-all", "this text and the " + std::to_string(advanced_count) +
+                                    " advanced options (for measuring and development)");
+  if (advanced_count > 0 && all) {
+    out += "advanced options (for measuring and development):\n";
+    list(true);
   }
-  out += "  -h, --help" + std::string(NAME_COLUMN - 12, ' ') + "this text\n";
   if (!c.footer.empty()) out += c.footer + (c.footer.back() == '\n' ? "" : "\n");
   return out;
 }
 
-int print_help(const Command& command) {
-  std::fputs(help_text(command).c_str(), stdout);
+int print_help(const Command& command, bool all) {
+  std::fputs(help_text(command, all).c_str(), stdout);
   return 0;
 }
 

@@ -12,6 +12,7 @@ struct Option {
   std::string value;     // the value's placeholder ("W", "FILE"); empty for a flag
   std::string help;      // what it does, its unit and allowed values
   std::string fallback;  // the default as printed; empty: none (an absent value means what `help` says)
+  bool advanced = false; // for measuring and development: listed by --help-all only
 };
 
 struct Command {
@@ -26,7 +27,7 @@ struct Command {
 // Option groups several commands share; their defaults come from the code
 // that applies them, so help cannot drift from behaviour.
 std::vector<Option> device_option_group();  // --device, --validation
-std::vector<Option> load_option_group();    // --allow-external-paths, --strict
+std::vector<Option> load_option_group();    // --allow-external-paths, --strict, --allow-empty
 // --tri-test, --box-test: the traversal's ray/triangle and ray/box tests (trace, render, bench).
 std::vector<Option> intersect_option_group();
 std::vector<Option> render_option_group();  // render_options.hpp's options
@@ -40,9 +41,14 @@ std::vector<Option> operator+(std::vector<Option> a, const std::vector<Option>& 
 // "a,b,c" as "a, b, c", for help texts.
 std::string spaced_list(const std::string& comma_list);
 
-// `vkrt CMD --help`: usage, details, one line per option with its default, footer.
-std::string help_text(const Command& command);
+// `options` with every one marked advanced.
+std::vector<Option> advanced(std::vector<Option> options);
+
+// `vkrt CMD --help`: usage, details, one line per everyday option with its
+// default, a line naming --help-all when advanced options exist, footer.
+// With `all` (--help-all), the advanced options follow under their heading.
+std::string help_text(const Command& command, bool all = false);
 // Prints help_text to stdout; returns 0, the exit code of `--help`.
-int print_help(const Command& command);
+int print_help(const Command& command, bool all = false);
 
 }  // namespace vkrt::cli

@@ -1,7 +1,10 @@
 // A progress line on stderr for long renders: the share of the camera
-// samples done (over all tiles), elapsed and remaining time, Mrays/s (rays
-// estimated as samples x rays per sample). Redrawn in place on a terminal; elsewhere (logs,
-// tests) one line per 10% so that output stays short.
+// samples done (over all tiles), elapsed and remaining time, Mrays/s (the
+// rays the shaders counted over the GPU time). Redrawn in place on a
+// terminal; elsewhere (logs, pipes, tests) a line whenever another 5% is
+// done or 10 s have passed since the last line. The time left is the
+// measured rate since the first update (the first pass, which pays for
+// warm-up, is left out) times the samples left.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -21,7 +24,10 @@ class ProgressBar {
   uint32_t spp_;
   bool enabled_;
   bool terminal_;
-  int last_decile_ = -1;
+  int last_step_ = -1;         // the last line's 5% step (not on a terminal)
+  double last_line_ms_ = 0;    // and its elapsed time
+  double first_ms_ = -1;       // the first update's elapsed time and share done
+  double first_done_ = 0;
   bool drawn_ = false;
 };
 

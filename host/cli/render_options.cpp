@@ -1,8 +1,11 @@
 #include "cli/render_options.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "check.hpp"
+#include "cli/common.hpp"
+#include "render/camera_setup.hpp"
 
 namespace vkrt::cli {
 
@@ -18,6 +21,15 @@ glm::vec3 parse_colour(const std::string& option, const std::string& value) {
 }
 
 }  // namespace
+
+glm::vec2 parse_focus_pixel(const std::string& value) {
+  float x = 0, y = 0;
+  char rest = 0;
+  if (std::sscanf(value.c_str(), "%f,%f%c", &x, &y, &rest) != 2 || !std::isfinite(x) || !std::isfinite(y) || x < 0 ||
+      y < 0)
+    throw Error("option --focus-on must be X,Y with two pixel coordinates (from the top left), got '" + value + "'");
+  return {x, y};
+}
 
 RenderSettings parse_render_settings(const Args& args) {
   RenderSettings s;
@@ -37,7 +49,25 @@ RenderSettings parse_render_settings(const Args& args) {
   if (auto sky = args.value("--sky")) s.lighting.sky = parse_colour("--sky", *sky);
   if (!s.lighting.environment.empty() && s.lighting.sky.x >= 0.0f) throw Error("--env and --sky exclude each other");
   s.lighting.env_strength = args.float_or("--env-strength", s.lighting.env_strength, 0.0f, 1e30f);
+  s.aperture = args.float_or("--aperture", s.aperture, 0.0f, 1e30f);
+  s.focus_distance = args.float_or("--focus-distance", s.focus_distance, 1e-30f, 1e30f);
+  if (args.value("--focus-on") && args.value("--focus-distance"))
+    throw Error("--focus-on and --focus-distance both set the focus: use one");
+  if (auto f = args.value("--focus-on")) parse_focus_pixel(*f);  // checked before any work
   return s;
+}
+
+void apply_focus_on(const Args& args, const Scene& scene, const Camera& camera, RenderSettings& settings) {
+  auto value = args.value("--focus-on");
+  if (!value) return;
+  const glm::vec2 pixel = parse_focus_pixel(*value);
+  if (pixel.x >= float(settings.width) || pixel.y >= float(settings.height))
+    throw Error("--focus-on " + *value + " lies outside the " + std::to_string(settings.width) + "x" +
+                std::to_string(settings.height) + " image");
+  std::optional<float> d = focus_distance_at(scene, camera, settings.width, settings.height, pixel);
+  if (!d) throw Error("--focus-on " + *value + ": the ray through that pixel hits nothing to focus on");
+  settings.focus_distance = *d;
+  say("focus on pixel %s: distance %.6g", value->c_str(), double(*d));
 }
 
 }  // namespace vkrt::cli

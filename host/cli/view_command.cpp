@@ -7,6 +7,7 @@
 #include "cli/camera_options.hpp"
 #include "gpu/build_bvh.hpp"
 #include "render/render_settings.hpp"
+#include "render/tone_map.hpp"
 
 namespace vkrt::cli {
 
@@ -28,11 +29,12 @@ Command view_command() {
                "auto"},
               {"--frame-ms", "MS", "frame-time budget of auto and of the moving preview, milliseconds, 1 to 10000",
                "33"},
-              {"--present", "MODE", "swapchain present mode: fifo, mailbox, immediate", "fifo"},
-              {"--tonemap", "CURVE", "display tone curve: clamp, reinhard", "clamp"},
+              {"--tonemap", "CURVE", "display tone curve: aces (filmic), reinhard, clamp", tone_curve_name(ToneMap{}.curve)},
               {"--exposure", "STOPS", "display exposure, stops, -64 to 64", "0"},
-              {"--no-overlay", "", "start with the overlay hidden (H toggles it)", ""},
-              {"--frames", "N", "scripted runs: render N frames, then exit", "until the window closes"},
+              {"--no-overlay", "", "start with the overlay hidden (H toggles it)", ""}} +
+              camera_option_group() + quiet_option() + render_option_group() + load_option_group() + device_option_group() +
+              advanced({{"--present", "MODE", "swapchain present mode: fifo, mailbox, immediate", "fifo"},
+                        {"--frames", "N", "scripted runs: render N frames, then exit", "until the window closes"},
               {"--compile", "MODE", "a kernel not compiled yet: background (the window keeps showing the last image, "
                "or the fast kernels' without textures, while it compiles) or wait (the frame that needs it waits)",
                "background; wait with --frames"},
@@ -41,8 +43,7 @@ Command view_command() {
               {"--json", "FILE", "scripted runs: per-frame times, rays, samples and their summary", "none"},
               {"--camera-path", "orbit|FILE", "move the camera every frame: a turn around the pivot, or JSON keys",
                "none"},
-              {"--script", "FILE", "actions at given frames (resize, builder, load, ...; docs/viewer.md)", "none"}} +
-              camera_option_group() + quiet_option() + render_option_group() + load_option_group() + device_option_group(),
+              {"--script", "FILE", "actions at given frames (resize, builder, load, ...; docs/viewer.md)", "none"}}),
           "keys: drag orbit, shift/middle drag pan, wheel zoom, right drag look, WASD/QE fly (shift faster),\n"
           "      F frame, R reset camera, P screenshot, H overlay, Esc quit; drop a file to load it\n"
           "exit codes: 0 ok, 1 error, 3 validation messages, 5 no display"};

@@ -9,6 +9,7 @@
 #include "vk/vk_check.hpp"
 #include "gpu/lbvh_builder.hpp"
 #include "gpu/wide_encode_pass.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt {
 namespace {
@@ -52,9 +53,9 @@ BuilderKind parse_builder(const std::string& name) {
   if (name == "sah") return BuilderKind::SahSweep;  // the name before sah-binned existed
   for (const BuilderInfo& b : REGISTRY)
     if (name == b.name) return b.kind;
-  std::string known;
-  for (const BuilderInfo& b : REGISTRY) known += std::string(known.empty() ? "" : ", ") + b.name;
-  throw Error("unknown builder '" + name + "' (known: " + known + ")");
+  std::vector<std::string> names;
+  for (const BuilderInfo& b : REGISTRY) names.push_back(b.name);
+  throw Error(unknown_name_message("builder", name, names));
 }
 
 std::string builder_name(BuilderKind kind) { return builder_info(kind).name; }

@@ -2,6 +2,7 @@
 
 #include "check.hpp"
 #include "intersect_tests.h"
+#include "util/nearest_name.hpp"
 
 namespace vkrt {
 
@@ -19,13 +20,13 @@ std::string box_test_name(BoxTest test) { return test == BoxTest::Fast ? "fast" 
 TriangleTest parse_triangle_test(const std::string& name) {
   if (name == "watertight") return TriangleTest::Watertight;
   if (name == "moller") return TriangleTest::Moller;
-  throw Error("--tri-test: unknown '" + name + "' (known: watertight, moller)");
+  throw Error("--tri-test: " + unknown_name_message("triangle test", name, {"watertight", "moller"}));
 }
 
 BoxTest parse_box_test(const std::string& name) {
   if (name == "robust") return BoxTest::Robust;
   if (name == "fast") return BoxTest::Fast;
-  throw Error("--box-test: unknown '" + name + "' (known: robust, fast)");
+  throw Error("--box-test: " + unknown_name_message("box test", name, {"robust", "fast"}));
 }
 
 }  // namespace vkrt

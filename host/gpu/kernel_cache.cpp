@@ -361,6 +361,21 @@ std::vector<std::string> KernelCache::compiling() const {
   return out;
 }
 
+std::vector<std::string> KernelCache::uncached(std::span<const KernelRequest> requests) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::filesystem::path dir = warm_up_ ? marker_dir() : std::filesystem::path();
+  std::vector<std::string> out;
+  std::vector<std::shared_ptr<Entry>> seen;
+  for (const KernelRequest& r : requests) {
+    std::shared_ptr<Entry> e = entry(r);
+    if (e->done || std::find(seen.begin(), seen.end(), e) != seen.end()) continue;
+    seen.push_back(e);
+    if (!dir.empty() && marked(dir / marker_name(context_, {*e->desc, r.kernel, r.constants}))) continue;
+    out.push_back(kernel_info(r.kernel).name);
+  }
+  return out;
+}
+
 KernelCompileStats KernelCache::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return stats_;

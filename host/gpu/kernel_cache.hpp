@@ -109,6 +109,11 @@ class KernelCache {
 
   // The labels of the compiles in flight or queued (the viewer's overlay).
   std::vector<std::string> compiling() const;
+  // The kernel names of the requests not ready whose compiled code is not
+  // known to be in a cache: on lavapipe those without a warm-up marker
+  // (what will compile for seconds); on drivers that compile at creation
+  // every request not created yet (their own caches are not visible).
+  std::vector<std::string> uncached(std::span<const KernelRequest> requests);
   KernelCompileStats stats() const;
   // Whether a pipeline is compiled ahead of its first dispatch by a
   // dispatch on a Context of its own (compiles_at_first_dispatch).

@@ -224,6 +224,10 @@ bool RenderPass::ready(Accel accel, uint32_t features, const gpu::RenderParams& 
   return all;
 }
 
+std::vector<std::string> RenderPass::uncached_kernels(Accel accel, uint32_t features, const gpu::RenderParams& params) {
+  return kernel_cache(context_).uncached(kernels(accel, features, params));
+}
+
 void RenderPass::prepare(const GpuAccel& accel, const ShadingBuffers& shading, const gpu::RenderParams& params,
                          const std::function<void(const std::string&, double)>& done) {
   const std::vector<KernelRequest> requests = kernels(accel, shading, params);

@@ -183,6 +183,9 @@ class RenderPass {
   // The same before the structure exists (vkrt render starts the compiles,
   // then builds the structure meanwhile).
   bool ready(Accel accel, uint32_t features, const gpu::RenderParams& params);
+  // The names of the render's kernels that are not ready and not in a
+  // cache (KernelCache::uncached): what the first run on a machine compiles.
+  std::vector<std::string> uncached_kernels(Accel accel, uint32_t features, const gpu::RenderParams& params);
   // Compiles them, in parallel, and waits; `done(label, ms)` per kernel compiled.
   void prepare(const GpuAccel& accel, const ShadingBuffers& shading, const gpu::RenderParams& params,
                const std::function<void(const std::string&, double)>& done = {});

@@ -2,6 +2,7 @@
 
 #include "check.hpp"
 #include "vk/gpu_timer.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt {
 
@@ -12,7 +13,7 @@ std::string kernel_name(TraceKernel kernel) { return kernel == TraceKernel::Pack
 TraceKernel parse_kernel(const std::string& name) {
   if (name == "ray") return TraceKernel::PerRay;
   if (name == "packet") return TraceKernel::Packet;
-  throw Error("--kernel: unknown '" + name + "' (known: ray, packet)");
+  throw Error("--kernel: " + unknown_name_message("kernel", name, {"ray", "packet"}));
 }
 
 TraceAccess default_access(const Context& context) {
@@ -27,7 +28,7 @@ TraceAccess parse_access(const std::string& name, const Context& context) {
       throw Error("--access addresses: " + context.info().name + " has no bufferDeviceAddress (use bindings)");
     return TraceAccess::Addresses;
   }
-  throw Error("--access: unknown '" + name + "' (known: auto, bindings, addresses)");
+  throw Error("--access: " + unknown_name_message("access", name, {"auto", "bindings", "addresses"}));
 }
 
 uint64_t nodes_visited(const TraceStats& stats) {

@@ -1,6 +1,7 @@
 #include "render/aov_images.hpp"
 
 #include "check.hpp"
+#include "util/nearest_name.hpp"
 #include "image/image.hpp"
 #include "io/output_path.hpp"
 #include "util/split_list.hpp"
@@ -15,7 +16,7 @@ std::vector<Aov> parse_aovs(const std::string& list) {
     else if (name == "primid") out.push_back(Aov::PrimId);
     else if (name == "heat") out.push_back(Aov::Heat);
     else if (name == "albedo") out.push_back(Aov::Albedo);
-    else throw Error("unknown AOV '" + name + "' (depth, normal, primid, heat, albedo)");
+    else throw Error(unknown_name_message("AOV", name, {"depth", "normal", "primid", "heat", "albedo"}));
   }
   return out;
 }

@@ -277,7 +277,14 @@ CpuRender render_reference(const Scene& scene, const ShadingData& data, const gp
       glm::vec2 offset =
           gpu::filter_offset(p.filter_kind, gpu::sample_point(p.sampler_kind, p.seed, pixel, k, p.spp, 0));
       float w = gpu::filter_weight(p.filter_kind, offset);
-      glm::vec3 c = shader.colour(camera_ray(p, glm::vec2(pixel) + 0.5f + offset), pixel, k);
+      Ray ray = camera_ray(p, glm::vec2(pixel) + 0.5f + offset);
+      if (p.right.w > 0.0f) {  // the thin lens, as wf_generate.comp's camera_ray_lens
+        const glm::vec2 u = gpu::sample_point(p.sampler_kind, p.seed, pixel, k, p.spp, gpu::RENDER_DIM_LENS);
+        const glm::vec3 lens = gpu::lens_offset(glm::vec3(p.right), p.right.w, glm::vec3(p.up), p.up.w, u);
+        ray.origin_tmin = glm::vec4(glm::vec3(p.origin) + lens, 0.0f);
+        ray.dir_tmax = glm::vec4(gpu::lens_direction(glm::vec3(ray.dir_tmax), lens, p.focus_distance), INFINITY);
+      }
+      glm::vec3 c = shader.colour(ray, pixel, k);
       sums += glm::vec4(w * c, w);
     }
     out.image.pixels[i] = glm::vec4(glm::vec3(sums) / sums.w, 1.0f);

@@ -1,6 +1,7 @@
 #include "render/render_settings.hpp"
 
 #include "check.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt {
 
@@ -26,12 +27,12 @@ std::string joined(const char* const (&names)[N]) {
   return out;
 }
 
-// `name`'s id; throws "unknown WHAT 'name' (the names)".
+// `name`'s id; throws "unknown WHAT 'name' (did you mean …? known: the names)".
 template <size_t N>
 uint32_t parse_name(const char* const (&names)[N], const char* what, const std::string& name) {
   for (uint32_t i = 0; i < N; ++i)
     if (name == names[i]) return i;
-  throw Error(std::string("unknown ") + what + " '" + name + "' (" + joined(names) + ")");
+  throw Error(unknown_name_message(what, name, std::vector<std::string>(std::begin(names), std::end(names))));
 }
 
 template <size_t N>

@@ -57,11 +57,20 @@ struct RenderSettings {
   bool shadows = true;
   bool aovs = false;         // also write the pixel-centre AOVs
   uint32_t view_mode = gpu::VIEW_SHADED;
-  uint32_t integrator = gpu::INTEGRATOR_DIRECT;
+  // path by default: on the built-in Cornell box at 512x512 and 16 spp it
+  // takes 2.6x the direct integrator's time (6.2 s against 2.4 s on
+  // lavapipe, 2 cores) for a quarter of its error against a converged
+  // image (FLIP 0.090 against 0.368: direct leaves the ceiling black);
+  // rendering-benchmarks.md, "The default look".
+  uint32_t integrator = gpu::INTEGRATOR_PATH;
   uint32_t max_bounces = 8;      // path: BSDF bounces after the camera ray
   uint32_t rr_depth = 3;         // path: Russian roulette from this bounce on
   LightingOptions lighting;
   LightSetup light;
+  // The thin lens (camera.h): its radius in scene units (0: a pinhole) and
+  // the depth along the view that is sharp (0: the scene's centre's).
+  float aperture = 0.0f;
+  float focus_distance = 0.0f;
   // The renderer's paths in flight (its queues' capacity, wavefront.h):
   // the headless render's tiles and the viewer's frames are split into
   // calls of at most this many camera samples.

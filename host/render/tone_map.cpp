@@ -5,6 +5,7 @@
 #include "check.hpp"
 #include "image/image.hpp"
 #include "io/output_path.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt {
 
@@ -15,16 +16,27 @@ std::string extension(const std::string& path) { return lowercase_extension(path
 ToneMap::Curve parse_tone_curve(const std::string& curve) {
   if (curve == "clamp") return ToneMap::Clamp;
   if (curve == "reinhard") return ToneMap::Reinhard;
-  throw Error("unknown tone curve '" + curve + "' (clamp, reinhard)");
+  if (curve == "aces") return ToneMap::Aces;
+  throw Error(unknown_name_message("tone curve", curve, {"clamp", "reinhard", "aces"}));
 }
+
+std::string tone_curve_name(ToneMap::Curve curve) {
+  return curve == ToneMap::Clamp ? "clamp" : curve == ToneMap::Reinhard ? "reinhard" : "aces";
+}
+
+namespace {
+uint32_t gpu_curve(ToneMap::Curve curve) {
+  return curve == ToneMap::Clamp ? gpu::TONE_CLAMP : curve == ToneMap::Reinhard ? gpu::TONE_REINHARD : gpu::TONE_ACES;
+}
+}  // namespace
 
 Image apply_tone_map(const Image& linear, const ToneMap& tone) {
   Image out = linear;
   float scale = std::exp2(tone.exposure);
   for (glm::vec4& p : out.pixels) {
-    glm::vec3 c = glm::vec3(p) * scale;
-    if (tone.curve == ToneMap::Reinhard) c = c / (1.0f + c);
-    p = glm::vec4(c, p.w);
+    const glm::vec3 c = glm::vec3(p) * scale;
+    const uint32_t curve = gpu_curve(tone.curve);
+    p = glm::vec4(gpu::tone_curve(c.x, curve), gpu::tone_curve(c.y, curve), gpu::tone_curve(c.z, curve), p.w);
   }
   return out;
 }
@@ -48,7 +60,7 @@ bool is_exr_path(const std::string& path) {
 gpu::DisplayPush tone_map_push(const ToneMap& tone) {
   gpu::DisplayPush push{};
   push.mode = gpu::DISPLAY_TONE_MAPPED;
-  push.curve = tone.curve == ToneMap::Reinhard ? gpu::TONE_REINHARD : gpu::TONE_CLAMP;
+  push.curve = gpu_curve(tone.curve);
   push.exposure_scale = std::exp2(tone.exposure);
   push.range_max = 1.0f;
   return push;

@@ -11,12 +11,14 @@
 namespace vkrt {
 
 struct ToneMap {
-  enum Curve { Clamp, Reinhard } curve = Clamp;  // clamp: min(x, 1); reinhard: x / (1 + x)
-  float exposure = 0.0f;                         // stops: colours are scaled by 2^exposure
+  // shaders/shared/tone_curve.h: clamp min(x, 1); reinhard x / (1 + x); aces a filmic curve.
+  enum Curve { Clamp, Reinhard, Aces } curve = Aces;
+  float exposure = 0.0f;  // stops: colours are scaled by 2^exposure
 };
 
-// Parses "clamp" / "reinhard"; throws vkrt::Error.
+// Parses "clamp" / "reinhard" / "aces"; throws vkrt::Error.
 ToneMap::Curve parse_tone_curve(const std::string& curve);
+std::string tone_curve_name(ToneMap::Curve curve);
 
 Image apply_tone_map(const Image& linear, const ToneMap& tone);
 

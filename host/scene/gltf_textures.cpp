@@ -3,7 +3,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
+#include <cerrno>
 #include <climits>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "image/rgba8_decode.hpp"
@@ -59,6 +64,34 @@ int32_t TextureTable::get(int index, const std::string& user) {
   return remap_[index] = add(index, user);
 }
 
+namespace {
+
+// Why the image file `uri` beside the glTF `gltf_path` gave no bytes: it is
+// not there, not a file, empty, or cannot be opened (the system's reason).
+std::string unreadable_reason(const std::string& gltf_path, const std::string& uri) {
+  namespace fs = std::filesystem;
+  std::string decoded;  // %XX escapes, as tinygltf resolves them
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      decoded += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      decoded += uri[i];
+    }
+  }
+  const fs::path file = fs::path(gltf_path).parent_path() / decoded;
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return "no such file: " + file.string();
+  if (!fs::is_regular_file(file, ec)) return "not a regular file: " + file.string();
+  if (fs::file_size(file, ec) == 0) return "the file is empty: " + file.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::string(std::strerror(errno)) + ": " + file.string();
+  return "it could not be read: " + file.string();
+}
+
+}  // namespace
+
 int32_t TextureTable::add(int index, const std::string& user) {
   const auto& tex = src_.model.textures[size_t(index)];
   const std::string what = "texture " + std::to_string(index) + quoted(tex.name);
@@ -90,8 +123,9 @@ int32_t TextureTable::add(int index, const std::string& user) {
   p.bytes = bytes.data;
   p.size = bytes.size;
   if (p.size == 0)
-    p.missing = !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? "could not be read from '" + image.uri + "'"
-                                                                       : "has no data";
+    p.missing = !image.uri.empty() && image.uri.rfind("data:", 0) != 0
+                    ? "could not be read from '" + image.uri + "' (" + unreadable_reason(src_.path, image.uri) + ")"
+                    : "has no data";
   p.sampled.name = p.name;
   apply_sampler(src_, tex.sampler, what, p.sampled);
   pending_.push_back(std::move(p));
@@ -138,8 +172,9 @@ void TextureTable::finish() {
   for (const Failure& f : failures_) {
     std::string users;
     for (size_t i = 0; i < f.users.size(); ++i) users += (i == 0 ? "" : ", ") + f.users[i];
-    scene_.warnings.push_back(f.what + " " + f.reason + ": not used by " + users +
-                              (f.users.size() == 1 ? ", which keeps its factor" : ", which keep their factors"));
+    scene_.warnings.push_back(f.what + " " + f.reason + ": " + users +
+                              (f.users.size() == 1 ? " goes without it and keeps its factor"
+                                                   : " go without it and keep their factors"));
   }
   for (const auto& [extension, count] : extension_only_)
     scene_.ignored_features.push_back(std::to_string(count) +

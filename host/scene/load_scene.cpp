@@ -1,5 +1,7 @@
 #include "scene/load_scene.hpp"
 
+#include <filesystem>
+
 #include "check.hpp"
 #include "io/output_path.hpp"
 #include "scene/default_scene.hpp"
@@ -16,8 +18,30 @@ Scene load_scene(const std::string& spec, const GltfLoadOptions& options) {
   if (ext == ".gltf" || ext == ".glb") return load_gltf(spec, options);
   if (ext == ".obj") return load_obj(spec, options);
   if (ext == ".ply") return load_ply(spec);
-  throw Error(spec + ": unknown scene format '" + ext +
-              "' (vkrt reads .gltf, .glb, .obj and .ply files, and procedural: specs)");
+  constexpr const char* FORMATS = "vkrt reads .gltf, .glb, .obj and .ply files, and procedural: specs";
+  std::error_code ec;
+  if (std::filesystem::is_directory(spec, ec)) throw Error(spec + ": is a folder, not a scene file (" + FORMATS + ")");
+  if (ext.empty()) throw Error(spec + ": has no file extension to tell its format (" + FORMATS + ")");
+  throw Error(spec + ": unknown scene format '" + ext + "' (" + FORMATS + ")");
+}
+
+std::string nothing_to_render(const Scene& scene) {
+  if (scene.triangle_count() > 0) return "";
+  std::string why;
+  if (scene.dropped_nonfinite > 0)
+    why = (scene.dropped_nonfinite == 1 ? std::string("its only triangle")
+                                        : "every one of its " + std::to_string(scene.dropped_nonfinite) + " triangles") +
+          " has NaN, infinite or huge coordinates (dropped)";
+  else if (scene.skipped_points_lines > 0)
+    why = "it has only points and lines (" + std::to_string(scene.skipped_points_lines) +
+          (scene.skipped_points_lines == 1 ? " primitive" : " primitives") + "), no triangles";
+  else {
+    const std::string ext = lowercase_extension(scene.source);
+    why = ext == ".obj"   ? "it has no faces ('f' lines)"
+          : ext == ".ply" ? "it has no faces (an empty or absent 'face' element)"
+                          : "its scene draws no triangles (no mesh primitives with POSITION under its nodes)";
+  }
+  return (scene.source.empty() ? std::string("the scene") : scene.source) + ": nothing to render: " + why;
 }
 
 }  // namespace vkrt

@@ -13,4 +13,12 @@ namespace vkrt {
 // naming the formats vkrt reads.
 Scene load_scene(const std::string& spec, const GltfLoadOptions& options = {});
 
+// For a scene without triangles, why nothing of it can be rendered, as
+// "SOURCE: nothing to render: every one of its 12 triangles has NaN,
+// infinite or huge coordinates" (or: only points and lines; no triangles,
+// with what the format calls them: OBJ 'f' lines, PLY faces, glTF mesh
+// primitives in its scene); "" when it has triangles. The commands refuse
+// such a scene (exit 1) unless --allow-empty.
+std::string nothing_to_render(const Scene& scene);
+
 }  // namespace vkrt

@@ -18,6 +18,7 @@
 #include "check.hpp"
 #include "image/rgba8_decode.hpp"
 #include "image/stb_guard.hpp"
+#include "scene/file_kind.hpp"
 #include "scene/gltf_uris.hpp"
 #include "scene/mesh_append.hpp"
 #include "scene/mesh_files.hpp"
@@ -203,6 +204,38 @@ std::vector<bool> unusable_vertices(const std::string& obj) {
   return bad;
 }
 
+// Refuses bytes that are no OBJ text: binary data (a PNG renamed .obj), or
+// text with statements no OBJ has and no face (a README renamed .obj). An
+// OBJ with faces keeps statements it does not know (readers skip them).
+void check_obj_text(const std::string& path, const std::string& obj) {
+  if (looks_binary(obj) || !known_file_kind(obj).empty()) fail(path, "not an OBJ file" + file_kind_hint(obj));
+  static const char* const KEYWORDS[] = {"v",     "vt",    "vn",   "vp",    "f",      "l",     "p",       "o",
+                                         "g",     "s",     "usemtl", "mtllib", "cstype", "deg",  "bmat",    "step",
+                                         "curv",  "curv2", "surf", "parm",  "trim",   "hole",  "scrv",    "sp",
+                                         "end",   "con",   "mg",   "bevel", "c_interp", "d_interp", "lod", "maplib",
+                                         "usemap", "shadow_obj", "trace_obj", "ctech", "stech", "call", "csh"};
+  bool faces = false;
+  size_t first_unknown = 0;
+  std::string unknown_word;
+  const std::vector<std::string> lines = text_lines(obj);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    std::istringstream words(lines[i]);
+    std::string word;
+    if (!(words >> word) || word[0] == '#') continue;
+    faces = faces || word == "f";
+    if (!unknown_word.empty()) continue;
+    bool known = false;
+    for (const char* k : KEYWORDS) known = known || word == k;
+    if (!known) {
+      unknown_word = word.substr(0, 24);
+      first_unknown = i + 1;
+    }
+  }
+  if (!faces && !unknown_word.empty())
+    fail(path, "not an OBJ file: line " + std::to_string(first_unknown) + " starts with '" + unknown_word +
+                   "', which no OBJ statement does, and no line is a face ('f')");
+}
+
 glm::dvec3 vertex(const tinyobj::attrib_t& a, int i) {
   return {a.vertices[3 * size_t(i)], a.vertices[3 * size_t(i) + 1], a.vertices[3 * size_t(i) + 2]};
 }
@@ -215,6 +248,7 @@ Scene load_obj(const std::string& path, const GltfLoadOptions& options) {
   std::error_code ec;
   Folder folder{fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec), options.allow_external_paths};
   const std::string obj = read_text(path, "the file");
+  check_obj_text(path, obj);
   MtlFacts facts;
   const std::string mtl = material_text(path, obj, folder, scene, facts);
 

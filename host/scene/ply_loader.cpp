@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "check.hpp"
+#include "scene/file_kind.hpp"
 #include "scene/mesh_append.hpp"
 #include "scene/mesh_files.hpp"
 
@@ -131,7 +132,7 @@ Scene load_ply(const std::string& path) {
 
   // ---- header ----------------------------------------------------------------
   if (bytes.compare(0, 3, "ply") != 0 || bytes.size() < 4 || (bytes[3] != '\n' && bytes[3] != '\r'))
-    fail(path, "not a PLY file: it does not start with 'ply'");
+    fail(path, "not a PLY file: it does not start with 'ply'" + file_kind_hint(bytes));
   size_t header_end = std::string::npos;
   for (size_t pos = 0; (pos = bytes.find("end_header", pos)) != std::string::npos; ++pos)
     if (pos > 0 && (bytes[pos - 1] == '\n' || bytes[pos - 1] == '\r')) {

@@ -126,8 +126,15 @@ void controls_section(ViewerControls& c, const ViewerReadout& r, PanelRequests& 
   if (c.render.ao_samples > 0) ImGui::SliderFloat("AO distance", &c.render.ao_distance, 0.0f, 10.0f, c.render.ao_distance == 0 ? "default" : "%.3f",
                                            ImGuiSliderFlags_Logarithmic);
   ImGui::SliderFloat("exposure", &c.tone.exposure, -8.0f, 8.0f, "%.1f stops");
-  bool reinhard = c.tone.curve == ToneMap::Reinhard;
-  if (ImGui::Checkbox("Reinhard tone curve", &reinhard)) c.tone.curve = reinhard ? ToneMap::Reinhard : ToneMap::Clamp;
+  // Depth of field: the thin lens's radius and the sharp distance (0: the scene centre's).
+  ImGui::SliderFloat("aperture", &c.render.aperture, 0.0f, 10.0f, c.render.aperture == 0 ? "pinhole" : "%.4g",
+                     ImGuiSliderFlags_Logarithmic);
+  if (c.render.aperture > 0)
+    ImGui::SliderFloat("focus distance", &c.render.focus_distance, 0.0f, 1000.0f,
+                       c.render.focus_distance == 0 ? "scene centre" : "%.4g", ImGuiSliderFlags_Logarithmic);
+  uint32_t curve = uint32_t(c.tone.curve);
+  choice("tone curve", curve, 3, [](uint32_t k) { return tone_curve_name(ToneMap::Curve(k)); });
+  c.tone.curve = ToneMap::Curve(curve);
   if (c.render.view_mode >= gpu::VIEW_DEPTH) {
     ImGui::SliderFloat("scale max", &c.scalar_range, 0.0f, std::max(4.0f * r.scalar_range, 1.0f),
                        c.scalar_range == 0 ? "auto" : "%.3g");

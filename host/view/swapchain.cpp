@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "vk/vk_check.hpp"
+#include "util/nearest_name.hpp"
 
 namespace vkrt::view {
 
@@ -11,7 +12,7 @@ VkPresentModeKHR parse_present_mode(const std::string& name) {
   if (name == "fifo") return VK_PRESENT_MODE_FIFO_KHR;
   if (name == "mailbox") return VK_PRESENT_MODE_MAILBOX_KHR;
   if (name == "immediate") return VK_PRESENT_MODE_IMMEDIATE_KHR;
-  throw Error("unknown present mode '" + name + "' (fifo, mailbox, immediate)");
+  throw Error(unknown_name_message("present mode", name, {"fifo", "mailbox", "immediate"}));
 }
 
 std::string present_mode_name(VkPresentModeKHR mode) {

@@ -40,6 +40,8 @@ struct ViewerOptions {
   // --camera/--eye/--look-at/--up/--fov); empty: scene_camera. Scenes loaded
   // later (a dropped file, a script's load) start from scene_camera.
   std::function<Camera(const Scene&, uint32_t width, uint32_t height)> start_camera;
+  // --focus-on: the first scene's focus distance from its start camera.
+  std::function<float(const Scene&, const Camera&, uint32_t width, uint32_t height)> start_focus;
   std::string script;                 // the script's path, for messages
   std::vector<ViewAction> script_actions;  // load_view_script(script): parsed before the window opens
   bool overlay = true;

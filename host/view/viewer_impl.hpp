@@ -22,6 +22,7 @@
 #include "render/camera_rig.hpp"
 #include "render/frame_budget.hpp"
 #include "render/progressive.hpp"
+#include "render/view_mode_image.hpp"
 #include "view/frame_slot.hpp"
 #include "view/overlay.hpp"
 #include "view/overlay_panel.hpp"
@@ -42,8 +43,7 @@ inline constexpr double MOVING_HOLD_MS = 150.0;
 inline double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
-// The display pass's mode for a view mode, and the unit of its colour scale.
-uint32_t display_mode(uint32_t view_mode);
+// The unit of a view mode's colour scale.
 std::string scalar_unit(uint32_t view_mode);
 std::string scene_stem(const std::string& source);
 

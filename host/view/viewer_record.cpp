@@ -26,17 +26,6 @@ float far_distance(const Camera& c, const Bounds& b) {
 
 }  // namespace
 
-uint32_t display_mode(uint32_t view_mode) {
-  switch (view_mode) {
-    case gpu::VIEW_SHADED: return gpu::DISPLAY_TONE_MAPPED;
-    case gpu::VIEW_DEPTH:
-    case gpu::VIEW_BVH_DEPTH: return gpu::DISPLAY_SCALAR_HITS;
-    case gpu::VIEW_HEAT_NODES:
-    case gpu::VIEW_HEAT_TRIANGLES: return gpu::DISPLAY_SCALAR;
-    default: return gpu::DISPLAY_COLOUR;
-  }
-}
-
 void Viewer::recreate_targets(VkExtent2D extent) {
   VK_CHECK(vkDeviceWaitIdle(context_.device()));
   full_binding_.reset();

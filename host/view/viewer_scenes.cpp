@@ -30,6 +30,8 @@ void Viewer::install_scene(PreparedScene prepared) {
     rig_ = CameraRig(first && options_.start_camera ? options_.start_camera(*scene_.scene, w, h)
                                                     : scene_camera(*scene_.scene, w, h),
                      scene_.bounds);
+    if (first && options_.start_focus)
+      controls_.render.focus_distance = options_.start_focus(*scene_.scene, rig_.camera(), w, h);
     if (options_.camera_path == "orbit") path_ = CameraPath::orbit(rig_.camera(), rig_.pivot());
     else if (!options_.camera_path.empty()) path_ = CameraPath::load(options_.camera_path, rig_.camera());
     camera_version_ = rig_.version();

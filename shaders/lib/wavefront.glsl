@@ -51,6 +51,18 @@ Ray camera_ray(vec2 pos) {
   return Ray(vec4(params.origin.xyz, 0.0), vec4(dir, 1.0 / 0.0));
 }
 
+// The camera ray through pos from the lens point of u (camera.h); the
+// pinhole ray without a lens (right.w = 0).
+Ray camera_ray_lens(vec2 pos, vec2 u) {
+  Ray ray = camera_ray(pos);
+  if (params.right.w > 0.0) {
+    vec3 offset = lens_offset(params.right.xyz, params.right.w, params.up.xyz, params.up.w, u);
+    ray.origin_tmin.xyz = params.origin.xyz + offset;
+    ray.dir_tmax.xyz = lens_direction(ray.dir_tmax.xyz, offset, params.focus_distance);
+  }
+  return ray;
+}
+
 // A VkDispatchIndirectCommand for n invocations, split over x and y within
 // maxComputeWorkGroupCount[0] as ComputePipeline::dispatch splits
 // (linear_invocation_id() reads it back).

@@ -2,8 +2,8 @@
 // the 8-bit display image that the window shows and `vkrt render` writes as
 // PNG. std430 push constants. Per pixel, with (r, g, b, w) the sums:
 //   DISPLAY_TONE_MAPPED  c = (r, g, b) / w * exposure_scale, then the tone
-//                        curve (clamp: min(c, 1); reinhard: c / (1 + c)),
-//                        then 8-bit sRGB encoding;
+//                        curve (tone_curve.h: clamp, reinhard, aces), then
+//                        8-bit sRGB encoding;
 //   DISPLAY_COLOUR       c = (r, g, b) / w clamped, 8-bit sRGB encoding;
 //   DISPLAY_SCALAR       x = r / w (the mean over all samples) mapped through
 //                        the colour scale over [0, range_max];
@@ -20,6 +20,7 @@
 #ifndef VKRT_DISPLAY_PUSH_H
 #define VKRT_DISPLAY_PUSH_H
 #include "glsl_cpp.h"
+#include "tone_curve.h"
 VKRT_NAMESPACE_BEGIN
 
 VKRT_CONST(uint, DISPLAY_BINDING_ACCUM, 0u);       // image rgba32f (readonly)
@@ -34,8 +35,6 @@ VKRT_CONST(uint, DISPLAY_COLOUR, 1u);
 VKRT_CONST(uint, DISPLAY_SCALAR, 2u);
 VKRT_CONST(uint, DISPLAY_SCALAR_HITS, 3u);
 
-VKRT_CONST(uint, TONE_CLAMP, 0u);
-VKRT_CONST(uint, TONE_REINHARD, 1u);
 
 struct DisplayPush {
   vec4 miss_colour;      // display space (already sRGB-encoded), 0..1

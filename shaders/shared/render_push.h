@@ -48,6 +48,9 @@ VKRT_CONST(uint, INTEGRATOR_PATH, 1u);
 // emissive triangle's slot, 3 the point on it, 4 the environment direction,
 // 5 + i the i-th ambient-occlusion ray of the default light's ambient term.
 VKRT_CONST(uint, RENDER_DIMS_PER_BOUNCE, 5u);
+// The thin lens's point (camera.h), with a lens only: a pair of its own,
+// beyond every bounce's, so that a lens changes no other sample.
+VKRT_CONST(uint, RENDER_DIM_LENS, 0xFFFFFFF0u);
 
 // What a sample's value is (RenderParams::view_mode). The colour modes
 // accumulate a linear colour; the scalar modes accumulate (value, 1 if the
@@ -101,8 +104,8 @@ struct RenderStats {
 struct RenderParams {
   vec4 origin;      // xyz camera position
   vec4 forward;     // xyz unit view direction
-  vec4 right;       // xyz = unit right * tan(yfov / 2) * aspect
-  vec4 up;          // xyz = unit up * tan(yfov / 2)
+  vec4 right;       // xyz = unit right * tan(yfov / 2) * aspect; w = lens_radius / |xyz| (0: a pinhole)
+  vec4 up;          // xyz = unit up * tan(yfov / 2); w = lens_radius / |xyz|
   vec4 light_dir;   // xyz = unit direction towards the light, w = ambient term
   vec4 background;  // rgb, linear: the sky seen by rays that miss
   uint width;
@@ -125,7 +128,7 @@ struct RenderParams {
   uint default_light; // 1: the file has no light; light 0 is the default directional light and, for direct,
                       // an ambient term lights the base colour (light_dir.w, with ao and occlusion)
   uint env_visible;   // 1: camera rays that miss see the environment; 0: the background colour
-  uint pad0;
+  float focus_distance;  // the thin lens: the depth along forward that is sharp (with right.w > 0)
   vec4 env_scale;     // rgb: the environment's radiance multiplier; w unused
   GpuLightDistribution emitters;  // emissive triangles (light_sampling.h)
   GpuEnvironment environment;     // environment.h

@@ -20,7 +20,8 @@ set(VKRT_GPU_CASES
   CliOutput.BuildStatsIsATableWithinTheWidth CliOutput.BenchIsATableAndSkipsSlowReferences
   Framing.RendersKeepTheSceneInsideTheImage CameraFlags.* RaysCommand.*
   LoaderCli.RenderWithoutLightsUsesTheDefaultLight MeshFiles.RenderAPlyAndRefuseAnStl
-  ProgressiveSchedule.AccumulatesTheHeadlessRenderBitForBit)
+  ProgressiveSchedule.AccumulatesTheHeadlessRenderBitForBit CliHelp.SizeIsOneOptionEverywhere
+  CliOutput.InspectionViewsWritePng MeshFiles.NothingToRenderIsAnError)
 list(JOIN VKRT_GPU_CASES ":" gpu_cases)
 set(VKRT_CPU_TEST_FILTER "*-${gpu_cases}")
 

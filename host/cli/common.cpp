@@ -21,6 +21,9 @@ GltfLoadOptions load_options(const Args& args) {
   GltfLoadOptions o;
   o.allow_external_paths = args.flag("--allow-external-paths");
   o.strict = args.flag("--strict");
+  if (args.value("--time")) o.time = args.float_or("--time", 0.0f, -1e9f, 1e9f);
+  o.animation = args.value_or("--animation", "");
+  if (!o.animation.empty() && !o.time) throw Error("--animation chooses what --time poses: give --time too");
   return o;
 }
 

@@ -86,6 +86,9 @@ std::vector<Option> load_option_group() {
            "default: a scene cannot read other files)",
            ""},
           {"--strict", "", "a texture that cannot be read or decoded is an error, not a warning", ""},
+          {"--time", "T", "pose the scene as its animation is at T seconds (node transforms and morph weights; "
+           "skins stay in the rest pose)", "none: as the file's nodes are"},
+          {"--animation", "NAME|INDEX", "the animation --time poses", "the first"},
           {"--allow-empty", "",
            "accept a scene from which no triangle loads (an image of the background) instead of exit 1", ""}};
 }

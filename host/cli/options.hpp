@@ -27,7 +27,7 @@ struct Command {
 // Option groups several commands share; their defaults come from the code
 // that applies them, so help cannot drift from behaviour.
 std::vector<Option> device_option_group();  // --device, --validation
-std::vector<Option> load_option_group();    // --allow-external-paths, --strict, --allow-empty
+std::vector<Option> load_option_group();    // --allow-external-paths, --strict, --time, --animation, --allow-empty
 // --tri-test, --box-test: the traversal's ray/triangle and ray/box tests (trace, render, bench).
 std::vector<Option> intersect_option_group();
 std::vector<Option> render_option_group();  // render_options.hpp's options

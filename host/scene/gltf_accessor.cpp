@@ -103,6 +103,10 @@ Allowed allowed(Semantic s) {
     case Semantic::TargetPosition: return {{TINYGLTF_TYPE_VEC3}, {{F, 0}}, {{B, kEither}, {S, kEither}}};
     case Semantic::TargetNormal:
     case Semantic::TargetTangent: return {{TINYGLTF_TYPE_VEC3}, {{F, 0}}, snorm};
+    case Semantic::AnimTime: return {{TINYGLTF_TYPE_SCALAR}, {{F, 0}}, {}};
+    case Semantic::AnimVec3: return {{TINYGLTF_TYPE_VEC3}, {{F, 0}}, {}};
+    case Semantic::AnimRotation: return {{TINYGLTF_TYPE_VEC4}, {{F, 0}, {B, 1}, {UB, 1}, {S, 1}, {US, 1}}, {}};
+    case Semantic::AnimWeights: return {{TINYGLTF_TYPE_SCALAR}, {{F, 0}, {B, 1}, {UB, 1}, {S, 1}, {US, 1}}, {}};
   }
   return {};
 }
@@ -344,13 +348,22 @@ size_t readable_count(const Source& src, int index) {
 }
 
 std::vector<glm::vec3> read_vec3(const Source& src, int index, Semantic semantic, const std::string& role) {
-  CHECK(semantic != Semantic::Tangent && semantic != Semantic::Color && semantic != Semantic::Texcoord);
+  CHECK(semantic == Semantic::Position || semantic == Semantic::Normal || semantic == Semantic::TargetPosition ||
+        semantic == Semantic::TargetNormal || semantic == Semantic::TargetTangent || semantic == Semantic::AnimVec3);
   return read_floats(src, index, semantic, role, glm::vec3(0.0f));
 }
 
 std::vector<glm::vec4> read_vec4(const Source& src, int index, Semantic semantic, const std::string& role) {
-  CHECK(semantic == Semantic::Tangent || semantic == Semantic::Color);
+  CHECK(semantic == Semantic::Tangent || semantic == Semantic::Color || semantic == Semantic::AnimRotation);
   return read_floats(src, index, semantic, role, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+}
+
+std::vector<float> read_scalars(const Source& src, int index, Semantic semantic, const std::string& role) {
+  CHECK(semantic == Semantic::AnimTime || semantic == Semantic::AnimWeights);
+  std::vector<glm::vec1> v = read_floats(src, index, semantic, role, glm::vec1(0.0f));
+  std::vector<float> out(v.size());
+  for (size_t i = 0; i < v.size(); ++i) out[i] = v[i].x;
+  return out;
 }
 
 std::vector<glm::vec2> read_texcoords(const Source& src, int index, const std::string& role) {

@@ -27,6 +27,13 @@ enum class Semantic {
   TargetPosition,  // morph target deltas: VEC3 FLOAT; quantized: BYTE/SHORT, normalized or not
   TargetNormal,    // VEC3 FLOAT; quantized: normalized BYTE/SHORT
   TargetTangent,   // VEC3 FLOAT; quantized: normalized BYTE/SHORT
+  // Animation samplers (§3.11): input times; translation and scale
+  // outputs (and EXT_mesh_gpu_instancing's TRANSLATION and SCALE);
+  // rotation outputs (and its ROTATION; normalized integers allowed); weights.
+  AnimTime,        // SCALAR FLOAT
+  AnimVec3,        // VEC3 FLOAT
+  AnimRotation,    // VEC4 FLOAT, normalized BYTE/UNSIGNED_BYTE/SHORT/UNSIGNED_SHORT
+  AnimWeights,     // SCALAR FLOAT, normalized BYTE/UNSIGNED_BYTE/SHORT/UNSIGNED_SHORT
 };
 
 // `role` says what the accessor is for, e.g. "POSITION of mesh 0 'Box'
@@ -34,13 +41,16 @@ enum class Semantic {
 // float as §3.11's table says: normalized c / 255, c / 65535,
 // max(c / 127, -1), max(c / 32767, -1); not normalized, their value.
 
-// Position, Normal and the Target* semantics.
+// Position, Normal, the Target* semantics and AnimVec3.
 std::vector<glm::vec3> read_vec3(const Source& src, int accessor, Semantic semantic,
                                  const std::string& role);
 
-// Tangent (VEC4) and Color (VEC3 gets alpha 1).
+// Tangent (VEC4), Color (VEC3 gets alpha 1) and AnimRotation.
 std::vector<glm::vec4> read_vec4(const Source& src, int accessor, Semantic semantic,
                                  const std::string& role);
+
+// AnimTime, AnimWeights.
+std::vector<float> read_scalars(const Source& src, int accessor, Semantic semantic, const std::string& role);
 
 // Texcoord.
 std::vector<glm::vec2> read_texcoords(const Source& src, int accessor, const std::string& role);

@@ -32,6 +32,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "io/output_path.hpp"
+#include "scene/gltf_accessor.hpp"
+#include "scene/gltf_animation.hpp"
 #include "scene/gltf_internal.hpp"
 #include "scene/gltf_uris.hpp"
 
@@ -312,6 +314,63 @@ struct Instance {
 
 void check_unreached(const Source& src, const std::vector<bool>& seen);
 
+// EXT_mesh_gpu_instancing: the node's mesh drawn once per instance, at the
+// node's world transform times the instance's T * R * S (the attributes
+// TRANSLATION, ROTATION and SCALE, each optional, all of one count; VEC3
+// FLOAT, and VEC4 FLOAT or normalized integers for ROTATION). vkrt
+// flattens the instances into the triangle list; the count times the
+// mesh's triangles is checked against the scene limit before anything is
+// read. Without the extension, the node's one instance.
+void add_instances(const Source& src, int index, int mesh, const glm::dmat4& world, std::vector<Instance>& out) {
+  const auto& node = src.model.nodes[size_t(index)];
+  const auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+  if (ext == node.extensions.end()) {
+    out.push_back({index, mesh, world});
+    return;
+  }
+  const std::string what = "node " + std::to_string(index) + quoted(node.name) + "'s EXT_mesh_gpu_instancing";
+  // An absent or empty attributes object reads as one without any of the three.
+  static const tinygltf::Value none;
+  const tinygltf::Value& attributes = ext->second.Has("attributes") ? ext->second.Get("attributes") : none;
+  size_t count = 0;
+  bool any = false;
+  auto accessor_of = [&](const char* name) {
+    if (!attributes.IsObject() || !attributes.Has(name)) return -1;
+    const tinygltf::Value& v = attributes.Get(name);
+    if (!v.IsNumber() || v.GetNumberAsInt() < 0 || size_t(v.GetNumberAsInt()) >= src.model.accessors.size())
+      src.fail(what + " " + name + " refers to a missing accessor: the file has " +
+               std::to_string(src.model.accessors.size()) + " accessors");
+    const size_t n = src.model.accessors[size_t(v.GetNumberAsInt())].count;
+    if (any && n != count)
+      src.fail(what + " " + name + " has " + std::to_string(n) + " instances, another attribute " +
+               std::to_string(count));
+    count = n;
+    any = true;
+    return v.GetNumberAsInt();
+  };
+  const int t = accessor_of("TRANSLATION"), r = accessor_of("ROTATION"), s = accessor_of("SCALE");
+  if (!any) src.fail(what + " has none of TRANSLATION, ROTATION and SCALE in its attributes");
+  const uint64_t triangles = mesh_triangles(src, mesh);
+  if (count > kMaxSceneTriangles || (count > 0 && triangles > kMaxSceneTriangles / count))
+    src.fail(what + " draws " + std::to_string(count) + " instances of " + std::to_string(triangles) +
+             " triangles, more than vkrt's limit of " + std::to_string(kMaxSceneTriangles) + " (2^28) triangles");
+  const std::vector<glm::vec3> translation = t >= 0 ? read_vec3(src, t, Semantic::AnimVec3, what + " TRANSLATION")
+                                                    : std::vector<glm::vec3>(count, glm::vec3(0.0f));
+  const std::vector<glm::vec4> rotation = r >= 0 ? read_vec4(src, r, Semantic::AnimRotation, what + " ROTATION")
+                                                 : std::vector<glm::vec4>(count, glm::vec4(0, 0, 0, 1));
+  const std::vector<glm::vec3> scale = s >= 0 ? read_vec3(src, s, Semantic::AnimVec3, what + " SCALE")
+                                              : std::vector<glm::vec3>(count, glm::vec3(1.0f));
+  for (size_t i = 0; i < count; ++i) {
+    const glm::dvec4 q = glm::dvec4(rotation[i]);
+    const double len = glm::length(q);
+    if (!(len > 0.0) || !std::isfinite(len)) src.fail(what + " ROTATION " + std::to_string(i) + " is not a rotation");
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(translation[i]));
+    m *= glm::mat4_cast(glm::dquat(q.w / len, q.x / len, q.y / len, q.z / len));
+    m = glm::scale(m, glm::dvec3(scale[i]));
+    out.push_back({index, mesh, world * m});
+  }
+}
+
 // Depth first over the node trees, a node before its children, with an
 // explicit stack (deep hierarchies must not overflow the call stack). The
 // hierarchy must be disjoint trees (§3.5.2), so a node reached twice (a
@@ -348,7 +407,7 @@ std::vector<Instance> walk(const Source& src, const std::vector<Light>& lights, 
         src.fail("node " + std::to_string(v.node) + " refers to missing mesh " +
                  std::to_string(node.mesh) + ": the file has " + std::to_string(m.meshes.size()) +
                  " meshes");
-      instances.push_back({v.node, node.mesh, world});
+      add_instances(src, v.node, node.mesh, world, instances);
     }
     if (node.camera >= 0) take_camera(src, v.node, world, scene);
     instance_light(src, v.node, world, lights, scene);
@@ -519,7 +578,12 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
   try {
     Scene scene;
     scene.source = name;
-    const tinygltf::Model model = parse(read(), name, policy, scene);
+    tinygltf::Model model = parse(read(), name, policy, scene);
+    std::string posed;  // --time: the animation's pose, written into the nodes before the walk
+    if (options.time) {
+      const Source before{model, name, options, uses_extension(model, "KHR_mesh_quantization")};
+      posed = pose_animation(before, options.animation, *options.time, model);
+    }
     const Source src{model, name, options, uses_extension(model, "KHR_mesh_quantization")};
     const std::vector<Light> lights = load_lights(src);
     const std::vector<Instance> instances = walk(src, lights, scene);
@@ -534,6 +598,13 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
       append_mesh(src, in.mesh, in.world, weights_of(src, in), out);
     }
     ignored_features(src, out, scene);
+    if (!posed.empty())
+      for (std::string& note : scene.ignored_features)
+        if (note.find(": not played; the scene is shown as its nodes are") != std::string::npos)
+          note = posed + ": its node transforms and morph weights applied" +
+                 (model.animations.size() > 1
+                      ? " (not the other " + std::to_string(model.animations.size() - 1) + ")"
+                      : std::string());
     finish(scene);
     return scene;
   } catch (const Error&) {

@@ -1,5 +1,6 @@
 // glTF 2.0 loading (.gltf and .glb) into the scene model.
 #pragma once
+#include <optional>
 #include <string>
 
 #include "scene/scene.hpp"
@@ -13,6 +14,11 @@ struct GltfLoadOptions {
   // A texture whose image is missing or cannot be decoded is an error (by
   // default a warning in Scene::warnings, and the material keeps its factor).
   bool strict = false;
+  // The pose of an animation at this time, seconds (scene/gltf_animation.hpp):
+  // its channels' node transforms and morph weights; none: the nodes as
+  // the file gives them. `animation`: "" the first, an index or a name.
+  std::optional<double> time;
+  std::string animation;
 };
 
 // Loads the default scene (or scene 0) of a glTF file. Throws vkrt::Error

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 // requires any other is refused.
 const std::vector<std::string>& supported_extensions() {
   static const std::vector<std::string> supported = {
-      "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_mesh_quantization",
+      "EXT_mesh_gpu_instancing", "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_mesh_quantization",
       "KHR_texture_transform"};
   return supported;
 }

@@ -16,6 +16,7 @@ Scene load_scene(const std::string& spec, const GltfLoadOptions& options) {
   if (is_procedural_spec(spec)) return make_procedural_scene(spec);
   const std::string ext = lowercase_extension(spec);
   if (ext == ".gltf" || ext == ".glb") return load_gltf(spec, options);
+  if (options.time) throw Error(spec + ": --time poses a glTF file's animation; this file has none");
   if (ext == ".obj") return load_obj(spec, options);
   if (ext == ".ply") return load_ply(spec);
   constexpr const char* FORMATS = "vkrt reads .gltf, .glb, .obj and .ply files, and procedural: specs";

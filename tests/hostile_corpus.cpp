@@ -637,6 +637,33 @@ std::string png_file(uint32_t width, uint32_t height, const std::string& zlib) {
 
 std::string zlib_zeros(uint64_t bytes) { return zlib_zeros_impl(bytes); }
 
+// ---- EXT_mesh_gpu_instancing and animations (issue 23) ---------------------
+
+void add_instancing_and_animation_cases(std::vector<HostileCase>& out) {
+  // Three instances of the triangle (accessor 2: their translations): renders.
+  Doc d = base_doc();
+  const int t = d.positions({{0, 0, 0}, {2, 0, 0}, {0, 2, 0}});
+  d.j["nodes"][0]["extensions"] = {{"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", t}}}}}};
+  d.j["extensionsUsed"] = json::array({"EXT_mesh_gpu_instancing"});
+  out.push_back(valid("instancing_three", {{"scene.gltf", d.text()}}));
+  json many = gltf_json(d);
+  many["accessors"][t]["count"] = uint64_t(1) << 31;
+  out.push_back(gltf_case("instancing_2_31_instances", many, "instances of 1 triangles, more than vkrt's limit"));
+  // Scales read from the POSITION accessor (3 values for 3 instances): the
+  // first instance has scale 0, a degenerate triangle, and the others draw.
+  json zero = gltf_json(d);
+  zero["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["SCALE"] = 0;
+  out.push_back(valid("instancing_zero_scale", {{"scene.gltf", zero.dump()}}));
+  // An animation over the node (the render shows the nodes as they are and says so).
+  Doc a = base_doc();
+  const std::vector<float> times = {0.0f, 1.0f};
+  const int in = a.accessor(a.view(times), loader_test::kFloat, 2, "SCALAR");
+  const int outv = a.positions({{0, 0, 0}, {1, 0, 0}});
+  a.j["animations"] = json::array({{{"samplers", json::array({{{"input", in}, {"output", outv}}})},
+                                    {"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}})}}});
+  out.push_back(valid("animation_translation", {{"scene.gltf", a.text()}}, "1 animation: not played"));
+}
+
 std::vector<HostileCase> hostile_corpus() {
   std::vector<HostileCase> out;
   add_glb_cases(out);
@@ -646,6 +673,7 @@ std::vector<HostileCase> hostile_corpus() {
   add_node_cases(out);
   add_uri_cases(out);
   add_texture_cases(out);
+  add_instancing_and_animation_cases(out);
   return out;
 }
 

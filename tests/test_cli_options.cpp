@@ -169,6 +169,7 @@ TEST(CliHelp, UnknownNamesSuggestTheNearestKnownOne) {
   }
   EXPECT_EQ(nearest_name("--siz", {"--size", "--spp", "--seed"}), "--size");
   EXPECT_EQ(nearest_name("qqq", {"--size", "--spp"}), "");
+  EXPECT_EQ(nearest_name("-x", {"-o", "--size"}), "") << "one letter: no guess";
   EXPECT_EQ(nearest_name("bvh", {"bvh2", "bvh4", "bvh8"}), "bvh2");  // one edit: the first of the nearest
   EXPECT_EQ(edit_distance("ab", "ba"), 1u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);

@@ -1,8 +1,9 @@
 // "Did you mean …?" for a misspelt option, value or command: the known name
 // closest to a word by edit distance (optimal string alignment: insert,
 // delete, substitute, swap two neighbours, each 1), when it is close
-// enough to be what was meant: at most 1 edit in words of up to 4
-// characters, 2 up to 8, 3 beyond. A word that is a prefix of exactly one
+// enough to be what was meant: at most 1 edit in words of 2 to 4 letters
+// (leading dashes not counted), 2 up to 8, 3 beyond, none for a single
+// letter. A word that is a prefix of exactly one
 // name, or that a name is a prefix of (--size vs --sizes), also matches.
 #pragma once
 #include <algorithm>
@@ -39,7 +40,8 @@ inline std::string nearest_name(const std::string& word, const std::vector<std::
   }
   const size_t letters = word.size() - std::min(word.find_first_not_of('-'), word.size());
   const size_t allowed = letters <= 4 ? 1 : letters <= 8 ? 2 : 3;
-  if (!best.empty() && best_distance <= allowed && best_distance < word.size()) return best;
+  // A single letter ("-x") is too short to guess from.
+  if (!best.empty() && letters >= 2 && best_distance <= allowed && best_distance < word.size()) return best;
   std::string prefixed;
   size_t matches = 0;
   for (const std::string& name : names)

@@ -168,7 +168,9 @@ void print_wrapped(const std::string& text) {
 
 }  // namespace
 
-std::string host_cpu_model() {
+namespace {
+
+std::string read_host_cpu_model() {
   std::FILE* f = std::fopen("/proc/cpuinfo", "r");
   if (!f) return "";
   char line[512];
@@ -183,6 +185,13 @@ std::string host_cpu_model() {
     break;
   }
   std::fclose(f);
+  return model;
+}
+
+}  // namespace
+
+std::string host_cpu_model() {
+  static const std::string model = read_host_cpu_model();  // read once: every record carries it
   return model;
 }
 

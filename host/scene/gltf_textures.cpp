@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cstring>
@@ -14,6 +13,7 @@
 #include "image/rgba8_decode.hpp"
 
 #include "scene/gltf_accessor.hpp"
+#include "scene/gltf_uris.hpp"
 
 namespace vkrt::gltf {
 namespace {
@@ -70,17 +70,7 @@ namespace {
 // not there, not a file, empty, or cannot be opened (the system's reason).
 std::string unreadable_reason(const std::string& gltf_path, const std::string& uri) {
   namespace fs = std::filesystem;
-  std::string decoded;  // %XX escapes, as tinygltf resolves them
-  for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
-        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
-      decoded += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
-      decoded += uri[i];
-    }
-  }
-  const fs::path file = fs::path(gltf_path).parent_path() / decoded;
+  const fs::path file = fs::path(gltf_path).parent_path() / percent_decoded(uri);
   std::error_code ec;
   if (!fs::exists(file, ec)) return "no such file: " + file.string();
   if (!fs::is_regular_file(file, ec)) return "not a regular file: " + file.string();

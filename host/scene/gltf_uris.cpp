@@ -21,20 +21,6 @@ const std::vector<std::string>& supported_extensions() {
   return supported;
 }
 
-std::string percent_decoded(const std::string& uri) {
-  std::string out;
-  for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
-        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
-      out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
-      out += uri[i];
-    }
-  }
-  return out;
-}
-
 // The scheme of a URI ("data", "file", "http", ...), or "" for a path.
 std::string scheme(const std::string& uri) {
   size_t colon = uri.find(':');
@@ -101,6 +87,20 @@ void check_one(const std::string& uri, const nlohmann::json& object, const std::
 }
 
 }  // namespace
+
+std::string percent_decoded(const std::string& uri) {
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
 
 bool path_inside_folder(const std::filesystem::path& folder, const std::filesystem::path& path) {
   return inside(folder, path);

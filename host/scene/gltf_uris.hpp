@@ -21,6 +21,9 @@ struct UriPolicy {
   bool allow_external = false;   // --allow-external-paths: any path the URI names
 };
 
+// A relative URI's path with its %XX escapes decoded (as tinygltf resolves them).
+std::string percent_decoded(const std::string& uri);
+
 // True when `path`, with '..' and symbolic links resolved, lies strictly
 // inside `folder` (canonical). Also used for the files an OBJ names.
 bool path_inside_folder(const std::filesystem::path& folder, const std::filesystem::path& path);

@@ -23,6 +23,8 @@
 #include "render/camera_setup.hpp"
 #include "render/render_settings.hpp"
 #include "render/view_mode_image.hpp"
+#include "colour_scale.h"
+#include "display_push.h"
 #include "scene/load_scene.hpp"
 #include "test_support.hpp"
 #include "util/nearest_name.hpp"
@@ -228,9 +230,47 @@ TEST(CliOutput, InspectionViewsWritePng) {
       for (int c = 0; c < 3; ++c) differ += uint32_t(linear_to_srgb8(got.pixels[i][c])) != w[c];  // decode, re-encode
     }
     EXPECT_EQ(differ, 0u) << view;
+    // And against the mapping written out here: a colour view is its value
+    // sRGB-encoded; a heat view's largest value is the scale's top colour.
+    size_t off = 0;
+    for (size_t i = 0; i < want.size(); ++i) {
+      const glm::vec4 p = linear.pixels[i];
+      glm::uvec3 code;
+      if (display_mode(mode) == gpu::DISPLAY_COLOUR) {
+        code = {linear_to_srgb8(p.x), linear_to_srgb8(p.y), linear_to_srgb8(p.z)};
+      } else if (mode == gpu::VIEW_HEAT_NODES) {
+        const glm::vec3 c = gpu::colour_scale(p.x / view_mode_range(linear, mode));
+        code = glm::uvec3(glm::round(glm::clamp(c, 0.0f, 1.0f) * 255.0f));
+      } else {
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) off += uint32_t(linear_to_srgb8(got.pixels[i][c])) != code[c];
+    }
+    EXPECT_EQ(off, 0u) << view;
     if (std::string(view) == "heat-nodes")
       EXPECT_NE(r.output.find("--view heat-nodes: the colour scale runs from 0 to "), std::string::npos) << r.output;
   }
+}
+
+// The first run on a machine names the kernels it compiles and says when
+// they are ready; a second run on the same cache loads them and says
+// neither (issue 22, item 1).
+TEST(CliOutput, AColdCacheSaysWhatItCompiles) {
+  const std::string cache = temp_path("cold-cache");
+  std::filesystem::remove_all(cache);
+  std::filesystem::create_directories(cache);
+  const std::string env = "MESA_SHADER_CACHE_DIR=" + cache;
+  const std::string args = "render --size 8 --spp 1 --integrator direct -o " + temp_path("cold-cache.png");
+  RunResult cold = test::run_vkrt_with_env(env, args);
+  ASSERT_EQ(cold.exit_code, 0) << cold.output;
+  if (cold.output.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not lavapipe: its compile happens elsewhere";
+  EXPECT_NE(cold.output.find("vkrt: compiling "), std::string::npos) << cold.output;
+  EXPECT_NE(cold.output.find("later runs load them from the shader cache"), std::string::npos) << cold.output;
+  EXPECT_NE(cold.output.find("vkrt: kernels ready after "), std::string::npos) << cold.output;
+  RunResult warm = test::run_vkrt_with_env(env, args);
+  ASSERT_EQ(warm.exit_code, 0) << warm.output;
+  EXPECT_EQ(warm.output.find("compiling"), std::string::npos) << warm.output;
+  EXPECT_EQ(warm.output.find("kernels ready"), std::string::npos) << warm.output;
 }
 
 TEST(CliHelp, DoubleDashEndsTheOptions) {

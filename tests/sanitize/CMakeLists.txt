@@ -21,7 +21,7 @@ set(VKRT_GPU_CASES
   Framing.RendersKeepTheSceneInsideTheImage CameraFlags.* RaysCommand.*
   LoaderCli.RenderWithoutLightsUsesTheDefaultLight MeshFiles.RenderAPlyAndRefuseAnStl
   ProgressiveSchedule.AccumulatesTheHeadlessRenderBitForBit CliHelp.SizeIsOneOptionEverywhere
-  CliOutput.InspectionViewsWritePng MeshFiles.NothingToRenderIsAnError)
+  CliOutput.InspectionViewsWritePng CliOutput.AColdCacheSaysWhatItCompiles MeshFiles.NothingToRenderIsAnError)
 list(JOIN VKRT_GPU_CASES ":" gpu_cases)
 set(VKRT_CPU_TEST_FILTER "*-${gpu_cases}")
 

@@ -15,11 +15,12 @@ namespace {
 
 class LoaderInstancing : public LoaderTest {};
 
-// The triangle on node 0 (translated by (0, 0, 5)), with instances.
+// The triangle on node 0 (translated by (0, 5, 0), which the instances'
+// rotations and scales do not commute with), with instances.
 Doc instanced(const std::vector<vec3>& t, const std::vector<vec4>& r, const std::vector<vec3>& s) {
   Doc d;
   d.triangle_mesh(d.positions(kTri));
-  d.j["nodes"][0]["translation"] = {0.0, 0.0, 5.0};
+  d.j["nodes"][0]["translation"] = {0.0, 5.0, 0.0};
   json attributes = json::object();
   if (!t.empty()) attributes["TRANSLATION"] = d.positions(t);
   if (!r.empty()) attributes["ROTATION"] = d.vec4s(r);
@@ -39,7 +40,7 @@ TEST_F(LoaderInstancing, EachInstanceIsTheNodeTimesItsTrs) {
   ASSERT_EQ(scene.triangle_count(), 3u);
   EXPECT_EQ(scene.mesh_instances, 3u);
   for (size_t i = 0; i < 3; ++i) {
-    const glm::dmat4 node = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, 5));
+    const glm::dmat4 node = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 5, 0));
     glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(t[i]));
     m *= glm::mat4_cast(glm::dquat(r[i].w, r[i].x, r[i].y, r[i].z));
     m = glm::scale(m, glm::dvec3(s[i]));
@@ -52,7 +53,7 @@ TEST_F(LoaderInstancing, EachInstanceIsTheNodeTimesItsTrs) {
   // Attributes may be absent: translations only.
   const vkrt::Scene moved = load(instanced({{1, 2, 3}, {4, 5, 6}}, {}, {}));
   ASSERT_EQ(moved.triangle_count(), 2u);
-  EXPECT_EQ(moved.positions[3], vec3(4, 5, 11));
+  EXPECT_EQ(moved.positions[3], vec3(4, 10, 6));
 }
 
 TEST_F(LoaderInstancing, MalformedInstancesAreRefused) {

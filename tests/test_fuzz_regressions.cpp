@@ -4,6 +4,7 @@
 // that reads such a file. Some failures were only visible to a sanitizer (a
 // leak, an overflow inside an object): those cases fail in tools/test
 // --sanitize without their fix, and elsewhere check the message.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -60,7 +61,8 @@ bool any_contains(const std::vector<std::string>& lines, const std::string& part
 TEST(FuzzRegressions, EveryKeptInputHasACase) {
   const std::set<std::string> covered = {
       "gltf/jpeg-huffman-table-over-256.glb", "texture/jpeg-huffman-table-over-256.jpg",
-      "image/exr-header-parse-fails.exr", "image/exr-chunk-fails-to-decode.exr", "image/png-empty-first-idat.png"};
+      "image/exr-header-parse-fails.exr", "image/exr-chunk-fails-to-decode.exr", "image/png-empty-first-idat.png",
+      "image/hdr-header-line-starting-with-nul.hdr"};
   std::set<std::string> kept;
   for (const auto& e : fs::recursive_directory_iterator(kFolder))
     if (e.is_regular_file()) kept.insert(fs::relative(e.path(), kFolder).generic_string());
@@ -135,6 +137,35 @@ TEST(FuzzRegressions, PngWithAnEmptyFirstIdatIsAnErrorWithoutUndefinedBehaviour)
   strict.strict = true;
   expect_error([&] { load_gltf_text(textured_gltf(png, "image/png"), "empty-idat.gltf", strict); },
                {"empty-idat.gltf", "image 0", "cannot be decoded"});
+}
+
+// fuzz_image: a Radiance HDR header line that starts with a NUL byte ends
+// stb_image's header (it reads lines as C strings: an empty one), while
+// read_hdr read on to the next real empty line and took a later resolution
+// line (2x1) than stb_image (1x1): its CHECK that both agree aborted. The
+// header is now read line by line as stb_image reads it, so this file is
+// the 1x1 image stb_image decodes; a disagreement would be an error.
+TEST(FuzzRegressions, HdrHeaderIsReadAsStbImageReadsIt) {
+  const std::string path = copy_to_temp("image/hdr-header-line-starting-with-nul.hdr", "nul-line.hdr");
+  const Image nul = read_image(path);
+  EXPECT_EQ(nul.width, 1u);
+  EXPECT_EQ(nul.height, 1u);
+  // The texel is the 4 bytes after "-Y 1 +X 1\n": "\n-Y " as RGBE, m * 2^(e - 136).
+  const float scale = std::ldexp(1.0f, ' ' - 136);
+  EXPECT_EQ(nul.pixels[0], glm::vec4(float('\n') * scale, float('-') * scale, float('Y') * scale, 1.0f));
+
+  // stb_image keeps the first 1023 bytes of a line: this resolution line's
+  // width is "25" of "256" that crosses byte 1023.
+  const std::string long_line = test::temp_path("fuzz-regressions/long-line.hdr");
+  std::string resolution = "-Y 1" + std::string(1014, ' ') + "+X 256";
+  ASSERT_EQ(resolution.find("256"), 1021u);
+  std::string data;
+  for (int x = 0; x < 25; ++x) data += std::string{char(64), char(64), char(64), char(129)};  // 0.5 each
+  std::ofstream(long_line, std::ios::binary) << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n" << resolution << "\n" << data;
+  const Image wide = read_image(long_line);
+  EXPECT_EQ(wide.width, 25u);
+  EXPECT_EQ(wide.height, 1u);
+  EXPECT_EQ(wide.pixels[24], glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
 }
 
 // An empty IDAT chunk adds nothing to the image's zlib stream, so a valid

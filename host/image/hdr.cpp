@@ -7,6 +7,7 @@
 // it: stb_image reads a truncated file as zeros, and it loops for ever on a
 // run-length scanline whose count byte is 0 (which is what a truncated RLE
 // file gives it), so every scanline is walked first.
+#include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <filesystem>
@@ -29,12 +30,19 @@ struct HdrHeader {
 
 // The header as stb_image reads it: "#?RADIANCE" or "#?RGBE", lines up to
 // an empty one (one must be FORMAT=32-bit_rle_rgbe), then "-Y H +X W".
+// A line is what stb_image's token reader makes of it, so that both read
+// the same header (a fuzzed file once had a line starting with a NUL byte,
+// which stb_image takes for the empty line and this parser did not): the
+// bytes before '\n', at most 1023 of them (the rest of a longer line is
+// skipped), as a C string (up to the first NUL).
 HdrHeader parse_header(const std::string& bytes, const std::string& path) {
+  constexpr size_t kStbLineLength = 1023;  // stb_image's STBI__HDR_BUFLEN - 1
   size_t pos = 0;
   auto next_line = [&](std::string& line) {
     size_t end = bytes.find('\n', pos);
     if (end == std::string::npos) return false;
-    line = bytes.substr(pos, end - pos);
+    line = bytes.substr(pos, std::min(end - pos, kStbLineLength));
+    line.resize(std::min(line.size(), line.find('\0')));
     pos = end + 1;
     return true;
   };
@@ -129,7 +137,11 @@ Image read_hdr(const std::string& path) {
   float* rgba = stbi_loadf_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &ht,
                                        &channels, 4);
   if (rgba == nullptr) throw Error(path + ": cannot read Radiance HDR: " + stbi_failure_reason());
-  CHECK(w == h.width && ht == h.height);
+  if (w != h.width || ht != h.height) {  // not seen since the header is read as stb_image reads it
+    stbi_image_free(rgba);
+    throw Error(path + ": Radiance HDR header read as " + std::to_string(h.width) + "x" + std::to_string(h.height) +
+                " here and as " + std::to_string(w) + "x" + std::to_string(ht) + " by stb_image");
+  }
   Image image{uint32_t(w), uint32_t(ht), std::vector<glm::vec4>(size_t(w) * size_t(ht))};
   for (size_t i = 0; i < image.pixels.size(); ++i)
     image.pixels[i] = {rgba[4 * i + 0], rgba[4 * i + 1], rgba[4 * i + 2], 1.0f};

@@ -65,6 +65,14 @@ vkrt_kernel(trace_bvh4 trace.comp ACCEL_BVH4)
 vkrt_kernel(trace_bvh4_address trace.comp ACCEL_BVH4 BVH_DEVICE_ADDRESSES)
 vkrt_kernel(trace_bvh8 trace.comp ACCEL_BVH8)
 vkrt_kernel(trace_bvh8_address trace.comp ACCEL_BVH8 BVH_DEVICE_ADDRESSES)
+# Two levels (two_level_accel.hpp): instances over bottom-level BVHs of
+# each layout; the top level is binary.
+vkrt_kernel(trace_bvh2_two_level trace.comp ACCEL_BVH2 TRACE_TWO_LEVEL)
+vkrt_kernel(trace_bvh4_two_level trace.comp ACCEL_BVH4 TRACE_TWO_LEVEL)
+vkrt_kernel(trace_bvh8_two_level trace.comp ACCEL_BVH8 TRACE_TWO_LEVEL)
+vkrt_kernel(trace_bvh2_two_level_address trace.comp ACCEL_BVH2 TRACE_TWO_LEVEL BVH_DEVICE_ADDRESSES)
+vkrt_kernel(trace_bvh4_two_level_address trace.comp ACCEL_BVH4 TRACE_TWO_LEVEL BVH_DEVICE_ADDRESSES)
+vkrt_kernel(trace_bvh8_two_level_address trace.comp ACCEL_BVH8 TRACE_TWO_LEVEL BVH_DEVICE_ADDRESSES)
 # The binary BVH in subgroup packets (vkrt trace/bench --kernel packet).
 vkrt_kernel(trace_bvh2_packet trace.comp ACCEL_BVH2 TRACE_PACKETS)
 vkrt_kernel(trace_bvh2_packet_address trace.comp ACCEL_BVH2 TRACE_PACKETS BVH_DEVICE_ADDRESSES)

@@ -8,6 +8,8 @@
 // kernel serves vkrt trace, vkrt bench and the wavefront renderer's
 // closest-hit and shadow stages: rays[ray_base + i] in, hits[i] out, and
 // with TRACE_FLAG_HIT_INFO the hit's triangle slot and counters.
+// TRACE_TWO_LEVEL (bvh2, bvh4, bvh8): the two-level structure, instances
+// over bottom-level BVHs of that layout (traverse_two_level.glsl).
 #extension GL_GOOGLE_include_directive : require
 #include "accel_nodes.glsl"  // first: BVH_WIDTH decides wide_node.h's WideNode
 #include "trace_push.h"
@@ -40,6 +42,12 @@ layout(std430, binding = TRACE_BINDING_TEXCOORDS) readonly buffer Texcoords { ve
 layout(std430, binding = TRACE_BINDING_COLORS) readonly buffer Colors { vec4 colors[]; };
 layout(std430, binding = TRACE_BINDING_TEXTURES) readonly buffer Textures { GpuTexture textures[]; };
 layout(std430, binding = TRACE_BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
+#ifdef TRACE_TWO_LEVEL
+#include "instance.h"
+layout(std430, binding = TRACE_BINDING_INSTANCE_NODES) readonly buffer InstanceNodes { BvhNode instance_nodes[]; };
+layout(std430, binding = TRACE_BINDING_INSTANCE_BOXES) readonly buffer InstanceBoxes { GpuTriangle instance_boxes[]; };
+layout(std430, binding = TRACE_BINDING_INSTANCES) readonly buffer Instances { GpuInstance instances[]; };
+#endif
 
 #define HAS_TEXTURES ((push.flags & TRACE_FLAG_ALPHA_TEXTURES) != 0u)
 #define HAS_COLORS ((push.flags & TRACE_FLAG_ALPHA_COLORS) != 0u)
@@ -55,6 +63,9 @@ layout(std430, binding = TRACE_BINDING_TEXELS) readonly buffer Texels { uint tex
 
 #include "common.glsl"
 #include "traverse_accel.glsl"
+#ifdef TRACE_TWO_LEVEL
+#include "traverse_two_level.glsl"
+#endif
 #include "alpha_test.glsl"
 #include "stats.glsl"
 
@@ -69,6 +80,10 @@ void main() {
   Ray ray = Ray(vec4(0.0), vec4(0.0));
   if (in_range) ray = rays[push.ray_base + id];
   r = traverse_packet(ray, push.node_count, any_hit, in_range);
+#elif defined(TRACE_TWO_LEVEL)
+  if (in_range)
+    r = traverse_two_level(rays[push.ray_base + id], push.instance_node_count, any_hit,
+                           ALPHA_TEST ? ray_seeds[push.ray_base + id] : 0u);
 #else
   if (in_range) r = traverse(rays[push.ray_base + id], push.node_count, any_hit, ALPHA_TEST ? ray_seeds[push.ray_base + id] : 0u);
 #endif

@@ -23,7 +23,7 @@ BuiltBvh build_config(const Scene& scene, BvhConfig config) {
 }
 
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuAccel& bvh,
-                                 std::span<const Ray> rays) {
+                                 std::span<const Ray> rays, const TwoLevelDeviation& deviation) {
   TracePass pass(context());
   TraceResult closest = pass.trace(bvh, rays, false);
   TraceResult any = pass.trace(bvh, rays, true);
@@ -36,7 +36,7 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const Gpu
   int reported = 0;
   for (size_t i = 0; i < rays.size(); ++i) {
     uint64_t bad_before = cmp.false_miss + cmp.false_hit + cmp.wrong_prim;
-    compare_hit(positions, rays[i], closest.hits[i], ref[i], cmp);
+    compare_hit(positions, rays[i], closest.hits[i], ref[i], cmp, deviation.at(rays[i]));
     if (cmp.false_miss + cmp.false_hit + cmp.wrong_prim > bad_before && reported++ < 5) {
       const Ray& r = rays[i];
       ADD_FAILURE() << "ray " << i << " o=(" << r.origin_tmin.x << ", " << r.origin_tmin.y << ", " << r.origin_tmin.z
@@ -64,7 +64,7 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const Gpu
   // zero false misses, false hits and wrong primitives (a lane may test a
   // leaf its own path would have culled, so a tie may go another way), and
   // any-hit rays occluded exactly where its closest-hit rays hit.
-  if (bvh.accel == Accel::Bvh2) {
+  if (bvh.accel == Accel::Bvh2 && !bvh.two_level()) {
     TraceResult packets = pass.trace(bvh, rays, false, TraceAccess::Bindings, TraceKernel::Packet);
     TraceResult packets_any = pass.trace(bvh, rays, true, TraceAccess::Bindings, TraceKernel::Packet);
     EXPECT_EQ(packets.stats.stack_overflows, 0u);

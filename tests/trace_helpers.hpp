@@ -29,8 +29,9 @@ BuiltBvh build_config(const Scene& scene, BvhConfig config);
 // the device has device addresses) the same hits through bindings and
 // through addresses, and (binary layout) the packet kernel exact against
 // the reference too.
+// `deviation`: two levels' (compare_hit's world_error); none for one level.
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuAccel& bvh,
-                                 std::span<const Ray> rays);
+                                 std::span<const Ray> rays, const TwoLevelDeviation& deviation = {});
 
 // Builds with `builder` and runs expect_exact_trace on its BVH in every
 // layout (bvh2, and bvh4 and bvh8 encoded from it, each validated first);

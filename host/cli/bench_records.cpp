@@ -13,11 +13,13 @@ namespace {
 
 using nlohmann::json;
 
-HitComparison agreement(const Scene& scene, const RaySet& set, const std::vector<Hit>& hits) {
+HitComparison agreement(const Scene& scene, const RaySet& set, const std::vector<Hit>& hits,
+                        const TwoLevelDeviation& deviation) {
   HitComparison cmp;
   for (size_t i = 0; i < hits.size(); ++i) {
-    if (set.any_hit) compare_occlusion(scene.positions, (*set.rays)[i], hits[i], (*set.ref)[i], cmp);
-    else compare_hit(scene.positions, (*set.rays)[i], hits[i], (*set.ref)[i], cmp);
+    const Ray& ray = (*set.rays)[i];
+    if (set.any_hit) compare_occlusion(scene.positions, ray, hits[i], (*set.ref)[i], cmp, deviation.at(ray));
+    else compare_hit(scene.positions, ray, hits[i], (*set.ref)[i], cmp, deviation.at(ray));
   }
   return cmp;
 }
@@ -28,8 +30,8 @@ HitComparison agreement(const Scene& scene, const RaySet& set, const std::vector
 // the agreement totals (false_miss, false_hit, wrong_prim, edge_ambiguous).
 void add_trace(json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits,
                const std::vector<double>& trace_ms, std::optional<double> nodes_per_ray,
-               std::optional<double> tris_per_ray) {
-  const HitComparison cmp = agreement(scene, set, hits);
+               std::optional<double> tris_per_ray, const TwoLevelDeviation& deviation) {
+  const HitComparison cmp = agreement(scene, set, hits, deviation);
   const Summary ms = summarize(trace_ms);
   auto rate = [&](double t) { return t > 0 ? double(set.rays->size()) / (t * 1e3) : 0.0; };
   const double mrays = rate(ms.median);
@@ -101,6 +103,7 @@ std::string row_name(const json& r) {
   std::string name = r["builder"].get<std::string>() + (layout == "bvh2" ? "" : "/" + layout) + (packets ? " p" : "") +
                      (bindings ? " b" : "");
   if (r.contains("threads")) name += r["threads"].get<int>() == 1 ? " 1t" : " 2t";
+  if (r.value("instances_mode", "") == "two-level") name += " 2L";
   return name;
 }
 

@@ -31,9 +31,11 @@ void set_build(nlohmann::json& r, const Summary& ms);
 // The trace figures of one ray set: mrays, per_rays and the agreement totals
 // (false_miss, false_hit, wrong_prim, edge_ambiguous) against the reference.
 // trace_ms: the GPU (or host) time of each repetition of the trace.
+// `deviation`: two levels' (compare_hit's world_error); none for one level.
 void add_trace(nlohmann::json& r, const Scene& scene, const RaySet& set, const std::vector<Hit>& hits,
                const std::vector<double>& trace_ms,
-               std::optional<double> nodes_per_ray, std::optional<double> tris_per_ray);
+               std::optional<double> nodes_per_ray, std::optional<double> tris_per_ray,
+               const TwoLevelDeviation& deviation = {});
 // The table's header line, then one row per record (within 100 columns:
 // build time and its spread, size, SAH ratio, Mrays/s of the primary,
 // shadow and diffuse sets and their largest spread, rays whose hit differs

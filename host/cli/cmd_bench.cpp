@@ -28,6 +28,7 @@
 #include "vk/vk_check.hpp"
 #include "io/output_path.hpp"
 #include "gpu/trace_pass.hpp"
+#include "gpu/two_level_accel.hpp"
 #include "gpu/render_pass.hpp"
 #include "render/gpu_shading.hpp"
 #include "gpu/wide_encode_pass.hpp"
@@ -164,7 +165,8 @@ void trace_sets(json& r, TracePass& tracer, const Scene& scene, const GpuAccel& 
     }
     if (t.stats.stack_overflows)
       throw Error(std::to_string(t.stats.stack_overflows) + " " + sets[k].name + " rays overflowed the traversal stack");
-    add_trace(r, scene, sets[k], t.hits, trace_ms, t.nodes_per_ray(), t.tris_per_ray());
+    add_trace(r, scene, sets[k], t.hits, trace_ms, t.nodes_per_ray(), t.tris_per_ray(),
+              bvh.two_level() && scene.instances ? two_level_deviation(*scene.instances) : TwoLevelDeviation{});
     if (k < second.size()) add_second_reference(r, sets[k], t.hits, second[k]);
   }
 }
@@ -189,6 +191,69 @@ void add_render_frame(json& r, RenderFrame& frame, const GpuAccel& bvh) {
   if (out.stats.stack_overflows) throw Error("render frame: rays overflowed the traversal stack");
   r["render_frame"] = {{"spp", frame.settings.spp}, {"rays", out.rays()}, {"gpu_ms", out.gpu_ms},
                        {"mrays", out.gpu_ms > 0 ? double(out.rays()) / (out.gpu_ms * 1e3) : 0.0}};
+}
+
+// Two levels (gpu/two_level_accel.hpp): per layout, the build of both
+// levels with `kind` (`reps` timed after a warm-up; build_ms, bytes and
+// gpu_ms the totals, each level beside them under "levels"), then the same
+// ray sets per access, their hits against the same reference on the
+// flattened triangles. Records "instances_mode": "two-level" (rows "... 2L").
+std::vector<json> bench_two_level(Context& context, TracePass& tracer, const Scene& scene, BuilderKind kind,
+                                  const std::vector<Accel>& layouts, const std::vector<TraceAccess>& accesses,
+                                  const std::vector<RaySet>& sets, uint32_t reps) {
+  std::vector<json> out;
+  const InstancedGeometry& g = *scene.instances;
+  for (Accel layout : layouts) {
+    json r = base_record(scene, builder_name(kind), is_gpu_builder(kind) ? "gpu" : "cpu", context);
+    r["structure"] = "bvh";
+    r["built_on"] = is_gpu_builder(kind) ? "gpu" : "cpu";
+    r["layout"] = accel_name(layout);
+    r["instances_mode"] = "two-level";
+    try {
+      std::vector<double> total, bottom, top;
+      std::optional<TwoLevelBuild> built;
+      for (uint32_t rep = 0; rep <= reps; ++rep) {  // rep 0 is the warm-up
+        built = build_two_level(context, g, kind, layout);
+        if (rep == 0) continue;
+        const bool gpu = is_gpu_builder(kind);
+        const double b = gpu ? built->bottom_gpu_ms : built->bottom_host_ms + built->gather_ms;
+        bottom.push_back(b);
+        top.push_back(built->top_gpu_ms);
+        total.push_back(b + built->top_gpu_ms);
+      }
+      set_build(r, summarize(total));
+      r["gpu_timestamps"] = is_gpu_builder(kind);
+      r["bytes"] = bottom_level_bytes(*built) + top_level_bytes(*built);
+      r["device_bytes"] = built->bytes();
+      r["nodes"] = built->accel.node_count + built->accel.top->node_count;
+      r["sah_ratio"] = nullptr;
+      r["levels"] = {{"bottom", {{"build_ms", summarize(bottom).median}, {"bytes", bottom_level_bytes(*built)},
+                                 {"nodes", built->accel.node_count}, {"triangles", built->accel.triangle_count},
+                                 {"meshes", g.meshes.size()}}},
+                     {"top", {{"build_ms", summarize(top).median}, {"gpu_ms", summarize(top).median},
+                              {"bytes", top_level_bytes(*built)}, {"nodes", built->accel.top->node_count},
+                              {"instances", built->accel.top->instance_count}}}};
+      for (TraceAccess access : accesses) {
+        json ar = r;
+        ar["access"] = access_name(access);
+        ar["kernel"] = kernel_name(TraceKernel::PerRay);
+        try {
+          trace_sets(ar, tracer, scene, built->accel, access, TraceKernel::PerRay, sets, reps, {});
+        } catch (const DeviceFault&) {
+          throw;
+        } catch (const Error& e) {
+          ar["trace_skipped"] = e.what();
+        }
+        out.push_back(ar);
+      }
+    } catch (const DeviceFault&) {
+      throw;
+    } catch (const Error& e) {
+      r["skipped"] = e.what();
+      out.push_back(r);
+    }
+  }
+  return out;
 }
 
 // One record per layout, access and kernel: the builder's build figures (and
@@ -402,7 +467,13 @@ int run_bench(int argc, char** argv) {
   }
   for (const std::string& path : args.positional()) {
     const size_t first_record = records.size();
-    Scene scene = load_scene_logged(path, args);
+    Scene scene = load_scene_logged(path, args, true);
+    if (scene.positions.empty())
+      throw Error(scene.source + ": bench compares every ray with the reference on the flattened triangles, and "
+                  "this scene is too large to flatten (vkrt trace and build-stats take it in two levels)");
+    // An instanced scene: flattened and two levels side by side (auto), or one.
+    const std::string mode = args.value_or("--instances", "auto");
+    const bool flattened = !scene.instances || mode != "two-level";
     Stopwatch watch;
     say("making %ux%u camera rays, their shadow, diffuse and AO rays, close-up and random rays, and the "
         "double-precision reference hits", o.width, o.height);
@@ -450,11 +521,18 @@ int run_bench(int argc, char** argv) {
         say("[%zu/%zu] %s: %u timed builds after a warm-up, then %zu ray sets in %zu layout%s", i + 1,
             o.builders.size(), builder_name(kind).c_str(), o.reps, sets.size(), o.layouts.size(),
             o.layouts.size() == 1 ? "" : "s");
-        for (json& r : bench_builder(context, tracer, wide_pass, frame, scene, kind, o.layouts, accesses, o.kernels,
-                                     sets, o.reps, sweep_cost, second)) {
-          records.push_back(std::move(r));
-          print_record(records.back());
-        }
+        if (flattened)
+          for (json& r : bench_builder(context, tracer, wide_pass, frame, scene, kind, o.layouts, accesses, o.kernels,
+                                       sets, o.reps, sweep_cost, second)) {
+            if (scene.instances) r["instances_mode"] = "flatten";
+            records.push_back(std::move(r));
+            print_record(records.back());
+          }
+        if (scene.instances)
+          for (json& r : bench_two_level(context, tracer, scene, kind, o.layouts, accesses, sets, o.reps)) {
+            records.push_back(std::move(r));
+            print_record(records.back());
+          }
       }
       if (o.embree) bench_embree(records, context, scene, sets, o.reps);
       if (o.driver) bench_driver(records, context, scene, sets, o.reps, args.flag("--slow-references"));

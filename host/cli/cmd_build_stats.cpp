@@ -1,6 +1,7 @@
 // vkrt build-stats: per scene and builder, build times (GPU passes by
 // timestamps, host wall time; median and min-max over --reps after one
-// warm-up), nodes, depth, memory, SAH cost and its ratio to the CPU sweep SAH.
+// warm-up), nodes, depth, memory, SAH cost and its ratio to the CPU sweep SAH;
+// for an instanced scene also its two levels (docs/bvh.md "Two levels").
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -14,6 +15,7 @@
 #include "cli/common.hpp"
 #include "io/output_path.hpp"
 #include "gpu/build_bvh.hpp"
+#include "gpu/two_level_accel.hpp"
 #include "util/summary.hpp"
 
 namespace vkrt::cli {
@@ -77,6 +79,90 @@ void print(const Record& r) {
   }
 }
 
+// Two levels (gpu/two_level_accel.hpp) with one builder for both the
+// meshes and (the LBVH, always) the instances: one warm-up, then `reps`
+// timed builds. gpu_ms, host_ms and bytes are the totals, each level's
+// beside them.
+struct TwoLevelRecord {
+  std::string scene, builder;
+  uint64_t triangles = 0;  // flattened
+  size_t meshes = 0, instances = 0;
+  Summary gpu_ms, host_ms, bottom_gpu_ms, bottom_host_ms, top_gpu_ms, top_host_ms;
+  uint64_t bottom_bytes = 0, top_bytes = 0, bottom_nodes = 0, top_nodes = 0, bottom_triangles = 0;
+  uint64_t device_bytes = 0;
+};
+
+TwoLevelRecord measure_two_level(Context& context, const Scene& scene, BuilderKind kind, uint32_t reps) {
+  const InstancedGeometry& g = *scene.instances;
+  TwoLevelRecord r{scene.source, builder_name(kind), g.triangle_count(), g.meshes.size(), g.instances.size()};
+  std::vector<double> gpu, host, bottom_gpu, bottom_host, top_gpu, top_host;
+  for (uint32_t rep = 0; rep <= reps; ++rep) {
+    const TwoLevelBuild b = build_two_level(context, g, kind, Accel::Bvh2);
+    if (rep == 0) {  // the warm-up: sizes
+      r.bottom_bytes = bottom_level_bytes(b);
+      r.top_bytes = top_level_bytes(b);
+      r.bottom_nodes = b.accel.node_count;
+      r.bottom_triangles = b.accel.triangle_count;
+      r.top_nodes = b.accel.top->node_count;
+      r.device_bytes = b.bytes();
+      continue;
+    }
+    bottom_gpu.push_back(b.bottom_gpu_ms);
+    top_gpu.push_back(b.top_gpu_ms);
+    gpu.push_back(b.gpu_ms());
+    bottom_host.push_back(b.bottom_host_ms + b.gather_ms);
+    top_host.push_back(b.top_host_ms);
+    host.push_back(b.bottom_host_ms + b.gather_ms + b.top_host_ms);
+  }
+  r.gpu_ms = summarize(gpu);
+  r.host_ms = summarize(host);
+  r.bottom_gpu_ms = summarize(bottom_gpu);
+  r.bottom_host_ms = summarize(bottom_host);
+  r.top_gpu_ms = summarize(top_gpu);
+  r.top_host_ms = summarize(top_host);
+  return r;
+}
+
+nlohmann::json to_json(const TwoLevelRecord& r) {
+  return {{"scene", r.scene},
+          {"builder", r.builder},
+          {"instances_mode", "two-level"},
+          {"triangles", r.triangles},
+          {"meshes", r.meshes},
+          {"instances", r.instances},
+          {"gpu_ms", r.gpu_ms.median},
+          {"host_ms", r.host_ms.median},
+          {"bytes", r.bottom_bytes + r.top_bytes},
+          {"device_bytes", r.device_bytes},
+          {"bottom", {{"gpu_ms", r.bottom_gpu_ms.median}, {"host_ms", r.bottom_host_ms.median},
+                      {"bytes", r.bottom_bytes}, {"nodes", r.bottom_nodes}, {"triangles", r.bottom_triangles}}},
+          {"top", {{"gpu_ms", r.top_gpu_ms.median}, {"host_ms", r.top_host_ms.median}, {"bytes", r.top_bytes},
+                   {"nodes", r.top_nodes}, {"instances", r.instances}}}};
+}
+
+// The build-stats row of a two-level record (builder "NAME 2L"; no depth
+// or SAH cost: "-"), then each level on a line.
+void print(const TwoLevelRecord& r) {
+  const bool gpu = is_gpu_builder(parse_builder(r.builder));
+  const Summary& timed = gpu ? r.gpu_ms : r.host_ms;
+  char gpu_ms[16] = "-", spread[16] = "-";
+  if (gpu) std::snprintf(gpu_ms, sizeof gpu_ms, "%.2f", r.gpu_ms.median);
+  if (timed.median > 0) std::snprintf(spread, sizeof spread, "%.0f%%", 100.0 * (timed.max - timed.min) / timed.median);
+  std::string scene = r.scene.substr(r.scene.find_last_of('/') + 1);
+  if (scene.size() > 20) scene = "~" + scene.substr(scene.size() - 19);
+  const std::string builder = r.builder + " 2L";
+  std::printf("%-20s %-14s %9llu %9s %9.2f %7s %9llu %5s %8.2f %9s %7s\n", scene.c_str(), builder.c_str(),
+              (unsigned long long)r.triangles, gpu_ms, r.host_ms.median, spread,
+              (unsigned long long)(r.bottom_nodes + r.top_nodes), "-",
+              double(r.bottom_bytes + r.top_bytes) / (1 << 20), "-", "-");
+  std::printf("    bottom: %zu meshes, %llu triangles, %llu nodes, %.2f MiB, %.2f ms GPU, %.2f ms host\n", r.meshes,
+              (unsigned long long)r.bottom_triangles, (unsigned long long)r.bottom_nodes,
+              double(r.bottom_bytes) / (1 << 20), r.bottom_gpu_ms.median, r.bottom_host_ms.median);
+  std::printf("    top: %zu instances, %llu nodes, %.3f MiB, %.2f ms GPU, %.2f ms host (boxes, upload, LBVH)\n",
+              r.instances, (unsigned long long)r.top_nodes, double(r.top_bytes) / (1 << 20), r.top_gpu_ms.median,
+              r.top_host_ms.median);
+}
+
 }  // namespace
 
 Command build_stats_command() {
@@ -104,13 +190,27 @@ int run_build_stats(int argc, char** argv) {
   nlohmann::json records = nlohmann::json::array();
   print_header();
   for (const std::string& path : args.positional()) {
-    Scene scene = load_scene_logged(path, args);
-    double sweep_cost = compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
+    Scene scene = load_scene_logged(path, args, true);
+    // Both forms side by side where the scene has both: flattened (unless
+    // --instances two-level or too large to flatten), and two levels.
+    const bool flattened = !scene.positions.empty() && args.value_or("--instances", "auto") != "two-level";
+    double sweep_cost = 0;
+    if (flattened)
+      sweep_cost = compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;
     for (BuilderKind kind : builders) {
-      Record r = measure_build(context, scene, kind, reps);
-      r.sah_ratio = sweep_cost > 0 ? r.metrics.sah_cost / sweep_cost : 0.0;
-      print(r);
-      records.push_back(to_json(r));
+      if (flattened) {
+        Record r = measure_build(context, scene, kind, reps);
+        r.sah_ratio = sweep_cost > 0 ? r.metrics.sah_cost / sweep_cost : 0.0;
+        print(r);
+        nlohmann::json j = to_json(r);
+        j["instances_mode"] = "flatten";
+        records.push_back(j);
+      }
+      if (scene.instances) {
+        const TwoLevelRecord r = measure_two_level(context, scene, kind, reps);
+        print(r);
+        records.push_back(to_json(r));
+      }
     }
   }
   if (auto json = args.value("--json")) {

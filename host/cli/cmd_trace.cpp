@@ -9,6 +9,7 @@
 #include "gpu/device_budget.hpp"
 #include "gpu/build_structure.hpp"
 #include "gpu/trace_pass.hpp"
+#include "gpu/two_level_accel.hpp"
 #include "io/binary_files.hpp"
 #include "io/output_path.hpp"
 
@@ -60,7 +61,16 @@ int run_trace(int argc, char** argv) {
     throw Error("--tri-test and --box-test apply to --structure bvh only (the other structures trace with the exact tests)");
 
   std::vector<Ray> rays = read_rays(*rays_path);
-  Scene scene = load_scene_logged(args.positional()[0], args);
+  Scene scene = load_scene_logged(args.positional()[0], args, true);
+  const bool two_level = scene.instances && is_bvh(accel);
+  if (scene.instances && !two_level) {
+    if (scene.positions.empty())
+      throw Error(scene.source + ": too large to flatten; trace it in two levels (--structure bvh)");
+    say("note: --structure %s traces the flattened scene (two levels are for the BVH structures)",
+        accel_name(accel).c_str());
+  }
+  if (two_level && args.value("--kernel") && parse_kernel(*args.value("--kernel")) == TraceKernel::Packet)
+    throw Error("--kernel packet traces one level: give --instances flatten too");
   Context context(context_options(args));
   check_trace_fits(context, scene.source, rays.size(), scene);  // before GPU work
   if (!tests.exact())
@@ -68,11 +78,22 @@ int run_trace(int argc, char** argv) {
         triangle_test_name(tests.triangle).c_str(), box_test_name(tests.box).c_str());
   const TraceAccess access = parse_access(args.value_or("--access", "auto"), context);
   const TraceKernel kernel = parse_kernel(args.value_or("--kernel", "ray"));
-  const BuiltStructure built = build_structure(context, scene, accel, builder, structure_opts);
   TracePass pass(context, tests);
-  const TraceResult result = pass.trace(built.device(), rays, args.flag("--any-hit"), access, kernel);
-  const double build_ms = built.bvh ? built.bvh->host_ms + built.bvh->gpu_ms + built.bvh->encode_ms : built.stats.build_ms;
-  const std::string built_as = built.bvh ? builder_name(builder) + ", " + accel_name(accel) : accel_name(accel);
+  TraceResult result;
+  double build_ms = 0;
+  std::string built_as;
+  if (two_level) {
+    const TwoLevelBuild built = build_two_level(context, *scene.instances, builder, accel);
+    result = pass.trace(built.accel, rays, args.flag("--any-hit"), access, kernel);
+    build_ms = built.bottom_host_ms + built.gather_ms + built.top_host_ms;
+    built_as = builder_name(builder) + ", " + accel_name(accel) + " under a bvh2 of " +
+               std::to_string(built.accel.top->instance_count) + " instances";
+  } else {
+    const BuiltStructure built = build_structure(context, scene, accel, builder, structure_opts);
+    result = pass.trace(built.device(), rays, args.flag("--any-hit"), access, kernel);
+    build_ms = built.bvh ? built.bvh->host_ms + built.bvh->gpu_ms + built.bvh->encode_ms : built.stats.build_ms;
+    built_as = built.bvh ? builder_name(builder) + ", " + accel_name(accel) : accel_name(accel);
+  }
   if (result.stats.stack_overflows)
     throw Error(std::to_string(result.stats.stack_overflows) + " rays overflowed the traversal stack");
   write_hits(*hits_path, result.hits);

@@ -23,6 +23,7 @@ GltfLoadOptions load_options(const Args& args) {
   o.strict = args.flag("--strict");
   if (args.value("--time")) o.time = args.float_or("--time", 0.0f, -1e9f, 1e9f);
   o.animation = args.value_or("--animation", "");
+  o.instances = parse_instances_mode(args.value_or("--instances", "auto"));
   if (!o.animation.empty() && !o.time) throw Error("--animation chooses what --time poses: give --time too");
   return o;
 }
@@ -65,14 +66,29 @@ void say(const char* format, ...) {
   std::fprintf(stderr, "vkrt: %s\n", text);
 }
 
-Scene load_scene_logged(const std::string& path, const Args& args) {
+Scene load_scene_logged(const std::string& path, const Args& args, bool two_levels) {
   Stopwatch watch;
-  Scene scene = load_scene(path, load_options(args));
+  GltfLoadOptions options = load_options(args);
+  if (!two_levels) {
+    if (options.instances == InstancesMode::TwoLevel)
+      throw Error("--instances two-level: this command renders the flattened scene (vkrt trace, bench and "
+                  "build-stats trace two levels)");
+    options.instances = InstancesMode::Flatten;
+  }
+  Scene scene = load_scene(path, options);
+  const uint64_t triangles = scene.instances ? scene.instances->triangle_count() : scene.triangle_count();
   char head[1024];
-  std::snprintf(head, sizeof head, "loaded %s: %u triangles, %u mesh instances, %zu materials in %.1f ms",
-                scene.source.c_str(), scene.triangle_count(), scene.mesh_instances, scene.materials.size(),
+  std::snprintf(head, sizeof head, "loaded %s: %llu triangles, %u mesh instances, %zu materials in %.1f ms",
+                scene.source.c_str(), (unsigned long long)triangles, scene.mesh_instances, scene.materials.size(),
                 watch.ms());
   std::string line = head;
+  if (scene.instances) {
+    char levels[256];
+    std::snprintf(levels, sizeof levels, "; two levels: %zu distinct meshes, %zu instances%s", scene.instances->meshes.size(),
+                  scene.instances->instances.size(),
+                  scene.positions.empty() ? " (not flattened: BVH structures only)" : "");
+    line += levels;
+  }
   if (scene.dropped_nonfinite)
     line += "; dropped " + std::to_string(scene.dropped_nonfinite) + " triangles with NaN/inf/huge coordinates";
   if (scene.skipped_points_lines)

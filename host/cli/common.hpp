@@ -36,7 +36,11 @@ ContextOptions context_options(const Args& args);
 // that vkrt does not apply ("vkrt: note: ...") on its own. `args`: for
 // --allow-external-paths (URIs outside the scene's folder) and --strict
 // (a texture that cannot be read or decoded is an error).
-Scene load_scene_logged(const std::string& path, const Args& args);
+// With `two_levels`, the command traces two-level structures: --instances
+// (default auto) keeps the scene's instances (Scene::instances; docs/bvh.md
+// "Two levels" gives the rule), and the load line says which it traces.
+// Without, the scene is flattened and --instances two-level is refused.
+Scene load_scene_logged(const std::string& path, const Args& args, bool two_levels = false);
 GltfLoadOptions load_options(const Args& args);
 // --tri-test and --box-test (intersect_option_group()).
 IntersectTests intersect_tests(const Args& args);

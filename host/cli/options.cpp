@@ -89,6 +89,10 @@ std::vector<Option> load_option_group() {
           {"--time", "T", "pose the scene as its animation is at T seconds (node transforms and morph weights; "
            "skins stay in the rest pose)", "none: as the file's nodes are"},
           {"--animation", "NAME|INDEX", "the animation --time poses", "the first"},
+          {"--instances", "MODE", "how instanced meshes are traced: two-level (a BVH per mesh under a BVH of "
+           "instances), flatten (one BVH over every instance's triangles), or auto (two levels when some mesh is "
+           "drawn more than once; vkrt trace, bench and build-stats with BVH structures; the renderer flattens)",
+           "auto"},
           {"--allow-empty", "",
            "accept a scene from which no triangle loads (an image of the background) instead of exit 1", ""}};
 }

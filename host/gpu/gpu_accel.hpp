@@ -5,6 +5,7 @@
 // primitive ids (triangle.h).
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,6 +29,17 @@ struct AccelCells {
   glm::uvec4 res{0u};  // w = the grid's cell count
 };
 
+// The top level of a two-level structure (gpu/two_level_accel.hpp): a
+// binary BVH over the instances' world boxes, its leaves' boxes in leaf
+// order (instance id in v0.w), and the instances (instance.h).
+struct AccelTopLevel {
+  Buffer nodes;
+  Buffer boxes;
+  Buffer instances;
+  uint32_t node_count = 0;      // 0: no instance, every ray misses
+  uint32_t instance_count = 0;  // instances in the top level (those of non-empty meshes)
+};
+
 struct GpuAccel {
   Accel accel = Accel::Bvh2;
   Buffer nodes;
@@ -35,6 +47,10 @@ struct GpuAccel {
   uint32_t node_count = 0;      // nodes or cells; 0: an empty scene
   uint32_t triangle_count = 0;  // triangles (references) in `triangles`
   AccelCells cells;             // the cell structures'
+  // Two levels: `nodes` and `triangles` hold every mesh's bottom level (in
+  // the layout `accel`, bvh2, bvh4 or bvh8), `top` the instances over them.
+  std::optional<AccelTopLevel> top;
+  bool two_level() const { return top.has_value(); }
 };
 
 // The triangles prim_ids names, in that order (a structure's references),

@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "bvh_node.h"
+#include "instance.h"
 #include "ray.h"
 #include "trace_push.h"
 #include "triangle.h"
@@ -25,6 +26,9 @@ static_assert(offsetof(WideNode4, qhi_z) == 48 && offsetof(WideNode8, qhi_z) == 
 
 static_assert(sizeof(GpuTriangle) == 48);
 static_assert(offsetof(GpuTriangle, v1) == 16 && offsetof(GpuTriangle, v2) == 32);
+static_assert(sizeof(GpuInstance) == 64 && offsetof(GpuInstance, blas_root) == 48 &&
+              offsetof(GpuInstance, blas_nodes) == 52 && offsetof(GpuInstance, first_prim) == 56 &&
+              offsetof(GpuInstance, flags) == 60);
 
 static_assert(sizeof(Ray) == 32 && offsetof(Ray, dir_tmax) == 16);
 static_assert(sizeof(Hit) == 16);
@@ -32,7 +36,7 @@ static_assert(offsetof(Hit, prim) == 4 && offsetof(Hit, u) == 8 && offsetof(Hit,
 
 static_assert(sizeof(TracePush) == 112 && offsetof(TracePush, nodes_address) == 16 &&
               offsetof(TracePush, triangles_address) == 24 && offsetof(TracePush, ray_base) == 32 &&
-              offsetof(TracePush, count_index) == 36);
+              offsetof(TracePush, count_index) == 36 && offsetof(TracePush, instance_node_count) == 40);
 static_assert(offsetof(TracePush, lo) == 48 && offsetof(TracePush, hi) == 64 && offsetof(TracePush, cell_size) == 80 &&
               offsetof(TracePush, res) == 96);
 static_assert(sizeof(TracePush) <= 128, "the push constants every device has");

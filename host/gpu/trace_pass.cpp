@@ -41,8 +41,17 @@ double TraceResult::nodes_per_ray() const { return hits.empty() ? 0 : double(nod
 
 double TraceResult::tris_per_ray() const { return hits.empty() ? 0 : double(tris_tested(stats)) / hits.size(); }
 
-Kernel trace_kernel(Accel accel, TraceAccess access, TraceKernel kernel) {
+Kernel trace_kernel(Accel accel, TraceAccess access, TraceKernel kernel, bool two_level) {
   const bool a = access == TraceAccess::Addresses;
+  if (two_level) {
+    if (kernel == TraceKernel::Packet) throw Error("the packet kernel traces one level only, not two");
+    switch (accel) {
+      case Accel::Bvh2: return a ? Kernel::trace_bvh2_two_level_address : Kernel::trace_bvh2_two_level;
+      case Accel::Bvh4: return a ? Kernel::trace_bvh4_two_level_address : Kernel::trace_bvh4_two_level;
+      case Accel::Bvh8: return a ? Kernel::trace_bvh8_two_level_address : Kernel::trace_bvh8_two_level;
+      default: throw Error("two levels have BVH bottom levels (bvh2, bvh4, bvh8), not " + accel_name(accel));
+    }
+  }
   if (kernel == TraceKernel::Packet) {
     if (accel != Accel::Bvh2) throw Error("the packet kernel traces the bvh2 layout only, not " + accel_name(accel));
     return a ? Kernel::trace_bvh2_packet_address : Kernel::trace_bvh2_packet;
@@ -75,7 +84,7 @@ KernelRequest TracePass::request(Accel accel, const TraceVariant& variant) const
   const IntersectTests tests = is_bvh(accel) ? tests_ : IntersectTests{};
   const auto t = tests.constants();
   return {&layout_,
-          trace_kernel(accel, variant.access, variant.kernel),
+          trace_kernel(accel, variant.access, variant.kernel, variant.two_level),
           {t[0], t[1], {gpu::TRACE_SPEC_ALPHA_TEST, variant.alpha_test ? 1u : 0u},
            {gpu::TRACE_SPEC_TRACK_DEPTH, variant.track_depth ? 1u : 0u}}};
 }
@@ -104,7 +113,10 @@ DescriptorSet TracePass::bind(const GpuAccel& accel, const TraceBuffers& b, Trac
                         or_placeholder(alpha.texcoords),
                         or_placeholder(alpha.colors),
                         or_placeholder(alpha.textures),
-                        or_placeholder(alpha.texels)};
+                        or_placeholder(alpha.texels),
+                        accel.top ? or_placeholder(&accel.top->nodes) : &placeholder,
+                        accel.top ? or_placeholder(&accel.top->boxes) : &placeholder,
+                        accel.top ? or_placeholder(&accel.top->instances) : &placeholder};
   static_assert(std::size(bindings) == gpu::TRACE_BINDINGS);
   return layout_.allocate(std::span<const Binding>(bindings));
 }
@@ -119,6 +131,7 @@ gpu::TracePush TracePass::push(const GpuAccel& accel, TraceAccess access, uint32
     if (accel.nodes.size()) p.nodes_address = accel.nodes.address_words();
     if (accel.triangles.size()) p.triangles_address = accel.triangles.address_words();
   }
+  if (accel.top) p.instance_node_count = accel.top->node_count;
   p.lo = accel.cells.lo;
   p.hi = accel.cells.hi;
   p.cell_size = accel.cells.cell_size;
@@ -131,7 +144,11 @@ void TracePass::record(VkCommandBuffer cmd, const GpuAccel& accel, const Buffer&
                        TraceKernel kernel) {
   if (kernel == TraceKernel::Packet && !context_.info().subgroup_vote)
     throw Error("the packet kernel needs subgroup vote operations, which " + context_.info().name + " lacks");
-  ComputePipeline& p = kernel_cache(context_).get(request(accel.accel, {access, kernel}));
+  TraceVariant variant;
+  variant.access = access;
+  variant.kernel = kernel;
+  variant.two_level = accel.two_level();
+  ComputePipeline& p = kernel_cache(context_).get(request(accel.accel, variant));
   sets_.clear();
   TraceBuffers buffers;
   buffers.rays = &rays;

@@ -52,10 +52,13 @@ struct TraceVariant {
   TraceKernel kernel = TraceKernel::PerRay;
   bool alpha_test = false;   // masked and blended materials (the renderer; TraceBuffers::alpha)
   bool track_depth = false;  // TraceHitInfo::depth (the bvh-depth view; BVHs)
+  bool two_level = false;    // instances over bottom-level BVHs (GpuAccel::top)
 };
 
-// The kernel of a structure and access (the packet kernel: bvh2 only).
-Kernel trace_kernel(Accel accel, TraceAccess access, TraceKernel kernel = TraceKernel::PerRay);
+// The kernel of a structure and access (the packet kernel: bvh2 only; two
+// levels: the BVH layouts, per ray).
+Kernel trace_kernel(Accel accel, TraceAccess access, TraceKernel kernel = TraceKernel::PerRay,
+                    bool two_level = false);
 
 // The alpha test's material data (the renderer's GpuShading buffers).
 struct AlphaTestBuffers {

@@ -129,8 +129,25 @@ double t_tolerance(double t_ref) { return 1e-5 * std::fabs(t_ref) + 4 * ulp_floa
 // measured deciding a graze 3.3e-5 outside that edge (bench closeup rays on
 // procedural:spheres:500000). A sliver's long edges get the sliver's small
 // height only for its own barycentric, not for the other two.
-double edge_tolerance(const Ray& ray, const glm::vec3* v, int vertex) {
+// With a world_error (compare_hit), also that distance over the triangle's
+// height seen along the ray (projected onto the plane across it: a grazing
+// ray sees a thin triangle, where a small shift moves the barycentrics far).
+double projected_height(const Ray& ray, const glm::dvec3* p, int vertex) {
+  const glm::dvec3 d = glm::normalize(glm::dvec3(glm::vec3(ray.dir_tmax)));
+  glm::dvec3 q[3];
+  for (int k = 0; k < 3; ++k) q[k] = p[k] - glm::dot(p[k], d) * d;
+  const glm::dvec3 a = q[(vertex + 1) % 3], b = q[(vertex + 2) % 3];
+  const double base = glm::length(b - a);
+  return base > 0 ? glm::length(glm::cross(b - a, q[vertex] - a)) / base : 0.0;
+}
+
+double edge_tolerance(const Ray& ray, const glm::vec3* v, int vertex, double world_error) {
   const glm::dvec3 o(glm::vec3(ray.origin_tmin)), p[3] = {glm::dvec3(v[0]), glm::dvec3(v[1]), glm::dvec3(v[2])};
+  if (world_error > 0) {
+    const double h = projected_height(ray, p, vertex);
+    const double shifted = h > 0 ? world_error / h : INFINITY;
+    return std::max(shifted, edge_tolerance(ray, v, vertex, 0.0));
+  }
   double reach = 0;
   for (const glm::dvec3& q : p)
     reach = std::max({reach, std::fabs(q.x - o.x), std::fabs(q.y - o.y), std::fabs(q.z - o.z)});
@@ -145,16 +162,26 @@ double edge_tolerance(const Ray& ray, const glm::vec3* v, int vertex) {
 int nearest_edge(double b0, double b1, double b2) { return b0 <= b1 && b0 <= b2 ? 0 : (b1 <= b2 ? 1 : 2); }
 
 // The tolerance at the reference hit's nearest edge (RefHit: u = b1, v = b2).
-double ref_edge_tolerance(const Ray& ray, std::span<const glm::vec3> positions, const RefHit& ref) {
-  return edge_tolerance(ray, &positions[3 * size_t(ref.prim)], nearest_edge(1.0 - ref.u - ref.v, ref.u, ref.v));
+double ref_edge_tolerance(const Ray& ray, std::span<const glm::vec3> positions, const RefHit& ref, double world_error) {
+  return edge_tolerance(ray, &positions[3 * size_t(ref.prim)], nearest_edge(1.0 - ref.u - ref.v, ref.u, ref.v),
+                        world_error);
 }
 
-double own_edge_tolerance(const Ray& ray, const glm::vec3* v, const RefSolution& own) {
-  return edge_tolerance(ray, v, nearest_edge(own.b0, own.b1, own.b2));
+double own_edge_tolerance(const Ray& ray, const glm::vec3* v, const RefSolution& own, double world_error) {
+  return edge_tolerance(ray, v, nearest_edge(own.b0, own.b1, own.b2), world_error);
 }
 
-bool plausible(const RefRay& r, const RefSolution& own, double t, double edge) {
-  const double tol = t_tolerance(own.t);
+// How far along the ray a shift of world_error moves a hit on the
+// triangle's plane: world_error / |d . n| (n its unit normal).
+double world_t_tolerance(const Ray& ray, const glm::vec3* v, double world_error) {
+  if (!(world_error > 0)) return 0.0;
+  const glm::dvec3 n = glm::cross(glm::dvec3(v[1]) - glm::dvec3(v[0]), glm::dvec3(v[2]) - glm::dvec3(v[0]));
+  const double dn = std::fabs(glm::dot(glm::dvec3(glm::vec3(ray.dir_tmax)), n)), len = glm::length(n);
+  return dn > 0 ? world_error * len / dn : INFINITY;
+}
+
+bool plausible(const RefRay& r, const RefSolution& own, double t, double edge, double t_extra) {
+  const double tol = t_tolerance(own.t) + t_extra;
   return r.valid && !own.degenerate && own.min_bary() >= -edge && std::fabs(own.t - t) <= tol &&
          own.t >= r.tmin - tol && own.t <= r.tmax + tol;
 }
@@ -171,7 +198,7 @@ double origin_t_tolerance(const Ray& ray) {
 }
 
 void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
-                 const RefHit& ref, HitComparison& out) {
+                 const RefHit& ref, HitComparison& out, double world_error) {
   out.rays++;
   const bool ours_hit = ours.prim != gpu::HIT_NONE, ref_hit = ref.prim != gpu::HIT_NONE;
   const double near_origin = double(ray.origin_tmin.w) + origin_t_tolerance(ray);
@@ -181,7 +208,7 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
   } else if (origin_on_surface && ours.prim != ref.prim) {
     out.edge_ambiguous++;  // decided by the rounding of the origin, not by the traversal
   } else if (!ours_hit) {
-    (ref.margin > ref_edge_tolerance(ray, positions, ref) ? out.false_miss : out.edge_ambiguous)++;
+    (ref.margin > ref_edge_tolerance(ray, positions, ref, world_error) ? out.false_miss : out.edge_ambiguous)++;
   } else if (ours.prim >= positions.size() / 3 || !std::isfinite(ours.t)) {
     (ref_hit ? out.wrong_prim : out.false_hit)++;
   } else if (ours.prim == ref.prim) {
@@ -190,22 +217,25 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
       out.max_t_ulp = std::max(out.max_t_ulp, std::fabs(double(ours.t) - ref.t) / ulp_float(ref.t));
   } else {
     const RefRay r = prepare_ref_ray(ray);
-    const RefSolution own = solve_ref_triangle(r, &positions[3 * size_t(ours.prim)]);
-    const double own_edge = own_edge_tolerance(ray, &positions[3 * size_t(ours.prim)], own);
-    const bool ok = plausible(r, own, ours.t, own_edge);
+    const glm::vec3* own_v = &positions[3 * size_t(ours.prim)];
+    const RefSolution own = solve_ref_triangle(r, own_v);
+    const double own_edge = own_edge_tolerance(ray, own_v, own, world_error);
+    const double own_t_extra = world_t_tolerance(ray, own_v, world_error);
+    const double ref_t_extra = ref_hit ? world_t_tolerance(ray, &positions[3 * size_t(ref.prim)], world_error) : 0.0;
+    const bool ok = plausible(r, own, ours.t, own_edge, own_t_extra);
     if (!ref_hit) {
       (ok ? out.edge_ambiguous : out.false_hit)++;
-    } else if (std::fabs(double(ours.t) - ref.t) <= t_tolerance(ref.t) + origin_t_tolerance(ray)) {
+    } else if (std::fabs(double(ours.t) - ref.t) <= t_tolerance(ref.t) + origin_t_tolerance(ray) + ref_t_extra) {
       // Same t: a tie where our triangle's plane passes through the hit and
       // the hit lies on it up to rounding; a wrong primitive else.
       // The slack is the larger of kNear and the edge tolerance of our
       // triangle: a sliver's rounding reaches further in barycentrics (a ray
       // through the float midpoint of a sliver's long edge).
       const bool on_own = !own.degenerate && own.min_bary() >= -std::max(kNear, own_edge) &&
-                          std::fabs(own.t - double(ours.t)) <= t_tolerance(own.t) + origin_t_tolerance(ray);
+                          std::fabs(own.t - double(ours.t)) <= t_tolerance(own.t) + origin_t_tolerance(ray) + own_t_extra;
       (on_own ? out.ties : out.wrong_prim)++;
     } else {
-      const bool graze = ours.t > ref.t ? ref.margin <= ref_edge_tolerance(ray, positions, ref)
+      const bool graze = ours.t > ref.t ? ref.margin <= ref_edge_tolerance(ray, positions, ref, world_error)
                                         : own.min_bary() <= own_edge;
       (ok && graze ? out.edge_ambiguous : out.wrong_prim)++;
     }
@@ -213,7 +243,7 @@ void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit
 }
 
 void compare_occlusion(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
-                       const RefHit& ref, HitComparison& out) {
+                       const RefHit& ref, HitComparison& out, double world_error) {
   out.rays++;
   const bool ours_hit = ours.prim != gpu::HIT_NONE, ref_hit = ref.prim != gpu::HIT_NONE;
   if (ours_hit == ref_hit) {
@@ -221,15 +251,33 @@ void compare_occlusion(std::span<const glm::vec3> positions, const Ray& ray, con
   } else if (ref_hit && ref.t <= double(ray.origin_tmin.w) + origin_t_tolerance(ray)) {
     out.edge_ambiguous++;  // the occluder is the surface the origin lies on
   } else if (!ours_hit) {
-    (ref.margin > ref_edge_tolerance(ray, positions, ref) ? out.false_miss : out.edge_ambiguous)++;
+    (ref.margin > ref_edge_tolerance(ray, positions, ref, world_error) ? out.false_miss : out.edge_ambiguous)++;
   } else if (ours.prim >= positions.size() / 3) {  // unknown primitive (or out of range)
     out.false_hit++;
   } else {
     const RefRay r = prepare_ref_ray(ray);
     const RefSolution own = solve_ref_triangle(r, &positions[3 * size_t(ours.prim)]);
-    (plausible(r, own, ours.t, own_edge_tolerance(ray, &positions[3 * size_t(ours.prim)], own)) ? out.edge_ambiguous
-                                                                                                : out.false_hit)++;
+    const glm::vec3* own_v = &positions[3 * size_t(ours.prim)];
+    (plausible(r, own, ours.t, own_edge_tolerance(ray, own_v, own, world_error),
+               world_t_tolerance(ray, own_v, world_error))
+         ? out.edge_ambiguous
+         : out.false_hit)++;
   }
+}
+
+double TwoLevelDeviation::at(const Ray& ray) const {
+  if (!(condition > 0)) return 0.0;
+  const glm::dvec3 o(glm::vec3(ray.origin_tmin));
+  const double m = std::max({scene_magnitude, std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)});
+  return std::isfinite(m) ? 16.0 * (1.0 + condition) * 0x1p-24 * m : 0.0;
+}
+
+TwoLevelDeviation two_level_deviation(const InstancedGeometry& geometry) {
+  const Bounds b = instanced_bounds(geometry);
+  double m = 0;
+  if (!b.empty())
+    for (int k = 0; k < 3; ++k) m = std::max({m, std::fabs(double(b.lo[k])), std::fabs(double(b.hi[k]))});
+  return {m, max_condition(geometry)};
 }
 
 std::string HitComparison::summary() const {

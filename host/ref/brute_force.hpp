@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "bvh/bvh.hpp"
+#include "scene/instances.hpp"
 #include "ray.h"
 
 namespace vkrt {
@@ -102,8 +103,28 @@ struct HitComparison {
   bool exact() const { return false_miss == 0 && false_hit == 0 && wrong_prim == 0; }
 };
 
+// `world_error`: an absolute distance by which the traced geometry and ray
+// may differ from `positions` and `ray` (0: none, the one-level kernels'
+// case). A disagreement that a shift of that size decides, at an edge seen
+// along the ray or in t, is edge-ambiguous (two levels: two_level_world_error).
 void compare_hit(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
-                 const RefHit& ref, HitComparison& out);
+                 const RefHit& ref, HitComparison& out, double world_error = 0.0);
+
+// The world_error of rays traced in two levels (traverse_two_level.glsl)
+// against the flattened triangles (scene/instances.hpp): the flattened
+// vertices are float(M v), within 2^-24 |v| of the instanced geometry; the
+// ray's origin o - T and its transform L^-1 round by about 4 float units of
+// |o| + |T| in the mesh's space and its direction by 3, and a shift in the
+// mesh's space is one up to cond(L) times larger in the world. With m the
+// largest coordinate of the ray's origin and of the scene (|o|, |T|, |v|
+// below it) and c the instances' largest cond(L): 16 (1 + c) 2^-24 m, about
+// twice that sum. Zero (one level) by default.
+struct TwoLevelDeviation {
+  double scene_magnitude = 0;  // the scene's largest |coordinate| (instanced_bounds)
+  double condition = 0;        // the instances' largest cond(L) (max_condition); 0: one level
+  double at(const Ray& ray) const;
+};
+TwoLevelDeviation two_level_deviation(const InstancedGeometry& geometry);
 
 // Primitive id of an any-hit result that says "occluded" without naming the
 // primitive (Embree's rtcOccluded1).
@@ -115,6 +136,6 @@ inline constexpr uint32_t HIT_UNKNOWN_PRIM = gpu::HIT_NONE - 1;
 // false hit unless the reported primitive is hit within float rounding
 // (edge-ambiguous); an origin on a surface is edge-ambiguous.
 void compare_occlusion(std::span<const glm::vec3> positions, const Ray& ray, const Hit& ours,
-                       const RefHit& ref, HitComparison& out);
+                       const RefHit& ref, HitComparison& out, double world_error = 0.0);
 
 }  // namespace vkrt

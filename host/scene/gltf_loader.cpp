@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -36,6 +37,7 @@
 #include "scene/gltf_animation.hpp"
 #include "scene/gltf_internal.hpp"
 #include "scene/gltf_uris.hpp"
+#include "scene/instances.hpp"
 
 namespace vkrt {
 namespace gltf {
@@ -556,6 +558,56 @@ void check_triangle_count(const Source& src, const std::vector<Instance>& instan
              std::to_string(kMaxSceneTriangles) + " (2^28)");
 }
 
+// Scene::instances: each distinct mesh (a glTF mesh with the morph weights
+// an instance gives it) appended once in its own space, by the rule that
+// flattened the scene, and one MeshInstance per glTF instance. Kept (Auto)
+// when some mesh is drawn more than once, or always (TwoLevel), and only
+// when it flattens to the
+// very triangles the scene has (none dropped in the world that its mesh
+// keeps: instance_problem); else the scene stays one level, said in
+// ignored_features.
+void keep_instances(const Source& src, const std::vector<Instance>& instances, const Builder& flat, InstancesMode mode,
+                    Scene& scene) {
+  std::map<std::pair<int, std::vector<double>>, uint32_t> distinct;
+  auto geometry = std::make_shared<InstancedGeometry>();
+  for (const Instance& in : instances) {
+    const MorphWeights weights = weights_of(src, in);
+    const auto [it, added] = distinct.try_emplace({in.mesh, weights.values}, uint32_t(geometry->meshes.size()));
+    if (added) {
+      Scene mesh;
+      mesh.materials = scene.materials;
+      Builder b{mesh};
+      b.needs = flat.needs;
+      b.default_material = flat.default_material;
+      append_mesh(src, in.mesh, glm::dmat4(1.0), weights, b);
+      geometry->meshes.push_back(std::move(mesh.positions));
+    }
+    geometry->instances.push_back({it->second, in.world, 0});
+  }
+  if (geometry->instances.empty()) return;
+  if (mode == InstancesMode::Auto && geometry->instances.size() == geometry->meshes.size()) return;  // no mesh drawn twice
+  geometry->number_primitives();
+  std::vector<Bounds> boxes(geometry->meshes.size());
+  for (size_t m = 0; m < boxes.size(); ++m)
+    for (const glm::vec3& p : geometry->meshes[m]) boxes[m].grow(p);
+  for (size_t i = 0; i < geometry->instances.size(); ++i) {
+    const MeshInstance& in = geometry->instances[i];
+    if (std::string problem = instance_problem(boxes[in.mesh], in.object_to_world); !problem.empty()) {
+      scene.ignored_features.push_back("two levels: mesh instance " + std::to_string(i) + " (node " +
+                                       std::to_string(instances[i].node) + ") " + problem +
+                                       "; the scene is traced flattened");
+      return;
+    }
+  }
+  if (geometry->triangle_count() != uint64_t(scene.triangle_count())) {  // not seen: instance_problem prevents it
+    scene.ignored_features.push_back("two levels: the instances flatten to " +
+                                     std::to_string(geometry->triangle_count()) + " triangles, the scene has " +
+                                     std::to_string(scene.triangle_count()) + "; the scene is traced flattened");
+    return;
+  }
+  scene.instances = std::move(geometry);
+}
+
 // The default material when nothing else gave one; invariants.
 void finish(Scene& s) {
   if (s.materials.empty()) s.materials.push_back(Material{});
@@ -597,6 +649,7 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
       ++scene.mesh_instances;
       append_mesh(src, in.mesh, in.world, weights_of(src, in), out);
     }
+    if (options.instances != InstancesMode::Flatten) keep_instances(src, instances, out, options.instances, scene);
     ignored_features(src, out, scene);
     if (!posed.empty())
       for (std::string& note : scene.ignored_features)

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "scene/instances.hpp"
 #include "scene/scene.hpp"
 
 namespace vkrt {
@@ -19,6 +20,10 @@ struct GltfLoadOptions {
   // the file gives them. `animation`: "" the first, an index or a name.
   std::optional<double> time;
   std::string animation;
+  // Also keep the meshes in their own space and their instances
+  // (Scene::instances): Auto when some mesh is drawn more than once,
+  // TwoLevel always (load_scene: for every kind of scene). Flatten: not.
+  InstancesMode instances = InstancesMode::Flatten;
 };
 
 // Loads the default scene (or scene 0) of a glTF file. Throws vkrt::Error

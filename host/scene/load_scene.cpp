@@ -6,13 +6,18 @@
 #include "io/output_path.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/gltf_loader.hpp"
+#include "scene/instances.hpp"
 #include "scene/mesh_files.hpp"
 #include "scene/procedural.hpp"
 
 namespace vkrt {
 
-Scene load_scene(const std::string& spec, const GltfLoadOptions& options) {
+namespace {
+
+Scene load_any(const std::string& spec, const GltfLoadOptions& options) {
   if (spec.empty()) return load_default_scene();
+  if (spec.rfind("procedural:forest:", 0) == 0)
+    return make_procedural_forest(spec, options.instances == InstancesMode::Flatten);
   if (is_procedural_spec(spec)) return make_procedural_scene(spec);
   const std::string ext = lowercase_extension(spec);
   if (ext == ".gltf" || ext == ".glb") return load_gltf(spec, options);
@@ -26,8 +31,24 @@ Scene load_scene(const std::string& spec, const GltfLoadOptions& options) {
   throw Error(spec + ": unknown scene format '" + ext + "' (" + FORMATS + ")");
 }
 
+}  // namespace
+
+Scene load_scene(const std::string& spec, const GltfLoadOptions& options) {
+  Scene scene = load_any(spec, options);
+  // Two levels asked of a scene of one mesh (OBJ, PLY, a procedural scene
+  // but the forest, the default scene): its triangles, one instance. The
+  // glTF loader keeps a file's own instances.
+  const std::string ext = lowercase_extension(spec);
+  const bool gltf = !spec.empty() && !is_procedural_spec(spec) && (ext == ".gltf" || ext == ".glb");
+  if (options.instances == InstancesMode::TwoLevel && !gltf && !scene.instances && scene.triangle_count() > 0)
+    scene.instances = std::make_shared<InstancedGeometry>(one_instance(scene.positions));
+  if (options.instances == InstancesMode::Flatten && scene.instances && !scene.positions.empty())
+    scene.instances.reset();  // a procedural forest that flattens
+  return scene;
+}
+
 std::string nothing_to_render(const Scene& scene) {
-  if (scene.triangle_count() > 0) return "";
+  if (scene.triangle_count() > 0 || (scene.instances && scene.instances->triangle_count() > 0)) return "";
   std::string why;
   if (scene.dropped_nonfinite > 0)
     why = (scene.dropped_nonfinite == 1 ? std::string("its only triangle")

@@ -5,7 +5,10 @@
 #include <sstream>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "check.hpp"
+#include "scene/instances.hpp"
 
 namespace vkrt {
 namespace {
@@ -43,9 +46,9 @@ uint64_t parse_count(const std::string& spec, const std::string& text) {
   return v;
 }
 
-// N random spheres (1248 triangles each) in a cube of side 100.
+// N random spheres (1216 triangles each) in a cube of side 100.
 std::vector<glm::vec3> spheres(uint64_t wanted, uint64_t seed, uint32_t& instances) {
-  std::vector<glm::vec3> sphere = unit_sphere(20, 32);  // 1248 triangles
+  std::vector<glm::vec3> sphere = unit_sphere(20, 32);  // 1216 triangles
   uint64_t per_sphere = sphere.size() / 3;
   uint64_t count = (wanted + per_sphere - 1) / per_sphere;
   std::mt19937_64 rng(seed);
@@ -155,15 +158,79 @@ std::vector<glm::vec3> stadium(uint64_t wanted, uint64_t seed) {
   return out;
 }
 
+// One tree of the forest, 2 units tall, its foot at the origin, +y up: a
+// trunk (a stretched sphere) and a canopy of 80 spheres of 1216 triangles,
+// 98,240 triangles in all.
+std::vector<glm::vec3> tree() {
+  std::vector<glm::vec3> out;
+  for (const glm::vec3& p : unit_sphere(16, 32)) out.push_back(p * glm::vec3(0.08f, 0.6f, 0.08f) + glm::vec3(0, 0.6f, 0));
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), radius(0.08f, 0.2f);
+  const std::vector<glm::vec3> sphere = unit_sphere(20, 32);
+  for (int i = 0; i < 80; ++i) {
+    glm::vec3 d(u(rng), u(rng), u(rng));
+    const glm::vec3 centre = glm::vec3(0, 1.4f, 0) + glm::vec3(0.45f, 0.5f, 0.45f) * d;
+    const float r = radius(rng);
+    for (const glm::vec3& p : sphere) out.push_back(centre + r * p);
+  }
+  return out;
+}
+
 }  // namespace
+
+uint64_t forest_tree_triangles() { return tree().size() / 3; }
 
 bool is_procedural_spec(const std::string& spec) { return spec.rfind("procedural:", 0) == 0; }
 
+Scene make_procedural_forest(const std::string& spec, bool must_flatten) {
+  auto parts = split(spec, ':');
+  if (parts.size() < 3 || parts.size() > 4 || parts[1] != "forest")
+    throw Error(spec + ": expected procedural:forest:N[:SEED]");
+  const uint64_t trees = parse_count(spec, parts[2]);
+  const uint64_t seed = parts.size() == 4 ? parse_count(spec, parts[3]) : 1;
+  if (trees == 0 || trees > kMaxForestTrees)
+    throw Error(spec + ": the tree count must be in [1, " + std::to_string(kMaxForestTrees) + "]");
+  auto geometry = std::make_shared<InstancedGeometry>();
+  geometry->meshes.push_back(tree());
+  // Trees on a jittered square grid 2 units apart, turned about +y, 0.7 to
+  // 1.3 times their size, one in eight mirrored.
+  const uint64_t side = uint64_t(std::ceil(std::sqrt(double(trees))));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.5, 0.5), angle(0.0, 6.283185307179586), size(0.7, 1.3);
+  for (uint64_t i = 0; i < trees; ++i) {
+    const glm::dvec3 at(2.0 * double(i % side) + jitter(rng), 0.0, 2.0 * double(i / side) + jitter(rng));
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), at);
+    m = glm::rotate(m, angle(rng), glm::dvec3(0, 1, 0));
+    const double k = size(rng);
+    m = glm::scale(m, glm::dvec3(rng() % 8 == 0 ? -k : k, k, k));
+    geometry->instances.push_back({0, m, 0});
+  }
+  geometry->number_primitives();
+  Scene scene;
+  scene.source = spec;
+  scene.mesh_instances = uint32_t(trees);
+  scene.materials.push_back(Material{});
+  const uint64_t total = geometry->triangle_count();
+  if (must_flatten || total <= kForestFlattenedUpTo) {
+    if (total > MAX_TRIANGLES)
+      throw Error(spec + ": " + std::to_string(total) + " triangles do not flatten (at most 2^28): trace it in "
+                  "two levels (--instances two-level or auto)");
+    scene.positions = flatten_instances(*geometry);
+    scene.material_ids.assign(scene.positions.size() / 3, 0);
+  }
+  scene.instances = std::move(geometry);
+  return scene;
+}
+
 Scene make_procedural_scene(const std::string& spec, float time) {
   auto parts = split(spec, ':');
+  if (parts.size() >= 2 && parts[1] == "forest") {
+    if (time != 0.0f) throw Error(spec + ": only procedural:terrain deforms over time (waves that move)");
+    return make_procedural_forest(spec, true);
+  }
   if (parts.size() < 3 || parts.size() > 4 || (parts[1] != "spheres" && parts[1] != "terrain" && parts[1] != "stadium"))
-    throw Error(spec + ": unknown procedural scene (expected procedural:spheres:N[:SEED], procedural:terrain:N[:SEED] "
-                "or procedural:stadium:N[:SEED])");
+    throw Error(spec + ": unknown procedural scene (expected procedural:spheres:N[:SEED], procedural:terrain:N[:SEED], "
+                "procedural:stadium:N[:SEED] or procedural:forest:N[:SEED])");
   uint64_t wanted = parse_count(spec, parts[2]);
   uint64_t seed = parts.size() == 4 ? parse_count(spec, parts[3]) : 1;
   if (wanted == 0 || wanted > MAX_TRIANGLES)

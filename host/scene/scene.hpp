@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -98,6 +99,8 @@ struct Camera {
   float yfov = 0.7854f;                  // vertical field of view, radians
 };
 
+struct InstancedGeometry;  // scene/instances.hpp
+
 struct Scene {
   std::string source;  // the file it came from, for messages
 
@@ -141,6 +144,15 @@ struct Scene {
     std::string name;
   };
   std::vector<NamedCamera> cameras;
+
+  // Two levels (scene/instances.hpp): the meshes in their own space and
+  // their instances, kept when the load asked for them
+  // (GltfLoadOptions::keep_instances) and some mesh is drawn more than once
+  // (or the scene is a procedural forest). `positions` and the attributes
+  // still hold the flattened triangles, with the same primitive ids, except
+  // for a procedural forest beyond 2^28 triangles: it has no flattened form
+  // (empty positions) and only the two-level trace takes it.
+  std::shared_ptr<const InstancedGeometry> instances;
 
   // Load statistics for the log.
   uint32_t dropped_nonfinite = 0;     // triangles with NaN/inf/huge coordinates

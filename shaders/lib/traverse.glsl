@@ -13,7 +13,9 @@
 
 // `alpha_seed`: for stochastic transparency (TRAVERSE_ALPHA_TEST), a hash of
 // the pixel, the sample and the ray's role.
-TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed) {
+// traverse_from: from node `root` (the two-level walk's bottom levels,
+// traverse_two_level.glsl, start at their mesh's root); traverse: node 0.
+TraversalResult traverse_from(Ray ray, uint root, uint node_count, bool any_hit, uint alpha_seed) {
   TraversalResult result = empty_traversal_result();
 
   vec3 origin = ray.origin_tmin.xyz;
@@ -28,7 +30,7 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed
   uint stack[TRAVERSAL_STACK_SIZE];
   uint depth_stack[TRAVERSAL_STACK_SIZE];  // TRAVERSE_TRACK_DEPTH only
   uint sp = 0u;
-  uint node = 0u;
+  uint node = root;
   uint depth = 1u;
   while (true) {
     uint slot_before = result.leaf_slot;
@@ -80,6 +82,10 @@ TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed
   }
   if (result.hit.prim == HIT_NONE) result.hit.t = 1.0 / 0.0;
   return result;
+}
+
+TraversalResult traverse(Ray ray, uint node_count, bool any_hit, uint alpha_seed) {
+  return traverse_from(ray, 0u, node_count, any_hit, alpha_seed);
 }
 
 TraversalResult traverse(Ray ray, uint node_count, bool any_hit) { return traverse(ray, node_count, any_hit, 0u); }

@@ -28,7 +28,14 @@ VKRT_CONST(uint, TRACE_BINDING_TEXCOORDS, 10u);
 VKRT_CONST(uint, TRACE_BINDING_COLORS, 11u);
 VKRT_CONST(uint, TRACE_BINDING_TEXTURES, 12u);
 VKRT_CONST(uint, TRACE_BINDING_TEXELS, 13u);
-VKRT_CONST(uint, TRACE_BINDINGS, 14u);
+// The two-level structure's top level (gpu/two_level_accel.hpp): its
+// binary nodes over the instances, its leaves' instance boxes (in leaf
+// order, instance id in v0.w) and the instances (instance.h). The nodes
+// and triangles bindings above hold the bottom levels.
+VKRT_CONST(uint, TRACE_BINDING_INSTANCE_NODES, 14u);
+VKRT_CONST(uint, TRACE_BINDING_INSTANCE_BOXES, 15u);
+VKRT_CONST(uint, TRACE_BINDING_INSTANCES, 16u);
+VKRT_CONST(uint, TRACE_BINDINGS, 17u);
 VKRT_CONST(uint, TRACE_WORKGROUP_SIZE, 64u);
 
 VKRT_CONST(uint, TRACE_FLAG_ANY_HIT, 1u);    // stop at the first hit in [tmin, tmax] (shadow rays)
@@ -63,7 +70,7 @@ struct TracePush {
   uvec2 triangles_address;
   uint ray_base;        // ray i is rays[ray_base + i] (and its seed ray_seeds[ray_base + i])
   uint count_index;     // TRACE_FLAG_QUEUE: the ray count is queue_counts[count_index]
-  uint pad0;
+  uint instance_node_count;  // two levels: the top level's nodes (node_count: the bottom levels')
   uint pad1;
   vec4 lo;         // cell structures: xyz the lower corner of the grid or of the root cell
   vec4 hi;         // xyz: the upper corner (grid: lo + res * cell_size)
@@ -73,7 +80,7 @@ struct TracePush {
 
 // Per ray, with TRACE_FLAG_HIT_INFO.
 struct TraceHitInfo {
-  uint slot;           // the hit triangle's index in the triangle array (0 on a miss)
+  uint slot;           // the hit triangle's index in the triangle array (0 on a miss); two levels: its primitive id
   uint nodes_visited;  // nodes or cells
   uint tris_tested;
   uint depth;          // TRACE_SPEC_TRACK_DEPTH: the depth of the node whose leaf gave the hit (root = 1), else 0

@@ -1,13 +1,16 @@
-// EXT_mesh_gpu_instancing (issue 23, item 3, loaded flattened): each
-// instance is the node's mesh at the node's world transform times the
-// instance's T * R * S; attributes of different counts, missing accessors,
-// zero rotations and counts beyond the scene limit are refused before
-// anything is expanded; a file that requires the extension loads.
+// EXT_mesh_gpu_instancing (issue 23, item 3): each instance is the node's
+// mesh at the node's world transform times the instance's T * R * S;
+// attributes of different counts, missing accessors, zero rotations and
+// counts beyond the scene limit are refused before anything is expanded; a
+// file that requires the extension loads. And Scene::instances (two levels):
+// kept as GltfLoadOptions::instances says, flattening to the scene's very
+// triangles.
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "scene/instances.hpp"
 #include "test_loader_doc.hpp"
 
 namespace loader_test {
@@ -70,6 +73,56 @@ TEST_F(LoaderInstancing, MalformedInstancesAreRefused) {
   const int a = huge.j["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["TRANSLATION"];
   huge.j["accessors"][a]["count"] = 1 << 29;
   expect_error(huge, "draws 536870912 instances of 1 triangles, more than vkrt's limit");
+}
+
+vkrt::GltfLoadOptions with_instances(vkrt::InstancesMode mode) {
+  vkrt::GltfLoadOptions o;
+  o.instances = mode;
+  return o;
+}
+
+// Auto keeps a scene whose mesh is drawn more than once: one distinct mesh
+// in its own space, an instance per EXT_mesh_gpu_instancing entry, and its
+// flattening is the flattened scene bit for bit (mirrored instances too).
+TEST_F(LoaderInstancing, InstancesKeptFlattenToTheScenesTriangles) {
+  const float h = std::sqrt(0.5f);
+  const std::vector<vec3> t = {{0, 0, 0}, {10, 0, 0}, {0, 20, 0}};
+  const std::vector<vec4> r = {{0, 0, 0, 1}, {0, 0, h, h}, {0.3f, 0.1f, 0, 0.9486833f}};
+  const std::vector<vec3> s = {{1, 1, 1}, {-1, 1, 1}, {2, 3, 0.5f}};  // the second mirrored
+  const Doc d = instanced(t, r, s);
+  const vkrt::Scene flat = load(d);
+  EXPECT_FALSE(flat.instances);  // the library's default: Flatten
+  const vkrt::Scene scene = load(d, "scene.gltf", with_instances(vkrt::InstancesMode::Auto));
+  ASSERT_TRUE(scene.instances);
+  ASSERT_EQ(scene.instances->meshes.size(), 1u);
+  ASSERT_EQ(scene.instances->instances.size(), 3u);
+  EXPECT_EQ(scene.instances->meshes[0], std::vector<vec3>(kTri.begin(), kTri.end()));
+  EXPECT_TRUE(vkrt::mirrors(scene.instances->instances[1].object_to_world));
+  EXPECT_EQ(vkrt::flatten_instances(*scene.instances), flat.positions);
+  EXPECT_EQ(scene.positions, flat.positions);
+  for (uint32_t i = 0; i < 3; ++i) EXPECT_EQ(scene.instances->instances[i].first_prim, i);
+}
+
+// A mesh drawn once: Auto flattens, TwoLevel keeps it (one instance); a
+// mesh on two nodes is one mesh, two instances.
+TEST_F(LoaderInstancing, InstancesKeptByTheRule) {
+  Doc once;
+  once.triangle_mesh(once.positions(kTri));
+  EXPECT_FALSE(load(once, "once.gltf", with_instances(vkrt::InstancesMode::Auto)).instances);
+  const vkrt::Scene forced = load(once, "once.gltf", with_instances(vkrt::InstancesMode::TwoLevel));
+  ASSERT_TRUE(forced.instances);
+  EXPECT_EQ(forced.instances->instances.size(), 1u);
+
+  Doc shared;
+  shared.triangle_mesh(shared.positions(kTri));
+  shared.j["nodes"][0]["translation"] = {1.0, 0.0, 0.0};
+  shared.push("nodes", {{"mesh", 0}, {"translation", {0.0, 0.0, 3.0}}});
+  shared.j["scenes"][0]["nodes"].push_back(1);
+  const vkrt::Scene two = load(shared, "shared.gltf", with_instances(vkrt::InstancesMode::Auto));
+  ASSERT_TRUE(two.instances);
+  EXPECT_EQ(two.instances->meshes.size(), 1u);
+  EXPECT_EQ(two.instances->instances.size(), 2u);
+  EXPECT_EQ(vkrt::flatten_instances(*two.instances), two.positions);
 }
 
 }  // namespace

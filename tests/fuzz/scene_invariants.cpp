@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "scene/instances.hpp"
+
 namespace vkrt::fuzz {
 namespace {
 
@@ -77,10 +79,37 @@ void check_lights_and_cameras(const Scene& s) {
   }
 }
 
+// Scene::instances (two levels) flatten to as many triangles as the scene
+// has, every instance traceable (instance_problem) with dense first ids,
+// its world box finite, and each flattened vertex inside its instance's box.
+void check_instances(const Scene& s) {
+  if (!s.instances) return;
+  const InstancedGeometry& g = *s.instances;
+  require(g.triangle_count() == s.triangle_count(), "the instances flatten to " + std::to_string(g.triangle_count()) +
+                                                        " triangles, the scene has " + std::to_string(s.triangle_count()));
+  uint64_t next = 0;
+  for (size_t i = 0; i < g.instances.size(); ++i) {
+    const MeshInstance& in = g.instances[i];
+    require(in.mesh < g.meshes.size() && in.first_prim == next, "instance " + std::to_string(i) + " is misnumbered");
+    Bounds mesh_box;
+    for (const glm::vec3& p : g.meshes[in.mesh]) mesh_box.grow(p);
+    require(instance_problem(mesh_box, in.object_to_world).empty(), "instance " + std::to_string(i) + " is kept untraceable");
+    const Bounds box = instance_world_box(mesh_box, in.object_to_world);
+    const std::vector<glm::vec3>& mesh = g.meshes[in.mesh];
+    for (const glm::vec3& p : mesh) {
+      const glm::vec3 w = to_world(in.object_to_world, p);
+      require(glm::all(glm::lessThanEqual(box.lo, w)) && glm::all(glm::lessThanEqual(w, box.hi)),
+              "a vertex of instance " + std::to_string(i) + " lies outside its world box");
+    }
+    next += mesh.size() / 3;
+  }
+}
+
 }  // namespace
 
 void check_scene_invariants(const Scene& scene) {
   check_geometry(scene);
+  check_instances(scene);
   check_materials(scene);
   check_lights_and_cameras(scene);
 }

@@ -62,7 +62,7 @@ TEST(FuzzRegressions, EveryKeptInputHasACase) {
   const std::set<std::string> covered = {
       "gltf/jpeg-huffman-table-over-256.glb", "texture/jpeg-huffman-table-over-256.jpg",
       "image/exr-header-parse-fails.exr", "image/exr-chunk-fails-to-decode.exr", "image/png-empty-first-idat.png",
-      "image/hdr-header-line-starting-with-nul.hdr"};
+      "image/hdr-header-line-starting-with-nul.hdr", "image/exr-uint-channel-read-as-float.exr"};
   std::set<std::string> kept;
   for (const auto& e : fs::recursive_directory_iterator(kFolder))
     if (e.is_regular_file()) kept.insert(fs::relative(e.path(), kFolder).generic_string());
@@ -166,6 +166,26 @@ TEST(FuzzRegressions, HdrHeaderIsReadAsStbImageReadsIt) {
   EXPECT_EQ(wide.width, 25u);
   EXPECT_EQ(wide.height, 1u);
   EXPECT_EQ(wide.pixels[24], glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+}
+
+// fuzz_image: an EXR with a 32-bit unsigned channel: read_exr_channels
+// asked tinyexr for it as float, which tinyexr 1.0.1 asserts against
+// (DecodePixelData: requested_pixel_types[c] == TINYEXR_PIXELTYPE_UINT), and
+// Debian's libtinyexr keeps its asserts: vkrt aborted (the CI's "deadly
+// signal"). A UINT channel is now requested as UINT and converted to
+// float (an integer each).
+TEST(FuzzRegressions, ExrUintChannelIsReadWithoutAnAssert) {
+  const std::string path = copy_to_temp("image/exr-uint-channel-read-as-float.exr", "uint.exr");
+  uint32_t w = 0, h = 0;
+  const auto channels = read_exr_channels(path, w, h);
+  ASSERT_EQ(channels.size(), 2u);  // "R\xf6\x01" (UINT) and "depth.Z"
+  for (const auto& [name, values] : channels) {
+    EXPECT_EQ(values.size(), size_t(w) * h) << name;
+    for (float v : values) ASSERT_TRUE(std::isfinite(v)) << name;
+  }
+  const auto uint_channel = channels.find(std::string("R\xf6\x01"));
+  ASSERT_NE(uint_channel, channels.end());
+  for (float v : uint_channel->second) EXPECT_EQ(v, std::floor(v));
 }
 
 // An empty IDAT chunk adds nothing to the image's zlib stream, so a valid

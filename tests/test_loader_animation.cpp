@@ -15,29 +15,6 @@
 namespace loader_test {
 namespace {
 
-// A triangle on node 0 and one animation over it; `channels` are added by
-// the tests with sampler(...) and channel(...).
-struct AnimatedDoc {
-  Doc d;
-  json anim = {{"name", "move"}, {"samplers", json::array()}, {"channels", json::array()}};
-
-  AnimatedDoc() { d.triangle_mesh(d.positions(kTri)); }
-  int times(const std::vector<float>& t) { return d.accessor(d.view(t), kFloat, t.size(), "SCALAR"); }
-  int sampler(const std::vector<float>& t, int output, const char* interpolation = "LINEAR") {
-    anim["samplers"].push_back({{"input", times(t)}, {"output", output}, {"interpolation", interpolation}});
-    return int(anim["samplers"].size()) - 1;
-  }
-  void channel(int sampler, const char* path, int node = 0) {
-    anim["channels"].push_back({{"sampler", sampler}, {"target", {{"node", node}, {"path", path}}}});
-  }
-  int vec3s(const std::vector<vec3>& v) { return d.positions(v); }
-  int scalars(const std::vector<float>& v) { return d.accessor(d.view(v), kFloat, v.size(), "SCALAR"); }
-  std::string text() {
-    d.j["animations"] = json::array({anim});
-    return d.text();
-  }
-};
-
 vkrt::GltfLoadOptions at(double t, const std::string& animation = "") {
   vkrt::GltfLoadOptions o;
   o.time = t;
@@ -178,7 +155,7 @@ TEST_F(LoaderAnimation, TimeOnTheCommandLine) {
   for (size_t i = 0; i < 3; ++i) EXPECT_EQ(posed[i], kTri[i] + vec3(1, 2, 3)) << i;
   r = vkrt::test::run_vkrt("export-triangles " + scene + " " + out + " --animation move");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find("--animation chooses what --time poses: give --time too"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--animation chooses what --time (or render's --frames) poses: give --time too"), std::string::npos) << r.output;
   const std::string obj = write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   r = vkrt::test::run_vkrt("export-triangles " + obj + " " + out + " --time 1");
   EXPECT_EQ(r.exit_code, 1);

@@ -68,4 +68,27 @@ inline bool has(const std::vector<std::string>& lines, const std::string& word) 
 
 inline float distance(const vec4& a, const vec4& b) { return glm::length(a - b); }
 
+// A triangle on node 0 and one animation over it; `channels` are added by
+// the tests with sampler(...) and channel(...).
+struct AnimatedDoc {
+  Doc d;
+  json anim = {{"name", "move"}, {"samplers", json::array()}, {"channels", json::array()}};
+
+  AnimatedDoc() { d.triangle_mesh(d.positions(kTri)); }
+  int times(const std::vector<float>& t) { return d.accessor(d.view(t), kFloat, t.size(), "SCALAR"); }
+  int sampler(const std::vector<float>& t, int output, const char* interpolation = "LINEAR") {
+    anim["samplers"].push_back({{"input", times(t)}, {"output", output}, {"interpolation", interpolation}});
+    return int(anim["samplers"].size()) - 1;
+  }
+  void channel(int sampler, const char* path, int node = 0) {
+    anim["channels"].push_back({{"sampler", sampler}, {"target", {{"node", node}, {"path", path}}}});
+  }
+  int vec3s(const std::vector<vec3>& v) { return d.positions(v); }
+  int scalars(const std::vector<float>& v) { return d.accessor(d.view(v), kFloat, v.size(), "SCALAR"); }
+  std::string text() {
+    d.j["animations"] = json::array({anim});
+    return d.text();
+  }
+};
+
 }  // namespace loader_test

@@ -19,6 +19,7 @@
 #include "gpu/build_structure.hpp"
 #include "gpu/render_pass.hpp"
 #include "render/gpu_shading.hpp"
+#include "scene/load_scene.hpp"
 #include "io/output_path.hpp"
 #include "render/aov_images.hpp"
 #include "render/camera_setup.hpp"
@@ -71,7 +72,12 @@ Command render_command() {
                "compiled) and write it with the samples it has (exit 0; the JSON says stopped: time-limit)",
                "none"},
               {"--turntable", "N", "render N frames turning the camera about the vertical through its look-at point, "
-               "to STEM-0000.EXT, STEM-0001.EXT, ...; 1 to 100000", "1"}} +
+               "to STEM-0000.EXT, STEM-0001.EXT, ...; 1 to 100000", "1"},
+              {"--frames", "A:B", "render the scene's animation (--animation) from frame A to frame B, both included, "
+               "frame f posed at f / FPS seconds, each to -o with its number: a printf pattern such as "
+               "out/frame_%04d.png, else STEM-NNNN.EXT; one progress bar over the sequence, a line per frame; "
+               "processes given disjoint ranges write one sequence (docs/user-guide.md)", "none"},
+              {"--fps", "F", "--frames: frames per second, 0.001 to 10000", "24"}} +
               camera_option_group() + quiet_option() + render_option_group() + load_option_group() +
                   device_option_group() +
                   advanced({{"--builder", "B", "BVH builder: " + spaced_list(all_builder_names()),
@@ -100,6 +106,45 @@ std::string frame_path(const std::string& output, uint32_t frame, uint32_t frame
   return output.substr(0, dot) + number + output.substr(dot);
 }
 
+// Frame f of a sequence: OUTPUT as a printf pattern of f (one conversion
+// of an integer, %d or %0Nd, %% for a %), else STEM-NNNN.EXT with at
+// least 4 digits. The name depends on f alone, so processes rendering
+// different ranges name the frames alike.
+std::string sequence_path(const std::string& output, uint32_t frame) {
+  std::string out;
+  bool converted = false;
+  for (size_t i = 0; i < output.size(); ++i) {
+    if (output[i] != '%') {
+      out += output[i];
+      continue;
+    }
+    if (i + 1 < output.size() && output[i + 1] == '%') {
+      out += '%';
+      ++i;
+      continue;
+    }
+    size_t k = i + 1;
+    const bool zero = k < output.size() && output[k] == '0';
+    if (zero) ++k;
+    size_t width_start = k;
+    while (k < output.size() && std::isdigit(static_cast<unsigned char>(output[k]))) ++k;
+    if (k >= output.size() || output[k] != 'd' || converted || k - width_start > 2)
+      throw Error("-o '" + output + "': a sequence's pattern takes one %d or %0Nd (N up to 99), and %% for a %");
+    const int width = width_start < k ? std::stoi(output.substr(width_start, k - width_start)) : 0;
+    char number[128];
+    std::snprintf(number, sizeof number, zero ? "%0*u" : "%*u", width, frame);
+    out += number;
+    converted = true;
+    i = k;
+  }
+  if (converted) return out;
+  char number[32];
+  std::snprintf(number, sizeof number, "-%04u", frame);
+  size_t slash = output.find_last_of('/'), dot = output.rfind('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) dot = output.size();
+  return output.substr(0, dot) + number + output.substr(dot);
+}
+
 nlohmann::json camera_json(const CameraChoice& c) {
   auto v = [](glm::vec3 x) { return nlohmann::json::array({x.x, x.y, x.z}); };
   return {{"eye", v(c.camera.position)},
@@ -120,7 +165,11 @@ struct RenderJob {
   RenderSettings settings;
   std::vector<Aov> aovs;
   ToneMap tone;
-  uint32_t frames = 1;
+  uint32_t frames = 1;          // a turntable's, or a sequence's (last - first + 1)
+  // --frames A:B: an animation sequence, frame f posed at f / fps seconds.
+  bool sequence = false;
+  uint32_t first_frame = 0;
+  double fps = 24.0;
   bool png = false;
   BuilderKind builder = DEFAULT_BUILDER;
   Accel accel = DEFAULT_ACCEL;
@@ -140,6 +189,22 @@ RenderJob parse_job(const Args& args) {
   j.settings.aovs = !j.aovs.empty();
   j.tone = {parse_tone_curve(args.value_or("--tonemap", tone_curve_name(ToneMap{}.curve))), args.float_or("--exposure", 0.0f, -64.0f, 64.0f)};
   j.frames = args.uint_or("--turntable", 1, 1, 100000);
+  if (auto range = args.value("--frames")) {
+    if (args.value("--turntable")) throw Error("--frames and --turntable both make frames: give one");
+    if (args.value("--time")) throw Error("--frames poses each frame at its own time: leave out --time");
+    unsigned long long a = 0, b = 0;
+    char colon = 0, rest = 0;
+    if (std::sscanf(range->c_str(), "%llu%c%llu%c", &a, &colon, &b, &rest) != 3 || colon != ':' ||
+        range->find_first_not_of("0123456789:") != std::string::npos)
+      throw Error("--frames must be A:B (frame numbers, A <= B), got '" + *range + "'");
+    if (a > b || b > 10000000) throw Error("--frames A:B needs A <= B <= 10000000, got '" + *range + "'");
+    j.sequence = true;
+    j.first_frame = uint32_t(a);
+    j.frames = uint32_t(b - a + 1);
+    j.fps = args.float_or("--fps", 24.0f, 0.001f, 10000.0f);
+  } else if (args.value("--fps")) {
+    throw Error("--fps applies to --frames");
+  }
   check_image_path(j.output);
   // A PNG is the display pass's 8-bit output, as the viewer shows it; an
   // inspection view's, its colour mapping (render/view_mode_image.hpp).
@@ -155,8 +220,9 @@ RenderJob parse_job(const Args& args) {
   check_camera_options(args);
   // Every output file is checked (its folder made) before any work.
   for (uint32_t f = 0; f < j.frames; f += std::max(1u, j.frames - 1)) {  // the first and the last frame's names
-    prepare_output_file(frame_path(j.output, f, j.frames));
-    for (Aov aov : j.aovs) prepare_output_file(aov_output_path(frame_path(j.output, f, j.frames), aov));
+    const std::string path = j.sequence ? sequence_path(j.output, j.first_frame + f) : frame_path(j.output, f, j.frames);
+    prepare_output_file(path);
+    for (Aov aov : j.aovs) prepare_output_file(aov_output_path(path, aov));
   }
   if (auto json_path = args.value("--json")) prepare_output_file(*json_path);
   return j;
@@ -288,8 +354,21 @@ int run_render(int argc, char** argv) {
   const RenderSettings& settings = job.settings;
 
   Stopwatch total;
-  Scene scene = load_scene_logged(job.scene_path, args);
-  const CameraChoice start = choose_camera(args, scene, settings.width, settings.height);
+  auto frame_time = [&](uint32_t k) { return double(job.first_frame + k) / job.fps; };
+  Scene scene = load_scene_logged(job.scene_path, args, false,
+                                  job.sequence ? std::optional<double>(frame_time(0)) : std::nullopt);
+  // A sequence's camera is the same in every process, whichever range it
+  // renders: chosen on the pose at time 0 (automatic framing frames that
+  // pose), but a file's camera, which the animation may move, is taken
+  // from each frame's own pose.
+  CameraChoice start = choose_camera(args, scene, settings.width, settings.height);
+  const bool file_camera = start.source.rfind("file camera", 0) == 0;
+  if (job.sequence && !file_camera && job.first_frame != 0) {
+    GltfLoadOptions at_zero = load_options(args, true);
+    at_zero.instances = InstancesMode::Flatten;
+    at_zero.time = 0.0;
+    start = choose_camera(args, load_scene(job.scene_path, at_zero), settings.width, settings.height);
+  }
   apply_focus_on(args, scene, start.camera, job.settings);
   Context context(context_options(args));
   check_render_fits(context, scene.source, settings.width, settings.height, settings.aovs, scene);  // before GPU work
@@ -307,8 +386,7 @@ int run_render(int argc, char** argv) {
         "them from the shader cache",
         compiling.size(), compiling.size() == 1 ? "" : "s", names.c_str());
   }
-  const BuiltStructure built = build_logged(context, scene, job);
-  const GpuAccel& traced = built.device();
+  BuiltStructure built = build_logged(context, scene, job);
   say("%s", shading.lighting.summary.c_str());
   if (!job.tests.exact())
     say("traversal tests: %s triangles, %s boxes (not the exact ones: rays may leak)",
@@ -316,11 +394,28 @@ int run_render(int argc, char** argv) {
   pass.set_stage_timing(job.profile);
   gpu::DisplayPush display = tone_map_push(job.tone);
   nlohmann::json records = nlohmann::json::array();
+  // A sequence's progress: one bar over every frame's samples, its time
+  // from the sequence's start (the frames' loads and builds included).
+  ProgressBar sequence_bar(settings.spp, job.sequence && !quiet());
+  Stopwatch sequence_time;
+  RenderProgress sequence_done;  // the frames finished so far
   for (uint32_t frame = 0; frame < job.frames; ++frame) {
-    const std::string path = frame_path(job.output, frame, job.frames);
-    const CameraChoice camera = turntable_frame(start, frame, job.frames);
-    say("camera (%s): %s", camera.source.c_str(), describe_camera(camera).c_str());
-    if (job.frames > 1) say("frame %u of %u: %s", frame + 1, job.frames, path.c_str());
+    if (job.sequence && frame > 0) {  // the next pose: loaded, shaded and built again
+      GltfLoadOptions options = load_options(args, true);
+      options.instances = InstancesMode::Flatten;
+      options.time = frame_time(frame);
+      scene = load_scene(job.scene_path, options);
+      shading = upload_shading(context, scene, settings);
+      built = build_structure(context, scene, job.accel, job.builder, job.structure_options);
+    }
+    const GpuAccel& traced = built.device();
+    const std::string path =
+        job.sequence ? sequence_path(job.output, job.first_frame + frame) : frame_path(job.output, frame, job.frames);
+    const CameraChoice camera = !job.sequence ? turntable_frame(start, frame, job.frames)
+                                : file_camera && frame > 0 ? choose_camera(args, scene, settings.width, settings.height)
+                                                           : start;
+    if (!job.sequence || frame == 0) say("camera (%s): %s", camera.source.c_str(), describe_camera(camera).c_str());
+    if (job.frames > 1 && !job.sequence) say("frame %u of %u: %s", frame + 1, job.frames, path.c_str());
     gpu::RenderParams params =
         make_render_params(camera.camera, settings, scene.bounds(), traced.node_count, shading.lighting);
     // The kernels first, compiled in parallel, their time apart from the
@@ -333,7 +428,7 @@ int run_render(int argc, char** argv) {
     if (!compiling.empty() && frame == 0)
       say("kernels ready after %.1f s more of compiling (not counted in the render's time, Mrays/s or ETA)",
           compile_ms / 1e3);
-    ProgressBar bar(settings.spp, !quiet());
+    ProgressBar bar(settings.spp, !quiet() && !job.sequence);
     Stopwatch render_time;
     // A signal or the time limit stops the render after the pass in flight.
     std::atomic<bool> stop = false;
@@ -342,6 +437,15 @@ int run_render(int argc, char** argv) {
         traced, shading, params, settings.paths_in_flight,
         [&](const RenderProgress& p) {
           bar.update(p);
+          if (job.sequence) {
+            RenderProgress all = p;
+            all.samples_total = p.samples_total * job.frames;
+            all.samples_done = sequence_done.samples_done + p.samples_done;
+            all.elapsed_ms = sequence_time.ms();
+            all.gpu_ms = sequence_done.gpu_ms + p.gpu_ms;
+            all.rays_done = sequence_done.rays_done + p.rays_done;
+            sequence_bar.update(all);
+          }
           over_time = over_time || (job.time_limit_s > 0 && p.elapsed_ms >= job.time_limit_s * 1e3);
           if (interrupt.flag().load() || over_time) stop = true;
         },
@@ -354,6 +458,12 @@ int run_render(int argc, char** argv) {
             view_mode_name(settings.view_mode).c_str(), double(range));
     }
     bar.finish();
+    if (job.sequence) {
+      sequence_done.samples_done += uint64_t(settings.width) * settings.height * settings.spp;
+      sequence_done.gpu_ms += out.gpu_ms;
+      sequence_done.rays_done += out.rays();
+      sequence_bar.finish();  // the frame's line below, then the bar again
+    }
     const std::string stopped_by = !out.interrupted           ? ""
                                    : interrupt.signal() != 0 ? interrupt.signal_name()
                                                              : "time-limit";
@@ -369,6 +479,10 @@ int run_render(int argc, char** argv) {
     if (job.profile) say("stages (GPU time): %s", stage_shares(out).c_str());
     records.push_back(frame_record(job, scene, context, path, camera, out, render_ms, built.stats.build_ms, compile_ms,
                                    pass.state_bytes(), stopped_by));
+    if (job.sequence) {
+      records.back()["frame"] = job.first_frame + frame;
+      records.back()["time"] = frame_time(frame);
+    }
     print_summary(job, path, out, records.back(), total.ms());
     if (interrupt.signal() != 0) break;  // no further frames after a signal
   }

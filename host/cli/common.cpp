@@ -17,14 +17,15 @@ ContextOptions context_options(const Args& args) {
   return options;
 }
 
-GltfLoadOptions load_options(const Args& args) {
+GltfLoadOptions load_options(const Args& args, bool time_given) {
   GltfLoadOptions o;
   o.allow_external_paths = args.flag("--allow-external-paths");
   o.strict = args.flag("--strict");
   if (args.value("--time")) o.time = args.float_or("--time", 0.0f, -1e9f, 1e9f);
   o.animation = args.value_or("--animation", "");
   o.instances = parse_instances_mode(args.value_or("--instances", "auto"));
-  if (!o.animation.empty() && !o.time) throw Error("--animation chooses what --time poses: give --time too");
+  if (!o.animation.empty() && !o.time && !time_given)
+    throw Error("--animation chooses what --time (or render's --frames) poses: give --time too");
   return o;
 }
 
@@ -66,9 +67,10 @@ void say(const char* format, ...) {
   std::fprintf(stderr, "vkrt: %s\n", text);
 }
 
-Scene load_scene_logged(const std::string& path, const Args& args, bool two_levels) {
+Scene load_scene_logged(const std::string& path, const Args& args, bool two_levels, std::optional<double> time) {
   Stopwatch watch;
-  GltfLoadOptions options = load_options(args);
+  GltfLoadOptions options = load_options(args, time.has_value());
+  if (time) options.time = time;
   if (!two_levels) {
     if (options.instances == InstancesMode::TwoLevel)
       throw Error("--instances two-level: this command renders the flattened scene (vkrt trace, bench and "

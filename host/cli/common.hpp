@@ -3,6 +3,7 @@
 #pragma once
 #include <chrono>
 #include <set>
+#include <optional>
 #include <string>
 
 #include "accel/accel.hpp"
@@ -40,8 +41,12 @@ ContextOptions context_options(const Args& args);
 // (default auto) keeps the scene's instances (Scene::instances; docs/bvh.md
 // "Two levels" gives the rule), and the load line says which it traces.
 // Without, the scene is flattened and --instances two-level is refused.
-Scene load_scene_logged(const std::string& path, const Args& args, bool two_levels = false);
-GltfLoadOptions load_options(const Args& args);
+// `time`: the pose's time in place of --time's (vkrt render --frames).
+Scene load_scene_logged(const std::string& path, const Args& args, bool two_levels = false,
+                        std::optional<double> time = std::nullopt);
+// `time_given`: the caller sets the time (render --frames), so --animation
+// needs no --time.
+GltfLoadOptions load_options(const Args& args, bool time_given = false);
 // --tri-test and --box-test (intersect_option_group()).
 IntersectTests intersect_tests(const Args& args);
 

@@ -137,7 +137,13 @@ std::map<std::string, std::vector<float>> read_exr_channels(const std::string& p
   parse_checked_header(path, version, header);
   const char* err = nullptr;
   int code = TINYEXR_SUCCESS;
-  for (int i = 0; i < header.num_channels; ++i) header.requested_pixel_types[i] = TINYEXR_PIXELTYPE_FLOAT;
+  // Half and float channels are read as float. A 32-bit unsigned channel
+  // must be requested as itself (tinyexr asserts otherwise, and Debian's
+  // libtinyexr keeps its asserts: a fuzzed file once aborted here); its
+  // values are converted to float below.
+  for (int i = 0; i < header.num_channels; ++i)
+    header.requested_pixel_types[i] =
+        header.pixel_types[i] == TINYEXR_PIXELTYPE_UINT ? TINYEXR_PIXELTYPE_UINT : TINYEXR_PIXELTYPE_FLOAT;
   EXRImage image;
   InitEXRImage(&image);
   // tinyexr (1.0.1) allocates the channel planes before it decodes the
@@ -154,8 +160,17 @@ std::map<std::string, std::vector<float>> read_exr_channels(const std::string& p
   std::map<std::string, std::vector<float>> out;
   const size_t pixels = size_t(image.width) * image.height;
   for (int i = 0; i < header.num_channels; ++i) {
-    const float* p = reinterpret_cast<const float*>(image.images ? image.images[i] : nullptr);
-    if (p) out[header.channels[i].name].assign(p, p + pixels);
+    const unsigned char* plane = image.images ? image.images[i] : nullptr;
+    if (!plane) continue;
+    std::vector<float>& values = out[header.channels[i].name];
+    if (header.requested_pixel_types[i] == TINYEXR_PIXELTYPE_UINT) {
+      const auto* u = reinterpret_cast<const uint32_t*>(plane);
+      values.resize(pixels);
+      for (size_t k = 0; k < pixels; ++k) values[k] = float(u[k]);
+    } else {
+      const float* p = reinterpret_cast<const float*>(plane);
+      values.assign(p, p + pixels);
+    }
   }
   FreeEXRImage(&image);
   FreeEXRHeader(&header);

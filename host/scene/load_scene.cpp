@@ -15,7 +15,11 @@ namespace vkrt {
 namespace {
 
 Scene load_any(const std::string& spec, const GltfLoadOptions& options) {
+  if (spec.empty() && options.time)
+    throw Error("the built-in scene has no animation: --time (and render's --frames) pose a glTF file's");
   if (spec.empty()) return load_default_scene();
+  if (is_procedural_spec(spec) && options.time)
+    throw Error(spec + ": a procedural scene has no animation: --time (and render's --frames) pose a glTF file's");
   if (spec.rfind("procedural:forest:", 0) == 0)
     return make_procedural_forest(spec, options.instances == InstancesMode::Flatten);
   if (is_procedural_spec(spec)) return make_procedural_scene(spec);

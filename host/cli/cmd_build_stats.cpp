@@ -53,16 +53,31 @@ void print_header() {
               "host ms", "spread", "nodes", "depth", "MiB", "SAH", "x sweep");
 }
 
-void print(const Record& r) {
-  const bool gpu = is_gpu_builder(parse_builder(r.builder));
-  const Summary& timed = gpu ? r.gpu_ms : r.host_ms;
+// What every row starts with: the scene's file name (its end when longer
+// than 20 columns: the end tells scenes apart), the GPU time ("-" for a
+// CPU builder) and the spread of the timed figure.
+struct RowStart {
+  std::string scene;
   char gpu_ms[16] = "-", spread[16] = "-";
-  if (gpu) std::snprintf(gpu_ms, sizeof gpu_ms, "%.2f", r.gpu_ms.median);
-  if (timed.median > 0) std::snprintf(spread, sizeof spread, "%.0f%%", 100.0 * (timed.max - timed.min) / timed.median);
-  std::string scene = r.scene.substr(r.scene.find_last_of('/') + 1);
-  if (scene.size() > 20) scene = "~" + scene.substr(scene.size() - 19);  // the end tells scenes apart
-  std::printf("%-20s %-14s %9u %9s %9.2f %7s %9u %5u %8.2f %9.3f %7.3f\n", scene.c_str(), r.builder.c_str(),
-              r.triangles, gpu_ms, r.host_ms.median, spread, r.metrics.nodes, r.metrics.max_depth,
+};
+
+RowStart row_start(const std::string& scene_path, const std::string& builder, const Summary& gpu_ms,
+                   const Summary& host_ms) {
+  RowStart row;
+  const bool gpu = is_gpu_builder(parse_builder(builder));
+  const Summary& timed = gpu ? gpu_ms : host_ms;
+  if (gpu) std::snprintf(row.gpu_ms, sizeof row.gpu_ms, "%.2f", gpu_ms.median);
+  if (timed.median > 0)
+    std::snprintf(row.spread, sizeof row.spread, "%.0f%%", 100.0 * (timed.max - timed.min) / timed.median);
+  row.scene = scene_path.substr(scene_path.find_last_of('/') + 1);
+  if (row.scene.size() > 20) row.scene = "~" + row.scene.substr(row.scene.size() - 19);
+  return row;
+}
+
+void print(const Record& r) {
+  const RowStart s = row_start(r.scene, r.builder, r.gpu_ms, r.host_ms);
+  std::printf("%-20s %-14s %9u %9s %9.2f %7s %9u %5u %8.2f %9.3f %7.3f\n", s.scene.c_str(), r.builder.c_str(),
+              r.triangles, s.gpu_ms, r.host_ms.median, s.spread, r.metrics.nodes, r.metrics.max_depth,
               double(r.metrics.bytes) / (1 << 20), r.metrics.sah_cost, r.sah_ratio);
   if (!r.passes.empty()) {  // wrapped at 118 columns
     std::string line = "    passes (GPU ms):";
@@ -143,16 +158,10 @@ nlohmann::json to_json(const TwoLevelRecord& r) {
 // The build-stats row of a two-level record (builder "NAME 2L"; no depth
 // or SAH cost: "-"), then each level on a line.
 void print(const TwoLevelRecord& r) {
-  const bool gpu = is_gpu_builder(parse_builder(r.builder));
-  const Summary& timed = gpu ? r.gpu_ms : r.host_ms;
-  char gpu_ms[16] = "-", spread[16] = "-";
-  if (gpu) std::snprintf(gpu_ms, sizeof gpu_ms, "%.2f", r.gpu_ms.median);
-  if (timed.median > 0) std::snprintf(spread, sizeof spread, "%.0f%%", 100.0 * (timed.max - timed.min) / timed.median);
-  std::string scene = r.scene.substr(r.scene.find_last_of('/') + 1);
-  if (scene.size() > 20) scene = "~" + scene.substr(scene.size() - 19);
+  const RowStart s = row_start(r.scene, r.builder, r.gpu_ms, r.host_ms);
   const std::string builder = r.builder + " 2L";
-  std::printf("%-20s %-14s %9llu %9s %9.2f %7s %9llu %5s %8.2f %9s %7s\n", scene.c_str(), builder.c_str(),
-              (unsigned long long)r.triangles, gpu_ms, r.host_ms.median, spread,
+  std::printf("%-20s %-14s %9llu %9s %9.2f %7s %9llu %5s %8.2f %9s %7s\n", s.scene.c_str(), builder.c_str(),
+              (unsigned long long)r.triangles, s.gpu_ms, r.host_ms.median, s.spread,
               (unsigned long long)(r.bottom_nodes + r.top_nodes), "-",
               double(r.bottom_bytes + r.top_bytes) / (1 << 20), "-", "-");
   std::printf("    bottom: %zu meshes, %llu triangles, %llu nodes, %.2f MiB, %.2f ms GPU, %.2f ms host\n", r.meshes,

@@ -38,10 +38,8 @@ TraversalResult traverse_from(Ray ray, uint root, uint node_count, bool any_hit,
     result.nodes_visited++;
     BvhNode n = nodes[node];
     float tnear0, tnear1;
-    bool hit0 = n.child[0].count != 0u || n.child[0].ref != BVH_EMPTY;
-    bool hit1 = n.child[1].count != 0u || n.child[1].ref != BVH_EMPTY;
-    hit0 = hit0 && intersect_box(sr, has_parallel, n.child[0].lo, n.child[0].hi, tmin, result.hit.t, tnear0);
-    hit1 = hit1 && intersect_box(sr, has_parallel, n.child[1].lo, n.child[1].hi, tmin, result.hit.t, tnear1);
+    bool hit0, hit1;
+    enter_children(sr, has_parallel, n, tmin, result.hit.t, hit0, hit1, tnear0, tnear1);
 
     // Leaves are intersected at once; internal children are visited nearest first.
     if (hit0 && n.child[0].count != 0u) {

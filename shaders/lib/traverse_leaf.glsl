@@ -18,6 +18,7 @@
 #ifdef TRAVERSE_ALPHA_TEST
 bool traversal_accepts(uint slot, uint prim, float u, float v, uint seed);
 #endif
+#include "bvh_node.h"
 #include "intersect.glsl"
 #include "ray.h"
 
@@ -75,6 +76,18 @@ void test_triangles(TriangleRay wr, uint first, uint count, float lo, float hi, 
       if (any_hit) return;
     }
   }
+}
+
+// The children of a binary node (bvh_node.h) whose boxes the ray enters
+// within [tmin, tmax], with their entry distances (unset for the others):
+// the binary walk (traverse.glsl) and the two-level walk's top level
+// (traverse_two_level.glsl).
+void enter_children(SlabRay sr, bool has_parallel, BvhNode n, float tmin, float tmax, out bool hit0, out bool hit1,
+                    out float tnear0, out float tnear1) {
+  hit0 = (n.child[0].count != 0u || n.child[0].ref != BVH_EMPTY) &&
+         intersect_box(sr, has_parallel, n.child[0].lo, n.child[0].hi, tmin, tmax, tnear0);
+  hit1 = (n.child[1].count != 0u || n.child[1].ref != BVH_EMPTY) &&
+         intersect_box(sr, has_parallel, n.child[1].lo, n.child[1].hi, tmin, tmax, tnear1);
 }
 
 // A BVH leaf: its triangles with t in [tmin, best.t].

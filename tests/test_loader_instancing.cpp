@@ -123,6 +123,14 @@ TEST_F(LoaderInstancing, InstancesKeptByTheRule) {
   EXPECT_EQ(two.instances->meshes.size(), 1u);
   EXPECT_EQ(two.instances->instances.size(), 2u);
   EXPECT_EQ(vkrt::flatten_instances(*two.instances), two.positions);
+
+  // An instance stretched 10^5 times more one way than another: the scene
+  // is flattened (two levels would lose too much precision), and says so.
+  const vkrt::Scene thin = load(instanced({{0, 0, 0}, {3, 0, 0}}, {}, {{1, 1, 1}, {1, 1, 1e-5f}}), "thin.gltf",
+                                with_instances(vkrt::InstancesMode::Auto));
+  EXPECT_FALSE(thin.instances);
+  EXPECT_TRUE(has(thin.ignored_features, "condition number")) << ::testing::PrintToString(thin.ignored_features);
+  EXPECT_EQ(thin.triangle_count(), 2u);
 }
 
 }  // namespace

@@ -54,6 +54,13 @@ TEST_F(RenderSequence, DisjointRangesInTwoProcessesWriteTheOneProcessFiles) {
     EXPECT_TRUE(bytes_of(one / name) == bytes_of(two / name)) << name << " differs";
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(two), fs::directory_iterator{}), 4);
+  // With depth of field focused on a pixel: the focus is traced on the
+  // pose at time 0 in every process too.
+  const std::string lens = common + " --aperture 0.05 --focus-on 16,16";
+  const fs::path lens_one = dir_ / "lens-one", lens_two = dir_ / "lens-two";
+  ASSERT_EQ(vkrt::test::run_vkrt("render " + scene + " --frames 0:3 -o " + (lens_one / "f%d.png").string() + lens).exit_code, 0);
+  ASSERT_EQ(vkrt::test::run_vkrt("render " + scene + " --frames 3:3 -o " + (lens_two / "f%d.png").string() + lens).exit_code, 0);
+  EXPECT_TRUE(bytes_of(lens_one / "f3.png") == bytes_of(lens_two / "f3.png")) << "--focus-on depends on the range";
   // The triangle moved: the first and last frames differ.
   EXPECT_TRUE(bytes_of(one / "frame_0000.png") != bytes_of(one / "frame_0003.png"));
   // Frame 2 of a sequence is --time 0.5 (2 / 4 fps) rendered alone (with

@@ -255,6 +255,29 @@ TEST(TwoLevel, RebuiltTopLevelTracesTheMovedInstances) {
   test::expect_exact_trace(flatten_instances(g), built.accel, rays_for(g, 16), two_level_deviation(g));
 }
 
+// Two instances of one mesh at one transform: every hit is at a tie, and
+// the lower flattened ids (the first instance's) win, for closest hit, as
+// one level would give them.
+TEST(TwoLevel, TiesBetweenInstancesGoToTheLowerId) {
+  InstancedGeometry g = two_meshes();
+  const dmat4 m = placed({0.2, 0.1, 0.0}, 0.6, {1, 1, 0}, {1, 1, 1});
+  add(g, 1, m);  // the terrain: most rays at it hit
+  add(g, 1, m);
+  g.number_primitives();
+  const uint32_t second = g.instances[1].first_prim;
+  for (Accel layout : {Accel::Bvh2, Accel::Bvh8}) {
+    const TwoLevelBuild built = build_two_level(test::context(), g, BuilderKind::Lbvh30, layout);
+    const TraceResult r = TracePass(test::context()).trace(built.accel, rays_for(g, 17), false);
+    size_t hits = 0, second_wins = 0;
+    for (const Hit& h : r.hits) {
+      hits += h.prim != gpu::HIT_NONE;
+      second_wins += h.prim != gpu::HIT_NONE && h.prim >= second;
+    }
+    EXPECT_GT(hits, r.hits.size() / 4) << accel_name(layout);
+    EXPECT_EQ(second_wins, 0u) << accel_name(layout) << ": hits on the second of two coincident instances";
+  }
+}
+
 // No instance, or only instances of empty meshes: every ray misses.
 TEST(TwoLevel, NoInstancesMissEverything) {
   InstancedGeometry g = two_meshes();
@@ -281,6 +304,16 @@ TEST(TwoLevel, SingularAndNonFiniteTransformsAreRefused) {
   g.instances[0].object_to_world = glm::scale(dmat4(1.0), dvec3(1e18));
   test::expect_error([&] { build_two_level(test::context(), g, BuilderKind::Lbvh30, Accel::Bvh2); },
                      {"instance 0", "1.8e18"});
+  // Stretched 10^5 times more along one axis than another: refused (the
+  // comparison's tolerance grows with the condition number; two levels
+  // stop at 10^4), 8000 taken.
+  g.instances[0].object_to_world = placed({0, 0, 0}, 0.4, {1, 2, 3}, {1, 1, 1e-5});
+  test::expect_error([&] { build_two_level(test::context(), g, BuilderKind::Lbvh30, Accel::Bvh2); },
+                     {"instance 0", "condition number"});
+  EXPECT_NEAR(max_condition(g), 1e5, 1.0);
+  g.instances[0].object_to_world = placed({0, 0, 0}, 0.4, {1, 2, 3}, {1, 2.5e-4, 2});
+  EXPECT_NEAR(max_condition(g), 8000.0, 1e-6 * 8000.0);
+  EXPECT_NO_THROW(build_two_level(test::context(), g, BuilderKind::Lbvh30, Accel::Bvh2));
 }
 
 }  // namespace

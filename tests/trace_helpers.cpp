@@ -50,6 +50,11 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const Gpu
   }
   EXPECT_TRUE(cmp.exact()) << cmp.summary();
   EXPECT_EQ(any_disagree, 0u) << "any-hit and closest-hit disagree on whether a ray hits";
+  // And the occluder any-hit names is one the ray hits (compare_occlusion).
+  HitComparison occlusion;
+  for (size_t i = 0; i < rays.size(); ++i)
+    compare_occlusion(positions, rays[i], any.hits[i], ref[i], occlusion, deviation.at(rays[i]));
+  EXPECT_TRUE(occlusion.exact()) << "any hit: " << occlusion.summary();
   // The kernel reading through device addresses returns the same hits, bit
   // for bit, as the one reading through bindings.
   if (context().device_addresses_enabled()) {

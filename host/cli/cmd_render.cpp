@@ -68,8 +68,9 @@ Command render_command() {
               {"--json", "FILE", "write the render's figures as JSON (docs/formats.md; an array for --turntable)",
                "none"},
               {"--time-limit", "SECONDS",
-               "stop each image after the sample pass that crosses this much render time (after the kernels are "
-               "compiled) and write it with the samples it has (exit 0; the JSON says stopped: time-limit)",
+               "stop each image (each frame of --turntable or --frames) after the sample pass that crosses this "
+               "much render time (after the kernels are compiled) and write it with the samples it has (exit 0; the "
+               "JSON says stopped: time-limit)",
                "none"},
               {"--turntable", "N", "render N frames turning the camera about the vertical through its look-at point, "
                "to STEM-0000.EXT, STEM-0001.EXT, ...; 1 to 100000", "1"},
@@ -357,19 +358,22 @@ int run_render(int argc, char** argv) {
   auto frame_time = [&](uint32_t k) { return double(job.first_frame + k) / job.fps; };
   Scene scene = load_scene_logged(job.scene_path, args, false,
                                   job.sequence ? std::optional<double>(frame_time(0)) : std::nullopt);
-  // A sequence's camera is the same in every process, whichever range it
-  // renders: chosen on the pose at time 0 (automatic framing frames that
-  // pose), but a file's camera, which the animation may move, is taken
-  // from each frame's own pose.
-  CameraChoice start = choose_camera(args, scene, settings.width, settings.height);
-  const bool file_camera = start.source.rfind("file camera", 0) == 0;
-  if (job.sequence && !file_camera && job.first_frame != 0) {
-    GltfLoadOptions at_zero = load_options(args, true);
-    at_zero.instances = InstancesMode::Flatten;
-    at_zero.time = 0.0;
-    start = choose_camera(args, load_scene(job.scene_path, at_zero), settings.width, settings.height);
+  // A sequence's camera and focus are the same in every process, whichever
+  // range it renders: chosen on the pose at time 0 (automatic framing frames
+  // that pose, --focus-on traces it), but a file's camera, which the
+  // animation may move, is taken from each frame's own pose.
+  std::optional<Scene> at_zero;
+  if (job.sequence && job.first_frame != 0) {
+    GltfLoadOptions zero = load_options(args, true);
+    zero.instances = InstancesMode::Flatten;
+    zero.time = 0.0;
+    at_zero = load_scene(job.scene_path, zero);
   }
-  apply_focus_on(args, scene, start.camera, job.settings);
+  const Scene& pose_zero = at_zero ? *at_zero : scene;
+  CameraChoice start = choose_camera(args, pose_zero, settings.width, settings.height);
+  const bool file_camera = start.source.rfind("file camera", 0) == 0;
+  apply_focus_on(args, pose_zero, start.camera, job.settings);
+  if (file_camera && at_zero) start = choose_camera(args, scene, settings.width, settings.height);
   Context context(context_options(args));
   check_render_fits(context, scene.source, settings.width, settings.height, settings.aovs, scene);  // before GPU work
   GpuShading shading = upload_shading(context, scene, settings);

@@ -4,6 +4,8 @@
 // a float hit against it (HARD_CASES.md).
 #include "ref/brute_force.hpp"
 
+#include "check.hpp"
+
 #include <sstream>
 
 #include "util/parallel_for.hpp"
@@ -248,8 +250,9 @@ void compare_occlusion(std::span<const glm::vec3> positions, const Ray& ray, con
   const bool ours_hit = ours.prim != gpu::HIT_NONE, ref_hit = ref.prim != gpu::HIT_NONE;
   if (ours_hit == ref_hit) {
     out.agree++;
-  } else if (ref_hit && ref.t <= double(ray.origin_tmin.w) + origin_t_tolerance(ray)) {
-    out.edge_ambiguous++;  // the occluder is the surface the origin lies on
+  } else if ((ref_hit && ref.t <= double(ray.origin_tmin.w) + origin_t_tolerance(ray)) ||
+             (ours_hit && double(ours.t) <= double(ray.origin_tmin.w) + origin_t_tolerance(ray))) {
+    out.edge_ambiguous++;  // the occluder is the surface the origin lies on (as compare_hit rules)
   } else if (!ours_hit) {
     (ref.margin > ref_edge_tolerance(ray, positions, ref, world_error) ? out.false_miss : out.edge_ambiguous)++;
   } else if (ours.prim >= positions.size() / 3) {  // unknown primitive (or out of range)
@@ -267,6 +270,9 @@ void compare_occlusion(std::span<const glm::vec3> positions, const Ray& ray, con
 
 double TwoLevelDeviation::at(const Ray& ray) const {
   if (!(condition > 0)) return 0.0;
+  // Bounded by instance_problem (condition <= 10^4): an unbounded error would pass every ray.
+  CHECK_MSG(std::isfinite(condition) && condition <= kMaxInstanceCondition,
+            "two levels: an instance's condition number " + std::to_string(condition) + " is beyond 10^4");
   const glm::dvec3 o(glm::vec3(ray.origin_tmin));
   const double m = std::max({scene_magnitude, std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)});
   return std::isfinite(m) ? 16.0 * (1.0 + condition) * 0x1p-24 * m : 0.0;

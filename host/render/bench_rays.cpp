@@ -73,7 +73,10 @@ std::vector<Ray> random_rays(const Bounds& bounds, uint32_t count, uint32_t seed
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-0.1f, 1.1f);
   glm::vec3 e = bounds.extent();
-  auto point = [&] { return bounds.lo + glm::vec3(u(rng), u(rng), u(rng)) * e; };
+  auto point = [&] {  // z, y, x: one order for every compiler (GCC's, with which the figures were measured)
+    const float z = u(rng), y = u(rng), x = u(rng);
+    return bounds.lo + glm::vec3(x, y, z) * e;
+  };
   std::vector<Ray> rays;
   rays.reserve(count);
   for (uint32_t i = 0; i < count; ++i) {

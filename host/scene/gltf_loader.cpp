@@ -17,6 +17,7 @@
 #include "scene/gltf_loader.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <climits>
 #include <cerrno>
@@ -568,24 +569,37 @@ void check_triangle_count(const Source& src, const std::vector<Instance>& instan
 // ignored_features.
 void keep_instances(const Source& src, const std::vector<Instance>& instances, const Builder& flat, InstancesMode mode,
                     Scene& scene) {
-  std::map<std::pair<int, std::vector<double>>, uint32_t> distinct;
-  auto geometry = std::make_shared<InstancedGeometry>();
-  for (const Instance& in : instances) {
-    const MorphWeights weights = weights_of(src, in);
-    const auto [it, added] = distinct.try_emplace({in.mesh, weights.values}, uint32_t(geometry->meshes.size()));
-    if (added) {
-      Scene mesh;
-      mesh.materials = scene.materials;
-      Builder b{mesh};
-      b.needs = flat.needs;
-      b.default_material = flat.default_material;
-      append_mesh(src, in.mesh, glm::dmat4(1.0), weights, b);
-      geometry->meshes.push_back(std::move(mesh.positions));
-    }
-    geometry->instances.push_back({it->second, in.world, 0});
+  if (instances.empty()) return;
+  // The distinct meshes, keyed by the weights' bits (a NaN weight is a key too).
+  std::map<std::pair<int, std::vector<uint64_t>>, uint32_t> distinct;
+  std::vector<uint32_t> mesh_of(instances.size());
+  std::vector<size_t> first_use;
+  for (size_t i = 0; i < instances.size(); ++i) {
+    std::vector<uint64_t> bits;
+    for (double w : weights_of(src, instances[i]).values) bits.push_back(std::bit_cast<uint64_t>(w));
+    const auto [it, added] = distinct.try_emplace({instances[i].mesh, std::move(bits)}, uint32_t(first_use.size()));
+    if (added) first_use.push_back(i);
+    mesh_of[i] = it->second;
   }
-  if (geometry->instances.empty()) return;
-  if (mode == InstancesMode::Auto && geometry->instances.size() == geometry->meshes.size()) return;  // no mesh drawn twice
+  if (mode == InstancesMode::Auto && first_use.size() == instances.size()) return;  // no mesh drawn twice
+  auto geometry = std::make_shared<InstancedGeometry>();
+  Scene mesh;  // each distinct mesh in its own space, in turn
+  mesh.materials = scene.materials;
+  for (size_t i : first_use) {
+    Builder b{mesh};
+    b.needs = flat.needs;
+    b.default_material = flat.default_material;
+    append_mesh(src, instances[i].mesh, glm::dmat4(1.0), weights_of(src, instances[i]), b);
+    geometry->meshes.push_back(std::move(mesh.positions));
+    mesh.positions.clear();
+    mesh.material_ids.clear();
+    mesh.normals.clear();
+    mesh.tangents.clear();
+    mesh.texcoords.clear();
+    mesh.texcoords1.clear();
+    mesh.colors.clear();
+  }
+  for (size_t i = 0; i < instances.size(); ++i) geometry->instances.push_back({mesh_of[i], instances[i].world, 0});
   geometry->number_primitives();
   std::vector<Bounds> boxes(geometry->meshes.size());
   for (size_t m = 0; m < boxes.size(); ++m)

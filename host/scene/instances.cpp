@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cfloat>
 #include <limits>
 
 #include "check.hpp"
@@ -85,7 +86,9 @@ Bounds instance_world_box(const Bounds& mesh_box, const glm::dmat4& m) {
   for (int k = 0; k < 3; ++k) {
     // Every flattened vertex is float(x) of an x in [lo, hi] (up to double
     // rounding), so the float box rounded outward holds it; 2 ulps more
-    // cover the double rounding and the ray's transform (traverse_two_level.glsl).
+    // cover the double rounding. (What the ray's transform rounds is not
+    // covered here: it decides only rays at an edge, which the comparison
+    // with the flattened reference allows for: brute_force.hpp's world_error.)
     const float magnitude = float(std::max(std::fabs(lo[k]), std::fabs(hi[k])));
     const float ulp = std::nextafter(magnitude, std::numeric_limits<float>::infinity()) - magnitude;
     float l = float(lo[k]), h = float(hi[k]);
@@ -131,16 +134,20 @@ glm::dvec3 symmetric_eigenvalues(const glm::dmat3& a) {
   return {lo, 3.0 * q - hi - lo, hi};
 }
 
+// cond(L), largest over smallest singular value, from the eigenvalues of
+// L^T L (their square roots): accurate to about 1e-16 of the largest
+// eigenvalue, so for conditions up to kMaxInstanceCondition (1e8 between
+// the eigenvalues) to about 1e-8 relative.
+double condition(const glm::dmat3& l) {
+  const glm::dvec3 e = symmetric_eigenvalues(glm::transpose(l) * l);
+  return e.x > 0 ? std::sqrt(e.z / e.x) : INFINITY;
+}
+
 }  // namespace
 
 double max_condition(const InstancedGeometry& g) {
   double worst = 0;
-  for (const MeshInstance& in : g.instances) {
-    const glm::dmat3 l(in.object_to_world);
-    const glm::dvec3 e = symmetric_eigenvalues(glm::transpose(l) * l);  // squared singular values
-    const double c = e.x > 0 ? std::sqrt(e.z / e.x) : INFINITY;
-    worst = std::max(worst, c);
-  }
+  for (const MeshInstance& in : g.instances) worst = std::max(worst, condition(glm::dmat3(in.object_to_world)));
   return worst;
 }
 
@@ -148,8 +155,18 @@ std::string instance_problem(const Bounds& mesh_box, const glm::dmat4& m) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
       if (!std::isfinite(m[c][r])) return "its transform is not finite";
-  const double det = glm::determinant(glm::dmat3(m));
+  const glm::dmat3 l(m);
+  const double det = glm::determinant(l);
   if (!(std::fabs(det) > 0.0) || !std::isfinite(det)) return "its transform is singular (determinant 0)";
+  if (const double c = condition(l); !(c <= kMaxInstanceCondition))
+    return "its transform stretches one direction " + std::to_string(c) +
+           " times more than another (condition number; two levels take at most 10^4: beyond, the ray's transform "
+           "loses too much of float's precision)";
+  const glm::dmat3 inv = glm::inverse(l);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      if (!std::isfinite(float(inv[c][r])) || (inv[c][r] != 0.0 && std::fabs(float(inv[c][r])) < FLT_MIN))
+        return "its inverse is not a normal float matrix (a scale beyond float's range)";
   if (mesh_box.empty()) return "";
   const Bounds box = instance_world_box(mesh_box, m);
   if (!coordinate_in_range(glm::dvec3(box.lo)) || !coordinate_in_range(glm::dvec3(box.hi)))

@@ -69,9 +69,13 @@ Bounds instanced_bounds(const InstancedGeometry& geometry);
 double max_condition(const InstancedGeometry& geometry);
 
 // Why an instance cannot be traced in two levels, or "" when it can: its
-// transform must be finite and invertible, and its world box within the
-// loaders' coordinate limit (so that flattening drops none of its
-// triangles).
+// transform must be finite and invertible with a condition number of at
+// most kMaxInstanceCondition (the ray's transform loses about log2(cond)
+// bits; a scale ratio of 10^4 leaves 10 of float's 24) and an inverse of
+// normal floats, and its world box within the loaders' coordinate limit
+// (so that flattening drops none of its triangles). The glTF loader
+// flattens a scene with such an instance, and says so.
+inline constexpr double kMaxInstanceCondition = 1e4;
 std::string instance_problem(const Bounds& mesh_box, const glm::dmat4& object_to_world);
 
 }  // namespace vkrt

@@ -56,7 +56,10 @@ std::vector<glm::vec3> spheres(uint64_t wanted, uint64_t seed, uint32_t& instanc
   std::vector<glm::vec3> out;
   out.reserve(count * sphere.size());
   for (uint64_t i = 0; i < count; ++i) {
-    glm::vec3 centre(pos(rng), pos(rng), pos(rng));
+    // Drawn z, y, x (one order for every compiler: the one GCC gave these
+    // scenes before; the order of a call's arguments is unspecified).
+    const float z = pos(rng), y = pos(rng), x = pos(rng);
+    const glm::vec3 centre(x, y, z);
     float r = radius(rng);
     for (const glm::vec3& p : sphere) out.push_back(centre + r * p);
   }
@@ -168,7 +171,8 @@ std::vector<glm::vec3> tree() {
   std::uniform_real_distribution<float> u(-1.0f, 1.0f), radius(0.08f, 0.2f);
   const std::vector<glm::vec3> sphere = unit_sphere(20, 32);
   for (int i = 0; i < 80; ++i) {
-    glm::vec3 d(u(rng), u(rng), u(rng));
+    const float dz = u(rng), dy = u(rng), dx = u(rng);  // z, y, x, as spheres() draws them
+    const glm::vec3 d(dx, dy, dz);
     const glm::vec3 centre = glm::vec3(0, 1.4f, 0) + glm::vec3(0.45f, 0.5f, 0.45f) * d;
     const float r = radius(rng);
     for (const glm::vec3& p : sphere) out.push_back(centre + r * p);
@@ -198,7 +202,8 @@ Scene make_procedural_forest(const std::string& spec, bool must_flatten) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.5, 0.5), angle(0.0, 6.283185307179586), size(0.7, 1.3);
   for (uint64_t i = 0; i < trees; ++i) {
-    const glm::dvec3 at(2.0 * double(i % side) + jitter(rng), 0.0, 2.0 * double(i / side) + jitter(rng));
+    const double jz = jitter(rng), jx = jitter(rng);  // z, then x
+    const glm::dvec3 at(2.0 * double(i % side) + jx, 0.0, 2.0 * double(i / side) + jz);
     glm::dmat4 m = glm::translate(glm::dmat4(1.0), at);
     m = glm::rotate(m, angle(rng), glm::dvec3(0, 1, 0));
     const double k = size(rng);

@@ -11,14 +11,6 @@
 #include "texture_sample.glsl"
 
 bool traversal_accepts(uint slot, uint prim, float u, float v, uint seed) {
-#ifdef TRACE_TWO_LEVEL  // the mesh's ids and barycentrics to the flattened triangle's (traverse_two_level.glsl)
-  prim += two_level_first_prim;
-  if (two_level_mirrored) {
-    float w = u;
-    u = v;
-    v = w;
-  }
-#endif
   GpuMaterial m = materials[material_ids[prim]];
   if (m.alpha_mode == ALPHA_OPAQUE) return true;
   float alpha = m.base_color.a;

@@ -24,17 +24,13 @@
 // with the flattened triangle's barycentrics (swapped on mirrored
 // instances); leaf_slot is that primitive id. Closest hit: ties at equal t
 // go to the lower flattened id, as one level gives them. Depth tracking
-// reports 0.
+// reports 0. No alpha test: the renderer, the one user of it, flattens
+// (TracePass refuses the pair).
 #ifndef VKRT_TRAVERSE_TWO_LEVEL_GLSL
 #define VKRT_TRAVERSE_TWO_LEVEL_GLSL
 #include "bvh_node.h"
 #include "instance.h"
 #include "traverse_leaf.glsl"
-
-// The instance whose mesh the walk is in, for the alpha test
-// (alpha_test.glsl), whose material data is per flattened primitive.
-uint two_level_first_prim = 0u;
-bool two_level_mirrored = false;
 
 // o' = L^-1 (o - T), d' = L^-1 d (instance.h). The origin is moved by the
 // instance's translation first: o - T is exact where o is near T (within a
@@ -57,8 +53,6 @@ void visit_instances(Ray ray, uint first, uint count, bool any_hit, uint alpha_s
     GpuInstance inst = instances[floatBitsToUint(instance_boxes[slot].v0.w)];
     Ray local = ray_to_object(ray, inst);
     local.dir_tmax.w = result.hit.t;  // the closest hit so far bounds the mesh's walk
-    two_level_first_prim = inst.first_prim;
-    two_level_mirrored = (inst.flags & INSTANCE_FLAG_MIRRORED) != 0u;
     TraversalResult r = traverse_from(local, inst.blas_root, inst.blas_nodes, any_hit, alpha_seed);
     result.nodes_visited += r.nodes_visited;
     result.tris_tested += r.tris_tested;
@@ -67,7 +61,8 @@ void visit_instances(Ray ray, uint first, uint count, bool any_hit, uint alpha_s
     uint prim = inst.first_prim + r.hit.prim;
     // r.hit.t <= result.hit.t: the lower id wins a tie.
     if (r.hit.t < result.hit.t || prim < result.hit.prim) {
-      result.hit = Hit(r.hit.t, prim, two_level_mirrored ? r.hit.v : r.hit.u, two_level_mirrored ? r.hit.u : r.hit.v);
+      const bool mirrored = (inst.flags & INSTANCE_FLAG_MIRRORED) != 0u;
+      result.hit = Hit(r.hit.t, prim, mirrored ? r.hit.v : r.hit.u, mirrored ? r.hit.u : r.hit.v);
       result.leaf_slot = prim;
       if (any_hit) return;
     }

@@ -472,8 +472,7 @@ int run_bench(int argc, char** argv) {
       throw Error(scene.source + ": bench compares every ray with the reference on the flattened triangles, and "
                   "this scene is too large to flatten (vkrt trace and build-stats take it in two levels)");
     // An instanced scene: flattened and two levels side by side (auto), or one.
-    const std::string mode = args.value_or("--instances", "auto");
-    const bool flattened = !scene.instances || mode != "two-level";
+    const bool flattened = !scene.instances || load_options(args).instances != InstancesMode::TwoLevel;
     Stopwatch watch;
     say("making %ux%u camera rays, their shadow, diffuse and AO rays, close-up and random rays, and the "
         "double-precision reference hits", o.width, o.height);

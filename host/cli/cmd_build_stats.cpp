@@ -202,7 +202,7 @@ int run_build_stats(int argc, char** argv) {
     Scene scene = load_scene_logged(path, args, true);
     // Both forms side by side where the scene has both: flattened (unless
     // --instances two-level or too large to flatten), and two levels.
-    const bool flattened = !scene.positions.empty() && args.value_or("--instances", "auto") != "two-level";
+    const bool flattened = !scene.positions.empty() && load_options(args).instances != InstancesMode::TwoLevel;
     double sweep_cost = 0;
     if (flattened)
       sweep_cost = compute_metrics(build_cpu_bvh(make_build_input(scene.positions), CpuBuilder::SahSweep)).sah_cost;

@@ -362,13 +362,16 @@ int run_render(int argc, char** argv) {
   // range it renders: chosen on the pose at time 0 (automatic framing frames
   // that pose, --focus-on traces it), but a file's camera, which the
   // animation may move, is taken from each frame's own pose.
+  // A sequence's later poses load silently (the first frame's load line
+  // speaks for them).
+  auto posed_at = [&](double t) {
+    GltfLoadOptions options = load_options(args, true);
+    options.instances = InstancesMode::Flatten;
+    options.time = t;
+    return load_scene(job.scene_path, options);
+  };
   std::optional<Scene> at_zero;
-  if (job.sequence && job.first_frame != 0) {
-    GltfLoadOptions zero = load_options(args, true);
-    zero.instances = InstancesMode::Flatten;
-    zero.time = 0.0;
-    at_zero = load_scene(job.scene_path, zero);
-  }
+  if (job.sequence && job.first_frame != 0) at_zero = posed_at(0.0);
   const Scene& pose_zero = at_zero ? *at_zero : scene;
   CameraChoice start = choose_camera(args, pose_zero, settings.width, settings.height);
   const bool file_camera = start.source.rfind("file camera", 0) == 0;
@@ -405,10 +408,7 @@ int run_render(int argc, char** argv) {
   RenderProgress sequence_done;  // the frames finished so far
   for (uint32_t frame = 0; frame < job.frames; ++frame) {
     if (job.sequence && frame > 0) {  // the next pose: loaded, shaded and built again
-      GltfLoadOptions options = load_options(args, true);
-      options.instances = InstancesMode::Flatten;
-      options.time = frame_time(frame);
-      scene = load_scene(job.scene_path, options);
+      scene = posed_at(frame_time(frame));
       shading = upload_shading(context, scene, settings);
       built = build_structure(context, scene, job.accel, job.builder, job.structure_options);
     }

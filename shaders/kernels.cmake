@@ -26,6 +26,10 @@ vkrt_kernel(lbvh_hploc_address lbvh_hploc.comp LBVH_DEVICE_ADDRESSES)
 vkrt_kernel(lbvh_collapse lbvh_collapse.comp)
 vkrt_kernel(lbvh_collapse_address lbvh_collapse.comp LBVH_DEVICE_ADDRESSES)
 
+# ---- The pose pass (pose_pass.hpp): a deforming scene's vertices moved
+# by morph targets and skins each frame, before refit or rebuild.
+vkrt_kernel(pose_vertices pose_vertices.comp)
+
 # ---- The GPU radix sort (radix_sort.hpp): 32- and 64-bit keys, 64-bit
 # counters as uint pairs or, where the device has shaderInt64, as uint64_t.
 vkrt_kernel(radix_hist radix_hist.comp)

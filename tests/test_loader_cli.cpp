@@ -14,7 +14,7 @@ size_t occurrences(const std::string& text, const std::string& word) {
   return n;
 }
 
-// Two materials sharing an undecodable texture, a skin and a point light.
+// Two materials sharing an undecodable texture, an orthographic camera and a point light.
 Doc noisy_scene() {
   Doc d;
   json& prim = d.triangle_mesh(d.positions(kTri));
@@ -26,7 +26,7 @@ Doc noisy_scene() {
   d.j["textures"] = {{{"source", 0}}};
   d.j["materials"] = {{{"name", "a"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}},
                       {{"name", "b"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-  d.j["skins"] = {{{"joints", {0}}}};
+  d.j["cameras"] = {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}}};
   d.j["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "point"}}}}}}};
   d.j["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", 0}}}};
   return d;
@@ -46,7 +46,7 @@ TEST_F(LoaderCli, LoadLineThenWarningsAndNotesOnce) {
   EXPECT_NE(r.output.find("\nvkrt: warning: image 0 (texture 0) cannot be decoded"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("material 0 'a' base colour texture, material 1 'b' base colour texture"), std::string::npos);
   EXPECT_EQ(occurrences(r.output, "vkrt: note: "), 1u) << r.output;
-  EXPECT_NE(r.output.find("\nvkrt: note: 1 skin: meshes are drawn in their rest pose"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\nvkrt: note: 1 orthographic camera: not used"), std::string::npos) << r.output;
 }
 
 TEST_F(LoaderCli, StrictMakesTheTextureAnError) {

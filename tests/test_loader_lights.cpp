@@ -126,7 +126,7 @@ TEST_F(LoaderLights, DegenerateTransformIsAnError) {
 
 using LoaderFeatures = LoaderTest;
 
-TEST_F(LoaderFeatures, SkinsAnimationsAndOrthographicCamerasAreListed) {
+TEST_F(LoaderFeatures, AnimationsAndOrthographicCamerasAreListed) {
   Doc d;
   d.triangle_mesh(d.positions(kTri));
   const int times = d.accessor(d.view(std::vector<float>{0, 1}), kFloat, 2, "SCALAR");
@@ -134,13 +134,12 @@ TEST_F(LoaderFeatures, SkinsAnimationsAndOrthographicCamerasAreListed) {
   const json animation = {{"samplers", {{{"input", times}, {"output", values}}}},
                           {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}};
   d.j["animations"] = {animation, animation};
-  d.j["skins"] = {{{"joints", {0}}}};
+  d.j["skins"] = {{{"joints", {0}}}};  // used by no node: nothing to say about it
   const json ortho = {{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}};
   d.j["cameras"] = {ortho, {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}};
   const vkrt::Scene s = load(d);
   EXPECT_EQ(s.ignored_features,
-            (std::vector<std::string>{"1 skin: meshes are drawn in their rest pose (not skinned)",
-                                      "2 animations: not played; the scene is shown as its nodes are",
+            (std::vector<std::string>{"2 animations: not played; the scene is shown as its nodes are",
                                       "1 orthographic camera: not used (vkrt takes the first perspective camera)"}));
   EXPECT_EQ(s.positions, kTri);  // the rest pose, not the animation's first key
 }

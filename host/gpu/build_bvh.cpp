@@ -74,39 +74,59 @@ std::string all_builder_names() {
 
 bool is_gpu_builder(BuilderKind kind) { return builder_info(kind).gpu; }
 
+// Refused before any GPU work when it cannot fit: the build's buffers and its input.
+static void check_gpu_build_fits(Context& context, const LbvhBuilder& lbvh, uint32_t n, const BuilderInfo& info,
+                          uint32_t max_leaf, const std::string& source) {
+  const uint64_t needed =
+      lbvh.device_bytes(n, info.morton_bits, info.hierarchy, max_leaf) + uint64_t(n) * sizeof(gpu::GpuTriangle);
+  const uint64_t available = device_memory_budget(context);
+  if (needed > available)
+    throw Error(source + ": the " + info.name + " build of " + std::to_string(n) + " triangles needs " +
+                std::to_string(needed >> 20) + " MiB of device memory; " + context.info().name + " has " +
+                std::to_string(available >> 20) + " MiB" +
+                (available < context.info().device_local_bytes ? " (VKRT_DEVICE_MEMORY_BUDGET)" : ""));
+}
+
+// A tree kept for refits keeps one triangle per leaf (the refit is the
+// box pass of such trees).
+static uint32_t max_leaf_of(const BuilderInfo& info, bool keep_refit_topology) {
+  return keep_refit_topology ? 1 : info.max_leaf_size;
+}
+
+BuiltBvh build_gpu_bvh(Context& context, const Buffer& input, uint32_t n, BuilderKind kind, const std::string& source,
+                       LbvhBuilder* lbvh, bool keep_refit_topology) {
+  BuiltBvh out;
+  const BuilderInfo& info = builder_info(kind);
+  CHECK_MSG(info.gpu, "build_gpu_bvh: a GPU builder");
+  if (!lbvh) lbvh = &context.per_context<LbvhBuilder>();
+  const uint32_t max_leaf = max_leaf_of(info, keep_refit_topology);
+  check_gpu_build_fits(context, *lbvh, n, info, max_leaf, source);
+  // Lavapipe compiles each pass at its first dispatch, one after another:
+  // compiled ahead here, in parallel (nothing once Mesa's cache has them).
+  warm_up_pipelines(context, lbvh->pipelines(info.morton_bits, info.hierarchy, max_leaf));
+  LbvhTiming timing;
+  LbvhBuffers buffers =
+      lbvh->build(input, n, info.morton_bits, info.hierarchy, &timing, LbvhStage::Complete, max_leaf);
+  out.gpu = std::move(buffers.bvh);
+  out.host_ms = timing.host_ms;
+  out.gpu_ms = timing.gpu_ms;
+  out.passes = std::move(timing.passes);
+  if (keep_refit_topology)
+    out.refit_topology =
+        RefitTopology{std::move(buffers.values), std::move(buffers.parents), std::move(buffers.counters)};
+  return out;
+}
+
 BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh,
                    bool keep_refit_topology) {
   BuiltBvh out;
   const BuilderInfo& info = builder_info(kind);
   if (info.gpu) {
     if (!lbvh) lbvh = &context.per_context<LbvhBuilder>();
-    // A tree kept for refits keeps one triangle per leaf (the refit is the
-    // box pass of such trees).
-    const uint32_t max_leaf = keep_refit_topology ? 1 : info.max_leaf_size;
-    // Refused before any GPU work when it cannot fit: the build's buffers and its input.
-    const uint64_t needed = lbvh->device_bytes(scene.triangle_count(), info.morton_bits, info.hierarchy, max_leaf) +
-                            uint64_t(scene.triangle_count()) * sizeof(gpu::GpuTriangle);
-    const uint64_t available = device_memory_budget(context);
-    if (needed > available)
-      throw Error(scene.source + ": the " + info.name + " build of " + std::to_string(scene.triangle_count()) +
-                  " triangles needs " + std::to_string(needed >> 20) + " MiB of device memory; " +
-                  context.info().name + " has " + std::to_string(available >> 20) + " MiB" +
-                  (available < context.info().device_local_bytes ? " (VKRT_DEVICE_MEMORY_BUDGET)" : ""));
-    // Lavapipe compiles each pass at its first dispatch, one after another:
-    // compiled ahead here, in parallel (nothing once Mesa's cache has them).
-    warm_up_pipelines(context, lbvh->pipelines(info.morton_bits, info.hierarchy, max_leaf));
+    check_gpu_build_fits(context, *lbvh, scene.triangle_count(), info, max_leaf_of(info, keep_refit_topology),
+                         scene.source);  // before the upload
     Buffer input = upload_lbvh_input(context, scene.positions);
-    LbvhTiming timing;
-    LbvhBuffers buffers = lbvh->build(input, scene.triangle_count(), info.morton_bits, info.hierarchy, &timing,
-                                      LbvhStage::Complete, max_leaf);
-    out.gpu = std::move(buffers.bvh);
-    out.host_ms = timing.host_ms;
-    out.gpu_ms = timing.gpu_ms;
-    out.passes = std::move(timing.passes);
-    if (keep_refit_topology)
-      out.refit_topology =
-          RefitTopology{std::move(buffers.values), std::move(buffers.parents), std::move(buffers.counters)};
-    return out;
+    return build_gpu_bvh(context, input, scene.triangle_count(), kind, scene.source, lbvh, keep_refit_topology);
   }
   auto start = std::chrono::steady_clock::now();
   BuildInput input = make_build_input(scene.positions);

@@ -73,6 +73,12 @@ class WideEncodePass;
 BuiltBvh build_bvh(Context& context, const Scene& scene, BuilderKind kind, LbvhBuilder* lbvh = nullptr,
                    bool keep_refit_topology = false);
 
+// A GPU builder's binary BVH over triangles already on the device: `input`
+// holds n GpuTriangles in scene order (upload_lbvh_input's form; the pose
+// pass writes it). `source` names the scene in the memory error.
+BuiltBvh build_gpu_bvh(Context& context, const Buffer& input, uint32_t n, BuilderKind kind, const std::string& source,
+                       LbvhBuilder* lbvh = nullptr, bool keep_refit_topology = false);
+
 // Re-encodes a built BVH in `layout` (nothing to do for bvh2), in place of
 // `built.gpu`: a CPU builder's on the host (encode_wide_bvh, then upload); a
 // GPU builder's on the device (WideEncodePass; `pass`, else the Context's

@@ -107,6 +107,9 @@ Allowed allowed(Semantic s) {
     case Semantic::AnimVec3: return {{TINYGLTF_TYPE_VEC3}, {{F, 0}}, {}};
     case Semantic::AnimRotation: return {{TINYGLTF_TYPE_VEC4}, {{F, 0}, {B, 1}, {UB, 1}, {S, 1}, {US, 1}}, {}};
     case Semantic::AnimWeights: return {{TINYGLTF_TYPE_SCALAR}, {{F, 0}, {B, 1}, {UB, 1}, {S, 1}, {US, 1}}, {}};
+    case Semantic::Joints: return {{TINYGLTF_TYPE_VEC4}, {{UB, 0}, {US, 0}}, {}};
+    case Semantic::Weights: return {{TINYGLTF_TYPE_VEC4}, {{F, 0}, {UB, 1}, {US, 1}}, {}};
+    case Semantic::InverseBind: return {{TINYGLTF_TYPE_MAT4}, {{F, 0}}, {}};
   }
   return {};
 }
@@ -354,7 +357,8 @@ std::vector<glm::vec3> read_vec3(const Source& src, int index, Semantic semantic
 }
 
 std::vector<glm::vec4> read_vec4(const Source& src, int index, Semantic semantic, const std::string& role) {
-  CHECK(semantic == Semantic::Tangent || semantic == Semantic::Color || semantic == Semantic::AnimRotation);
+  CHECK(semantic == Semantic::Tangent || semantic == Semantic::Color || semantic == Semantic::AnimRotation ||
+        semantic == Semantic::Joints || semantic == Semantic::Weights);
   return read_floats(src, index, semantic, role, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
 }
 
@@ -363,6 +367,23 @@ std::vector<float> read_scalars(const Source& src, int index, Semantic semantic,
   std::vector<glm::vec1> v = read_floats(src, index, semantic, role, glm::vec1(0.0f));
   std::vector<float> out(v.size());
   for (size_t i = 0; i < v.size(); ++i) out[i] = v[i].x;
+  return out;
+}
+
+namespace {
+// Sixteen floats as read_floats fills them (MAT4 FLOAT has no padding).
+struct Floats16 {
+  float v[16];
+  static constexpr int length() { return 16; }
+  float& operator[](int i) { return v[i]; }
+};
+}  // namespace
+
+std::vector<glm::mat4> read_mat4(const Source& src, int index, const std::string& role) {
+  Floats16 zero{};
+  const std::vector<Floats16> v = read_floats(src, index, Semantic::InverseBind, role, zero);
+  std::vector<glm::mat4> out(v.size());
+  for (size_t i = 0; i < v.size(); ++i) std::memcpy(&out[i], v[i].v, sizeof(float) * 16);
   return out;
 }
 

@@ -34,6 +34,10 @@ enum class Semantic {
   AnimVec3,        // VEC3 FLOAT
   AnimRotation,    // VEC4 FLOAT, normalized BYTE/UNSIGNED_BYTE/SHORT/UNSIGNED_SHORT
   AnimWeights,     // SCALAR FLOAT, normalized BYTE/UNSIGNED_BYTE/SHORT/UNSIGNED_SHORT
+  // Skins (§3.7.3): JOINTS_n, WEIGHTS_n, a skin's inverseBindMatrices.
+  Joints,          // VEC4 UNSIGNED_BYTE/UNSIGNED_SHORT (not normalized)
+  Weights,         // VEC4 FLOAT, normalized UNSIGNED_BYTE/UNSIGNED_SHORT
+  InverseBind,     // MAT4 FLOAT
 };
 
 // `role` says what the accessor is for, e.g. "POSITION of mesh 0 'Box'
@@ -45,12 +49,16 @@ enum class Semantic {
 std::vector<glm::vec3> read_vec3(const Source& src, int accessor, Semantic semantic,
                                  const std::string& role);
 
-// Tangent (VEC4), Color (VEC3 gets alpha 1) and AnimRotation.
+// Tangent (VEC4), Color (VEC3 gets alpha 1), AnimRotation, Joints (their
+// integer values, exact in float) and Weights.
 std::vector<glm::vec4> read_vec4(const Source& src, int accessor, Semantic semantic,
                                  const std::string& role);
 
 // AnimTime, AnimWeights.
 std::vector<float> read_scalars(const Source& src, int accessor, Semantic semantic, const std::string& role);
+
+// InverseBind: column-major 4x4 matrices.
+std::vector<glm::mat4> read_mat4(const Source& src, int accessor, const std::string& role);
 
 // Texcoord.
 std::vector<glm::vec2> read_texcoords(const Source& src, int accessor, const std::string& role);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "scene/deformation.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/scene.hpp"
 
@@ -58,6 +59,16 @@ struct Needs {
   bool tangents = false;    // a used material has a normal map
 };
 
+// Where the mesh instance being appended takes its pose from in a
+// Deformation (scene/deformation.hpp): its first matrix slot (its node's,
+// or its skin's first joint's), its first morph weight and weight count.
+struct DeformBinding {
+  uint32_t matrix_base = 0;
+  uint32_t weight_base = 0;
+  uint32_t weight_count = 0;
+  bool skinned = false;
+};
+
 // Geometry accumulated over the scene walk (gltf_primitive.cpp), finished
 // into Scene by gltf_loader.cpp.
 struct Builder {
@@ -66,6 +77,8 @@ struct Builder {
   int32_t default_material = -1;  // index in scene.materials, when a drawn primitive has none
   std::set<std::pair<int, uint32_t>> warned_texcoords;  // (mesh, set) lacking a set a material reads
   std::set<int> unapplied_target_meshes;  // meshes whose TEXCOORD_n/COLOR_n morph targets have weight
+  Deformation* deform = nullptr;  // GltfLoadOptions::deformation: the vertices and corners captured too
+  DeformBinding binding;          // ... for the instance being appended
 };
 
 // An instance's morph target weights (§3.7.2.2: node.weights, else
@@ -73,6 +86,14 @@ struct Builder {
 struct MorphWeights {
   std::vector<double> values;
   std::string from;  // "node 3", "mesh 1"
+};
+
+// A skin at one pose (§3.7.3 "Skins"): per joint, the joint node's global
+// transform times its inverse bind matrix, in double. A skinned mesh's
+// vertices are sum_k w_k joints[j_k] v, its own node's transform ignored.
+struct SkinPose {
+  int skin = -1;
+  std::vector<glm::dmat4> joints;
 };
 
 // Materials and the textures they use (gltf_material.cpp): appends one
@@ -95,8 +116,10 @@ void instance_light(const Source& src, int node, const glm::dmat4& world,
 uint64_t mesh_triangles(const Source& src, int mesh);
 
 // Appends the triangles of one mesh instance with world transform `world`
-// and its morph target weights (gltf_primitive.cpp).
+// and its morph target weights (gltf_primitive.cpp); a skinned instance
+// (`skin` not null) is posed by its joints instead of `world`: morph
+// targets first, then the skin, all in double, rounded to float once.
 void append_mesh(const Source& src, int mesh, const glm::dmat4& world, const MorphWeights& weights,
-                 Builder& out);
+                 const SkinPose* skin, Builder& out);
 
 }  // namespace vkrt::gltf

@@ -27,6 +27,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <tuple>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -313,6 +314,8 @@ struct Instance {
   int node;
   int mesh;
   glm::dmat4 world;
+  int skin = -1;  // the node's skin (§3.7.3): its joints pose the mesh, `world` unused
+  glm::dmat4 instancing{1.0};  // EXT_mesh_gpu_instancing's T * R * S: world = the node's global transform times it
 };
 
 void check_unreached(const Source& src, const std::vector<bool>& seen);
@@ -327,10 +330,16 @@ void check_unreached(const Source& src, const std::vector<bool>& seen);
 void add_instances(const Source& src, int index, int mesh, const glm::dmat4& world, std::vector<Instance>& out) {
   const auto& node = src.model.nodes[size_t(index)];
   const auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+  if (node.skin >= 0 && size_t(node.skin) >= src.model.skins.size())
+    src.fail("node " + std::to_string(index) + " refers to missing skin " + std::to_string(node.skin) +
+             ": the file has " + std::to_string(src.model.skins.size()) + " skins");
   if (ext == node.extensions.end()) {
-    out.push_back({index, mesh, world});
+    out.push_back({index, mesh, world, node.skin});
     return;
   }
+  if (node.skin >= 0)
+    src.fail("node " + std::to_string(index) + " has both a skin and EXT_mesh_gpu_instancing, which vkrt does not "
+             "combine (a skin ignores its node's transform)");
   const std::string what = "node " + std::to_string(index) + quoted(node.name) + "'s EXT_mesh_gpu_instancing";
   // An absent or empty attributes object reads as one without any of the three.
   static const tinygltf::Value none;
@@ -370,7 +379,7 @@ void add_instances(const Source& src, int index, int mesh, const glm::dmat4& wor
     glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(translation[i]));
     m *= glm::mat4_cast(glm::dquat(q.w / len, q.x / len, q.y / len, q.z / len));
     m = glm::scale(m, glm::dvec3(scale[i]));
-    out.push_back({index, mesh, world * m});
+    out.push_back({index, mesh, world * m, -1, m});
   }
 }
 
@@ -419,6 +428,65 @@ std::vector<Instance> walk(const Source& src, const std::vector<Light>& lights, 
   }
   check_unreached(src, seen);
   return instances;
+}
+
+// Every node's global transform (§3.5.3: its parents' transforms times its
+// own), after the walk has checked that the nodes are disjoint trees.
+std::vector<glm::dmat4> node_globals(const Source& src) {
+  const size_t n = src.model.nodes.size();
+  std::vector<int> parent(n, -1);
+  for (size_t i = 0; i < n; ++i)
+    for (int c : src.model.nodes[i].children) parent[size_t(c)] = int(i);
+  std::vector<glm::dmat4> global(n);
+  std::vector<bool> done(n, false);
+  std::vector<size_t> chain;
+  for (size_t start = 0; start < n; ++start) {
+    for (size_t v = start; !done[v]; v = size_t(parent[v])) {  // up to a done node or a root
+      chain.push_back(v);
+      if (parent[v] < 0) break;
+    }
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const int p = parent[*it];
+      global[*it] = (p < 0 ? glm::dmat4(1.0) : global[size_t(p)]) * local_transform(src, int(*it));
+      done[*it] = true;
+    }
+    chain.clear();
+  }
+  return global;
+}
+
+// The skins the instances use, posed (§3.7.3.1): joint matrix k = the
+// global transform of joints[k] times inverseBindMatrices[k] (the
+// identity without them). Indexed by skin; unused skins stay empty.
+std::vector<SkinPose> skin_poses(const Source& src, const std::vector<Instance>& instances) {
+  std::vector<SkinPose> poses(src.model.skins.size());
+  std::vector<glm::dmat4> global;
+  for (const Instance& in : instances) {
+    if (in.skin < 0 || poses[size_t(in.skin)].skin >= 0) continue;
+    if (global.empty()) global = node_globals(src);
+    const auto& skin = src.model.skins[size_t(in.skin)];
+    const std::string what = "skin " + std::to_string(in.skin) + quoted(skin.name);
+    if (skin.joints.empty()) src.fail(what + " has no joints");
+    std::vector<glm::mat4> inverse_bind;
+    if (skin.inverseBindMatrices >= 0) {
+      inverse_bind = read_mat4(src, skin.inverseBindMatrices, "inverseBindMatrices of " + what);
+      if (inverse_bind.size() != skin.joints.size())
+        src.fail("accessor " + std::to_string(skin.inverseBindMatrices) + " (inverseBindMatrices of " + what +
+                 ") has " + std::to_string(inverse_bind.size()) + " matrices for " +
+                 std::to_string(skin.joints.size()) + " joints");
+    }
+    SkinPose& pose = poses[size_t(in.skin)];
+    pose.skin = in.skin;
+    for (size_t k = 0; k < skin.joints.size(); ++k) {
+      const int j = skin.joints[k];
+      if (j < 0 || size_t(j) >= src.model.nodes.size())
+        src.fail(what + " joint " + std::to_string(k) + " is missing node " + std::to_string(j) + ": the file has " +
+                 std::to_string(src.model.nodes.size()) + " nodes");
+      pose.joints.push_back(global[size_t(j)] *
+                            (inverse_bind.empty() ? glm::dmat4(1.0) : glm::dmat4(inverse_bind[k])));
+    }
+  }
+  return poses;
 }
 
 // The nodes the walk did not reach must be trees too (§3.5.2: "the node
@@ -524,9 +592,6 @@ std::string count(size_t n, const char* one, const char* many) {
 // and texture extensions are added by load_materials).
 void ignored_features(const Source& src, const Builder& out, Scene& scene) {
   const auto& m = src.model;
-  if (!m.skins.empty())
-    scene.ignored_features.push_back(count(m.skins.size(), "skin", "skins") +
-                                     ": meshes are drawn in their rest pose (not skinned)");
   if (!out.unapplied_target_meshes.empty())
     scene.ignored_features.push_back(
         count(out.unapplied_target_meshes.size(), "mesh has", "meshes have") +
@@ -567,17 +632,20 @@ void check_triangle_count(const Source& src, const std::vector<Instance>& instan
 // very triangles the scene has (none dropped in the world that its mesh
 // keeps: instance_problem); else the scene stays one level, said in
 // ignored_features.
-void keep_instances(const Source& src, const std::vector<Instance>& instances, const Builder& flat, InstancesMode mode,
-                    Scene& scene) {
+void keep_instances(const Source& src, const std::vector<Instance>& instances, const std::vector<SkinPose>& skins,
+                    const Builder& flat, InstancesMode mode, Scene& scene) {
   if (instances.empty()) return;
-  // The distinct meshes, keyed by the weights' bits (a NaN weight is a key too).
-  std::map<std::pair<int, std::vector<uint64_t>>, uint32_t> distinct;
+  // The distinct meshes, keyed by the weights' bits (a NaN weight is a key
+  // too); a skinned instance is a mesh of its own, posed in world space.
+  std::map<std::tuple<int, int, std::vector<uint64_t>>, uint32_t> distinct;
   std::vector<uint32_t> mesh_of(instances.size());
   std::vector<size_t> first_use;
   for (size_t i = 0; i < instances.size(); ++i) {
     std::vector<uint64_t> bits;
     for (double w : weights_of(src, instances[i]).values) bits.push_back(std::bit_cast<uint64_t>(w));
-    const auto [it, added] = distinct.try_emplace({instances[i].mesh, std::move(bits)}, uint32_t(first_use.size()));
+    const int skinned_node = instances[i].skin >= 0 ? instances[i].node : -1;
+    const auto [it, added] =
+        distinct.try_emplace({instances[i].mesh, skinned_node, std::move(bits)}, uint32_t(first_use.size()));
     if (added) first_use.push_back(i);
     mesh_of[i] = it->second;
   }
@@ -589,7 +657,9 @@ void keep_instances(const Source& src, const std::vector<Instance>& instances, c
     Builder b{mesh};
     b.needs = flat.needs;
     b.default_material = flat.default_material;
-    append_mesh(src, instances[i].mesh, glm::dmat4(1.0), weights_of(src, instances[i]), b);
+    const Instance& in = instances[i];
+    append_mesh(src, in.mesh, glm::dmat4(1.0), weights_of(src, in), in.skin >= 0 ? &skins[size_t(in.skin)] : nullptr,
+                b);
     geometry->meshes.push_back(std::move(mesh.positions));
     mesh.positions.clear();
     mesh.material_ids.clear();
@@ -599,7 +669,8 @@ void keep_instances(const Source& src, const std::vector<Instance>& instances, c
     mesh.texcoords1.clear();
     mesh.colors.clear();
   }
-  for (size_t i = 0; i < instances.size(); ++i) geometry->instances.push_back({mesh_of[i], instances[i].world, 0});
+  for (size_t i = 0; i < instances.size(); ++i)
+    geometry->instances.push_back({mesh_of[i], instances[i].skin >= 0 ? glm::dmat4(1.0) : instances[i].world, 0});
   geometry->number_primitives();
   std::vector<Bounds> boxes(geometry->meshes.size());
   for (size_t m = 0; m < boxes.size(); ++m)
@@ -620,6 +691,73 @@ void keep_instances(const Source& src, const std::vector<Instance>& instances, c
     return;
   }
   scene.instances = std::move(geometry);
+}
+
+// What Deformation::pose_at needs to pose the scene again: the file (its
+// nodes as the file gives them kept aside), and per instance where its
+// matrices and weights go.
+struct Animator {
+  tinygltf::Model model;
+  std::vector<tinygltf::Node> file_nodes;
+  std::string path;
+  GltfLoadOptions options;
+  bool quantized = false;
+  bool animated = false;  // the file has an animation to play
+  struct Bound {
+    Instance instance;
+    DeformBinding binding;
+  };
+  std::vector<Bound> instances;
+  std::vector<uint32_t> skin_base;  // per skin, its first matrix slot (UINT32_MAX: unused)
+  uint32_t matrix_count = 0, weight_count = 0;
+
+  DeformPose pose(double t) {
+    model.nodes = file_nodes;
+    const Source src{model, path, options, quantized};
+    if (animated) pose_animation(src, options.animation, t, model);
+    const std::vector<glm::dmat4> global = node_globals(src);
+    DeformPose p;
+    p.time = t;
+    p.matrices.assign(matrix_count, glm::dmat4(1.0));
+    p.weights.assign(weight_count, 0.0);
+    std::vector<Instance> skinned;
+    for (const Bound& b : instances) {
+      const Instance& in = b.instance;
+      if (in.skin < 0) p.matrices[b.binding.matrix_base] = global[size_t(in.node)] * in.instancing;
+      else skinned.push_back(in);
+      const std::vector<double> w = weights_of(src, in).values;
+      for (uint32_t k = 0; k < b.binding.weight_count && k < w.size(); ++k) p.weights[b.binding.weight_base + k] = w[k];
+    }
+    const std::vector<SkinPose> skins = skin_poses(src, skinned);
+    for (size_t s = 0; s < skins.size(); ++s)
+      for (size_t k = 0; k < skins[s].joints.size(); ++k) p.matrices[skin_base[s] + k] = skins[s].joints[k];
+    return p;
+  }
+};
+
+// The instances' matrix slots and morph weights (a skin's slots shared by
+// every node it skins), into `animator` and the deformation's counts.
+void bind_instances(const Source& src, const std::vector<Instance>& instances, Animator& animator) {
+  animator.skin_base.assign(src.model.skins.size(), UINT32_MAX);
+  for (const Instance& in : instances) {
+    DeformBinding b;
+    b.skinned = in.skin >= 0;
+    if (b.skinned) {
+      uint32_t& base = animator.skin_base[size_t(in.skin)];
+      if (base == UINT32_MAX) {
+        base = animator.matrix_count;
+        animator.matrix_count += uint32_t(src.model.skins[size_t(in.skin)].joints.size());
+      }
+      b.matrix_base = base;
+    } else {
+      b.matrix_base = animator.matrix_count++;
+    }
+    const auto& prims = src.model.meshes[size_t(in.mesh)].primitives;
+    b.weight_count = prims.empty() ? 0u : uint32_t(prims[0].targets.size());
+    b.weight_base = animator.weight_count;
+    animator.weight_count += b.weight_count;
+    animator.instances.push_back({in, b});
+  }
 }
 
 // The default material when nothing else gave one; invariants.
@@ -645,6 +783,8 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
     Scene scene;
     scene.source = name;
     tinygltf::Model model = parse(read(), name, policy, scene);
+    std::vector<tinygltf::Node> file_nodes;
+    if (options.deformation) file_nodes = model.nodes;
     std::string posed;  // --time: the animation's pose, written into the nodes before the walk
     if (options.time) {
       const Source before{model, name, options, uses_extension(model, "KHR_mesh_quantization")};
@@ -659,11 +799,22 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
     load_materials(src, used, scene);
     if (out.default_material >= 0) scene.materials.push_back(Material{});
     out.needs = needs_of(src, instances, used, scene);
-    for (const Instance& in : instances) {
-      ++scene.mesh_instances;
-      append_mesh(src, in.mesh, in.world, weights_of(src, in), out);
+    const std::vector<SkinPose> skins = skin_poses(src, instances);
+    auto animator = std::make_shared<Animator>();
+    auto deformation = std::make_shared<Deformation>();
+    if (options.deformation) {
+      bind_instances(src, instances, *animator);
+      out.deform = deformation.get();
     }
-    if (options.instances != InstancesMode::Flatten) keep_instances(src, instances, out, options.instances, scene);
+    for (size_t i = 0; i < instances.size(); ++i) {
+      const Instance& in = instances[i];
+      ++scene.mesh_instances;
+      if (out.deform) out.binding = animator->instances[i].binding;
+      append_mesh(src, in.mesh, in.world, weights_of(src, in), in.skin >= 0 ? &skins[size_t(in.skin)] : nullptr, out);
+    }
+    out.deform = nullptr;
+    if (options.instances != InstancesMode::Flatten)
+      keep_instances(src, instances, skins, out, options.instances, scene);
     ignored_features(src, out, scene);
     if (!posed.empty())
       for (std::string& note : scene.ignored_features)
@@ -673,6 +824,33 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
                       ? " (not the other " + std::to_string(model.animations.size() - 1) + ")"
                       : std::string());
     finish(scene);
+    if (options.deformation) {
+      Deformation& d = *deformation;
+      CHECK(d.corners.size() == scene.positions.size());
+      d.matrix_count = animator->matrix_count;
+      d.weight_count = animator->weight_count;
+      for (const Animator::Bound& b : animator->instances) {
+        d.skinned_instances += b.binding.skinned;
+        d.morphed_instances += b.binding.weight_count != 0;
+      }
+      if (!model.animations.empty()) {
+        // The animation's name and range, as pose_animation's line gives them.
+        const Source at{model, name, options, uses_extension(model, "KHR_mesh_quantization")};
+        std::vector<tinygltf::Node> nodes = model.nodes;
+        const std::string line = pose_animation(at, options.animation, 0.0, model);
+        model.nodes = nodes;
+        d.animation = line.substr(0, line.find(" ("));
+        std::sscanf(line.c_str() + line.find(" (") + 2, "%lf to %lf", &d.start, &d.end);
+        animator->animated = true;
+      }
+      animator->file_nodes = std::move(file_nodes);
+      animator->path = name;
+      animator->options = options;
+      animator->quantized = uses_extension(model, "KHR_mesh_quantization");
+      animator->model = std::move(model);
+      d.pose_at = [animator](double t) { return animator->pose(t); };
+      scene.deformation = std::move(deformation);
+    }
     return scene;
   } catch (const Error&) {
     throw;

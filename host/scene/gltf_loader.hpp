@@ -24,6 +24,9 @@ struct GltfLoadOptions {
   // (Scene::instances): Auto when some mesh is drawn more than once,
   // TwoLevel always (load_scene: for every kind of scene). Flatten: not.
   InstancesMode instances = InstancesMode::Flatten;
+  // Also keep what posing the scene at other times needs
+  // (Scene::deformation, scene/deformation.hpp).
+  bool deformation = false;
 };
 
 // Loads the default scene (or scene 0) of a glTF file. Throws vkrt::Error

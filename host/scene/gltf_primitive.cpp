@@ -65,12 +65,17 @@ struct Wants {
   int normal_map_set = -1;      // the material's normal map reads this set: generate tangents
 };
 
-// One primitive's vertex attributes, read and checked.
+// One primitive's vertex attributes, read and checked; positions, normals
+// and tangents in double, as morph targets and skins move them.
 struct Vertices {
-  std::vector<glm::vec3> positions, normals;
-  std::vector<glm::vec4> tangents, colors;
+  std::vector<glm::dvec3> positions, normals;
+  std::vector<glm::dvec4> tangents;
+  std::vector<glm::vec4> colors;
   std::vector<glm::vec2> uv[2];
 };
+
+std::vector<glm::dvec3> to_double(const std::vector<glm::vec3>& v) { return {v.begin(), v.end()}; }
+std::vector<glm::dvec4> to_double(const std::vector<glm::vec4>& v) { return {v.begin(), v.end()}; }
 
 // §3.7.2.1: all attribute accessors of a primitive have the same count.
 void check_count(const Source& src, int accessor, const std::string& role, size_t count,
@@ -81,8 +86,8 @@ void check_count(const Source& src, int accessor, const std::string& role, size_
 }
 
 // §3.7.2.2: attributes += sum of weight * target delta, for POSITION, NORMAL
-// and TANGENT (xyz); TEXCOORD_n and COLOR_n targets are not applied
-// (counted for the load summary).
+// and TANGENT (xyz), in double, targets in order; TEXCOORD_n and COLOR_n
+// targets are not applied (counted for the load summary).
 void apply_targets(const Source& src, const tinygltf::Primitive& p, const std::string& where,
                    const MorphWeights& weights, Vertices& v, bool& unapplied) {
   if (p.targets.empty() || weights.values.empty()) return;
@@ -90,8 +95,8 @@ void apply_targets(const Source& src, const tinygltf::Primitive& p, const std::s
     src.fail(where + " has " + std::to_string(p.targets.size()) + " morph targets, but " + weights.from +
              " has " + std::to_string(weights.values.size()) + " weights");
   for (size_t t = 0; t < p.targets.size(); ++t) {
-    const float w = float(weights.values[t]);
-    if (w == 0.0f) continue;
+    const double w = weights.values[t];
+    if (w == 0.0) continue;
     const std::string target = "morph target " + std::to_string(t) + " of " + where;
     for (const auto& entry : p.targets[t]) {
       // Not a structured binding: the lambda below captures these, which
@@ -103,17 +108,17 @@ void apply_targets(const Source& src, const tinygltf::Primitive& p, const std::s
         if (!present) src.fail(target + " has " + name + ", but the primitive has none");
         const std::vector<glm::vec3> d = read_vec3(src, accessor, semantic, role);
         check_count(src, accessor, role, d.size(), v.positions.size());
-        for (size_t i = 0; i < d.size(); ++i) apply(i, w * d[i]);
+        for (size_t i = 0; i < d.size(); ++i) apply(i, w * glm::dvec3(d[i]));
       };
       if (name == "POSITION") {
-        add(Semantic::TargetPosition, true, [&](size_t i, glm::vec3 d) { v.positions[i] += d; });
+        add(Semantic::TargetPosition, true, [&](size_t i, glm::dvec3 d) { v.positions[i] += d; });
       } else if (name == "NORMAL") {
         add(Semantic::TargetNormal, attribute(p.attributes, "NORMAL") >= 0,
-            [&](size_t i, glm::vec3 d) { v.normals[i] += d; });
+            [&](size_t i, glm::dvec3 d) { v.normals[i] += d; });
       } else if (name == "TANGENT") {
         const bool present = attribute(p.attributes, "TANGENT") >= 0;
         if (!present || !v.tangents.empty())  // tangents are read only when a normal map needs them
-          add(Semantic::TargetTangent, present, [&](size_t i, glm::vec3 d) { v.tangents[i] += glm::vec4(d, 0.0f); });
+          add(Semantic::TargetTangent, present, [&](size_t i, glm::dvec3 d) { v.tangents[i] += glm::dvec4(d, 0.0); });
       } else {
         unapplied = true;
       }
@@ -125,14 +130,14 @@ Vertices read_vertices(const Source& src, const tinygltf::Primitive& p, const st
                        const Wants& wants, const MorphWeights& weights, bool& unapplied) {
   Vertices v;
   const auto& a = p.attributes;
-  v.positions = read_vec3(src, attribute(a, "POSITION"), Semantic::Position, "POSITION of " + where);
+  v.positions = to_double(read_vec3(src, attribute(a, "POSITION"), Semantic::Position, "POSITION of " + where));
   const size_t n = v.positions.size();
   if (const int i = attribute(a, "NORMAL"); i >= 0) {
-    v.normals = read_vec3(src, i, Semantic::Normal, "NORMAL of " + where);
+    v.normals = to_double(read_vec3(src, i, Semantic::Normal, "NORMAL of " + where));
     check_count(src, i, "NORMAL of " + where, v.normals.size(), n);
     // §3.7.2.1: without normals, the file's tangents are ignored.
     if (const int t = attribute(a, "TANGENT"); t >= 0 && wants.tangents) {
-      v.tangents = read_vec4(src, t, Semantic::Tangent, "TANGENT of " + where);
+      v.tangents = to_double(read_vec4(src, t, Semantic::Tangent, "TANGENT of " + where));
       check_count(src, t, "TANGENT of " + where, v.tangents.size(), n);
     }
   }
@@ -150,6 +155,112 @@ Vertices read_vertices(const Source& src, const tinygltf::Primitive& p, const st
   }
   apply_targets(src, p, where, weights, v, unapplied);
   return v;
+}
+
+// §3.7.3.3 "Joint Hierarchy" / "Skinned Mesh Attributes": each vertex moved
+// by the skin matrix S = sum_k w_k J[j_k] over JOINTS_0/WEIGHTS_0 and,
+// when present, JOINTS_1/WEIGHTS_1 (the joint matrices J of `skin`),
+// after the morph targets: positions by S, normals by S's inverse
+// transpose, tangents by its linear part with the handedness flipped where
+// det S < 0. Weights are used divided by their sum (exporters write sums a
+// few ulp from 1, and some far from it); a vertex whose weights sum to
+// zero, or not to a finite number, keeps its position (S = identity). The
+// primitive's winding is kept (a skin has no one determinant). In double.
+void apply_skin(const Source& src, const tinygltf::Primitive& p, const std::string& where, const SkinPose& skin,
+                Vertices& v) {
+  const size_t n = v.positions.size();
+  std::vector<glm::dmat4> s(n, glm::dmat4(0.0));
+  std::vector<double> sum(n, 0.0);
+  for (int set = 0; set < 2; ++set) {
+    const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
+    const int ja = attribute(p.attributes, jn.c_str()), wa = attribute(p.attributes, wn.c_str());
+    if (ja < 0 && wa < 0 && set == 1) break;
+    if (ja < 0 || wa < 0)
+      src.fail(where + " is drawn by a skinned node (skin " + std::to_string(skin.skin) + ") but has " +
+               (ja < 0 ? "no " + jn : "no " + wn) + " (a skinned primitive needs " + jn + " and " + wn + ")");
+    const std::vector<glm::vec4> joints = read_vec4(src, ja, Semantic::Joints, jn + " of " + where);
+    const std::vector<glm::vec4> weights = read_vec4(src, wa, Semantic::Weights, wn + " of " + where);
+    check_count(src, ja, jn + " of " + where, joints.size(), n);
+    check_count(src, wa, wn + " of " + where, weights.size(), n);
+    for (size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 4; ++k) {
+        const double w = weights[i][k];
+        if (w == 0.0) continue;  // a joint of weight 0 does not count, whatever its index
+        const size_t j = size_t(joints[i][k]);
+        if (j >= skin.joints.size())
+          src.fail("accessor " + std::to_string(ja) + " (" + jn + " of " + where + ") element " + std::to_string(i) +
+                   " names joint " + std::to_string(j) + ", but skin " + std::to_string(skin.skin) + " has " +
+                   std::to_string(skin.joints.size()) + " joints");
+        s[i] += w * skin.joints[j];
+        sum[i] += w;
+      }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (!(sum[i] != 0.0) || !std::isfinite(sum[i])) continue;
+    const glm::dmat4 m = s[i] / sum[i];
+    const glm::dmat3 linear(m);
+    v.positions[i] = glm::dvec3(m * glm::dvec4(v.positions[i], 1.0));
+    if (!v.normals.empty()) v.normals[i] = glm::transpose(glm::inverse(linear)) * v.normals[i];
+    if (!v.tangents.empty()) {
+      const double w = glm::determinant(linear) < 0.0 ? -v.tangents[i].w : v.tangents[i].w;
+      v.tangents[i] = glm::dvec4(linear * glm::dvec3(v.tangents[i]), w);
+    }
+  }
+}
+
+// A Deformation's vertices for this primitive (scene/deformation.hpp): the
+// file's positions, POSITION deltas of every morph target (zeros for a
+// target without POSITION), and the binding's matrices: a skinned
+// instance's JOINTS_n offset by its skin's first slot, a rigid one's one
+// slot at weight 1. Returns the first vertex's index.
+uint32_t capture_vertices(const Source& src, const tinygltf::Primitive& p, const std::string& where, Builder& out) {
+  Deformation& d = *out.deform;
+  const DeformBinding& b = out.binding;
+  const std::vector<glm::vec3> rest =
+      read_vec3(src, attribute(p.attributes, "POSITION"), Semantic::Position, "POSITION of " + where);
+  const size_t n = rest.size();
+  if (d.vertices.size() + n > UINT32_MAX) src.fail("the scene has more than 2^32 vertices to deform");
+  const uint32_t base = uint32_t(d.vertices.size());
+  if (b.weight_count != 0 && p.targets.size() != b.weight_count)
+    src.fail(where + " has " + std::to_string(p.targets.size()) + " morph targets, its mesh's first primitive " +
+             std::to_string(b.weight_count) + " (§3.7.2.2: every primitive has as many)");
+  std::vector<std::vector<glm::vec3>> deltas(b.weight_count);
+  for (size_t t = 0; t < deltas.size(); ++t) {
+    const int a = attribute(p.targets[t], "POSITION");
+    deltas[t] = a < 0 ? std::vector<glm::vec3>(n, glm::vec3(0.0f))
+                      : read_vec3(src, a, Semantic::TargetPosition,
+                                  "POSITION of morph target " + std::to_string(t) + " of " + where);
+    check_count(src, a, "POSITION of morph target " + std::to_string(t) + " of " + where, deltas[t].size(), n);
+  }
+  std::vector<glm::vec4> joints[2], weights[2];
+  for (int set = 0; set < 2 && b.skinned; ++set) {
+    const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
+    const int ja = attribute(p.attributes, jn.c_str()), wa = attribute(p.attributes, wn.c_str());
+    if (ja < 0 || wa < 0) continue;  // set 0 is there: apply_skin checked it
+    joints[set] = read_vec4(src, ja, Semantic::Joints, jn + " of " + where);
+    weights[set] = read_vec4(src, wa, Semantic::Weights, wn + " of " + where);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    gpu::GpuDeformVertex v{};
+    v.rest = glm::vec4(rest[i], 0.0f);
+    if (b.skinned) {
+      for (int k = 0; k < 4; ++k) {  // a joint of weight 0 may name any index: it names slot 0 of the skin
+        v.weights0[k] = weights[0][i][k];
+        v.joints0[k] = b.matrix_base + (v.weights0[k] != 0.0f ? uint32_t(joints[0][i][k]) : 0u);
+        if (joints[1].empty()) continue;
+        v.weights1[k] = weights[1][i][k];
+        v.joints1[k] = b.matrix_base + (v.weights1[k] != 0.0f ? uint32_t(joints[1][i][k]) : 0u);
+      }
+    } else {
+      v.joints0 = glm::uvec4(b.matrix_base);
+      v.weights0 = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
+      v.joints1 = glm::uvec4(b.matrix_base);
+    }
+    v.morph = glm::uvec4(uint32_t(d.deltas.size()), b.weight_count, b.weight_base, 0u);
+    for (size_t t = 0; t < deltas.size(); ++t) d.deltas.push_back(glm::vec4(deltas[t][i], 0.0f));
+    d.vertices.push_back(v);
+  }
+  return base;
 }
 
 // The primitive's vertex ids: its index accessor, or 0, 1, 2, ... without one.
@@ -196,9 +307,10 @@ glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
   return usable(v) ? glm::normalize(v) : fallback;
 }
 
-// Appends the triangles `tri` (vertex ids), dropping non-finite ones.
+// Appends the triangles `tri` (vertex ids), dropping non-finite ones;
+// with a Deformation, each kept corner's vertex (deform_base + its id) too.
 void emit(const Vertices& v, const std::vector<uint32_t>& tri, const Transform& xf, uint32_t material,
-          const Wants& wants, Builder& out) {
+          const Wants& wants, uint32_t deform_base, Builder& out) {
   Scene& s = out.scene;
   const Needs& needs = out.needs;
   const glm::mat3x2 normal_map_uv = s.materials[material].normal_texture.transform;
@@ -217,6 +329,8 @@ void emit(const Vertices& v, const std::vector<uint32_t>& tri, const Transform& 
     }
     for (const auto& q : p) s.positions.push_back(glm::vec3(q));
     s.material_ids.push_back(material);
+    if (out.deform)
+      for (uint32_t k : id) out.deform->corners.push_back(deform_base + k);
     const glm::dvec3 face = glm::cross(p[1] - p[0], p[2] - p[0]);
     const glm::dvec3 face_unit = unit_or(face, glm::dvec3(0.0, 0.0, 1.0));
     // Unit world normals; zero for triangles without (shading then uses the
@@ -229,9 +343,9 @@ void emit(const Vertices& v, const std::vector<uint32_t>& tri, const Transform& 
     if (needs.tangents) {
       if (!v.tangents.empty()) {  // the file's, to world space
         for (int k = 0; k < 3; ++k) {
-          const glm::vec4& ft = v.tangents[id[k]];
+          const glm::dvec4& ft = v.tangents[id[k]];
           const glm::dvec3 wt = unit_or(xf.linear * glm::dvec3(ft), any_tangent(n[k]));
-          s.tangents.push_back(glm::vec4(glm::vec3(wt), (ft.w < 0.0f) != xf.flip ? -1.0f : 1.0f));
+          s.tangents.push_back(glm::vec4(glm::vec3(wt), (ft.w < 0.0) != xf.flip ? -1.0f : 1.0f));
         }
       } else if (wants.normal_map_set >= 0) {
         const std::vector<glm::vec2>& uv = v.uv[wants.normal_map_set];
@@ -296,7 +410,7 @@ void warn_missing_sets(const Source& src, const tinygltf::Primitive& p, int mesh
 }
 
 void append_primitive(const Source& src, int mesh, int index, const Transform& xf,
-                      const MorphWeights& weights, Builder& out) {
+                      const MorphWeights& weights, const SkinPose* skin, Builder& out) {
   const auto& p = src.model.meshes[size_t(mesh)].primitives[size_t(index)];
   const std::string where = primitive_label(src.model, mesh, index);
   if (p.mode >= TINYGLTF_MODE_POINTS && p.mode <= TINYGLTF_MODE_LINE_STRIP) {
@@ -311,9 +425,11 @@ void append_primitive(const Source& src, int mesh, int index, const Transform& x
   const Wants wants = wants_for(p, out.scene.materials[material], out.needs);
   warn_missing_sets(src, p, mesh, material, out);
   bool unapplied = false;
-  const Vertices v = read_vertices(src, p, where, wants, weights, unapplied);
+  Vertices v = read_vertices(src, p, where, wants, weights, unapplied);
+  if (skin) apply_skin(src, p, where, *skin, v);
   if (unapplied) out.unapplied_target_meshes.insert(mesh);
-  emit(v, assemble(p.mode, vertex_ids(src, p, where, v.positions.size())), xf, material, wants, out);
+  const uint32_t deform_base = out.deform ? capture_vertices(src, p, where, out) : 0u;
+  emit(v, assemble(p.mode, vertex_ids(src, p, where, v.positions.size())), xf, material, wants, deform_base, out);
 }
 
 }  // namespace
@@ -334,10 +450,10 @@ uint64_t mesh_triangles(const Source& src, int mesh) {
 }
 
 void append_mesh(const Source& src, int mesh, const glm::dmat4& world, const MorphWeights& weights,
-                 Builder& out) {
-  const Transform xf = make_transform(world);
+                 const SkinPose* skin, Builder& out) {
+  const Transform xf = make_transform(skin ? glm::dmat4(1.0) : world);
   const auto& primitives = src.model.meshes[size_t(mesh)].primitives;
-  for (size_t i = 0; i < primitives.size(); ++i) append_primitive(src, mesh, int(i), xf, weights, out);
+  for (size_t i = 0; i < primitives.size(); ++i) append_primitive(src, mesh, int(i), xf, weights, skin, out);
 }
 
 }  // namespace vkrt::gltf

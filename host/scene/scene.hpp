@@ -100,6 +100,7 @@ struct Camera {
 };
 
 struct InstancedGeometry;  // scene/instances.hpp
+struct Deformation;        // scene/deformation.hpp
 
 struct Scene {
   std::string source;  // the file it came from, for messages
@@ -153,6 +154,9 @@ struct Scene {
   // for a procedural forest beyond 2^28 triangles: it has no flattened form
   // (empty positions) and only the two-level trace takes it.
   std::shared_ptr<const InstancedGeometry> instances;
+  // A deforming scene's vertices and animation, kept when the load asked
+  // for them (GltfLoadOptions::deformation; glTF files only).
+  std::shared_ptr<const Deformation> deformation;
 
   // Load statistics for the log.
   uint32_t dropped_nonfinite = 0;     // triangles with NaN/inf/huge coordinates

@@ -11,7 +11,7 @@ set(VKRT_CPU_TEST_FILES
   test_bsdf.cpp test_camera_path.cpp test_camera_rig.cpp test_cli_options.cpp test_compare.cpp
   test_cpu_bvh.cpp test_embree.cpp test_environment.cpp test_flip.cpp test_fuzz_regressions.cpp
   test_image_io.cpp test_light_distribution.cpp test_loader.cpp test_loader_attributes.cpp
-  test_loader_animation.cpp test_loader_cli.cpp test_loader_instancing.cpp test_loader_lights.cpp test_loader_materials.cpp test_mesh_files.cpp
+  test_loader_animation.cpp test_loader_skins.cpp test_loader_cli.cpp test_loader_instancing.cpp test_loader_lights.cpp test_loader_materials.cpp test_mesh_files.cpp
   test_procedural.cpp test_progressive.cpp test_reference.cpp test_sampling.cpp)
 # The cases in those files that render, trace or build on a device.
 set(VKRT_GPU_CASES

@@ -1,0 +1,68 @@
+#include "gpu/pose_pass.hpp"
+
+#include <chrono>
+#include <span>
+
+#include "check.hpp"
+#include "triangle.h"
+#include "vk/gpu_timer.hpp"
+
+namespace vkrt {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+PosePass::PosePass(Context& context)
+    : context_(context), pipeline_(context, Kernel::pose_vertices, 6, sizeof(gpu::PosePush)) {}
+
+Buffer make_triangle_buffer(Context& context, uint32_t n) {
+  return Buffer(context, uint64_t(n) * sizeof(gpu::GpuTriangle), STORAGE_USAGE, MemoryKind::DeviceLocal);
+}
+
+PoseInputs PosePass::upload(const Deformation& d) {
+  PoseInputs in;
+  in.vertices = make_storage_buffer(context_, std::span<const gpu::GpuDeformVertex>(d.vertices));
+  in.deltas = make_storage_buffer(context_, std::span<const glm::vec4>(d.deltas));
+  in.corners = make_storage_buffer(context_, std::span<const uint32_t>(d.corners));
+  in.matrices = Buffer(context_, uint64_t(d.matrix_count) * sizeof(gpu::GpuPoseMatrix), STORAGE_USAGE,
+                       MemoryKind::DeviceLocal);
+  in.weights = Buffer(context_, uint64_t(d.weight_count) * sizeof(float), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  in.triangle_count = d.triangle_count();
+  in.matrix_count = d.matrix_count;
+  in.weight_count = d.weight_count;
+  return in;
+}
+
+PoseTiming PosePass::pose(PoseInputs& in, const DeformPose& pose, const Buffer& triangles) {
+  CHECK_MSG(pose.matrices.size() == in.matrix_count && pose.weights.size() == in.weight_count,
+            "pose: the pose is not of this deformation");
+  CHECK_MSG(triangles.size() >= uint64_t(in.triangle_count) * sizeof(gpu::GpuTriangle), "pose: output too small");
+  PoseTiming timing;
+  auto start = std::chrono::steady_clock::now();
+  const std::vector<gpu::GpuPoseMatrix> matrices = pose_matrices(pose);
+  const std::vector<float> weights = pose_weights(pose);
+  if (!matrices.empty()) upload_bytes(context_, in.matrices, matrices.data(), matrices.size() * sizeof(matrices[0]));
+  if (!weights.empty()) upload_bytes(context_, in.weights, weights.data(), weights.size() * sizeof(float));
+  timing.upload_ms = ms_since(start);
+  if (in.triangle_count == 0) return timing;
+  GpuTimer timer(context_, 2);
+  const DescriptorSet set =
+      pipeline_.bind({&in.vertices, &in.deltas, &in.corners, &in.matrices, &in.weights, &triangles});
+  const gpu::PosePush push{in.triangle_count, 0, 0, 0};
+  start = std::chrono::steady_clock::now();
+  context_.submit_and_wait([&](VkCommandBuffer cmd) {
+    timer.reset(cmd);
+    pipeline_.dispatch(cmd, set, &push, in.triangle_count, gpu::POSE_WORKGROUP_SIZE);
+    timer.mark(cmd, "pose");
+    compute_barrier(cmd);
+  });
+  timing.host_ms = ms_since(start);
+  timing.gpu_ms = timer.total_ms();
+  return timing;
+}
+
+}  // namespace vkrt

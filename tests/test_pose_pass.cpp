@@ -1,0 +1,255 @@
+// Issue 23, item 4 (the GPU part): a deforming glTF scene posed per frame
+// on the GPU (gpu/pose_pass.hpp) against the CPU's double-precision pose
+// (scene/deformation.hpp), every corner, at several times; the CPU pose
+// against the loader's own `--time T` load, exactly; and a refit of the
+// posed triangles that traces like a fresh build of the loader's scene.
+// The scene exercises the tricky rules at once: a cubic-spline morph
+// weight, a rotation whose keys flip the quaternion's sign, a channel
+// that ends early, two joint sets, weights that do not sum to 1, two skins
+// sharing joints, and a mirrored rigid instance that moves.
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "gpu/build_bvh.hpp"
+#include "gpu/pose_pass.hpp"
+#include "gpu/refit_pass.hpp"
+#include "test_loader_doc.hpp"
+#include "test_support.hpp"
+#include "trace_helpers.hpp"
+#include "triangle.h"
+
+namespace loader_test {
+namespace {
+
+using glm::dvec3;
+
+// A grid of n x n vertices in the xy plane (x from 0 to 3), skinned to a
+// chain of three joints along x (0, 1, 2), two joints per set, a morph
+// target lifting z; the mesh drawn by two skinned nodes (skins 0 and 1,
+// sharing the joints, skin 1 bound with the chain shifted by 0.5) and by a
+// rigid node mirrored in x.
+struct DeformingDoc {
+  Doc d;
+  int n = 12;
+
+  std::string text() {
+    std::vector<vec3> pos;
+    std::vector<uint16_t> joints0, joints1;
+    std::vector<vec4> weights0, weights1;
+    std::vector<vec3> lift;
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const float fx = 3.0f * float(x) / float(n - 1), fy = float(y) / float(n - 1);
+        pos.push_back({fx, fy, 0.0f});
+        lift.push_back({0.0f, 0.0f, 0.25f * fx});
+        const int j = std::min(2, int(fx));
+        const float f = fx - float(j);
+        // Set 0: joint j; set 1: joint j + 1 (or j). Sums run from 0.5 to 1.5 (not 1).
+        const float scale = 0.5f + float((x + y) % 3) * 0.5f;
+        joints0.insert(joints0.end(), {uint16_t(j), 0, 0, 0});
+        weights0.push_back({scale * (1.0f - f), 0, 0, 0});
+        joints1.insert(joints1.end(), {uint16_t(std::min(j + 1, 2)), 0, 0, 0});
+        weights1.push_back({scale * f, 0, 0, 0});
+      }
+    std::vector<uint16_t> idx;
+    for (int y = 0; y + 1 < n; ++y)
+      for (int x = 0; x + 1 < n; ++x) {
+        const uint16_t a = uint16_t(y * n + x), b = uint16_t(a + 1), c = uint16_t(a + n), e = uint16_t(c + 1);
+        idx.insert(idx.end(), {a, b, c, c, b, e});
+      }
+    json prim = {{"attributes",
+                  {{"POSITION", d.positions(pos)},
+                   {"JOINTS_0", d.ints(joints0, kUShort, "VEC4", 4, false)},
+                   {"WEIGHTS_0", d.vec4s(weights0)},
+                   {"JOINTS_1", d.ints(joints1, kUShort, "VEC4", 4, false)},
+                   {"WEIGHTS_1", d.vec4s(weights1)}}},
+                 {"indices", d.indices(idx)},
+                 {"targets", {{{"POSITION", d.positions(lift)}}}}};
+    d.push("meshes", {{"primitives", {prim}}, {"weights", {0.0}}});
+    d.push("nodes", {{"name", "j0"}, {"children", {1}}});
+    d.push("nodes", {{"name", "j1"}, {"translation", {1, 0, 0}}, {"children", {2}}});
+    d.push("nodes", {{"name", "j2"}, {"translation", {1, 0, 0}}});
+    d.push("nodes", {{"name", "skinned"}, {"mesh", 0}, {"skin", 0}});
+    d.push("nodes", {{"name", "also skinned"}, {"mesh", 0}, {"skin", 1}, {"translation", {9, 9, 9}}});
+    d.push("nodes", {{"name", "rigid mirror"}, {"mesh", 0}, {"scale", {-1, 1, 1}}, {"translation", {0, 2, 0}}});
+    auto bind = [&](double shift) {
+      std::vector<float> f;
+      for (int j = 0; j < 3; ++j) {
+        const glm::dmat4 m = glm::translate(glm::dmat4(1.0), dvec3(-(j + shift), 0, 0));
+        for (int c = 0; c < 4; ++c)
+          for (int r = 0; r < 4; ++r) f.push_back(float(m[c][r]));
+      }
+      return d.accessor(d.view(f), kFloat, 3, "MAT4");
+    };
+    d.push("skins", {{"joints", {0, 1, 2}}, {"inverseBindMatrices", bind(0.0)}});
+    d.push("skins", {{"joints", {0, 1, 2}}, {"inverseBindMatrices", bind(0.5)}});
+    d.j["scenes"] = {{{"nodes", {0, 3, 4, 5}}}};
+    // Animation: j1 turns about z (LINEAR), its keys' quaternions of opposite
+    // signs (the shorter arc); j2 turns about y by a spline; the morph
+    // weight by a spline; the mirror moves by STEP keys ending at 1 s.
+    json anim = {{"name", "wave"}, {"samplers", json::array()}, {"channels", json::array()}};
+    auto times = [&](std::vector<float> t) { return d.accessor(d.view(t), kFloat, t.size(), "SCALAR"); };
+    auto sampler = [&](int input, int output, const char* interp, int node, const char* path) {
+      anim["samplers"].push_back({{"input", input}, {"output", output}, {"interpolation", interp}});
+      anim["channels"].push_back(
+          {{"sampler", anim["samplers"].size() - 1}, {"target", {{"node", node}, {"path", path}}}});
+    };
+    const glm::quat q1 = glm::angleAxis(0.6f, glm::vec3(0, 0, 1)), q2 = glm::angleAxis(-0.4f, glm::vec3(0, 0, 1));
+    sampler(times({0, 1, 2}), d.vec4s({{0, 0, 0, 1}, {-q1.x, -q1.y, -q1.z, -q1.w}, {q2.x, q2.y, q2.z, q2.w}}), "LINEAR",
+            1, "rotation");
+    const glm::quat r = glm::angleAxis(0.9f, glm::vec3(0, 1, 0));
+    sampler(times({0, 2}),
+            d.vec4s({{0, 0, 0, 0}, {0, 0, 0, 1}, {0.3f, 0, 0, 0}, {0, 0.2f, 0, 0}, {r.x, r.y, r.z, r.w}, {0, 0, 0, 0}}),
+            "CUBICSPLINE", 2, "rotation");
+    const std::vector<float> w = {0.0f, 0.0f, 1.5f, -0.5f, 1.0f, 0.0f};  // (in, value, out) per key
+    sampler(times({0, 2}), d.accessor(d.view(w), kFloat, w.size(), "SCALAR"), "CUBICSPLINE", 3, "weights");
+    sampler(times({0, 0.5f, 1}), d.positions({{0, 2, 0}, {0.5f, 2, 0}, {1, 2.5f, 0}}), "STEP", 5, "translation");
+    d.j["animations"] = json::array({anim});
+    return d.text();
+  }
+};
+
+// The bound on |GPU - double| per axis, derived for the pass's float
+// arithmetic (u = 2^-24): with T morph terms of magnitude A = |rest| +
+// sum |w_t delta_t| and K joints, M~ = sum_k |w_k| |M_k| / |sum_k w_k|:
+// the morph sum is within 3T u A, the joints' matrices round by u, their
+// blend by (K + 1) u, the 4-term dot by 4u, the weights' sum by K u and the
+// division by u, each of M~ (A, 1); so (2K + 7 + 3T) u M~ (A, 1), doubled
+// for the second-order terms.
+dvec3 pose_bound(const vkrt::Deformation& d, const vkrt::DeformPose& pose, uint32_t vertex) {
+  const vkrt::gpu::GpuDeformVertex& v = d.vertices[vertex];
+  dvec3 a = glm::abs(dvec3(v.rest));
+  int terms = 0;
+  for (uint32_t t = 0; t < v.morph.y; ++t) {
+    const double w = pose.weights[v.morph.z + t];
+    if (w == 0) continue;
+    a += std::abs(w) * glm::abs(dvec3(d.deltas[v.morph.x + t]));
+    ++terms;
+  }
+  glm::dmat4 m(0.0);
+  double sum = 0;
+  int joints = 0;
+  for (int set = 0; set < 2; ++set)
+    for (int k = 0; k < 4; ++k) {
+      const double w = set == 0 ? v.weights0[k] : v.weights1[k];
+      if (w == 0) continue;
+      const glm::dmat4& j = pose.matrices[set == 0 ? v.joints0[k] : v.joints1[k]];
+      for (int c = 0; c < 4; ++c) m[c] += std::abs(w) * glm::abs(j[c]);
+      sum += w;
+      ++joints;
+    }
+  const double u = std::ldexp(1.0, -24);
+  if (sum == 0) return dvec3(3 * terms * u) * a;
+  const dvec3 scaled = dvec3(m * glm::dvec4(a, 1.0)) / std::abs(sum);
+  return 2.0 * (2 * joints + 7 + 3 * terms) * u * scaled;
+}
+
+double ulp_of(dvec3 v) {
+  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z), double(FLT_MIN)});
+  return std::ldexp(1.0, std::ilogb(m) - 23);
+}
+
+class PosePass : public LoaderTest {};
+
+TEST_F(PosePass, GpuPoseIsWithinTheDerivedBoundOfTheDoublePoseAtEveryCorner) {
+  DeformingDoc doc;
+  const std::string path = write("deforming.gltf", doc.text());
+  vkrt::GltfLoadOptions keep;
+  keep.deformation = true;
+  const vkrt::Scene scene = vkrt::load_gltf(path, keep);
+  ASSERT_TRUE(scene.deformation);
+  const vkrt::Deformation& d = *scene.deformation;
+  ASSERT_EQ(d.triangle_count(), scene.triangle_count());
+  EXPECT_EQ(d.skinned_instances, 2u);
+  EXPECT_EQ(d.morphed_instances, 3u);
+  EXPECT_EQ(d.matrix_count, 7u);  // two skins of 3 joints, one rigid node
+  EXPECT_EQ(d.animation, "animation 0 'wave'");
+  EXPECT_EQ(d.start, 0.0);
+  EXPECT_EQ(d.end, 2.0);
+
+  vkrt::Context& context = vkrt::test::context();
+  vkrt::PosePass pass(context);
+  vkrt::PoseInputs inputs = pass.upload(d);
+  vkrt::Buffer triangles = vkrt::make_triangle_buffer(context, d.triangle_count());
+  double worst_ulps = 0, worst_of_bound = 0;
+  for (double t : {0.0, 0.3, 0.75, 1.0, 1.5, 2.0, 5.0}) {
+    SCOPED_TRACE("t = " + std::to_string(t));
+    const vkrt::DeformPose pose = d.pose_at(t);
+    const std::vector<dvec3> want = vkrt::pose_corners(d, pose);
+    // The CPU pose is the loader's: `--time t` loads these very positions.
+    vkrt::GltfLoadOptions at = keep;
+    at.time = t;
+    const vkrt::Scene loaded = vkrt::load_gltf(path, at);
+    ASSERT_EQ(loaded.positions.size(), want.size());
+    size_t differ = 0;
+    for (size_t c = 0; c < want.size(); ++c) differ += loaded.positions[c] != glm::vec3(want[c]);
+    EXPECT_EQ(differ, 0u) << "corners where the deformation's double pose is not the loader's";
+    if (t == 0.3) EXPECT_NE(loaded.positions, scene.positions) << "the scene does not move";
+
+    pass.pose(inputs, pose, triangles);
+    const auto got = vkrt::download<vkrt::gpu::GpuTriangle>(context, triangles, d.triangle_count());
+    size_t outside = 0;
+    for (uint32_t tri = 0; tri < d.triangle_count(); ++tri) {
+      EXPECT_EQ(glm::floatBitsToUint(got[tri].v0.w), tri);
+      for (int k = 0; k < 3; ++k) {
+        const glm::vec4& g = k == 0 ? got[tri].v0 : k == 1 ? got[tri].v1 : got[tri].v2;
+        const dvec3 w = want[3 * tri + k];
+        const dvec3 err = glm::abs(dvec3(glm::vec3(g)) - w);
+        const dvec3 bound = pose_bound(d, pose, d.corners[3 * tri + k]);
+        for (int a = 0; a < 3; ++a) {
+          if (err[a] > bound[a]) ++outside;
+          if (bound[a] > 0) worst_of_bound = std::max(worst_of_bound, err[a] / bound[a]);
+        }
+        worst_ulps = std::max(worst_ulps, std::max({err.x, err.y, err.z}) / ulp_of(w));
+      }
+    }
+    EXPECT_EQ(outside, 0u) << "corner axes beyond the derived bound";
+  }
+  std::printf("pose pass: worst corner %.2f ulp of its magnitude, %.3f of the derived bound\n", worst_ulps,
+              worst_of_bound);
+  RecordProperty("worst_ulps", std::to_string(worst_ulps));
+}
+
+// The posed triangles refit the frame-0 tree into one that traces the
+// loader's scene at that time exactly, ray by ray (the refit's own
+// exactness is test_refit.cpp's).
+TEST_F(PosePass, RefitOfThePosedTrianglesTracesTheLoadedPose) {
+  DeformingDoc doc;
+  const std::string path = write("deforming.gltf", doc.text());
+  vkrt::GltfLoadOptions keep;
+  keep.deformation = true;
+  const vkrt::Scene scene = vkrt::load_gltf(path, keep);
+  const vkrt::Deformation& d = *scene.deformation;
+  vkrt::Context& context = vkrt::test::context();
+  vkrt::PosePass pass(context);
+  vkrt::PoseInputs inputs = pass.upload(d);
+  vkrt::Buffer triangles = vkrt::make_triangle_buffer(context, d.triangle_count());
+  pass.pose(inputs, d.pose_at(0.0), triangles);
+  vkrt::BuiltBvh built =
+      vkrt::build_gpu_bvh(context, triangles, d.triangle_count(), vkrt::BuilderKind::Lbvh30, path, nullptr, true);
+  vkrt::RefitPass& refit = context.per_context<vkrt::RefitPass>();
+  for (double t : {0.6, 1.7}) {
+    SCOPED_TRACE("t = " + std::to_string(t));
+    pass.pose(inputs, d.pose_at(t), triangles);
+    refit.refit(built.gpu, *built.refit_topology, triangles);
+    // The scene the refitted tree holds: the GPU's posed triangles, traced against the double reference on them.
+    const auto got = vkrt::download<vkrt::gpu::GpuTriangle>(context, triangles, d.triangle_count());
+    std::vector<glm::vec3> posed;
+    vkrt::Bounds box;
+    for (const auto& tri : got)
+      for (const glm::vec3 p : {glm::vec3(tri.v0), glm::vec3(tri.v1), glm::vec3(tri.v2)}) {
+        posed.push_back(p);
+        box.grow(p);
+      }
+    const std::vector<vkrt::gpu::Ray> rays = vkrt::test::random_rays(box, 3000, 11);
+    const vkrt::HitComparison r = vkrt::test::expect_exact_trace(posed, built.gpu, rays);
+    EXPECT_EQ(r.rays, rays.size());
+  }
+}
+
+}  // namespace
+}  // namespace loader_test

@@ -27,8 +27,11 @@ vkrt_kernel(lbvh_collapse lbvh_collapse.comp)
 vkrt_kernel(lbvh_collapse_address lbvh_collapse.comp LBVH_DEVICE_ADDRESSES)
 
 # ---- The pose pass (pose_pass.hpp): a deforming scene's vertices moved
-# by morph targets and skins each frame, before refit or rebuild.
+# by morph targets and skins each frame, then gathered into triangles, and
+# the level-order refit (level_refit.hpp) of its tree.
 vkrt_kernel(pose_vertices pose_vertices.comp)
+vkrt_kernel(pose_gather pose_gather.comp)
+vkrt_kernel(refit_levels refit_levels.comp)
 
 # ---- The GPU radix sort (radix_sort.hpp): 32- and 64-bit keys, 64-bit
 # counters as uint pairs or, where the device has shaderInt64, as uint64_t.

@@ -14,9 +14,20 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "bvh/lbvh_reference.hpp"
 #include "gpu/build_bvh.hpp"
+#include "gpu/deforming_accel.hpp"
+#include "gpu/level_refit.hpp"
+#include "gpu/lbvh_builder.hpp"
 #include "gpu/pose_pass.hpp"
 #include "gpu/refit_pass.hpp"
+#include "scene/procedural.hpp"
 #include "test_loader_doc.hpp"
 #include "test_support.hpp"
 #include "trace_helpers.hpp"
@@ -253,3 +264,83 @@ TEST_F(PosePass, RefitOfThePosedTrianglesTracesTheLoadedPose) {
 
 }  // namespace
 }  // namespace loader_test
+
+namespace vkrt {
+namespace {
+
+// The level-order refit against the bottom-up one (test_refit.cpp's, exact
+// against the CPU reference): the same boxes, bit for bit, on a moving
+// terrain, each tree refitted from frame 0's.
+TEST(LevelRefit, EqualsTheBottomUpRefitBitForBit) {
+  const std::string spec = "procedural:terrain:6000";
+  const Scene frame0 = make_procedural_scene(spec);
+  Context& context = test::context();
+  BuiltBvh a = build_bvh(context, frame0, BuilderKind::Lbvh30, nullptr, true);
+  BuiltBvh b = build_bvh(context, frame0, BuilderKind::Lbvh30, nullptr, true);
+  const RefitLevels levels = make_refit_levels(context, b.gpu);
+  EXPECT_GT(levels.levels.size(), 5u);
+  const std::vector<uint32_t> leaf_order = download<uint32_t>(context, b.refit_topology->prim_ids, frame0.triangle_count());
+  LevelRefitPass level_refit(context);
+  for (float time : {0.5f, 1.0f}) {
+    SCOPED_TRACE("time " + std::to_string(time));
+    const Scene moved = make_procedural_scene(spec, time);
+    Buffer input = upload_lbvh_input(context, moved.positions);
+    context.per_context<RefitPass>().refit(a.gpu, *a.refit_topology, input);
+    const auto leaf_triangles = triangles_in_order(lbvh::canonical_positions(moved.positions), leaf_order);
+    upload_bytes(context, b.gpu.triangles, leaf_triangles.data(), leaf_triangles.size() * sizeof(leaf_triangles[0]));
+    level_refit.refit(b.gpu, levels);
+    const auto na = download<gpu::BvhNode>(context, a.gpu.nodes, a.gpu.node_count);
+    const auto nb = download<gpu::BvhNode>(context, b.gpu.nodes, b.gpu.node_count);
+    ASSERT_EQ(na.size(), nb.size());
+    size_t differing = 0;
+    for (size_t i = 0; i < na.size(); ++i) differing += std::memcmp(&na[i], &nb[i], sizeof(gpu::BvhNode)) != 0;
+    EXPECT_EQ(differing, 0u) << "nodes whose boxes differ from the bottom-up refit's";
+  }
+}
+
+// The per-frame update (gpu/deforming_accel.hpp) over the deforming scene:
+// after every update the tree traces the triangles it holds (the GPU's
+// pose) exactly, ray by ray, whether the rule refitted or rebuilt it; a
+// ratio of 1 rebuilds whenever the SAH cost grows, 100 never.
+TEST(DeformingAccel, EveryUpdateTracesExactlyAndTheRuleRebuildsPastItsRatio) {
+  loader_test::DeformingDoc doc;
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("vkrt_deforming_accel_" + std::to_string(::getpid()) + ".gltf")).string();
+  std::ofstream(path) << doc.text();
+  GltfLoadOptions keep;
+  keep.deformation = true;
+  const Scene scene = load_gltf(path, keep);
+  std::filesystem::remove(path);
+  const Deformation& d = *scene.deformation;
+  Context& context = test::context();
+  for (double ratio : {1.0, 100.0}) {
+    SCOPED_TRACE("ratio " + std::to_string(ratio));
+    DeformingAccel accel(context, d, BuilderKind::Lbvh30, 0.0, ratio, path);
+    uint32_t rebuilt = 0;
+    for (double t : {0.25, 0.5, 0.9, 1.4, 2.0}) {
+      SCOPED_TRACE("t = " + std::to_string(t));
+      const FrameUpdate u = accel.update(t);
+      rebuilt += u.rebuilt;
+      if (!u.rebuilt) EXPECT_LE(u.sah, ratio * u.built_sah);
+      const auto held = download<gpu::GpuTriangle>(context, accel.triangles(), d.triangle_count());
+      std::vector<glm::vec3> positions(3 * held.size());
+      Bounds box;
+      for (const auto& tri : held) {
+        const uint32_t p = glm::floatBitsToUint(tri.v0.w);
+        ASSERT_LT(p, d.triangle_count());
+        positions[3 * p] = glm::vec3(tri.v0);
+        positions[3 * p + 1] = glm::vec3(tri.v1);
+        positions[3 * p + 2] = glm::vec3(tri.v2);
+      }
+      for (const glm::vec3& p : positions) box.grow(p);
+      const std::vector<gpu::Ray> rays = test::random_rays(box, 2000, 5);
+      test::expect_exact_trace(positions, accel.accel(), rays);
+    }
+    EXPECT_EQ(rebuilt, accel.rebuilds());
+    if (ratio == 100.0) EXPECT_EQ(rebuilt, 0u);
+    else EXPECT_GT(rebuilt, 0u) << "the scene's motion never grew the SAH cost";
+  }
+}
+
+}  // namespace
+}  // namespace vkrt

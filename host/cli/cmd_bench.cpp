@@ -18,6 +18,7 @@
 #include "bvh/metrics.hpp"
 #include "cli/bench_records.hpp"
 #include "cli/bench_numerics.hpp"
+#include "cli/bench_animation.hpp"
 #include "cli/bench_refit.hpp"
 #include "cli/bench_references.hpp"
 #include "cli/bench_structures.hpp"
@@ -396,9 +397,14 @@ Command bench_command() {
               {"--refit", "", "instead: refit against rebuild for the GPU builders of --builders on a deforming "
                "SCENE (procedural:terrain:N, whose waves move): per frame the refit and rebuild times and SAH "
                "costs, and the rebuild rule run live", ""},
-              {"--frames", "N", "--refit: frames after frame 0, spanning the terrain's motion, 1 to 1000", "60"},
-              {"--rebuild-at", "X", "--refit: the rule rebuilds when the refitted tree's SAH cost exceeds X times "
-               "its cost when built, 1 to 100", "1.2"},
+              {"--frames", "N|A:B", "--refit: frames after frame 0, spanning the terrain's motion, 1 to 1000; "
+               "--animation: frames A to B (N: 0 to N), each after A updated from the one before", "60"},
+              {"--fps", "F", "--animation: frames per second (frame f is posed at f / F seconds), 0.001 to 10000",
+               "24"},
+              {"--rebuild-at", "X", "--refit and --animation: the rule rebuilds when the refitted tree's SAH cost "
+               "exceeds X times its cost when built, 1 to 100", "1.2"},
+              {"--no-pose-check", "", "--animation: leave out the pose's comparison with the CPU's double-precision "
+               "pose (a read-back and a CPU pose per frame)", ""},
               {"--numerics", "", "instead: speed against error of the traversal tests, every --tri-test x "
                "--box-test on each builder of --builders (default here: lbvh,lbvh63), on the hard cases of "
                "HARD_CASES.md and each SCENE given (optional; its primary and diffuse rays at --size, default "
@@ -437,6 +443,35 @@ int run_bench(int argc, char** argv) {
     if (auto path = args.value("--json")) write_text_file(*path, json(records).dump(1) + "\n");
     return 0;
   }
+  // --animation without --time: the animation played (bench_animation.hpp);
+  // with --time, the scene is benchmarked at that one pose, as below.
+  if (args.value("--animation") && !args.value("--time")) {
+    if (args.positional().size() != 1) throw Error("bench --animation plays one SCENE (a glTF file)");
+    AnimationBench b;
+    b.path = args.positional()[0];
+    b.animation = *args.value("--animation");
+    b.builder = parse_builder(args.value_or("--builders", builder_name(DEFAULT_BUILDER)));
+    const std::string frames = args.value_or("--frames", "60");
+    unsigned long long a = 0, z = 0;
+    char colon = 0, rest = 0;
+    const int n = std::sscanf(frames.c_str(), "%llu%c%llu%c", &a, &colon, &z, &rest);
+    if (n == 1) std::swap(a, z);
+    else if (n != 3 || colon != ':') throw Error("--frames must be N or A:B (frame numbers), got '" + frames + "'");
+    if (z <= a || z > 10000000) throw Error("--animation --frames A:B needs A < B <= 10000000, got '" + frames + "'");
+    b.first_frame = uint32_t(a);
+    b.last_frame = uint32_t(z);
+    b.fps = args.float_or("--fps", 24.0f, 0.001f, 10000.0f);
+    b.rebuild_ratio = args.float_or("--rebuild-at", 1.2f, 1.0f, 100.0f);
+    b.check_pose = !args.flag("--no-pose-check");
+    parse_size(args.value_or("--size", "256"), 8192, b.width, b.height);
+    Context context(context_options(args));
+    std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),
+                context.info().driver_info.c_str());
+    const json record = bench_animation(context, b);
+    if (auto path = args.value("--json")) write_text_file(*path, json::array({record}).dump(1) + "\n");
+    return 0;
+  }
+  if (args.value("--fps") || args.flag("--no-pose-check")) throw Error("--fps and --no-pose-check apply to --animation");
   const IntersectTests tests = intersect_tests(args);
   const Options o = parse_options(args);
   ContextOptions copts = context_options(args);

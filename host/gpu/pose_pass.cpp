@@ -17,7 +17,9 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 PosePass::PosePass(Context& context)
-    : context_(context), pipeline_(context, Kernel::pose_vertices, 6, sizeof(gpu::PosePush)) {}
+    : context_(context),
+      vertices_(context, Kernel::pose_vertices, 5, sizeof(gpu::PosePush)),
+      gather_(context, Kernel::pose_gather, 4, sizeof(gpu::PosePush)) {}
 
 Buffer make_triangle_buffer(Context& context, uint32_t n) {
   return Buffer(context, uint64_t(n) * sizeof(gpu::GpuTriangle), STORAGE_USAGE, MemoryKind::DeviceLocal);
@@ -31,13 +33,15 @@ PoseInputs PosePass::upload(const Deformation& d) {
   in.matrices = Buffer(context_, uint64_t(d.matrix_count) * sizeof(gpu::GpuPoseMatrix), STORAGE_USAGE,
                        MemoryKind::DeviceLocal);
   in.weights = Buffer(context_, uint64_t(d.weight_count) * sizeof(float), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  in.posed = Buffer(context_, uint64_t(d.vertices.size()) * sizeof(glm::vec4), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  in.vertex_count = uint32_t(d.vertices.size());
   in.triangle_count = d.triangle_count();
   in.matrix_count = d.matrix_count;
   in.weight_count = d.weight_count;
   return in;
 }
 
-PoseTiming PosePass::pose(PoseInputs& in, const DeformPose& pose, const Buffer& triangles) {
+PoseTiming PosePass::pose(PoseInputs& in, const DeformPose& pose, const Buffer& triangles, const Buffer* leaf_order) {
   CHECK_MSG(pose.matrices.size() == in.matrix_count && pose.weights.size() == in.weight_count,
             "pose: the pose is not of this deformation");
   CHECK_MSG(triangles.size() >= uint64_t(in.triangle_count) * sizeof(gpu::GpuTriangle), "pose: output too small");
@@ -50,13 +54,17 @@ PoseTiming PosePass::pose(PoseInputs& in, const DeformPose& pose, const Buffer& 
   timing.upload_ms = ms_since(start);
   if (in.triangle_count == 0) return timing;
   GpuTimer timer(context_, 2);
-  const DescriptorSet set =
-      pipeline_.bind({&in.vertices, &in.deltas, &in.corners, &in.matrices, &in.weights, &triangles});
-  const gpu::PosePush push{in.triangle_count, 0, 0, 0};
+  const DescriptorSet pose_set = vertices_.bind({&in.vertices, &in.deltas, &in.matrices, &in.weights, &in.posed});
+  const DescriptorSet gather_set =
+      gather_.bind({&in.corners, &in.posed, leaf_order ? leaf_order : &placeholder_buffer(context_), &triangles});
+  const gpu::PosePush pose_push{in.vertex_count, 0, 0, 0};
+  const gpu::PosePush gather_push{in.triangle_count, leaf_order ? 1u : 0u, 0, 0};
   start = std::chrono::steady_clock::now();
   context_.submit_and_wait([&](VkCommandBuffer cmd) {
     timer.reset(cmd);
-    pipeline_.dispatch(cmd, set, &push, in.triangle_count, gpu::POSE_WORKGROUP_SIZE);
+    vertices_.dispatch(cmd, pose_set, &pose_push, in.vertex_count, gpu::POSE_WORKGROUP_SIZE);
+    compute_barrier(cmd);
+    gather_.dispatch(cmd, gather_set, &gather_push, in.triangle_count, gpu::POSE_WORKGROUP_SIZE);
     timer.mark(cmd, "pose");
     compute_barrier(cmd);
   });

@@ -1,9 +1,12 @@
-// The pose pass (shaders/pose_vertices.comp, shaders/shared/deform.h): a
-// deforming scene (scene/deformation.hpp) posed on the GPU. Its vertices,
-// morph deltas and corners are uploaded once (PoseInputs); each frame the
-// host's pose (matrices and morph weights) is uploaded and one dispatch
-// writes the scene's triangles in scene order, as the LBVH builders
-// (build_gpu_bvh) and RefitPass read them.
+// The pose pass (shaders/pose_vertices.comp, pose_gather.comp,
+// shaders/shared/deform.h): a deforming scene (scene/deformation.hpp)
+// posed on the GPU. Its vertices, morph deltas and corners are uploaded
+// once (PoseInputs); each frame the host's pose (matrices and morph
+// weights) is uploaded, one dispatch poses each vertex once, and a second
+// gathers the triangles: in scene order, as the LBVH builders
+// (build_gpu_bvh) and RefitPass read them, or in a tree's leaf order (its
+// refit topology's prim_ids), straight into the tree's triangle array for
+// the level-order refit (gpu/level_refit.hpp).
 #pragma once
 #include <cstdint>
 
@@ -16,14 +19,16 @@ namespace vkrt {
 struct PoseInputs {
   Buffer vertices, deltas, corners;  // uploaded once
   Buffer matrices, weights;          // rewritten each frame
+  Buffer posed;                      // the posed vertices (vec4), between the two dispatches
+  uint32_t vertex_count = 0;
   uint32_t triangle_count = 0;
   uint32_t matrix_count = 0, weight_count = 0;
 };
 
 struct PoseTiming {
   double upload_ms = 0;  // the frame's matrices and weights, wall time
-  double host_ms = 0;    // the dispatch, submit to finish, wall time
-  double gpu_ms = 0;     // the dispatch (timestamps)
+  double host_ms = 0;    // the dispatches, submit to finish, wall time
+  double gpu_ms = 0;     // both dispatches (timestamps)
 };
 
 class PosePass {
@@ -31,11 +36,14 @@ class PosePass {
   explicit PosePass(Context& context);
   PoseInputs upload(const Deformation& deformation);
   // Writes the posed triangles (triangle_count GpuTriangles) into `triangles`.
-  PoseTiming pose(PoseInputs& inputs, const DeformPose& pose, const Buffer& triangles);
+  // `leaf_order`: triangle k is primitive leaf_order[k]; none: primitive k.
+  PoseTiming pose(PoseInputs& inputs, const DeformPose& pose, const Buffer& triangles,
+                  const Buffer* leaf_order = nullptr);
 
  private:
   Context& context_;
-  ComputePipeline pipeline_;
+  ComputePipeline vertices_;
+  ComputePipeline gather_;
 };
 
 // A device buffer for `n` posed triangles (the pose pass's output, a build's input).

@@ -1,7 +1,8 @@
-// The pose pass (gpu/pose_pass.hpp, pose_vertices.comp): a deforming
-// scene's vertices moved on the GPU each frame by morph targets, then by
-// skin (or rigid node) matrices, into the triangles the BVH builders and
-// refit read. The host evaluates the animation (scene/deformation.hpp) and
+// The pose pass (gpu/pose_pass.hpp): a deforming scene's vertices moved on
+// the GPU each frame by morph targets, then by skin (or rigid node)
+// matrices (pose_vertices.comp, one invocation per vertex), then gathered
+// into the triangles the BVH builders read in scene order, or a refit
+// reads in its tree's leaf order (pose_gather.comp). The host evaluates the animation (scene/deformation.hpp) and
 // uploads, per frame, the matrices (3x4 rows, object to world) and the
 // morph weights; the vertices, deltas and corners are uploaded once.
 //   p = rest + sum_t weight[first_weight + t] * delta[first_delta + t]
@@ -32,10 +33,19 @@ struct GpuPoseMatrix {
 };
 
 struct PosePush {
-  uint triangle_count;
+  uint count;    // vertices (pose_vertices), triangles (pose_gather)
+  uint use_map;  // pose_gather: triangle k is primitive map[k] (a tree's leaf order), else primitive k
   uint pad0;
   uint pad1;
-  uint pad2;
+};
+
+// The level-order refit (refit_levels.comp, gpu/level_refit.hpp): one
+// dispatch per height, nodes [first, first + count) of the level list.
+struct RefitLevelPush {
+  uint first;
+  uint count;
+  uint pad0;
+  uint pad1;
 };
 
 VKRT_NAMESPACE_END

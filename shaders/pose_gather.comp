@@ -12,6 +12,8 @@ layout(std430, binding = 0) readonly buffer Corners { uint corners[]; };
 layout(std430, binding = 1) readonly buffer Posed { vec4 posed[]; };
 layout(std430, binding = 2) readonly buffer Map { uint map[]; };
 layout(std430, binding = 3) writeonly buffer Triangles { GpuTriangle triangles[]; };
+layout(std430, binding = 4) readonly buffer PosedNormals { vec4 posed_normals[]; };
+layout(std430, binding = 5) writeonly buffer CornerNormals { vec4 corner_normals[]; };  // 3 per triangle, scene order
 layout(push_constant) uniform Push { PosePush push; };
 
 #include "common.glsl"  // after local_size_x: linear_invocation_id() reads gl_WorkGroupSize
@@ -25,4 +27,6 @@ void main() {
   t.v1 = vec4(posed[corners[3u * p + 1u]].xyz, 0.0);
   t.v2 = vec4(posed[corners[3u * p + 2u]].xyz, 0.0);
   triangles[k] = t;
+  if (push.normals != 0u)
+    for (uint c = 0u; c < 3u; ++c) corner_normals[3u * p + c] = posed_normals[corners[3u * p + c]];
 }

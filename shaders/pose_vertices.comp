@@ -13,6 +13,8 @@ layout(std430, binding = 1) readonly buffer Deltas { vec4 deltas[]; };
 layout(std430, binding = 2) readonly buffer Matrices { GpuPoseMatrix matrices[]; };
 layout(std430, binding = 3) readonly buffer MorphWeights { float morph_weights[]; };
 layout(std430, binding = 4) writeonly buffer Posed { vec4 posed[]; };
+layout(std430, binding = 5) readonly buffer NormalDeltas { vec4 normal_deltas[]; };
+layout(std430, binding = 6) writeonly buffer PosedNormals { vec4 posed_normals[]; };
 layout(push_constant) uniform Push { PosePush push; };
 
 #include "common.glsl"  // after local_size_x: linear_invocation_id() reads gl_WorkGroupSize
@@ -31,9 +33,13 @@ void main() {
   if (index >= push.count) return;
   GpuDeformVertex v = vertices[index];
   vec3 p = v.rest.xyz;
+  vec3 n = v.normal.xyz;
+  bool normals = push.normals != 0u && v.normal.w != 0.0;
   for (uint t = 0u; t < v.morph.y; ++t) {
     float w = morph_weights[v.morph.z + t];
-    if (w != 0.0) p += w * deltas[v.morph.x + t].xyz;
+    if (w == 0.0) continue;
+    p += w * deltas[v.morph.x + t].xyz;
+    if (normals) n += w * normal_deltas[v.morph.x + t].xyz;
   }
   vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
   float sum = 0.0;
@@ -42,6 +48,18 @@ void main() {
   if (sum != 0.0 && !isnan(sum) && !isinf(sum)) {
     vec4 q = vec4(p, 1.0);
     p = vec3(dot(r0, q), dot(r1, q), dot(r2, q)) / sum;
+    if (normals) {  // the inverse transpose up to a positive factor: cofactors times sign(det)
+      vec3 a = r0.xyz, b = r1.xyz, c = r2.xyz;  // rows of the blend's linear part (the 1 / sum cancels)
+      // A^-1 has columns (b x c, c x a, a x b) / det, so A^-T n is their dot products with n over det.
+      vec3 ca = cross(b, c), cb = cross(c, a), cc = cross(a, b);
+      float det = dot(a, ca);
+      vec3 m = vec3(dot(ca, n), dot(cb, n), dot(cc, n));  // det A^-T n
+      n = det < 0.0 ? -m : m;
+    }
   }
   posed[index] = vec4(mix(p, vec3(0.0), equal(p, vec3(0.0))), 0.0);  // -0 -> +0: the builders' input is canonical
+  if (push.normals != 0u) {
+    float len = length(n);
+    posed_normals[index] = normals && len > 0.0 && !isinf(len) ? vec4(n / len, 0.0) : vec4(0.0);
+  }
 }

@@ -51,12 +51,14 @@ struct DeformingDoc {
     std::vector<vec3> pos;
     std::vector<uint16_t> joints0, joints1;
     std::vector<vec4> weights0, weights1;
-    std::vector<vec3> lift;
+    std::vector<vec3> lift, normals, tilt;
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
         const float fx = 3.0f * float(x) / float(n - 1), fy = float(y) / float(n - 1);
         pos.push_back({fx, fy, 0.0f});
         lift.push_back({0.0f, 0.0f, 0.25f * fx});
+        normals.push_back(glm::normalize(vec3(0.1f * fx, -0.2f * fy, 1.0f)));
+        tilt.push_back({0.3f, 0.0f, 0.0f});
         const int j = std::min(2, int(fx));
         const float f = fx - float(j);
         // Set 0: joint j; set 1: joint j + 1 (or j). Sums run from 0.5 to 1.5 (not 1).
@@ -74,12 +76,13 @@ struct DeformingDoc {
       }
     json prim = {{"attributes",
                   {{"POSITION", d.positions(pos)},
+                   {"NORMAL", d.positions(normals)},
                    {"JOINTS_0", d.ints(joints0, kUShort, "VEC4", 4, false)},
                    {"WEIGHTS_0", d.vec4s(weights0)},
                    {"JOINTS_1", d.ints(joints1, kUShort, "VEC4", 4, false)},
                    {"WEIGHTS_1", d.vec4s(weights1)}}},
                  {"indices", d.indices(idx)},
-                 {"targets", {{{"POSITION", d.positions(lift)}}}}};
+                 {"targets", {{{"POSITION", d.positions(lift)}, {"NORMAL", d.positions(tilt)}}}}};
     d.push("meshes", {{"primitives", {prim}}, {"weights", {0.0}}});
     d.push("nodes", {{"name", "j0"}, {"children", {1}}});
     d.push("nodes", {{"name", "j1"}, {"translation", {1, 0, 0}}, {"children", {2}}});
@@ -186,6 +189,9 @@ TEST_F(PosePass, GpuPoseIsWithinTheDerivedBoundOfTheDoublePoseAtEveryCorner) {
   vkrt::PosePass pass(context);
   vkrt::PoseInputs inputs = pass.upload(d);
   vkrt::Buffer triangles = vkrt::make_triangle_buffer(context, d.triangle_count());
+  ASSERT_TRUE(d.normals);
+  vkrt::Buffer normals(context, 3 * uint64_t(d.triangle_count()) * sizeof(glm::vec4), vkrt::STORAGE_USAGE,
+                       vkrt::MemoryKind::DeviceLocal);
   double worst_ulps = 0, worst_of_bound = 0;
   for (double t : {0.0, 0.3, 0.75, 1.0, 1.5, 2.0, 5.0}) {
     SCOPED_TRACE("t = " + std::to_string(t));
@@ -201,8 +207,15 @@ TEST_F(PosePass, GpuPoseIsWithinTheDerivedBoundOfTheDoublePoseAtEveryCorner) {
     EXPECT_EQ(differ, 0u) << "corners where the deformation's double pose is not the loader's";
     if (t == 0.3) EXPECT_NE(loaded.positions, scene.positions) << "the scene does not move";
 
-    pass.pose(inputs, pose, triangles);
+    pass.pose(inputs, pose, triangles, nullptr, &normals);
     const auto got = vkrt::download<vkrt::gpu::GpuTriangle>(context, triangles, d.triangle_count());
+    // The normals: the loader's (double, then rounded) within float rounding of a unit vector.
+    const auto got_normals = vkrt::download<glm::vec4>(context, normals, 3 * size_t(d.triangle_count()));
+    ASSERT_EQ(loaded.normals.size(), got_normals.size());
+    size_t bent = 0;
+    for (size_t c = 0; c < got_normals.size(); ++c)
+      bent += !(glm::dot(glm::dvec3(glm::vec3(got_normals[c])), glm::dvec3(loaded.normals[c])) > 1.0 - 1e-6);
+    EXPECT_EQ(bent, 0u) << "corner normals off the loader's by more than float rounding";
     size_t outside = 0;
     for (uint32_t tri = 0; tri < d.triangle_count(); ++tri) {
       EXPECT_EQ(glm::floatBitsToUint(got[tri].v0.w), tri);
@@ -340,6 +353,67 @@ TEST(DeformingAccel, EveryUpdateTracesExactlyAndTheRuleRebuildsPastItsRatio) {
     if (ratio == 100.0) EXPECT_EQ(rebuilt, 0u);
     else EXPECT_GT(rebuilt, 0u) << "the scene's motion never grew the SAH cost";
   }
+}
+
+}  // namespace
+}  // namespace vkrt
+
+namespace vkrt {
+namespace {
+
+// vkrt bench FILE --animation A: a record with a row per frame, the rule
+// followed (a refitted frame within its ratio, rebuilds counted), the
+// updated tree hitting as a rebuilt one does, and the pose's error.
+TEST(BenchAnimation, RecordsEveryFrameAndFollowsTheRule) {
+  loader_test::DeformingDoc doc;
+  const std::string path = test::temp_path("deforming.gltf"), json_path = test::temp_path("animation.json");
+  std::ofstream(path) << doc.text();
+  test::RunResult r = test::run_vkrt("bench " + path + " --animation wave --frames 2:10 --fps 4 --rebuild-at 1.02 "
+                                     "--size 48 --json " + json_path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(json_path);
+  const nlohmann::json records = nlohmann::json::parse(in);
+  ASSERT_EQ(records.size(), 1u);
+  const nlohmann::json& rec = records[0];
+  EXPECT_EQ(rec["mode"], "animation");
+  EXPECT_EQ(rec["animation"], "animation 0 'wave'");
+  ASSERT_EQ(rec["per_frame"].size(), 8u);
+  uint32_t rebuilds = 0, frame = 3;
+  for (const auto& f : rec["per_frame"]) {
+    SCOPED_TRACE(f.dump());
+    EXPECT_EQ(f["frame"].get<uint32_t>(), frame);
+    EXPECT_DOUBLE_EQ(f["time"].get<double>(), frame / 4.0);
+    ++frame;
+    EXPECT_GT(f["pose_gpu_ms"].get<double>(), 0.0);
+    EXPECT_GT(f["refit_gpu_ms"].get<double>(), 0.0);
+    EXPECT_GT(f["lbvh_gpu_ms"].get<double>(), 0.0);
+    if (f["rebuilt"].get<bool>()) {
+      ++rebuilds;
+      EXPECT_EQ(f["sah_over_built"].get<double>(), 1.0);
+      EXPECT_GT(f["rebuild_gpu_ms"].get<double>(), 0.0);
+    } else {
+      EXPECT_LE(f["sah_over_built"].get<double>(), 1.02);
+      EXPECT_EQ(f["rebuild_gpu_ms"].get<double>(), 0.0);
+    }
+    EXPECT_EQ(f["hits_differing"].get<uint64_t>(), 0u) << "the updated tree and a rebuilt one hit differently";
+    EXPECT_LT(f["pose_error_ulps"].get<double>(), 64.0);
+  }
+  EXPECT_EQ(rec["rebuilds"].get<uint32_t>(), rebuilds);
+  EXPECT_GT(rebuilds, 0u) << "a 2% bound is crossed within 8 frames of the wave";
+  EXPECT_NE(r.output.find("medians: update "), std::string::npos) << r.output;
+}
+
+TEST(BenchAnimation, RefusesWhatItCannotPlay) {
+  test::RunResult r = test::run_vkrt("bench procedural:spheres:100 --animation 0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("plays a glTF file's animation"), std::string::npos) << r.output;
+  loader_test::Doc still;
+  still.triangle_mesh(still.positions(loader_test::kTri));
+  const std::string path = test::temp_path("still.gltf");
+  std::ofstream(path) << still.text();
+  r = test::run_vkrt("bench " + path + " --animation 0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("the file has none"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -63,17 +63,19 @@ json bench_animation(Context& context, const AnimationBench& b) {
   options.deformation = true;
   options.instances = InstancesMode::Flatten;
   const double t0 = b.first_frame / b.fps;
-  options.time = t0;
   Stopwatch load_watch;
   const Scene scene = load_gltf(b.path, options);
   if (!scene.deformation || !scene.deformation->pose_at) throw Error(b.path + ": nothing to play");
   const Deformation& d = *scene.deformation;
+  if (d.animation.empty()) throw Error(b.path + ": bench --animation plays an animation, and the file has none");
   say("loaded %s: %u triangles, %u skinned and %u morphed instances, %s (%.6g to %.6g s) in %.0f ms", b.path.c_str(),
       d.triangle_count(), d.skinned_instances, d.morphed_instances, d.animation.c_str(), d.start, d.end,
       load_watch.ms());
   DeformingAccel accel(context, d, b.builder, t0, b.rebuild_ratio, b.path);
   // The primary rays of the first frame's framing, kept for every frame.
-  const Camera camera = frame_camera(scene.bounds(), DEFAULT_YFOV, float(b.width) / float(b.height));
+  Bounds first;
+  for (const glm::dvec3& p : pose_corners(d, d.pose_at(t0))) first.grow(glm::vec3(p));
+  const Camera camera = frame_camera(first, DEFAULT_YFOV, float(b.width) / float(b.height));
   const std::vector<Ray> rays = camera_rays(make_render_params(camera, b.width, b.height, LightSetup{}, 0));
   TracePass tracer(context, IntersectTests{});
   std::printf("%s: %s, %u triangles, frames %u to %u at %.6g fps, %s; rule: rebuild when the refitted tree's SAH "

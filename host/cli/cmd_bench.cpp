@@ -449,6 +449,9 @@ int run_bench(int argc, char** argv) {
     if (args.positional().size() != 1) throw Error("bench --animation plays one SCENE (a glTF file)");
     AnimationBench b;
     b.path = args.positional()[0];
+    const std::string ext = b.path.size() >= 4 ? b.path.substr(b.path.rfind('.') == std::string::npos ? 0 : b.path.rfind('.')) : "";
+    if (ext != ".gltf" && ext != ".glb" && ext != ".GLTF" && ext != ".GLB")
+      throw Error(b.path + ": bench --animation plays a glTF file's animation (.gltf or .glb)");
     b.animation = *args.value("--animation");
     b.builder = parse_builder(args.value_or("--builders", builder_name(DEFAULT_BUILDER)));
     const std::string frames = args.value_or("--frames", "60");

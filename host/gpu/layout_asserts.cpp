@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "bvh_node.h"
+#include "deform.h"
 #include "instance.h"
 #include "ray.h"
 #include "trace_push.h"
@@ -29,6 +30,12 @@ static_assert(offsetof(GpuTriangle, v1) == 16 && offsetof(GpuTriangle, v2) == 32
 static_assert(sizeof(GpuInstance) == 64 && offsetof(GpuInstance, blas_root) == 48 &&
               offsetof(GpuInstance, blas_nodes) == 52 && offsetof(GpuInstance, first_prim) == 56 &&
               offsetof(GpuInstance, flags) == 60);
+
+static_assert(sizeof(GpuDeformVertex) == 112 && offsetof(GpuDeformVertex, normal) == 16 &&
+              offsetof(GpuDeformVertex, joints0) == 32 && offsetof(GpuDeformVertex, weights0) == 48 &&
+              offsetof(GpuDeformVertex, joints1) == 64 && offsetof(GpuDeformVertex, weights1) == 80 &&
+              offsetof(GpuDeformVertex, morph) == 96);
+static_assert(sizeof(GpuPoseMatrix) == 48 && sizeof(PosePush) == 16 && sizeof(RefitLevelPush) == 16);
 
 static_assert(sizeof(Ray) == 32 && offsetof(Ray, dir_tmax) == 16);
 static_assert(sizeof(Hit) == 16);

@@ -18,8 +18,8 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 PosePass::PosePass(Context& context)
     : context_(context),
-      vertices_(context, Kernel::pose_vertices, 5, sizeof(gpu::PosePush)),
-      gather_(context, Kernel::pose_gather, 4, sizeof(gpu::PosePush)) {}
+      vertices_(context, Kernel::pose_vertices, 7, sizeof(gpu::PosePush)),
+      gather_(context, Kernel::pose_gather, 6, sizeof(gpu::PosePush)) {}
 
 Buffer make_triangle_buffer(Context& context, uint32_t n) {
   return Buffer(context, uint64_t(n) * sizeof(gpu::GpuTriangle), STORAGE_USAGE, MemoryKind::DeviceLocal);
@@ -35,13 +35,23 @@ PoseInputs PosePass::upload(const Deformation& d) {
   in.weights = Buffer(context_, uint64_t(d.weight_count) * sizeof(float), STORAGE_USAGE, MemoryKind::DeviceLocal);
   in.posed = Buffer(context_, uint64_t(d.vertices.size()) * sizeof(glm::vec4), STORAGE_USAGE, MemoryKind::DeviceLocal);
   in.vertex_count = uint32_t(d.vertices.size());
+  in.normals = d.normals;
+  if (d.normals) {
+    in.normal_deltas = make_storage_buffer(context_, std::span<const glm::vec4>(d.normal_deltas));
+    in.posed_normals =
+        Buffer(context_, uint64_t(d.vertices.size()) * sizeof(glm::vec4), STORAGE_USAGE, MemoryKind::DeviceLocal);
+  }
   in.triangle_count = d.triangle_count();
   in.matrix_count = d.matrix_count;
   in.weight_count = d.weight_count;
   return in;
 }
 
-PoseTiming PosePass::pose(PoseInputs& in, const DeformPose& pose, const Buffer& triangles, const Buffer* leaf_order) {
+PoseTiming PosePass::pose(PoseInputs& in, const DeformPose& pose, const Buffer& triangles, const Buffer* leaf_order,
+                          const Buffer* corner_normals) {
+  CHECK_MSG(!corner_normals || in.normals, "pose: normals asked of a deformation without them");
+  CHECK_MSG(!corner_normals || corner_normals->size() >= uint64_t(in.triangle_count) * 3 * sizeof(glm::vec4),
+            "pose: the corner normals' buffer is too small");
   CHECK_MSG(pose.matrices.size() == in.matrix_count && pose.weights.size() == in.weight_count,
             "pose: the pose is not of this deformation");
   CHECK_MSG(triangles.size() >= uint64_t(in.triangle_count) * sizeof(gpu::GpuTriangle), "pose: output too small");
@@ -54,11 +64,16 @@ PoseTiming PosePass::pose(PoseInputs& in, const DeformPose& pose, const Buffer& 
   timing.upload_ms = ms_since(start);
   if (in.triangle_count == 0) return timing;
   GpuTimer timer(context_, 2);
-  const DescriptorSet pose_set = vertices_.bind({&in.vertices, &in.deltas, &in.matrices, &in.weights, &in.posed});
+  const Buffer& none = placeholder_buffer(context_);
+  const bool normals = corner_normals != nullptr;
+  const DescriptorSet pose_set =
+      vertices_.bind({&in.vertices, &in.deltas, &in.matrices, &in.weights, &in.posed,
+                      normals ? &in.normal_deltas : &none, normals ? &in.posed_normals : &none});
   const DescriptorSet gather_set =
-      gather_.bind({&in.corners, &in.posed, leaf_order ? leaf_order : &placeholder_buffer(context_), &triangles});
-  const gpu::PosePush pose_push{in.vertex_count, 0, 0, 0};
-  const gpu::PosePush gather_push{in.triangle_count, leaf_order ? 1u : 0u, 0, 0};
+      gather_.bind({&in.corners, &in.posed, leaf_order ? leaf_order : &none, &triangles,
+                    normals ? &in.posed_normals : &none, normals ? corner_normals : &none});
+  const gpu::PosePush pose_push{in.vertex_count, 0, normals ? 1u : 0u, 0};
+  const gpu::PosePush gather_push{in.triangle_count, leaf_order ? 1u : 0u, normals ? 1u : 0u, 0};
   start = std::chrono::steady_clock::now();
   context_.submit_and_wait([&](VkCommandBuffer cmd) {
     timer.reset(cmd);

@@ -20,6 +20,8 @@ struct PoseInputs {
   Buffer vertices, deltas, corners;  // uploaded once
   Buffer matrices, weights;          // rewritten each frame
   Buffer posed;                      // the posed vertices (vec4), between the two dispatches
+  Buffer normal_deltas, posed_normals;  // Deformation::normals: its NORMAL deltas, the posed normals
+  bool normals = false;
   uint32_t vertex_count = 0;
   uint32_t triangle_count = 0;
   uint32_t matrix_count = 0, weight_count = 0;
@@ -37,8 +39,10 @@ class PosePass {
   PoseInputs upload(const Deformation& deformation);
   // Writes the posed triangles (triangle_count GpuTriangles) into `triangles`.
   // `leaf_order`: triangle k is primitive leaf_order[k]; none: primitive k.
+  // `corner_normals` (a deformation with normals): 3 posed unit normals per
+  // triangle in scene order (vec4, as the renderer's shading reads them).
   PoseTiming pose(PoseInputs& inputs, const DeformPose& pose, const Buffer& triangles,
-                  const Buffer* leaf_order = nullptr);
+                  const Buffer* leaf_order = nullptr, const Buffer* corner_normals = nullptr);
 
  private:
   Context& context_;

@@ -33,6 +33,10 @@ struct DeformPose {
 struct Deformation {
   std::vector<gpu::GpuDeformVertex> vertices;
   std::vector<glm::vec4> deltas;   // POSITION morph deltas, xyz
+  // The scene carries normals (Scene::normals): each vertex's file normal
+  // (GpuDeformVertex::normal) and NORMAL morph deltas beside `deltas`.
+  bool normals = false;
+  std::vector<glm::vec4> normal_deltas;
   std::vector<uint32_t> corners;   // 3 per scene triangle: indices into vertices
   uint32_t matrix_count = 0;
   uint32_t weight_count = 0;

@@ -804,6 +804,7 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
     auto deformation = std::make_shared<Deformation>();
     if (options.deformation) {
       bind_instances(src, instances, *animator);
+      deformation->normals = out.needs.normals;
       out.deform = deformation.get();
     }
     for (size_t i = 0; i < instances.size(); ++i) {

@@ -232,6 +232,17 @@ uint32_t capture_vertices(const Source& src, const tinygltf::Primitive& p, const
                                   "POSITION of morph target " + std::to_string(t) + " of " + where);
     check_count(src, a, "POSITION of morph target " + std::to_string(t) + " of " + where, deltas[t].size(), n);
   }
+  std::vector<glm::vec3> normals;
+  std::vector<std::vector<glm::vec3>> normal_targets(d.normals ? b.weight_count : 0);
+  if (const int a = attribute(p.attributes, "NORMAL"); d.normals && a >= 0) {
+    normals = read_vec3(src, a, Semantic::Normal, "NORMAL of " + where);
+    for (size_t t = 0; t < normal_targets.size(); ++t) {
+      const int na = attribute(p.targets[t], "NORMAL");
+      normal_targets[t] = na < 0 ? std::vector<glm::vec3>(n, glm::vec3(0.0f))
+                                 : read_vec3(src, na, Semantic::TargetNormal,
+                                             "NORMAL of morph target " + std::to_string(t) + " of " + where);
+    }
+  }
   std::vector<glm::vec4> joints[2], weights[2];
   for (int set = 0; set < 2 && b.skinned; ++set) {
     const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
@@ -243,6 +254,7 @@ uint32_t capture_vertices(const Source& src, const tinygltf::Primitive& p, const
   for (size_t i = 0; i < n; ++i) {
     gpu::GpuDeformVertex v{};
     v.rest = glm::vec4(rest[i], 0.0f);
+    if (!normals.empty()) v.normal = glm::vec4(normals[i], 1.0f);
     if (b.skinned) {
       for (int k = 0; k < 4; ++k) {  // a joint of weight 0 may name any index: it names slot 0 of the skin
         v.weights0[k] = weights[0][i][k];
@@ -257,7 +269,10 @@ uint32_t capture_vertices(const Source& src, const tinygltf::Primitive& p, const
       v.joints1 = glm::uvec4(b.matrix_base);
     }
     v.morph = glm::uvec4(uint32_t(d.deltas.size()), b.weight_count, b.weight_base, 0u);
-    for (size_t t = 0; t < deltas.size(); ++t) d.deltas.push_back(glm::vec4(deltas[t][i], 0.0f));
+    for (size_t t = 0; t < deltas.size(); ++t) {
+      d.deltas.push_back(glm::vec4(deltas[t][i], 0.0f));
+      if (d.normals) d.normal_deltas.push_back(normals.empty() ? glm::vec4(0.0f) : glm::vec4(normal_targets[t][i], 0.0f));
+    }
     d.vertices.push_back(v);
   }
   return base;

@@ -16,10 +16,15 @@ VKRT_NAMESPACE_BEGIN
 
 VKRT_CONST(uint, POSE_WORKGROUP_SIZE, 64u);
 
-// One vertex of one mesh instance, 96 bytes. A rigid instance's vertices
-// name one matrix (its node's world transform) with weight 1.
+// One vertex of one mesh instance, 112 bytes. A rigid instance's vertices
+// name one matrix (its node's world transform) with weight 1. Normals (when
+// the scene's shading reads them): n + sum_t weight_t normal_delta_t, then
+// by the blend's inverse transpose (its cofactor matrix times the sign of
+// its determinant), normalised; zero where that degenerates (shading then
+// takes the geometric normal).
 struct GpuDeformVertex {
   vec4 rest;      // xyz: the file's position in the mesh's space; w: 0
+  vec4 normal;    // xyz: the file's normal; w: 1 when the vertex has one, else 0
   uvec4 joints0;  // matrix slots (JOINTS_0 offset by the skin's first slot)
   vec4 weights0;  // WEIGHTS_0 as the file gives them
   uvec4 joints1;  // JOINTS_1 / WEIGHTS_1, weights 0 without a second set
@@ -35,8 +40,8 @@ struct GpuPoseMatrix {
 struct PosePush {
   uint count;    // vertices (pose_vertices), triangles (pose_gather)
   uint use_map;  // pose_gather: triangle k is primitive map[k] (a tree's leaf order), else primitive k
+  uint normals;  // 1: pose the normals too (pose_vertices), write them per corner in scene order (pose_gather)
   uint pad0;
-  uint pad1;
 };
 
 // The level-order refit (refit_levels.comp, gpu/level_refit.hpp): one

@@ -122,7 +122,7 @@ TEST_F(LoaderAnimation, ChoosingAndRefusing) {
   expect_pose(pose(a, 1.0, "move"), translate({1, 0, 0}), "by name");
   expect_pose(pose(a, 1.0, "0"), translate({1, 0, 0}), "by index");
   const std::string path = write("anim.gltf", a.text());
-  expect_error(path, "--animation 'walk': no animation has that name (the file has 0 'move')", at(0, "walk"));
+  expect_error(path, "--animation 'walk': no animation has that name (the file has 0 'move'; or give all)", at(0, "walk"));
   expect_error(path, "--animation 3: the file has 1 animations", at(0, "3"));
   // Times that do not increase, too few outputs, a node with a matrix, and a file without animations.
   AnimatedDoc back;
@@ -138,6 +138,25 @@ TEST_F(LoaderAnimation, ChoosingAndRefusing) {
   Doc plain;
   plain.triangle_mesh(plain.positions(kTri));
   expect_error(write("plain.gltf", plain.text()), "--time: the file has no animation", at(0));
+}
+
+// --animation all: every animation at once, each on its own keys; where two
+// animate one target, the later one's channel wins.
+TEST_F(LoaderAnimation, AllPlaysEveryAnimationAtOnce) {
+  AnimatedDoc a;  // animation 0 moves node 0 in x
+  a.channel(a.sampler({0.0f, 1.0f}, a.vec3s({{0, 0, 0}, {1, 0, 0}})), "translation");
+  a.d.j["animations"] = json::array({a.anim});
+  json second = {{"name", "lift"}, {"samplers", json::array()}, {"channels", json::array()}};
+  const int t = a.times({0.0f, 4.0f});
+  second["samplers"].push_back({{"input", t}, {"output", a.d.positions({{1, 1, 1}, {1, 1, 1}})}});
+  second["channels"].push_back({{"sampler", 0}, {"target", {{"node", 0}, {"path", "scale"}}}});
+  a.d.j["animations"].push_back(second);
+  const vkrt::Scene s = vkrt::load_gltf(write("two.gltf", a.d.text()), at(0.5, "all"));
+  expect_pose(s, translate({0.5, 0, 0}), "both at 0.5 s (the second's scale is 1)");
+  EXPECT_TRUE(has(s.ignored_features,
+                  "all 2 animations (0 to 4 s) at 0.5 s: 2 channels: its node transforms and morph weights applied"))
+      << (s.ignored_features.empty() ? "" : s.ignored_features[0]);
+  for (const std::string& note : s.ignored_features) EXPECT_EQ(note.find("not the other"), std::string::npos) << note;
 }
 
 // Through the command line: --time poses what every command loads

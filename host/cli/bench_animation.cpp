@@ -65,9 +65,8 @@ json bench_animation(Context& context, const AnimationBench& b) {
   const double t0 = b.first_frame / b.fps;
   Stopwatch load_watch;
   const Scene scene = load_gltf(b.path, options);
-  if (!scene.deformation || !scene.deformation->pose_at) throw Error(b.path + ": nothing to play");
+  if (!scene.deformation) throw Error(b.path + ": bench --animation plays an animation, and the file has none");
   const Deformation& d = *scene.deformation;
-  if (d.animation.empty()) throw Error(b.path + ": bench --animation plays an animation, and the file has none");
   say("loaded %s: %u triangles, %u skinned and %u morphed instances, %s (%.6g to %.6g s) in %.0f ms", b.path.c_str(),
       d.triangle_count(), d.skinned_instances, d.morphed_instances, d.animation.c_str(), d.start, d.end,
       load_watch.ms());

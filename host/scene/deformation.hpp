@@ -42,8 +42,8 @@ struct Deformation {
   uint32_t weight_count = 0;
   uint32_t skinned_instances = 0;  // instances posed by a skin (the others by their node)
   uint32_t morphed_instances = 0;  // instances with POSITION morph targets
-  // The animation that pose_at plays ("animation 0 'Walk'"; empty: none,
-  // then every time gives the nodes as the file has them) and its keys' range.
+  // The animation that pose_at plays ("animation 0 'Walk'", "all 3
+  // animations") and its keys' range.
   std::string animation;
   double start = 0, end = 0;
   // The pose at time t, seconds (channels clamp outside their keys).

@@ -43,7 +43,7 @@ const tinygltf::Animation& choose(const Source& src, const std::string& which, i
     }
     names += (i ? ", " : "") + std::to_string(i) + quoted(animations[i].name);
   }
-  src.fail("--animation '" + which + "': no animation has that name (the file has " + names + ")");
+  src.fail("--animation '" + which + "': no animation has that name (the file has " + names + "; or give all)");
 }
 
 Interpolation interpolation_of(const Source& src, const std::string& what, const std::string& name) {
@@ -123,14 +123,11 @@ std::vector<double> sample(const std::vector<float>& times, const std::vector<do
   return out;
 }
 
-}  // namespace
-
-std::string pose_animation(const Source& src, const std::string& which, double t, tinygltf::Model& model) {
-  int index = 0;
-  const tinygltf::Animation& anim = choose(src, which, index);
+// Animation `index`'s channels evaluated at t into `posed`; its keys' range
+// widens [first, last].
+void pose_one(const Source& src, int index, double t, std::vector<Posed>& posed, double& first, double& last) {
+  const tinygltf::Animation& anim = src.model.animations[size_t(index)];
   const std::string name = "animation " + std::to_string(index) + quoted(anim.name);
-  std::vector<Posed> posed;
-  double first = INFINITY, last = -INFINITY;
   for (size_t ci = 0; ci < anim.channels.size(); ++ci) {
     const auto& ch = anim.channels[ci];
     const std::string what = name + " channel " + std::to_string(ci);
@@ -180,6 +177,25 @@ std::string pose_animation(const Source& src, const std::string& which, double t
                (per_key == 3 ? "in-tangent, value and out-tangent per key" : "one per key") +
                (path == "weights" ? ", each of " + std::to_string(c) + " weights" : std::string()) + ")");
     posed.push_back({ch.target_node, path, sample(times, values, c, interp, t, path == "rotation")});
+  }
+}
+
+}  // namespace
+
+std::string pose_animation(const Source& src, const std::string& which, double t, tinygltf::Model& model) {
+  std::vector<Posed> posed;
+  double first = INFINITY, last = -INFINITY;
+  std::string name;
+  if (which == "all") {  // every animation, in file order (a later one's channel wins on the same target)
+    if (src.model.animations.empty()) src.fail("--time: the file has no animation");
+    for (size_t i = 0; i < src.model.animations.size(); ++i) pose_one(src, int(i), t, posed, first, last);
+    name = src.model.animations.size() == 1 ? "animation 0" + quoted(src.model.animations[0].name)
+                                            : "all " + std::to_string(src.model.animations.size()) + " animations";
+  } else {
+    int index = 0;
+    const tinygltf::Animation& anim = choose(src, which, index);
+    pose_one(src, index, t, posed, first, last);
+    name = "animation " + std::to_string(index) + quoted(anim.name);
   }
   for (const Posed& p : posed) {
     auto& node = model.nodes[size_t(p.node)];

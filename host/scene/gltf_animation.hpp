@@ -11,7 +11,9 @@
 
 namespace vkrt::gltf {
 
-// Which animation: "" the first, a decimal index, or a name. Per channel
+// Which animation: "" the first, a decimal index, a name, or "all" (every
+// animation at once, in file order: where two animate one target, the
+// later file's channel wins; each keeps its own keys). Per channel
 // (a channel without a node, e.g. KHR_animation_pointer, is skipped as the
 // specification allows): the sampler's input times (SCALAR FLOAT, at
 // least one, finite and strictly increasing) and outputs (VEC3 for

@@ -783,8 +783,10 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
     Scene scene;
     scene.source = name;
     tinygltf::Model model = parse(read(), name, policy, scene);
+    // A deformation is kept for a file that animates something.
+    const bool keep_deformation = options.deformation && !model.animations.empty();
     std::vector<tinygltf::Node> file_nodes;
-    if (options.deformation) file_nodes = model.nodes;
+    if (keep_deformation) file_nodes = model.nodes;
     std::string posed;  // --time: the animation's pose, written into the nodes before the walk
     if (options.time) {
       const Source before{model, name, options, uses_extension(model, "KHR_mesh_quantization")};
@@ -802,7 +804,7 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
     const std::vector<SkinPose> skins = skin_poses(src, instances);
     auto animator = std::make_shared<Animator>();
     auto deformation = std::make_shared<Deformation>();
-    if (options.deformation) {
+    if (keep_deformation) {
       bind_instances(src, instances, *animator);
       deformation->normals = out.needs.normals;
       out.deform = deformation.get();
@@ -821,11 +823,11 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
       for (std::string& note : scene.ignored_features)
         if (note.find(": not played; the scene is shown as its nodes are") != std::string::npos)
           note = posed + ": its node transforms and morph weights applied" +
-                 (model.animations.size() > 1
+                 (model.animations.size() > 1 && options.animation != "all"
                       ? " (not the other " + std::to_string(model.animations.size() - 1) + ")"
                       : std::string());
     finish(scene);
-    if (options.deformation) {
+    if (keep_deformation) {
       Deformation& d = *deformation;
       CHECK(d.corners.size() == scene.positions.size());
       d.matrix_count = animator->matrix_count;
@@ -834,7 +836,7 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
         d.skinned_instances += b.binding.skinned;
         d.morphed_instances += b.binding.weight_count != 0;
       }
-      if (!model.animations.empty()) {
+      {
         // The animation's name and range, as pose_animation's line gives them.
         const Source at{model, name, options, uses_extension(model, "KHR_mesh_quantization")};
         std::vector<tinygltf::Node> nodes = model.nodes;

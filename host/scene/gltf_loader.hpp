@@ -25,7 +25,8 @@ struct GltfLoadOptions {
   // TwoLevel always (load_scene: for every kind of scene). Flatten: not.
   InstancesMode instances = InstancesMode::Flatten;
   // Also keep what posing the scene at other times needs
-  // (Scene::deformation, scene/deformation.hpp).
+  // (Scene::deformation, scene/deformation.hpp), when the file has an
+  // animation (`animation` chooses which pose_at plays).
   bool deformation = false;
 };
 

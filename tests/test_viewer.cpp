@@ -4,6 +4,7 @@
 // screenshots are compared with `vkrt render` of the same camera, samples
 // and size, pixel for pixel; its per-frame JSON tells what each frame did.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image/image.hpp"
+#include "deforming_doc.hpp"
 #include "test_support.hpp"
 
 namespace vkrt {
@@ -331,6 +333,104 @@ TEST(Viewer, BadOptionsAreRefusedBeforeAWindowOpens) {
     EXPECT_NE(r.output.find("vkrt view: error: "), std::string::npos) << c.args << ": " << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ": " << r.output;
   }
+}
+
+}  // namespace
+}  // namespace vkrt
+
+namespace vkrt {
+namespace {
+
+// Both PNGs of one size, alike but for float rounding: the viewer poses an
+// animated scene on the GPU in float, vkrt render on the CPU in double, so
+// a silhouette pixel may fall the other way and a shading normal differ in
+// its last bits; no more than 1% of the pixels differ, by 2 at most in 99%
+// of the channels.
+void expect_alike_png(const std::string& a, const std::string& b) {
+  Image x = read_png(a), y = read_png(b);
+  ASSERT_EQ(x.width, y.width);
+  ASSERT_EQ(x.height, y.height);
+  size_t differ = 0, far = 0;
+  for (size_t i = 0; i < x.pixels.size(); ++i) {
+    if (x.pixels[i] == y.pixels[i]) continue;
+    ++differ;
+    for (int c = 0; c < 4; ++c) far += std::abs(x.pixels[i][c] - y.pixels[i][c]) * 255.0f > 2.5f;  // 8-bit steps
+  }
+  EXPECT_LE(differ, x.pixels.size() / 100) << a << " and " << b << " differ in " << differ << " pixels";
+  EXPECT_LE(far, 4 * x.pixels.size() / 100) << a << " and " << b << ": " << far << " channels differ by more than 2";
+}
+
+std::string write_deforming_scene() {
+  const std::string path = test::temp_path("deforming.gltf");
+  loader_test::DeformingDoc doc;
+  write_text(path, doc.text());
+  return path;
+}
+
+// Paused at a time T it was sought to, the viewer's image is vkrt render
+// --time T's (up to the float pose's rounding): the skins, morph targets and
+// normals posed on the GPU are the loader's pose.
+TEST(ViewerAnimation, PausedAtATimeShowsTheHeadlessRenderOfThatPose) {
+  REQUIRE_DISPLAY();
+  const std::string scene = write_deforming_scene();
+  const std::string shot = test::temp_path("view-anim.png"), ref = test::temp_path("render-anim.png");
+  // Loaded at 0 (its shading normals the loader's pose at 0), then sought to 1.25 by the script.
+  const std::string script = test::temp_path("seek.script");
+  write_text(script, "1 time 1.25\n");
+  const std::string camera = " --eye 1.5,1.5,7 --look-at 1.5,1.2,0 --fov 40";  // not framed: the pose moves the box
+  auto v = test::run_vkrt_windowed("view " + scene + " --time 0 --paused --size 80x60 --frames 6 "
+                                   "--spp-per-frame 2 --spp 8 --script " + script + " --screenshot " + shot + camera);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("animation 0 'wave' (0.000000 to 2.000000 s): paused, looping"), std::string::npos)
+      << v.output;
+  EXPECT_EQ(v.output.find("not played"), std::string::npos) << v.output;
+  auto r = test::run_vkrt("render " + scene + " --time 1.25 --width 80 --height 60 --spp 8 --quiet -o " + ref + camera);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_alike_png(shot, ref);
+}
+
+// Playing: each frame advances by --animation-step and poses the scene
+// anew (the update's steps in the JSON), looping at the end; the script's
+// pause, time and play act on it; --no-loop stops at the end.
+TEST(ViewerAnimation, PlaysLoopsPausesAndSeeks) {
+  REQUIRE_DISPLAY();
+  const std::string scene = write_deforming_scene();
+  const std::string json = test::temp_path("view-anim.json"), script = test::temp_path("anim.script");
+  write_text(script, "12 pause\n14 time 0.3\n16 play\n");
+  auto v = test::run_vkrt_windowed("view " + scene + " --size 48x32 --frames 20 --spp-per-frame 1 --warmup 0 "
+                                   "--animation-step 0.25 --script " + script + " --json " + json);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  const nlohmann::json j = read_json(json);
+  std::vector<double> times(20, -1);
+  for (const auto& f : j["frames"]) {
+    if (!f.contains("animation")) continue;
+    const auto& a = f["animation"];
+    times[f["frame"].get<size_t>()] = a["time"].get<double>();
+    EXPECT_GE(a["pose_ms"].get<double>(), 0.0);
+    EXPECT_GT(a["refit_ms"].get<double>(), 0.0) << f.dump();
+    EXPECT_GE(a["evaluate_ms"].get<double>(), 0.0);
+  }
+  // Frame 0 poses the start (0), each later one 0.25 s on, wrapping at 2 s.
+  for (size_t f = 0; f < 12; ++f) EXPECT_NEAR(times[f], std::fmod(0.25 * double(f), 2.0), 1e-6) << "frame " << f;
+  EXPECT_EQ(times[12], -1) << "paused: no new pose";
+  EXPECT_EQ(times[13], -1);
+  EXPECT_NEAR(times[14], 0.3, 1e-6) << "the script's time";
+  EXPECT_EQ(times[15], -1);
+  EXPECT_NEAR(times[16], 0.55, 1e-6) << "playing again from there";
+
+  auto once = test::run_vkrt_windowed("view " + scene + " --size 48x32 --frames 12 --spp-per-frame 1 --warmup 0 "
+                                      "--animation-step 0.5 --no-loop --json " + json);
+  ASSERT_EQ(once.exit_code, 0) << once.output;
+  const nlohmann::json k = read_json(json);
+  double last = -1;
+  size_t posed = 0;
+  for (const auto& f : k["frames"])
+    if (f.contains("animation")) {
+      last = f["animation"]["time"].get<double>();
+      ++posed;
+    }
+  EXPECT_EQ(last, 2.0) << "stops at the end";
+  EXPECT_EQ(posed, 5u) << "0, 0.5, 1, 1.5, 2, then no more";
 }
 
 }  // namespace

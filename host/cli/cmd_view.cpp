@@ -67,7 +67,12 @@ int run_view(int argc, char** argv, std::chrono::steady_clock::time_point start)
       apply_focus_on(args, scene, camera, s);
       return s.focus_distance;
     };
-  o.load = load_options(args);
+  o.load = load_options(args, true);  // --animation chooses what plays, from --time
+  o.load.deformation = true;           // a file that animates plays
+  o.start_time = o.load.time;
+  o.loop = !args.flag("--no-loop");
+  o.paused = args.flag("--paused");
+  o.animation_step = args.float_or("--animation-step", 0.0f, 0.0f, 1000.0f);
   check_camera_options(args);
   if (!o.screenshot.empty()) check_image_path(o.screenshot);
   if (!o.screenshot.empty() && !is_png_path(o.screenshot)) throw Error("--screenshot writes PNG files");

@@ -86,9 +86,10 @@ std::vector<Option> load_option_group() {
            "default: a scene cannot read other files)",
            ""},
           {"--strict", "", "a texture that cannot be read or decoded is an error, not a warning", ""},
-          {"--time", "T", "pose the scene as its animation is at T seconds (node transforms and morph weights; "
-           "skins stay in the rest pose)", "none: as the file's nodes are"},
-          {"--animation", "NAME|INDEX", "the animation --time poses", "the first"},
+          {"--time", "T", "pose the scene as its animation is at T seconds (node transforms, skins and morph "
+           "weights; vkrt view: the time it starts playing at)", "none: as the file's nodes are"},
+          {"--animation", "NAME|INDEX|all", "the animation --time poses (vkrt view: the one it plays; all: every "
+           "animation at once)", "the first"},
           {"--instances", "MODE", "how instanced meshes are traced: two-level (a BVH per mesh under a BVH of "
            "instances), flatten (one BVH over every instance's triangles), or auto (two levels when some mesh is "
            "drawn more than once; vkrt trace, bench and build-stats with BVH structures; the renderer flattens)",

@@ -31,7 +31,9 @@ Command view_command() {
                "33"},
               {"--tonemap", "CURVE", "display tone curve: aces (filmic), reinhard, clamp", tone_curve_name(ToneMap{}.curve)},
               {"--exposure", "STOPS", "display exposure, stops, -64 to 64", "0"},
-              {"--no-overlay", "", "start with the overlay hidden (H toggles it)", ""}} +
+              {"--no-overlay", "", "start with the overlay hidden (H toggles it)", ""},
+              {"--no-loop", "", "an animation stops at its end (by default it starts again)", ""},
+              {"--paused", "", "an animation starts paused (space plays it)", ""}} +
               camera_option_group() + quiet_option() + render_option_group() + load_option_group() + device_option_group() +
               advanced({{"--present", "MODE", "swapchain present mode: fifo, mailbox, immediate", "fifo"},
                         {"--frames", "N", "scripted runs: render N frames, then exit", "until the window closes"},
@@ -43,9 +45,13 @@ Command view_command() {
               {"--json", "FILE", "scripted runs: per-frame times, rays, samples and their summary", "none"},
               {"--camera-path", "orbit|FILE", "move the camera every frame: a turn around the pivot, or JSON keys",
                "none"},
-              {"--script", "FILE", "actions at given frames (resize, builder, load, ...; docs/viewer.md)", "none"}}),
+              {"--script", "FILE", "actions at given frames (resize, builder, load, ...; docs/viewer.md)", "none"},
+              {"--animation-step", "S", "an animation advances S seconds per frame, not by the clock (recordings, "
+               "benchmarks), 0 to 1000", "0: the clock"}}),
           "keys: drag orbit, shift/middle drag pan, wheel zoom, right drag look, WASD/QE fly (shift faster),\n"
-          "      F frame, R reset camera, P screenshot, H overlay, Esc quit; drop a file to load it\n"
+          "      F frame, R reset camera, P screenshot, H overlay, space play/pause an animation, Esc quit;\n"
+          "      drop a file to load it; an animated glTF file plays --animation (default the first; all: every\n"
+          "      one) from --time (default its first key)\n"
           "exit codes: 0 ok, 1 error, 3 validation messages, 5 no display"};
 }
 

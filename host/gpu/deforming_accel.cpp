@@ -52,7 +52,8 @@ FrameUpdate DeformingAccel::update(double time) {
   auto start = std::chrono::steady_clock::now();
   pose_now_ = deformation_.pose_at(time);
   u.evaluate_ms = ms_since(start);
-  const PoseTiming posed = pose_.pose(inputs_, pose_now_, built_.gpu.triangles, &built_.refit_topology->prim_ids);
+  const PoseTiming posed =
+      pose_.pose(inputs_, pose_now_, built_.gpu.triangles, &built_.refit_topology->prim_ids, corner_normals_);
   u.upload_ms = posed.upload_ms;
   u.pose_gpu_ms = posed.gpu_ms;
   u.refit_gpu_ms = refit_.refit(built_.gpu, levels_);

@@ -46,6 +46,10 @@ class DeformingAccel {
   DeformingAccel(Context& context, const Deformation& deformation, BuilderKind builder, double time,
                  double rebuild_ratio = DEFAULT_REBUILD_RATIO, const std::string& source = "");
   FrameUpdate update(double time);
+  // Each pose also writes the posed unit normals, 3 per triangle in scene
+  // order, into `corner_normals` (the renderer's shading normals; a
+  // deformation with normals only); null: not.
+  void set_corner_normals(const Buffer* corner_normals) { corner_normals_ = corner_normals; }
   // A tree built afresh for the current pose (what the rule's rebuild
   // does), for comparisons; the current tree is kept.
   BuiltBvh build_current();
@@ -67,6 +71,7 @@ class DeformingAccel {
   PoseInputs inputs_;
   Buffer triangles_;  // scene order: a rebuild's input
   DeformPose pose_now_;  // the pose of the last update
+  const Buffer* corner_normals_ = nullptr;
   BuiltBvh built_;
   LevelRefitPass refit_;
   RefitLevels levels_;

@@ -32,13 +32,18 @@ FrameSummary summarize_frames(const std::vector<FrameRecord>& frames, size_t war
 }
 
 nlohmann::json frame_json(const FrameRecord& r) {
-  return {{"frame", r.frame},           {"rendered", r.rendered},         {"moving", r.moving},
+  nlohmann::json j = {{"frame", r.frame},           {"rendered", r.rendered},         {"moving", r.moving},
           {"ms", r.ms},                 {"render_ms", r.render_ms},       {"display_ms", r.display_ms},
           {"copy_ms", r.copy_ms},       {"overlay_ms", r.overlay_ms},     {"overlay_cpu_ms", r.overlay_cpu_ms},
           {"present_ms", r.present_ms}, {"pixel_samples", r.pixel_samples}, {"rays", r.rays},
           {"mrays", r.mrays()},         {"spp", r.spp},                   {"width", r.width},
           {"height", r.height},         {"view_mode", r.view_mode},       {"max_count", r.max_count},
           {"compiling", r.compiling},   {"fast_kernels", r.fast_kernels}};
+  if (r.anim_time >= 0)
+    j["animation"] = {{"time", r.anim_time},       {"evaluate_ms", r.evaluate_ms}, {"pose_ms", r.pose_ms},
+                      {"refit_ms", r.refit_ms},    {"rebuilt", r.rebuilt},         {"rebuild_ms", r.rebuild_ms},
+                      {"sah_ms", r.sah_ms},        {"update_ms", r.update_ms}};
+  return j;
 }
 
 nlohmann::json summary_json(const FrameSummary& s) {

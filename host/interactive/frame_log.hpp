@@ -31,6 +31,16 @@ struct FrameRecord {
   uint32_t width = 0, height = 0;  // the rendered size (the preview's when moving)
   bool compiling = false;   // nothing rendered: the kernels compile in the background (the last image shown)
   bool fast_kernels = false;  // rendered with the fast kernels while the scene's compile
+  // A playing animation (gpu/deforming_accel.hpp FrameUpdate), when this
+  // frame posed the scene anew (anim_time < 0: it did not).
+  double anim_time = -1;    // seconds
+  double evaluate_ms = 0;   // CPU: the animation's curves, node transforms, joint matrices
+  double pose_ms = 0;       // GPU: skinning and morphing (and the normals)
+  double refit_ms = 0;      // GPU: the refit
+  bool rebuilt = false;     // the rule rebuilt the tree
+  double rebuild_ms = 0;    // GPU: the rebuild
+  double sah_ms = 0;        // CPU: the refitted tree's SAH cost, for the rule
+  double update_ms = 0;     // wall: the whole update (the waits for frames in flight included)
   double mrays() const { return render_ms > 0 ? double(rays) / (render_ms * 1e3) : 0.0; }
 };
 
@@ -48,6 +58,7 @@ struct FrameSummary {
 // the moving (or only the still) ones: `moving` -1 all, 0 still, 1 moving.
 FrameSummary summarize_frames(const std::vector<FrameRecord>& frames, size_t warmup, int moving = -1);
 
+// A frame's figures; an "animation" object on frames that posed the scene.
 nlohmann::json frame_json(const FrameRecord& r);
 nlohmann::json summary_json(const FrameSummary& s);
 

@@ -23,7 +23,7 @@ const std::map<std::string, size_t>& action_arity() {
       {"filter", 1},      {"view", 1},        {"spp-per-frame", 1}, {"shadows", 1}, {"ao", 1},
       {"ao-distance", 1}, {"exposure", 1},    {"load", 1},    {"screenshot", 1},  {"window-screenshot", 1},
       {"key", 1},         {"orbit", 2},       {"zoom", 1},    {"pan", 2},         {"integrator", 1},
-      {"bounces", 1}};
+      {"bounces", 1},     {"play", 0},        {"pause", 0},   {"time", 1}};
   return arity;
 }
 
@@ -73,10 +73,11 @@ std::string argument_problem(const ViewAction& a) {
     return p.empty() ? number(1, -1e6, 1e6, false) : p;
   }
   if (a.name == "zoom") return number(0, -1e6, 1e6, false);
+  if (a.name == "time") return number(0, -1e9, 1e9, false);
   if (a.name == "key") {
-    for (const char* k : {"f", "r", "h", "p", "escape"})
+    for (const char* k : {"f", "r", "h", "p", "space", "escape"})
       if (v[0] == k) return "";
-    return "unknown key '" + v[0] + "' (f, r, h, p, escape)";
+    return "unknown key '" + v[0] + "' (f, r, h, p, space, escape)";
   }
   return "";
 }

@@ -101,6 +101,19 @@ void legend(const ViewerReadout& r) {
   ImGui::Text("%.3g", r.scalar_range);
 }
 
+void animation_section(ViewerControls& c, const AnimationReadout& a) {
+  if (a.name.empty() || !ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::Text("%s", a.name.c_str());
+  if (ImGui::Button(c.playing ? "pause (space)" : "play (space)")) c.playing = !c.playing;
+  ImGui::SameLine();
+  ImGui::Checkbox("loop", &c.loop);
+  ImGui::SliderFloat("time", &c.anim_time, float(a.start), float(std::max(a.end, a.start + 1e-3)), "%.3f s");
+  ImGui::Text("evaluate %.2f ms, pose %.2f, refit %.2f%s", a.evaluate_ms, a.pose_ms, a.refit_ms,
+              a.rebuilt ? ", rebuilt" : "");
+  if (a.rebuilt) ImGui::Text("rebuild %.2f ms GPU", a.rebuild_ms);
+  ImGui::Text("SAH %.3fx its build's; %u rebuilds", a.sah_over_built, a.rebuilds);
+}
+
 void controls_section(ViewerControls& c, const ViewerReadout& r, PanelRequests& requests) {
   if (!ImGui::CollapsingHeader("Controls", ImGuiTreeNodeFlags_DefaultOpen)) return;
   std::vector<BuilderKind> builders = all_builders();
@@ -156,6 +169,7 @@ PanelRequests draw_panel(ViewerControls& controls, const ViewerReadout& readout)
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 22.0f);
   stats_section(readout);
   bvh_section(readout.bvh);
+  animation_section(controls, readout.animation);
   controls_section(controls, readout, requests);
   if (!readout.message.empty()) ImGui::Text("%s", readout.message.c_str());
   ImGui::TextDisabled("drag: orbit, shift/middle: pan, wheel: zoom, right + WASD/QE: fly, H: hide");

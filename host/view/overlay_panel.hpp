@@ -26,6 +26,21 @@ struct ViewerControls {
   uint32_t spp_per_frame = 0;  // 0: as many as the frame-time budget allows
   float scalar_range = 0.0f;   // top of the colour scale; 0: automatic
   bool overlay_visible = true;
+  // A scene's animation: playing or paused, at this time, looping.
+  bool playing = false;
+  float anim_time = 0;
+  bool loop = true;
+};
+
+// What the overlay says of a playing animation: which, its range, and the
+// last update's steps (ms).
+struct AnimationReadout {
+  std::string name;  // empty: the scene does not animate
+  double start = 0, end = 0;
+  double evaluate_ms = 0, pose_ms = 0, refit_ms = 0, rebuild_ms = 0, sah_ms = 0;
+  bool rebuilt = false;
+  uint32_t rebuilds = 0;
+  double sah_over_built = 0;
 };
 
 struct BvhReadout {
@@ -50,6 +65,7 @@ struct ViewerReadout {
   uint32_t width = 0, height = 0;           // the rendered size
   bool preview = false;                     // a moving camera's reduced-size preview
   BvhReadout bvh;
+  AnimationReadout animation;
   std::string busy;                         // a build or load running in the background
   std::vector<std::string> compiling;       // kernels compiling in the background (KernelCache)
   bool fast_kernels = false;                // the image is the fast kernels' while the scene's compile

@@ -89,7 +89,8 @@ void Viewer::say(const std::string& line) const {
 
 void Viewer::say_scene_notes() const {
   for (const std::string& w : scene_.scene->warnings) say("warning: " + w);
-  for (const std::string& f : scene_.scene->ignored_features) say("note: " + f);
+  for (const std::string& f : scene_.scene->ignored_features)
+    if (!scene_.deforming || f.find(": not played; ") == std::string::npos) say("note: " + f);  // it plays
   say(scene_.shading->lighting.summary);
 }
 
@@ -200,7 +201,10 @@ bool Viewer::frame() {
     user_moved_ = true;
     restart();
   }
-  bool moving = user_moved_ && ms_between(last_move_, now) < MOVING_HOLD_MS;
+  // A playing animation changes the image every frame, as a moving camera
+  // does: the frame-time budget's preview, until it pauses.
+  bool moving = (user_moved_ && ms_between(last_move_, now) < MOVING_HOLD_MS) ||
+                (scene_.deforming && controls_.playing);
 
   FrameRecord rec;
   rec.frame = frame_index_;
@@ -208,6 +212,7 @@ bool Viewer::frame() {
   rec.overlay_cpu_ms = overlay_cpu_ms;
   rec.view_mode = controls_.render.view_mode;
   rec.epoch = epoch_;
+  advance_animation(rec);
   slot.begin(rec);
   record_frame(slot, image, moving);
   VK_CHECK(vkEndCommandBuffer(slot.cmd()));

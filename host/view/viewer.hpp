@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,7 +52,16 @@ struct ViewerOptions {
   // needs it (true: scripted runs, so that their frames are deterministic).
   bool wait_for_kernels = false;
   ContextOptions context;
-  GltfLoadOptions load;               // --allow-external-paths
+  GltfLoadOptions load;               // --allow-external-paths, --animation (what plays), --time
+  // A scene's animation (Deformation) plays from `start_time` (none: its
+  // first key), looping unless `loop` is off; `paused`: starts paused.
+  // `animation_step` > 0: each frame advances the animation by this many
+  // seconds instead of the wall-clock time since the last (recordings,
+  // benchmarks, tests: the same poses every run).
+  std::optional<double> start_time;
+  bool loop = true;
+  bool paused = false;
+  double animation_step = 0;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();  // for time to first image
 };
 

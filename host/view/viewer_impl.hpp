@@ -1,8 +1,8 @@
 // The viewer's state and its parts, private to host/view: viewer.cpp (set-up
 // and the frame loop), viewer_record.cpp (what a frame records),
 // viewer_scenes.cpp (background loads and builds), viewer_input.cpp (keys,
-// overlay controls, scripts) and viewer_outputs.cpp (screenshots, the
-// overlay's readout, JSON).
+// overlay controls, scripts), viewer_animation.cpp (a scene's animation
+// played) and viewer_outputs.cpp (screenshots, the overlay's readout, JSON).
 #pragma once
 #include <chrono>
 #include <functional>
@@ -110,6 +110,12 @@ class Viewer {
   void apply_controls(const ViewerControls& before);
   void run_script_actions();
   void apply_action(const ViewAction& a);
+  // viewer_animation.cpp
+  // A new scene's animation set up (its BVH updated per frame from now on).
+  void start_animation();
+  // Advances the playing animation (or takes the slider's time) and, when
+  // the time changed, poses the scene and updates its BVH: into `rec`.
+  void advance_animation(FrameRecord& rec);
   // viewer_outputs.cpp
   void write_screenshot(const std::string& path);
   void key_screenshot();
@@ -163,6 +169,10 @@ class Viewer {
   bool preview_valid_ = false;
   uint32_t preview_w_ = 0, preview_h_ = 0;
   ShownImage shown_;
+  double posed_time_ = -1;               // the animation time the BVH holds
+  Clock::time_point anim_tick_{};        // when the animation last advanced
+  FrameUpdate last_update_;
+  bool anim_started_ = false;
   float auto_heat_range_ = 0;            // measured, per scene, builder and view mode
   uint32_t heat_range_mode_ = UINT32_MAX;
 

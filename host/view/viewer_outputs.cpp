@@ -123,6 +123,21 @@ ViewerReadout Viewer::readout() const {
   r.message = message_;
   r.scalar_range = display_push().range_max;
   r.scalar_unit = scalar_unit(controls_.render.view_mode);
+  if (scene_.deforming) {
+    const Deformation& d = *scene_.scene->deformation;
+    AnimationReadout& a = r.animation;
+    a.name = d.animation;
+    a.start = d.start;
+    a.end = d.end;
+    a.evaluate_ms = last_update_.evaluate_ms;
+    a.pose_ms = last_update_.pose_gpu_ms;
+    a.refit_ms = last_update_.refit_gpu_ms;
+    a.rebuild_ms = last_update_.rebuild_gpu_ms;
+    a.sah_ms = last_update_.sah_ms;
+    a.rebuilt = last_update_.rebuilt;
+    a.rebuilds = scene_.deforming->rebuilds();
+    a.sah_over_built = last_update_.built_sah > 0 ? last_update_.sah / last_update_.built_sah : 1.0;
+  }
   return r;
 }
 
@@ -134,8 +149,8 @@ void Viewer::write_json() const {
       {"triangles", scene_.scene->triangle_count()},
       {"device", context_.info().name},
       {"builder", builder_name(scene_.builder)},
-      {"layout", accel_name(scene_.bvh.gpu.accel)},
-      {"bvh_nodes", scene_.bvh.gpu.node_count},
+      {"layout", accel_name(scene_.accel().accel)},
+      {"bvh_nodes", scene_.accel().node_count},
       {"window", {options_.width, options_.height}},
       {"present_mode", present_mode_name(swapchain_.present_mode())},
       {"target_frame_ms", options_.target_frame_ms},

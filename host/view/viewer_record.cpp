@@ -44,16 +44,17 @@ void Viewer::recreate_targets(VkExtent2D extent) {
 }
 
 void Viewer::rebind() {
-  full_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *full_);
-  preview_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *preview_);
-  fast_full_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *full_, FAST_FEATURES);
-  fast_preview_binding_ = render_pass_.bind(scene_.bvh.gpu, *scene_.shading, *preview_, FAST_FEATURES);
+  const GpuAccel& accel = scene_.accel();
+  full_binding_ = render_pass_.bind(accel, *scene_.shading, *full_);
+  preview_binding_ = render_pass_.bind(accel, *scene_.shading, *preview_);
+  fast_full_binding_ = render_pass_.bind(accel, *scene_.shading, *full_, FAST_FEATURES);
+  fast_preview_binding_ = render_pass_.bind(accel, *scene_.shading, *preview_, FAST_FEATURES);
 }
 
 Viewer::KernelSet Viewer::choose_kernels() {
   if (options_.wait_for_kernels) return KernelSet::Scene;  // record() waits for them
   const gpu::RenderParams p = params_for(full_->width(), full_->height());
-  const GpuAccel& accel = scene_.bvh.gpu;
+  const GpuAccel& accel = scene_.accel();
   if (render_pass_.ready(accel, *scene_.shading, p)) return KernelSet::Scene;
   if ((scene_.shading->features & FAST_FEATURES) != scene_.shading->features &&
       render_pass_.ready(accel, *scene_.shading, p, FAST_FEATURES))
@@ -71,7 +72,7 @@ gpu::RenderParams Viewer::params_for(uint32_t width, uint32_t height) const {
   s.width = width;
   s.height = height;
   s.aovs = false;
-  return make_render_params(camera(), s, scene_.bounds, scene_.bvh.gpu.node_count, scene_.shading->lighting);
+  return make_render_params(camera(), s, scene_.bounds, scene_.accel().node_count, scene_.shading->lighting);
 }
 
 gpu::DisplayPush Viewer::display_push() const {

@@ -12,6 +12,7 @@
 #include "bvh/bvh.hpp"
 #include "bvh/metrics.hpp"
 #include "gpu/build_bvh.hpp"
+#include "gpu/deforming_accel.hpp"
 #include "gpu/lbvh_builder.hpp"
 #include "gpu/render_pass.hpp"
 #include "render/gpu_shading.hpp"
@@ -30,6 +31,10 @@ struct ViewerScene {
   std::shared_ptr<const GpuShading> shading;  // kept across builder switches (it does not depend on the BVH)
   BvhReadout readout;
   uint64_t generation = 0;  // tells the measurements of one BVH from another's
+  // A scene that animates (Scene::deformation): its BVH updated per frame,
+  // traced instead of `bvh` (gpu/deforming_accel.hpp).
+  std::shared_ptr<DeformingAccel> deforming;
+  const GpuAccel& accel() const { return deforming ? deforming->accel() : bvh.gpu; }
 };
 
 // What a worker hands back: the scene (new or the current one) and, for a

@@ -40,6 +40,7 @@ void Viewer::install_scene(PreparedScene prepared) {
   controls_.builder = scene_.builder;
   heat_range_mode_ = UINT32_MAX;
   metrics_.start(context_, scene_);
+  start_animation();
   if (full_) rebind();
   reconfigure();
 }

@@ -2,8 +2,8 @@
 // evaluated on the host at one instant: the translation, rotation, scale
 // and morph weights that an animation's channels give their nodes at time
 // t, written into the model before the loader walks it, so that the
-// flattened scene is the pose at t (`--time T`, `--animation A`). Skins are
-// not applied (their meshes stay in the rest pose, said on the load line).
+// flattened scene is the pose at t (`--time T`, `--animation A`); skins
+// follow their joints' posed nodes (gltf_loader.cpp skin_poses).
 #pragma once
 #include <string>
 

@@ -163,9 +163,8 @@ struct Scene {
   uint32_t skipped_points_lines = 0;  // primitives of mode POINTS/LINE*
   uint32_t mesh_instances = 0;
   std::vector<std::string> ignored_extensions;  // in extensionsUsed, not implemented (not required)
-  // What the file has that vkrt does not apply, one line each ("1 skin:
-  // meshes are drawn in their rest pose (not skinned)", "2 animations: not
-  // played; ...", "KHR_materials_clearcoat on 3 materials: not applied
+  // What the file has that vkrt does not apply, one line each ("2
+  // animations: not played; ...", "KHR_materials_clearcoat on 3 materials: not applied
   // ...", ...), and warnings (a texture whose image is missing or cannot be
   // decoded: its materials keep their factors; a texture coordinate set a
   // mesh lacks). The load line prints both.

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "render/camera_setup.hpp"
+#include "util/resident_memory.hpp"
 #include "view/camera_input.hpp"
 #include "view/viewer_impl.hpp"
 #include "vk/vk_check.hpp"
@@ -212,6 +213,7 @@ bool Viewer::frame() {
   rec.overlay_cpu_ms = overlay_cpu_ms;
   rec.view_mode = controls_.render.view_mode;
   rec.epoch = epoch_;
+  rec.resident_bytes = resident_bytes();
   advance_animation(rec);
   slot.begin(rec);
   record_frame(slot, image, moving);

@@ -31,20 +31,32 @@ void blend(inout vec4 r0, inout vec4 r1, inout vec4 r2, inout float sum, uint sl
 void main() {
   uint index = linear_invocation_id();
   if (index >= push.count) return;
-  GpuDeformVertex v = vertices[index];
-  vec3 p = v.rest.xyz;
-  vec3 n = v.normal.xyz;
-  bool normals = push.normals != 0u && v.normal.w != 0.0;
-  for (uint t = 0u; t < v.morph.y; ++t) {
-    float w = morph_weights[v.morph.z + t];
+  // The fields read one by one: the normal's 16 bytes only when normals are posed.
+  vec3 p = vertices[index].rest.xyz;
+  uvec4 morph = vertices[index].morph;
+  bool normals = false;
+  vec3 n = vec3(0.0);
+  if (push.normals != 0u) {
+    vec4 file_normal = vertices[index].normal;
+    normals = file_normal.w != 0.0;
+    n = file_normal.xyz;
+  }
+  for (uint t = 0u; t < morph.y; ++t) {
+    float w = morph_weights[morph.z + t];
     if (w == 0.0) continue;
-    p += w * deltas[v.morph.x + t].xyz;
-    if (normals) n += w * normal_deltas[v.morph.x + t].xyz;
+    p += w * deltas[morph.x + t].xyz;
+    if (normals) n += w * normal_deltas[morph.x + t].xyz;
   }
   vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
   float sum = 0.0;
-  for (int k = 0; k < 4; ++k) blend(r0, r1, r2, sum, v.joints0[k], v.weights0[k]);
-  for (int k = 0; k < 4; ++k) blend(r0, r1, r2, sum, v.joints1[k], v.weights1[k]);
+  uvec4 joints0 = vertices[index].joints0;
+  vec4 weights0 = vertices[index].weights0;
+  for (int k = 0; k < 4; ++k) blend(r0, r1, r2, sum, joints0[k], weights0[k]);
+  vec4 weights1 = vertices[index].weights1;
+  if (weights1 != vec4(0.0)) {  // a second set (rigid and one-set vertices skip its 32 bytes)
+    uvec4 joints1 = vertices[index].joints1;
+    for (int k = 0; k < 4; ++k) blend(r0, r1, r2, sum, joints1[k], weights1[k]);
+  }
   if (sum != 0.0 && !isnan(sum) && !isinf(sum)) {
     vec4 q = vec4(p, 1.0);
     p = vec3(dot(r0, q), dot(r1, q), dot(r2, q)) / sum;

@@ -255,6 +255,14 @@ TEST_F(LoaderSkins, MorphTargetsApplyBeforeTheSkin) {
   }
 }
 
+// §5.28: inverseBindMatrices holds at least one matrix per joint; more are not an error (the extra unused).
+TEST_F(LoaderSkins, ExtraInverseBindMatricesAreUnused) {
+  SkinnedDoc a;
+  a.build();
+  a.d.j["skins"][0]["inverseBindMatrices"] = a.matrices({a.inverse_bind[0], a.inverse_bind[1], dmat4(7.0)});
+  expect_skinned(load_at(a.d.text(), std::nullopt), a, joint_matrices(a, 0.0), "bind pose, a third matrix unused");
+}
+
 TEST_F(LoaderSkins, BadSkinsAreErrorsThatNameThem) {
   {
     SkinnedDoc a;

@@ -470,10 +470,11 @@ std::vector<SkinPose> skin_poses(const Source& src, const std::vector<Instance>&
     std::vector<glm::mat4> inverse_bind;
     if (skin.inverseBindMatrices >= 0) {
       inverse_bind = read_mat4(src, skin.inverseBindMatrices, "inverseBindMatrices of " + what);
-      if (inverse_bind.size() != skin.joints.size())
+      // §5.28 (skin.inverseBindMatrices): at least one matrix per joint.
+      if (inverse_bind.size() < skin.joints.size())
         src.fail("accessor " + std::to_string(skin.inverseBindMatrices) + " (inverseBindMatrices of " + what +
                  ") has " + std::to_string(inverse_bind.size()) + " matrices for " +
-                 std::to_string(skin.joints.size()) + " joints");
+                 std::to_string(skin.joints.size()) + " joints (it needs at least one per joint)");
     }
     SkinPose& pose = poses[size_t(in.skin)];
     pose.skin = in.skin;

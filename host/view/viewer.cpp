@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include <malloc.h>
+
 #include "render/camera_setup.hpp"
 #include "util/resident_memory.hpp"
 #include "view/camera_input.hpp"
@@ -52,6 +54,16 @@ Viewer::Viewer(const ViewerOptions& options)
       budget_(options.target_frame_ms) {
   for (uint32_t i = 0; i < FRAMES_IN_FLIGHT; ++i)
     slots_.push_back(std::make_unique<FrameSlot>(context_, command_pool_.get(), i));
+  // A playing animation frees large blocks every frame (the tree read back
+  // for the rebuild rule's SAH cost, staging memory): with glibc's dynamic
+  // mmap threshold those stay in the heap, fragmented, and the resident
+  // memory creeps up over thousands of frames; a fixed threshold returns
+  // them to the system (docs/viewer-benchmarks.md, "Playback memory").
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+  // A scripted run's frame log is made whole now: growing it as frames
+  // finish would move the process's memory (resident_mib) by the log's own
+  // doublings.
+  if (options.frames) log_.reserve(options.frames);
   controls_.builder = options.builder;
   controls_.render = options.settings;
   controls_.tone = options.tone;

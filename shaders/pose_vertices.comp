@@ -61,12 +61,15 @@ void main() {
     vec4 q = vec4(p, 1.0);
     p = vec3(dot(r0, q), dot(r1, q), dot(r2, q)) / sum;
     if (normals) {  // the inverse transpose up to a positive factor: cofactors times sign(det)
-      vec3 a = r0.xyz, b = r1.xyz, c = r2.xyz;  // rows of the blend's linear part (the 1 / sum cancels)
+      vec3 a = r0.xyz, b = r1.xyz, c = r2.xyz;  // rows of the blend's linear part times `sum`
       // A^-1 has columns (b x c, c x a, a x b) / det, so A^-T n is their dot products with n over det.
       vec3 ca = cross(b, c), cb = cross(c, a), cc = cross(a, b);
       float det = dot(a, ca);
       vec3 m = vec3(dot(ca, n), dot(cb, n), dot(cc, n));  // det A^-T n
-      n = det < 0.0 ? -m : m;
+      // (sum A)^-T = A^-T / sum and det(sum A) = sum^3 det A: the direction's
+      // sign is that of det * sum. A singular blend (a joint scaled to 0) has
+      // no inverse: zero, the geometric normal (the CPU falls back to the face's).
+      n = det == 0.0 ? vec3(0.0) : (det < 0.0) != (sum < 0.0) ? -m : m;
     }
   }
   posed[index] = vec4(mix(p, vec3(0.0), equal(p, vec3(0.0))), 0.0);  // -0 -> +0: the builders' input is canonical

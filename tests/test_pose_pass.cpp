@@ -330,3 +330,24 @@ TEST(BenchAnimation, RefusesWhatItCannotPlay) {
 
 }  // namespace
 }  // namespace vkrt
+
+namespace loader_test {
+namespace {
+
+// The deformation names its animation and gives its keys' range exactly,
+// whatever the name holds.
+TEST_F(PosePass, TheAnimationsNameAndRangeAreExact) {
+  AnimatedDoc a;
+  a.anim["name"] = "Walk (loop) at 2 s";
+  a.channel(a.sampler({0.1234567f, 1.7654321f}, a.vec3s({{0, 0, 0}, {1, 0, 0}})), "translation");
+  vkrt::GltfLoadOptions keep;
+  keep.deformation = true;
+  const vkrt::Scene s = vkrt::load_gltf(write("walk.gltf", a.text()), keep);
+  ASSERT_TRUE(s.deformation);
+  EXPECT_EQ(s.deformation->animation, "animation 0 'Walk (loop) at 2 s'");
+  EXPECT_EQ(s.deformation->start, double(0.1234567f));
+  EXPECT_EQ(s.deformation->end, double(1.7654321f));
+}
+
+}  // namespace
+}  // namespace loader_test

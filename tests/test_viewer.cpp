@@ -431,6 +431,18 @@ TEST(ViewerAnimation, PlaysLoopsPausesAndSeeks) {
     }
   EXPECT_EQ(last, 2.0) << "stops at the end";
   EXPECT_EQ(posed, 5u) << "0, 0.5, 1, 1.5, 2, then no more";
+
+  // From a time before the first key, and through a builder switch (which keeps the time).
+  write_text(script, "2 builder hploc\n");
+  auto early = test::run_vkrt_windowed("view " + scene + " --size 48x32 --frames 8 --spp-per-frame 1 --warmup 0 "
+                                       "--time -0.5 --animation-step 0.25 --script " + script + " --json " + json);
+  ASSERT_EQ(early.exit_code, 0) << early.output;
+  std::vector<double> seen;
+  const nlohmann::json e = read_json(json);
+  for (const auto& f : e["frames"])
+    if (f.contains("animation")) seen.push_back(f["animation"]["time"].get<double>());
+  ASSERT_GE(seen.size(), 6u);
+  for (size_t i = 0; i < seen.size(); ++i) EXPECT_NEAR(seen[i], -0.5 + 0.25 * double(i), 1e-6) << "pose " << i;
 }
 
 }  // namespace

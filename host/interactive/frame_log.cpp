@@ -39,7 +39,7 @@ nlohmann::json frame_json(const FrameRecord& r) {
           {"mrays", r.mrays()},         {"spp", r.spp},                   {"width", r.width},
           {"height", r.height},         {"view_mode", r.view_mode},       {"max_count", r.max_count},
           {"compiling", r.compiling},   {"fast_kernels", r.fast_kernels}, {"resident_mib", r.resident_bytes / 1048576.0}};
-  if (r.anim_time >= 0)
+  if (r.posed)
     j["animation"] = {{"time", r.anim_time},       {"evaluate_ms", r.evaluate_ms}, {"pose_ms", r.pose_ms},
                       {"refit_ms", r.refit_ms},    {"rebuilt", r.rebuilt},         {"rebuild_ms", r.rebuild_ms},
                       {"sah_ms", r.sah_ms},        {"update_ms", r.update_ms}};

@@ -32,8 +32,9 @@ struct FrameRecord {
   bool compiling = false;   // nothing rendered: the kernels compile in the background (the last image shown)
   bool fast_kernels = false;  // rendered with the fast kernels while the scene's compile
   // A playing animation (gpu/deforming_accel.hpp FrameUpdate), when this
-  // frame posed the scene anew (anim_time < 0: it did not).
-  double anim_time = -1;    // seconds
+  // frame posed the scene anew (`posed`).
+  bool posed = false;
+  double anim_time = 0;     // seconds
   double evaluate_ms = 0;   // CPU: the animation's curves, node transforms, joint matrices
   double pose_ms = 0;       // GPU: skinning and morphing (and the normals)
   double refit_ms = 0;      // GPU: the refit

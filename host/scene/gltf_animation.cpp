@@ -182,7 +182,8 @@ void pose_one(const Source& src, int index, double t, std::vector<Posed>& posed,
 
 }  // namespace
 
-std::string pose_animation(const Source& src, const std::string& which, double t, tinygltf::Model& model) {
+std::string pose_animation(const Source& src, const std::string& which, double t, tinygltf::Model& model,
+                           AnimationInfo* info) {
   std::vector<Posed> posed;
   double first = INFINITY, last = -INFINITY;
   std::string name;
@@ -204,6 +205,7 @@ std::string pose_animation(const Source& src, const std::string& which, double t
     else if (p.path == "scale") node.scale = p.value;
     else node.weights = p.value;
   }
+  if (info) *info = {name, std::isfinite(first) ? first : 0.0, std::isfinite(last) ? last : 0.0};
   char line[256];
   std::snprintf(line, sizeof line, " (%.6g to %.6g s) at %.6g s: %zu channel%s", std::isfinite(first) ? first : 0.0,
                 std::isfinite(last) ? last : 0.0, t, posed.size(), posed.size() == 1 ? "" : "s");

@@ -32,6 +32,13 @@ namespace vkrt::gltf {
 // accessor types or counts, or times that do not increase. Returns a line
 // for the load log: "animation 0 'Walk' (0 to 3.2 s) at 1.5 s: 12
 // channels".
-std::string pose_animation(const Source& src, const std::string& which, double t, tinygltf::Model& model);
+// `info`, when given: the chosen animation's name ("animation 0 'Walk'",
+// "all 3 animations") and its keys' range, exactly.
+struct AnimationInfo {
+  std::string name;
+  double first = 0, last = 0;
+};
+std::string pose_animation(const Source& src, const std::string& which, double t, tinygltf::Model& model,
+                           AnimationInfo* info = nullptr);
 
 }  // namespace vkrt::gltf

@@ -838,13 +838,15 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
         d.morphed_instances += b.binding.weight_count != 0;
       }
       {
-        // The animation's name and range, as pose_animation's line gives them.
+        // The animation's name and range (its channels checked on the way).
         const Source at{model, name, options, uses_extension(model, "KHR_mesh_quantization")};
         std::vector<tinygltf::Node> nodes = model.nodes;
-        const std::string line = pose_animation(at, options.animation, 0.0, model);
+        AnimationInfo info;
+        pose_animation(at, options.animation, 0.0, model, &info);
         model.nodes = nodes;
-        d.animation = line.substr(0, line.find(" ("));
-        std::sscanf(line.c_str() + line.find(" (") + 2, "%lf to %lf", &d.start, &d.end);
+        d.animation = info.name;
+        d.start = info.first;
+        d.end = info.last;
         animator->animated = true;
       }
       animator->file_nodes = std::move(file_nodes);

@@ -221,7 +221,7 @@ uint32_t capture_vertices(const Source& src, const tinygltf::Primitive& p, const
   const size_t n = rest.size();
   if (d.vertices.size() + n > UINT32_MAX) src.fail("the scene has more than 2^32 vertices to deform");
   const uint32_t base = uint32_t(d.vertices.size());
-  if (b.weight_count != 0 && p.targets.size() != b.weight_count)
+  if (p.targets.size() != b.weight_count)
     src.fail(where + " has " + std::to_string(p.targets.size()) + " morph targets, its mesh's first primitive " +
              std::to_string(b.weight_count) + " (§3.7.2.2: every primitive has as many)");
   std::vector<std::vector<glm::vec3>> deltas(b.weight_count);
@@ -238,9 +238,9 @@ uint32_t capture_vertices(const Source& src, const tinygltf::Primitive& p, const
     normals = read_vec3(src, a, Semantic::Normal, "NORMAL of " + where);
     for (size_t t = 0; t < normal_targets.size(); ++t) {
       const int na = attribute(p.targets[t], "NORMAL");
-      normal_targets[t] = na < 0 ? std::vector<glm::vec3>(n, glm::vec3(0.0f))
-                                 : read_vec3(src, na, Semantic::TargetNormal,
-                                             "NORMAL of morph target " + std::to_string(t) + " of " + where);
+      const std::string role = "NORMAL of morph target " + std::to_string(t) + " of " + where;
+      normal_targets[t] = na < 0 ? std::vector<glm::vec3>(n, glm::vec3(0.0f)) : read_vec3(src, na, Semantic::TargetNormal, role);
+      check_count(src, na, role, normal_targets[t].size(), n);
     }
   }
   std::vector<glm::vec4> joints[2], weights[2];

@@ -111,8 +111,9 @@ class Viewer {
   void run_script_actions();
   void apply_action(const ViewAction& a);
   // viewer_animation.cpp
-  // A new scene's animation set up (its BVH updated per frame from now on).
-  void start_animation();
+  // The animation of `next` (about to be shown) set up: its BVH updated per
+  // frame from now on; a builder switch (not a new scene) keeps its time.
+  void start_animation(ViewerScene& next, bool new_scene);
   // Advances the playing animation (or takes the slider's time) and, when
   // the time changed, poses the scene and updates its BVH: into `rec`.
   void advance_animation(FrameRecord& rec);
@@ -169,7 +170,9 @@ class Viewer {
   bool preview_valid_ = false;
   uint32_t preview_w_ = 0, preview_h_ = 0;
   ShownImage shown_;
-  double posed_time_ = -1;               // the animation time the BVH holds
+  bool posed_ = false;                   // the BVH holds the pose of posed_time_
+  bool hold_first_ = true;               // a new scene's first frame poses its start time, not advanced
+  double posed_time_ = 0;                // the animation time the BVH holds
   Clock::time_point anim_tick_{};        // when the animation last advanced
   FrameUpdate last_update_;
   bool anim_started_ = false;

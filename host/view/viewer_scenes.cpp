@@ -15,6 +15,7 @@ void Viewer::install_scene(PreparedScene prepared) {
   bool new_scene = !scene_.scene || prepared.scene != scene_.scene;
   ViewerScene next = finish_scene(context_, lbvh_, std::move(prepared), scene_, options_.settings, ++generation_,
                                   options_.layout);
+  start_animation(next, new_scene);
   VK_CHECK(vkDeviceWaitIdle(context_.device()));  // frames in flight read the old buffers
   full_binding_.reset();
   preview_binding_.reset();
@@ -40,7 +41,6 @@ void Viewer::install_scene(PreparedScene prepared) {
   controls_.builder = scene_.builder;
   heat_range_mode_ = UINT32_MAX;
   metrics_.start(context_, scene_);
-  start_animation();
   if (full_) rebind();
   reconfigure();
 }

@@ -22,6 +22,7 @@
 #include "image/image.hpp"
 #include "io/output_path.hpp"
 #include "scene/default_scene.hpp"
+#include "deforming_doc.hpp"
 #include "hostile_corpus.hpp"
 #include "textured_glb.hpp"
 
@@ -205,6 +206,10 @@ void gltf_seeds(Corpus& corpus, const fs::path& source_dir, const fs::path& shar
   for (const auto& [name, bytes] : encoded_images())
     if (name.rfind("png4_", 0) == 0 || name.rfind("jpg_", 0) == 0)
       corpus.add("gltf", "textured_" + name + ".glb", textured_glb(bytes));
+  // Skins, morph targets, a mirrored instance and every interpolation (the animation tests' scene).
+  loader_test::DeformingDoc deforming;
+  deforming.n = 4;
+  corpus.add("gltf", "deforming.gltf", deforming.text());
 }
 
 // The test data in the formats the image readers take, and the inputs that

@@ -70,7 +70,11 @@ json bench_animation(Context& context, const AnimationBench& b) {
   say("loaded %s: %u triangles, %u skinned and %u morphed instances, %s (%.6g to %.6g s) in %.0f ms", b.path.c_str(),
       d.triangle_count(), d.skinned_instances, d.morphed_instances, d.animation.c_str(), d.start, d.end,
       load_watch.ms());
+  say("preparing the per-frame update: the first pose and build (the pose and refit kernels compile once per "
+      "Mesa cache)");
   DeformingAccel accel(context, d, b.builder, t0, b.rebuild_ratio, b.path);
+  if (accel.kernels_compiled())
+    say("compiled %u kernels of the update in %.0f ms", accel.kernels_compiled(), accel.compile_ms());
   // The primary rays of the first frame's framing, kept for every frame.
   Bounds first;
   for (const glm::dvec3& p : pose_corners(d, d.pose_at(t0))) first.grow(glm::vec3(p));

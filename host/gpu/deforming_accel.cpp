@@ -4,6 +4,7 @@
 
 #include "bvh/metrics.hpp"
 #include "check.hpp"
+#include "gpu/kernel_cache.hpp"
 
 namespace vkrt {
 namespace {
@@ -27,6 +28,11 @@ DeformingAccel::DeformingAccel(Context& context, const Deformation& deformation,
     throw Error(source + ": a deforming scene is refitted, which needs a GPU builder (" + builder_name(builder) +
                 " is a CPU one)");
   if (deformation.triangle_count() == 0) throw Error(source + ": the deforming scene has no triangles");
+  const auto start = std::chrono::steady_clock::now();
+  const PipelineDesc own[] = {describe(pose_.vertices_pipeline()), describe(pose_.gather_pipeline()),
+                              describe(refit_.pipeline())};
+  kernels_compiled_ = warm_up_pipelines(context, own);
+  compile_ms_ = ms_since(start);
   inputs_ = pose_.upload(deformation);
   triangles_ = make_triangle_buffer(context, deformation.triangle_count());
   pose_now_ = deformation.pose_at(time);

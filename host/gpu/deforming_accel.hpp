@@ -59,6 +59,11 @@ class DeformingAccel {
   const Buffer& triangles() const { return built_.gpu.triangles; }
   double sah_at_build() const { return built_sah_; }
   uint32_t rebuilds() const { return rebuilds_; }
+  // The update's own kernels (pose, gather, level refit) compiled ahead, in
+  // parallel, by the constructor where the driver compiles at first dispatch
+  // and Mesa's cache lacks them (lavapipe: once per cache), and the time.
+  uint32_t kernels_compiled() const { return kernels_compiled_; }
+  double compile_ms() const { return compile_ms_; }
 
  private:
   double sah_now() const;
@@ -77,6 +82,8 @@ class DeformingAccel {
   RefitLevels levels_;
   double built_sah_ = 0;
   uint32_t rebuilds_ = 0;
+  uint32_t kernels_compiled_ = 0;
+  double compile_ms_ = 0;
 };
 
 }  // namespace vkrt

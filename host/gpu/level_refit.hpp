@@ -31,6 +31,7 @@ class LevelRefitPass {
   // Rewrites bvh's node boxes from its triangles (leaf order); returns the
   // GPU time (timestamps), ms.
   double refit(GpuAccel& bvh, const RefitLevels& levels);
+  const ComputePipeline& pipeline() const { return pipeline_; }
 
  private:
   Context& context_;

@@ -43,6 +43,8 @@ class PosePass {
   // triangle in scene order (vec4, as the renderer's shading reads them).
   PoseTiming pose(PoseInputs& inputs, const DeformPose& pose, const Buffer& triangles,
                   const Buffer* leaf_order = nullptr, const Buffer* corner_normals = nullptr);
+  const ComputePipeline& vertices_pipeline() const { return vertices_; }
+  const ComputePipeline& gather_pipeline() const { return gather_; }
 
  private:
   Context& context_;

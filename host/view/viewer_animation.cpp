@@ -24,7 +24,11 @@ void Viewer::start_animation(ViewerScene& next, bool new_scene) {
   const double start = keep ? double(controls_.anim_time)
                             : options_.start_time && !anim_started_ ? *options_.start_time : d.start;
   // Made before the viewer's scene is replaced: a failure keeps the old one whole.
+  if (!keep) say("preparing the animation's per-frame update (its kernels compile once per Mesa cache)");
   next.deforming = std::make_shared<DeformingAccel>(context_, d, builder, start, DEFAULT_REBUILD_RATIO, scene.source);
+  if (next.deforming->kernels_compiled())
+    say("compiled " + std::to_string(next.deforming->kernels_compiled()) + " kernels of the update in " +
+        std::to_string(int(next.deforming->compile_ms())) + " ms");
   if (d.normals && (next.shading->features & gpu::RENDER_FEATURE_NORMALS))
     next.deforming->set_corner_normals(&next.shading->normals);
   posed_ = false;  // the next frame poses into the new tree (and writes the normals)

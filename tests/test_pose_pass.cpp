@@ -79,14 +79,18 @@ double ulp_of(dvec3 v) {
   return std::ldexp(1.0, std::ilogb(m) - 23);
 }
 
+// The file loaded with its deformation kept.
+vkrt::Scene load_deforming(const std::string& path) {
+  vkrt::GltfLoadOptions keep;
+  keep.deformation = true;
+  return vkrt::load_gltf(path, keep);
+}
+
 class PosePass : public LoaderTest {};
 
 TEST_F(PosePass, GpuPoseIsWithinTheDerivedBoundOfTheDoublePoseAtEveryCorner) {
-  DeformingDoc doc;
-  const std::string path = write("deforming.gltf", doc.text());
-  vkrt::GltfLoadOptions keep;
-  keep.deformation = true;
-  const vkrt::Scene scene = vkrt::load_gltf(path, keep);
+  const std::string path = write("deforming.gltf", DeformingDoc().text());
+  const vkrt::Scene scene = load_deforming(path);
   ASSERT_TRUE(scene.deformation);
   const vkrt::Deformation& d = *scene.deformation;
   ASSERT_EQ(d.triangle_count(), scene.triangle_count());
@@ -110,7 +114,8 @@ TEST_F(PosePass, GpuPoseIsWithinTheDerivedBoundOfTheDoublePoseAtEveryCorner) {
     const vkrt::DeformPose pose = d.pose_at(t);
     const std::vector<dvec3> want = vkrt::pose_corners(d, pose);
     // The CPU pose is the loader's: `--time t` loads these very positions.
-    vkrt::GltfLoadOptions at = keep;
+    vkrt::GltfLoadOptions at;
+    at.deformation = true;
     at.time = t;
     const vkrt::Scene loaded = vkrt::load_gltf(path, at);
     ASSERT_EQ(loaded.positions.size(), want.size());
@@ -154,11 +159,8 @@ TEST_F(PosePass, GpuPoseIsWithinTheDerivedBoundOfTheDoublePoseAtEveryCorner) {
 // loader's scene at that time exactly, ray by ray (the refit's own
 // exactness is test_refit.cpp's).
 TEST_F(PosePass, RefitOfThePosedTrianglesTracesTheLoadedPose) {
-  DeformingDoc doc;
-  const std::string path = write("deforming.gltf", doc.text());
-  vkrt::GltfLoadOptions keep;
-  keep.deformation = true;
-  const vkrt::Scene scene = vkrt::load_gltf(path, keep);
+  const std::string path = write("deforming.gltf", DeformingDoc().text());
+  const vkrt::Scene scene = load_deforming(path);
   const vkrt::Deformation& d = *scene.deformation;
   vkrt::Context& context = vkrt::test::context();
   vkrt::PosePass pass(context);
@@ -232,9 +234,7 @@ TEST(DeformingAccel, EveryUpdateTracesExactlyAndTheRuleRebuildsPastItsRatio) {
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("vkrt_deforming_accel_" + std::to_string(::getpid()) + ".gltf")).string();
   std::ofstream(path) << doc.text();
-  GltfLoadOptions keep;
-  keep.deformation = true;
-  const Scene scene = load_gltf(path, keep);
+  const Scene scene = loader_test::load_deforming(path);
   std::filesystem::remove(path);
   const Deformation& d = *scene.deformation;
   Context& context = test::context();
@@ -340,9 +340,7 @@ TEST_F(PosePass, TheAnimationsNameAndRangeAreExact) {
   AnimatedDoc a;
   a.anim["name"] = "Walk (loop) at 2 s";
   a.channel(a.sampler({0.1234567f, 1.7654321f}, a.vec3s({{0, 0, 0}, {1, 0, 0}})), "translation");
-  vkrt::GltfLoadOptions keep;
-  keep.deformation = true;
-  const vkrt::Scene s = vkrt::load_gltf(write("walk.gltf", a.text()), keep);
+  const vkrt::Scene s = load_deforming(write("walk.gltf", a.text()));
   ASSERT_TRUE(s.deformation);
   EXPECT_EQ(s.deformation->animation, "animation 0 'Walk (loop) at 2 s'");
   EXPECT_EQ(s.deformation->start, double(0.1234567f));

@@ -455,14 +455,10 @@ int run_bench(int argc, char** argv) {
     b.animation = *args.value("--animation");
     b.builder = parse_builder(args.value_or("--builders", builder_name(DEFAULT_BUILDER)));
     const std::string frames = args.value_or("--frames", "60");
-    unsigned long long a = 0, z = 0;
-    char colon = 0, rest = 0;
-    const int n = std::sscanf(frames.c_str(), "%llu%c%llu%c", &a, &colon, &z, &rest);
-    if (n == 1) std::swap(a, z);
-    else if (n != 3 || colon != ':') throw Error("--frames must be N or A:B (frame numbers), got '" + frames + "'");
-    if (z <= a || z > 10000000) throw Error("--animation --frames A:B needs A < B <= 10000000, got '" + frames + "'");
-    b.first_frame = uint32_t(a);
-    b.last_frame = uint32_t(z);
+    const FrameRange range = parse_frame_range(frames, true);
+    if (range.last == range.first) throw Error("bench --animation --frames A:B needs A < B, got '" + frames + "'");
+    b.first_frame = range.first;
+    b.last_frame = range.last;
     b.fps = args.float_or("--fps", 24.0f, 0.001f, 10000.0f);
     b.rebuild_ratio = args.float_or("--rebuild-at", 1.2f, 1.0f, 100.0f);
     b.check_pose = !args.flag("--no-pose-check");

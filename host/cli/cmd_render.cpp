@@ -193,15 +193,10 @@ RenderJob parse_job(const Args& args) {
   if (auto range = args.value("--frames")) {
     if (args.value("--turntable")) throw Error("--frames and --turntable both make frames: give one");
     if (args.value("--time")) throw Error("--frames poses each frame at its own time: leave out --time");
-    unsigned long long a = 0, b = 0;
-    char colon = 0, rest = 0;
-    if (std::sscanf(range->c_str(), "%llu%c%llu%c", &a, &colon, &b, &rest) != 3 || colon != ':' ||
-        range->find_first_not_of("0123456789:") != std::string::npos)
-      throw Error("--frames must be A:B (frame numbers, A <= B), got '" + *range + "'");
-    if (a > b || b > 10000000) throw Error("--frames A:B needs A <= B <= 10000000, got '" + *range + "'");
+    const FrameRange r = parse_frame_range(*range);
     j.sequence = true;
-    j.first_frame = uint32_t(a);
-    j.frames = uint32_t(b - a + 1);
+    j.first_frame = r.first;
+    j.frames = r.last - r.first + 1;
     j.fps = args.float_or("--fps", 24.0f, 0.001f, 10000.0f);
   } else if (args.value("--fps")) {
     throw Error("--fps applies to --frames");

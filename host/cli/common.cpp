@@ -43,6 +43,19 @@ void apply_quiet(const Args& args) {
 
 bool quiet() { return g_quiet; }
 
+FrameRange parse_frame_range(const std::string& value, bool count_allowed) {
+  unsigned long long a = 0, b = 0;
+  char colon = 0, rest = 0;
+  const int n = std::sscanf(value.c_str(), "%llu%c%llu%c", &a, &colon, &b, &rest);
+  const bool digits = !value.empty() && value.find_first_not_of("0123456789:") == std::string::npos;
+  if (count_allowed && n == 1 && digits) std::swap(a, b);  // N: 0 to N
+  else if (n != 3 || colon != ':' || !digits)
+    throw Error(std::string("--frames must be ") + (count_allowed ? "N or " : "") +
+                "A:B (frame numbers, A <= B), got '" + value + "'");
+  if (a > b || b > 10000000) throw Error("--frames A:B needs A <= B <= 10000000, got '" + value + "'");
+  return {uint32_t(a), uint32_t(b)};
+}
+
 void parse_size(const std::string& size, uint32_t max, uint32_t& width, uint32_t& height) {
   unsigned long long w = 0, h = 0;
   char x = 0, rest = 0;

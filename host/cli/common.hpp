@@ -27,6 +27,14 @@ void say(const char* format, ...) __attribute__((format(printf, 1, 2)));
 // "WxH", each in [1, max]; throws vkrt::Error naming the option otherwise.
 void parse_size(const std::string& size, uint32_t max, uint32_t& width, uint32_t& height);
 
+// --frames A:B (render sequences, bench --animation): frame numbers, A <= B
+// <= 10000000, digits and one colon only; with `count_allowed`, also N
+// meaning 0:N. Throws vkrt::Error quoting the value otherwise.
+struct FrameRange {
+  uint32_t first = 0, last = 0;
+};
+FrameRange parse_frame_range(const std::string& value, bool count_allowed = false);
+
 // --device, --validation (device_option_group()) as ContextOptions.
 ContextOptions context_options(const Args& args);
 

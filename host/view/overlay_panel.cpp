@@ -108,10 +108,11 @@ void animation_section(ViewerControls& c, const AnimationReadout& a) {
   ImGui::SameLine();
   ImGui::Checkbox("loop", &c.loop);
   ImGui::SliderFloat("time", &c.anim_time, float(a.start), float(std::max(a.end, a.start + 1e-3)), "%.3f s");
-  ImGui::Text("evaluate %.2f ms, pose %.2f, refit %.2f%s", a.evaluate_ms, a.pose_ms, a.refit_ms,
-              a.rebuilt ? ", rebuilt" : "");
-  if (a.rebuilt) ImGui::Text("rebuild %.2f ms GPU", a.rebuild_ms);
-  ImGui::Text("SAH %.3fx its build's; %u rebuilds", a.sah_over_built, a.rebuilds);
+  const FrameUpdate& u = a.last;
+  ImGui::Text("evaluate %.2f ms, pose %.2f, refit %.2f%s", u.evaluate_ms, u.pose_gpu_ms, u.refit_gpu_ms,
+              u.rebuilt ? ", rebuilt" : "");
+  if (u.rebuilt) ImGui::Text("rebuild %.2f ms GPU", u.rebuild_gpu_ms);
+  ImGui::Text("SAH %.3fx its build's; %u rebuilds", u.built_sah > 0 ? u.sah / u.built_sah : 1.0, a.rebuilds);
 }
 
 void controls_section(ViewerControls& c, const ViewerReadout& r, PanelRequests& requests) {

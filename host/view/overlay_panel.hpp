@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gpu/build_bvh.hpp"
+#include "gpu/deforming_accel.hpp"
 #include "render/render_settings.hpp"
 #include "render/tone_map.hpp"
 
@@ -37,10 +38,8 @@ struct ViewerControls {
 struct AnimationReadout {
   std::string name;  // empty: the scene does not animate
   double start = 0, end = 0;
-  double evaluate_ms = 0, pose_ms = 0, refit_ms = 0, rebuild_ms = 0, sah_ms = 0;
-  bool rebuilt = false;
+  FrameUpdate last;
   uint32_t rebuilds = 0;
-  double sah_over_built = 0;
 };
 
 struct BvhReadout {

@@ -129,14 +129,8 @@ ViewerReadout Viewer::readout() const {
     a.name = d.animation;
     a.start = d.start;
     a.end = d.end;
-    a.evaluate_ms = last_update_.evaluate_ms;
-    a.pose_ms = last_update_.pose_gpu_ms;
-    a.refit_ms = last_update_.refit_gpu_ms;
-    a.rebuild_ms = last_update_.rebuild_gpu_ms;
-    a.sah_ms = last_update_.sah_ms;
-    a.rebuilt = last_update_.rebuilt;
+    a.last = last_update_;
     a.rebuilds = scene_.deforming->rebuilds();
-    a.sah_over_built = last_update_.built_sah > 0 ? last_update_.sah / last_update_.built_sah : 1.0;
   }
   return r;
 }

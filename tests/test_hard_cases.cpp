@@ -92,9 +92,10 @@ TEST(HardCases, ScaledAndTranslatedScenesAgreeWithReference) {
     std::vector<Ray> rays = test::camera_rays(b, 64, 64);
     auto random = test::random_rays(b, 4096, 3);
     rays.insert(rays.end(), random.begin(), random.end());
+    const std::vector<RefHit> ref = trace_reference_bvh(p, rays);  // once for every builder
     for (BuilderKind k : all_builders()) {
       SCOPED_TRACE(builder_name(k) + " scale " + std::to_string(scale) + " offset " + std::to_string(offset));
-      test::expect_exact_trace(p, rays, k);
+      test::expect_exact_trace(p, rays, k, ref);
     }
   }
 }
@@ -147,9 +148,10 @@ TEST(HardCases, GrazingRaysOnNodePlanesDoNotSkipSubtrees) {
         rays.push_back({glm::vec4(s, offset - 1.0f, z, 0.0f), glm::vec4(0, 1, 0, INFINITY)});
         rays.push_back({glm::vec4(s, offset + k / 4.0f, offset - 1.0f, 0.0f), glm::vec4(0, 0, 1, INFINITY)});
       }
+    const std::vector<RefHit> ref = trace_reference_bvh(p, rays);  // once for every builder
     for (BuilderKind k : all_builders()) {
       SCOPED_TRACE(builder_name(k) + " offset " + std::to_string(offset));
-      test::expect_exact_trace(p, rays, k);
+      test::expect_exact_trace(p, rays, k, ref);
     }
   }
 }

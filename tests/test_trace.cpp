@@ -47,14 +47,15 @@ TEST_P(TraceSharedScene, AgreesWithReferencePerRay) {
   std::vector<Ray> rays = test::camera_rays(scene.bounds(), 64, 64);
   auto random = test::random_rays(scene.bounds(), 4096, 7);
   rays.insert(rays.end(), random.begin(), random.end());
-  test::expect_exact_trace(scene.positions, built.gpu, rays);
+  const std::vector<RefHit> ref = trace_reference_bvh(scene.positions, rays);  // once for the five structures
+  test::expect_exact_trace(scene.positions, built.gpu, rays, ref);
   // The wide layouts encoded from this BVH: valid, and the same per-ray agreement.
   for (Accel layout : {Accel::Bvh4, Accel::Bvh8}) {
     SCOPED_TRACE(accel_name(layout));
     const WideBvh wide = wide_bvh_of(test::context(), scene, built, layout);
     const auto wide_problems = validate_wide_bvh(wide, scene.positions);
     ASSERT_TRUE(wide_problems.empty()) << wide_problems.front();
-    test::expect_exact_trace(scene.positions, upload_wide_bvh(test::context(), scene.positions, wide), rays);
+    test::expect_exact_trace(scene.positions, upload_wide_bvh(test::context(), scene.positions, wide), rays, ref);
     if (is_gpu_builder(c.builder)) {  // the GPU encoder's wide BVH: valid, the same tree shape, exact
       SCOPED_TRACE("GPU encoder");
       std::optional<WideEncodeResult> tried;
@@ -73,7 +74,7 @@ TEST_P(TraceSharedScene, AgreesWithReferencePerRay) {
       EXPECT_EQ(gpu_wide.node_count, wide.node_count);
       EXPECT_EQ(gpu_wide.max_depth, wide.max_depth);
       EXPECT_NEAR(wide_sah_cost(gpu_wide), wide_sah_cost(wide), 0.01 * wide_sah_cost(wide));
-      test::expect_exact_trace(scene.positions, encoded.gpu, rays);
+      test::expect_exact_trace(scene.positions, encoded.gpu, rays, ref);
     }
   }
 }

@@ -105,11 +105,12 @@ void expect_exact_two_level(InstancedGeometry g, BuilderKind builder, uint32_t s
   const std::vector<vec3> flat = flatten_instances(g);
   ASSERT_EQ(flat.size(), 3 * g.triangle_count());
   const std::vector<Ray> rays = rays_for(g, seed);
+  const std::vector<RefHit> ref = trace_reference_bvh(flat, rays);  // once for the three layouts
   for (Accel layout : bvh_layouts()) {
     SCOPED_TRACE(builder_name(builder) + "/" + accel_name(layout));
     const TwoLevelBuild built = build_two_level(test::context(), g, builder, layout);
     ASSERT_TRUE(built.accel.two_level());
-    const HitComparison cmp = test::expect_exact_trace(flat, built.accel, rays, two_level_deviation(g));
+    const HitComparison cmp = test::expect_exact_trace(flat, built.accel, rays, ref, two_level_deviation(g));
     // The rays must exercise the structure: most hit something.
     EXPECT_GT(cmp.agree, rays.size() / 4) << cmp.summary();
     expect_flattened_barycentrics(flat, built.accel, rays);

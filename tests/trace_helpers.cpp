@@ -24,12 +24,21 @@ BuiltBvh build_config(const Scene& scene, BvhConfig config) {
 
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuAccel& bvh,
                                  std::span<const Ray> rays, const TwoLevelDeviation& deviation) {
+  return expect_exact_trace(positions, bvh, rays, trace_reference_bvh(positions, rays), deviation);
+}
+
+HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuAccel& bvh,
+                                 std::span<const Ray> rays, const std::vector<RefHit>& ref,
+                                 const TwoLevelDeviation& deviation) {
+  if (ref.size() != rays.size()) {
+    ADD_FAILURE() << "the reference has " << ref.size() << " hits for " << rays.size() << " rays";
+    return {};
+  }
   TracePass pass(context());
   TraceResult closest = pass.trace(bvh, rays, false);
   TraceResult any = pass.trace(bvh, rays, true);
   EXPECT_EQ(closest.stats.stack_overflows, 0u);
   EXPECT_EQ(any.stats.stack_overflows, 0u);
-  std::vector<RefHit> ref = trace_reference_bvh(positions, rays);
 
   HitComparison cmp;
   uint64_t any_disagree = 0;
@@ -87,16 +96,21 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const Gpu
 
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span<const Ray> rays,
                                  BuilderKind builder) {
+  return expect_exact_trace(positions, rays, builder, trace_reference_bvh(positions, rays));
+}
+
+HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span<const Ray> rays,
+                                 BuilderKind builder, const std::vector<RefHit>& ref) {
   Scene scene;
   scene.positions.assign(positions.begin(), positions.end());
   BuiltBvh built = build_bvh(context(), scene, builder);
-  HitComparison binary = expect_exact_trace(positions, built.gpu, rays);
+  HitComparison binary = expect_exact_trace(positions, built.gpu, rays, ref);
   for (Accel layout : {Accel::Bvh4, Accel::Bvh8}) {
     SCOPED_TRACE(accel_name(layout));
     const WideBvh wide = wide_bvh_of(context(), scene, built, layout);
     const auto problems = validate_wide_bvh(wide, positions);
     EXPECT_TRUE(problems.empty()) << problems.front();
-    expect_exact_trace(positions, upload_wide_bvh(context(), positions, wide), rays);
+    expect_exact_trace(positions, upload_wide_bvh(context(), positions, wide), rays, ref);
     if (is_gpu_builder(builder)) {  // and the GPU encoder's wide BVH of it
       SCOPED_TRACE("GPU encoder");
       BuiltBvh rebuilt = build_bvh(context(), scene, builder);
@@ -108,7 +122,7 @@ HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span
       const WideBvh gpu_wide = download_wide_bvh(context(), rebuilt.gpu, rebuilt.wide_depth);
       const auto gpu_problems = validate_wide_bvh(gpu_wide, positions);
       EXPECT_TRUE(gpu_problems.empty()) << gpu_problems.front();
-      expect_exact_trace(positions, rebuilt.gpu, rays);
+      expect_exact_trace(positions, rebuilt.gpu, rays, ref);
     }
   }
   return binary;

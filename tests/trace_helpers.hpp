@@ -32,11 +32,21 @@ BuiltBvh build_config(const Scene& scene, BvhConfig config);
 // `deviation`: two levels' (compare_hit's world_error); none for one level.
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuAccel& bvh,
                                  std::span<const Ray> rays, const TwoLevelDeviation& deviation = {});
+// The same against `reference`, the reference's hits of these rays on these
+// triangles (trace_reference_bvh), computed once by a caller that checks
+// several structures over one scene: the reference (a double-precision BVH
+// built and walked on the host) is most of such a test's time.
+HitComparison expect_exact_trace(std::span<const glm::vec3> positions, const GpuAccel& bvh,
+                                 std::span<const Ray> rays, const std::vector<RefHit>& reference,
+                                 const TwoLevelDeviation& deviation = {});
 
 // Builds with `builder` and runs expect_exact_trace on its BVH in every
 // layout (bvh2, and bvh4 and bvh8 encoded from it, each validated first);
 // returns the binary layout's comparison.
 HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span<const Ray> rays,
                                  BuilderKind builder);
+// The same against the reference's hits of these rays (computed once for several builders).
+HitComparison expect_exact_trace(std::span<const glm::vec3> positions, std::span<const Ray> rays,
+                                 BuilderKind builder, const std::vector<RefHit>& reference);
 
 }  // namespace vkrt::test

@@ -48,9 +48,12 @@ using RefHitFilter = std::function<bool(uint32_t prim, double u, double v)>;
 class ReferenceBvh {
  public:
   // `culling`: the CPU builder of the culling BVH. The hits do not depend on
-  // it (every box a ray touches is visited); the sweep SAH traces fastest,
-  // sah-binned builds several times faster on scenes of millions.
-  explicit ReferenceBvh(std::span<const glm::vec3> positions, CpuBuilder culling = CpuBuilder::SahSweep);
+  // it (every box a ray touches is visited). sah-binned by default: its
+  // trees cost within 1% of the sweep's (so they trace as fast) and build
+  // about 3x faster (202,520 triangles: 104 ms against 305 ms on this
+  // project's 2-core machine), which is most of a reference of a few
+  // thousand rays.
+  explicit ReferenceBvh(std::span<const glm::vec3> positions, CpuBuilder culling = CpuBuilder::SahBinned);
   RefHit trace(const Ray& ray) const;
   // The closest hit among those `accepts` lets count.
   RefHit trace(const Ray& ray, const RefHitFilter& accepts) const;

@@ -335,7 +335,7 @@ ByteRange buffer_view_bytes(const Source& src, int view, const std::string& what
   const u128 end = u128(bv.byteOffset) + bv.byteLength;
   if (end > buffer.data.size())
     src.fail(name + " spans bytes [" + std::to_string(bv.byteOffset) + ", " + to_string(end) +
-             ") beyond buffer " + std::to_string(bv.buffer) + (data_uri ? "" : quoted(buffer.uri)) +
+             ") beyond buffer " + std::to_string(bv.buffer) + (data_uri ? "" : name_suffix(buffer.uri)) +
              " of " + std::to_string(buffer.data.size()) + " bytes");
   return {buffer.data.data() + bv.byteOffset, bv.byteLength};
 }

@@ -41,7 +41,7 @@ const tinygltf::Animation& choose(const Source& src, const std::string& which, i
       index = int(i);
       return animations[i];
     }
-    names += (i ? ", " : "") + std::to_string(i) + quoted(animations[i].name);
+    names += (i ? ", " : "") + std::to_string(i) + name_suffix(animations[i].name);
   }
   src.fail("--animation '" + which + "': no animation has that name (the file has " + names + "; or give all)");
 }
@@ -127,7 +127,7 @@ std::vector<double> sample(const std::vector<float>& times, const std::vector<do
 // widens [first, last].
 void pose_one(const Source& src, int index, double t, std::vector<Posed>& posed, double& first, double& last) {
   const tinygltf::Animation& anim = src.model.animations[size_t(index)];
-  const std::string name = "animation " + std::to_string(index) + quoted(anim.name);
+  const std::string name = "animation " + std::to_string(index) + name_suffix(anim.name);
   for (size_t ci = 0; ci < anim.channels.size(); ++ci) {
     const auto& ch = anim.channels[ci];
     const std::string what = name + " channel " + std::to_string(ci);
@@ -190,13 +190,13 @@ std::string pose_animation(const Source& src, const std::string& which, double t
   if (which == "all") {  // every animation, in file order (a later one's channel wins on the same target)
     if (src.model.animations.empty()) src.fail("--time: the file has no animation");
     for (size_t i = 0; i < src.model.animations.size(); ++i) pose_one(src, int(i), t, posed, first, last);
-    name = src.model.animations.size() == 1 ? "animation 0" + quoted(src.model.animations[0].name)
+    name = src.model.animations.size() == 1 ? "animation 0" + name_suffix(src.model.animations[0].name)
                                             : "all " + std::to_string(src.model.animations.size()) + " animations";
   } else {
     int index = 0;
     const tinygltf::Animation& anim = choose(src, which, index);
     pose_one(src, index, t, posed, first, last);
-    name = "animation " + std::to_string(index) + quoted(anim.name);
+    name = "animation " + std::to_string(index) + name_suffix(anim.name);
   }
   for (const Posed& p : posed) {
     auto& node = model.nodes[size_t(p.node)];

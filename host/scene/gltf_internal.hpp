@@ -29,19 +29,20 @@ struct Source {
   [[noreturn]] void fail(const std::string& what) const { throw Error(path + ": " + what); }
 };
 
-// " 'name'" for a named glTF object, "" for an unnamed one.
-inline std::string quoted(const std::string& name) {
+// " 'name'" for a named glTF object, "" for an unnamed one (not "quoted":
+// std::quoted would win overload resolution for a non-const string).
+inline std::string name_suffix(const std::string& name) {
   return name.empty() ? std::string() : " '" + name + "'";
 }
 
 // "mesh 'Box' primitive 0": where an accessor is used, for messages.
 inline std::string primitive_label(const tinygltf::Model& m, int mesh, int prim) {
-  return "mesh " + std::to_string(mesh) + quoted(m.meshes[size_t(mesh)].name) +
+  return "mesh " + std::to_string(mesh) + name_suffix(m.meshes[size_t(mesh)].name) +
          " primitive " + std::to_string(prim);
 }
 
 inline std::string material_label(const tinygltf::Model& m, int material) {
-  return "material " + std::to_string(material) + quoted(m.materials[size_t(material)].name);
+  return "material " + std::to_string(material) + name_suffix(m.materials[size_t(material)].name);
 }
 
 // A primitive is drawn when it is a triangle topology with POSITION

@@ -14,7 +14,7 @@ constexpr const char* kExtension = "KHR_lights_punctual";
 Light read_light(const Source& src, int index, const tinygltf::Value& v) {
   Light l;
   if (const auto* name = member(v, "name"); name != nullptr && name->IsString()) l.name = name->Get<std::string>();
-  const std::string what = "light " + std::to_string(index) + quoted(l.name);
+  const std::string what = "light " + std::to_string(index) + name_suffix(l.name);
   if (!v.IsObject()) src.fail(what + " is not a JSON object");
   const auto* type = member(v, "type");
   if (type == nullptr || !type->IsString()) src.fail(what + " has no type (directional, point or spot)");
@@ -81,7 +81,7 @@ void instance_light(const Source& src, int node, const glm::dmat4& world, const 
                     Scene& scene) {
   const tinygltf::Value* x = extension(src.model.nodes[size_t(node)].extensions, kExtension);
   if (x == nullptr) return;
-  const std::string what = "node " + std::to_string(node) + quoted(src.model.nodes[size_t(node)].name);
+  const std::string what = "node " + std::to_string(node) + name_suffix(src.model.nodes[size_t(node)].name);
   const auto* ref = member(*x, "light");
   if (ref == nullptr) src.fail(what + " has a " + kExtension + " extension without a light index");
   const int index = integer(src, what, "KHR_lights_punctual light index", *ref);
@@ -94,7 +94,7 @@ void instance_light(const Source& src, int node, const glm::dmat4& world, const 
   // A point light has no direction, a directional light no position.
   const bool positioned = l.type != Light::Type::Directional, directed = l.type != Light::Type::Point;
   if ((directed && !usable(direction)) || (positioned && !std::isfinite(glm::length(position))))
-    src.fail(what + " (light " + std::to_string(index) + quoted(l.name) +
+    src.fail(what + " (light " + std::to_string(index) + name_suffix(l.name) +
              ") has a degenerate or non-finite transform");
   l.position = glm::vec3(position);
   if (usable(direction)) l.direction = glm::vec3(glm::normalize(direction));

@@ -340,7 +340,7 @@ void add_instances(const Source& src, int index, int mesh, const glm::dmat4& wor
   if (node.skin >= 0)
     src.fail("node " + std::to_string(index) + " has both a skin and EXT_mesh_gpu_instancing, which vkrt does not "
              "combine (a skin ignores its node's transform)");
-  const std::string what = "node " + std::to_string(index) + quoted(node.name) + "'s EXT_mesh_gpu_instancing";
+  const std::string what = "node " + std::to_string(index) + name_suffix(node.name) + "'s EXT_mesh_gpu_instancing";
   // An absent or empty attributes object reads as one without any of the three.
   static const tinygltf::Value none;
   const tinygltf::Value& attributes = ext->second.Has("attributes") ? ext->second.Get("attributes") : none;
@@ -465,7 +465,7 @@ std::vector<SkinPose> skin_poses(const Source& src, const std::vector<Instance>&
     if (in.skin < 0 || poses[size_t(in.skin)].skin >= 0) continue;
     if (global.empty()) global = node_globals(src);
     const auto& skin = src.model.skins[size_t(in.skin)];
-    const std::string what = "skin " + std::to_string(in.skin) + quoted(skin.name);
+    const std::string what = "skin " + std::to_string(in.skin) + name_suffix(skin.name);
     if (skin.joints.empty()) src.fail(what + " has no joints");
     std::vector<glm::mat4> inverse_bind;
     if (skin.inverseBindMatrices >= 0) {

@@ -418,7 +418,7 @@ void warn_missing_sets(const Source& src, const tinygltf::Primitive& p, int mesh
     if (!(sets & (1u << set)) || attribute(p.attributes, name.c_str()) >= 0) continue;
     if (!out.warned_texcoords.insert({mesh, set}).second) continue;
     const std::string who = p.material < 0 ? "its material" : material_label(src.model, p.material);
-    out.scene.warnings.push_back("mesh " + std::to_string(mesh) + quoted(src.model.meshes[size_t(mesh)].name) +
+    out.scene.warnings.push_back("mesh " + std::to_string(mesh) + name_suffix(src.model.meshes[size_t(mesh)].name) +
                                  " has no " + name + ", which " + who +
                                  " reads: its texture coordinates are zero there");
   }

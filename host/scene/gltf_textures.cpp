@@ -36,7 +36,7 @@ void apply_sampler(const Source& src, int sampler, const std::string& user, Text
     src.fail(user + " refers to missing sampler " + std::to_string(sampler) + ": the file has " +
              std::to_string(samplers.size()) + " samplers");
   const auto& s = samplers[size_t(sampler)];
-  const std::string what = "sampler " + std::to_string(sampler) + quoted(s.name);
+  const std::string what = "sampler " + std::to_string(sampler) + name_suffix(s.name);
   const char* wraps = "33071 (CLAMP_TO_EDGE), 33648 (MIRRORED_REPEAT) or 10497 (REPEAT)";
   check_value(src, what, "wrapS", s.wrapS, {33071, 33648, 10497}, wraps);
   check_value(src, what, "wrapT", s.wrapT, {33071, 33648, 10497}, wraps);
@@ -84,7 +84,7 @@ std::string unreadable_reason(const std::string& gltf_path, const std::string& u
 
 int32_t TextureTable::add(int index, const std::string& user) {
   const auto& tex = src_.model.textures[size_t(index)];
-  const std::string what = "texture " + std::to_string(index) + quoted(tex.name);
+  const std::string what = "texture " + std::to_string(index) + name_suffix(tex.name);
   if (tex.source < 0) {
     // The image comes only from an extension (KHR_texture_basisu,
     // EXT_texture_webp, ...) that vkrt does not decode; with a fallback
@@ -104,7 +104,7 @@ int32_t TextureTable::add(int index, const std::string& user) {
     src_.fail(what + " refers to missing image " + std::to_string(tex.source) + ": the file has " +
               std::to_string(images.size()) + " images");
   const auto& image = images[size_t(tex.source)];
-  Pending p{index, "image " + std::to_string(tex.source) + quoted(image.name) + " (" + what + ")", nullptr, 0,
+  Pending p{index, "image " + std::to_string(tex.source) + name_suffix(image.name) + " (" + what + ")", nullptr, 0,
             "", {}, "", {user}};
   // The encoded bytes: the image's buffer view, or the URI's contents that
   // gltf_loader.cpp's image callback kept (none when the file was missing).

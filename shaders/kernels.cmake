@@ -28,10 +28,12 @@ vkrt_kernel(lbvh_collapse_address lbvh_collapse.comp LBVH_DEVICE_ADDRESSES)
 
 # ---- The pose pass (pose_pass.hpp): a deforming scene's vertices moved
 # by morph targets and skins each frame, then gathered into triangles, and
-# the level-order refit (level_refit.hpp) of its tree.
+# the level-order refit (level_refit.hpp) of its tree and its SAH cost
+# (bvh_sah_pass.hpp: the rebuild rule).
 vkrt_kernel(pose_vertices pose_vertices.comp)
 vkrt_kernel(pose_gather pose_gather.comp)
 vkrt_kernel(refit_levels refit_levels.comp)
+vkrt_kernel(bvh_sah bvh_sah.comp)
 
 # ---- The GPU radix sort (radix_sort.hpp): 32- and 64-bit keys, 64-bit
 # counters as uint pairs or, where the device has shaderInt64, as uint64_t.

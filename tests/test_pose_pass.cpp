@@ -21,7 +21,9 @@
 #include <unistd.h>
 
 #include "bvh/lbvh_reference.hpp"
+#include "bvh/metrics.hpp"
 #include "gpu/build_bvh.hpp"
+#include "gpu/bvh_sah_pass.hpp"
 #include "gpu/deforming_accel.hpp"
 #include "gpu/level_refit.hpp"
 #include "gpu/lbvh_builder.hpp"
@@ -223,6 +225,37 @@ TEST(LevelRefit, EqualsTheBottomUpRefitBitForBit) {
     for (size_t i = 0; i < na.size(); ++i) differing += std::memcmp(&na[i], &nb[i], sizeof(gpu::BvhNode)) != 0;
     EXPECT_EQ(differing, 0u) << "nodes whose boxes differ from the bottom-up refit's";
   }
+}
+
+// The rule's SAH cost on the GPU (gpu/bvh_sah_pass.hpp) against the
+// metrics' double-precision walk of the tree read back: within the derived
+// 4e-6 relative (checked at 1e-5), the same bits on a second run; on trees
+// of every GPU builder and of a CPU one (uploaded: every node reachable
+// too), with one triangle (a root leaf), more nodes than one workgroup
+// holds, and every triangle on one point (a root of area 0: ratios 1).
+TEST(BvhSah, EqualsTheMetricsCostOfTheTreeReadBack) {
+  Context& context = test::context();
+  BvhSahPass pass(context);
+  std::vector<std::pair<std::string, Scene>> scenes;
+  for (uint32_t n : {1u, 2u, 255u, 257u, 20000u}) {
+    Scene s;
+    s.positions = test::random_triangles(n, 40 + n, 0.1f);
+    scenes.push_back({std::to_string(n) + " random triangles", std::move(s)});
+  }
+  Scene point;
+  point.positions.assign(3 * 300, glm::vec3(1.5f, -2.0f, 0.25f));
+  scenes.push_back({"300 triangles on one point", std::move(point)});
+  scenes.push_back({"terrain", make_procedural_scene("procedural:terrain:6000")});
+  for (const auto& [name, scene] : scenes)
+    for (BuilderKind kind : {BuilderKind::Lbvh30, BuilderKind::Lbvh63, BuilderKind::Hploc, BuilderKind::SahSweep}) {
+      SCOPED_TRACE(name + ", " + builder_name(kind));
+      const BuiltBvh built = build_bvh(context, scene, kind);
+      const double expected = compute_metrics(download_bvh(context, built.gpu)).sah_cost;
+      const BvhSahCost a = pass.cost(built.gpu), b = pass.cost(built.gpu);
+      EXPECT_GT(expected, 0.0);
+      EXPECT_NEAR(a.cost, expected, 1e-5 * expected);
+      EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0) << a.cost << " then " << b.cost;
+    }
 }
 
 // The per-frame update (gpu/deforming_accel.hpp) over the deforming scene:

@@ -107,6 +107,7 @@ json bench_animation(Context& context, const AnimationBench& b) {
               {"rebuilt", u.rebuilt},
               {"rebuild_gpu_ms", u.rebuild_gpu_ms},
               {"update_gpu_ms", u.gpu_ms()},
+              {"sah_gpu_ms", u.sah_gpu_ms},
               {"sah_ms", u.sah_ms},
               {"sah", u.sah},
               {"sah_over_built", u.sah / u.built_sah},
@@ -134,8 +135,8 @@ json bench_animation(Context& context, const AnimationBench& b) {
   rec["skinned_instances"] = d.skinned_instances;
   rec["morphed_instances"] = d.morphed_instances;
   if (!frames.empty()) {
-    for (const char* key : {"evaluate_ms", "pose_gpu_ms", "refit_gpu_ms", "update_gpu_ms", "lbvh_gpu_ms",
-                            "update_over_lbvh", "sah_over_built", "sah_over_rebuild", "mrays_updated",
+    for (const char* key : {"evaluate_ms", "pose_gpu_ms", "refit_gpu_ms", "sah_gpu_ms", "sah_ms", "update_gpu_ms",
+                            "lbvh_gpu_ms", "update_over_lbvh", "sah_over_built", "sah_over_rebuild", "mrays_updated",
                             "mrays_rebuilt"})
       rec[std::string(key) + "_median"] = median_of(frames, key);
     double worst = 0;

@@ -2,7 +2,6 @@
 
 #include <chrono>
 
-#include "bvh/metrics.hpp"
 #include "check.hpp"
 #include "gpu/kernel_cache.hpp"
 
@@ -23,14 +22,15 @@ DeformingAccel::DeformingAccel(Context& context, const Deformation& deformation,
       rebuild_ratio_(rebuild_ratio),
       source_(source),
       pose_(context),
-      refit_(context) {
+      refit_(context),
+      sah_(context) {
   if (!is_gpu_builder(builder))
     throw Error(source + ": a deforming scene is refitted, which needs a GPU builder (" + builder_name(builder) +
                 " is a CPU one)");
   if (deformation.triangle_count() == 0) throw Error(source + ": the deforming scene has no triangles");
   const auto start = std::chrono::steady_clock::now();
   const PipelineDesc own[] = {describe(pose_.vertices_pipeline()), describe(pose_.gather_pipeline()),
-                              describe(refit_.pipeline())};
+                              describe(refit_.pipeline()), describe(sah_.pipeline())};
   kernels_compiled_ = warm_up_pipelines(context, own);
   compile_ms_ = ms_since(start);
   inputs_ = pose_.upload(deformation);
@@ -38,7 +38,7 @@ DeformingAccel::DeformingAccel(Context& context, const Deformation& deformation,
   pose_now_ = deformation.pose_at(time);
   built_ = build_current();
   levels_ = make_refit_levels(context_, built_.gpu);
-  built_sah_ = sah_now();
+  built_sah_ = sah_now().cost;
   // The refit's and the leaf-order gather's pipelines made (compiled, on
   // lavapipe) here rather than in the first update; the tree is unchanged.
   pose_.pose(inputs_, pose_now_, built_.gpu.triangles, &built_.refit_topology->prim_ids);
@@ -50,7 +50,7 @@ BuiltBvh DeformingAccel::build_current() {
   return build_gpu_bvh(context_, triangles_, deformation_.triangle_count(), builder_, source_, nullptr, true);
 }
 
-double DeformingAccel::sah_now() const { return compute_metrics(download_bvh(context_, built_.gpu)).sah_cost; }
+BvhSahCost DeformingAccel::sah_now() { return sah_.cost(built_.gpu); }
 
 FrameUpdate DeformingAccel::update(double time) {
   FrameUpdate u;
@@ -64,7 +64,9 @@ FrameUpdate DeformingAccel::update(double time) {
   u.pose_gpu_ms = posed.gpu_ms;
   u.refit_gpu_ms = refit_.refit(built_.gpu, levels_);
   start = std::chrono::steady_clock::now();
-  u.sah = sah_now();
+  const BvhSahCost refitted = sah_now();
+  u.sah = refitted.cost;
+  u.sah_gpu_ms = refitted.gpu_ms;
   u.sah_ms = ms_since(start);
   u.built_sah = built_sah_;
   if (u.sah > rebuild_ratio_ * built_sah_) {
@@ -74,7 +76,7 @@ FrameUpdate DeformingAccel::update(double time) {
     start = std::chrono::steady_clock::now();
     levels_ = make_refit_levels(context_, built_.gpu);
     u.levels_ms = ms_since(start);
-    built_sah_ = u.sah = sah_now();
+    built_sah_ = u.sah = sah_now().cost;
     u.built_sah = built_sah_;
     ++rebuilds_;
   }

@@ -3,8 +3,9 @@
 // pose_at), the pose pass moves the vertices on the GPU and gathers the
 // triangles straight into the tree's leaf order, and the tree built at the
 // last rebuild is refitted to them (its topology kept, its boxes
-// recomputed level by level: gpu/level_refit.hpp). The refitted tree's SAH cost is then
-// compared with its cost when it was built: past `rebuild_ratio` times
+// recomputed level by level: gpu/level_refit.hpp). The refitted tree's SAH
+// cost (computed on the GPU: gpu/bvh_sah_pass.hpp) is then compared with its
+// cost when it was built: past `rebuild_ratio` times
 // that (the rule `vkrt bench --refit` measures; default 1.2), the frame
 // rebuilds the tree from the posed triangles instead, and the ratio starts
 // again from the new tree's cost. One level: a rigid instance's motion is
@@ -14,6 +15,7 @@
 #include <string>
 
 #include "gpu/build_bvh.hpp"
+#include "gpu/bvh_sah_pass.hpp"
 #include "gpu/level_refit.hpp"
 #include "gpu/pose_pass.hpp"
 #include "scene/deformation.hpp"
@@ -30,13 +32,14 @@ struct FrameUpdate {
   double upload_ms = 0;      // host: the pose's matrices and weights to the device
   double pose_gpu_ms = 0;    // skinning and morphing
   double refit_gpu_ms = 0;   // the refit (every frame: it decides whether to rebuild)
-  double sah_ms = 0;         // host: the refitted tree's SAH cost (read back and walked)
+  double sah_gpu_ms = 0;     // the refitted tree's SAH cost (gpu/bvh_sah_pass.hpp)
+  double sah_ms = 0;         // host: that step's wall time (submit, wait, the partials added)
   bool rebuilt = false;
   double rebuild_gpu_ms = 0; // the rebuild, on frames that rebuild
   double levels_ms = 0;      // host: the rebuilt tree's nodes ordered by height, for its refits
   double sah = 0;            // the tree's SAH cost after the update
   double built_sah = 0;      // its cost when it was last built
-  double gpu_ms() const { return pose_gpu_ms + refit_gpu_ms + rebuild_gpu_ms; }
+  double gpu_ms() const { return pose_gpu_ms + refit_gpu_ms + sah_gpu_ms + rebuild_gpu_ms; }
 };
 
 class DeformingAccel {
@@ -59,14 +62,14 @@ class DeformingAccel {
   const Buffer& triangles() const { return built_.gpu.triangles; }
   double sah_at_build() const { return built_sah_; }
   uint32_t rebuilds() const { return rebuilds_; }
-  // The update's own kernels (pose, gather, level refit) compiled ahead, in
+  // The update's own kernels (pose, gather, level refit, SAH) compiled ahead, in
   // parallel, by the constructor where the driver compiles at first dispatch
   // and Mesa's cache lacks them (lavapipe: once per cache), and the time.
   uint32_t kernels_compiled() const { return kernels_compiled_; }
   double compile_ms() const { return compile_ms_; }
 
  private:
-  double sah_now() const;
+  BvhSahCost sah_now();
   Context& context_;
   const Deformation& deformation_;
   BuilderKind builder_;
@@ -79,6 +82,7 @@ class DeformingAccel {
   const Buffer* corner_normals_ = nullptr;
   BuiltBvh built_;
   LevelRefitPass refit_;
+  BvhSahPass sah_;
   RefitLevels levels_;
   double built_sah_ = 0;
   uint32_t rebuilds_ = 0;

@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "bvh_node.h"
+#include "bvh_sah.h"
 #include "deform.h"
 #include "instance.h"
 #include "ray.h"
@@ -36,6 +37,8 @@ static_assert(sizeof(GpuDeformVertex) == 112 && offsetof(GpuDeformVertex, normal
               offsetof(GpuDeformVertex, joints1) == 64 && offsetof(GpuDeformVertex, weights1) == 80 &&
               offsetof(GpuDeformVertex, morph) == 96);
 static_assert(sizeof(GpuPoseMatrix) == 48 && sizeof(PosePush) == 16 && sizeof(RefitLevelPush) == 16);
+static_assert(sizeof(BvhSahPartial) == 16 && offsetof(BvhSahPartial, leaf_area_prims) == 4 &&
+              offsetof(BvhSahPartial, leaf_prims) == 12 && sizeof(BvhSahPush) == 16);
 
 static_assert(sizeof(Ray) == 32 && offsetof(Ray, dir_tmax) == 16);
 static_assert(sizeof(Hit) == 16);

@@ -45,22 +45,23 @@ RefitLevels make_refit_levels(Context& context, const GpuAccel& bvh) {
 }
 
 LevelRefitPass::LevelRefitPass(Context& context)
-    : context_(context), pipeline_(context, Kernel::refit_levels, 3, sizeof(gpu::RefitLevelPush)) {}
+    : context_(context),
+      pipeline_(context, Kernel::refit_levels, 3, sizeof(gpu::RefitLevelPush)),
+      timer_(context, 1) {}
 
 double LevelRefitPass::refit(GpuAccel& bvh, const RefitLevels& levels) {
   if (levels.levels.empty()) return 0;
-  GpuTimer timer(context_, 2);
   const DescriptorSet set = pipeline_.bind({&levels.nodes_by_height, &bvh.nodes, &bvh.triangles});
   context_.submit_and_wait([&](VkCommandBuffer cmd) {
-    timer.reset(cmd);
+    timer_.reset(cmd);
     for (const auto& [first, count] : levels.levels) {
       const gpu::RefitLevelPush push{first, count, 0, 0};
       pipeline_.dispatch(cmd, set, &push, count, gpu::POSE_WORKGROUP_SIZE);
       compute_barrier(cmd);
     }
-    timer.mark(cmd, "refit levels");
+    timer_.mark(cmd, "refit levels");
   });
-  return timer.total_ms();
+  return timer_.total_ms();
 }
 
 }  // namespace vkrt

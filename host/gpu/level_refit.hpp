@@ -13,6 +13,7 @@
 
 #include "gpu/gpu_accel.hpp"
 #include "vk/compute_pipeline.hpp"
+#include "vk/gpu_timer.hpp"
 
 namespace vkrt {
 
@@ -36,6 +37,7 @@ class LevelRefitPass {
  private:
   Context& context_;
   ComputePipeline pipeline_;
+  GpuTimer timer_;  // kept: refitted every frame of a playing animation
 };
 
 }  // namespace vkrt

@@ -13,12 +13,15 @@
 #include "scene/deformation.hpp"
 #include "vk/buffer.hpp"
 #include "vk/compute_pipeline.hpp"
+#include "vk/gpu_timer.hpp"
 
 namespace vkrt {
 
 struct PoseInputs {
   Buffer vertices, deltas, corners;  // uploaded once
   Buffer matrices, weights;          // rewritten each frame
+  Buffer staging;                    // host-visible: the frame's matrices, then its weights at weights_offset
+  uint64_t weights_offset = 0;
   Buffer posed;                      // the posed vertices (vec4), between the two dispatches
   Buffer normal_deltas, posed_normals;  // Deformation::normals: its NORMAL deltas, the posed normals
   bool normals = false;
@@ -28,7 +31,7 @@ struct PoseInputs {
 };
 
 struct PoseTiming {
-  double upload_ms = 0;  // the frame's matrices and weights, wall time
+  double upload_ms = 0;  // the frame's matrices and weights made and written to staging memory, wall time
   double host_ms = 0;    // the dispatches, submit to finish, wall time
   double gpu_ms = 0;     // both dispatches (timestamps)
 };
@@ -50,6 +53,7 @@ class PosePass {
   Context& context_;
   ComputePipeline vertices_;
   ComputePipeline gather_;
+  GpuTimer timer_;  // kept: a playing animation poses every frame (no query pool made per frame)
 };
 
 // A device buffer for `n` posed triangles (the pose pass's output, a build's input).

@@ -1,5 +1,6 @@
 #include "view/viewer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <malloc.h>
@@ -54,16 +55,22 @@ Viewer::Viewer(const ViewerOptions& options)
       budget_(options.target_frame_ms) {
   for (uint32_t i = 0; i < FRAMES_IN_FLIGHT; ++i)
     slots_.push_back(std::make_unique<FrameSlot>(context_, command_pool_.get(), i));
-  // A playing animation frees large blocks every frame (the tree read back
-  // for the rebuild rule's SAH cost, staging memory): with glibc's dynamic
-  // mmap threshold those stay in the heap, fragmented, and the resident
-  // memory creeps up over thousands of frames; a fixed threshold returns
-  // them to the system (docs/viewer-benchmarks.md, "Playback memory").
+  // A playing animation allocates and frees memory every frame (command
+  // buffers, descriptor sets, the driver's own): under glibc's dynamic mmap
+  // threshold the freed blocks stay in the heap, fragmented, and the
+  // resident memory creeps up over thousands of frames (1.017x over 10,000
+  // frames without this, 1.000x with it); a fixed threshold returns large
+  // ones to the system (docs/viewer-benchmarks.md, "Playback memory").
   mallopt(M_MMAP_THRESHOLD, 256 * 1024);
-  // A scripted run's frame log is made whole now: growing it as frames
-  // finish would move the process's memory (resident_mib) by the log's own
-  // doublings.
-  if (options.frames) log_.reserve(options.frames);
+  // A scripted run's frame log is made whole, and its pages touched, now:
+  // growing it as frames finish would move the process's memory
+  // (resident_mib) by the log's own doublings, and filling reserved pages
+  // by its 184 bytes per frame. Up to 100,000 frames (18 MiB); a longer
+  // run's log grows as it goes.
+  if (options.frames) {
+    log_.resize(std::min<uint32_t>(options.frames, 100000));
+    log_.clear();
+  }
   controls_.builder = options.builder;
   controls_.render = options.settings;
   controls_.tone = options.tone;

@@ -42,7 +42,8 @@ void main() {
         lo = min(lo, n.child[1].lo);
         hi = max(hi, n.child[1].hi);
       }
-      partials[push.partial_count] = BvhSahPartial(box_area(lo, hi), pair ? 1.0 : 0.0, 0.0, 0.0);
+      vec3 e = hi - lo;
+      partials[push.partial_count] = BvhSahPartial(box_area(lo, hi), pair ? 1.0 : 0.0, max(e.x, max(e.y, e.z)), 0.0);
     }
   }
   partials[i] = BvhSahPartial(s.x, s.y, s.z, s.w);

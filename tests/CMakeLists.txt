@@ -11,12 +11,13 @@ function(vkrt_test_executable name)
     VKRT_BINARY="$<TARGET_FILE:vkrt>")
   add_dependencies(${name} vkrt)
   # The test programs at -O1 (the libraries they test keep the build
-  # type's -O3): GoogleTest's and nlohmann/json's templates make the test
-  # files most of a cold build's CPU time (CI, tools/test on a fresh
-  # clone), and -O1 compiles them in about 30% less time; the tests' own
-  # code is set-up and comparisons, not what the benchmarks time. IEEE
-  # arithmetic is the same at every -O (no -ffast-math; -ffp-contract=off).
-  target_compile_options(${name} PRIVATE -O1)
+  # type's -O3; a Debug build keeps its -O0): GoogleTest's and
+  # nlohmann/json's templates make the test files half of a cold build's
+  # CPU time (CI, tools/test on a fresh clone), and -O1 compiled them in
+  # 310 s of CPU time against 375 s; the tests' own code is set-up and
+  # comparisons, not what the benchmarks time. IEEE arithmetic is the same
+  # at every -O (no -ffast-math; -ffp-contract=off).
+  target_compile_options(${name} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
 endfunction()
 
 if(VKRT_SANITIZE)  # the CPU-side tests only, under ASan + UBSan (sanitize/CMakeLists.txt)

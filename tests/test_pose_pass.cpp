@@ -232,7 +232,9 @@ TEST(LevelRefit, EqualsTheBottomUpRefitBitForBit) {
 // 4e-6 relative (checked at 1e-5), the same bits on a second run; on trees
 // of every GPU builder and of a CPU one (uploaded: every node reachable
 // too), with one triangle (a root leaf), more nodes than one workgroup
-// holds, and every triangle on one point (a root of area 0: ratios 1).
+// holds, every triangle on one point (a root of area 0: ratios 1), and
+// scenes 1e-17 and 4e17 times the unit (the first beyond float's areas:
+// walked on the host).
 TEST(BvhSah, EqualsTheMetricsCostOfTheTreeReadBack) {
   Context& context = test::context();
   BvhSahPass pass(context);
@@ -245,6 +247,11 @@ TEST(BvhSah, EqualsTheMetricsCostOfTheTreeReadBack) {
   Scene point;
   point.positions.assign(3 * 300, glm::vec3(1.5f, -2.0f, 0.25f));
   scenes.push_back({"300 triangles on one point", std::move(point)});
+  for (float scale : {1e-17f, 4e17f}) {  // beyond float's areas (tiny: read back), and near the loaders' limit
+    Scene s;
+    for (const glm::vec3& p : test::random_triangles(2000, 77, 0.2f)) s.positions.push_back(p * scale);
+    scenes.push_back({scale < 1 ? "2000 tiny triangles (x 1e-17)" : "2000 huge triangles (x 4e17)", std::move(s)});
+  }
   scenes.push_back({"terrain", make_procedural_scene("procedural:terrain:6000")});
   for (const auto& [name, scene] : scenes)
     for (BuilderKind kind : {BuilderKind::Lbvh30, BuilderKind::Lbvh63, BuilderKind::Hploc, BuilderKind::SahSweep}) {
@@ -254,6 +261,8 @@ TEST(BvhSah, EqualsTheMetricsCostOfTheTreeReadBack) {
       const BvhSahCost a = pass.cost(built.gpu), b = pass.cost(built.gpu);
       EXPECT_GT(expected, 0.0);
       EXPECT_NEAR(a.cost, expected, 1e-5 * expected);
+      EXPECT_EQ(a.host_fallback, name.find("tiny") != std::string::npos)
+          << "the tiny scene, and only it, is walked on the host";
       EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0) << a.cost << " then " << b.cost;
     }
 }

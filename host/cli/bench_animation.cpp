@@ -70,7 +70,7 @@ json bench_animation(Context& context, const AnimationBench& b) {
   say("loaded %s: %u triangles, %u skinned and %u morphed instances, %s (%.6g to %.6g s) in %.0f ms", b.path.c_str(),
       d.triangle_count(), d.skinned_instances, d.morphed_instances, d.animation.c_str(), d.start, d.end,
       load_watch.ms());
-  say("preparing the per-frame update: the first pose and build (the pose and refit kernels compile once per "
+  say("preparing the per-frame update: the first pose and build (the update's kernels compile once per "
       "Mesa cache)");
   DeformingAccel accel(context, d, b.builder, t0, b.rebuild_ratio, b.path);
   if (accel.kernels_compiled())
@@ -147,11 +147,12 @@ json bench_animation(Context& context, const AnimationBench& b) {
     }
     if (b.check_pose) rec["pose_error_ulps_max"] = worst;
     rec["hits_differing"] = differ;
-    std::printf("medians: update %.2f ms GPU (pose %.2f + refit %.2f, rebuilds %u of %zu frames) against a full "
-                "LBVH build %.2f ms = %.3fx; SAH %.3fx a rebuild's; Mrays/s %.2f updated, %.2f rebuilt; %zu hits "
+    std::printf("medians: update %.2f ms GPU (pose %.2f + refit %.2f + SAH %.2f, rebuilds %u of %zu frames) "
+                "against a full LBVH build %.2f ms = %.3fx; SAH %.3fx a rebuild's; Mrays/s %.2f updated, %.2f rebuilt; %zu hits "
                 "differ%s\n",
                 rec["update_gpu_ms_median"].get<double>(), rec["pose_gpu_ms_median"].get<double>(),
-                rec["refit_gpu_ms_median"].get<double>(), accel.rebuilds(), frames.size(),
+                rec["refit_gpu_ms_median"].get<double>(), rec["sah_gpu_ms_median"].get<double>(), accel.rebuilds(),
+                frames.size(),
                 rec["lbvh_gpu_ms_median"].get<double>(), rec["update_over_lbvh_median"].get<double>(),
                 rec["sah_over_rebuild_median"].get<double>(), rec["mrays_updated_median"].get<double>(),
                 rec["mrays_rebuilt_median"].get<double>(), differ,

@@ -1,5 +1,7 @@
 #include "gpu/bvh_sah_pass.hpp"
 
+#include <cmath>
+
 #include "bvh/metrics.hpp"
 #include "bvh_sah.h"
 #include "check.hpp"
@@ -26,8 +28,8 @@ BvhSahCost BvhSahPass::cost(const GpuAccel& bvh) {
   CHECK_MSG(bvh.accel == Accel::Bvh2 && !bvh.two_level(), "the GPU SAH cost: one binary BVH");
   BvhSahCost out;
   if (bvh.node_count == 0) return out;
-  const uint32_t per = gpu::BVH_SAH_NODES_PER_INVOCATION;
-  const uint32_t partials = (bvh.node_count + per - 1) / per;
+  const uint64_t per = gpu::BVH_SAH_NODES_PER_INVOCATION;
+  const uint32_t partials = uint32_t((uint64_t(bvh.node_count) + per - 1) / per);
   const VkDeviceSize bytes = VkDeviceSize(partials + 1) * sizeof(gpu::BvhSahPartial);
   if (partials_.size() < bytes) {
     partials_ = Buffer(context_, bytes, STORAGE_USAGE, MemoryKind::HostVisible);
@@ -36,6 +38,7 @@ BvhSahCost BvhSahPass::cost(const GpuAccel& bvh) {
   const DescriptorSet set = pipeline_.bind({&bvh.nodes, &partials_});
   const gpu::BvhSahPush push{bvh.node_count, partials, 0, 0};
   context_.submit_and_wait([&](VkCommandBuffer cmd) {
+    compute_barrier(cmd);  // whatever wrote the nodes before (a build, a refit, an upload)
     timer_.reset(cmd);
     pipeline_.dispatch(cmd, set, &push, partials, gpu::BVH_SAH_WORKGROUP_SIZE);
     timer_.mark(cmd, "bvh sah");
@@ -57,6 +60,15 @@ BvhSahCost BvhSahPass::cost(const GpuAccel& bvh) {
     out.cost += (SAH_TRAVERSAL_COST * internal_area + SAH_INTERSECTION_COST * leaf_area_prims) / root_area;
   else
     out.cost += SAH_TRAVERSAL_COST * internal_count + SAH_INTERSECTION_COST * leaf_prims;
+  // Beyond float's range (boxes about 1e18 wide, whose areas or their sums
+  // overflow; a scene under 1e-15 wide, whose areas near float's smallest
+  // normal numbers lose their precision or vanish): the tree read back and
+  // walked in double, as compute_metrics defines the cost.
+  const double root_extent = p[partials].internal_count;
+  if (!std::isfinite(out.cost) || (root_extent > 0 && root_extent < 1e-15)) {
+    out.cost = compute_metrics(download_bvh(context_, bvh)).sah_cost;
+    out.host_fallback = true;
+  }
   return out;
 }
 

@@ -13,7 +13,9 @@
 // terms), the partials are added in double, so the cost is within about
 // (4 + 64) u = 4e-6 of its value relative (u = 2^-24);
 // tests/test_pose_pass.cpp checks 1e-5 against compute_metrics'
-// double-precision walk.
+// double-precision walk. Where float's range does not hold the areas
+// (boxes about 1e18 wide, or a scene under 1e-15 wide), the tree is
+// read back and walked on the host instead (BvhSahCost::host_fallback).
 #pragma once
 #include "gpu/gpu_accel.hpp"
 #include "vk/compute_pipeline.hpp"
@@ -24,6 +26,7 @@ namespace vkrt {
 struct BvhSahCost {
   double cost = 0;    // 0 for an empty tree
   double gpu_ms = 0;  // the kernel (timestamps)
+  bool host_fallback = false;  // float's range exceeded: the tree was read back and walked on the host
 };
 
 class BvhSahPass {

@@ -76,7 +76,11 @@ FrameUpdate DeformingAccel::update(double time) {
     start = std::chrono::steady_clock::now();
     levels_ = make_refit_levels(context_, built_.gpu);
     u.levels_ms = ms_since(start);
-    built_sah_ = u.sah = sah_now().cost;
+    start = std::chrono::steady_clock::now();
+    const BvhSahCost rebuilt = sah_now();  // the new tree's: the rule's next reference
+    built_sah_ = u.sah = rebuilt.cost;
+    u.sah_gpu_ms += rebuilt.gpu_ms;
+    u.sah_ms += ms_since(start);
     u.built_sah = built_sah_;
     ++rebuilds_;
   }

@@ -32,7 +32,7 @@ struct FrameUpdate {
   double upload_ms = 0;      // host: the pose's matrices and weights to the device
   double pose_gpu_ms = 0;    // skinning and morphing
   double refit_gpu_ms = 0;   // the refit (every frame: it decides whether to rebuild)
-  double sah_gpu_ms = 0;     // the refitted tree's SAH cost (gpu/bvh_sah_pass.hpp)
+  double sah_gpu_ms = 0;     // the refitted tree's SAH cost (gpu/bvh_sah_pass.hpp), and a rebuilt one's
   double sah_ms = 0;         // host: that step's wall time (submit, wait, the partials added)
   bool rebuilt = false;
   double rebuild_gpu_ms = 0; // the rebuild, on frames that rebuild

@@ -65,7 +65,7 @@ Viewer::Viewer(const ViewerOptions& options)
   // A scripted run's frame log is made whole, and its pages touched, now:
   // growing it as frames finish would move the process's memory
   // (resident_mib) by the log's own doublings, and filling reserved pages
-  // by its 184 bytes per frame. Up to 100,000 frames (18 MiB); a longer
+  // by its 184 bytes per frame. Up to 100,000 frames (17.5 MiB); a longer
   // run's log grows as it goes.
   if (options.frames) {
     log_.resize(std::min<uint32_t>(options.frames, 100000));

@@ -22,8 +22,13 @@ set(VKRT_GPU_CASES
   LoaderCli.RenderWithoutLightsUsesTheDefaultLight MeshFiles.RenderAPlyAndRefuseAnStl
   ProgressiveSchedule.AccumulatesTheHeadlessRenderBitForBit CliHelp.SizeIsOneOptionEverywhere
   CliOutput.InspectionViewsWritePng CliOutput.AColdCacheSaysWhatItCompiles MeshFiles.NothingToRenderIsAnError)
+# The CPU builders' cases on the shared scenes' largest (MetalRoughSpheres-
+# NoTextures, about 1M triangles) are left to the main suite, unsanitized:
+# under ASan its four builds took 86 s of the 447 s of this suite, and the
+# other 20 scenes run the same code.
+set(VKRT_SANITIZE_LEFT_TO_THE_SUITE "CpuBvhShared/*MetalRoughSpheresNoTextures*")
 list(JOIN VKRT_GPU_CASES ":" gpu_cases)
-set(VKRT_CPU_TEST_FILTER "*-${gpu_cases}")
+set(VKRT_CPU_TEST_FILTER "*-${gpu_cases}:${VKRT_SANITIZE_LEFT_TO_THE_SUITE}")
 
 # The helpers (every tests/*.cpp that is not a test_ file) and the entry point.
 file(GLOB helpers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../*.cpp)

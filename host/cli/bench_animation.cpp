@@ -148,8 +148,8 @@ json bench_animation(Context& context, const AnimationBench& b) {
     if (b.check_pose) rec["pose_error_ulps_max"] = worst;
     rec["hits_differing"] = differ;
     std::printf("medians: update %.2f ms GPU (pose %.2f + refit %.2f + SAH %.2f, rebuilds %u of %zu frames) "
-                "against a full LBVH build %.2f ms = %.3fx; SAH %.3fx a rebuild's; Mrays/s %.2f updated, %.2f rebuilt; %zu hits "
-                "differ%s\n",
+                "against a full LBVH build %.2f ms = %.3fx; SAH %.3fx a rebuild's; Mrays/s %.2f updated, %.2f "
+                "rebuilt; %zu hits differ%s\n",
                 rec["update_gpu_ms_median"].get<double>(), rec["pose_gpu_ms_median"].get<double>(),
                 rec["refit_gpu_ms_median"].get<double>(), rec["sah_gpu_ms_median"].get<double>(), accel.rebuilds(),
                 frames.size(),

@@ -8,18 +8,6 @@
 #include "vk/gpu_timer.hpp"
 
 namespace vkrt {
-namespace {
-
-// The kernel's writes to host-visible memory -> the host's reads after the fence.
-void shader_to_host_barrier(VkCommandBuffer cmd) {
-  VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  to_host.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,
-                       nullptr, 0, nullptr);
-}
-
-}  // namespace
 
 BvhSahPass::BvhSahPass(Context& context)
     : context_(context), pipeline_(context, Kernel::bvh_sah, 2, sizeof(gpu::BvhSahPush)), timer_(context, 1) {}
@@ -42,7 +30,7 @@ BvhSahCost BvhSahPass::cost(const GpuAccel& bvh) {
     timer_.reset(cmd);
     pipeline_.dispatch(cmd, set, &push, partials, gpu::BVH_SAH_WORKGROUP_SIZE);
     timer_.mark(cmd, "bvh sah");
-    shader_to_host_barrier(cmd);
+    host_read_barrier(cmd);
   });
   out.gpu_ms = timer_.total_ms();
   const auto* p = static_cast<const gpu::BvhSahPartial*>(partials_.mapped());

@@ -38,7 +38,7 @@ DeformingAccel::DeformingAccel(Context& context, const Deformation& deformation,
   pose_now_ = deformation.pose_at(time);
   built_ = build_current();
   levels_ = make_refit_levels(context_, built_.gpu);
-  built_sah_ = sah_now().cost;
+  built_sah_ = sah_now();
   // The refit's and the leaf-order gather's pipelines made (compiled, on
   // lavapipe) here rather than in the first update; the tree is unchanged.
   pose_.pose(inputs_, pose_now_, built_.gpu.triangles, &built_.refit_topology->prim_ids);
@@ -50,7 +50,15 @@ BuiltBvh DeformingAccel::build_current() {
   return build_gpu_bvh(context_, triangles_, deformation_.triangle_count(), builder_, source_, nullptr, true);
 }
 
-BvhSahCost DeformingAccel::sah_now() { return sah_.cost(built_.gpu); }
+double DeformingAccel::sah_now(FrameUpdate* u) {
+  const auto start = std::chrono::steady_clock::now();
+  const BvhSahCost c = sah_.cost(built_.gpu);
+  if (u) {
+    u->sah_gpu_ms += c.gpu_ms;
+    u->sah_ms += ms_since(start);
+  }
+  return c.cost;
+}
 
 FrameUpdate DeformingAccel::update(double time) {
   FrameUpdate u;
@@ -63,11 +71,7 @@ FrameUpdate DeformingAccel::update(double time) {
   u.upload_ms = posed.upload_ms;
   u.pose_gpu_ms = posed.gpu_ms;
   u.refit_gpu_ms = refit_.refit(built_.gpu, levels_);
-  start = std::chrono::steady_clock::now();
-  const BvhSahCost refitted = sah_now();
-  u.sah = refitted.cost;
-  u.sah_gpu_ms = refitted.gpu_ms;
-  u.sah_ms = ms_since(start);
+  u.sah = sah_now(&u);
   u.built_sah = built_sah_;
   if (u.sah > rebuild_ratio_ * built_sah_) {
     built_ = build_current();
@@ -76,11 +80,7 @@ FrameUpdate DeformingAccel::update(double time) {
     start = std::chrono::steady_clock::now();
     levels_ = make_refit_levels(context_, built_.gpu);
     u.levels_ms = ms_since(start);
-    start = std::chrono::steady_clock::now();
-    const BvhSahCost rebuilt = sah_now();  // the new tree's: the rule's next reference
-    built_sah_ = u.sah = rebuilt.cost;
-    u.sah_gpu_ms += rebuilt.gpu_ms;
-    u.sah_ms += ms_since(start);
+    built_sah_ = u.sah = sah_now(&u);  // the new tree's: the rule's next reference
     u.built_sah = built_sah_;
     ++rebuilds_;
   }

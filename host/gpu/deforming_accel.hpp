@@ -69,7 +69,8 @@ class DeformingAccel {
   double compile_ms() const { return compile_ms_; }
 
  private:
-  BvhSahCost sah_now();
+  // The current tree's SAH cost; its GPU and wall times added to u's.
+  double sah_now(FrameUpdate* u = nullptr);
   Context& context_;
   const Deformation& deformation_;
   BuilderKind builder_;

@@ -82,7 +82,7 @@ std::vector<T> download(Context& context, const Buffer& src, size_t count) {
 
 // Barrier between compute dispatches (and transfers) on storage buffers.
 void compute_barrier(VkCommandBuffer cmd);
-// Transfer writes (copies into host-visible memory) -> host reads after the fence.
+// Transfer and compute-shader writes to host-visible memory -> host reads after the fence.
 void host_read_barrier(VkCommandBuffer cmd);
 
 }  // namespace vkrt

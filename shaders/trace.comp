@@ -90,7 +90,7 @@ void main() {
   if (in_range) {
     hits[id] = r.hit;
     if ((push.flags & TRACE_FLAG_HIT_INFO) != 0u)
-      hit_info[id] = TraceHitInfo(r.leaf_slot, r.nodes_visited, r.tris_tested, r.hit_depth);
+      hit_info[id] = TraceHitInfo(r.leaf_slot, r.nodes_visited, r.tris_tested, r.hit_depth, r.instance);
   }
   record_traversal_stats(r, in_range);
 }

@@ -43,6 +43,8 @@ layout(std430, binding = WF_BINDING_EMITTER_TABLE) readonly buffer EmitterTable 
 layout(std430, binding = WF_BINDING_ENV_TEXELS) readonly buffer EnvTexels { vec4 env_texels[]; };
 layout(std430, binding = WF_BINDING_ENV_MARGINAL) readonly buffer EnvMarginal { float env_marginal[]; };
 layout(std430, binding = WF_BINDING_ENV_CONDITIONAL) readonly buffer EnvConditional { float env_conditional[]; };
+#include "instance.h"
+layout(std430, binding = WF_BINDING_INSTANCE_SHADING) readonly buffer InstanceShading { GpuInstanceShading instance_shading[]; };
 #define VKRT_ENV_MARGINAL(i) env_marginal[i]
 #define VKRT_ENV_CONDITIONAL(i) env_conditional[i]
 #include "environment.h"
@@ -57,6 +59,42 @@ const bool HAS_PUNCTUAL = (FEATURES & RENDER_FEATURE_PUNCTUAL) != 0u;
 const bool HAS_AREA_LIGHTS = (FEATURES & RENDER_FEATURE_AREA_LIGHTS) != 0u;
 const bool HAS_ENVIRONMENT = (FEATURES & RENDER_FEATURE_ENVIRONMENT) != 0u;
 const bool HAS_DEFAULT_LIGHT = (FEATURES & RENDER_FEATURE_DEFAULT_LIGHT) != 0u;
+const bool HAS_INSTANCES = (FEATURES & RENDER_FEATURE_INSTANCES) != 0u;
+
+// Two levels: the instance of the hit being shaded. Its mesh's normals and
+// tangents are in the mesh's space: a normal moves by the inverse
+// transpose of the instance's linear part L, a tangent by L with its
+// handedness flipped where the instance mirrors, each then made unit (a
+// zero one, a mesh without, stays zero), as the glTF loader flattens them.
+// (L t stays orthogonal to L^-T n.) A tangent the loader generated (no
+// TANGENT in the file) was made in the mesh's space: under a non-uniform
+// scale it differs from the flattened scene's, made from the world
+// triangle (docs/rendering.md).
+GpuInstanceShading g_instance;
+
+vec3 instance_point(vec3 p) {
+  return vec3(dot(g_instance.object_to_world[0].xyz, p) + g_instance.object_to_world[0].w,
+              dot(g_instance.object_to_world[1].xyz, p) + g_instance.object_to_world[1].w,
+              dot(g_instance.object_to_world[2].xyz, p) + g_instance.object_to_world[2].w);
+}
+
+vec3 corner_normal(uint c) {
+  vec3 n = normals[c].xyz;
+  if (!HAS_INSTANCES) return n;
+  vec3 w = vec3(dot(g_instance.normal_to_world[0].xyz, n), dot(g_instance.normal_to_world[1].xyz, n),
+                dot(g_instance.normal_to_world[2].xyz, n));
+  float len = length(w);
+  return len > 0.0 ? w / len : vec3(0.0);
+}
+
+vec4 corner_tangent(uint c) {
+  vec4 t = tangents[c];
+  if (!HAS_INSTANCES) return t;
+  vec3 w = vec3(dot(g_instance.object_to_world[0].xyz, t.xyz), dot(g_instance.object_to_world[1].xyz, t.xyz),
+                dot(g_instance.object_to_world[2].xyz, t.xyz));
+  float len = length(w);
+  return vec4(len > 0.0 ? w / len : vec3(0.0), g_instance.normal_to_world[0].w != 0.0 ? -t.w : t.w);
+}
 
 #include "surface.glsl"
 
@@ -72,17 +110,19 @@ uint g_next_seed = 0u;
 
 // The pick probability of emissive triangle `prim` (power / total), as the
 // host built the table from: area x luminance of the emissive factor.
+// `prim` here and below is the attribute id (the primitive id in one level).
 float emitter_probability(uint prim, float area) {
   float power = area * luminance(materials[material_ids[prim]].emissive.xyz);
   return params.emitters.total_power > 0.0 ? power / params.emitters.total_power : 0.0;
 }
 
-// The emission of primitive `prim` at barycentrics b (level 0 of its texture).
-vec3 emission_at(uint prim, vec2 b) {
+// The emission of primitive `prim` at barycentrics b of corner slots c
+// (level 0 of its texture).
+vec3 emission_at(uint prim, uvec3 c, vec2 b) {
   GpuMaterial m = materials[material_ids[prim]];
   vec3 e = m.emissive.xyz;
   if (HAS_TEXTURES && m.emissive_texture.texture >= 0) {
-    vec4 uvs = corner_mix(texcoords[3u * prim], texcoords[3u * prim + 1u], texcoords[3u * prim + 2u], b.x, b.y);
+    vec4 uvs = corner_mix(texcoords[c.x], texcoords[c.y], texcoords[c.z], b.x, b.y);
     e *= sample_texture_level0(m.emissive_texture, uvs.xy, uvs.zw).rgb;
   }
   return e;
@@ -210,7 +250,9 @@ LightSample light_sample(uint i, uint punctual, vec3 p, vec3 ng, vec2 u[RENDER_D
     vec3 to_q = q_off - p;
     ls.ray_dir = normalize(to_q);
     ls.distance = length(to_q);
-    ls.radiance = emission_at(prim, b);
+    // An instance's emitter that mirrors its mesh has its corners 1 and 2
+    // swapped (v1.w = 1: render/lighting_data.hpp).
+    ls.radiance = emission_at(prim, corner_slots(prim, et.v1.w != 0.0), b);
     ls.role = 2u;
     return ls;
   } else {
@@ -228,8 +270,9 @@ LightSample light_sample(uint i, uint punctual, vec3 p, vec3 ng, vec2 u[RENDER_D
 
 // One bounce of a shaded path: what the hit (or miss) of its ray at
 // `depth` adds, its light samples, and its next ray.
-void shade_path(inout PathState st, uvec2 pixel, uint k, Ray ray, Hit h, GpuTriangle tri, vec3 ng, float dist,
-                float cone, Surface s) {
+// `attr`: the hit's attribute id (the primitive id in one level).
+void shade_path(inout PathState st, uvec2 pixel, uint k, Ray ray, Hit h, uint attr, GpuTriangle tri, vec3 ng,
+                float dist, float cone, Surface s) {
   const uint depth = push.depth;
   const uint seed = sample_seed(pixel, k);
   const bool path = params.integrator == INTEGRATOR_PATH;
@@ -254,14 +297,14 @@ void shade_path(inout PathState st, uvec2 pixel, uint k, Ray ray, Hit h, GpuTria
     st.radiance.rgb = radiance;
     return;
   }
-  GpuMaterial m = materials[material_ids[h.prim]];
+  GpuMaterial m = materials[material_ids[attr]];
   vec3 winding = cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz);
   if (HAS_EMISSION && s.emission != vec3(0.0) && emits_towards(m, winding, -dir)) {
     float w = 1.0;
     if (depth > 0u && HAS_AREA_LIGHTS) {
       float area = 0.5 * length(winding);
       float cos_light = dot(winding, -dir) / (2.0 * area * length(dir));
-      float light_pdf = pdf_area_to_solid_angle(emitter_probability(h.prim, area) / area, dist * dist, cos_light);
+      float light_pdf = pdf_area_to_solid_angle(emitter_probability(attr, area) / area, dist * dist, cos_light);
       w = power_heuristic(bsdf_pdf_in, light_pdf);
     }
     radiance += beta * w * s.emission;
@@ -399,6 +442,7 @@ void main() {
     // The surface, evaluated at one place for every kind of path that needs it.
     Surface s;
     GpuTriangle tri;
+    uint attr = h.prim;
     vec3 ng = vec3(0.0);
     float dist = 0.0, cone = st.cone;
     bool needs_surface = h.prim != HIT_NONE &&
@@ -406,10 +450,20 @@ void main() {
     if (needs_surface) {
       vec3 dir = ray.dir_tmax.xyz;
       tri = triangles[info.slot];
+      bool mirrored = false;
+      if (HAS_INSTANCES) {  // the mesh's triangle to the world, wound as the flattened one (instance.h)
+        g_instance = instance_shading[info.instance];
+        attr = floatBitsToUint(tri.v0.w);
+        mirrored = g_instance.normal_to_world[0].w != 0.0;
+        vec3 a = instance_point(tri.v0.xyz), b = instance_point(tri.v1.xyz), c = instance_point(tri.v2.xyz);
+        tri.v0.xyz = a;
+        tri.v1.xyz = mirrored ? c : b;
+        tri.v2.xyz = mirrored ? b : c;
+      }
       ng = facing_geometric_normal(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, dir);
       dist = h.t * length(dir);
       cone += dist * params.cone_spread;
-      s = surface_at(h.prim, tri, h.u, h.v, ng, dir, cone);
+      s = surface_at(attr, corner_slots(attr, mirrored), tri, h.u, h.v, ng, dir, cone);
     }
     if (!camera) {
       AovPixel a;
@@ -425,7 +479,7 @@ void main() {
         g_primary++;
         st.radiance.rgb = inspection_value(h, info, s);
       } else {
-        shade_path(st, pixel, k, ray, h, tri, ng, dist, cone, s);
+        shade_path(st, pixel, k, ray, h, attr, tri, ng, dist, cone, s);
       }
       // What the later stages read: the radiance (and the weight) always,
       // the throughput and cone of a path that goes on.

@@ -1,8 +1,10 @@
 // A deforming glTF scene built in memory for the tests of animation
 // (test_pose_pass.cpp, test_viewer.cpp): skins, morph targets and a rigid
-// mirrored instance, animated by every interpolation (DeformingDoc below).
+// mirrored instance, animated by every interpolation (DeformingDoc below);
+// and instances of one mesh animated rigidly (RigidDoc).
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -97,6 +99,53 @@ struct DeformingDoc {
     const std::vector<float> w = {0.0f, 0.0f, 1.5f, -0.5f, 1.0f, 0.0f};  // (in, value, out) per key
     sampler(times({0, 2}), d.accessor(d.view(w), kFloat, w.size(), "SCALAR"), "CUBICSPLINE", 3, "weights");
     sampler(times({0, 0.5f, 1}), d.positions({{0, 2, 0}, {0.5f, 2, 0}, {1, 2.5f, 0}}), "STEP", 5, "translation");
+    d.j["animations"] = json::array({anim});
+    return d.text();
+  }
+};
+
+// A closed sphere mesh drawn by four nodes, animated rigidly (no skin, no
+// morph target): one still; one turning about y (LINEAR, its keys'
+// quaternions of opposite signs); one mirrored in x and moved by a cubic
+// spline; one scaled to 0 by a STEP key at 1.5 s (then not drawn). The
+// file's animation moves instances only, so two levels play it by the top
+// level (gpu/rigid_instances.hpp).
+struct RigidDoc {
+  Doc d;
+
+  std::string text() {
+    std::vector<vec3> pos;
+    const int stacks = 8, slices = 12;
+    auto at = [&](int i, int j) {
+      const float theta = 3.14159265f * float(i) / stacks, phi = 6.28318531f * float(j) / slices;
+      return vec3(0.6f * std::sin(theta) * std::cos(phi), 0.6f * std::cos(theta), 0.4f * std::sin(theta) * std::sin(phi));
+    };
+    for (int i = 0; i < stacks; ++i)
+      for (int j = 0; j < slices; ++j) {
+        const vec3 a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), e = at(i, j + 1);
+        if (i + 1 < stacks) pos.insert(pos.end(), {a, b, c});
+        if (i > 0) pos.insert(pos.end(), {a, c, e});
+      }
+    d.push("meshes", {{"primitives", {{{"attributes", {{"POSITION", d.positions(pos)}}}}}}});
+    d.push("nodes", {{"name", "still"}, {"mesh", 0}, {"translation", {-1.5, 0, 0}}});
+    d.push("nodes", {{"name", "turning"}, {"mesh", 0}, {"translation", {0, 0, 0}}});
+    d.push("nodes", {{"name", "mirrored"}, {"mesh", 0}, {"translation", {1.5, 0, 0}}, {"scale", {-1, 1.2, 1}}});
+    d.push("nodes", {{"name", "vanishing"}, {"mesh", 0}, {"translation", {0, 1.4, 0}}});
+    d.j["scenes"] = {{{"nodes", {0, 1, 2, 3}}}};
+    json anim = {{"name", "rigid"}, {"samplers", json::array()}, {"channels", json::array()}};
+    auto times = [&](std::vector<float> t) { return d.accessor(d.view(t), kFloat, t.size(), "SCALAR"); };
+    auto sampler = [&](int input, int output, const char* interp, int node, const char* path) {
+      anim["samplers"].push_back({{"input", input}, {"output", output}, {"interpolation", interp}});
+      anim["channels"].push_back(
+          {{"sampler", anim["samplers"].size() - 1}, {"target", {{"node", node}, {"path", path}}}});
+    };
+    const glm::quat q1 = glm::angleAxis(1.2f, glm::vec3(0, 1, 0)), q2 = glm::angleAxis(2.6f, glm::vec3(0, 1, 0));
+    sampler(times({0, 1, 2}), d.vec4s({{0, 0, 0, 1}, {-q1.x, -q1.y, -q1.z, -q1.w}, {q2.x, q2.y, q2.z, q2.w}}), "LINEAR",
+            1, "rotation");
+    sampler(times({0, 2}),
+            d.positions({{0, 0, 0}, {1.5f, 0, 0}, {0, 0.8f, 0}, {0, -0.6f, 0}, {1.5f, 0.3f, -0.4f}, {0, 0, 0}}),
+            "CUBICSPLINE", 2, "translation");
+    sampler(times({0, 1.5f}), d.positions({{1, 1, 1}, {0, 0, 0}}), "STEP", 3, "scale");
     d.j["animations"] = json::array({anim});
     return d.text();
   }

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
+#include "gpu/two_level_accel.hpp"
 #include "render/camera_setup.hpp"
 #include "render/shading_data.hpp"
+#include "scene/load_scene.hpp"
 #include "test_support.hpp"
 
 namespace vkrt::test {
@@ -24,15 +27,23 @@ RenderSettings small_settings(uint32_t w, uint32_t h, uint32_t spp, uint32_t sam
 }
 
 GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind builder, uint64_t budget,
-                     Accel layout) {
+                     Accel layout, bool two_levels) {
   Context& ctx = context();
-  BuiltBvh bvh = build_bvh(ctx, scene, builder);
-  encode_layout(ctx, scene, bvh, layout);
-  GpuShading shading = upload_shading(ctx, scene, s);
+  std::optional<BuiltBvh> bvh;
+  std::optional<TwoLevelBuild> two;
+  if (two_levels) {
+    EXPECT_TRUE(scene.instances) << "the scene kept no instances";
+    two = build_two_level(ctx, *scene.instances, builder, layout);
+  } else {
+    bvh = build_bvh(ctx, scene, builder);
+    encode_layout(ctx, scene, *bvh, layout);
+  }
+  const GpuAccel& accel = two ? two->accel : bvh->gpu;
+  GpuShading shading = upload_shading(ctx, scene, s, two_levels);
   gpu::RenderParams params =
-      make_render_params(scene_camera(scene, s.width, s.height), s, scene.bounds(), bvh.gpu.node_count, shading.lighting);
+      make_render_params(scene_camera(scene, s.width, s.height), s, world_bounds(scene), accel.node_count, shading.lighting);
   RenderPass pass(ctx);
-  RenderOutput out = pass.render(bvh.gpu, shading, params, budget);
+  RenderOutput out = pass.render(accel, shading, params, budget);
   EXPECT_EQ(out.stats.stack_overflows, 0u);
   return {std::move(out), params};
 }
@@ -44,10 +55,12 @@ CpuRender render_cpu(const Scene& scene, const RenderSettings& s, const gpu::Ren
   return render_reference(scene, make_shading_data(scene, s), params, options);
 }
 
-GpuRender expect_matches_cpu(const Scene& scene, const RenderSettings& s, float tolerance) {
+GpuRender expect_matches_cpu(const Scene& scene, const RenderSettings& s, float tolerance, bool two_levels,
+                             Accel layout) {
   RenderSettings with_aov = s;
   with_aov.aovs = true;
-  GpuRender gpu_render = render_gpu(scene, with_aov);
+  GpuRender gpu_render =
+      render_gpu(scene, with_aov, DEFAULT_BUILDER, gpu::WAVEFRONT_DEFAULT_PATHS, layout, two_levels);
   CpuRender cpu = render_cpu(scene, with_aov, gpu_render.params);
   size_t mismatched = 0, ambiguous = 0, hits = 0;
   float worst = 0.0f;

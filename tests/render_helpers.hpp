@@ -23,9 +23,12 @@ struct GpuRender {
 };
 
 // Builds the BVH, uploads the shading data for `s` and renders; expects no
-// traversal stack overflow.
+// traversal stack overflow. `two_levels`: the scene's instances in two
+// levels (build_two_level, the two-level shading) instead of its flattened
+// triangles.
 GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind builder = DEFAULT_BUILDER,
-                     uint64_t budget = gpu::WAVEFRONT_DEFAULT_PATHS, Accel layout = DEFAULT_ACCEL);
+                     uint64_t budget = gpu::WAVEFRONT_DEFAULT_PATHS, Accel layout = DEFAULT_ACCEL,
+                     bool two_levels = false);
 
 // The CPU mirror of the same render (the lighting of `s`).
 CpuRender render_cpu(const Scene& scene, const RenderSettings& s, const gpu::RenderParams& params,
@@ -36,8 +39,11 @@ CpuRender render_cpu(const Scene& scene, const RenderSettings& s, const gpu::Ren
 // where some ray of some sample passes within 1e-4 (barycentric) of a
 // triangle edge, whose outcome float rounding may decide; those stay under
 // a quarter. The pixel-centre hits (AOVs) agree per ray with the
-// double-precision reference. Returns the GPU render.
-GpuRender expect_matches_cpu(const Scene& scene, const RenderSettings& s, float tolerance = 1e-4f);
+// double-precision reference. Returns the GPU render. `two_levels`: the GPU
+// renders the scene's instances in two levels (render_gpu), the CPU mirror
+// its flattened triangles, and the AOVs' hits name flattened primitives.
+GpuRender expect_matches_cpu(const Scene& scene, const RenderSettings& s, float tolerance = 1e-4f,
+                             bool two_levels = false, Accel layout = DEFAULT_ACCEL);
 
 float max_abs_diff(const glm::vec4& a, const glm::vec4& b);
 // Root mean square of the RGB difference over every pixel and channel.

@@ -1,13 +1,15 @@
 // --instances on the command line (docs/commands.md): build-stats reports an
 // instanced scene flattened and in two levels, each level beside the totals;
 // vkrt trace gives the same hits both ways (ray by ray against the
-// reference: tests/test_two_level.cpp); the renderer refuses two levels;
-// the load line says which form is traced.
+// reference: tests/test_two_level.cpp); the renderer renders two levels,
+// a billion instanced triangles included; the load line says which form is
+// traced.
 #include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "image/image.hpp"
 #include "io/binary_files.hpp"
 #include "scene/procedural.hpp"
 #include "test_support.hpp"
@@ -69,15 +71,61 @@ TEST(CliInstances, TraceGivesTheFlattenedHitsInTwoLevels) {
   EXPECT_GE(same, hits[0].size() - hits[0].size() / 1000);  // ties and edges apart
 }
 
-TEST(CliInstances, TheRendererRefusesTwoLevels) {
-  RunResult r = run_vkrt("render procedural:forest:2 -o " + temp_path("forest.png") + " --instances two-level");
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("--instances two-level: this command renders the flattened scene"), std::string::npos)
-      << r.output;
+// vkrt render takes two levels where trace does: the same image as the
+// flattened scene's (the pixel comparison is tests/test_two_level_render.cpp),
+// the JSON saying which; the commands that read the flattened scene refuse
+// --instances two-level.
+TEST(CliInstances, TheRendererRendersTwoLevels) {
+  std::vector<Image> images;
+  for (const char* mode : {"flatten", "two-level"}) {
+    const std::string png = temp_path(std::string("forest-") + mode + ".png");
+    const std::string json = temp_path(std::string("forest-") + mode + ".json");
+    RunResult r = run_vkrt("render procedural:forest:2 -o " + png + " --size 64x48 --spp 2 --instances " + mode +
+                           " --json " + json);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const bool two = std::string(mode) == "two-level";
+    EXPECT_EQ(r.output.find("bottom levels under a bvh2 of 2 instances") != std::string::npos, two) << r.output;
+    std::ifstream in(json);
+    const nlohmann::json rec = nlohmann::json::parse(in);
+    EXPECT_EQ(rec["levels"].get<int>(), two ? 2 : 1);
+    EXPECT_EQ(rec["triangles"].get<uint64_t>(), 2 * forest_tree_triangles());
+    images.push_back(read_png(png));
+  }
+  ASSERT_EQ(images[0].pixels.size(), images[1].pixels.size());
+  size_t same = 0;
+  for (size_t i = 0; i < images[0].pixels.size(); ++i) same += images[0].pixels[i] == images[1].pixels[i];
+  EXPECT_GE(same, images[0].pixels.size() * 99 / 100);  // 8-bit pixels: rounding at edges apart
+  RunResult grid = run_vkrt("render procedural:forest:2 -o " + temp_path("forest-grid.png") +
+                            " --size 32x24 --spp 1 --structure grid");
+  ASSERT_EQ(grid.exit_code, 0) << grid.output;
+  EXPECT_NE(grid.output.find("--structure grid renders the flattened scene"), std::string::npos) << grid.output;
+  RunResult rays = run_vkrt("rays procedural:forest:2 -o " + temp_path("forest-refused") + " --instances two-level");
+  EXPECT_EQ(rays.exit_code, 1) << rays.output;
+  EXPECT_NE(rays.output.find("--instances two-level: this command reads the flattened scene"), std::string::npos)
+      << rays.output;
   RunResult bad = run_vkrt("build-stats procedural:forest:2 --reps 1 --instances twolevel");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("'twolevel' is none of auto, flatten, two-level"), std::string::npos) << bad.output;
 }
 
+// Item 3: 10^9 instanced triangles (10,180 trees of 98,240) render on
+// lavapipe, in two levels (the scene has no flattened form): the image
+// shows trees, not only the background.
+TEST(CliInstances, ABillionInstancedTrianglesRender) {
+  const std::string png = temp_path("forest-1e9.png"), json = temp_path("forest-1e9.json");
+  RunResult r = run_vkrt("render procedural:forest:10180 -o " + png + " --size 48x32 --spp 1 --json " + json +
+                         " --eye -4,5,-4 --look-at 40,0,40");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(json);
+  const nlohmann::json rec = nlohmann::json::parse(in);
+  EXPECT_EQ(rec["triangles"].get<uint64_t>(), 10180 * forest_tree_triangles());
+  EXPECT_GE(rec["triangles"].get<uint64_t>(), uint64_t(1000000000));
+  EXPECT_EQ(rec["levels"].get<int>(), 2);
+  const Image image = read_png(png);
+  size_t background = 0;
+  for (const glm::vec4& p : image.pixels) background += p == image.pixels[0];
+  EXPECT_LT(background, image.pixels.size() * 3 / 4) << "the trees cover part of the image";
+  EXPECT_GT(background, 0u) << "the sky shows above the forest";
+}
 }  // namespace
 }  // namespace vkrt

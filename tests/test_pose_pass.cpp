@@ -29,6 +29,9 @@
 #include "gpu/lbvh_builder.hpp"
 #include "gpu/pose_pass.hpp"
 #include "gpu/refit_pass.hpp"
+#include "gpu/rigid_instances.hpp"
+#include "gpu/two_level_accel.hpp"
+#include "scene/instances.hpp"
 #include "scene/procedural.hpp"
 #include "deforming_doc.hpp"
 #include "test_loader_doc.hpp"
@@ -309,6 +312,53 @@ TEST(DeformingAccel, EveryUpdateTracesExactlyAndTheRuleRebuildsPastItsRatio) {
   }
 }
 
+// Rigid motion in two levels (gpu/rigid_instances.hpp): each update moves
+// only the top level, into its own buffers, and traces exactly, ray by
+// ray, the loader's flattened pose at that time (a --time load); an
+// instance scaled to 0 is not hit.
+TEST(RigidInstances, EveryPoseTracesTheFlattenedPoseExactlyThroughTheTopLevel) {
+  loader_test::RigidDoc doc;
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("vkrt_rigid_" + std::to_string(::getpid()) + ".gltf")).string();
+  std::ofstream(path) << doc.text();
+  GltfLoadOptions keep;
+  keep.deformation = true;
+  keep.instances = InstancesMode::Auto;  // the file moves instances only: two levels kept
+  const Scene scene = load_gltf(path, keep);
+  ASSERT_TRUE(scene.instances) << "a rigidly animated file keeps its instances";
+  ASSERT_TRUE(scene.deformation);
+  ASSERT_TRUE(scene.deformation->rigid());
+  Context& context = test::context();
+  auto two = std::make_shared<TwoLevelBuild>(build_two_level(context, *scene.instances, BuilderKind::Lbvh30, Accel::Bvh4));
+  RigidInstancesAccel accel(context, *scene.deformation, *scene.instances, two, 0.0);
+  const VkBuffer nodes = accel.accel().top->nodes.get(), instances = accel.accel().top->instances.get();
+  for (double t : {0.3, 0.9, 1.2, 1.7}) {
+    SCOPED_TRACE("t = " + std::to_string(t));
+    const FrameUpdate u = accel.update(t);
+    EXPECT_GT(u.top_gpu_ms, 0.0);
+    EXPECT_EQ(u.hidden, t >= 1.5 ? 1u : 0u);
+    EXPECT_EQ(accel.accel().top->nodes.get(), nodes);  // the same buffers: bindings stay valid
+    EXPECT_EQ(accel.accel().top->instances.get(), instances);
+    GltfLoadOptions at;
+    at.time = t;
+    at.instances = InstancesMode::Flatten;
+    const Scene flat = load_gltf(path, at);
+    ASSERT_EQ(flat.triangle_count(), accel.geometry().triangle_count());
+    EXPECT_EQ(flatten_instances(accel.geometry()), flat.positions);  // the pose is the loader's, bit for bit
+    const std::vector<gpu::Ray> rays = test::random_rays(flat.bounds(), 3000, 7);
+    // The rounding bound of the instances drawn (a hidden one has none).
+    InstancedGeometry drawn = accel.geometry();
+    std::erase_if(drawn.instances, [&](const MeshInstance& in) {
+      return !instance_problem(test::bounds_of(drawn.meshes[in.mesh]), in.object_to_world).empty();
+    });
+    test::expect_exact_trace(flat.positions, accel.accel(), rays, two_level_deviation(drawn));
+    const TraceResult r = TracePass(context).trace(accel.accel(), rays, false);
+    EXPECT_GT(std::count_if(r.hits.begin(), r.hits.end(), [](const gpu::Hit& h) { return h.prim != gpu::HIT_NONE; }),
+              std::ptrdiff_t(rays.size() / 20));
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace vkrt
 
@@ -355,6 +405,36 @@ TEST(BenchAnimation, RecordsEveryFrameAndFollowsTheRule) {
   EXPECT_EQ(rec["rebuilds"].get<uint32_t>(), rebuilds);
   EXPECT_GT(rebuilds, 0u) << "a 2% bound is crossed within 8 frames of the wave";
   EXPECT_NE(r.output.find("medians: update "), std::string::npos) << r.output;
+}
+
+// A file that moves instances only: the bench plays it in two levels, per
+// frame the top level's rebuild against a full LBVH build of the frame
+// flattened, the same hits through both (a tie or an edge apart), and an
+// instance scaled to 0 counted as not drawn.
+TEST(BenchAnimation, RigidMotionRebuildsOnlyTheTopLevel) {
+  loader_test::RigidDoc doc;
+  const std::string path = test::temp_path("rigid.gltf"), json_path = test::temp_path("rigid-animation.json");
+  std::ofstream(path) << doc.text();
+  test::RunResult r = test::run_vkrt("bench " + path + " --animation 0 --frames 0:8 --fps 4 --size 48 --json " +
+                                     json_path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("in 4 instances moving rigidly"), std::string::npos) << r.output;
+  std::ifstream in(json_path);
+  const nlohmann::json records = nlohmann::json::parse(in);
+  ASSERT_EQ(records.size(), 1u);
+  const nlohmann::json& rec = records[0];
+  EXPECT_EQ(rec["levels"].get<int>(), 2);
+  EXPECT_EQ(rec["instances"].get<uint32_t>(), 4u);
+  ASSERT_EQ(rec["per_frame"].size(), 8u);
+  size_t differ = 0;
+  for (const auto& f : rec["per_frame"]) {
+    SCOPED_TRACE(f.dump());
+    EXPECT_GT(f["top_gpu_ms"].get<double>(), 0.0);
+    EXPECT_GT(f["lbvh_gpu_ms"].get<double>(), 0.0);
+    EXPECT_EQ(f["hidden"].get<uint32_t>(), f["time"].get<double>() >= 1.5 ? 1u : 0u);
+    differ += f["hits_differing"].get<size_t>();
+  }
+  EXPECT_LE(differ, 8u * 48 * 48 / 500) << "two levels and the flattened tree hit alike";
 }
 
 TEST(BenchAnimation, RefusesWhatItCannotPlay) {

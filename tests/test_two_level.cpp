@@ -240,7 +240,8 @@ TEST(TwoLevel, OneBottomLevelPerMesh) {
   EXPECT_EQ(built.mesh_nodes[1], 0u);
   EXPECT_EQ(built.mesh_nodes[2], 0u);
   EXPECT_EQ(built.bytes(), built.bottom_bytes + built.top_bytes);
-  EXPECT_EQ(built.top_bytes, 39u * sizeof(BvhNode) + 40u * sizeof(gpu::GpuTriangle) + 40u * sizeof(gpu::GpuInstance));
+  EXPECT_EQ(built.top_bytes, 39u * sizeof(BvhNode) + 40u * sizeof(gpu::GpuTriangle) +
+                                40u * (sizeof(gpu::GpuInstance) + sizeof(gpu::GpuInstanceShading)));
 }
 
 // Rigid motion rebuilds the top level only: after moving the instances,

@@ -97,6 +97,24 @@ TEST(Viewer, WideLayoutsShowTheBinaryLayoutsImage) {
   }
 }
 
+// An instanced scene in two levels (the forest: one tree, three
+// instances, one mirrored): the viewer shows vkrt render's two-level image
+// pixel for pixel, and its JSON and overlay say two levels.
+TEST(Viewer, InstancedScenesShowTheHeadlessTwoLevelRender) {
+  REQUIRE_DISPLAY();
+  std::string shot = test::temp_path("view-forest.png"), ref = test::temp_path("render-forest.png");
+  std::string json = test::temp_path("view-forest.json");
+  auto v = test::run_vkrt_windowed("view procedural:forest:3 --size 64x40 --frames 2 --spp-per-frame 2 --spp 4 "
+                                   "--screenshot " + shot + " --json " + json);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("two levels: 1 distinct meshes, 3 instances"), std::string::npos) << v.output;
+  auto r = test::run_vkrt("render procedural:forest:3 --width 64 --height 40 --spp 4 --quiet -o " + ref);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_png(shot, ref);
+  nlohmann::json j = read_json(json);
+  EXPECT_EQ(j["triangles"].get<uint64_t>(), 3u * 98240u);
+}
+
 // The frame-time budget decides how many samples each frame renders (and
 // the first frame is a preview); once the target is reached the result is
 // the same as above. A textured scene with normals.
@@ -443,6 +461,47 @@ TEST(ViewerAnimation, PlaysLoopsPausesAndSeeks) {
     if (f.contains("animation")) seen.push_back(f["animation"]["time"].get<double>());
   ASSERT_GE(seen.size(), 6u);
   for (size_t i = 0; i < seen.size(); ++i) EXPECT_NEAR(seen[i], -0.5 + 0.25 * double(i), 1e-6) << "pose " << i;
+}
+
+// A file whose animation moves instances only plays in two levels, by its
+// top level (gpu/rigid_instances.hpp): sought and paused, the window shows
+// vkrt render --time T's two-level image; playing, each posed frame
+// rebuilds the top level (its GPU time in the JSON) and poses no vertex,
+// through a builder switch.
+TEST(ViewerAnimation, RigidInstancesPlayByTheTopLevel) {
+  REQUIRE_DISPLAY();
+  const std::string scene = test::temp_path("rigid.gltf");
+  loader_test::RigidDoc doc;
+  write_text(scene, doc.text());
+  const std::string shot = test::temp_path("view-rigid.png"), ref = test::temp_path("render-rigid.png");
+  const std::string script = test::temp_path("rigid.script");
+  write_text(script, "1 time 1.2\n");
+  const std::string camera = " --eye 0,1,6 --look-at 0,0.4,0 --fov 50";
+  auto v = test::run_vkrt_windowed("view " + scene + " --time 0 --paused --size 80x60 --frames 6 --spp-per-frame 2 "
+                                   "--spp 8 --script " + script + " --screenshot " + shot + camera);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("two levels: 1 distinct meshes, 4 instances"), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("the animation moves instances only: each frame rebuilds the top level"), std::string::npos)
+      << v.output;
+  auto r = test::run_vkrt("render " + scene + " --time 1.2 --width 80 --height 60 --spp 8 --quiet -o " + ref + camera);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_alike_png(shot, ref);
+
+  const std::string json = test::temp_path("view-rigid.json");
+  write_text(script, "4 builder sah-binned\n");
+  auto play = test::run_vkrt_windowed("view " + scene + " --size 48x32 --frames 8 --spp-per-frame 1 --warmup 0 "
+                                      "--animation-step 0.25 --script " + script + " --json " + json);
+  ASSERT_EQ(play.exit_code, 0) << play.output;
+  size_t posed = 0;
+  const nlohmann::json frames = read_json(json)["frames"];
+  for (const auto& f : frames) {
+    if (!f.contains("animation")) continue;
+    ++posed;
+    EXPECT_GT(f["animation"]["top_ms"].get<double>(), 0.0) << f.dump();
+    EXPECT_EQ(f["animation"]["pose_ms"].get<double>(), 0.0) << f.dump();
+    EXPECT_EQ(f["animation"]["refit_ms"].get<double>(), 0.0) << f.dump();
+  }
+  EXPECT_GE(posed, 7u);
 }
 
 }  // namespace

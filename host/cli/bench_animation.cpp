@@ -11,10 +11,13 @@
 #include "cli/bench_records.hpp"
 #include "cli/common.hpp"
 #include "gpu/deforming_accel.hpp"
+#include "gpu/rigid_instances.hpp"
+#include "gpu/two_level_accel.hpp"
 #include "gpu/trace_pass.hpp"
 #include "render/camera_setup.hpp"
 #include "render/cpu_render.hpp"
 #include "scene/gltf_loader.hpp"
+#include "scene/instances.hpp"
 #include "triangle.h"
 #include "util/summary.hpp"
 
@@ -55,18 +58,97 @@ double median_of(const json& frames, const char* key) {
   return summarize(v).median;
 }
 
+// A file whose animation moves instances only, in two levels (gpu/
+// rigid_instances.hpp): per frame the host's evaluation and the top
+// level's rebuild, against a full LBVH build of the same frame flattened,
+// and the primary rays' Mrays/s through both and whether they hit alike.
+json bench_rigid(Context& context, const AnimationBench& b, const Scene& scene, double load_ms) {
+  const Deformation& d = *scene.deformation;
+  const double t0 = b.first_frame / b.fps;
+  say("loaded %s: %llu triangles, %zu instances of %zu meshes moving rigidly, %s (%.6g to %.6g s) in %.0f ms",
+      b.path.c_str(), (unsigned long long)scene.instances->triangle_count(), scene.instances->instances.size(),
+      scene.instances->meshes.size(), d.animation.c_str(), d.start, d.end, load_ms);
+  auto two = std::make_shared<TwoLevelBuild>(build_two_level(context, *scene.instances, b.builder, Accel::Bvh2));
+  RigidInstancesAccel accel(context, d, *scene.instances, two, t0);
+  const Bounds first = instanced_bounds(accel.geometry());
+  const Camera camera = frame_camera(first, DEFAULT_YFOV, float(b.width) / float(b.height));
+  const std::vector<Ray> rays = camera_rays(make_render_params(camera, b.width, b.height, LightSetup{}, 0));
+  TracePass tracer(context, IntersectTests{});
+  tracer.trace(accel.accel(), rays, false);  // a warm-up: the first dispatch's pipeline made
+  std::printf("%s: %s, %llu triangles in %zu instances moving rigidly, frames %u to %u at %.6g fps, %s; each frame "
+              "rebuilds the top level\n",
+              b.path.c_str(), d.animation.c_str(), (unsigned long long)scene.instances->triangle_count(),
+              scene.instances->instances.size(), b.first_frame, b.last_frame, b.fps, builder_name(b.builder).c_str());
+  std::printf("%6s %8s %8s %8s %8s %8s %9s %9s %7s\n", "frame", "t s", "eval ms", "top ms", "hidden", "LBVH ms",
+              "Mrays 2L", "Mrays 1L", "differ");
+  json frames = json::array();
+  for (uint32_t f = b.first_frame + 1; f <= b.last_frame; ++f) {
+    const double t = f / b.fps;
+    say("frame %u of %u to %u (t = %.4g s)", f, b.first_frame + 1, b.last_frame, t);
+    const FrameUpdate u = accel.update(t);
+    // The same frame flattened and built by the LBVH builder (not kept).
+    Scene flat;
+    flat.source = b.path;
+    flat.positions = flatten_instances(accel.geometry());
+    flat.material_ids.assign(flat.positions.size() / 3, 0);
+    const BuiltBvh fresh = build_bvh(context, flat, BuilderKind::Lbvh30);
+    const TraceResult two_level = tracer.trace(accel.accel(), rays, false);
+    const TraceResult one_level = tracer.trace(fresh.gpu, rays, false);
+    json r = {{"frame", f},
+              {"time", t},
+              {"evaluate_ms", u.evaluate_ms},
+              {"top_gpu_ms", u.top_gpu_ms},
+              {"top_ms", u.top_ms},
+              {"hidden", u.hidden},
+              {"update_gpu_ms", u.gpu_ms()},
+              {"lbvh_gpu_ms", fresh.gpu_ms},
+              {"update_over_lbvh", fresh.gpu_ms > 0 ? u.gpu_ms() / fresh.gpu_ms : 0.0},
+              {"mrays_two_level", two_level.gpu_ms > 0 ? rays.size() / (two_level.gpu_ms * 1e3) : 0.0},
+              {"mrays_flattened", one_level.gpu_ms > 0 ? rays.size() / (one_level.gpu_ms * 1e3) : 0.0},
+              {"hits_differing", differing_hits(two_level.hits, one_level.hits)}};
+    std::printf("%6u %8.4g %8.2f %8.2f %8u %8.2f %9.2f %9.2f %7zu\n", f, t, u.evaluate_ms, u.top_gpu_ms, u.hidden,
+                fresh.gpu_ms, r["mrays_two_level"].get<double>(), r["mrays_flattened"].get<double>(),
+                r["hits_differing"].get<size_t>());
+    frames.push_back(std::move(r));
+  }
+  json rec = base_record(scene, builder_name(b.builder), "gpu", context);
+  rec["mode"] = "animation";
+  rec["levels"] = 2;
+  rec["animation"] = d.animation;
+  rec["frames"] = {b.first_frame, b.last_frame};
+  rec["fps"] = b.fps;
+  rec["instances"] = scene.instances->instances.size();
+  rec["triangles"] = scene.instances->triangle_count();
+  if (!frames.empty()) {
+    for (const char* key : {"evaluate_ms", "top_gpu_ms", "top_ms", "update_gpu_ms", "lbvh_gpu_ms", "update_over_lbvh",
+                            "mrays_two_level", "mrays_flattened"})
+      rec[std::string(key) + "_median"] = median_of(frames, key);
+    size_t differ = 0;
+    for (const json& f : frames) differ += f["hits_differing"].get<size_t>();
+    rec["hits_differing"] = differ;
+    std::printf("medians: update %.2f ms GPU (the top level over %zu instances) against a full LBVH build of the "
+                "flattened frame %.2f ms = %.4fx; Mrays/s %.2f two levels, %.2f flattened; %zu hits differ\n",
+                rec["update_gpu_ms_median"].get<double>(), scene.instances->instances.size(),
+                rec["lbvh_gpu_ms_median"].get<double>(), rec["update_over_lbvh_median"].get<double>(),
+                rec["mrays_two_level_median"].get<double>(), rec["mrays_flattened_median"].get<double>(), differ);
+  }
+  rec["per_frame"] = std::move(frames);
+  return rec;
+}
+
 }  // namespace
 
 json bench_animation(Context& context, const AnimationBench& b) {
   GltfLoadOptions options;
   options.animation = b.animation;
   options.deformation = true;
-  options.instances = InstancesMode::Flatten;
+  options.instances = InstancesMode::Auto;  // kept for a file that moves instances only
   const double t0 = b.first_frame / b.fps;
   Stopwatch load_watch;
   const Scene scene = load_gltf(b.path, options);
   if (!scene.deformation) throw Error(b.path + ": bench --animation plays an animation, and the file has none");
   const Deformation& d = *scene.deformation;
+  if (scene.instances && d.rigid()) return bench_rigid(context, b, scene, load_watch.ms());
   say("loaded %s: %u triangles, %u skinned and %u morphed instances, %s (%.6g to %.6g s) in %.0f ms", b.path.c_str(),
       d.triangle_count(), d.skinned_instances, d.morphed_instances, d.animation.c_str(), d.start, d.end,
       load_watch.ms());

@@ -6,6 +6,7 @@
 
 #include "check.hpp"
 #include "render/camera_setup.hpp"
+#include "scene/load_scene.hpp"
 
 namespace vkrt::cli {
 
@@ -82,12 +83,13 @@ CameraChoice choose_camera(const Args& args, const Scene& scene, uint32_t width,
     yfov = radians_of(deg);
   }
   const std::string which = args.value_or("--camera", "");
-  const Bounds bounds = scene.bounds();
+  const Bounds bounds = world_bounds(scene);
   const glm::vec3 centre = bounds.empty() ? glm::vec3(0.0f) : bounds.centre();
   CameraChoice c;
   glm::vec3 up_given;
   if (which == "auto" || (which.empty() && scene.cameras.empty())) {
-    c.camera = auto_camera(bounds, scene.positions, yfov.value_or(DEFAULT_YFOV),
+    std::vector<glm::vec3> corners;
+    c.camera = auto_camera(bounds, framing_points(scene, corners), yfov.value_or(DEFAULT_YFOV),
                            float(width) / float(std::max(height, 1u)));
     c.look_at = centre;
     up_given = glm::vec3(0.0f, 1.0f, 0.0f);  // what auto_camera gives look_at_camera

@@ -18,6 +18,7 @@
 #include "gpu/device_budget.hpp"
 #include "gpu/build_structure.hpp"
 #include "gpu/render_pass.hpp"
+#include "gpu/render_structure.hpp"
 #include "render/gpu_shading.hpp"
 #include "scene/load_scene.hpp"
 #include "io/output_path.hpp"
@@ -225,8 +226,13 @@ RenderJob parse_job(const Args& args) {
 }
 
 // Builds the job's structure (any kind, one path) and says what it built.
-BuiltStructure build_logged(Context& context, const Scene& scene, const RenderJob& j) {
-  BuiltStructure built = build_structure(context, scene, j.accel, j.builder, j.structure_options);
+RenderStructure build_logged(Context& context, const Scene& scene, const RenderJob& j) {
+  RenderStructure structure = build_render_structure(context, scene, j.accel, j.builder, j.structure_options);
+  if (structure.two) {
+    say("%s", describe_two_levels(*structure.two, j.builder, j.accel).c_str());
+    return structure;
+  }
+  const BuiltStructure& built = structure.one;
   if (built.bvh) {
     const BuiltBvh& b = *built.bvh;
     say("built %s BVH on %s: %u nodes in %.1f ms", builder_name(j.builder).c_str(), context.info().name.c_str(),
@@ -240,7 +246,7 @@ BuiltStructure build_logged(Context& context, const Scene& scene, const RenderJo
         (unsigned long long)built.stats.nodes, built.stats.refs_per_triangle(scene.triangle_count()),
         double(built.stats.bytes) / (1 << 20), built.stats.build_ms);
   }
-  return built;
+  return structure;
 }
 
 // The shares of the stages' GPU time (--profile), largest first.
@@ -270,7 +276,8 @@ nlohmann::json frame_record(const RenderJob& j, const Scene& scene, const Contex
   nlohmann::json r = {{"scene", scene.source},
                       {"output", path},
                       {"device", context.info().name},
-                      {"triangles", scene.triangle_count()},
+                      {"triangles", drawn_triangles(scene)},
+                      {"levels", renders_two_levels(scene, j.accel) ? 2 : 1},
                       {"builder", builder_name(j.builder)},
                       {"structure", is_bvh(j.accel) ? "bvh" : accel_name(j.accel)},
                       {"layout", is_bvh(j.accel) ? accel_name(j.accel) : "-"},
@@ -351,8 +358,20 @@ int run_render(int argc, char** argv) {
 
   Stopwatch total;
   auto frame_time = [&](uint32_t k) { return double(job.first_frame + k) / job.fps; };
-  Scene scene = load_scene_logged(job.scene_path, args, false,
+  // The BVH structures render an instanced scene in two levels (the
+  // --instances rule), the cell structures the flattened scene.
+  const bool bvh = is_bvh(job.accel);
+  if (!bvh && args.value_or("--instances", "auto") == "two-level")
+    throw Error("--instances two-level: --structure " + accel_name(job.accel) +
+                " renders the flattened scene (two levels are for the BVH structures)");
+  Scene scene = load_scene_logged(job.scene_path, args, bvh,
                                   job.sequence ? std::optional<double>(frame_time(0)) : std::nullopt);
+  if (!bvh && scene.mesh_instances > 1)
+    say("note: --structure %s renders the flattened scene (two levels are for the BVH structures)",
+        accel_name(job.accel).c_str());
+  if (settings.view_mode == gpu::VIEW_BVH_DEPTH && renders_two_levels(scene, job.accel))
+    throw Error("--view bvh-depth: the two-level trace tracks no BVH depth; give --instances flatten for this "
+                "scene's one-level tree");
   // A sequence's camera and focus are the same in every process, whichever
   // range it renders: chosen on the pose at time 0 (automatic framing frames
   // that pose, --focus-on traces it), but a file's camera, which the
@@ -361,7 +380,7 @@ int run_render(int argc, char** argv) {
   // speaks for them).
   auto posed_at = [&](double t) {
     GltfLoadOptions options = load_options(args, true);
-    options.instances = InstancesMode::Flatten;
+    if (!bvh) options.instances = InstancesMode::Flatten;
     options.time = t;
     return load_scene(job.scene_path, options);
   };
@@ -373,12 +392,15 @@ int run_render(int argc, char** argv) {
   apply_focus_on(args, pose_zero, start.camera, job.settings);
   if (file_camera && at_zero) start = choose_camera(args, scene, settings.width, settings.height);
   Context context(context_options(args));
-  check_render_fits(context, scene.source, settings.width, settings.height, settings.aovs, scene);  // before GPU work
-  GpuShading shading = upload_shading(context, scene, settings);
+  check_render_fits(context, scene.source, settings.width, settings.height, settings.aovs, scene,
+                    renders_two_levels(scene, job.accel));  // before GPU work
+  // Two levels or one, per pose: a frame whose pose keeps no instances (an
+  // instance scaled to 0 is flattened: instance_problem) renders flattened.
+  GpuShading shading = upload_shading(context, scene, settings, renders_two_levels(scene, job.accel));
   RenderPass pass(context, job.tests, settings.paths_in_flight);
   // The render's kernels compile in the background while the structure is
   // built; the first run on a machine says so (a cold compile takes seconds).
-  const gpu::RenderParams first = make_render_params(start.camera, settings, scene.bounds(), 0, shading.lighting);
+  const gpu::RenderParams first = make_render_params(start.camera, settings, world_bounds(scene), 0, shading.lighting);
   pass.ready(job.accel, shading.features, first);
   const std::vector<std::string> compiling = pass.uncached_kernels(job.accel, shading.features, first);
   if (!compiling.empty()) {
@@ -388,7 +410,7 @@ int run_render(int argc, char** argv) {
         "them from the shader cache",
         compiling.size(), compiling.size() == 1 ? "" : "s", names.c_str());
   }
-  BuiltStructure built = build_logged(context, scene, job);
+  RenderStructure built = build_logged(context, scene, job);
   say("%s", shading.lighting.summary.c_str());
   if (!job.tests.exact())
     say("traversal tests: %s triangles, %s boxes (not the exact ones: rays may leak)",
@@ -404,8 +426,8 @@ int run_render(int argc, char** argv) {
   for (uint32_t frame = 0; frame < job.frames; ++frame) {
     if (job.sequence && frame > 0) {  // the next pose: loaded, shaded and built again
       scene = posed_at(frame_time(frame));
-      shading = upload_shading(context, scene, settings);
-      built = build_structure(context, scene, job.accel, job.builder, job.structure_options);
+      shading = upload_shading(context, scene, settings, renders_two_levels(scene, job.accel));
+      built = build_render_structure(context, scene, job.accel, job.builder, job.structure_options);
     }
     const GpuAccel& traced = built.device();
     const std::string path =
@@ -416,7 +438,7 @@ int run_render(int argc, char** argv) {
     if (!job.sequence || frame == 0) say("camera (%s): %s", camera.source.c_str(), describe_camera(camera).c_str());
     if (job.frames > 1 && !job.sequence) say("frame %u of %u: %s", frame + 1, job.frames, path.c_str());
     gpu::RenderParams params =
-        make_render_params(camera.camera, settings, scene.bounds(), traced.node_count, shading.lighting);
+        make_render_params(camera.camera, settings, world_bounds(scene), traced.node_count, shading.lighting);
     // The kernels first, compiled in parallel, their time apart from the
     // render's (GPU time, Mrays/s and the ETA start after them).
     Stopwatch compile_time;
@@ -476,7 +498,7 @@ int run_render(int argc, char** argv) {
       throw Error(std::to_string(out.stats.stack_overflows) + " rays overflowed the traversal stack");
     write_outputs(job, path, out);
     if (job.profile) say("stages (GPU time): %s", stage_shares(out).c_str());
-    records.push_back(frame_record(job, scene, context, path, camera, out, render_ms, built.stats.build_ms, compile_ms,
+    records.push_back(frame_record(job, scene, context, path, camera, out, render_ms, built.build_ms(), compile_ms,
                                    pass.state_bytes(), stopped_by));
     if (job.sequence) {
       records.back()["frame"] = job.first_frame + frame;

@@ -72,7 +72,7 @@ int run_trace(int argc, char** argv) {
   if (two_level && args.value("--kernel") && parse_kernel(*args.value("--kernel")) == TraceKernel::Packet)
     throw Error("--kernel packet traces one level: give --instances flatten too");
   Context context(context_options(args));
-  check_trace_fits(context, scene.source, rays.size(), scene);  // before GPU work
+  check_trace_fits(context, scene.source, rays.size(), scene, two_level);  // before GPU work
   if (!tests.exact())
     say("traversal tests: %s triangles, %s boxes (not the exact ones: rays may leak)",
         triangle_test_name(tests.triangle).c_str(), box_test_name(tests.box).c_str());

@@ -86,8 +86,8 @@ Scene load_scene_logged(const std::string& path, const Args& args, bool two_leve
   if (time) options.time = time;
   if (!two_levels) {
     if (options.instances == InstancesMode::TwoLevel)
-      throw Error("--instances two-level: this command renders the flattened scene (vkrt trace, bench and "
-                  "build-stats trace two levels)");
+      throw Error("--instances two-level: this command reads the flattened scene (vkrt render, view, trace, bench "
+                  "and build-stats take two levels)");
     options.instances = InstancesMode::Flatten;
   }
   Scene scene = load_scene(path, options);

@@ -29,8 +29,9 @@ static_assert(offsetof(WideNode4, qhi_z) == 48 && offsetof(WideNode8, qhi_z) == 
 static_assert(sizeof(GpuTriangle) == 48);
 static_assert(offsetof(GpuTriangle, v1) == 16 && offsetof(GpuTriangle, v2) == 32);
 static_assert(sizeof(GpuInstance) == 64 && offsetof(GpuInstance, blas_root) == 48 &&
-              offsetof(GpuInstance, blas_nodes) == 52 && offsetof(GpuInstance, first_prim) == 56 &&
+              offsetof(GpuInstance, blas_nodes) == 52 && offsetof(GpuInstance, prim_offset) == 56 &&
               offsetof(GpuInstance, flags) == 60);
+static_assert(sizeof(GpuInstanceShading) == 96 && offsetof(GpuInstanceShading, normal_to_world) == 48);
 
 static_assert(sizeof(GpuDeformVertex) == 112 && offsetof(GpuDeformVertex, normal) == 16 &&
               offsetof(GpuDeformVertex, joints0) == 32 && offsetof(GpuDeformVertex, weights0) == 48 &&
@@ -50,7 +51,7 @@ static_assert(sizeof(TracePush) == 112 && offsetof(TracePush, nodes_address) == 
 static_assert(offsetof(TracePush, lo) == 48 && offsetof(TracePush, hi) == 64 && offsetof(TracePush, cell_size) == 80 &&
               offsetof(TracePush, res) == 96);
 static_assert(sizeof(TracePush) <= 128, "the push constants every device has");
-static_assert(sizeof(TraceStats) == 32 && sizeof(TraceHitInfo) == 16 && offsetof(TraceHitInfo, depth) == 12);
+static_assert(sizeof(TraceStats) == 32 && sizeof(TraceHitInfo) == 20 && offsetof(TraceHitInfo, instance) == 16);
 
 }  // namespace vkrt::gpu
 

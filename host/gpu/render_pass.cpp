@@ -196,7 +196,10 @@ KernelRequest RenderPass::stage(Kernel kernel, uint32_t features) const {
 std::vector<KernelRequest> RenderPass::kernels(Accel accel, uint32_t features, const gpu::RenderParams& params) const {
   const TraceAccess access = default_access(context_);
   const bool alpha = (features & gpu::RENDER_FEATURE_ALPHA) != 0;
-  const TraceVariant variant{access, TraceKernel::PerRay, alpha, params.view_mode == gpu::VIEW_BVH_DEPTH};
+  // Two levels trace their own kernel and report no BVH depth.
+  const bool two_level = (features & gpu::RENDER_FEATURE_INSTANCES) != 0;
+  const TraceVariant variant{access, TraceKernel::PerRay, alpha,
+                             params.view_mode == gpu::VIEW_BVH_DEPTH && !two_level, two_level};
   const Kernel shade = access == TraceAccess::Addresses ? Kernel::wf_shade_address : Kernel::wf_shade;
   // The heaviest first: a parallel compile starts them first.
   std::vector<KernelRequest> out = {stage(shade, features), trace_.request(accel, variant), stage(Kernel::wf_generate),
@@ -215,7 +218,7 @@ std::vector<KernelRequest> RenderPass::kernels(const GpuAccel& accel, const Shad
 
 bool RenderPass::ready(const GpuAccel& accel, const ShadingBuffers& shading, const gpu::RenderParams& params,
                        uint32_t feature_mask) {
-  return ready(accel.accel, shading.features & feature_mask, params);
+  return ready(accel.accel, shading.features & (feature_mask | gpu::RENDER_FEATURE_INSTANCES), params);
 }
 
 bool RenderPass::ready(Accel accel, uint32_t features, const gpu::RenderParams& params) {
@@ -240,7 +243,9 @@ RenderBinding RenderPass::bind(const GpuAccel& accel, const ShadingBuffers& shad
   const State& s = *state_;
   RenderBinding b;
   b.accel_ = &accel;
-  b.features_ = shading.features & feature_mask;
+  b.features_ = shading.features & (feature_mask | gpu::RENDER_FEATURE_INSTANCES);
+  CHECK_MSG(accel.two_level() == shading.has(gpu::RENDER_FEATURE_INSTANCES),
+            "a two-level structure is shaded with its instances' shading (upload_shading's two_levels), and only it");
   // Device addresses where the device has them (faster on lavapipe, the
   // same image: docs/traversal.md), for the trace and the shading kernels.
   b.access_ = default_access(context_);
@@ -262,7 +267,8 @@ RenderBinding RenderPass::bind(const GpuAccel& accel, const ShadingBuffers& shad
                         &s.paths,                &s.rays,             &s.ray_seeds,          &s.ray_paths,
                         &s.hits,                 &s.hit_info,         &s.shadow_light,       &s.shadow_index,
                         &s.queues,               &s.aov_records,      &target.stats(),       &target.accum(),
-                        &target.aov_hit(),       &target.aov_normal(), &target.aov_albedo()};
+                        &target.aov_hit(),       &target.aov_normal(), &target.aov_albedo(),
+                        accel.two_level() && accel.top->shading.size() > 0 ? &accel.top->shading : &placeholder};
   static_assert(std::size(bindings) == gpu::WF_BINDINGS);
   b.wavefront_set_ = layout_.allocate(std::span<const Binding>(bindings));
   AlphaTestBuffers alpha{&shading.material_ids, &shading.materials, &shading.texcoords,

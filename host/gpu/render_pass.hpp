@@ -46,7 +46,7 @@ namespace vkrt {
 // scene's).
 struct ShadingBuffers {
   uint32_t features = 0;  // RENDER_FEATURE_*
-  Buffer material_ids;    // per primitive (scene order)
+  Buffer material_ids;    // per primitive (scene order; RENDER_FEATURE_INSTANCES: per attribute id)
   Buffer materials;       // GpuMaterial[]
   Buffer normals;         // vec4 x 3 per primitive
   Buffer tangents;        // vec4 x 3 per primitive
@@ -55,7 +55,7 @@ struct ShadingBuffers {
   Buffer textures;        // GpuTexture[]
   Buffer texels;          // packed RGBA8, every texture's mip levels
   Buffer lights;          // GpuLight[]
-  Buffer emitters;        // GpuTriangle[] of the emissive triangles, primitive id in v0.w
+  Buffer emitters;        // GpuTriangle[] of the emissive triangles, primitive id in v0.w (lighting_data.hpp)
   Buffer emitter_table;   // LightAliasEntry[]
   Buffer env_texels;      // vec4[]
   Buffer env_marginal;    // float[]

@@ -81,7 +81,6 @@ KernelRequest TracePass::request(Accel accel, const TraceVariant& variant) const
   // The cell structures trace with the exact tests whatever tests_ says
   // (traverse_cells.glsl); every request names all four constants, so
   // that a pipeline is one cache entry whichever way it is asked for.
-  CHECK_MSG(!(variant.two_level && variant.alpha_test), "two levels trace without the alpha test (the renderer flattens)");
   const IntersectTests tests = is_bvh(accel) ? tests_ : IntersectTests{};
   const auto t = tests.constants();
   return {&layout_,

@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 
 #include "check.hpp"
@@ -39,14 +40,27 @@ void move_wide(std::vector<uint32_t>& words, uint32_t node_words, uint32_t node_
   }
 }
 
-gpu::GpuInstance device_instance(const MeshInstance& in, uint32_t root, uint32_t nodes) {
+// `mesh_first`: the first attribute id of the instance's mesh.
+gpu::GpuInstance device_instance(const MeshInstance& in, uint32_t root, uint32_t nodes, uint32_t mesh_first) {
   gpu::GpuInstance g{};
   const glm::dmat3 inv = glm::inverse(glm::dmat3(in.object_to_world));  // L^-1; T = column 3 (instance.h)
   for (int r = 0; r < 3; ++r) g.world_to_object[r] = glm::vec4(inv[0][r], inv[1][r], inv[2][r], in.object_to_world[3][r]);
   g.blas_root = root;
   g.blas_nodes = nodes;
-  g.first_prim = in.first_prim;
+  g.prim_offset = in.first_prim - mesh_first;  // modulo 2^32 (instance.h)
   g.flags = mirrors(in.object_to_world) ? gpu::INSTANCE_FLAG_MIRRORED : 0u;
+  return g;
+}
+
+gpu::GpuInstanceShading instance_shading(const MeshInstance& in) {
+  gpu::GpuInstanceShading g{};
+  const glm::dmat4& m = in.object_to_world;
+  const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(m)));
+  for (int r = 0; r < 3; ++r) {
+    g.object_to_world[r] = glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
+    g.normal_to_world[r] = glm::vec4(normal[0][r], normal[1][r], normal[2][r], 0.0f);
+  }
+  g.normal_to_world[0].w = mirrors(m) ? 1.0f : 0.0f;
   return g;
 }
 
@@ -60,26 +74,65 @@ uint64_t top_level_bytes(const TwoLevelBuild& build) {
   return uint64_t(top.node_count) * sizeof(BvhNode) + uint64_t(top.instance_count) * (4 + sizeof(gpu::GpuInstance));
 }
 
-void rebuild_top_level(Context& context, const InstancedGeometry& geometry, TwoLevelBuild& build) {
-  const auto start = std::chrono::steady_clock::now();
+namespace {
+
+// The top level's input: each instance of a non-empty mesh, in order, as
+// an LBVH input triangle of its world box, its record and its shading
+// record. `hide_untraceable`: an instance with a problem (instance_problem:
+// a transform animated to scale 0, say) is kept in its slot but never hit
+// (no nodes, a point box at its translation); else it is an error.
+struct TopLevelInput {
   std::vector<glm::vec3> box_triangles;
   std::vector<gpu::GpuInstance> instances;
+  std::vector<gpu::GpuInstanceShading> shading;
+  uint32_t hidden = 0;
+};
+
+TopLevelInput top_level_input(const InstancedGeometry& geometry, const TwoLevelBuild& build, bool hide_untraceable) {
+  TopLevelInput out;
+  const std::vector<uint32_t> mesh_first = geometry.mesh_first_prims();
   for (size_t i = 0; i < geometry.instances.size(); ++i) {
     const MeshInstance& in = geometry.instances[i];
     CHECK(in.mesh < build.mesh_boxes.size());
     if (build.mesh_nodes[in.mesh] == 0) continue;  // an empty mesh is never hit
-    if (const std::string problem = instance_problem(build.mesh_boxes[in.mesh], in.object_to_world); !problem.empty())
-      throw Error("two levels: instance " + std::to_string(i) + " (of mesh " + std::to_string(in.mesh) +
-                  ") cannot be traced: " + problem);
+    if (const std::string problem = instance_problem(build.mesh_boxes[in.mesh], in.object_to_world); !problem.empty()) {
+      if (!hide_untraceable)
+        throw Error("two levels: instance " + std::to_string(i) + " (of mesh " + std::to_string(in.mesh) +
+                    ") cannot be traced: " + problem);
+      glm::vec3 at = glm::vec3(in.object_to_world[3]);
+      if (!std::isfinite(at.x + at.y + at.z) || glm::any(glm::greaterThan(glm::abs(at), glm::vec3(1e18f))))
+        at = glm::vec3(0.0f);
+      out.box_triangles.insert(out.box_triangles.end(), {at, at, at});
+      gpu::GpuInstance hidden = device_instance(MeshInstance{in.mesh, glm::dmat4(1.0), in.first_prim}, 0, 0,
+                                                mesh_first[in.mesh]);
+      out.instances.push_back(hidden);
+      out.shading.push_back(instance_shading(MeshInstance{in.mesh, glm::dmat4(1.0), in.first_prim}));
+      ++out.hidden;
+      continue;
+    }
     const Bounds box = instance_world_box(build.mesh_boxes[in.mesh], in.object_to_world);
-    box_triangles.insert(box_triangles.end(), {box.lo, box.hi, box.centre()});
-    instances.push_back(device_instance(in, build.mesh_roots[in.mesh], build.mesh_nodes[in.mesh]));
+    out.box_triangles.insert(out.box_triangles.end(), {box.lo, box.hi, box.centre()});
+    out.instances.push_back(
+        device_instance(in, build.mesh_roots[in.mesh], build.mesh_nodes[in.mesh], mesh_first[in.mesh]));
+    out.shading.push_back(instance_shading(in));
   }
+  return out;
+}
+
+}  // namespace
+
+void rebuild_top_level(Context& context, const InstancedGeometry& geometry, TwoLevelBuild& build) {
+  const auto start = std::chrono::steady_clock::now();
+  TopLevelInput input_data = top_level_input(geometry, build, false);
+  const std::vector<glm::vec3>& box_triangles = input_data.box_triangles;
+  const std::vector<gpu::GpuInstance>& instances = input_data.instances;
+  const std::vector<gpu::GpuInstanceShading>& shading = input_data.shading;
   AccelTopLevel top;
   top.instance_count = uint32_t(instances.size());
   build.top_gpu_ms = 0;
   if (!instances.empty()) {
     top.instances = make_storage_buffer(context, std::span<const gpu::GpuInstance>(instances));
+    top.shading = make_storage_buffer(context, std::span<const gpu::GpuInstanceShading>(shading));
     const Buffer input = upload_lbvh_input(context, box_triangles);
     build.top_host_ms = ms_since(start);
     LbvhTiming timing;
@@ -93,8 +146,47 @@ void rebuild_top_level(Context& context, const InstancedGeometry& geometry, TwoL
   } else {
     build.top_host_ms = ms_since(start);
   }
-  build.top_bytes = top.nodes.size() + top.boxes.size() + top.instances.size();
+  build.top_bytes = top.nodes.size() + top.boxes.size() + top.instances.size() + top.shading.size();
   build.accel.top = std::move(top);
+}
+
+uint32_t update_top_level(Context& context, const InstancedGeometry& geometry, TwoLevelBuild& build) {
+  CHECK_MSG(build.accel.top, "update_top_level: no top level built");
+  const auto start = std::chrono::steady_clock::now();
+  const TopLevelInput in = top_level_input(geometry, build, true);
+  AccelTopLevel& top = *build.accel.top;
+  CHECK_MSG(in.instances.size() == top.instance_count, "update_top_level: the instances are not the built ones");
+  build.top_gpu_ms = 0;
+  if (top.instance_count == 0) {
+    build.top_host_ms = ms_since(start);
+    return 0;
+  }
+  upload_bytes(context, top.instances, in.instances.data(), in.instances.size() * sizeof(gpu::GpuInstance));
+  upload_bytes(context, top.shading, in.shading.data(), in.shading.size() * sizeof(gpu::GpuInstanceShading));
+  const Buffer input = upload_lbvh_input(context, in.box_triangles);
+  build.top_host_ms = ms_since(start);
+  LbvhTiming timing;
+  const LbvhBuffers lbvh =
+      context.per_context<LbvhBuilder>().build(input, top.instance_count, 30, LbvhHierarchy::SinglePass, &timing);
+  CHECK(lbvh.bvh.node_count == top.node_count);
+  build.top_gpu_ms = timing.gpu_ms;
+  const auto copy = std::chrono::steady_clock::now();
+  // Into the built buffers: bindings made over them stay valid.
+  context.submit_and_wait([&](VkCommandBuffer cmd) {
+    VkMemoryBarrier before{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
+                           VK_ACCESS_TRANSFER_READ_BIT};
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &before, 0,
+                         nullptr, 0, nullptr);
+    const VkBufferCopy nodes{0, 0, top.nodes.size()}, boxes{0, 0, top.boxes.size()};
+    vkCmdCopyBuffer(cmd, lbvh.bvh.nodes.get(), top.nodes.get(), 1, &nodes);
+    vkCmdCopyBuffer(cmd, lbvh.bvh.triangles.get(), top.boxes.get(), 1, &boxes);
+    VkMemoryBarrier after{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_TRANSFER_WRITE_BIT,
+                          VK_ACCESS_SHADER_READ_BIT};
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &after, 0,
+                         nullptr, 0, nullptr);
+  });
+  build.top_host_ms += timing.host_ms + ms_since(copy);
+  return in.hidden;
 }
 
 TwoLevelBuild build_two_level(Context& context, const InstancedGeometry& geometry, BuilderKind builder,
@@ -116,6 +208,7 @@ TwoLevelBuild build_two_level(Context& context, const InstancedGeometry& geometr
   std::vector<uint32_t> node_words_all;
   std::vector<gpu::GpuTriangle> triangles_all;
   uint64_t node_total = 0;
+  const std::vector<uint32_t> mesh_first = geometry.mesh_first_prims();
   for (size_t m = 0; m < meshes; ++m) {
     if (!used[m] || geometry.meshes[m].empty()) continue;
     Scene mesh;
@@ -142,7 +235,9 @@ TwoLevelBuild build_two_level(Context& context, const InstancedGeometry& geometr
       move_wide(words, node_words, node_offset, tri_offset);
     }
     node_words_all.insert(node_words_all.end(), words.begin(), words.end());
-    const std::vector<gpu::GpuTriangle> tris = download<gpu::GpuTriangle>(context, g.triangles, g.triangle_count);
+    std::vector<gpu::GpuTriangle> tris = download<gpu::GpuTriangle>(context, g.triangles, g.triangle_count);
+    for (gpu::GpuTriangle& t : tris)  // the mesh's triangle id -> its attribute id
+      t.v0.w = glm::uintBitsToFloat(glm::floatBitsToUint(t.v0.w) + mesh_first[m]);
     triangles_all.insert(triangles_all.end(), tris.begin(), tris.end());
     out.mesh_roots[m] = node_offset;
     out.mesh_nodes[m] = g.node_count;

@@ -34,7 +34,8 @@ struct TwoLevelBuild {
   double bottom_host_ms = 0, bottom_gpu_ms = 0, gather_ms = 0;
   double top_host_ms = 0, top_gpu_ms = 0;
   // Device bytes of each level's buffers (nodes, triangles or boxes,
-  // instances), as allocated (bottom/top_level_bytes count as BvhMetrics).
+  // instances and their shading records), as allocated
+  // (bottom/top_level_bytes count as BvhMetrics).
   uint64_t bottom_bytes = 0, top_bytes = 0;
   uint64_t bytes() const { return bottom_bytes + top_bytes; }
   double gpu_ms() const { return bottom_gpu_ms + top_gpu_ms; }
@@ -53,8 +54,16 @@ uint64_t top_level_bytes(const TwoLevelBuild& build);
 TwoLevelBuild build_two_level(Context& context, const InstancedGeometry& geometry, BuilderKind builder,
                               Accel layout);
 
+// The same for the same instances (an animation's rigid motion, each
+// frame), into the built top level's own buffers, so that descriptor sets
+// over them stay valid. An instance whose transform cannot be traced at
+// this frame (instance_problem: scaled to 0, say) is not hit until it can;
+// returns how many such. Times in build.top_host_ms and top_gpu_ms.
+uint32_t update_top_level(Context& context, const InstancedGeometry& geometry, TwoLevelBuild& build);
+
 // Rebuilds the top level for the instances' current transforms (rigid
-// motion: the bottom levels stay).
+// motion: the bottom levels stay), with the instances' shading records
+// (AccelTopLevel::shading) in the same order.
 void rebuild_top_level(Context& context, const InstancedGeometry& geometry, TwoLevelBuild& build);
 
 }  // namespace vkrt

@@ -31,7 +31,7 @@ struct FrameRecord {
   uint32_t width = 0, height = 0;  // the rendered size (the preview's when moving)
   bool compiling = false;   // nothing rendered: the kernels compile in the background (the last image shown)
   bool fast_kernels = false;  // rendered with the fast kernels while the scene's compile
-  // A playing animation (gpu/deforming_accel.hpp FrameUpdate), when this
+  // A playing animation (gpu/animated_accel.hpp FrameUpdate), when this
   // frame posed the scene anew (`posed`).
   bool posed = false;
   double anim_time = 0;     // seconds
@@ -41,6 +41,7 @@ struct FrameRecord {
   bool rebuilt = false;     // the rule rebuilt the tree
   double rebuild_ms = 0;    // GPU: the rebuild
   double sah_ms = 0;        // wall: the refitted tree's SAH cost for the rule (on the GPU: bvh_sah_pass.hpp)
+  double top_ms = 0;        // GPU: two levels, the top level's build over the moved instances
   double update_ms = 0;     // wall: the whole update (the waits for frames in flight included)
   uint64_t resident_bytes = 0;  // the process's resident memory as the frame began (lavapipe: device memory too)
   double mrays() const { return render_ms > 0 ? double(rays) / (render_ms * 1e3) : 0.0; }

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "check.hpp"
+#include "scene/instances.hpp"
+#include "scene/load_scene.hpp"
 
 namespace vkrt {
 
@@ -102,7 +104,9 @@ Camera auto_camera(const Bounds& bounds, std::span<const glm::vec3> points, floa
 
 Camera scene_camera(const Scene& scene, uint32_t width, uint32_t height) {
   if (!scene.cameras.empty()) return scene.cameras[0].camera;
-  return auto_camera(scene.bounds(), scene.positions, DEFAULT_YFOV, float(width) / float(std::max(height, 1u)));
+  std::vector<glm::vec3> corners;
+  return auto_camera(world_bounds(scene), framing_points(scene, corners), DEFAULT_YFOV,
+                     float(width) / float(std::max(height, 1u)));
 }
 
 std::optional<float> focus_distance_at(const Scene& scene, const Camera& camera, uint32_t width, uint32_t height,
@@ -114,21 +118,46 @@ std::optional<float> focus_distance_at(const Scene& scene, const Camera& camera,
   const double sx = 2.0 * double(pixel.x) / double(width) - 1.0, sy = 1.0 - 2.0 * double(pixel.y) / double(height);
   const glm::dvec3 o(camera.position), d = forward + sx * right + sy * up;  // forward component 1: t is depth
   double best = INFINITY;
-  for (uint32_t i = 0; i < scene.triangle_count(); ++i) {
-    // Moller-Trumbore in double: a focus distance, not a visibility oracle.
-    const glm::dvec3 a(scene.positions[3 * size_t(i)]), b(scene.positions[3 * size_t(i) + 1]),
-        c(scene.positions[3 * size_t(i) + 2]);
-    const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(d, e2);
-    const double det = glm::dot(e1, q);
-    if (!(std::abs(det) > 0.0)) continue;
-    const glm::dvec3 s = o - a;
-    const double u = glm::dot(s, q) / det;
-    if (!(u >= 0.0 && u <= 1.0)) continue;
-    const glm::dvec3 r = glm::cross(s, e1);
-    const double v = glm::dot(d, r) / det;
-    if (!(v >= 0.0 && u + v <= 1.0)) continue;
-    const double t = glm::dot(e2, r) / det;
-    if (t > 0.0 && t < best) best = t;
+  // Moller-Trumbore in double: a focus distance, not a visibility oracle.
+  auto nearest = [&best](std::span<const glm::vec3> triangles, const glm::dvec3& o, const glm::dvec3& d) {
+    for (size_t i = 0; i + 2 < triangles.size(); i += 3) {
+      const glm::dvec3 a(triangles[i]), b(triangles[i + 1]), c(triangles[i + 2]);
+      const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(d, e2);
+      const double det = glm::dot(e1, q);
+      if (!(std::abs(det) > 0.0)) continue;
+      const glm::dvec3 s = o - a;
+      const double u = glm::dot(s, q) / det;
+      if (!(u >= 0.0 && u <= 1.0)) continue;
+      const glm::dvec3 r = glm::cross(s, e1);
+      const double v = glm::dot(d, r) / det;
+      if (!(v >= 0.0 && u + v <= 1.0)) continue;
+      const double t = glm::dot(e2, r) / det;
+      if (t > 0.0 && t < best) best = t;
+    }
+  };
+  if (!scene.positions.empty() || !scene.instances) {
+    nearest(scene.positions, o, d);
+  } else {
+    // No flattened form: each instance the ray's line meets (its world box
+    // by slabs) in its mesh's space, where t is the same (d not renormalised).
+    const InstancedGeometry& g = *scene.instances;
+    std::vector<Bounds> boxes(g.meshes.size());
+    for (size_t m = 0; m < g.meshes.size(); ++m)
+      for (const glm::vec3& p : g.meshes[m]) boxes[m].grow(p);
+    for (const MeshInstance& in : g.instances) {
+      const Bounds box = instance_world_box(boxes[in.mesh], in.object_to_world);
+      if (box.empty()) continue;
+      double t0 = 0.0, t1 = best;
+      for (int k = 0; k < 3 && t0 <= t1; ++k) {
+        const double lo = (double(box.lo[k]) - o[k]) / d[k], hi = (double(box.hi[k]) - o[k]) / d[k];
+        if (std::isnan(lo) || std::isnan(hi)) continue;  // parallel to the slab, within it
+        t0 = std::max(t0, std::min(lo, hi));
+        t1 = std::min(t1, std::max(lo, hi));
+      }
+      if (!(t0 <= t1)) continue;
+      const glm::dmat4 inverse = glm::inverse(in.object_to_world);
+      nearest(g.meshes[in.mesh], glm::dvec3(inverse * glm::dvec4(o, 1.0)), glm::dmat3(inverse) * d);
+    }
   }
   if (!std::isfinite(best)) return std::nullopt;
   return float(best);

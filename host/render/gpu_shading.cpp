@@ -3,6 +3,7 @@
 #include <string>
 
 #include "check.hpp"
+#include "scene/instances.hpp"
 
 namespace vkrt {
 
@@ -18,8 +19,8 @@ Buffer storage_or_placeholder(Context& context, const std::vector<T>& data) {
 
 }  // namespace
 
-GpuShading upload_shading(Context& context, const Scene& scene, const RenderSettings& settings) {
-  return upload_shading(context, scene, make_shading_data(scene, settings));
+GpuShading upload_shading(Context& context, const Scene& scene, const RenderSettings& settings, bool two_levels) {
+  return upload_shading(context, scene, make_shading_data(scene, settings, two_levels));
 }
 
 GpuShading upload_shading(Context& context, const Scene& scene, const ShadingData& data) {
@@ -29,7 +30,9 @@ GpuShading upload_shading(Context& context, const Scene& scene, const ShadingDat
                 " bytes, more than the device's maxStorageBufferRange of " + std::to_string(limit));
   GpuShading out;
   out.features = data.features;
-  out.material_ids = storage_or_placeholder(context, scene.material_ids);
+  const bool two_levels = data.features & gpu::RENDER_FEATURE_INSTANCES;
+  out.material_ids = storage_or_placeholder(context, two_levels ? scene.instances->attributes.material_ids
+                                                                : scene.material_ids);
   out.materials = storage_or_placeholder(context, data.materials);
   out.normals = storage_or_placeholder(context, data.normals);
   out.tangents = storage_or_placeholder(context, data.tangents);

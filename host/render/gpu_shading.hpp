@@ -13,9 +13,11 @@ struct GpuShading : ShadingBuffers {
   LightingInfo lighting;
 };
 
-// `settings`: the integrator and the lighting options (render_settings.hpp).
+// `settings`: the integrator and the lighting options (render_settings.hpp);
+// `two_levels`: the shading of the scene's instances (make_shading_data).
 // Throws vkrt::Error naming the scene when its texels exceed maxStorageBufferRange.
-GpuShading upload_shading(Context& context, const Scene& scene, const RenderSettings& settings = {});
+GpuShading upload_shading(Context& context, const Scene& scene, const RenderSettings& settings = {},
+                          bool two_levels = false);
 GpuShading upload_shading(Context& context, const Scene& scene, const ShadingData& data);
 
 }  // namespace vkrt

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "check.hpp"
+#include "scene/instances.hpp"
 
 namespace vkrt {
 
@@ -51,7 +52,7 @@ std::string describe(const LightingData& d, const RenderSettings& settings) {
 
 }  // namespace
 
-LightingData make_lighting_data(const Scene& scene, const RenderSettings& settings) {
+LightingData make_lighting_data(const Scene& scene, const RenderSettings& settings, bool two_levels) {
   LightingData out;
   LightingInfo& info = out.info;
   for (const Light& l : scene.lights) out.lights.push_back(gpu_light(l));
@@ -61,16 +62,43 @@ LightingData make_lighting_data(const Scene& scene, const RenderSettings& settin
   // Emissive triangles, with power area x luminance of the emissive factor.
   std::vector<float> powers;
   bool light_panels = false;  // an emitter whose material has no emissive texture
-  for (uint32_t prim = 0; prim < scene.triangle_count(); ++prim) {
-    const Material& m = scene.materials[scene.material_ids[prim]];
+  auto add = [&](uint32_t material, const glm::vec3* v, uint32_t id, bool mirrored) {
+    const Material& m = scene.materials[material];
     float lum = gpu::luminance(m.emissive);
-    if (!(lum > 0.0f)) continue;
-    const glm::vec3* v = &scene.positions[3 * size_t(prim)];
+    if (!(lum > 0.0f)) return;
     float area = gpu::triangle_area(v[0], v[1], v[2]);
-    if (!(area > 0.0f)) continue;  // no light from it, and it does not count as a light panel
+    if (!(area > 0.0f)) return;  // no light from it, and it does not count as a light panel
     light_panels |= !m.emissive_texture.used();
-    out.emitters.push_back({glm::vec4(v[0], glm::uintBitsToFloat(prim)), glm::vec4(v[1], 0.0f), glm::vec4(v[2], 0.0f)});
+    out.emitters.push_back({glm::vec4(v[0], glm::uintBitsToFloat(id)), glm::vec4(v[1], mirrored ? 1.0f : 0.0f),
+                            glm::vec4(v[2], 0.0f)});
     powers.push_back(area * lum);
+  };
+  if (two_levels) {
+    CHECK_MSG(scene.instances, "two-level shading without the scene's instances");
+    const InstancedGeometry& g = *scene.instances;
+    const std::vector<uint32_t> first = g.mesh_first_prims();
+    CHECK_MSG(g.meshes.empty() || g.attributes.material_ids.size() ==
+                                      size_t(first.back()) + g.meshes.back().size() / 3,
+              "two-level lighting: the meshes' attributes are not theirs");
+    std::vector<bool> emits(g.meshes.size(), false);  // whose instances to visit
+    for (size_t mesh = 0; mesh < g.meshes.size(); ++mesh)
+      for (size_t t = 0; t < g.meshes[mesh].size() / 3 && !emits[mesh]; ++t)
+        emits[mesh] = gpu::luminance(scene.materials[g.attributes.material_ids[first[mesh] + t]].emissive) > 0.0f;
+    for (const MeshInstance& in : g.instances) {
+      if (!emits[in.mesh]) continue;
+      const std::vector<glm::vec3>& mesh = g.meshes[in.mesh];
+      const bool flip = mirrors(in.object_to_world);  // the flattened triangle's winding (instances.hpp)
+      for (size_t t = 0; t < mesh.size() / 3; ++t) {
+        const glm::vec3 v[3] = {to_world(in.object_to_world, mesh[3 * t]),
+                                to_world(in.object_to_world, mesh[3 * t + (flip ? 2 : 1)]),
+                                to_world(in.object_to_world, mesh[3 * t + (flip ? 1 : 2)])};
+        const uint32_t id = first[in.mesh] + uint32_t(t);
+        add(g.attributes.material_ids[id], v, id, flip);
+      }
+    }
+  } else {
+    for (uint32_t prim = 0; prim < scene.triangle_count(); ++prim)
+      add(scene.material_ids[prim], &scene.positions[3 * size_t(prim)], prim, false);
   }
   out.distribution = make_light_distribution(powers);
   info.emitters = out.distribution.info();

@@ -38,12 +38,18 @@ struct LightingInfo {
 struct LightingData {
   LightingInfo info;
   std::vector<gpu::GpuLight> lights;
-  std::vector<gpu::GpuTriangle> emitters;  // in the distribution's order; primitive id in v0.w
+  // In the distribution's order, world space; primitive id in v0.w (two
+  // levels: its attribute id, and v1.w = 1 where its instance mirrors the
+  // mesh, whose corners 1 and 2 it swaps; else 0). The same triangles in
+  // the same order either way.
+  std::vector<gpu::GpuTriangle> emitters;
   LightDistribution distribution;
   EnvironmentMap environment;              // a 1 x 1 black map when nothing lights from afar
 };
 
 // `settings`: its lighting options and the default light's ambient level.
-LightingData make_lighting_data(const Scene& scene, const RenderSettings& settings);
+// `two_levels`: the emitters from the scene's instances (Scene::instances,
+// rendered in two levels) instead of its flattened triangles.
+LightingData make_lighting_data(const Scene& scene, const RenderSettings& settings, bool two_levels = false);
 
 }  // namespace vkrt

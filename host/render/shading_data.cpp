@@ -5,6 +5,7 @@
 
 #include "check.hpp"
 #include "image/image.hpp"
+#include "scene/instances.hpp"
 #include "shading.h"
 
 namespace vkrt {
@@ -118,12 +119,30 @@ std::vector<glm::vec4> as_vec4(const std::vector<T>& v, float w) {
 
 }  // namespace
 
-ShadingData make_shading_data(const Scene& scene, const RenderSettings& settings) {
+ShadingData make_shading_data(const Scene& scene, const RenderSettings& settings, bool two_levels) {
   ShadingData out;
-  out.lighting = make_lighting_data(scene, settings);
+  out.lighting = make_lighting_data(scene, settings, two_levels);
   out.features |= out.lighting.info.features;
+  if (two_levels) out.features |= gpu::RENDER_FEATURE_INSTANCES;
+  // The per-triangle arrays: the scene's, or its meshes' (by attribute id).
+  CHECK_MSG(!two_levels || scene.instances, "two-level shading without the scene's instances");
+  const MeshAttributes* meshes = two_levels ? &scene.instances->attributes : nullptr;
+  const struct {
+    const std::vector<glm::vec3>& normals;
+    const std::vector<glm::vec4>& tangents;
+    const std::vector<glm::vec2>&texcoords, &texcoords1;
+    const std::vector<glm::vec4>& colors;
+  } a{meshes ? meshes->normals : scene.normals,      meshes ? meshes->tangents : scene.tangents,
+      meshes ? meshes->texcoords : scene.texcoords,  meshes ? meshes->texcoords1 : scene.texcoords1,
+      meshes ? meshes->colors : scene.colors};
+  const size_t corners = 3 * (meshes ? meshes->material_ids.size() : scene.material_ids.size());
+  if (meshes) {
+    size_t triangles = 0;
+    for (const auto& mesh : scene.instances->meshes) triangles += mesh.size() / 3;
+    CHECK_MSG(meshes->material_ids.size() == triangles, "two-level shading: the meshes' attributes are not theirs");
+  }
   TextureTable table(scene, out);
-  const bool uv = !scene.texcoords.empty() || !scene.texcoords1.empty();
+  const bool uv = !a.texcoords.empty() || !a.texcoords1.empty();
   bool normal_maps = false, alpha = false, emission = false;
   for (const Material& m : scene.materials) {
     gpu::GpuMaterial g{};
@@ -134,7 +153,7 @@ ShadingData make_shading_data(const Scene& scene, const RenderSettings& settings
     g.double_sided = m.double_sided ? 1u : 0u;
     g.base_color_texture = texture_ref(m.base_color_texture, true, uv, table);
     g.metallic_roughness_texture = texture_ref(m.metallic_roughness_texture, false, uv, table);
-    g.normal_texture = texture_ref(m.normal_texture, false, uv && !scene.tangents.empty(), table);
+    g.normal_texture = texture_ref(m.normal_texture, false, uv && !a.tangents.empty(), table);
     g.occlusion_texture = texture_ref(m.occlusion_texture, false, uv, table);
     g.emissive_texture = texture_ref(m.emissive_texture, true, uv, table);
     normal_maps = normal_maps || g.normal_texture.texture >= 0;
@@ -144,26 +163,25 @@ ShadingData make_shading_data(const Scene& scene, const RenderSettings& settings
   }
   if (out.materials.empty()) out.materials.push_back(gpu::GpuMaterial{glm::vec4(1.0f), glm::vec4(0, 0, 0, 0.5f),
                                                                        glm::vec4(1.0f), 0, 0, 0, 0});
-  const size_t corners = scene.positions.size();
-  if (!scene.normals.empty()) {
+  if (!a.normals.empty()) {
     out.features |= gpu::RENDER_FEATURE_NORMALS;
-    out.normals = as_vec4(scene.normals, 0.0f);
+    out.normals = as_vec4(a.normals, 0.0f);
   }
   if (!out.textures.empty()) {
     out.features |= gpu::RENDER_FEATURE_TEXTURES;
     out.texcoords.resize(corners, glm::vec4(0.0f));
     for (size_t i = 0; i < corners; ++i) {
-      if (!scene.texcoords.empty()) out.texcoords[i].x = scene.texcoords[i].x, out.texcoords[i].y = scene.texcoords[i].y;
-      if (!scene.texcoords1.empty()) out.texcoords[i].z = scene.texcoords1[i].x, out.texcoords[i].w = scene.texcoords1[i].y;
+      if (!a.texcoords.empty()) out.texcoords[i].x = a.texcoords[i].x, out.texcoords[i].y = a.texcoords[i].y;
+      if (!a.texcoords1.empty()) out.texcoords[i].z = a.texcoords1[i].x, out.texcoords[i].w = a.texcoords1[i].y;
     }
   }
   if (normal_maps) {
     out.features |= gpu::RENDER_FEATURE_NORMAL_MAPS;
-    out.tangents = scene.tangents;
+    out.tangents = a.tangents;
   }
-  if (!scene.colors.empty()) {
+  if (!a.colors.empty()) {
     out.features |= gpu::RENDER_FEATURE_COLORS;
-    out.colors = scene.colors;
+    out.colors = a.colors;
   }
   if (alpha) out.features |= gpu::RENDER_FEATURE_ALPHA;
   if (emission) out.features |= gpu::RENDER_FEATURE_EMISSION;

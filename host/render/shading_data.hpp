@@ -33,7 +33,10 @@ struct ShadingData {
 
 // Throws vkrt::Error naming the scene when its textures need more than
 // 2^32 texels. `settings`: the integrator and the lighting options.
-ShadingData make_shading_data(const Scene& scene, const RenderSettings& settings = {});
+// `two_levels`: the attributes are the meshes' (Scene::instances'
+// MeshAttributes, by attribute id, in their own space) and the features
+// have RENDER_FEATURE_INSTANCES: the shading of a two-level structure.
+ShadingData make_shading_data(const Scene& scene, const RenderSettings& settings = {}, bool two_levels = false);
 
 // The mip levels of an RGBA8 image (level 0 first, down to 1 x 1): each
 // texel of level l + 1 is the mean of the (up to) 2 x 2 texels of level l

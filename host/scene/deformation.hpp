@@ -42,6 +42,14 @@ struct Deformation {
   uint32_t weight_count = 0;
   uint32_t skinned_instances = 0;  // instances posed by a skin (the others by their node)
   uint32_t morphed_instances = 0;  // instances with POSITION morph targets
+  // Per mesh instance (the scene's order, as Scene::instances'), its matrix
+  // slot in a pose: its node's world transform (times its
+  // EXT_mesh_gpu_instancing TRS); UINT32_MAX for a skinned one.
+  std::vector<uint32_t> instance_slots;
+  // Whether the animation moves instances rigidly only (no skin, no morph
+  // target): a two-level scene then plays by its top level alone
+  // (gpu/rigid_instances.hpp).
+  bool rigid() const { return skinned_instances == 0 && morphed_instances == 0; }
   // The animation that pose_at plays ("animation 0 'Walk'", "all 3
   // animations") and its keys' range.
   std::string animation;

@@ -625,10 +625,23 @@ void check_triangle_count(const Source& src, const std::vector<Instance>& instan
              std::to_string(kMaxSceneTriangles) + " (2^28)");
 }
 
+// Whether the file's animations can move its instances only: it has one,
+// and no instance is skinned or has morph targets (Deformation::rigid).
+bool animates_rigidly(const Source& src, const std::vector<Instance>& instances) {
+  if (src.model.animations.empty()) return false;
+  for (const Instance& in : instances) {
+    const auto& prims = src.model.meshes[size_t(in.mesh)].primitives;
+    if (in.skin >= 0 || (!prims.empty() && !prims[0].targets.empty())) return false;
+  }
+  return true;
+}
+
 // Scene::instances: each distinct mesh (a glTF mesh with the morph weights
 // an instance gives it) appended once in its own space, by the rule that
 // flattened the scene, and one MeshInstance per glTF instance. Kept (Auto)
-// when some mesh is drawn more than once, or always (TwoLevel), and only
+// when some mesh is drawn more than once or the file animates its
+// instances rigidly (animates_rigidly: the top level plays it), or always
+// (TwoLevel), and only
 // when it flattens to the
 // very triangles the scene has (none dropped in the world that its mesh
 // keeps: instance_problem); else the scene stays one level, said in
@@ -650,7 +663,8 @@ void keep_instances(const Source& src, const std::vector<Instance>& instances, c
     if (added) first_use.push_back(i);
     mesh_of[i] = it->second;
   }
-  if (mode == InstancesMode::Auto && first_use.size() == instances.size()) return;  // no mesh drawn twice
+  if (mode == InstancesMode::Auto && first_use.size() == instances.size() && !animates_rigidly(src, instances))
+    return;  // no mesh drawn twice, nothing moving rigidly
   auto geometry = std::make_shared<InstancedGeometry>();
   Scene mesh;  // each distinct mesh in its own space, in turn
   mesh.materials = scene.materials;
@@ -663,13 +677,10 @@ void keep_instances(const Source& src, const std::vector<Instance>& instances, c
                 b);
     geometry->meshes.push_back(std::move(mesh.positions));
     mesh.positions.clear();
-    mesh.material_ids.clear();
-    mesh.normals.clear();
-    mesh.tangents.clear();
-    mesh.texcoords.clear();
-    mesh.texcoords1.clear();
-    mesh.colors.clear();
   }
+  // Their attributes, in their own space, concatenated in mesh order.
+  geometry->attributes = {std::move(mesh.material_ids), std::move(mesh.normals),    std::move(mesh.tangents),
+                          std::move(mesh.texcoords),    std::move(mesh.texcoords1), std::move(mesh.colors)};
   for (size_t i = 0; i < instances.size(); ++i)
     geometry->instances.push_back({mesh_of[i], instances[i].skin >= 0 ? glm::dmat4(1.0) : instances[i].world, 0});
   geometry->number_primitives();
@@ -836,6 +847,7 @@ Scene load(const std::string& name, const std::function<std::string()>& read, co
       for (const Animator::Bound& b : animator->instances) {
         d.skinned_instances += b.binding.skinned;
         d.morphed_instances += b.binding.weight_count != 0;
+        d.instance_slots.push_back(b.binding.skinned ? UINT32_MAX : b.binding.matrix_base);
       }
       {
         // The animation's name and range (its channels checked on the way).

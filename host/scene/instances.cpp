@@ -43,9 +43,22 @@ InstancesMode parse_instances_mode(const std::string& name) {
   throw Error("--instances: '" + name + "' is none of auto, flatten, two-level");
 }
 
-InstancedGeometry one_instance(const std::vector<glm::vec3>& positions) {
+std::vector<uint32_t> InstancedGeometry::mesh_first_prims() const {
+  std::vector<uint32_t> first(meshes.size());
+  uint64_t next = 0;
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    first[m] = uint32_t(next);
+    next += meshes[m].size() / 3;
+  }
+  CHECK_MSG(next < (uint64_t(1) << 32), "instances: the meshes have 2^32 triangles or more");
+  return first;
+}
+
+InstancedGeometry one_instance(const Scene& scene) {
   InstancedGeometry g;
-  g.meshes.push_back(positions);
+  g.meshes.push_back(scene.positions);
+  g.attributes = {scene.material_ids, scene.normals, scene.tangents,
+                  scene.texcoords, scene.texcoords1, scene.colors};
   g.instances.push_back({0, glm::dmat4(1.0), 0});
   g.number_primitives();
   return g;

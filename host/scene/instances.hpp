@@ -33,9 +33,30 @@ struct MeshInstance {
   uint32_t first_prim = 0;             // the flattened id of its first triangle
 };
 
+// What shading reads of the meshes, in their own space: each mesh's
+// triangles once, meshes in order (mesh m's from mesh_first_prims()[m]),
+// with Scene's presence rules and meanings (scene.hpp): material ids per
+// triangle, and 3 per triangle of the normals, tangents, texture
+// coordinates and colours the scene has. An "attribute id" indexes them;
+// the two-level structure's bottom-level triangles carry it (v0.w) and the
+// renderer shades an instance's hit with the instance's transform
+// (instance.h GpuInstanceShading).
+struct MeshAttributes {
+  std::vector<uint32_t> material_ids;
+  std::vector<glm::vec3> normals;
+  std::vector<glm::vec4> tangents;
+  std::vector<glm::vec2> texcoords;
+  std::vector<glm::vec2> texcoords1;
+  std::vector<glm::vec4> colors;
+};
+
 struct InstancedGeometry {
   std::vector<std::vector<glm::vec3>> meshes;  // per mesh, 3 positions per triangle, its own space
   std::vector<MeshInstance> instances;
+  MeshAttributes attributes;  // material_ids.size() == the meshes' triangles (each mesh once)
+
+  // Each mesh's first attribute id (the triangles of the meshes before it).
+  std::vector<uint32_t> mesh_first_prims() const;
 
   uint64_t triangle_count() const;  // of the flattened scene
   // Sets every instance's first_prim (instance order); throws when the
@@ -43,8 +64,8 @@ struct InstancedGeometry {
   void number_primitives();
 };
 
-// A scene of one mesh, its triangles, as one instance at the identity.
-InstancedGeometry one_instance(const std::vector<glm::vec3>& positions);
+// A scene of one mesh, its triangles and attributes, as one instance at the identity.
+InstancedGeometry one_instance(const Scene& scene);
 
 bool mirrors(const glm::dmat4& object_to_world);  // det of the linear part < 0
 

@@ -45,10 +45,35 @@ Scene load_scene(const std::string& spec, const GltfLoadOptions& options) {
   const std::string ext = lowercase_extension(spec);
   const bool gltf = !spec.empty() && !is_procedural_spec(spec) && (ext == ".gltf" || ext == ".glb");
   if (options.instances == InstancesMode::TwoLevel && !gltf && !scene.instances && scene.triangle_count() > 0)
-    scene.instances = std::make_shared<InstancedGeometry>(one_instance(scene.positions));
+    scene.instances = std::make_shared<InstancedGeometry>(one_instance(scene));
   if (options.instances == InstancesMode::Flatten && scene.instances && !scene.positions.empty())
     scene.instances.reset();  // a procedural forest that flattens
   return scene;
+}
+
+uint64_t drawn_triangles(const Scene& scene) {
+  return scene.instances ? scene.instances->triangle_count() : scene.triangle_count();
+}
+
+Bounds world_bounds(const Scene& scene) {
+  if (scene.positions.empty() && scene.instances) return instanced_bounds(*scene.instances);
+  return scene.bounds();
+}
+
+std::span<const glm::vec3> framing_points(const Scene& scene, std::vector<glm::vec3>& out) {
+  if (!(scene.positions.empty() && scene.instances)) return scene.positions;
+  const InstancedGeometry& g = *scene.instances;
+  std::vector<Bounds> mesh_boxes(g.meshes.size());
+  for (size_t m = 0; m < g.meshes.size(); ++m)
+    for (const glm::vec3& p : g.meshes[m]) mesh_boxes[m].grow(p);
+  out.clear();
+  for (const MeshInstance& in : g.instances) {
+    const Bounds b = instance_world_box(mesh_boxes[in.mesh], in.object_to_world);
+    if (b.empty()) continue;
+    for (int corner = 0; corner < 8; ++corner)
+      out.push_back({(corner & 1) ? b.hi.x : b.lo.x, (corner & 2) ? b.hi.y : b.lo.y, (corner & 4) ? b.hi.z : b.lo.z});
+  }
+  return out;
 }
 
 std::string nothing_to_render(const Scene& scene) {

@@ -1,6 +1,8 @@
 // One entry point for every kind of scene a command accepts.
 #pragma once
+#include <span>
 #include <string>
+#include <vector>
 
 #include "scene/gltf_loader.hpp"
 #include "scene/scene.hpp"
@@ -20,5 +22,17 @@ Scene load_scene(const std::string& spec, const GltfLoadOptions& options = {});
 // primitives in its scene); "" when it has triangles. The commands refuse
 // such a scene (exit 1) unless --allow-empty.
 std::string nothing_to_render(const Scene& scene);
+
+// The triangles the scene draws: its instances' (flattened count) when it
+// kept them, else its triangles.
+uint64_t drawn_triangles(const Scene& scene);
+
+// The scene's world box: its triangles', or for a scene without a
+// flattened form (a large procedural forest) its instances' world boxes'.
+Bounds world_bounds(const Scene& scene);
+// The points automatic framing fits the view to: the triangles' corners,
+// or (no flattened form) the corners of every instance's world box, made
+// in `storage`.
+std::span<const glm::vec3> framing_points(const Scene& scene, std::vector<glm::vec3>& storage);
 
 }  // namespace vkrt

@@ -196,6 +196,7 @@ Scene make_procedural_forest(const std::string& spec, bool must_flatten) {
     throw Error(spec + ": the tree count must be in [1, " + std::to_string(kMaxForestTrees) + "]");
   auto geometry = std::make_shared<InstancedGeometry>();
   geometry->meshes.push_back(tree());
+  geometry->attributes.material_ids.assign(geometry->meshes[0].size() / 3, 0);  // the default material
   // Trees on a jittered square grid 2 units apart, turned about +y, 0.7 to
   // 1.3 times their size, one in eight mirrored.
   const uint64_t side = uint64_t(std::ceil(std::sqrt(double(trees))));

@@ -151,8 +151,9 @@ struct Scene {
   // (GltfLoadOptions::keep_instances) and some mesh is drawn more than once
   // (or the scene is a procedural forest). `positions` and the attributes
   // still hold the flattened triangles, with the same primitive ids, except
-  // for a procedural forest beyond 2^28 triangles: it has no flattened form
-  // (empty positions) and only the two-level trace takes it.
+  // for a procedural forest beyond 2^24 triangles (170 trees; 2^28 with
+  // --instances flatten): it has no flattened form (empty positions) and
+  // only two levels take it (the BVH structures of every command).
   std::shared_ptr<const InstancedGeometry> instances;
   // A deforming scene's vertices and animation, kept when the load asked
   // for them (GltfLoadOptions::deformation; glTF files only).

@@ -72,7 +72,10 @@ void bvh_section(const BvhReadout& b) {
     ImGui::Text("GPU passes %.2f ms: %s", b.gpu_ms, line.c_str());
   }
   ImGui::Text("%u nodes, %.1f MiB", b.nodes, double(b.bytes) / (1 << 20));
-  if (b.metrics_ready) {
+  if (!b.levels.empty()) {
+    ImGui::Text("%s", b.levels.c_str());
+    ImGui::TextDisabled("SAH cost: measured for one level only");
+  } else if (b.metrics_ready) {
     ImGui::Text("SAH cost %.2f, depth %u", b.sah_cost, b.max_depth);
     if (b.sah_ratio > 0) ImGui::Text("SAH ratio to sweep %.3f", b.sah_ratio);
     else ImGui::TextDisabled("SAH ratio to sweep: computing");
@@ -109,6 +112,11 @@ void animation_section(ViewerControls& c, const AnimationReadout& a) {
   ImGui::Checkbox("loop", &c.loop);
   ImGui::SliderFloat("time", &c.anim_time, float(a.start), float(std::max(a.end, a.start + 1e-3)), "%.3f s");
   const FrameUpdate& u = a.last;
+  if (a.two_levels) {  // rigid motion: the top level only
+    ImGui::Text("evaluate %.2f ms, top level %.2f ms GPU", u.evaluate_ms, u.top_gpu_ms);
+    if (u.hidden) ImGui::Text("%u instances not drawn at this pose (scaled to 0 or untraceable)", u.hidden);
+    return;
+  }
   ImGui::Text("evaluate %.2f ms, pose %.2f, refit %.2f%s", u.evaluate_ms, u.pose_gpu_ms, u.refit_gpu_ms,
               u.rebuilt ? ", rebuilt" : "");
   if (u.rebuilt) ImGui::Text("rebuild %.2f ms GPU", u.rebuild_gpu_ms);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "gpu/build_bvh.hpp"
-#include "gpu/deforming_accel.hpp"
+#include "gpu/animated_accel.hpp"
 #include "render/render_settings.hpp"
 #include "render/tone_map.hpp"
 
@@ -40,6 +40,7 @@ struct AnimationReadout {
   double start = 0, end = 0;
   FrameUpdate last;
   uint32_t rebuilds = 0;
+  bool two_levels = false;  // played by the top level (gpu/rigid_instances.hpp)
 };
 
 struct BvhReadout {
@@ -49,6 +50,9 @@ struct BvhReadout {
   std::vector<std::pair<std::string, double>> passes;
   uint32_t nodes = 0;
   uint64_t bytes = 0;      // nodes + leaf-ordered triangles on the device
+  // Two levels: "two levels: 3 distinct meshes, 12 instances" (nodes and bytes are
+  // both levels'; the SAH readout is one level's and not measured); "" for one.
+  std::string levels;
   bool metrics_ready = false;
   double sah_cost = 0;
   uint32_t max_depth = 0;

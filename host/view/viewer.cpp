@@ -6,6 +6,7 @@
 #include <malloc.h>
 
 #include "render/camera_setup.hpp"
+#include "scene/load_scene.hpp"
 #include "util/resident_memory.hpp"
 #include "view/camera_input.hpp"
 #include "view/viewer_impl.hpp"
@@ -81,12 +82,14 @@ Viewer::Viewer(const ViewerOptions& options)
   Clock::time_point t = Clock::now();
   PreparedScene first = prepare_scene(options.scene, options.builder, options.load);
   // Its render kernels compile in the background while its BVH is built.
-  first.shading = std::make_shared<const GpuShading>(upload_shading(context_, *first.scene, options.settings));
+  first.shading = std::make_shared<const GpuShading>(
+      upload_shading(context_, *first.scene, options.settings, traces_two_levels(*first.scene)));
   if (!options.wait_for_kernels) start_kernel_compiles(*first.shading);
   install_scene(std::move(first));
-  say("loaded " + scene_.scene->source + ": " + std::to_string(scene_.scene->triangle_count()) + " triangles, " +
+  say("loaded " + scene_.scene->source + ": " + std::to_string(drawn_triangles(*scene_.scene)) + " triangles, " +
       builder_name(scene_.builder) + " BVH in " + std::to_string(int(scene_.bvh.host_ms)) + " ms (" +
-      std::to_string(int(ms_between(t, Clock::now()))) + " ms with loading) on " + context_.info().name);
+      std::to_string(int(ms_between(t, Clock::now()))) + " ms with loading) on " + context_.info().name +
+      (scene_.two ? "; " + scene_.readout.levels : ""));
   say_scene_notes();
   window_.set_title("vkrt view - " + scene_stem(scene_.scene->source));
 }
@@ -110,7 +113,7 @@ void Viewer::say(const std::string& line) const {
 void Viewer::say_scene_notes() const {
   for (const std::string& w : scene_.scene->warnings) say("warning: " + w);
   for (const std::string& f : scene_.scene->ignored_features)
-    if (!scene_.deforming || f.find(": not played; ") == std::string::npos) say("note: " + f);  // it plays
+    if (!scene_.animated || f.find(": not played; ") == std::string::npos) say("note: " + f);  // it plays
   say(scene_.shading->lighting.summary);
 }
 
@@ -224,7 +227,7 @@ bool Viewer::frame() {
   // A playing animation changes the image every frame, as a moving camera
   // does: the frame-time budget's preview, until it pauses.
   bool moving = (user_moved_ && ms_between(last_move_, now) < MOVING_HOLD_MS) ||
-                (scene_.deforming && controls_.playing);
+                (scene_.animated && controls_.playing);
 
   FrameRecord rec;
   rec.frame = frame_index_;

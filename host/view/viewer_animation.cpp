@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gpu/rigid_instances.hpp"
 #include "render_push.h"
 #include "view/viewer_impl.hpp"
 #include "vk/vk_check.hpp"
@@ -20,25 +21,32 @@ void Viewer::start_animation(ViewerScene& next, bool new_scene) {
   // The refit follows a GPU builder's parent links; a CPU builder's scene plays with the default builder's trees.
   const BuilderKind builder = is_gpu_builder(next.builder) ? next.builder : DEFAULT_BUILDER;
   // A builder switch keeps the animation where it is; a new scene starts it.
-  const bool keep = !new_scene && scene_.deforming;
+  const bool keep = !new_scene && scene_.animated;
   const double start = keep ? double(controls_.anim_time)
                             : options_.start_time && !anim_started_ ? *options_.start_time : d.start;
   // Made before the viewer's scene is replaced: a failure keeps the old one whole.
-  if (!keep) say("preparing the animation's per-frame update (its kernels compile once per Mesa cache)");
-  next.deforming = std::make_shared<DeformingAccel>(context_, d, builder, start, DEFAULT_REBUILD_RATIO, scene.source);
-  if (next.deforming->kernels_compiled())
-    say("compiled " + std::to_string(next.deforming->kernels_compiled()) + " kernels of the update in " +
-        std::to_string(int(next.deforming->compile_ms())) + " ms");
-  if (d.normals && (next.shading->features & gpu::RENDER_FEATURE_NORMALS))
-    next.deforming->set_corner_normals(&next.shading->normals);
+  if (next.two) {  // rigid motion: the top level alone (gpu/rigid_instances.hpp)
+    next.animated = std::make_shared<RigidInstancesAccel>(context_, d, *scene.instances, next.two, start);
+  } else {
+    if (!keep) say("preparing the animation's per-frame update (its kernels compile once per Mesa cache)");
+    auto deforming = std::make_shared<DeformingAccel>(context_, d, builder, start, DEFAULT_REBUILD_RATIO, scene.source);
+    if (d.normals && (next.shading->features & gpu::RENDER_FEATURE_NORMALS))
+      deforming->set_corner_normals(&next.shading->normals);
+    next.animated = std::move(deforming);
+  }
+  if (next.animated->kernels_compiled())
+    say("compiled " + std::to_string(next.animated->kernels_compiled()) + " kernels of the update in " +
+        std::to_string(int(next.animated->compile_ms())) + " ms");
   posed_ = false;  // the next frame poses into the new tree (and writes the normals)
   anim_tick_ = Clock::now();
   if (keep) return;
   hold_first_ = true;  // a new scene's first frame shows its start
-  if (builder != next.builder)
+  if (builder != next.builder && !next.two)
     say("note: " + builder_name(next.builder) + " is a CPU builder: the animation's trees are " +
         builder_name(builder) + "'s (refitted per frame)");
-  if (options_.layout != Accel::Bvh2) say("note: the animation's BVH is traced in the bvh2 layout (refitted per frame)");
+  if (options_.layout != Accel::Bvh2 && !next.two)
+    say("note: the animation's BVH is traced in the bvh2 layout (refitted per frame)");
+  if (next.two) say("the animation moves instances only: each frame rebuilds the top level");
   controls_.anim_time = float(start);
   controls_.playing = !(options_.paused && !anim_started_);
   controls_.loop = options_.loop;
@@ -48,7 +56,7 @@ void Viewer::start_animation(ViewerScene& next, bool new_scene) {
 }
 
 void Viewer::advance_animation(FrameRecord& rec) {
-  if (!scene_.deforming) return;
+  if (!scene_.animated) return;
   const Deformation& d = *scene_.scene->deformation;
   const Clock::time_point now = Clock::now();
   const double dt = options_.animation_step > 0 ? options_.animation_step : ms_between(anim_tick_, now) / 1e3;
@@ -70,7 +78,7 @@ void Viewer::advance_animation(FrameRecord& rec) {
   t = controls_.anim_time;
   const Clock::time_point start = Clock::now();
   VK_CHECK(vkQueueWaitIdle(context_.queue()));  // frames in flight read the tree and the normals
-  last_update_ = scene_.deforming->update(t);
+  last_update_ = scene_.animated->update(t);
   posed_time_ = t;
   posed_ = true;
   hold_first_ = false;
@@ -84,6 +92,7 @@ void Viewer::advance_animation(FrameRecord& rec) {
   rec.rebuilt = last_update_.rebuilt;
   rec.rebuild_ms = last_update_.rebuild_gpu_ms;
   rec.sah_ms = last_update_.sah_ms;
+  rec.top_ms = last_update_.top_gpu_ms;
   rec.update_ms = ms_between(start, Clock::now());
 }
 

@@ -13,7 +13,7 @@ void Viewer::press_key(int key) {
   if (key == GLFW_KEY_H) controls_.overlay_visible = !controls_.overlay_visible;
   if (key == GLFW_KEY_P) key_screenshot();
   if (key == GLFW_KEY_R) rig_.reset();
-  if (key == GLFW_KEY_SPACE && scene_.deforming) controls_.playing = !controls_.playing;
+  if (key == GLFW_KEY_SPACE && scene_.animated) controls_.playing = !controls_.playing;
   if (key == GLFW_KEY_F) {
     VkExtent2D e = swapchain_.valid() ? swapchain_.extent() : window_.framebuffer_extent();
     rig_.frame(scene_.bounds, float(e.width) / float(std::max(e.height, 1u)));
@@ -81,10 +81,10 @@ void Viewer::apply_action(const ViewAction& a) {
   else if (a.name == "exposure") controls_.tone.exposure = float(number(0));
   else if (a.name == "load") request_load(a.args[0]);
   else if (a.name == "play" || a.name == "pause") {
-    if (!scene_.deforming) throw Error("the scene has no animation");
+    if (!scene_.animated) throw Error("the scene has no animation");
     controls_.playing = a.name == "play";
   } else if (a.name == "time") {
-    if (!scene_.deforming) throw Error("the scene has no animation");
+    if (!scene_.animated) throw Error("the scene has no animation");
     controls_.anim_time = float(number(0));
   }
   else if (a.name == "window-screenshot") {

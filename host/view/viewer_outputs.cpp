@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "io/output_path.hpp"
+#include "scene/load_scene.hpp"
 #include "view/viewer_impl.hpp"
 #include "vk/vk_check.hpp"
 
@@ -107,7 +108,7 @@ ViewerReadout Viewer::readout() const {
   ViewerReadout r;
   r.scene = scene_.scene->source;
   r.device = context_.info().name;
-  r.triangles = scene_.scene->triangle_count();
+  r.triangles = uint32_t(drawn_triangles(*scene_.scene));
   r.frame_ms = last_measured_.ms;
   r.fps = last_measured_.ms > 0 ? 1000.0 / last_measured_.ms : 0.0;
   r.mrays = last_measured_.mrays();
@@ -123,14 +124,17 @@ ViewerReadout Viewer::readout() const {
   r.message = message_;
   r.scalar_range = display_push().range_max;
   r.scalar_unit = scalar_unit(controls_.render.view_mode);
-  if (scene_.deforming) {
+  if (controls_.render.view_mode == gpu::VIEW_BVH_DEPTH && scene_.two)
+    r.scalar_unit = "BVH depth: not tracked in two levels (--instances flatten for one level's)";
+  if (scene_.animated) {
     const Deformation& d = *scene_.scene->deformation;
     AnimationReadout& a = r.animation;
     a.name = d.animation;
     a.start = d.start;
     a.end = d.end;
     a.last = last_update_;
-    a.rebuilds = scene_.deforming->rebuilds();
+    a.rebuilds = scene_.animated->rebuilds();
+    a.two_levels = scene_.two != nullptr;
   }
   return r;
 }
@@ -140,7 +144,7 @@ void Viewer::write_json() const {
   for (const FrameRecord& r : log_) frames.push_back(frame_json(r));
   nlohmann::json j = {
       {"scene", scene_.scene->source},
-      {"triangles", scene_.scene->triangle_count()},
+      {"triangles", drawn_triangles(*scene_.scene)},
       {"device", context_.info().name},
       {"builder", builder_name(scene_.builder)},
       {"layout", accel_name(scene_.accel().accel)},

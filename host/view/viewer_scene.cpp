@@ -15,13 +15,18 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
+bool traces_two_levels(const Scene& scene) {
+  return scene.instances && (!scene.deformation || scene.deformation->rigid());
+}
+
 PreparedScene prepare_build(std::shared_ptr<const Scene> scene, BuilderKind builder, const Context* context,
                             std::vector<PipelineDesc> gpu_pipelines) {
   PreparedScene out;
   out.scene = std::move(scene);
   out.builder = builder;
   if (context && !gpu_pipelines.empty()) warm_up_pipelines(*context, gpu_pipelines, 0, true);
-  if (!is_gpu_builder(builder)) {
+  // Two levels: the meshes' builds run on the main thread (finish_scene).
+  if (!is_gpu_builder(builder) && !traces_two_levels(*out.scene)) {
     auto start = std::chrono::steady_clock::now();
     out.cpu_bvh = build_cpu_bvh(make_build_input(out.scene->positions), cpu_builder(builder));
     out.cpu_build_ms = ms_since(start);
@@ -37,9 +42,28 @@ ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prep
                          const RenderSettings& settings, uint64_t generation, Accel layout) {
   ViewerScene out;
   out.scene = prepared.scene;
-  out.bounds = out.scene->bounds();
+  out.bounds = world_bounds(*out.scene);
   out.builder = prepared.builder;
   out.generation = generation;
+  const bool two_levels = traces_two_levels(*out.scene);
+  out.shading = prepared.shading                                   ? prepared.shading
+                 : current.scene == out.scene && current.shading ? current.shading
+                                                                 : std::make_shared<const GpuShading>(upload_shading(
+                                                                       context, *out.scene, settings, two_levels));
+  if (two_levels) {
+    auto two = std::make_shared<TwoLevelBuild>(build_two_level(context, *out.scene->instances, out.builder, layout));
+    BvhReadout& r = out.readout;
+    r.builder = builder_name(out.builder) + "/" + accel_name(layout);
+    r.build_ms = two->bottom_host_ms + two->gather_ms + two->top_host_ms;
+    r.gpu_ms = two->gpu_ms();
+    r.nodes = two->accel.node_count + (two->accel.top ? two->accel.top->node_count : 0);
+    r.bytes = two->bytes();
+    r.levels = "two levels: " + std::to_string(out.scene->instances->meshes.size()) + " distinct meshes, " +
+               std::to_string(out.scene->instances->instances.size()) + " instances";
+    out.bvh.host_ms = r.build_ms;
+    out.two = std::move(two);
+    return out;
+  }
   if (prepared.cpu_bvh) {
     out.bvh.gpu = upload_bvh(context, out.scene->positions, *prepared.cpu_bvh);
     out.host_bvh = std::make_shared<const Bvh>(std::move(*prepared.cpu_bvh));
@@ -52,10 +76,6 @@ ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prep
     if (!out.host_bvh) out.host_bvh = std::make_shared<const Bvh>(download_bvh(context, out.bvh.gpu));
     encode_layout(context, *out.scene, out.bvh, layout);
   }
-  out.shading = prepared.shading                                   ? prepared.shading
-                 : current.scene == out.scene && current.shading ? current.shading
-                                                                 : std::make_shared<const GpuShading>(
-                                                                       upload_shading(context, *out.scene, settings));
   BvhReadout& r = out.readout;
   r.builder = builder_name(out.builder) + (layout == Accel::Bvh2 ? "" : "/" + accel_name(layout));
   r.build_ms = out.bvh.host_ms;
@@ -88,6 +108,7 @@ std::optional<PreparedScene> SceneJob::take(std::string& error) {
 }
 
 void MetricsJob::start(Context& context, const ViewerScene& scene) {
+  if (scene.two) return;  // one level's readout (BvhReadout::levels)
   // The host copy: CPU builders kept theirs, GPU builds are read back.
   std::shared_ptr<const Bvh> bvh =
       scene.host_bvh ? scene.host_bvh : std::make_shared<const Bvh>(download_bvh(context, scene.bvh.gpu));

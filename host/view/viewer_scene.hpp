@@ -15,6 +15,7 @@
 #include "gpu/deforming_accel.hpp"
 #include "gpu/lbvh_builder.hpp"
 #include "gpu/render_pass.hpp"
+#include "gpu/two_level_accel.hpp"
 #include "render/gpu_shading.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/scene.hpp"
@@ -31,11 +32,20 @@ struct ViewerScene {
   std::shared_ptr<const GpuShading> shading;  // kept across builder switches (it does not depend on the BVH)
   BvhReadout readout;
   uint64_t generation = 0;  // tells the measurements of one BVH from another's
-  // A scene that animates (Scene::deformation): its BVH updated per frame,
-  // traced instead of `bvh` (gpu/deforming_accel.hpp).
-  std::shared_ptr<DeformingAccel> deforming;
-  const GpuAccel& accel() const { return deforming ? deforming->accel() : bvh.gpu; }
+  // A scene that animates (Scene::deformation): its structure updated per
+  // frame (gpu/animated_accel.hpp), traced instead of `bvh` (one level,
+  // DeformingAccel) or updating `two` in place (RigidInstancesAccel).
+  std::shared_ptr<AnimatedAccel> animated;
+  // A scene traced in two levels (traces_two_levels): built instead of `bvh`.
+  std::shared_ptr<TwoLevelBuild> two;
+  const GpuAccel& accel() const { return animated ? animated->accel() : two ? two->accel : bvh.gpu; }
 };
+
+// Whether the viewer traces `scene` in two levels: its load kept instances
+// (the --instances rule) and its animation, if any, moves them rigidly
+// (Deformation::rigid: it plays by the top level); a scene whose animation
+// deforms meshes plays as one level (gpu/deforming_accel.hpp).
+bool traces_two_levels(const Scene& scene);
 
 // What a worker hands back: the scene (new or the current one) and, for a
 // CPU builder, its BVH.

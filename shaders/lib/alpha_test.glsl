@@ -19,7 +19,7 @@ bool traversal_accepts(uint slot, uint prim, float u, float v, uint seed) {
     alpha *= sample_texture_level0(m.base_color_texture, uvs.xy, uvs.zw).a;
   }
   if (HAS_COLORS) alpha *= corner_mix(colors[3u * prim], colors[3u * prim + 1u], colors[3u * prim + 2u], u, v).a;
-  return alpha_passes(m.alpha_mode, alpha, m.emissive.w, alpha_random(seed, prim));
+  return alpha_passes(m.alpha_mode, alpha, m.emissive.w, alpha_random(seed, prim + g_prim_offset));
 }
 
 #endif

@@ -8,17 +8,26 @@
 #define VKRT_SURFACE_GLSL
 #include "texture_sample.glsl"
 
-// The surface of primitive `prim` (triangle `tri`) at barycentrics (u, v),
-// met by a ray of direction `dir` whose cone is `cone_width` wide there;
-// ng is the facing geometric normal.
-Surface surface_at(uint prim, GpuTriangle tri, float u, float v, vec3 ng, vec3 dir, float cone_width) {
+// The corners' attribute slots of primitive `prim` (3 prim + 0, 1, 2), or
+// of an instance's triangle that mirrors its mesh (corners 1 and 2
+// swapped, as its world triangle's vertices are: instance.h).
+uvec3 corner_slots(uint prim, bool mirrored) {
+  return 3u * prim + (mirrored ? uvec3(0u, 2u, 1u) : uvec3(0u, 1u, 2u));
+}
+
+// The surface of the triangle `tri` (world space) whose attributes are
+// primitive `prim`'s at the corner slots `c` (corner_slots), at
+// barycentrics (u, v), met by a ray of direction `dir` whose cone is
+// `cone_width` wide there; ng is the facing geometric normal. Normals and
+// tangents come through corner_normal and corner_tangent (wf_shade.comp:
+// the instance's transform where the hit is an instance's).
+Surface surface_at(uint prim, uvec3 c, GpuTriangle tri, float u, float v, vec3 ng, vec3 dir, float cone_width) {
   GpuMaterial m = materials[material_ids[prim]];
   vec3 ns = ng;
-  if (HAS_NORMALS)
-    ns = facing_shading_normal(normals[3u * prim].xyz, normals[3u * prim + 1u].xyz, normals[3u * prim + 2u].xyz, u, v, ng);
+  if (HAS_NORMALS) ns = facing_shading_normal(corner_normal(c.x), corner_normal(c.y), corner_normal(c.z), u, v, ng);
   vec4 base_tex = vec4(1.0), mr_tex = vec4(1.0), occ_tex = vec4(1.0), emissive_tex = vec4(1.0), colour = vec4(1.0);
   if (HAS_TEXTURES) {
-    vec4 c0 = texcoords[3u * prim], c1 = texcoords[3u * prim + 1u], c2 = texcoords[3u * prim + 2u];
+    vec4 c0 = texcoords[c.x], c1 = texcoords[c.y], c2 = texcoords[c.z];
     vec4 uvs = corner_mix(c0, c1, c2, u, v);
     float world_area = triangle_area(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz);
     float cos_incidence = dot(ng, dir) / length(dir);
@@ -41,11 +50,11 @@ Surface surface_at(uint prim, GpuTriangle tri, float u, float v, vec3 ng, vec3 d
     occ_tex = tex[2];
     if (HAS_EMISSION) emissive_tex = tex[3];
     if (HAS_NORMAL_MAPS && m.normal_texture.texture >= 0) {
-      vec4 tangent = corner_mix(tangents[3u * prim], tangents[3u * prim + 1u], tangents[3u * prim + 2u], u, v);
+      vec4 tangent = corner_mix(corner_tangent(c.x), corner_tangent(c.y), corner_tangent(c.z), u, v);
       ns = normal_mapped(ns, tangent, tex[4].xyz, m.factors.z);
     }
   }
-  if (HAS_COLORS) colour = corner_mix(colors[3u * prim], colors[3u * prim + 1u], colors[3u * prim + 2u], u, v);
+  if (HAS_COLORS) colour = corner_mix(colors[c.x], colors[c.y], colors[c.z], u, v);
   Surface s = make_surface(m, base_tex, mr_tex, occ_tex, emissive_tex, colour, ns);
   if (!HAS_EMISSION) s.emission = vec3(0.0);
   return s;

@@ -18,6 +18,12 @@
 #ifdef TRAVERSE_ALPHA_TEST
 bool traversal_accepts(uint slot, uint prim, float u, float v, uint seed);
 #endif
+// What turns a triangle's id into its flattened primitive id: 0 in one
+// level; the two-level walk sets each instance's prim_offset before it
+// walks the instance's mesh (traverse_two_level.glsl), so that the alpha
+// test's stochastic choice (alpha_random of the flattened id) is the one
+// the flattened scene makes.
+uint g_prim_offset = 0u;
 #include "bvh_node.h"
 #include "intersect.glsl"
 #include "ray.h"
@@ -28,6 +34,7 @@ struct TraversalResult {
   uint nodes_visited;
   uint tris_tested;
   uint hit_depth;  // TRAVERSE_TRACK_DEPTH only; 0 otherwise
+  uint instance;   // two levels: the instance hit (traverse_two_level.glsl); 0 otherwise
   bool stack_overflow;
 };
 
@@ -39,6 +46,7 @@ TraversalResult empty_traversal_result() {
   r.tris_tested = 0u;
   r.leaf_slot = 0u;
   r.hit_depth = 0u;
+  r.instance = 0u;
   r.stack_overflow = false;
   return r;
 }

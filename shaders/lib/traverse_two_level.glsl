@@ -20,12 +20,14 @@
 // (float(M v)): the tests measure both against the double-precision
 // reference on the flattened triangles.
 //
-// The result names the flattened primitive (first_prim + the mesh's id),
-// with the flattened triangle's barycentrics (swapped on mirrored
-// instances); leaf_slot is that primitive id. Closest hit: ties at equal t
-// go to the lower flattened id, as one level gives them. Depth tracking
-// reports 0. No alpha test: the renderer, the one user of it, flattens
-// (TracePass refuses the pair).
+// The result names the flattened primitive (prim_offset + the bottom
+// triangle's attribute id), with the flattened triangle's barycentrics
+// (swapped on mirrored instances); leaf_slot is the bottom level's triangle
+// slot and `instance` the instance (the renderer's shading reads both).
+// Closest hit: ties at equal t go to the lower flattened id, as one level
+// gives them. Depth tracking reports 0. The alpha test reads the meshes'
+// attributes (scene/instances.hpp MeshAttributes) by the attribute id, at
+// the mesh's own barycentrics.
 #ifndef VKRT_TRAVERSE_TWO_LEVEL_GLSL
 #define VKRT_TRAVERSE_TWO_LEVEL_GLSL
 #include "bvh_node.h"
@@ -53,17 +55,19 @@ void visit_instances(Ray ray, uint first, uint count, bool any_hit, uint alpha_s
     GpuInstance inst = instances[floatBitsToUint(instance_boxes[slot].v0.w)];
     Ray local = ray_to_object(ray, inst);
     local.dir_tmax.w = result.hit.t;  // the closest hit so far bounds the mesh's walk
+    g_prim_offset = inst.prim_offset;
     TraversalResult r = traverse_from(local, inst.blas_root, inst.blas_nodes, any_hit, alpha_seed);
     result.nodes_visited += r.nodes_visited;
     result.tris_tested += r.tris_tested;
     result.stack_overflow = result.stack_overflow || r.stack_overflow;
     if (r.hit.prim == HIT_NONE) continue;
-    uint prim = inst.first_prim + r.hit.prim;
+    uint prim = inst.prim_offset + r.hit.prim;  // r.hit.prim: the attribute id (instance.h)
     // r.hit.t <= result.hit.t: the lower id wins a tie.
     if (r.hit.t < result.hit.t || prim < result.hit.prim) {
       const bool mirrored = (inst.flags & INSTANCE_FLAG_MIRRORED) != 0u;
       result.hit = Hit(r.hit.t, prim, mirrored ? r.hit.v : r.hit.u, mirrored ? r.hit.u : r.hit.v);
-      result.leaf_slot = prim;
+      result.leaf_slot = r.leaf_slot;
+      result.instance = floatBitsToUint(instance_boxes[slot].v0.w);
       if (any_hit) return;
     }
   }

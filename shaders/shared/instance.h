@@ -21,8 +21,20 @@ struct GpuInstance {
   vec4 world_to_object[3];  // rows: object_k = dot(row_k.xyz, world - T), T = (row_0.w, row_1.w, row_2.w)
   uint blas_root;   // the mesh's root node in the bottom levels' node array
   uint blas_nodes;  // the mesh's node count; 0: an empty mesh, never hit
-  uint first_prim;  // the flattened id of its first triangle: a hit's id is first_prim + the mesh's id
+  // A hit's flattened id is prim_offset + the bottom triangle's attribute
+  // id (v0.w, scene/instances.hpp MeshAttributes), modulo 2^32: the
+  // instance's first flattened id minus its mesh's first attribute id.
+  uint prim_offset;
   uint flags;       // INSTANCE_FLAG_*
+};
+
+// What the renderer's shading reads of the instance a hit names
+// (TraceHitInfo::instance; wf_shade.comp): its object-to-world transform
+// for the hit triangle's corners, and the inverse transpose of its linear
+// part for normals (normalised after). Layout: std430, 96 bytes.
+struct GpuInstanceShading {
+  vec4 object_to_world[3];  // rows: world_k = dot(row_k.xyz, object) + row_k.w
+  vec4 normal_to_world[3];  // rows of L^-T; row_0.w = 1 where the instance mirrors (INSTANCE_FLAG_MIRRORED), else 0
 };
 
 VKRT_NAMESPACE_END

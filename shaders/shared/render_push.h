@@ -34,6 +34,10 @@ VKRT_CONST(uint, RENDER_FEATURE_PUNCTUAL, 64u);    // punctual lights (the file'
 VKRT_CONST(uint, RENDER_FEATURE_AREA_LIGHTS, 128u);  // emissive triangles sampled by next-event estimation
 VKRT_CONST(uint, RENDER_FEATURE_ENVIRONMENT, 256u);  // an environment (map or constant sky) that lights the scene
 VKRT_CONST(uint, RENDER_FEATURE_DEFAULT_LIGHT, 512u);  // the file has no light: the default light (default_light)
+// Two levels (gpu/two_level_accel.hpp): a hit names an instance and its
+// mesh's triangle; the attributes are the meshes' (scene/instances.hpp
+// MeshAttributes) in their own space, moved by the instance's transform.
+VKRT_CONST(uint, RENDER_FEATURE_INSTANCES, 1024u);
 
 // The integrators (render/integrators in docs/rendering.md): `direct`
 // gathers emission, every punctual light, one emissive-triangle sample and

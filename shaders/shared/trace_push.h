@@ -80,10 +80,11 @@ struct TracePush {
 
 // Per ray, with TRACE_FLAG_HIT_INFO.
 struct TraceHitInfo {
-  uint slot;           // the hit triangle's index in the triangle array (0 on a miss); two levels: its primitive id
+  uint slot;           // the hit triangle's index in the triangle array (0 on a miss); two levels: the bottom levels' array
   uint nodes_visited;  // nodes or cells
   uint tris_tested;
   uint depth;          // TRACE_SPEC_TRACK_DEPTH: the depth of the node whose leaf gave the hit (root = 1), else 0
+  uint instance;       // two levels: the instance hit (AccelTopLevel::instances' index), else 0
 };
 
 // Counters the trace kernels accumulate with atomics. RenderStats begins

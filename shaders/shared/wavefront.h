@@ -66,7 +66,8 @@ VKRT_CONST(uint, WF_BINDING_ACCUM, 27u);       // image rgba32f: rgb = sum of w 
 VKRT_CONST(uint, WF_BINDING_AOV_HIT, 28u);     // image rgba32ui: depth bits, prim, u bits, v bits
 VKRT_CONST(uint, WF_BINDING_AOV_NORMAL, 29u);  // image rgba32ui: normal xyz bits, nodes visited
 VKRT_CONST(uint, WF_BINDING_AOV_ALBEDO, 30u);  // image rgba32f: base colour of the centre hit
-VKRT_CONST(uint, WF_BINDINGS, 31u);
+VKRT_CONST(uint, WF_BINDING_INSTANCE_SHADING, 31u);  // GpuInstanceShading[] (RENDER_FEATURE_INSTANCES)
+VKRT_CONST(uint, WF_BINDINGS, 32u);
 
 // Ray queues: queue q's rays are rays[q x capacity + i]; the shadow
 // queue's rays[2 x capacity + i]. queue_counts (WavefrontQueues as

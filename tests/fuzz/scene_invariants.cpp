@@ -81,7 +81,8 @@ void check_lights_and_cameras(const Scene& s) {
 
 // Scene::instances (two levels) flatten to as many triangles as the scene
 // has, every instance traceable (instance_problem) with dense first ids,
-// its world box finite, and each flattened vertex inside its instance's box.
+// its world box finite, and each flattened vertex inside its instance's
+// box; the meshes' attributes are the scene's kinds, 3 per mesh triangle.
 void check_instances(const Scene& s) {
   if (!s.instances) return;
   const InstancedGeometry& g = *s.instances;
@@ -103,6 +104,22 @@ void check_instances(const Scene& s) {
     }
     next += mesh.size() / 3;
   }
+  // The meshes' attributes (what the two-level renderer shades with): one
+  // material per mesh triangle, each a material of the scene, and 3 per
+  // triangle of every attribute present, as the scene has them.
+  size_t triangles = 0;
+  for (const auto& mesh : g.meshes) triangles += mesh.size() / 3;
+  const MeshAttributes& a = g.attributes;
+  require(a.material_ids.size() == triangles, "the meshes' material ids are not one per mesh triangle");
+  for (uint32_t m : a.material_ids) require(m < s.materials.size(), "a mesh triangle's material is out of range");
+  auto corners = [&](size_t n, bool scene_has, const char* what) {
+    require(n == (scene_has ? 3 * triangles : 0), std::string("the meshes' ") + what + " do not match the scene's");
+  };
+  corners(a.normals.size(), !s.normals.empty(), "normals");
+  corners(a.tangents.size(), !s.tangents.empty(), "tangents");
+  corners(a.texcoords.size(), !s.texcoords.empty(), "texture coordinates");
+  corners(a.texcoords1.size(), !s.texcoords1.empty(), "second texture coordinates");
+  corners(a.colors.size(), !s.colors.empty(), "colours");
 }
 
 }  // namespace

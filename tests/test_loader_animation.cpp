@@ -9,6 +9,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "io/binary_files.hpp"
+#include "scene/deformation.hpp"
 #include "test_loader_doc.hpp"
 #include "test_support.hpp"
 
@@ -56,6 +57,31 @@ TEST_F(LoaderAnimation, LinearTranslationBetweenKeysAndClampedOutside) {
   EXPECT_TRUE(has(posed.ignored_features, "animation 0 'move' (1 to 3 s) at 2 s: 1 channel: its node transforms and "
                                           "morph weights applied"))
       << (posed.ignored_features.empty() ? "" : posed.ignored_features[0]);
+}
+
+// A file whose animation moves instances only (Deformation::rigid): under
+// --instances auto its instances are kept for the commands that play it
+// (a deformation asked for: vkrt view, bench --animation), one matrix slot
+// per instance, though no mesh is drawn twice; a still load (render,
+// trace) stays one level.
+TEST_F(LoaderAnimation, RigidMotionKeepsInstancesForTheCommandsThatPlayIt) {
+  AnimatedDoc a;
+  a.channel(a.sampler({1.0f, 3.0f}, a.vec3s({{0, 0, 0}, {4, 2, 0}})), "translation");
+  const std::string path = write("anim.gltf", a.text());
+  vkrt::GltfLoadOptions still;
+  still.instances = vkrt::InstancesMode::Auto;
+  EXPECT_FALSE(vkrt::load_gltf(path, still).instances) << "one mesh drawn once, nothing played";
+  vkrt::GltfLoadOptions play = still;
+  play.deformation = true;
+  const vkrt::Scene played = vkrt::load_gltf(path, play);
+  ASSERT_TRUE(played.instances);
+  ASSERT_TRUE(played.deformation);
+  EXPECT_TRUE(played.deformation->rigid());
+  EXPECT_EQ(played.deformation->instance_slots, std::vector<uint32_t>{0u});
+  EXPECT_EQ(played.instances->instances.size(), 1u);
+  // The slot's matrix at a time is the instance's transform there.
+  const vkrt::DeformPose p = played.deformation->pose_at(2.0);
+  EXPECT_EQ(p.matrices[0], translate({2, 1, 0}));
 }
 
 TEST_F(LoaderAnimation, StepHoldsTheLastKey) {

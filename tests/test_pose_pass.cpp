@@ -343,11 +343,13 @@ TEST(RigidInstances, EveryPoseTracesTheFlattenedPoseExactlyThroughTheTopLevel) {
     at.time = t;
     at.instances = InstancesMode::Flatten;
     const Scene flat = load_gltf(path, at);
-    ASSERT_EQ(flat.triangle_count(), accel.geometry().triangle_count());
-    EXPECT_EQ(flatten_instances(accel.geometry()), flat.positions);  // the pose is the loader's, bit for bit
+    InstancedGeometry posed = *scene.instances;
+    posed.instances = accel.instances();
+    ASSERT_EQ(flat.triangle_count(), posed.triangle_count());
+    EXPECT_EQ(flatten_instances(posed), flat.positions);  // the pose is the loader's, bit for bit
     const std::vector<gpu::Ray> rays = test::random_rays(flat.bounds(), 3000, 7);
     // The rounding bound of the instances drawn (a hidden one has none).
-    InstancedGeometry drawn = accel.geometry();
+    InstancedGeometry drawn = posed;
     std::erase_if(drawn.instances, [&](const MeshInstance& in) {
       return !instance_problem(test::bounds_of(drawn.meshes[in.mesh]), in.object_to_world).empty();
     });

@@ -497,7 +497,7 @@ TEST(ViewerAnimation, RigidInstancesPlayByTheTopLevel) {
   for (const auto& f : frames) {
     if (!f.contains("animation")) continue;
     ++posed;
-    EXPECT_GT(f["animation"]["top_ms"].get<double>(), 0.0) << f.dump();
+    EXPECT_GT(f["animation"]["top_gpu_ms"].get<double>(), 0.0) << f.dump();
     EXPECT_EQ(f["animation"]["pose_ms"].get<double>(), 0.0) << f.dump();
     EXPECT_EQ(f["animation"]["refit_ms"].get<double>(), 0.0) << f.dump();
   }

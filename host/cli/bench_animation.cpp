@@ -65,12 +65,16 @@ double median_of(const json& frames, const char* key) {
 json bench_rigid(Context& context, const AnimationBench& b, const Scene& scene, double load_ms) {
   const Deformation& d = *scene.deformation;
   const double t0 = b.first_frame / b.fps;
+  if (b.rule_given || !b.check_pose)
+    say("note: --rebuild-at and --no-pose-check are the one-level update's (no vertex is posed, no tree refitted "
+        "here); --instances flatten plays the file as one level");
   say("loaded %s: %llu triangles, %zu instances of %zu meshes moving rigidly, %s (%.6g to %.6g s) in %.0f ms",
       b.path.c_str(), (unsigned long long)scene.instances->triangle_count(), scene.instances->instances.size(),
       scene.instances->meshes.size(), d.animation.c_str(), d.start, d.end, load_ms);
   auto two = std::make_shared<TwoLevelBuild>(build_two_level(context, *scene.instances, b.builder, Accel::Bvh2));
   RigidInstancesAccel accel(context, d, *scene.instances, two, t0);
-  const Bounds first = instanced_bounds(accel.geometry());
+  InstancedGeometry posed = *scene.instances;  // each frame's instances, for the flattened build
+  const Bounds first = instanced_bounds(posed);
   const Camera camera = frame_camera(first, DEFAULT_YFOV, float(b.width) / float(b.height));
   const std::vector<Ray> rays = camera_rays(make_render_params(camera, b.width, b.height, LightSetup{}, 0));
   TracePass tracer(context, IntersectTests{});
@@ -79,7 +83,7 @@ json bench_rigid(Context& context, const AnimationBench& b, const Scene& scene, 
               "rebuilds the top level\n",
               b.path.c_str(), d.animation.c_str(), (unsigned long long)scene.instances->triangle_count(),
               scene.instances->instances.size(), b.first_frame, b.last_frame, b.fps, builder_name(b.builder).c_str());
-  std::printf("%6s %8s %8s %8s %8s %8s %9s %9s %7s\n", "frame", "t s", "eval ms", "top ms", "hidden", "LBVH ms",
+  std::printf("%6s %8s %8s %8s %8s %8s %9s %9s %7s\n", "frame", "t s", "eval ms", "top GPU", "hidden", "LBVH ms",
               "Mrays 2L", "Mrays 1L", "differ");
   json frames = json::array();
   for (uint32_t f = b.first_frame + 1; f <= b.last_frame; ++f) {
@@ -89,7 +93,8 @@ json bench_rigid(Context& context, const AnimationBench& b, const Scene& scene, 
     // The same frame flattened and built by the LBVH builder (not kept).
     Scene flat;
     flat.source = b.path;
-    flat.positions = flatten_instances(accel.geometry());
+    posed.instances = accel.instances();
+    flat.positions = flatten_instances(posed);
     flat.material_ids.assign(flat.positions.size() / 3, 0);
     const BuiltBvh fresh = build_bvh(context, flat, BuilderKind::Lbvh30);
     const TraceResult two_level = tracer.trace(accel.accel(), rays, false);
@@ -98,7 +103,7 @@ json bench_rigid(Context& context, const AnimationBench& b, const Scene& scene, 
               {"time", t},
               {"evaluate_ms", u.evaluate_ms},
               {"top_gpu_ms", u.top_gpu_ms},
-              {"top_ms", u.top_ms},
+              {"top_wall_ms", u.top_wall_ms},
               {"hidden", u.hidden},
               {"update_gpu_ms", u.gpu_ms()},
               {"lbvh_gpu_ms", fresh.gpu_ms},
@@ -120,7 +125,7 @@ json bench_rigid(Context& context, const AnimationBench& b, const Scene& scene, 
   rec["instances"] = scene.instances->instances.size();
   rec["triangles"] = scene.instances->triangle_count();
   if (!frames.empty()) {
-    for (const char* key : {"evaluate_ms", "top_gpu_ms", "top_ms", "update_gpu_ms", "lbvh_gpu_ms", "update_over_lbvh",
+    for (const char* key : {"evaluate_ms", "top_gpu_ms", "top_wall_ms", "update_gpu_ms", "lbvh_gpu_ms", "update_over_lbvh",
                             "mrays_two_level", "mrays_flattened"})
       rec[std::string(key) + "_median"] = median_of(frames, key);
     size_t differ = 0;
@@ -142,7 +147,7 @@ json bench_animation(Context& context, const AnimationBench& b) {
   GltfLoadOptions options;
   options.animation = b.animation;
   options.deformation = true;
-  options.instances = InstancesMode::Auto;  // kept for a file that moves instances only
+  options.instances = b.instances;  // auto: kept for a file that moves instances only
   const double t0 = b.first_frame / b.fps;
   Stopwatch load_watch;
   const Scene scene = load_gltf(b.path, options);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gpu/build_bvh.hpp"
+#include "scene/instances.hpp"
 #include "vk/context.hpp"
 
 namespace vkrt::cli {
@@ -25,7 +26,11 @@ struct AnimationBench {
   double fps = 24;
   double rebuild_ratio = 1.2;
   uint32_t width = 256, height = 256;  // the primary rays
-  bool check_pose = true;              // the pose against the double one, every frame
+  bool check_pose = true;              // the pose against the double one, every frame (one level)
+  bool rule_given = false;             // --rebuild-at given (one level's rule)
+  // --instances: auto plays a file that moves instances only in two levels
+  // (by the top level); flatten plays every file as one level.
+  InstancesMode instances = InstancesMode::Auto;
 };
 
 nlohmann::json bench_animation(Context& context, const AnimationBench& b);

@@ -461,7 +461,12 @@ int run_bench(int argc, char** argv) {
     b.last_frame = range.last;
     b.fps = args.float_or("--fps", 24.0f, 0.001f, 10000.0f);
     b.rebuild_ratio = args.float_or("--rebuild-at", 1.2f, 1.0f, 100.0f);
+    b.rule_given = args.value("--rebuild-at").has_value();
     b.check_pose = !args.flag("--no-pose-check");
+    b.instances = parse_instances_mode(args.value_or("--instances", "auto"));
+    if (b.instances == InstancesMode::TwoLevel)
+      throw Error("bench --animation: --instances two-level: a file that moves instances only plays in two levels "
+                  "with auto; one that deforms meshes plays as one level");
     parse_size(args.value_or("--size", "256"), 8192, b.width, b.height);
     Context context(context_options(args));
     std::printf("device: %s (%s %s)\n", context.info().name.c_str(), context.info().driver_name.c_str(),

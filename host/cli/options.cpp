@@ -92,8 +92,9 @@ std::vector<Option> load_option_group() {
            "animation at once)", "the first"},
           {"--instances", "MODE", "how instanced meshes are traced: two-level (a BVH per mesh under a BVH of "
            "instances), flatten (one BVH over every instance's triangles), or auto (two levels when some mesh is "
-           "drawn more than once or the animation moves instances only); two levels with the BVH structures, the "
-           "others flatten (vkrt view: a scene whose animation deforms meshes plays one level)",
+           "drawn more than once, or view and bench --animation play an animation that moves instances only); two "
+           "levels with the BVH structures, the others flatten (a scene whose animation deforms meshes plays one "
+           "level)",
            "auto"},
           {"--allow-empty", "",
            "accept a scene from which no triangle loads (an image of the background) instead of exit 1", ""}};

@@ -27,10 +27,11 @@ struct FrameUpdate {
   double sah = 0;            // the tree's SAH cost after the update
   double built_sah = 0;      // its cost when it was last built
   // Two levels (RigidInstancesAccel): the top level's build over the
-  // instances' new boxes, GPU and host (boxes, uploads, copies), and the
-  // instances not drawn at this pose (instance_problem: scaled to 0, say).
+  // instances' new boxes (GPU), the whole step's wall time (boxes, uploads,
+  // the build's submit and wait, the copies into the built buffers), and
+  // the instances not drawn at this pose (instance_problem: scaled to 0).
   double top_gpu_ms = 0;
-  double top_ms = 0;
+  double top_wall_ms = 0;
   uint32_t hidden = 0;
   double gpu_ms() const { return pose_gpu_ms + refit_gpu_ms + sah_gpu_ms + rebuild_gpu_ms + top_gpu_ms; }
 };

@@ -20,8 +20,9 @@ class RigidInstancesAccel : public AnimatedAccel {
  public:
   // `build`: the two levels of `geometry` (the scene's instances, their
   // transforms those of some pose), updated in place by every update;
-  // posed at `time` here. Throws for a deformation that is not rigid or
-  // whose instances are not the geometry's.
+  // posed at `time` here. `deformation` and `geometry` (the scene's) must
+  // outlive it; only the instances' transforms are kept here. Throws for a
+  // deformation that is not rigid or whose instances are not the geometry's.
   RigidInstancesAccel(Context& context, const Deformation& deformation, const InstancedGeometry& geometry,
                       std::shared_ptr<TwoLevelBuild> build, double time);
   FrameUpdate update(double time) override;
@@ -30,12 +31,13 @@ class RigidInstancesAccel : public AnimatedAccel {
   uint32_t kernels_compiled() const override { return 0; }  // the LBVH's, compiled by the build
   double compile_ms() const override { return 0; }
   // The instances at the last pose (their transforms), as traced.
-  const InstancedGeometry& geometry() const { return geometry_; }
+  const std::vector<MeshInstance>& instances() const { return instances_; }
 
  private:
   Context& context_;
   const Deformation& deformation_;
-  InstancedGeometry geometry_;
+  const InstancedGeometry& geometry_;
+  std::vector<MeshInstance> instances_;
   std::shared_ptr<TwoLevelBuild> build_;
 };
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <span>
 
 #include "check.hpp"
 #include "gpu/lbvh_builder.hpp"
@@ -88,11 +89,12 @@ struct TopLevelInput {
   uint32_t hidden = 0;
 };
 
-TopLevelInput top_level_input(const InstancedGeometry& geometry, const TwoLevelBuild& build, bool hide_untraceable) {
+TopLevelInput top_level_input(const InstancedGeometry& geometry, std::span<const MeshInstance> instances,
+                              const TwoLevelBuild& build, bool hide_untraceable) {
   TopLevelInput out;
   const std::vector<uint32_t> mesh_first = geometry.mesh_first_prims();
-  for (size_t i = 0; i < geometry.instances.size(); ++i) {
-    const MeshInstance& in = geometry.instances[i];
+  for (size_t i = 0; i < instances.size(); ++i) {
+    const MeshInstance& in = instances[i];
     CHECK(in.mesh < build.mesh_boxes.size());
     if (build.mesh_nodes[in.mesh] == 0) continue;  // an empty mesh is never hit
     if (const std::string problem = instance_problem(build.mesh_boxes[in.mesh], in.object_to_world); !problem.empty()) {
@@ -123,7 +125,7 @@ TopLevelInput top_level_input(const InstancedGeometry& geometry, const TwoLevelB
 
 void rebuild_top_level(Context& context, const InstancedGeometry& geometry, TwoLevelBuild& build) {
   const auto start = std::chrono::steady_clock::now();
-  TopLevelInput input_data = top_level_input(geometry, build, false);
+  TopLevelInput input_data = top_level_input(geometry, geometry.instances, build, false);
   const std::vector<glm::vec3>& box_triangles = input_data.box_triangles;
   const std::vector<gpu::GpuInstance>& instances = input_data.instances;
   const std::vector<gpu::GpuInstanceShading>& shading = input_data.shading;
@@ -150,10 +152,12 @@ void rebuild_top_level(Context& context, const InstancedGeometry& geometry, TwoL
   build.accel.top = std::move(top);
 }
 
-uint32_t update_top_level(Context& context, const InstancedGeometry& geometry, TwoLevelBuild& build) {
+uint32_t update_top_level(Context& context, const InstancedGeometry& geometry, std::span<const MeshInstance> instances,
+                          TwoLevelBuild& build) {
   CHECK_MSG(build.accel.top, "update_top_level: no top level built");
+  CHECK_MSG(instances.size() == geometry.instances.size(), "update_top_level: the instances are not the geometry's");
   const auto start = std::chrono::steady_clock::now();
-  const TopLevelInput in = top_level_input(geometry, build, true);
+  const TopLevelInput in = top_level_input(geometry, instances, build, true);
   AccelTopLevel& top = *build.accel.top;
   CHECK_MSG(in.instances.size() == top.instance_count, "update_top_level: the instances are not the built ones");
   build.top_gpu_ms = 0;

@@ -15,6 +15,7 @@
 // is the instance id). The boxes are made on the host (instance_world_box).
 #pragma once
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "gpu/build_bvh.hpp"
@@ -54,12 +55,15 @@ uint64_t top_level_bytes(const TwoLevelBuild& build);
 TwoLevelBuild build_two_level(Context& context, const InstancedGeometry& geometry, BuilderKind builder,
                               Accel layout);
 
-// The same for the same instances (an animation's rigid motion, each
-// frame), into the built top level's own buffers, so that descriptor sets
-// over them stay valid. An instance whose transform cannot be traced at
-// this frame (instance_problem: scaled to 0, say) is not hit until it can;
-// returns how many such. Times in build.top_host_ms and top_gpu_ms.
-uint32_t update_top_level(Context& context, const InstancedGeometry& geometry, TwoLevelBuild& build);
+// The same for the same instances at new transforms (an animation's rigid
+// motion, each frame: `instances` are geometry.instances with other
+// object_to_world), into the built top level's own buffers, so that
+// descriptor sets over them stay valid. An instance whose transform cannot
+// be traced at this frame (instance_problem: scaled to 0, say) is not hit
+// until it can; returns how many such. Times in build.top_host_ms (the
+// whole step's wall time) and top_gpu_ms.
+uint32_t update_top_level(Context& context, const InstancedGeometry& geometry, std::span<const MeshInstance> instances,
+                          TwoLevelBuild& build);
 
 // Rebuilds the top level for the instances' current transforms (rigid
 // motion: the bottom levels stay), with the instances' shading records

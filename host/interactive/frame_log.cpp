@@ -42,7 +42,7 @@ nlohmann::json frame_json(const FrameRecord& r) {
   if (r.posed)
     j["animation"] = {{"time", r.anim_time},       {"evaluate_ms", r.evaluate_ms}, {"pose_ms", r.pose_ms},
                       {"refit_ms", r.refit_ms},    {"rebuilt", r.rebuilt},         {"rebuild_ms", r.rebuild_ms},
-                      {"sah_ms", r.sah_ms},        {"top_ms", r.top_ms},           {"update_ms", r.update_ms}};
+                      {"sah_ms", r.sah_ms},        {"top_gpu_ms", r.top_gpu_ms},   {"update_ms", r.update_ms}};
   return j;
 }
 

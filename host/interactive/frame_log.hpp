@@ -41,7 +41,7 @@ struct FrameRecord {
   bool rebuilt = false;     // the rule rebuilt the tree
   double rebuild_ms = 0;    // GPU: the rebuild
   double sah_ms = 0;        // wall: the refitted tree's SAH cost for the rule (on the GPU: bvh_sah_pass.hpp)
-  double top_ms = 0;        // GPU: two levels, the top level's build over the moved instances
+  double top_gpu_ms = 0;    // GPU: two levels, the top level's build over the moved instances
   double update_ms = 0;     // wall: the whole update (the waits for frames in flight included)
   uint64_t resident_bytes = 0;  // the process's resident memory as the frame began (lavapipe: device memory too)
   double mrays() const { return render_ms > 0 ? double(rays) / (render_ms * 1e3) : 0.0; }

@@ -639,9 +639,10 @@ bool animates_rigidly(const Source& src, const std::vector<Instance>& instances)
 // Scene::instances: each distinct mesh (a glTF mesh with the morph weights
 // an instance gives it) appended once in its own space, by the rule that
 // flattened the scene, and one MeshInstance per glTF instance. Kept (Auto)
-// when some mesh is drawn more than once or the file animates its
-// instances rigidly (animates_rigidly: the top level plays it), or always
-// (TwoLevel), and only
+// when some mesh is drawn more than once or, for a load that keeps the
+// deformation (the commands that play the animation: vkrt view, bench
+// --animation), the file animates its instances rigidly (animates_rigidly:
+// the top level plays it); always (TwoLevel); and only
 // when it flattens to the
 // very triangles the scene has (none dropped in the world that its mesh
 // keeps: instance_problem); else the scene stays one level, said in
@@ -663,8 +664,9 @@ void keep_instances(const Source& src, const std::vector<Instance>& instances, c
     if (added) first_use.push_back(i);
     mesh_of[i] = it->second;
   }
-  if (mode == InstancesMode::Auto && first_use.size() == instances.size() && !animates_rigidly(src, instances))
-    return;  // no mesh drawn twice, nothing moving rigidly
+  const bool plays_rigidly = src.options.deformation && animates_rigidly(src, instances);
+  if (mode == InstancesMode::Auto && first_use.size() == instances.size() && !plays_rigidly)
+    return;  // no mesh drawn twice, nothing to play by the top level
   auto geometry = std::make_shared<InstancedGeometry>();
   Scene mesh;  // each distinct mesh in its own space, in turn
   mesh.materials = scene.materials;

@@ -21,10 +21,10 @@ struct GltfLoadOptions {
   std::optional<double> time;
   std::string animation;
   // Also keep the meshes in their own space and their instances
-  // (Scene::instances): Auto when some mesh is drawn more than once or the
-  // file's animation moves its instances rigidly (no skin, no morph
-  // target), TwoLevel always (load_scene: for every kind of scene).
-  // Flatten: not.
+  // (Scene::instances): Auto when some mesh is drawn more than once or,
+  // with `deformation`, the file's animation moves its instances rigidly
+  // (no skin, no morph target: played by the top level), TwoLevel always
+  // (load_scene: for every kind of scene). Flatten: not.
   InstancesMode instances = InstancesMode::Flatten;
   // Also keep what posing the scene at other times needs
   // (Scene::deformation, scene/deformation.hpp), when the file has an

@@ -92,7 +92,7 @@ void Viewer::advance_animation(FrameRecord& rec) {
   rec.rebuilt = last_update_.rebuilt;
   rec.rebuild_ms = last_update_.rebuild_gpu_ms;
   rec.sah_ms = last_update_.sah_ms;
-  rec.top_ms = last_update_.top_gpu_ms;
+  rec.top_gpu_ms = last_update_.top_gpu_ms;
   rec.update_ms = ms_between(start, Clock::now());
 }
 

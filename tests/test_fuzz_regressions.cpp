@@ -62,11 +62,27 @@ TEST(FuzzRegressions, EveryKeptInputHasACase) {
   const std::set<std::string> covered = {
       "gltf/jpeg-huffman-table-over-256.glb", "texture/jpeg-huffman-table-over-256.jpg",
       "image/exr-header-parse-fails.exr", "image/exr-chunk-fails-to-decode.exr", "image/png-empty-first-idat.png",
-      "image/hdr-header-line-starting-with-nul.hdr", "image/exr-uint-channel-read-as-float.exr"};
+      "image/hdr-header-line-starting-with-nul.hdr", "image/exr-uint-channel-read-as-float.exr",
+      "mesh/riff-shorter-than-its-header.obj"};
   std::set<std::string> kept;
   for (const auto& e : fs::recursive_directory_iterator(kFolder))
     if (e.is_regular_file()) kept.insert(fs::relative(e.path(), kFolder).generic_string());
   EXPECT_EQ(kept, covered);
+}
+
+// fuzz_mesh: an OBJ file of the 7 bytes "RIFF" + 3, shorter than a RIFF
+// header, made the format guess (scene/file_kind.cpp: is it a WebP?)
+// compare bytes 8 to 11 of it: std::out_of_range, not a vkrt::Error. It is
+// now refused as any other file that is not OBJ.
+TEST(FuzzRegressions, ObjShorterThanARiffHeaderIsAnError) {
+  const std::string obj = copy_to_temp("mesh/riff-shorter-than-its-header.obj", "riff.obj");
+  EXPECT_EQ(regression("mesh/riff-shorter-than-its-header.obj").size(), 7u);
+  try {
+    load_obj(obj);
+    ADD_FAILURE() << "no error loading " << obj;
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(obj + ": ", 0), 0u) << e.what();
+  }
 }
 
 // fuzz_texture and fuzz_gltf: a JPEG whose Huffman table's 16 code counts add

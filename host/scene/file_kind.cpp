@@ -10,7 +10,7 @@ std::string known_file_kind(const std::string& b) {
   if (starts("\xff\xd8\xff")) return "a JPEG image";
   if (starts("GIF87a") || starts("GIF89a")) return "a GIF image";
   if (starts("BM")) return b.size() >= 14 && looks_binary(b) ? "a BMP image" : "";
-  if (starts("RIFF") && b.compare(8, 4, "WEBP") == 0) return "a WebP image";
+  if (starts("RIFF") && b.size() >= 12 && b.compare(8, 4, "WEBP") == 0) return "a WebP image";
   if (starts("\x76\x2f\x31\x01")) return "an OpenEXR image";
   if (starts("#?RADIANCE") || starts("#?RGBE")) return "a Radiance HDR image";
   if (starts("glTF")) return "a binary glTF (.glb)";

@@ -33,7 +33,7 @@ GpuRender render_gpu(const Scene& scene, const RenderSettings& s, BuilderKind bu
   std::optional<TwoLevelBuild> two;
   if (two_levels) {
     EXPECT_TRUE(scene.instances) << "the scene kept no instances";
-    two = build_two_level(ctx, *scene.instances, builder, layout);
+    two = build_two_level(ctx, *scene.instances, builder, layout, true);
   } else {
     bvh = build_bvh(ctx, scene, builder);
     encode_layout(ctx, scene, *bvh, layout);

@@ -240,8 +240,10 @@ TEST(TwoLevel, OneBottomLevelPerMesh) {
   EXPECT_EQ(built.mesh_nodes[1], 0u);
   EXPECT_EQ(built.mesh_nodes[2], 0u);
   EXPECT_EQ(built.bytes(), built.bottom_bytes + built.top_bytes);
-  EXPECT_EQ(built.top_bytes, 39u * sizeof(BvhNode) + 40u * sizeof(gpu::GpuTriangle) +
-                                40u * (sizeof(gpu::GpuInstance) + sizeof(gpu::GpuInstanceShading)));
+  EXPECT_EQ(built.top_bytes, 39u * sizeof(BvhNode) + 40u * sizeof(gpu::GpuTriangle) + 40u * sizeof(gpu::GpuInstance));
+  // A build for rendering adds each instance's shading record.
+  const TwoLevelBuild rendered = build_two_level(test::context(), g, BuilderKind::Lbvh30, Accel::Bvh2, true);
+  EXPECT_EQ(rendered.top_bytes, built.top_bytes + 40u * sizeof(gpu::GpuInstanceShading));
 }
 
 // Rigid motion rebuilds the top level only: after moving the instances,

@@ -36,7 +36,7 @@ struct AccelTopLevel {
   Buffer nodes;
   Buffer boxes;
   Buffer instances;
-  Buffer shading;               // GpuInstanceShading per instance, as `instances` (the renderer's)
+  Buffer shading;               // GpuInstanceShading per instance, as `instances` (a build for rendering's; else empty)
   uint32_t node_count = 0;      // 0: no instance, every ray misses
   uint32_t instance_count = 0;  // instances in the top level (those of non-empty meshes)
 };

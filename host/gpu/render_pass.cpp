@@ -246,6 +246,8 @@ RenderBinding RenderPass::bind(const GpuAccel& accel, const ShadingBuffers& shad
   b.features_ = shading.features & (feature_mask | gpu::RENDER_FEATURE_INSTANCES);
   CHECK_MSG(accel.two_level() == shading.has(gpu::RENDER_FEATURE_INSTANCES),
             "a two-level structure is shaded with its instances' shading (upload_shading's two_levels), and only it");
+  CHECK_MSG(!accel.two_level() || accel.top->instance_count == 0 || accel.top->shading.size() > 0,
+            "a two-level structure is rendered from a build for rendering (build_two_level's for_rendering)");
   // Device addresses where the device has them (faster on lavapipe, the
   // same image: docs/traversal.md), for the trace and the shading kernels.
   b.access_ = default_access(context_);

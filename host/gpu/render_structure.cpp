@@ -27,7 +27,7 @@ bool renders_two_levels(const Scene& scene, Accel kind) {
 RenderStructure build_render_structure(Context& context, const Scene& scene, Accel kind, BuilderKind builder,
                                        const StructureOptions& options) {
   RenderStructure out;
-  if (renders_two_levels(scene, kind)) out.two = build_two_level(context, *scene.instances, builder, kind);
+  if (renders_two_levels(scene, kind)) out.two = build_two_level(context, *scene.instances, builder, kind, true);
   else out.one = build_structure(context, scene, kind, builder, options);
   return out;
 }

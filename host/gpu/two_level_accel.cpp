@@ -91,13 +91,16 @@ struct TopLevelInput {
 
 TopLevelInput top_level_input(const InstancedGeometry& geometry, std::span<const MeshInstance> instances,
                               const TwoLevelBuild& build, bool hide_untraceable) {
+  const bool shading = build.for_rendering;
   TopLevelInput out;
   const std::vector<uint32_t> mesh_first = geometry.mesh_first_prims();
   for (size_t i = 0; i < instances.size(); ++i) {
     const MeshInstance& in = instances[i];
     CHECK(in.mesh < build.mesh_boxes.size());
     if (build.mesh_nodes[in.mesh] == 0) continue;  // an empty mesh is never hit
-    if (const std::string problem = instance_problem(build.mesh_boxes[in.mesh], in.object_to_world); !problem.empty()) {
+    Bounds box;
+    if (const std::string problem = instance_problem(build.mesh_boxes[in.mesh], in.object_to_world, &box);
+        !problem.empty()) {
       if (!hide_untraceable)
         throw Error("two levels: instance " + std::to_string(i) + " (of mesh " + std::to_string(in.mesh) +
                     ") cannot be traced: " + problem);
@@ -108,15 +111,14 @@ TopLevelInput top_level_input(const InstancedGeometry& geometry, std::span<const
       gpu::GpuInstance hidden = device_instance(MeshInstance{in.mesh, glm::dmat4(1.0), in.first_prim}, 0, 0,
                                                 mesh_first[in.mesh]);
       out.instances.push_back(hidden);
-      out.shading.push_back(instance_shading(MeshInstance{in.mesh, glm::dmat4(1.0), in.first_prim}));
+      if (shading) out.shading.push_back(instance_shading(MeshInstance{in.mesh, glm::dmat4(1.0), in.first_prim}));
       ++out.hidden;
       continue;
     }
-    const Bounds box = instance_world_box(build.mesh_boxes[in.mesh], in.object_to_world);
     out.box_triangles.insert(out.box_triangles.end(), {box.lo, box.hi, box.centre()});
     out.instances.push_back(
         device_instance(in, build.mesh_roots[in.mesh], build.mesh_nodes[in.mesh], mesh_first[in.mesh]));
-    out.shading.push_back(instance_shading(in));
+    if (shading) out.shading.push_back(instance_shading(in));
   }
   return out;
 }
@@ -134,7 +136,7 @@ void rebuild_top_level(Context& context, const InstancedGeometry& geometry, TwoL
   build.top_gpu_ms = 0;
   if (!instances.empty()) {
     top.instances = make_storage_buffer(context, std::span<const gpu::GpuInstance>(instances));
-    top.shading = make_storage_buffer(context, std::span<const gpu::GpuInstanceShading>(shading));
+    if (!shading.empty()) top.shading = make_storage_buffer(context, std::span<const gpu::GpuInstanceShading>(shading));
     const Buffer input = upload_lbvh_input(context, box_triangles);
     build.top_host_ms = ms_since(start);
     LbvhTiming timing;
@@ -166,7 +168,8 @@ uint32_t update_top_level(Context& context, const InstancedGeometry& geometry, s
     return 0;
   }
   upload_bytes(context, top.instances, in.instances.data(), in.instances.size() * sizeof(gpu::GpuInstance));
-  upload_bytes(context, top.shading, in.shading.data(), in.shading.size() * sizeof(gpu::GpuInstanceShading));
+  if (!in.shading.empty())
+    upload_bytes(context, top.shading, in.shading.data(), in.shading.size() * sizeof(gpu::GpuInstanceShading));
   const Buffer input = upload_lbvh_input(context, in.box_triangles);
   build.top_host_ms = ms_since(start);
   LbvhTiming timing;
@@ -194,9 +197,10 @@ uint32_t update_top_level(Context& context, const InstancedGeometry& geometry, s
 }
 
 TwoLevelBuild build_two_level(Context& context, const InstancedGeometry& geometry, BuilderKind builder,
-                              Accel layout) {
+                              Accel layout, bool for_rendering) {
   CHECK_MSG(is_bvh(layout), "two levels: the bottom levels are BVHs (bvh2, bvh4 or bvh8)");
   TwoLevelBuild out;
+  out.for_rendering = for_rendering;
   const size_t meshes = geometry.meshes.size();
   out.mesh_roots.assign(meshes, 0);
   out.mesh_nodes.assign(meshes, 0);

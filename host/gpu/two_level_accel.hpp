@@ -39,6 +39,9 @@ struct TwoLevelBuild {
   // (bottom/top_level_bytes count as BvhMetrics).
   uint64_t bottom_bytes = 0, top_bytes = 0;
   uint64_t bytes() const { return bottom_bytes + top_bytes; }
+  // The instances' shading records made too (AccelTopLevel::shading): a
+  // build the renderer shades (build_two_level's `for_rendering`).
+  bool for_rendering = false;
   double gpu_ms() const { return bottom_gpu_ms + top_gpu_ms; }
 };
 
@@ -51,9 +54,10 @@ uint64_t top_level_bytes(const TwoLevelBuild& build);
 // Builds both levels. `layout`: bvh2, bvh4 or bvh8 (the bottom levels'; the
 // top level is binary). Throws for an instance with a problem
 // (instance_problem) and for bottom levels beyond the wide layouts' 2^24
-// nodes. Meshes no instance uses are not built.
+// nodes. Meshes no instance uses are not built. `for_rendering`: the
+// instances' shading records too (the renderer's; 96 bytes an instance).
 TwoLevelBuild build_two_level(Context& context, const InstancedGeometry& geometry, BuilderKind builder,
-                              Accel layout);
+                              Accel layout, bool for_rendering = false);
 
 // The same for the same instances at new transforms (an animation's rigid
 // motion, each frame: `instances` are geometry.instances with other

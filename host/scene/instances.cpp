@@ -164,7 +164,7 @@ double max_condition(const InstancedGeometry& g) {
   return worst;
 }
 
-std::string instance_problem(const Bounds& mesh_box, const glm::dmat4& m) {
+std::string instance_problem(const Bounds& mesh_box, const glm::dmat4& m, Bounds* world_box) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
       if (!std::isfinite(m[c][r])) return "its transform is not finite";
@@ -180,10 +180,14 @@ std::string instance_problem(const Bounds& mesh_box, const glm::dmat4& m) {
     for (int r = 0; r < 3; ++r)
       if (!std::isfinite(float(inv[c][r])) || (inv[c][r] != 0.0 && std::fabs(float(inv[c][r])) < FLT_MIN))
         return "its inverse is not a normal float matrix (a scale beyond float's range)";
-  if (mesh_box.empty()) return "";
+  if (mesh_box.empty()) {
+    if (world_box) *world_box = Bounds{};
+    return "";
+  }
   const Bounds box = instance_world_box(mesh_box, m);
   if (!coordinate_in_range(glm::dvec3(box.lo)) || !coordinate_in_range(glm::dvec3(box.hi)))
     return "its world box reaches coordinates of 1.8e18 or more";
+  if (world_box) *world_box = box;
   return "";
 }
 

@@ -97,6 +97,8 @@ double max_condition(const InstancedGeometry& geometry);
 // (so that flattening drops none of its triangles). The glTF loader
 // flattens a scene with such an instance, and says so.
 inline constexpr double kMaxInstanceCondition = 1e4;
-std::string instance_problem(const Bounds& mesh_box, const glm::dmat4& object_to_world);
+// `world_box`: where given, set to instance_world_box's box when there is
+// no problem (computed on the way).
+std::string instance_problem(const Bounds& mesh_box, const glm::dmat4& object_to_world, Bounds* world_box = nullptr);
 
 }  // namespace vkrt

@@ -51,7 +51,7 @@ ViewerScene finish_scene(Context& context, LbvhBuilder& lbvh, PreparedScene prep
                                                                  : std::make_shared<const GpuShading>(upload_shading(
                                                                        context, *out.scene, settings, two_levels));
   if (two_levels) {
-    auto two = std::make_shared<TwoLevelBuild>(build_two_level(context, *out.scene->instances, out.builder, layout));
+    auto two = std::make_shared<TwoLevelBuild>(build_two_level(context, *out.scene->instances, out.builder, layout, true));
     BvhReadout& r = out.readout;
     r.builder = builder_name(out.builder) + "/" + accel_name(layout);
     r.build_ms = two->bottom_host_ms + two->gather_ms + two->top_host_ms;

@@ -127,17 +127,15 @@ TopLevelInput top_level_input(const InstancedGeometry& geometry, std::span<const
 
 void rebuild_top_level(Context& context, const InstancedGeometry& geometry, TwoLevelBuild& build) {
   const auto start = std::chrono::steady_clock::now();
-  TopLevelInput input_data = top_level_input(geometry, geometry.instances, build, false);
-  const std::vector<glm::vec3>& box_triangles = input_data.box_triangles;
-  const std::vector<gpu::GpuInstance>& instances = input_data.instances;
-  const std::vector<gpu::GpuInstanceShading>& shading = input_data.shading;
+  const TopLevelInput in = top_level_input(geometry, geometry.instances, build, false);
   AccelTopLevel top;
-  top.instance_count = uint32_t(instances.size());
+  top.instance_count = uint32_t(in.instances.size());
   build.top_gpu_ms = 0;
-  if (!instances.empty()) {
-    top.instances = make_storage_buffer(context, std::span<const gpu::GpuInstance>(instances));
-    if (!shading.empty()) top.shading = make_storage_buffer(context, std::span<const gpu::GpuInstanceShading>(shading));
-    const Buffer input = upload_lbvh_input(context, box_triangles);
+  if (!in.instances.empty()) {
+    top.instances = make_storage_buffer(context, std::span<const gpu::GpuInstance>(in.instances));
+    if (!in.shading.empty())
+      top.shading = make_storage_buffer(context, std::span<const gpu::GpuInstanceShading>(in.shading));
+    const Buffer input = upload_lbvh_input(context, in.box_triangles);
     build.top_host_ms = ms_since(start);
     LbvhTiming timing;
     LbvhBuffers lbvh = context.per_context<LbvhBuilder>().build(input, top.instance_count, 30,
